@@ -25,8 +25,9 @@ def sorted_rows(points):
     return p[np.lexsort((p[:, 2], p[:, 1], p[:, 0]))]
 
 
-def both_paths(density, bounds, cells, chunk_bytes=None, **options):
-    """The transform-feedback passes and the compute path on one density texture."""
+def both_paths(density, bounds, cells, chunk_bytes=None, source="texture", **options):
+    """The transform-feedback passes on a density texture, and the compute path on the same
+    texture (``source="texture"``) or evaluating the formula in place (``"formula"``)."""
     grid = make_grid(bounds, cells)
     spec = make_density(density, grid)
     opts = vertex_options(**options)
@@ -41,8 +42,8 @@ def both_paths(density, bounds, cells, chunk_bytes=None, **options):
                 scope.track(vbo)
             tf = (gl.read_records(vbo, n, VERTEX) if n else np.zeros(0, VERTEX),
                   gl.read_records(records, count, RECORD))
-            fast = compute.triangles_gl(ctx, volume, grid, opts, chunk_bytes=chunk_bytes,
-                                        with_records=True)
+            fast = compute.triangles_gl(ctx, volume if source == "texture" else spec, grid,
+                                        opts, chunk_bytes=chunk_bytes, with_records=True)
             return tf, fast
 
     return gl.call(run)
@@ -66,9 +67,11 @@ def test_same_triangles_as_transform_feedback(density, bounds, cells):
     {"interpolation": "midpoint", "normals": "face"},
     {"normals": "gradient", "gradient_step": 0.5, "occlusion_rays": 8},
 ], ids=["linear-gradient", "midpoint-face", "occlusion"])
-def test_same_vertex_records_and_records_for_every_mode(options):
+@pytest.mark.parametrize("source", ["texture", "formula"])
+def test_same_vertex_records_and_records_for_every_mode(options, source):
     (tf_vertices, tf_records), (vertices, records) = both_paths(
-        shapes.COMPOSITE, ((-3.05, -3.05, -2.0), (3.05, 3.05, 2.0)), (36, 30, 22), **options)
+        shapes.COMPOSITE, ((-3.05, -3.05, -2.0), (3.05, 3.05, 2.0)), (36, 30, 22),
+        source=source, **options)
     assert len(vertices) == len(tf_vertices) > 1000
     np.testing.assert_array_equal(vertices["position"], tf_vertices["position"])
     # same formulas; the compiler may fuse multiply-adds differently in the two stages
@@ -173,3 +176,24 @@ def test_world_and_shading_surface_by_the_compute_path_equal_the_teaching_path(m
     assert len(calls) == 2 + 1  # the two blocks and the surface went through the compute path
     with pytest.raises(ValueError, match="compute"):
         world.build_world(method="fast", progress=False)
+
+
+def test_formula_in_place_uses_the_seed_and_the_weight_uniforms():
+    # the compute path evaluates this density in place (no volume): it must bind the noise
+    # volumes of the seed and set the weights, as build_density does
+    from tplib.marching_cubes import terms
+
+    body, _ = terms.compose({"sphere": 1.0, "noise": 1.0}, uniform=True)
+    bounds, cells = ((-1.5,) * 3, (1.5,) * 3), 40
+
+    def mesh(method, seed, weights):
+        return mc.extract(body, bounds=bounds, cells=cells, method=method, seed=seed,
+                          library=terms.WEIGHT_UNIFORM, uniforms=terms.weight_uniforms(weights))
+
+    for seed, weights in [(5, {"sphere": 1.0, "noise": 0.7}), (2, {"sphere": 1.0, "noise": 1.3})]:
+        tf, fast = mesh("transform_feedback", seed, weights), mesh("compute", seed, weights)
+        assert fast.n_cells == tf.n_cells > 1000
+        np.testing.assert_allclose(sorted_rows(fast.points), sorted_rows(tf.points),
+                                   rtol=0, atol=1e-6)
+    other = mesh("compute", 6, {"sphere": 1.0, "noise": 0.7})
+    assert other.n_cells != mesh("compute", 5, {"sphere": 1.0, "noise": 0.7}).n_cells

@@ -14,8 +14,9 @@ out vec3 outvert;
 out vec3 outnorm;
 out float outocc;
 
-// sample_density, edge_position, gradient_normal and occlusion, with their uniforms (the density
-// texture, origin, spacing, ...): the formulas both extraction paths share
+// edge_position, gradient_normal and occlusion over the density texture, with their uniforms
+// (origin, spacing, ...): the formulas both extraction paths share
+#include "marching_cubes/density_texture.glsl"
 #include "marching_cubes/vertex.glsl"
 
 vec3 edge_vertex(ivec3 cell, int edge) {

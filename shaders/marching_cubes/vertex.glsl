@@ -4,26 +4,20 @@
 // INTERPOLATION 0 midpoint, 1 linear (from the edge's lower sample a to the higher one b);
 // NORMALS 0 face, 1 gradient of the trilinear density (central differences, step in cells).
 // OCCLUSION 0: no occlusion rays (occlusion 1), 1: occlusion_rays rays.
-uniform sampler3D density;        // texelFetch for the samples, trilinear for gradients and rays
-uniform vec3 origin;              // world position of sample (0, 0, 0)
-uniform vec3 spacing;             // world size of one cell
-uniform vec3 corners;             // texture size, (nx + 1, ny + 1, nz + 1)
+// The density's samples come from the includer: corner_density(corner) and the trilinear
+// sample_density(ws), with the uniforms origin, spacing and corners (density_texture.glsl, or
+// the compute path's compute/density.glsl).
 uniform float gradient_step;      // in cells
 uniform int occlusion_rays;       // 0: no occlusion, occlusion = 1
 uniform int occlusion_steps;
 uniform float occlusion_length;   // world distance a ray travels
 uniform vec3 ray_directions[MAX_RAYS];
 
-float sample_density(vec3 ws) {
-    vec3 texel = (ws - origin) / spacing;  // in corner units
-    return texture(density, (texel + 0.5) / corners).r;
-}
-
 vec3 edge_position(ivec3 a, ivec3 b) {
     float t = 0.5;
 #if INTERPOLATION == 1
-    float da = texelFetch(density, a, 0).r;
-    float db = texelFetch(density, b, 0).r;
+    float da = corner_density(a);
+    float db = corner_density(b);
     t = clamp(da / (da - db), 0.0, 1.0);  // from a (lower index) to b: welding is exact
 #endif
     return origin + (vec3(a) + t * vec3(b - a)) * spacing;

@@ -42,15 +42,17 @@ import numpy as np
 import moderngl
 
 from .. import gl
+from . import noise as _noise
 from . import tables
-from .grid import Grid
+from .grid import Density, Grid
 from .passes import (INTERPOLATIONS, MAX_RAYS, NORMALS, RECORD, VERTEX, VertexOptions,
-                     ray_directions)
+                     ray_directions, set_density_uniforms)
 
 _LOCAL = 64          # invocations per work group of the passes over a flat index
 _SCAN_RUN = 64       # values one invocation of the prefix sum adds up
 _MAX_GROUPS = 65535  # work groups per dispatch dimension guaranteed by GL
 _TRIANGLE_BYTES = 3 * VERTEX.itemsize  # three vertex records
+_INDICES_BYTES = 3 * 4  # three uint32 vertex indices
 _RECORD_BYTES = 8  # (x | y << 16, case | triangle number << 8 | z << 11)
 
 COMPUTE_ABOVE_CELLS = 16 ** 3
@@ -86,7 +88,7 @@ def auto_method(cells) -> str:
     return "compute" if int(np.prod(n)) > COMPUTE_ABOVE_CELLS else "transform_feedback"
 
 
-def triangles_gl(ctx, volume, grid: Grid, options: VertexOptions, *,
+def triangles_gl(ctx, density, grid: Grid, options: VertexOptions, *,
                  chunk_bytes: int | None = None, with_records: bool = False):
     """Passes 2 and 3 of the lab by the compute path, on the GL thread, read back as numpy.
 
@@ -97,8 +99,10 @@ def triangles_gl(ctx, volume, grid: Grid, options: VertexOptions, *,
     Parameters
     ----------
     ctx : moderngl.Context
-    volume : moderngl.Texture3D
-        The density at every corner, size ``grid.corners`` (``density_texture_gl``).
+    density : moderngl.Texture3D or Density
+        The density at every corner, size ``grid.corners`` (``density_texture_gl``), or a GLSL
+        density (``make_density``), evaluated in place wherever a sample is needed: no volume
+        is written.  Both give the same triangles.
     grid : Grid
     options : VertexOptions
         Interpolation, normals, gradient step and occlusion rays, as for ``gen_vertices``.
@@ -116,7 +120,7 @@ def triangles_gl(ctx, volume, grid: Grid, options: VertexOptions, *,
         Only with ``with_records``: each triangle's cell and edges, as ``list_triangles``
         gives them.
     """
-    run = _Extraction(ctx, volume, grid, options, chunk_bytes)
+    run = _Extraction(ctx, density, grid, options, chunk_bytes)
     vertices = np.empty(3 * run.total, VERTEX)
     packed = np.empty((run.total, 2), np.uint32)
     for first, n, out, records in run.chunks():
@@ -126,9 +130,11 @@ def triangles_gl(ctx, volume, grid: Grid, options: VertexOptions, *,
     return (vertices, _records(packed)) if with_records else vertices
 
 
-def vertex_buffer_gl(ctx, volume, grid: Grid, options: VertexOptions, *,
+def vertex_buffer_gl(ctx, density, grid: Grid, options: VertexOptions, *,
                      chunk_bytes: int | None = None):
     """The compute path's vertices left on the GPU, to draw them with no read-back.
+
+    ``density`` as for :func:`triangles_gl`.
 
     Returns
     -------
@@ -137,7 +143,7 @@ def vertex_buffer_gl(ctx, volume, grid: Grid, options: VertexOptions, *,
         surface).  The buffer belongs to the compute path's workspace, valid until its next
         call: draw it, do not release it.
     """
-    run = _Extraction(ctx, volume, grid, options, chunk_bytes)
+    run = _Extraction(ctx, density, grid, options, chunk_bytes)
     if run.total == 0:
         return None, 0
     if run.total <= run.per_chunk:
@@ -150,11 +156,50 @@ def vertex_buffer_gl(ctx, volume, grid: Grid, options: VertexOptions, *,
     return whole, 3 * run.total
 
 
+def mesh_gl(ctx, density, grid: Grid, options: VertexOptions, *,
+            chunk_bytes: int | None = None):
+    """The compute path's welded mesh, read back as numpy: every vertex once, as pass 5 made
+    it for all the triangles around its grid edge, and three vertex indices per triangle.
+
+    The same triangles as :func:`triangles_gl` in the same order
+    (``vertices[triangles]`` is its output), at a fraction of the read-back: a vertex is
+    shared by about six triangles.  ``density`` and ``chunk_bytes`` as for
+    :func:`triangles_gl`.
+
+    Returns
+    -------
+    vertices : ndarray of VERTEX, shape (n_vertices,)
+    triangles : ndarray of uint32, shape (n_triangles, 3)
+        Counter-clockwise seen from outside.
+
+    Raises
+    ------
+    ValueError
+        ``options.normals`` is not ``"gradient"``: a face normal belongs to one triangle, so
+        its vertices cannot be shared (use :func:`triangles_gl`).
+    """
+    if options.normals != "gradient":
+        raise ValueError(f"a welded mesh shares each vertex between triangles, so it needs "
+                         f"normals='gradient', got normals={options.normals!r}; use "
+                         "triangles_gl for face normals")
+    run = _Extraction(ctx, density, grid, options, chunk_bytes, indices=True)
+    triangles = np.empty((run.total, 3), np.uint32)
+    for first, n, out, _ in run.chunks():
+        out.read_into(triangles[first:first + n], size=n * _INDICES_BYTES)
+    vertices = np.empty(run.vertices, VERTEX)
+    if run.total:
+        run.shared.read_into(vertices, size=run.vertices * VERTEX.itemsize)
+    return vertices, triangles
+
+
 class _Extraction:
     """One extraction: passes 1-3 run at construction (``total`` triangles, ``vertices``
-    shared vertices), passes 4-6 in :meth:`chunks`, chunk by chunk."""
+    shared vertices), passes 4-6 in :meth:`chunks`, chunk by chunk.  With ``indices``, pass 6
+    writes each triangle's three vertex indices into the shared vertices (``shared``) instead
+    of its three vertex records."""
 
-    def __init__(self, ctx, volume, grid: Grid, options: VertexOptions, chunk_bytes):
+    def __init__(self, ctx, density, grid: Grid, options: VertexOptions, chunk_bytes,
+                 indices: bool = False):
         cells, samples = grid.cells, grid.corners
         block_limit = gl.limits().max_shader_storage_block_size
         chunk_bytes = block_limit if chunk_bytes is None else min(int(chunk_bytes), block_limit)
@@ -174,15 +219,26 @@ class _Extraction:
                           "INTERPOLATION": INTERPOLATIONS.index(options.interpolation),
                           "NORMALS": NORMALS.index(options.normals),
                           "OCCLUSION": int(options.occlusion_rays > 0)}
+        self.output_bytes = _INDICES_BYTES if indices else _TRIANGLE_BYTES
+        # the passes that read the density (compute/density.glsl) take it as a texture or as
+        # the formula itself
+        formula = isinstance(density, Density)
+        source = ({"snippets": {"density": density.glsl, "library": density.library},
+                   "defines": {"DENSITY_FORMULA": 1}} if formula else
+                  {"snippets": _NO_FORMULA, "defines": {}})
         programs = {name: gl.compute(ctx, f"marching_cubes/compute/{name}.comp")
                     for name in ("count", "records")}
-        for name in ("signs", "scan_reduce", "scan_down"):
+        for name in ("scan_reduce", "scan_down"):
             programs[name] = gl.compute(ctx, f"marching_cubes/compute/{name}.comp",
                                         defines={"LOCAL_SIZE": _LOCAL, "SCAN_RUN": _SCAN_RUN})
-        for name in ("vertices", "generate"):
+        programs["signs"] = gl.compute(ctx, "marching_cubes/compute/signs.comp",
+                                       snippets=source["snippets"],
+                                       defines={"LOCAL_SIZE": _LOCAL, **source["defines"]})
+        for name, extra in (("vertices", {}), ("generate", {"OUTPUT_INDICES": int(indices)})):
             programs[name] = gl.compute(ctx, f"marching_cubes/compute/{name}.comp",
-                                        defines=vertex_defines)
-        self.ctx, self.volume, self.grid, self.options = ctx, volume, grid, options
+                                        snippets=source["snippets"],
+                                        defines={**vertex_defines, **source["defines"], **extra})
+        self.ctx, self.density, self.grid, self.options = ctx, density, grid, options
         self.programs = programs
         self.word_rows = (words, samples[1], samples[2])
         self.uniforms = {"cells": cells, "words": words, "segments": segments,
@@ -193,7 +249,7 @@ class _Extraction:
         self.count_table = _table(ctx, "triangle count table", tables.triangle_counts())
         self.edge_table = _table(ctx, "triangle table", tables.triangle_table())
 
-        volume.bind_to_image(0, read=True, write=False)
+        _bind_density(ctx, programs["signs"], density, grid)
         self.signs.bind_to_storage_buffer(0)
         _dispatch(ctx, programs["signs"], n_words, self.uniforms)
         self.counts.bind_to_storage_buffer(1)
@@ -213,11 +269,13 @@ class _Extraction:
         buffers are overwritten by the next chunk."""
         ctx, programs = self.ctx, self.programs
         records = _workspace(ctx, "records", self.per_chunk * _RECORD_BYTES)
-        out = _workspace(ctx, "vertices", self.per_chunk * _TRIANGLE_BYTES)
+        out = _workspace(ctx, "vertices", self.per_chunk * self.output_bytes)
         vertex_records = _workspace(ctx, "vertex records", self.vertices * _RECORD_BYTES)
-        shared = _workspace(ctx, "shared vertices", self.vertices * VERTEX.itemsize)
+        shared = self.shared = _workspace(ctx, "shared vertices",
+                                          self.vertices * VERTEX.itemsize)
         for name in ("vertices", "generate"):
-            _vertex_uniforms(programs[name], self.volume, self.grid, self.options)
+            _bind_density(ctx, programs[name], self.density, self.grid)
+            _vertex_uniforms(programs[name], self.grid, self.options)
         _set(programs["generate"], dict(self.uniforms, edge_corners=tables.EDGE_CORNERS,
                                         edge_axis=tables.EDGE_AXIS))
         for first in range(0, self.total, self.per_chunk):
@@ -242,15 +300,30 @@ class _Extraction:
             yield first, n, out, records
 
 
-def _vertex_uniforms(program, volume, grid: Grid, options: VertexOptions) -> None:
+_NO_FORMULA = {"density": "return 0.0;  // not called: the samples come from the texture",
+               "library": ""}
+
+
+def _bind_density(ctx, program, density, grid: Grid) -> None:
+    """Give ``program`` the density of compute/density.glsl: the texture on unit 0, or the
+    formula's uniforms and noise volumes, and the grid's uniforms."""
+    _set(program, {"origin": grid.lo, "spacing": grid.spacing,
+                   "corners": tuple(float(n) for n in grid.corners)})
+    if isinstance(density, Density):
+        _noise.bind(ctx, program, density.seed)
+        set_density_uniforms(program, density)
+        return
+    density.filter = (moderngl.LINEAR, moderngl.LINEAR)  # texelFetch ignores it
+    density.repeat_x = density.repeat_y = density.repeat_z = False
+    density.use(0)
+    density.bind_to_image(0, read=True, write=False)  # signs.comp reads it as an image
+    _set(program, {"density": 0})
+
+
+def _vertex_uniforms(program, grid: Grid, options: VertexOptions) -> None:
     """The uniforms of vertex.glsl, as ``vertices_gl`` sets them for gen_vertices."""
-    volume.filter = (moderngl.LINEAR, moderngl.LINEAR)  # texelFetch ignores it
-    volume.repeat_x = volume.repeat_y = volume.repeat_z = False
-    volume.use(0)
     length = options.occlusion_length or 8.0 * max(grid.spacing)
-    _set(program, {"density": 0, "origin": grid.lo,
-                   "spacing": grid.spacing, "corners": tuple(float(n) for n in grid.corners),
-                   "gradient_step": options.gradient_step,
+    _set(program, {"gradient_step": options.gradient_step,
                    "occlusion_rays": options.occlusion_rays,
                    "occlusion_steps": options.occlusion_steps, "occlusion_length": length})
     if options.occlusion_rays and "ray_directions" in program:

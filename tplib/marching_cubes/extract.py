@@ -92,7 +92,8 @@ def _passes_gl(ctx, spec, grid, options, instanced, method="transform_feedback")
     ms = {}
     with gl.Scope() as scope:
         out = surface_gl(ctx, scope, spec, grid, options, method=method, read_back=True,
-                         with_records=True, instanced=instanced, milliseconds=ms)
+                         with_records=True, instanced=instanced, keep_volume=True,
+                         milliseconds=ms)
         return Passes(grid, texture_to_volume(out.volume), out.records, out.vertices, ms)
 
 

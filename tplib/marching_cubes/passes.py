@@ -118,13 +118,18 @@ def density_texture_gl(ctx, spec: Density, grid: Grid, *, instanced: bool = True
     _set(program, "origin", grid.lo)  # unused (optimised away) by a constant density
     _set(program, "spacing", grid.spacing)
     _noise.bind(ctx, program, spec.seed)
+    set_density_uniforms(program, spec)
+    return gl.layered_pass(ctx, program, grid.corners, instanced=instanced)
+
+
+def set_density_uniforms(program, spec: Density) -> None:
+    """Set ``spec.uniforms`` (the weights of the terms, ...) on a program that compiled its code."""
     for name, value in spec.uniforms:
         if name in program:
             # an array the shader indexes only up to k is trimmed to k + 1 by the compiler
             member = program[name]
             data = np.asarray(value, np.float32).ravel()[:member.array_length * member.dimension]
             member.write(data.tobytes())
-    return gl.layered_pass(ctx, program, grid.corners, instanced=instanced)
 
 
 # ---------------------------------------------------------------- pass 2: list_triangles
@@ -375,8 +380,9 @@ class Surface:
 
     Attributes
     ----------
-    volume : moderngl.Texture3D
-        Pass 1, the density at every corner.
+    volume : moderngl.Texture3D or None
+        Pass 1, the density at every corner (None where the compute path evaluated the
+        density in place: see :func:`surface_gl`).
     buffer : moderngl.Buffer or None
         The vertex buffer of :data:`VERTEX`, to draw (None when there is no triangle, and
         with ``read_back`` on the compute path).
@@ -398,7 +404,7 @@ class Surface:
 def surface_gl(ctx, scope, spec: Density, grid: Grid, options: VertexOptions, *,
                method: str = "transform_feedback", read_back: bool = False,
                with_records: bool = False, skip_empty: bool = False, instanced: bool = True,
-               milliseconds: dict | None = None) -> Surface:
+               keep_volume: bool = False, milliseconds: dict | None = None) -> Surface:
     """Passes 1-3 back to back on the GL thread, every GL object tracked by ``scope``: the one
     chain density → records → vertices that extract, picture, the world and shading run.
 
@@ -406,7 +412,10 @@ def surface_gl(ctx, scope, spec: Density, grid: Grid, options: VertexOptions, *,
     ----------
     method : {"transform_feedback", "compute"}
         See :data:`METHODS`.  The compute path's vertex buffer belongs to its workspace (valid
-        until its next call): it is drawn, not tracked.
+        until its next call): it is drawn, not tracked.  For a GLSL density with no occlusion
+        rays, the compute path skips pass 1: it evaluates the density where it needs a sample
+        (the same values), and writing the volume would cost more than the whole extraction.
+        With occlusion rays it builds the volume (each ray step would evaluate 8 corners).
     read_back : bool
         Read the vertices back as numpy (``Surface.vertices``).
     with_records : bool
@@ -416,6 +425,8 @@ def surface_gl(ctx, scope, spec: Density, grid: Grid, options: VertexOptions, *,
         empty space).
     instanced : bool
         As in :func:`build_density`.
+    keep_volume : bool
+        Make the density texture (``Surface.volume``) on the compute path too.
     milliseconds : dict, optional
         Filled with each pass's time (``ctx.finish()`` inside the timing): ``build_density``,
         then ``list_triangles`` and ``gen_vertices``, or one compute entry (which includes
@@ -431,15 +442,20 @@ def surface_gl(ctx, scope, spec: Density, grid: Grid, options: VertexOptions, *,
         raise ValueError("with_records needs read_back=True")
     choose("method", method, METHODS)
     clock = _Clock(ctx, milliseconds)
-    volume = scope.track(density_texture_gl(ctx, spec, grid, instanced=instanced))
-    clock("build_density")
+    in_place = (method == "compute" and spec.glsl is not None and not keep_volume
+                and options.occlusion_rays == 0)
+    volume = None
+    if not in_place:
+        volume = scope.track(density_texture_gl(ctx, spec, grid, instanced=instanced))
+        clock("build_density")
     if method == "compute":
+        density = spec if in_place else volume
         if read_back:
-            out = compute.triangles_gl(ctx, volume, grid, options, with_records=with_records)
+            out = compute.triangles_gl(ctx, density, grid, options, with_records=with_records)
             vertices, records = out if with_records else (out, None)
             clock("compute (list_triangles + gen_vertices)")
             return Surface(volume, None, len(vertices), vertices, records)
-        vbo, n = compute.vertex_buffer_gl(ctx, volume, grid, options)
+        vbo, n = compute.vertex_buffer_gl(ctx, density, grid, options)
         clock("compute (list_triangles + gen_vertices)")
         return Surface(volume, vbo, n)
     records, count = triangle_records_gl(ctx, volume, grid, skip_empty=skip_empty)

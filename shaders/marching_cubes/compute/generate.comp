@@ -1,13 +1,18 @@
 #version 430
 // Pass 6 (generate): one invocation per triangle record writes the triangle's three vertex
-// records (VERTEX, 7 floats each), as the lab's gen_vertices pass captures them.  Each vertex
-// is looked up where pass 5 made it: the edge's lower sample names a word of sign bits, whose
+// records (VERTEX, 7 floats each), as the lab's gen_vertices pass captures them, or, with
+// OUTPUT_INDICES, the indices of its three shared vertices (a welded mesh).  Each vertex is
+// looked up where pass 5 made it: the edge's lower sample names a word of sign bits, whose
 // vertex offset plus the edge's rank among the word's cut edges is the vertex's index.
 layout(local_size_x = LOCAL_SIZE) in;
 #include "marching_cubes/compute/grid.glsl"
 #include "marching_cubes/compute/vertex.glsl"
 layout(std430, binding = 3) restrict readonly buffer Records { uvec2 records[]; };
+#if OUTPUT_INDICES
+layout(std430, binding = 4) restrict writeonly buffer Triangles { uint triangles[]; };
+#else
 layout(std430, binding = 4) restrict writeonly buffer Vertices { float vertices[]; };
+#endif
 layout(std430, binding = 5) restrict readonly buffer TriangleTable { int triangle_table[256 * 16]; };
 layout(std430, binding = 6) restrict readonly buffer Shared { float shared_vertices[]; };
 layout(std430, binding = 7) restrict readonly buffer VertexOffsets { uint vertex_offsets[]; };
@@ -38,11 +43,12 @@ void main() {
     ivec3 cell = ivec3(record.x & 0xffffu, record.x >> 16, record.y >> 11);
     int first_edge = int(record.y & 255u) * 16 + 3 * int((record.y >> 8) & 7u);
     uint v[3];
+    for (int i = 0; i < 3; ++i) v[i] = vertex_index(cell, triangle_table[first_edge + i]);
+#if OUTPUT_INDICES
+    for (int i = 0; i < 3; ++i) triangles[3u * id + uint(i)] = v[i];
+#else
     vec3 p[3];
-    for (int i = 0; i < 3; ++i) {
-        v[i] = vertex_index(cell, triangle_table[first_edge + i]);
-        p[i] = shared_at(v[i], 0u);
-    }
+    for (int i = 0; i < 3; ++i) p[i] = shared_at(v[i], 0u);
 #if NORMALS == 0
     vec3 c = cross(p[1] - p[0], p[2] - p[0]);
     vec3 face;
@@ -66,4 +72,5 @@ void main() {
         vertices[at + 5u] = n.z;
         vertices[at + 6u] = occ;
     }
+#endif
 }

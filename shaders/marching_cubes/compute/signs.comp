@@ -1,13 +1,22 @@
 #version 430
 // Pass 1 (classify, part 1): one invocation per 32 samples of a row; each writes one uint of
-// sign bits (bit set = inside, density >= 0).  Every sample is read exactly once.
+// sign bits (bit set = inside, density >= 0).  Every sample is read (or, with DENSITY_FORMULA,
+// evaluated) exactly once.
 // Invocations run along the flat word index, so neighbouring SIMD lanes read neighbouring
 // stretches of the row (the row passes' 16 x 4 layout would make each lane read its own row).
 layout(local_size_x = LOCAL_SIZE) in;
-layout(r32f, binding = 0) readonly uniform image3D density;
 #define SIGNS_ACCESS restrict
 #include "marching_cubes/compute/grid.glsl"
+#include "marching_cubes/compute/density.glsl"
 uniform uint invocations;  // the dispatch is rounded up to whole work groups
+
+#ifdef DENSITY_FORMULA
+float corner_value(ivec3 corner) { return corner_density(corner); }
+#else
+// the texture read as an image: on llvmpipe imageLoad takes a third of texelFetch's time here
+layout(r32f, binding = 0) readonly uniform image3D density_image;
+float corner_value(ivec3 corner) { return imageLoad(density_image, corner).r; }
+#endif
 
 void main() {
     uint id = gl_GlobalInvocationID.x + gl_GlobalInvocationID.y * gl_NumWorkGroups.x * gl_WorkGroupSize.x;
@@ -20,6 +29,6 @@ void main() {
     int n = min(32, cells.x + 1 - x0);
     uint bits = 0u;
     for (int i = 0; i < n; ++i)
-        if (imageLoad(density, ivec3(x0 + i, y, z)).r >= 0.0) bits |= 1u << uint(i);
+        if (corner_value(ivec3(x0 + i, y, z)) >= 0.0) bits |= 1u << uint(i);
     signs[id] = bits;
 }

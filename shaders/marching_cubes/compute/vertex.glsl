@@ -1,4 +1,6 @@
-// The compute passes' vertex formulas: those of the lab's gen_vertices pass, from one file.
+// The compute passes' vertex formulas: those of the lab's gen_vertices pass, from one file,
+// over the samples compute/density.glsl gives.
+#include "marching_cubes/compute/density.glsl"
 #include "marching_cubes/vertex.glsl"
 
 uint flat_index() {
