@@ -100,8 +100,14 @@ def test_chunk_too_small_for_a_triangle_is_refused():
 def test_welded_mesh_and_picture_equal_the_teaching_path():
     tf = mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=30, welded=True)
     fast = mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=30, welded=True, method="compute")
-    np.testing.assert_array_equal(fast.points, tf.points)
-    np.testing.assert_array_equal(fast.faces, tf.faces)
+    # the compute path shares its vertices itself (compute.mesh_gl), in its own order: the same
+    # points, and the same triangles in the same order with the same corners
+    assert fast.n_points == tf.n_points and fast.n_cells == tf.n_cells
+    np.testing.assert_array_equal(sorted_rows(fast.points), sorted_rows(tf.points))
+    np.testing.assert_array_equal(fast.points[fast.regular_faces], tf.points[tf.regular_faces])
+    np.testing.assert_allclose(fast.point_data["Normals"][fast.regular_faces],
+                               tf.point_data["Normals"][tf.regular_faces], rtol=0, atol=1e-5)
+    assert fast.is_manifold
     a = mc.picture(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=30, size=(96, 96))
     b = mc.picture(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=30, size=(96, 96), method="compute")
     assert a.std() > 10  # a sphere was drawn, not a blank picture
@@ -197,3 +203,27 @@ def test_formula_in_place_uses_the_seed_and_the_weight_uniforms():
                                    rtol=0, atol=1e-6)
     other = mesh("compute", 6, {"sphere": 1.0, "noise": 0.7})
     assert other.n_cells != mesh("compute", 5, {"sphere": 1.0, "noise": 0.7}).n_cells
+
+
+@pytest.mark.parametrize("chunk_bytes", [None, 1000 * 3 * VERTEX.itemsize + 5])
+def test_welded_mesh_indexes_the_triangles_of_the_soup(chunk_bytes):
+    grid = make_grid(SPHERE_BOUNDS, 40)
+    spec = make_density(shapes.SPHERE, grid)
+    opts = vertex_options()
+
+    def run(ctx):
+        return (compute.triangles_gl(ctx, spec, grid, opts),
+                compute.mesh_gl(ctx, spec, grid, opts, chunk_bytes=chunk_bytes))
+
+    soup, (vertices, triangles) = gl.call(run)
+    assert len(triangles) == len(soup) // 3 > 9000  # several chunks with the small chunk_bytes
+    assert len(vertices) < len(soup) / 5  # each vertex shared by about six triangles
+    np.testing.assert_array_equal(vertices[triangles].ravel(), soup)
+    assert len(np.unique(vertices["position"], axis=0)) == len(vertices)  # each vertex once
+
+
+def test_welded_mesh_needs_gradient_normals():
+    grid = make_grid(SPHERE_BOUNDS, 8)
+    spec = make_density(shapes.SPHERE, grid)
+    with pytest.raises(ValueError, match="normals='gradient'"):
+        gl.call(compute.mesh_gl, spec, grid, vertex_options(normals="face"))

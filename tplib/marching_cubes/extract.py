@@ -135,15 +135,16 @@ def extract(density, *, bounds, cells, interpolation: str = "linear", normals: s
     grid, spec, options = _arguments(density, bounds, cells, library, interpolation, normals,
                                      gradient_step, occlusion_rays, occlusion_steps,
                                      occlusion_length, method, seed, uniforms)
-    records, vertices = gl.call(_extract_gl, spec, grid, options, bool(welded), method)
-    return to_mesh(grid, records, vertices, welded)
+    records, vertices, triangles = gl.call(_extract_gl, spec, grid, options, bool(welded), method)
+    return to_mesh(grid, records, vertices, welded, triangles)
 
 
 def _extract_gl(ctx, spec, grid, options, welded, method="transform_feedback"):
+    shared = welded and method == "compute" and options.normals == "gradient"
     with gl.Scope() as scope:
         out = surface_gl(ctx, scope, spec, grid, options, method=method, read_back=True,
-                         with_records=welded)
-        return out.records, out.vertices
+                         with_records=welded and not shared, welded=shared)
+    return out.records, out.vertices, out.triangles
 
 
 def edge_ids(grid: Grid, records: np.ndarray) -> np.ndarray:
@@ -158,14 +159,18 @@ def edge_ids(grid: Grid, records: np.ndarray) -> np.ndarray:
     return flat * 3 + axis[records["edges"]]
 
 
-def to_mesh(grid: Grid | None, records, vertices, welded: bool):
-    """Build the pyvista mesh from gen_vertices' output (and the grid and records, to weld)."""
+def to_mesh(grid: Grid | None, records, vertices, welded: bool, triangles=None):
+    """Build the pyvista mesh from gen_vertices' output (and the grid and records, to weld),
+    or from a welded mesh's shared vertices and ``triangles`` (:func:`compute.mesh_gl`)."""
     import pyvista as pv
 
     if len(vertices) == 0:
         return pv.PolyData()
-    n_tri = len(vertices) // 3
-    if welded:
+    n_tri = len(vertices) // 3 if triangles is None else len(triangles)
+    if triangles is not None:
+        points, normals, occlusion = vertices["position"], vertices["normal"], vertices["occlusion"]
+        connectivity = triangles
+    elif welded:
         ids = edge_ids(grid, records).ravel()
         unique, first, inverse = np.unique(ids, return_index=True, return_inverse=True)
         points = vertices["position"][first]

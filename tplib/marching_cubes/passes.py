@@ -392,6 +392,9 @@ class Surface:
         The vertices read back (``read_back=True``).
     records : ndarray of RECORD or None
         Each triangle's cell and edges, read back (``with_records=True``).
+    triangles : ndarray of uint32, shape (n_triangles, 3), or None
+        With ``welded=True`` on the compute path: each triangle's three indices into
+        ``vertices``, which then holds each shared vertex once.
     """
 
     volume: object
@@ -399,12 +402,14 @@ class Surface:
     count: int
     vertices: np.ndarray | None = None
     records: np.ndarray | None = None
+    triangles: np.ndarray | None = None
 
 
 def surface_gl(ctx, scope, spec: Density, grid: Grid, options: VertexOptions, *,
                method: str = "transform_feedback", read_back: bool = False,
                with_records: bool = False, skip_empty: bool = False, instanced: bool = True,
-               keep_volume: bool = False, milliseconds: dict | None = None) -> Surface:
+               keep_volume: bool = False, welded: bool = False,
+               milliseconds: dict | None = None) -> Surface:
     """Passes 1-3 back to back on the GL thread, every GL object tracked by ``scope``: the one
     chain density → records → vertices that extract, picture, the world and shading run.
 
@@ -427,6 +432,10 @@ def surface_gl(ctx, scope, spec: Density, grid: Grid, options: VertexOptions, *,
         As in :func:`build_density`.
     keep_volume : bool
         Make the density texture (``Surface.volume``) on the compute path too.
+    welded : bool
+        With ``read_back`` on the compute path, gradient normals and no ``with_records``: read
+        back the welded mesh (``Surface.triangles``, :func:`compute.mesh_gl`), each vertex
+        once.  Otherwise ignored (the caller welds by the records).
     milliseconds : dict, optional
         Filled with each pass's time (``ctx.finish()`` inside the timing): ``build_density``,
         then ``list_triangles`` and ``gen_vertices``, or one compute entry (which includes
@@ -450,6 +459,10 @@ def surface_gl(ctx, scope, spec: Density, grid: Grid, options: VertexOptions, *,
         clock("build_density")
     if method == "compute":
         density = spec if in_place else volume
+        if read_back and welded and options.normals == "gradient" and not with_records:
+            vertices, triangles = compute.mesh_gl(ctx, density, grid, options)
+            clock("compute (list_triangles + gen_vertices)")
+            return Surface(volume, None, 3 * len(triangles), vertices, None, triangles)
         if read_back:
             out = compute.triangles_gl(ctx, density, grid, options, with_records=with_records)
             vertices, records = out if with_records else (out, None)
