@@ -8,14 +8,19 @@ The table compares, for the lab's sphere and composite at each grid size, on the
 samples and in the same run:
 
 * tplib's passes: ``density`` (the fragment-shader pass, a 3D texture); ``extraction`` from
-  that texture to vertex records in numpy, by the lab's transform-feedback passes (``tf``) and
-  by the compute path (``compute``); ``render`` (512², Phong + triplanar, the compute path's
-  vertex buffer drawn, picture read back); ``picture`` (what a slider costs: density +
-  extraction + render 512² + read-back, one ``mc.picture`` call) for both methods;
+  that texture to numpy, by the lab's transform-feedback passes (``tf``, three vertex records
+  per triangle), by the compute path giving the same records (``compute soup``) and by the
+  compute path giving the welded mesh (``compute welded``: each vertex once and three indices
+  per triangle, what VTK gives; ``compute / FE`` compares these two); ``render`` (512², Phong
+  + triplanar, the compute path's vertex buffer drawn, picture read back); ``picture`` (what
+  a slider costs: density + extraction + render 512² + read-back, one ``mc.picture`` call) for
+  both methods -- the compute path evaluates the formula in place instead of writing the
+  density texture;
 * the peers on the volume read back from the GPU: VTK flying edges and VTK marching cubes
   (pyvista ``contour``), scikit-image ``marching_cubes`` (if installed);
-* formula → mesh as numpy: tplib (GPU density + compute path + read-back) against numpy
-  evaluation of the same formula + VTK flying edges.
+* formula → mesh as numpy: tplib (the compute path evaluating the formula in place, welded
+  mesh read back: points, normals, triangles) against numpy evaluation of the same formula +
+  VTK flying edges (points, triangles).
 
 GPU work is timed on the GL thread, inside ``gl.call``, with ``ctx.finish()`` before the clock
 stops.  Every time is the median of ``repeats`` runs after one warm-up.  ``peak RSS`` is the
@@ -79,7 +84,9 @@ SHAPES = {
 COLUMNS = [  # (key, heading, format)
     ("shape", "shape", "{}"), ("cells", "cells", "{}³"), ("triangles", "triangles", "{}"),
     ("density_ms", "density", "{:.1f}"),
-    ("extract_tf_ms", "extract tf", "{:.1f}"), ("extract_compute_ms", "extract compute", "{:.1f}"),
+    ("extract_tf_ms", "extract tf", "{:.1f}"),
+    ("extract_compute_ms", "extract compute soup", "{:.1f}"),
+    ("extract_welded_ms", "extract compute welded", "{:.1f}"),
     ("vtk_flying_edges_ms", "VTK FE", "{:.1f}"), ("vtk_marching_cubes_ms", "VTK MC", "{:.1f}"),
     ("skimage_ms", "skimage", "{:.1f}"),
     ("compute_vs_fe", "compute / FE", "{:.2f}×"), ("tf_vs_fe", "tf / FE", "{:.1f}×"),
@@ -121,6 +128,7 @@ def _gpu_stages(ctx, spec, grid, repeats):
 
         row["extract_tf_ms"] = timed(transform_feedback)
         row["extract_compute_ms"] = timed(lambda: compute.triangles_gl(ctx, volume, grid, options))
+        row["extract_welded_ms"] = timed(lambda: compute.mesh_gl(ctx, volume, grid, options))
         row["triangles"] = len(compute.triangles_gl(ctx, volume, grid, options)) // 3
         vbo, n = compute.vertex_buffer_gl(ctx, volume, grid, options)
         mvp, eye = P.Camera().matrices(grid.lo, grid.hi, RENDER[0] / RENDER[1])
@@ -135,18 +143,19 @@ def _gpu_stages(ctx, spec, grid, repeats):
 
 
 def _formula_to_mesh(ctx, spec, grid, options, method="compute"):
+    """(points, normals, triangles or None): the compute path evaluates the formula in place
+    and reads back the welded mesh; the lab's passes write the volume and read back records."""
+    if method == "compute":
+        vertices, triangles = compute.mesh_gl(ctx, spec, grid, options)
+        return vertices["position"], vertices["normal"], triangles
     with gl.Scope() as scope:
         volume = scope.track(P.density_texture_gl(ctx, spec, grid))
-        if method == "compute":
-            vertices = compute.triangles_gl(ctx, volume, grid, options)
-        else:
-            records, count = P.triangle_records_gl(ctx, volume, grid)
-            scope.track(records)
-            vbo, n = P.vertices_gl(ctx, volume, grid, records, count, options)
-            scope.track(vbo)
-            vertices = gl.read_records(vbo, n, P.VERTEX)
-        ctx.finish()
-        return vertices["position"], vertices["normal"]
+        records, count = P.triangle_records_gl(ctx, volume, grid)
+        scope.track(records)
+        vbo, n = P.vertices_gl(ctx, volume, grid, records, count, options)
+        scope.track(vbo)
+        vertices = gl.read_records(vbo, n, P.VERTEX)
+        return vertices["position"], vertices["normal"], None
 
 
 def _vtk_image(volume, grid):
@@ -176,7 +185,7 @@ def measure(name: str, n: int, repeats: int) -> dict:
     else:
         row["skimage_ms"] = median_ms(
             lambda: marching_cubes(volume, 0.0, spacing=grid.spacing, method="lewiner"), repeats)
-    row["compute_vs_fe"] = row["extract_compute_ms"] / row["vtk_flying_edges_ms"]
+    row["compute_vs_fe"] = row["extract_welded_ms"] / row["vtk_flying_edges_ms"]
     row["tf_vs_fe"] = row["extract_tf_ms"] / row["vtk_flying_edges_ms"]
     for method in ("transform_feedback", "compute"):
         key = "picture_tf_ms" if method == "transform_feedback" else "picture_compute_ms"

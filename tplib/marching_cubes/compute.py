@@ -5,7 +5,8 @@ feedback) visits every cell with a geometry-shader invocation, which llvmpipe ru
 This path does the same work in compute passes (``shaders/marching_cubes/compute/``):
 
 1. ``signs.comp``     classify, part 1: one invocation per 32 samples of a row packs their
-                      inside/outside bits into one uint; each density sample is read once.
+                      inside/outside bits into one uint; each density sample is read once,
+                      from the density texture or, for a GLSL density, evaluated in place.
 2. ``count.comp``     classify, part 2: one invocation per word of sign bits counts, with bit
                       operations, the grid edges the surface cuts there (the vertices) and the
                       triangles of the cut cells of the 32-cell *segment* starting there.
@@ -16,7 +17,17 @@ This path does the same work in compute passes (``shaders/marching_cubes/compute
 5. ``vertices.comp``  one invocation per cut edge computes its vertex once (GPU Gems 3's third
                       method; flying edges does the same): position, gradient normal, occlusion.
 6. ``generate.comp``  one invocation per triangle finds its three vertices by their edges and
-                      writes the three vertex records ``gen_vertices`` would capture.
+                      writes the three vertex records ``gen_vertices`` would capture
+                      (:func:`triangles_gl`, :func:`vertex_buffer_gl`), or only their three
+                      indices: the welded mesh of :func:`mesh_gl`.
+
+The density comes either as build_density's texture or as the GLSL density itself
+(``compute/density.glsl``): then no volume is written at all -- each pass that needs a sample
+evaluates the function there (the corner values are build_density's, so the triangles are the
+same; the trilinear lookups of the gradient are written out over eight corners).  At 256³ on
+llvmpipe writing the float volume took 90-130 ms, longer than the whole extraction;
+``surface_gl`` takes this way for GLSL densities without occlusion rays (a ray step would
+evaluate eight corners).
 
 Passes 5 and 6 give every SIMD lane the same work, which is what makes them fast on llvmpipe;
 a 1-invocation-per-cell pass with an atomic counter was measured 20x slower.
