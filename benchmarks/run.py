@@ -130,7 +130,7 @@ def _gpu_stages(ctx, spec, grid, repeats):
         row["extract_compute_ms"] = timed(lambda: compute.triangles_gl(ctx, volume, grid, options))
         row["extract_welded_ms"] = timed(lambda: compute.mesh_gl(ctx, volume, grid, options))
         row["triangles"] = len(compute.triangles_gl(ctx, volume, grid, options)) // 3
-        vbo, n = compute.vertex_buffer_gl(ctx, volume, grid, options)
+        vbo, _, n = compute.vertex_buffer_gl(ctx, volume, grid, options)
         mvp, eye = P.Camera().matrices(grid.lo, grid.hi, RENDER[0] / RENDER[1])
         style = P.Style(texturing="triplanar")
 

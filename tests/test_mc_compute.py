@@ -227,3 +227,36 @@ def test_welded_mesh_needs_gradient_normals():
     spec = make_density(shapes.SPHERE, grid)
     with pytest.raises(ValueError, match="normals='gradient'"):
         gl.call(compute.mesh_gl, spec, grid, vertex_options(normals="face"))
+
+
+@pytest.mark.parametrize("wireframe", [False, True])
+def test_picture_of_the_welded_mesh_equals_the_teaching_path(wireframe, monkeypatch):
+    # the compute path draws its welded mesh through an index buffer, the wireframe (which
+    # needs a vertex per triangle corner) three vertex records per triangle
+    calls = []
+    original = compute.vertex_buffer_gl
+    monkeypatch.setattr(compute, "vertex_buffer_gl",
+                        lambda *a, **k: calls.append(k.get("indexed")) or original(*a, **k))
+    kwargs = dict(bounds=((-3.05, -3.05, -2.0), (3.05, 3.05, 2.0)), cells=(40, 36, 24),
+                  size=(128, 128), wireframe=wireframe)
+    a = mc.picture(shapes.COMPOSITE, method="transform_feedback", **kwargs)
+    b = mc.picture(shapes.COMPOSITE, method="compute", **kwargs)
+    assert calls == [not wireframe]
+    assert a.std() > 10
+    assert (np.abs(a.astype(int) - b) > 1).mean() < 0.001
+
+
+def test_wireframe_refuses_an_index_buffer():
+    grid = make_grid(SPHERE_BOUNDS, 12)
+    spec = make_density(shapes.SPHERE, grid)
+
+    def run(ctx):
+        from tplib.marching_cubes import passes as P
+        vbo, ibo, n = compute.vertex_buffer_gl(ctx, spec, grid, vertex_options(), indexed=True)
+        mvp, eye = P.Camera().matrices(grid.lo, grid.hi, 1.0)
+        with gl.Scope() as scope:
+            P.draw_gl(ctx, scope, vbo, n, mvp, eye, P.light_direction(eye), (16, 16),
+                      P.Style(wireframe=True), index_buffer=ibo)
+
+    with pytest.raises(ValueError, match="wireframe"):
+        gl.call(run)

@@ -142,29 +142,37 @@ def triangles_gl(ctx, density, grid: Grid, options: VertexOptions, *,
 
 
 def vertex_buffer_gl(ctx, density, grid: Grid, options: VertexOptions, *,
-                     chunk_bytes: int | None = None):
+                     chunk_bytes: int | None = None, indexed: bool = False):
     """The compute path's vertices left on the GPU, to draw them with no read-back.
 
-    ``density`` as for :func:`triangles_gl`.
+    ``density`` as for :func:`triangles_gl`.  With ``indexed`` (gradient normals only), the
+    welded mesh of :func:`mesh_gl` instead: each vertex once, and an index buffer of three
+    vertex indices per triangle (pass 6 then writes 12 bytes per triangle, not 84).
 
     Returns
     -------
-    (moderngl.Buffer or None, int)
-        A buffer of :data:`VERTEX` records and the number of vertices (``None, 0`` for no
-        surface).  The buffer belongs to the compute path's workspace, valid until its next
-        call: draw it, do not release it.
+    (moderngl.Buffer or None, moderngl.Buffer or None, int)
+        A buffer of :data:`VERTEX` records, the index buffer (uint32; ``None`` unless
+        ``indexed``) and the number of vertices to draw, three per triangle (``None, None, 0``
+        for no surface).  The buffers belong to the compute path's workspace, valid until its
+        next call: draw them, do not release them.
     """
-    run = _Extraction(ctx, density, grid, options, chunk_bytes)
+    if indexed and options.normals != "gradient":
+        raise ValueError("indexed=True shares each vertex between triangles, so it needs "
+                         f"normals='gradient', got normals={options.normals!r}")
+    run = _Extraction(ctx, density, grid, options, chunk_bytes, indices=indexed)
     if run.total == 0:
-        return None, 0
+        return None, None, 0
     if run.total <= run.per_chunk:
         (_, _, out, _), = run.chunks()
-        return out, 3 * run.total
-    # A vertex buffer has no storage-block limit: gather the chunks into one.
-    whole = _workspace(ctx, "whole vertex buffer", run.total * _TRIANGLE_BYTES)
-    for first, n, out, _ in run.chunks():
-        ctx.copy_buffer(whole, out, n * _TRIANGLE_BYTES, 0, first * _TRIANGLE_BYTES)
-    return whole, 3 * run.total
+        whole = out
+    else:
+        # A vertex or index buffer has no storage-block limit: gather the chunks into one.
+        whole = _workspace(ctx, f"whole {'index' if indexed else 'vertex'} buffer",
+                           run.total * run.output_bytes)
+        for first, n, out, _ in run.chunks():
+            ctx.copy_buffer(whole, out, n * run.output_bytes, 0, first * run.output_bytes)
+    return (run.shared, whole, 3 * run.total) if indexed else (whole, None, 3 * run.total)
 
 
 def mesh_gl(ctx, density, grid: Grid, options: VertexOptions, *,

@@ -231,8 +231,8 @@ def picture(density, *, bounds, cells, size=(512, 512), yaw: float = 30.0, pitch
 def _picture_gl(ctx, spec, grid, options, mvp, eye, texturing, occlusion, wireframe, size,
                 method="transform_feedback"):
     with gl.Scope() as scope:
-        out = surface_gl(ctx, scope, spec, grid, options, method=method)
+        out = surface_gl(ctx, scope, spec, grid, options, method=method, indexed=not wireframe)
         if out.buffer is None:
             return no_surface_picture(*size)
         return draw_gl(ctx, scope, out.buffer, out.count, mvp, eye, light_direction(eye), size,
-                       Style(texturing, occlusion, wireframe))
+                       Style(texturing, occlusion, wireframe), index_buffer=out.index_buffer)

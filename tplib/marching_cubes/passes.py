@@ -395,6 +395,10 @@ class Surface:
     triangles : ndarray of uint32, shape (n_triangles, 3), or None
         With ``welded=True`` on the compute path: each triangle's three indices into
         ``vertices``, which then holds each shared vertex once.
+    index_buffer : moderngl.Buffer or None
+        With ``indexed=True`` on the compute path: three uint32 indices per triangle into
+        ``buffer``, which then holds each shared vertex once (``count`` is still three per
+        triangle).
     """
 
     volume: object
@@ -403,12 +407,13 @@ class Surface:
     vertices: np.ndarray | None = None
     records: np.ndarray | None = None
     triangles: np.ndarray | None = None
+    index_buffer: object = None
 
 
 def surface_gl(ctx, scope, spec: Density, grid: Grid, options: VertexOptions, *,
                method: str = "transform_feedback", read_back: bool = False,
                with_records: bool = False, skip_empty: bool = False, instanced: bool = True,
-               keep_volume: bool = False, welded: bool = False,
+               keep_volume: bool = False, welded: bool = False, indexed: bool = False,
                milliseconds: dict | None = None) -> Surface:
     """Passes 1-3 back to back on the GL thread, every GL object tracked by ``scope``: the one
     chain density → records → vertices that extract, picture, the world and shading run.
@@ -436,6 +441,11 @@ def surface_gl(ctx, scope, spec: Density, grid: Grid, options: VertexOptions, *,
         With ``read_back`` on the compute path, gradient normals and no ``with_records``: read
         back the welded mesh (``Surface.triangles``, :func:`compute.mesh_gl`), each vertex
         once.  Otherwise ignored (the caller welds by the records).
+    indexed : bool
+        Without ``read_back``, on the compute path with gradient normals: leave the welded
+        mesh on the GPU (``Surface.index_buffer``), cheaper to make than three vertex records
+        per triangle and drawn as fast.  Not for the wireframe, whose barycentric coordinates
+        need a vertex per triangle corner.  Otherwise ignored.
     milliseconds : dict, optional
         Filled with each pass's time (``ctx.finish()`` inside the timing): ``build_density``,
         then ``list_triangles`` and ``gen_vertices``, or one compute entry (which includes
@@ -468,9 +478,10 @@ def surface_gl(ctx, scope, spec: Density, grid: Grid, options: VertexOptions, *,
             vertices, records = out if with_records else (out, None)
             clock("compute (list_triangles + gen_vertices)")
             return Surface(volume, None, len(vertices), vertices, records)
-        vbo, n = compute.vertex_buffer_gl(ctx, density, grid, options)
+        indexed = indexed and options.normals == "gradient"
+        vbo, ibo, n = compute.vertex_buffer_gl(ctx, density, grid, options, indexed=indexed)
         clock("compute (list_triangles + gen_vertices)")
-        return Surface(volume, vbo, n)
+        return Surface(volume, vbo, n, index_buffer=ibo)
     records, count = triangle_records_gl(ctx, volume, grid, skip_empty=skip_empty)
     scope.track(records)
     clock("list_triangles")
@@ -832,12 +843,19 @@ def _render_gl(ctx, data, mvp, eye, light, size, style):
         return draw_gl(ctx, scope, vbo, len(data), mvp, eye, light, size, style)
 
 
-def draw_gl(ctx, scope, vbo, count, mvp, eye, light, size, style: Style = Style()):
+def draw_gl(ctx, scope, vbo, count, mvp, eye, light, size, style: Style = Style(),
+            index_buffer=None):
     """Draw ``count`` vertices of :data:`VERTEX` from ``vbo`` (GL thread) → picture.
+
+    With ``index_buffer`` (uint32, three per triangle), ``count`` indices into ``vbo``; the
+    wireframe needs a vertex per triangle corner, so it refuses an index buffer.
 
     ``mvp`` and ``eye`` from :meth:`Camera.matrices`, ``light`` from :func:`light_direction`;
     the GL objects made here are tracked by ``scope``.
     """
+    if index_buffer is not None and style.wireframe:
+        raise ValueError("the wireframe takes its barycentric coordinates from the vertex "
+                         "order: draw three vertices per triangle, not an index buffer")
     program = render_program(ctx, style.texturing)
     tile = default_texture() if style.texture is None else style.texture
     texture = scope.track(ctx.texture((tile.shape[1], tile.shape[0]), 3,
@@ -858,7 +876,8 @@ def draw_gl(ctx, scope, vbo, count, mvp, eye, light, size, style: Style = Style(
     layout = (("in_vert", "3f", "12x"), ("in_norm", "3f", "12x"), ("in_occ", "1f", "4x"))
     used = [name for name, _, _ in layout if name in program]
     fmt = " ".join(kind if name in used else skip for name, kind, skip in layout)
-    vao = scope.track(ctx.vertex_array(program, [(vbo, fmt, *used)]))
+    vao = scope.track(ctx.vertex_array(program, [(vbo, fmt, *used)], index_buffer=index_buffer,
+                                       index_element_size=4))
 
     def draw():
         ctx.enable(moderngl.DEPTH_TEST)
