@@ -77,11 +77,12 @@ def auto_method(cells) -> str:
     ``"transform_feedback"`` (the lab's passes, which the notebooks show pass by pass).
 
     Measured on Mesa llvmpipe, 2 shared cores, medians of 9 ``extract`` and ``picture`` (256²)
-    calls, sphere and composite: at 4³ and 8³ the transform-feedback path is as fast or faster
-    (1-7 ms against 2-9 ms: the compute path runs more, smaller passes); at 16³ the two are
-    within the noise; from 24³ up the compute path wins every case (24³: 2.6-5.4 ms against
-    3.5-7.0 ms; 48³: 7-17 ms against 15-33 ms), and the gap grows with the grid (see
-    ``python benchmarks/run.py``: 3-5× faster extraction at 128³).
+    calls, sphere and composite (2026-12-14, with the density evaluated in place and the
+    welded mesh drawn): from 4³ to 16³ the two paths are within about 1 ms of each other
+    (1-7 ms; the compute path runs more, smaller passes); from 24³ up the compute path wins
+    every case (24³: 3.3-7.7 ms against 4.3-8.1 ms; 48³: 7.7-15.7 ms against 14.7-26.5 ms),
+    and the gap grows with the grid (see ``python -m benchmarks``: 5-8× faster extraction
+    at 256³).
 
     Parameters
     ----------
