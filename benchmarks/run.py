@@ -130,13 +130,14 @@ def _gpu_stages(ctx, spec, grid, repeats):
         row["extract_compute_ms"] = timed(lambda: compute.triangles_gl(ctx, volume, grid, options))
         row["extract_welded_ms"] = timed(lambda: compute.mesh_gl(ctx, volume, grid, options))
         row["triangles"] = len(compute.triangles_gl(ctx, volume, grid, options)) // 3
-        vbo, _, n = compute.vertex_buffer_gl(ctx, volume, grid, options)
+        vbo, _, n, slabs = compute.vertex_buffer_gl(ctx, volume, grid, options)
         mvp, eye = P.Camera().matrices(grid.lo, grid.hi, RENDER[0] / RENDER[1])
         style = P.Style(texturing="triplanar")
 
         def render():
             with gl.Scope() as inner:
-                P.draw_gl(ctx, inner, vbo, n, mvp, eye, P.light_direction(eye), RENDER, style)
+                P.draw_gl(ctx, inner, vbo, n, mvp, eye, P.light_direction(eye), RENDER, style,
+                          slabs=slabs)
 
         row["render_ms"] = timed(render) if n else float("nan")
         return row, P.texture_to_volume(volume)

@@ -252,7 +252,7 @@ def test_wireframe_refuses_an_index_buffer():
 
     def run(ctx):
         from tplib.marching_cubes import passes as P
-        vbo, ibo, n = compute.vertex_buffer_gl(ctx, spec, grid, vertex_options(), indexed=True)
+        vbo, ibo, n, _ = compute.vertex_buffer_gl(ctx, spec, grid, vertex_options(), indexed=True)
         mvp, eye = P.Camera().matrices(grid.lo, grid.hi, 1.0)
         with gl.Scope() as scope:
             P.draw_gl(ctx, scope, vbo, n, mvp, eye, P.light_direction(eye), (16, 16),
@@ -260,3 +260,44 @@ def test_wireframe_refuses_an_index_buffer():
 
     with pytest.raises(ValueError, match="wireframe"):
         gl.call(run)
+
+
+@pytest.mark.parametrize("indexed", [False, True])
+def test_slabs_cover_the_triangles_in_z_order_and_keep_the_picture(indexed):
+    # the compute path's triangles come in cell order, z slowest: each slab is the range of
+    # triangles whose cells lie between its two z, and drawing the slabs nearest the eye first
+    # changes the speed, not the picture
+    from tplib.marching_cubes import passes as P
+
+    grid = make_grid(((-3.05, -3.05, -2.0), (3.05, 3.05, 2.0)), (40, 36, 30))
+    spec = make_density(shapes.COMPOSITE, grid)
+    opts = vertex_options()
+
+    def run(ctx):
+        drawn = compute.vertex_buffer_gl(ctx, spec, grid, opts, indexed=indexed)
+        soup = compute.triangles_gl(ctx, spec, grid, opts)
+        mvp, eye = P.Camera().matrices(grid.lo, grid.hi, 1.0)
+        pictures = []
+        for slabs in ((), drawn.slabs):
+            with gl.Scope() as scope:
+                pictures.append(P.draw_gl(ctx, scope, drawn.vertices, drawn.count, mvp, eye,
+                                          P.light_direction(eye), (160, 160),
+                                          P.Style("triplanar"), index_buffer=drawn.indices,
+                                          slabs=slabs))
+        return drawn, soup, pictures
+
+    drawn, soup, (one_draw, by_slabs) = gl.call(run)
+    assert 8 <= len(drawn.slabs) <= compute.DRAW_SLABS
+    firsts = [first for _, _, first, _ in drawn.slabs]
+    ends = [first + n for _, _, first, n in drawn.slabs]
+    assert firsts[0] == 0 and ends[-1] == drawn.count == len(soup)
+    assert firsts[1:] == ends[:-1]  # contiguous, in order
+    z = soup["position"][:, 2]
+    cell_z = np.floor((z - grid.lo[2]) / grid.spacing[2] + 1e-4)
+    for z_low, z_high, first, n in drawn.slabs:
+        # a triangle's corners lie in its cell: within the slab's z, up to one cell
+        in_slab = cell_z[first:first + n] * grid.spacing[2] + grid.lo[2]
+        assert in_slab.min() >= z_low - grid.spacing[2] - 1e-6
+        assert in_slab.max() <= z_high + 1e-6
+    assert one_draw.std() > 10
+    assert (np.abs(one_draw.astype(int) - by_slabs) > 1).mean() < 1e-4

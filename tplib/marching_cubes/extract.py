@@ -235,4 +235,5 @@ def _picture_gl(ctx, spec, grid, options, mvp, eye, texturing, occlusion, wirefr
         if out.buffer is None:
             return no_surface_picture(*size)
         return draw_gl(ctx, scope, out.buffer, out.count, mvp, eye, light_direction(eye), size,
-                       Style(texturing, occlusion, wireframe), index_buffer=out.index_buffer)
+                       Style(texturing, occlusion, wireframe), index_buffer=out.index_buffer,
+                       slabs=out.slabs)

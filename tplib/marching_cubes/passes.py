@@ -399,6 +399,8 @@ class Surface:
         With ``indexed=True`` on the compute path: three uint32 indices per triangle into
         ``buffer``, which then holds each shared vertex once (``count`` is still three per
         triangle).
+    slabs : tuple
+        The compute path's draw order hint (:class:`compute.DrawBuffers`), for ``draw_gl``.
     """
 
     volume: object
@@ -408,6 +410,7 @@ class Surface:
     records: np.ndarray | None = None
     triangles: np.ndarray | None = None
     index_buffer: object = None
+    slabs: tuple = ()
 
 
 def surface_gl(ctx, scope, spec: Density, grid: Grid, options: VertexOptions, *,
@@ -479,9 +482,10 @@ def surface_gl(ctx, scope, spec: Density, grid: Grid, options: VertexOptions, *,
             clock("compute (list_triangles + gen_vertices)")
             return Surface(volume, None, len(vertices), vertices, records)
         indexed = indexed and options.normals == "gradient"
-        vbo, ibo, n = compute.vertex_buffer_gl(ctx, density, grid, options, indexed=indexed)
+        drawn = compute.vertex_buffer_gl(ctx, density, grid, options, indexed=indexed)
         clock("compute (list_triangles + gen_vertices)")
-        return Surface(volume, vbo, n, index_buffer=ibo)
+        return Surface(volume, drawn.vertices, drawn.count, index_buffer=drawn.indices,
+                       slabs=drawn.slabs)
     records, count = triangle_records_gl(ctx, volume, grid, skip_empty=skip_empty)
     scope.track(records)
     clock("list_triangles")
@@ -844,11 +848,14 @@ def _render_gl(ctx, data, mvp, eye, light, size, style):
 
 
 def draw_gl(ctx, scope, vbo, count, mvp, eye, light, size, style: Style = Style(),
-            index_buffer=None):
+            index_buffer=None, slabs=()):
     """Draw ``count`` vertices of :data:`VERTEX` from ``vbo`` (GL thread) → picture.
 
     With ``index_buffer`` (uint32, three per triangle), ``count`` indices into ``vbo``; the
-    wireframe needs a vertex per triangle corner, so it refuses an index buffer.
+    wireframe needs a vertex per triangle corner, so it refuses an index buffer.  With
+    ``slabs`` (``(z_low, z_high, first, count)`` ranges covering the ``count`` vertices,
+    :class:`compute.DrawBuffers`), the ranges nearest the eye in z are drawn first: the same
+    picture, sooner.
 
     ``mvp`` and ``eye`` from :meth:`Camera.matrices`, ``light`` from :func:`light_direction`;
     the GL objects made here are tracked by ``scope``.
@@ -879,10 +886,18 @@ def draw_gl(ctx, scope, vbo, count, mvp, eye, light, size, style: Style = Style(
     vao = scope.track(ctx.vertex_array(program, [(vbo, fmt, *used)], index_buffer=index_buffer,
                                        index_element_size=4))
 
+    ranges = [(0, count)]
+    if slabs:
+        def distance(slab):  # from the eye to the slab, along z
+            z_low, z_high = slab[0], slab[1]
+            return max(z_low - eye[2], eye[2] - z_high, 0.0)
+        ranges = [(first, n) for _, _, first, n in sorted(slabs, key=distance)]
+
     def draw():
         ctx.enable(moderngl.DEPTH_TEST)
         try:
-            vao.render(moderngl.TRIANGLES, vertices=count)
+            for first, n in ranges:
+                vao.render(moderngl.TRIANGLES, vertices=n, first=first)
         finally:
             ctx.disable(moderngl.DEPTH_TEST)
 
