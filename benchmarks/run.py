@@ -12,10 +12,10 @@ samples and in the same run:
   per triangle), by the compute path giving the same records (``compute soup``) and by the
   compute path giving the welded mesh (``compute welded``: each vertex once and three indices
   per triangle, what VTK gives; ``compute / FE`` compares these two); ``render`` (512², Phong
-  + triplanar, the compute path's vertex buffer drawn, picture read back); ``picture`` (what
-  a slider costs: density + extraction + render 512² + read-back, one ``mc.picture`` call) for
-  both methods -- the compute path evaluates the formula in place instead of writing the
-  density texture;
+  + triplanar, the compute path's welded mesh drawn as pictures draw it, picture read back);
+  ``picture`` (what a slider costs: density + extraction + render 512² + read-back, one
+  ``mc.picture`` call) for both methods -- the compute path evaluates the formula in place
+  instead of writing the density texture;
 * the peers on the volume read back from the GPU: VTK flying edges and VTK marching cubes
   (pyvista ``contour``), scikit-image ``marching_cubes`` (if installed);
 * formula → mesh as numpy: tplib (the compute path evaluating the formula in place, welded
@@ -130,16 +130,18 @@ def _gpu_stages(ctx, spec, grid, repeats):
         row["extract_compute_ms"] = timed(lambda: compute.triangles_gl(ctx, volume, grid, options))
         row["extract_welded_ms"] = timed(lambda: compute.mesh_gl(ctx, volume, grid, options))
         row["triangles"] = len(compute.triangles_gl(ctx, volume, grid, options)) // 3
-        vbo, _, n, slabs = compute.vertex_buffer_gl(ctx, volume, grid, options)
+        # drawn as pictures are: the welded mesh through its index buffer, slabs nearest first
+        drawn = compute.vertex_buffer_gl(ctx, volume, grid, options, indexed=True)
         mvp, eye = P.Camera().matrices(grid.lo, grid.hi, RENDER[0] / RENDER[1])
         style = P.Style(texturing="triplanar")
 
         def render():
             with gl.Scope() as inner:
-                P.draw_gl(ctx, inner, vbo, n, mvp, eye, P.light_direction(eye), RENDER, style,
-                          slabs=slabs)
+                P.draw_gl(ctx, inner, drawn.vertices, drawn.count, mvp, eye,
+                          P.light_direction(eye), RENDER, style, index_buffer=drawn.indices,
+                          slabs=drawn.slabs)
 
-        row["render_ms"] = timed(render) if n else float("nan")
+        row["render_ms"] = timed(render) if drawn.count else float("nan")
         return row, P.texture_to_volume(volume)
 
 

@@ -1,5 +1,7 @@
 """The compute-shader path gives the transform-feedback path's triangles: same count, same
 vertices, chunked outputs whole, no GL object left behind."""
+import contextlib
+
 import numpy as np
 import pytest
 
@@ -184,6 +186,20 @@ def test_world_and_shading_surface_by_the_compute_path_equal_the_teaching_path(m
         world.build_world(method="fast", progress=False)
 
 
+@contextlib.contextmanager
+def density_texture_spy():
+    """Lists the density textures built while the block runs."""
+    from tplib.marching_cubes import passes as P
+
+    made = []
+    original = P.density_texture_gl
+    P.density_texture_gl = lambda *a, **k: made.append(a[2]) or original(*a, **k)
+    try:
+        yield made
+    finally:
+        P.density_texture_gl = original
+
+
 def test_formula_in_place_uses_the_seed_and_the_weight_uniforms():
     # the compute path evaluates this density in place (no volume): it must bind the noise
     # volumes of the seed and set the weights, as build_density does
@@ -197,7 +213,10 @@ def test_formula_in_place_uses_the_seed_and_the_weight_uniforms():
                           library=terms.WEIGHT_UNIFORM, uniforms=terms.weight_uniforms(weights))
 
     for seed, weights in [(5, {"sphere": 1.0, "noise": 0.7}), (2, {"sphere": 1.0, "noise": 1.3})]:
-        tf, fast = mesh("transform_feedback", seed, weights), mesh("compute", seed, weights)
+        tf = mesh("transform_feedback", seed, weights)
+        with density_texture_spy() as textures:
+            fast = mesh("compute", seed, weights)
+        assert textures == []  # evaluated in place: no density texture
         assert fast.n_cells == tf.n_cells > 1000
         np.testing.assert_allclose(sorted_rows(fast.points), sorted_rows(tf.points),
                                    rtol=0, atol=1e-6)
@@ -263,10 +282,11 @@ def test_wireframe_refuses_an_index_buffer():
 
 
 @pytest.mark.parametrize("indexed", [False, True])
-def test_slabs_cover_the_triangles_in_z_order_and_keep_the_picture(indexed):
+@pytest.mark.parametrize("chunk_bytes", [None, 2000 * 3 * VERTEX.itemsize])
+def test_slabs_cover_the_triangles_in_z_order_and_keep_the_picture(indexed, chunk_bytes):
     # the compute path's triangles come in cell order, z slowest: each slab is the range of
     # triangles whose cells lie between its two z, and drawing the slabs nearest the eye first
-    # changes the speed, not the picture
+    # changes the speed, not the picture (compared with the soup drawn in one call)
     from tplib.marching_cubes import passes as P
 
     grid = make_grid(((-3.05, -3.05, -2.0), (3.05, 3.05, 2.0)), (40, 36, 30))
@@ -274,30 +294,51 @@ def test_slabs_cover_the_triangles_in_z_order_and_keep_the_picture(indexed):
     opts = vertex_options()
 
     def run(ctx):
-        drawn = compute.vertex_buffer_gl(ctx, spec, grid, opts, indexed=indexed)
-        soup = compute.triangles_gl(ctx, spec, grid, opts)
         mvp, eye = P.Camera().matrices(grid.lo, grid.hi, 1.0)
-        pictures = []
-        for slabs in ((), drawn.slabs):
-            with gl.Scope() as scope:
-                pictures.append(P.draw_gl(ctx, scope, drawn.vertices, drawn.count, mvp, eye,
-                                          P.light_direction(eye), (160, 160),
-                                          P.Style("triplanar"), index_buffer=drawn.indices,
-                                          slabs=slabs))
-        return drawn, soup, pictures
+        view = (mvp, eye, P.light_direction(eye), (160, 160), P.Style("triplanar"))
+        soup = compute.triangles_gl(ctx, spec, grid, opts)
+        reference = P._render_gl(ctx, soup, *view)
+        # the buffers belong to the workspace until the next compute call: use them first
+        drawn = compute.vertex_buffer_gl(ctx, spec, grid, opts, indexed=indexed,
+                                         chunk_bytes=chunk_bytes)
+        with gl.Scope() as scope:
+            by_slabs = P.draw_gl(ctx, scope, drawn.vertices, drawn.count, *view,
+                                 index_buffer=drawn.indices, slabs=drawn.slabs)
+        return drawn, soup, reference, by_slabs
 
-    drawn, soup, (one_draw, by_slabs) = gl.call(run)
+    drawn, soup, reference, by_slabs = gl.call(run)
     assert 8 <= len(drawn.slabs) <= compute.DRAW_SLABS
     firsts = [first for _, _, first, _ in drawn.slabs]
     ends = [first + n for _, _, first, n in drawn.slabs]
     assert firsts[0] == 0 and ends[-1] == drawn.count == len(soup)
     assert firsts[1:] == ends[:-1]  # contiguous, in order
     z = soup["position"][:, 2]
-    cell_z = np.floor((z - grid.lo[2]) / grid.spacing[2] + 1e-4)
     for z_low, z_high, first, n in drawn.slabs:
-        # a triangle's corners lie in its cell: within the slab's z, up to one cell
-        in_slab = cell_z[first:first + n] * grid.spacing[2] + grid.lo[2]
-        assert in_slab.min() >= z_low - grid.spacing[2] - 1e-6
-        assert in_slab.max() <= z_high + 1e-6
-    assert one_draw.std() > 10
-    assert (np.abs(one_draw.astype(int) - by_slabs) > 1).mean() < 1e-4
+        # a triangle's corners lie in its cell, so within its slab's z
+        assert z[first:first + n].min() >= z_low - 1e-5
+        assert z[first:first + n].max() <= z_high + 1e-5
+    assert reference.std() > 10
+    assert (np.abs(reference.astype(int) - by_slabs) > 1).mean() < 1e-3
+
+
+@pytest.mark.parametrize("density, library, why", [
+    # texture() takes its mip level from screen derivatives in build_density's fragment
+    # shader, level 0 in a compute shader: the values would differ
+    ("return 1.0 - length(ws) + 0.5 * (texture(noiseVol0, ws).x - 0.5);", "", "implicit LOD"),
+    # a student's function named like one of the compute passes' uniforms
+    ("return 1.0 - cells(ws);", "float cells(vec3 p) { return length(p); }", "name clash"),
+])
+def test_densities_the_compute_passes_cannot_evaluate_take_the_texture(density, library, why):
+    kwargs = dict(bounds=SPHERE_BOUNDS, cells=30, library=library)
+    tf = mc.extract(density, method="transform_feedback", **kwargs)
+    with density_texture_spy() as textures:
+        fast = mc.extract(density, method="compute", **kwargs)
+    assert len(textures) == 1, why
+    assert fast.n_cells == tf.n_cells > 1000
+    np.testing.assert_allclose(sorted_rows(fast.points), sorted_rows(tf.points), rtol=0, atol=1e-6)
+
+
+def test_a_wrong_density_still_points_at_the_students_line_on_the_compute_path():
+    with pytest.raises(gl.ShaderError, match="your code, line 2"):
+        mc.extract("float r = length(ws);\nreturn 1.0 - r +;", bounds=SPHERE_BOUNDS, cells=20,
+                   method="compute")

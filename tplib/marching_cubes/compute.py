@@ -48,6 +48,7 @@ When it pays
 """
 from __future__ import annotations
 
+import re
 from typing import NamedTuple
 
 import numpy as np
@@ -193,9 +194,11 @@ class DrawBuffers(NamedTuple):
     slabs : tuple of (z_low, z_high, first, count)
         The triangles come in cell order, z slowest: each slab of :data:`DRAW_SLABS` is a
         range of them (``first`` and ``count`` in vertices, as ``count``) between two world
-        z.  Drawing the slabs nearest the eye first lets the depth test reject hidden
+        z.  Drawing the slabs nearest the eye along z first lets the depth test reject hidden
         fragments before they are shaded (llvmpipe tests depth early): the same picture,
-        measured 13-20 % faster at 128³ and 512² for the default camera.
+        measured 13-20 % faster at 128³ and 512² for the default camera (which looks mostly
+        along z; for a camera looking along x or y the order gains nothing, and costs
+        nothing).
     """
 
     vertices: object
@@ -254,9 +257,11 @@ class _Extraction:
         cells, samples = grid.cells, grid.corners
         block_limit = gl.limits().max_shader_storage_block_size
         chunk_bytes = block_limit if chunk_bytes is None else min(int(chunk_bytes), block_limit)
-        self.chunk_triangles = chunk_bytes // _TRIANGLE_BYTES
+        self.output_bytes = _INDICES_BYTES if indices else _TRIANGLE_BYTES
+        per_triangle = max(self.output_bytes, _RECORD_BYTES)  # the larger of pass 6's buffers
+        self.chunk_triangles = chunk_bytes // per_triangle
         if self.chunk_triangles < 1:
-            raise ValueError(f"chunk_bytes must hold at least one triangle ({_TRIANGLE_BYTES} "
+            raise ValueError(f"chunk_bytes must hold at least one triangle ({per_triangle} "
                              f"bytes), got {chunk_bytes}")
         words = (samples[0] + 31) // 32
         segments = (cells[0] + 31) // 32
@@ -270,7 +275,6 @@ class _Extraction:
                           "INTERPOLATION": INTERPOLATIONS.index(options.interpolation),
                           "NORMALS": NORMALS.index(options.normals),
                           "OCCLUSION": int(options.occlusion_rays > 0)}
-        self.output_bytes = _INDICES_BYTES if indices else _TRIANGLE_BYTES
         # the passes that read the density (compute/density.glsl) take it as a texture or as
         # the formula itself
         formula = isinstance(density, Density)
@@ -369,6 +373,36 @@ class _Extraction:
 
 _NO_FORMULA = {"density": "return 0.0;  // not called: the samples come from the texture",
                "library": ""}
+
+
+_IMPLICIT_LOD = re.compile(r"\btexture(?:Proj)?(?:Offset)?\s*\(")
+_NOT_IN_PLACE: dict = {}  # (code, library) -> why, for densities refused in place (LRU)
+
+
+def evaluates_in_place(spec: Density) -> bool:
+    """Whether the compute passes can evaluate this GLSL density themselves, with the values
+    build_density would write.
+
+    Not when its code samples a texture with an implicit level of detail (``texture(...)``:
+    in build_density's fragment shader the mip level comes from the screen derivatives
+    between neighbouring corners, in a compute shader it is level 0, so the values differ;
+    tplib's noise uses ``textureLod``), nor when its code failed to compile among the compute
+    passes' own names before (:func:`refuse_in_place`).
+    """
+    if spec.glsl is None:
+        return False
+    key = (spec.glsl, spec.library)
+    if key in _NOT_IN_PLACE:
+        return False
+    return not (_IMPLICIT_LOD.search(spec.glsl) or _IMPLICIT_LOD.search(spec.library))
+
+
+def refuse_in_place(spec: Density) -> None:
+    """Remember that ``spec``'s code does not compile in the compute passes (a name of the
+    student's that they use too, such as ``cells``): it then takes the density texture."""
+    _NOT_IN_PLACE[(spec.glsl, spec.library)] = True
+    while len(_NOT_IN_PLACE) > 64:
+        _NOT_IN_PLACE.pop(next(iter(_NOT_IN_PLACE)))
 
 
 def _bind_density(ctx, program, density, grid: Grid) -> None:

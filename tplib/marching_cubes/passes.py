@@ -428,7 +428,8 @@ def surface_gl(ctx, scope, spec: Density, grid: Grid, options: VertexOptions, *,
         until its next call): it is drawn, not tracked.  For a GLSL density with no occlusion
         rays, the compute path skips pass 1: it evaluates the density where it needs a sample
         (the same values), and writing the volume would cost more than the whole extraction.
-        With occlusion rays it builds the volume (each ray step would evaluate 8 corners).
+        It builds the volume with occlusion rays (each ray step would evaluate 8 corners) and
+        where :func:`compute.evaluates_in_place` says no.
     read_back : bool
         Read the vertices back as numpy (``Surface.vertices``).
     with_records : bool
@@ -450,9 +451,9 @@ def surface_gl(ctx, scope, spec: Density, grid: Grid, options: VertexOptions, *,
         per triangle and drawn as fast.  Not for the wireframe, whose barycentric coordinates
         need a vertex per triangle corner.  Otherwise ignored.
     milliseconds : dict, optional
-        Filled with each pass's time (``ctx.finish()`` inside the timing): ``build_density``,
-        then ``list_triangles`` and ``gen_vertices``, or one compute entry (which includes
-        its read-back).
+        Filled with each pass's time (``ctx.finish()`` inside the timing): ``build_density``
+        (not when the compute path evaluates the density in place), then ``list_triangles``
+        and ``gen_vertices``, or one compute entry (which includes its read-back).
 
     Returns
     -------
@@ -464,28 +465,21 @@ def surface_gl(ctx, scope, spec: Density, grid: Grid, options: VertexOptions, *,
         raise ValueError("with_records needs read_back=True")
     choose("method", method, METHODS)
     clock = _Clock(ctx, milliseconds)
-    in_place = (method == "compute" and spec.glsl is not None and not keep_volume
-                and options.occlusion_rays == 0)
-    volume = None
-    if not in_place:
-        volume = scope.track(density_texture_gl(ctx, spec, grid, instanced=instanced))
-        clock("build_density")
+    in_place = (method == "compute" and not keep_volume and options.occlusion_rays == 0
+                and compute.evaluates_in_place(spec))
+    if in_place:
+        try:
+            return _compute_surface(ctx, spec, None, grid, options, read_back, with_records,
+                                    welded, indexed, clock)
+        except gl.ShaderError:
+            # a name of the student's that the compute passes use too: take the texture (its
+            # pass reports the error on the student's line if the code is wrong)
+            compute.refuse_in_place(spec)
+    volume = scope.track(density_texture_gl(ctx, spec, grid, instanced=instanced))
+    clock("build_density")
     if method == "compute":
-        density = spec if in_place else volume
-        if read_back and welded and options.normals == "gradient" and not with_records:
-            vertices, triangles = compute.mesh_gl(ctx, density, grid, options)
-            clock("compute (list_triangles + gen_vertices)")
-            return Surface(volume, None, 3 * len(triangles), vertices, None, triangles)
-        if read_back:
-            out = compute.triangles_gl(ctx, density, grid, options, with_records=with_records)
-            vertices, records = out if with_records else (out, None)
-            clock("compute (list_triangles + gen_vertices)")
-            return Surface(volume, None, len(vertices), vertices, records)
-        indexed = indexed and options.normals == "gradient"
-        drawn = compute.vertex_buffer_gl(ctx, density, grid, options, indexed=indexed)
-        clock("compute (list_triangles + gen_vertices)")
-        return Surface(volume, drawn.vertices, drawn.count, index_buffer=drawn.indices,
-                       slabs=drawn.slabs)
+        return _compute_surface(ctx, volume, volume, grid, options, read_back, with_records,
+                                welded, indexed, clock)
     records, count = triangle_records_gl(ctx, volume, grid, skip_empty=skip_empty)
     scope.track(records)
     clock("list_triangles")
@@ -498,6 +492,27 @@ def surface_gl(ctx, scope, spec: Density, grid: Grid, options: VertexOptions, *,
     vertices = gl.read_records(vbo, n, VERTEX) if n else np.zeros(0, VERTEX)
     table = gl.read_records(records, count, RECORD) if with_records else None
     return Surface(volume, vbo, n, vertices, table)
+
+
+def _compute_surface(ctx, density, volume, grid, options, read_back, with_records, welded,
+                     indexed, clock) -> Surface:
+    """The compute path's half of :func:`surface_gl`, from the texture or the formula."""
+    from . import compute
+
+    if read_back and welded and options.normals == "gradient" and not with_records:
+        vertices, triangles = compute.mesh_gl(ctx, density, grid, options)
+        clock("compute (list_triangles + gen_vertices)")
+        return Surface(volume, None, 3 * len(triangles), vertices, None, triangles)
+    if read_back:
+        out = compute.triangles_gl(ctx, density, grid, options, with_records=with_records)
+        vertices, records = out if with_records else (out, None)
+        clock("compute (list_triangles + gen_vertices)")
+        return Surface(volume, None, len(vertices), vertices, records)
+    indexed = indexed and options.normals == "gradient"
+    drawn = compute.vertex_buffer_gl(ctx, density, grid, options, indexed=indexed)
+    clock("compute (list_triangles + gen_vertices)")
+    return Surface(volume, drawn.vertices, drawn.count, index_buffer=drawn.indices,
+                   slabs=drawn.slabs)
 
 
 class _Clock:
@@ -854,8 +869,8 @@ def draw_gl(ctx, scope, vbo, count, mvp, eye, light, size, style: Style = Style(
     With ``index_buffer`` (uint32, three per triangle), ``count`` indices into ``vbo``; the
     wireframe needs a vertex per triangle corner, so it refuses an index buffer.  With
     ``slabs`` (``(z_low, z_high, first, count)`` ranges covering the ``count`` vertices,
-    :class:`compute.DrawBuffers`), the ranges nearest the eye in z are drawn first: the same
-    picture, sooner.
+    :class:`compute.DrawBuffers`), the ranges nearest the eye along z are drawn first: the
+    same picture, sooner.
 
     ``mvp`` and ``eye`` from :meth:`Camera.matrices`, ``light`` from :func:`light_direction`;
     the GL objects made here are tracked by ``scope``.
