@@ -277,22 +277,23 @@ class _Extraction:
                           "OCCLUSION": int(options.occlusion_rays > 0)}
         # the passes that read the density (compute/density.glsl) take it as a texture or as
         # the formula itself
-        formula = isinstance(density, Density)
-        source = ({"snippets": {"density": density.glsl, "library": density.library},
-                   "defines": {"DENSITY_FORMULA": 1}} if formula else
-                  {"snippets": _NO_FORMULA, "defines": {}})
+        if isinstance(density, Density):
+            snippets = {"density": density.glsl, "library": density.library}
+            source_defines = {"DENSITY_FORMULA": 1}
+        else:
+            snippets, source_defines = _NO_FORMULA, {}
         programs = {name: gl.compute(ctx, f"marching_cubes/compute/{name}.comp")
                     for name in ("count", "records")}
         for name in ("scan_reduce", "scan_down"):
             programs[name] = gl.compute(ctx, f"marching_cubes/compute/{name}.comp",
                                         defines={"LOCAL_SIZE": _LOCAL, "SCAN_RUN": _SCAN_RUN})
         programs["signs"] = gl.compute(ctx, "marching_cubes/compute/signs.comp",
-                                       snippets=source["snippets"],
-                                       defines={"LOCAL_SIZE": _LOCAL, **source["defines"]})
+                                       snippets=snippets,
+                                       defines={"LOCAL_SIZE": _LOCAL, **source_defines})
         for name, extra in (("vertices", {}), ("generate", {"OUTPUT_INDICES": int(indices)})):
             programs[name] = gl.compute(ctx, f"marching_cubes/compute/{name}.comp",
-                                        snippets=source["snippets"],
-                                        defines={**vertex_defines, **source["defines"], **extra})
+                                        snippets=snippets,
+                                        defines={**vertex_defines, **source_defines, **extra})
         self.ctx, self.density, self.grid, self.options = ctx, density, grid, options
         self.programs = programs
         self.word_rows = (words, samples[1], samples[2])

@@ -140,10 +140,9 @@ def extract(density, *, bounds, cells, interpolation: str = "linear", normals: s
 
 
 def _extract_gl(ctx, spec, grid, options, welded, method="transform_feedback"):
-    shared = welded and method == "compute" and options.normals == "gradient"
     with gl.Scope() as scope:
         out = surface_gl(ctx, scope, spec, grid, options, method=method, read_back=True,
-                         with_records=welded and not shared, welded=shared)
+                         welded=welded)
     return out.records, out.vertices, out.triangles
 
 

@@ -442,9 +442,10 @@ def surface_gl(ctx, scope, spec: Density, grid: Grid, options: VertexOptions, *,
     keep_volume : bool
         Make the density texture (``Surface.volume``) on the compute path too.
     welded : bool
-        With ``read_back`` on the compute path, gradient normals and no ``with_records``: read
-        back the welded mesh (``Surface.triangles``, :func:`compute.mesh_gl`), each vertex
-        once.  Otherwise ignored (the caller welds by the records).
+        With ``read_back``: what the caller needs to weld the mesh.  The compute path with
+        gradient normals reads back its own welded mesh (``Surface.triangles``,
+        :func:`compute.mesh_gl`, each vertex once); otherwise the records come back too (as
+        with ``with_records``), to weld by grid edge.
     indexed : bool
         Without ``read_back``, on the compute path with gradient normals: leave the welded
         mesh on the GPU (``Surface.index_buffer``), cheaper to make than three vertex records
@@ -461,9 +462,11 @@ def surface_gl(ctx, scope, spec: Density, grid: Grid, options: VertexOptions, *,
     """
     from . import compute  # compute builds on this module's records and options
 
-    if with_records and not read_back:
-        raise ValueError("with_records needs read_back=True")
+    if (with_records or welded) and not read_back:
+        raise ValueError("with_records and welded need read_back=True")
     choose("method", method, METHODS)
+    if welded and not (method == "compute" and options.normals == "gradient"):
+        with_records = True  # no welded mesh of its own: the caller welds by the records
     clock = _Clock(ctx, milliseconds)
     in_place = (method == "compute" and not keep_volume and options.occlusion_rays == 0
                 and compute.evaluates_in_place(spec))
@@ -499,7 +502,7 @@ def _compute_surface(ctx, density, volume, grid, options, read_back, with_record
     """The compute path's half of :func:`surface_gl`, from the texture or the formula."""
     from . import compute
 
-    if read_back and welded and options.normals == "gradient" and not with_records:
+    if welded and not with_records:
         vertices, triangles = compute.mesh_gl(ctx, density, grid, options)
         clock("compute (list_triangles + gen_vertices)")
         return Surface(volume, None, 3 * len(triangles), vertices, None, triangles)
