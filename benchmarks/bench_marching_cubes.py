@@ -29,7 +29,7 @@ SHAPES = {
 }
 
 
-def median_ms(fn, repeats=REPEATS):
+def median_and_min_ms(fn, repeats=REPEATS):
     """(median, minimum) wall time of ``fn()`` in ms, after one warm-up call."""
     times = wall_times_ms(fn, repeats)
     return statistics.median(times), min(times)
@@ -96,26 +96,27 @@ def run(sizes=SIZES, repeats=REPEATS):
                     times = [s[0][stage] for s in samples]
                     rows.append((name, n, label, (statistics.median(times), min(times)),
                                  triangles))
-            rows.append((name, n, "end to end: picture() 512²", median_ms(
+            rows.append((name, n, "end to end: picture() 512²", median_and_min_ms(
                 lambda: mc.picture(code, bounds=bounds, cells=n, texturing="triplanar"), repeats),
                 triangles))
-            rows.append((name, n, "extract() → pyvista mesh", median_ms(
+            rows.append((name, n, "extract() → pyvista mesh", median_and_min_ms(
                 lambda: mc.extract(code, bounds=bounds, cells=n), repeats), triangles))
             volume = mc.build_density(code, bounds=bounds, cells=n)
             lo, hi = np.array(bounds)
             image = pv.ImageData(dimensions=(n + 1,) * 3, origin=lo, spacing=(hi - lo) / n)
             image.point_data["d"] = volume.ravel(order="F")
-            rows.append((name, n, "peer: VTK flying edges (same samples)", median_ms(
+            rows.append((name, n, "peer: VTK flying edges (same samples)", median_and_min_ms(
                 lambda: image.contour([0.0], scalars="d", method="flying_edges"), repeats),
                 image.contour([0.0], scalars="d", method="flying_edges").n_cells))
             if name == "sphere":
                 g = grid.points()
-                rows.append((name, n, "peer: numpy density evaluation", median_ms(
+                rows.append((name, n, "peer: numpy density evaluation", median_and_min_ms(
                     lambda: 1.0 - np.linalg.norm(g, axis=-1), repeats), ""))
-    world = [1e3 * build_world(progress=False).seconds for _ in range(repeats + 1)][1:]
+    worlds = [build_world(progress=False) for _ in range(repeats + 1)][1:]  # after a warm-up
+    world = [1e3 * w.seconds for w in worlds]
     rows.append(("world", "3×3×8 × 32³", "build_world (72 blocks)",
                  (statistics.median(world), min(world)),
-                 int(build_world(progress=False).triangles_per_block.sum())))
+                 int(worlds[-1].triangles_per_block.sum())))
     return rows
 
 

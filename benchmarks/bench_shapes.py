@@ -15,20 +15,15 @@ Run: ``python benchmarks/bench_shapes.py`` (medians of 7 runs after a warm-up).
 """
 from __future__ import annotations
 
-import statistics
 import time
 
-from timing import wall_times_ms
+from timing import median_ms
 from tplib.marching_cubes import noise, render, shading, terms
 
 CELLS = 64
 BOUNDS = terms.SHAPE_BOUNDS
 SIZE = (384, 384)
 REPEATS = 7
-
-
-def _median_ms(fn, repeats=REPEATS):
-    return statistics.median(wall_times_ms(fn, repeats))
 
 
 def _surface(weights, rays=0, fresh=False, uniform=True, method="transform_feedback"):
@@ -57,7 +52,7 @@ def run():
                                  ("composite + noise", full, 0),
                                  ("composite + noise, occlusion 16 rays", full, 16)):
         for method in ("transform_feedback", "compute"):  # the notebooks' 64³: compute
-            ms = _median_ms(lambda: _picture(weights, rays, fresh=True, method=method))
+            ms = median_ms(lambda: _picture(weights, rays, fresh=True, method=method), REPEATS)
             rows.append((f"weight slider: {label} ({method})", ms,
                          len(_surface(weights, rays, method=method)) // 3))
     counter = iter(range(10_000))
@@ -67,9 +62,9 @@ def run():
         weights = dict(full, helix=1.0 + 1e-4 * next(counter) + 1e-12 * time.time_ns() % 1e-5)
         _picture(weights, fresh=True, uniform=False)
     rows.append(("weight slider, weights written in the GLSL (compile each move)",
-                 _median_ms(written_weight), None))
+                 median_ms(written_weight, REPEATS), None))
     rows.append(("term checkbox, shader seen before (cached program)",
-                 _median_ms(lambda: _picture(no_noise, fresh=True)), None))
+                 median_ms(lambda: _picture(no_noise, fresh=True), REPEATS), None))
 
     def noise_frequency():  # the octaves are uniforms: nothing compiles
         octaves = [(0.5 + 1e-3 * next(counter), 1.0)]
@@ -78,12 +73,13 @@ def run():
         v = shading.surface(body, bounds=BOUNDS, cells=CELLS,
                             uniforms={**terms.weight_uniforms(full), **noise.octave_uniforms(octaves)})
         render(v, size=SIZE, up="z")
-    rows.append(("noise frequency slider: composite + noise", _median_ms(noise_frequency), None))
+    rows.append(("noise frequency slider: composite + noise",
+                 median_ms(noise_frequency, REPEATS), None))
     for label, style in (("shading change: triplanar", dict(texturing="triplanar")),
                          ("shading change: naive", dict(texturing="naive")),
                          ("shading change: weights RGB", dict(texturing="weights")),
                          ("camera change", dict(texturing="triplanar", yaw=80.0))):
-        rows.append((label, _median_ms(lambda: _picture(full, **style)), None))
+        rows.append((label, median_ms(lambda: _picture(full, **style), REPEATS), None))
     return rows
 
 

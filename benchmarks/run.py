@@ -41,14 +41,13 @@ import importlib.util
 import inspect
 import json
 import resource
-import statistics
 import subprocess
 import sys
 from pathlib import Path
 
 import numpy as np
 
-from timing import wall_times_ms
+from timing import median_ms
 from tplib import gl
 from tplib import marching_cubes as mc
 from tplib.marching_cubes import compute, shapes
@@ -96,11 +95,6 @@ COLUMNS = [  # (key, heading, format)
     ("formula_numpy_vtk_ms", "numpy + VTK FE", "{:.1f}"),
     ("formula_speedup", "speed-up", "{:.1f}×"), ("peak_rss_mib", "peak RSS MiB", "{:.0f}"),
 ]
-
-
-def median_ms(fn, repeats: int) -> float:
-    """Median wall time of ``fn()`` in ms, after one warm-up run."""
-    return statistics.median(wall_times_ms(fn, repeats))
 
 
 def _gpu_stages(ctx, spec, grid, repeats):
@@ -152,12 +146,7 @@ def _formula_to_mesh(ctx, spec, grid, options, method="compute"):
         vertices, triangles = compute.mesh_gl(ctx, spec, grid, options)
         return vertices["position"], vertices["normal"], triangles
     with gl.Scope() as scope:
-        volume = scope.track(P.density_texture_gl(ctx, spec, grid))
-        records, count = P.triangle_records_gl(ctx, volume, grid)
-        scope.track(records)
-        vbo, n = P.vertices_gl(ctx, volume, grid, records, count, options)
-        scope.track(vbo)
-        vertices = gl.read_records(vbo, n, P.VERTEX)
+        vertices = P.surface_gl(ctx, scope, spec, grid, options, read_back=True).vertices
         return vertices["position"], vertices["normal"], None
 
 

@@ -5,6 +5,7 @@ as when one is run as a script; ``python -m benchmarks`` puts this folder on ``s
 """
 from __future__ import annotations
 
+import statistics
 import time
 
 
@@ -19,3 +20,8 @@ def wall_times_ms(fn, repeats: int) -> list[float]:
         fn()
         times.append(1e3 * (time.perf_counter() - start))
     return times
+
+
+def median_ms(fn, repeats: int) -> float:
+    """Median of :func:`wall_times_ms`."""
+    return statistics.median(wall_times_ms(fn, repeats))

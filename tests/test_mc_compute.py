@@ -9,8 +9,7 @@ import tplib.gl as gl
 from tplib import marching_cubes as mc
 from tplib.marching_cubes import compute, shapes
 from tplib.marching_cubes.grid import make_density, make_grid
-from tplib.marching_cubes.passes import (RECORD, VERTEX, density_texture_gl, triangle_records_gl,
-                                         vertex_options, vertices_gl)
+from tplib.marching_cubes.passes import VERTEX, surface_gl, vertex_options
 
 SPHERE_BOUNDS = ((-1.2, -1.2, -1.2), (1.2, 1.2, 1.2))
 CASES = [
@@ -36,17 +35,10 @@ def both_paths(density, bounds, cells, chunk_bytes=None, source="texture", **opt
 
     def run(ctx):
         with gl.Scope() as scope:
-            volume = scope.track(density_texture_gl(ctx, spec, grid))
-            records, count = triangle_records_gl(ctx, volume, grid)
-            scope.track(records)
-            vbo, n = vertices_gl(ctx, volume, grid, records, count, opts)
-            if vbo is not None:
-                scope.track(vbo)
-            tf = (gl.read_records(vbo, n, VERTEX) if n else np.zeros(0, VERTEX),
-                  gl.read_records(records, count, RECORD))
-            fast = compute.triangles_gl(ctx, volume if source == "texture" else spec, grid,
+            tf = surface_gl(ctx, scope, spec, grid, opts, read_back=True, with_records=True)
+            fast = compute.triangles_gl(ctx, tf.volume if source == "texture" else spec, grid,
                                         opts, chunk_bytes=chunk_bytes, with_records=True)
-            return tf, fast
+            return (tf.vertices, tf.records), fast
 
     return gl.call(run)
 
