@@ -53,14 +53,12 @@ from typing import NamedTuple
 
 import numpy as np
 
-import moderngl
-
 from .. import gl
 from . import noise as _noise
 from . import tables
 from .grid import Density, Grid
-from .passes import (INTERPOLATIONS, MAX_RAYS, NORMALS, RECORD, VERTEX, VertexOptions,
-                     ray_directions, set_density_uniforms)
+from .passes import (RECORD, VERTEX, VertexOptions, set_density_uniforms, set_grid_uniforms,
+                     set_vertex_uniforms, use_density_texture, vertex_defines)
 
 _LOCAL = 64          # invocations per work group of the passes over a flat index
 _SCAN_RUN = 64       # values one invocation of the prefix sum adds up
@@ -271,10 +269,7 @@ class _Extraction:
             raise ValueError(f"a grid of {cells} cells is too large for the compute path "
                              f"(its bookkeeping exceeds a storage block of {block_limit} "
                              "bytes); use method='transform_feedback' or fewer cells")
-        vertex_defines = {"LOCAL_SIZE": _LOCAL, "MAX_RAYS": MAX_RAYS,
-                          "INTERPOLATION": INTERPOLATIONS.index(options.interpolation),
-                          "NORMALS": NORMALS.index(options.normals),
-                          "OCCLUSION": int(options.occlusion_rays > 0)}
+        vertex_pass = {"LOCAL_SIZE": _LOCAL, **vertex_defines(options)}
         # the passes that read the density (compute/density.glsl) take it as a texture or as
         # the formula itself
         if isinstance(density, Density):
@@ -293,7 +288,7 @@ class _Extraction:
         for name, extra in (("vertices", {}), ("generate", {"OUTPUT_INDICES": int(indices)})):
             programs[name] = gl.compute(ctx, f"marching_cubes/compute/{name}.comp",
                                         snippets=snippets,
-                                        defines={**vertex_defines, **source_defines, **extra})
+                                        defines={**vertex_pass, **source_defines, **extra})
         self.ctx, self.density, self.grid, self.options = ctx, density, grid, options
         self.programs = programs
         self.word_rows = (words, samples[1], samples[2])
@@ -347,7 +342,7 @@ class _Extraction:
                                           self.vertices * VERTEX.itemsize)
         for name in ("vertices", "generate"):
             _bind_density(ctx, programs[name], self.density, self.grid)
-            _vertex_uniforms(programs[name], self.grid, self.options)
+            set_vertex_uniforms(programs[name], self.grid, self.options)
         _set(programs["generate"], dict(self.uniforms, edge_corners=tables.EDGE_CORNERS,
                                         edge_axis=tables.EDGE_AXIS))
         for first in range(0, self.total, self.per_chunk):
@@ -409,29 +404,13 @@ def refuse_in_place(spec: Density) -> None:
 def _bind_density(ctx, program, density, grid: Grid) -> None:
     """Give ``program`` the density of compute/density.glsl: the texture on unit 0, or the
     formula's uniforms and noise volumes, and the grid's uniforms."""
-    _set(program, {"origin": grid.lo, "spacing": grid.spacing,
-                   "corners": tuple(float(n) for n in grid.corners)})
+    set_grid_uniforms(program, grid)
     if isinstance(density, Density):
         _noise.bind(ctx, program, density.seed)
         set_density_uniforms(program, density)
         return
-    density.filter = (moderngl.LINEAR, moderngl.LINEAR)  # texelFetch ignores it
-    density.repeat_x = density.repeat_y = density.repeat_z = False
-    density.use(0)
+    use_density_texture(program, density)
     density.bind_to_image(0, read=True, write=False)  # signs.comp reads it as an image
-    _set(program, {"density": 0})
-
-
-def _vertex_uniforms(program, grid: Grid, options: VertexOptions) -> None:
-    """The uniforms of vertex.glsl, as ``vertices_gl`` sets them for gen_vertices."""
-    length = options.occlusion_length or 8.0 * max(grid.spacing)
-    _set(program, {"gradient_step": options.gradient_step,
-                   "occlusion_rays": options.occlusion_rays,
-                   "occlusion_steps": options.occlusion_steps, "occlusion_length": length})
-    if options.occlusion_rays and "ray_directions" in program:
-        rays = np.zeros((MAX_RAYS, 3), np.float32)
-        rays[:options.occlusion_rays] = ray_directions(options.occlusion_rays)
-        program["ray_directions"].write(rays.tobytes())
 
 
 def _records(packed: np.ndarray) -> np.ndarray:

@@ -583,33 +583,55 @@ def vertices_gl(ctx, volume, grid: Grid, records, count: int, options: VertexOpt
     record.  The caller releases the buffer."""
     if count == 0:
         return None, 0
-    defines = {"INTERPOLATION": INTERPOLATIONS.index(options.interpolation),
-               "NORMALS": NORMALS.index(options.normals), "MAX_RAYS": MAX_RAYS,
-               "OCCLUSION": int(options.occlusion_rays > 0)}
     program = gl.program(ctx, vertex="marching_cubes/gen_vertices.vert",
-                         geometry="marching_cubes/gen_vertices.geom", defines=defines,
+                         geometry="marching_cubes/gen_vertices.geom",
+                         defines=vertex_defines(options),
                          varyings=("outvert", "outnorm", "outocc"))
-    volume.filter = (moderngl.LINEAR, moderngl.LINEAR)  # texelFetch ignores it
-    volume.repeat_x = volume.repeat_y = volume.repeat_z = False
-    volume.use(0)
-    _set(program, "density", 0)
-    _set(program, "origin", grid.lo)
-    _set(program, "spacing", grid.spacing)
-    _set(program, "corners", tuple(float(n) for n in grid.corners))
-    _set(program, "gradient_step", options.gradient_step)
-    _set(program, "occlusion_rays", options.occlusion_rays)
-    _set(program, "occlusion_steps", options.occlusion_steps)
-    length = options.occlusion_length or 8.0 * max(grid.spacing)
-    _set(program, "occlusion_length", length)
-    if options.occlusion_rays:
-        rays = np.zeros((MAX_RAYS, 3), np.float32)
-        rays[:options.occlusion_rays] = ray_directions(options.occlusion_rays)
-        program["ray_directions"].write(rays.tobytes())
+    use_density_texture(program, volume)
+    set_grid_uniforms(program, grid)
+    set_vertex_uniforms(program, grid, options)
     with gl.Scope() as scope:
         vao = scope.track(ctx.vertex_array(program, [(records, "3i 3i", "in_tripos", "in_triedge")]))
         return gl.transform_feedback(ctx, vao, mode=moderngl.POINTS, vertices=count,
                                      record_dtype=VERTEX, vertices_per_primitive=3,
                                      capacity=3 * count)
+
+
+def vertex_defines(options: VertexOptions) -> dict:
+    """The ``#define`` values of ``vertex.glsl`` for ``options``: both extraction paths compile
+    their vertex passes with them, so both place and shade vertices alike."""
+    return {"INTERPOLATION": INTERPOLATIONS.index(options.interpolation),
+            "NORMALS": NORMALS.index(options.normals), "MAX_RAYS": MAX_RAYS,
+            "OCCLUSION": int(options.occlusion_rays > 0)}
+
+
+def use_density_texture(program, volume) -> None:
+    """Bind the density texture on unit 0 for ``density_texture.glsl``: trilinear for the
+    gradients and rays (``texelFetch`` ignores the filter), clamped to the grid."""
+    volume.filter = (moderngl.LINEAR, moderngl.LINEAR)
+    volume.repeat_x = volume.repeat_y = volume.repeat_z = False
+    volume.use(0)
+    _set(program, "density", 0)
+
+
+def set_grid_uniforms(program, grid: Grid) -> None:
+    """``origin``, ``spacing`` and ``corners``: where the density's samples lie."""
+    _set(program, "origin", grid.lo)
+    _set(program, "spacing", grid.spacing)
+    _set(program, "corners", tuple(float(n) for n in grid.corners))
+
+
+def set_vertex_uniforms(program, grid: Grid, options: VertexOptions) -> None:
+    """The uniforms of ``vertex.glsl``: gradient step and occlusion rays (the ray length
+    defaults to 8 cells)."""
+    _set(program, "gradient_step", options.gradient_step)
+    _set(program, "occlusion_rays", options.occlusion_rays)
+    _set(program, "occlusion_steps", options.occlusion_steps)
+    _set(program, "occlusion_length", options.occlusion_length or 8.0 * max(grid.spacing))
+    if options.occlusion_rays and "ray_directions" in program:
+        rays = np.zeros((MAX_RAYS, 3), np.float32)
+        rays[:options.occlusion_rays] = ray_directions(options.occlusion_rays)
+        program["ray_directions"].write(rays.tobytes())
 
 
 def _set(program, name, value):
