@@ -160,7 +160,10 @@ class DensityBuilder:
     def picture(self) -> np.ndarray:
         """The picture of the current setting (:func:`tplib.marching_cubes.render`, the z axis
         up)."""
-        return render(self.vertices(), texturing=self.texturing.value, up="z", yaw=self.yaw.value,
+        return self._draw(self.vertices())
+
+    def _draw(self, vertices) -> np.ndarray:
+        return render(vertices, texturing=self.texturing.value, up="z", yaw=self.yaw.value,
                       pitch=self.pitch.value, size=self.size)
 
     def mesh(self):
@@ -181,9 +184,15 @@ class DensityBuilder:
         """Redraw (the picture stays as it was, with the error under it, on a failure)."""
         if getattr(self, "_quiet", False):
             return False
-        done = self.view.update(self.picture)
+        drawn = []  # the surface of the picture: made once per redraw
+
+        def draw():
+            drawn.append(self.vertices())
+            return self._draw(drawn[-1])
+
+        done = self.view.update(draw)
         if done:
-            v = self.vertices()
+            v = drawn[-1]
             self.info.value = (f"{len(v) // 3} triangles ({self.method} path); terms: "
                                f"{', '.join(self.weights()) or 'none'}")
             if v is not self._shown:  # surface() gives the same array back for the same inputs

@@ -904,12 +904,13 @@ def draw_gl(ctx, scope, vbo, count, mvp, eye, light, size, style: Style = Style(
         raise ValueError("the wireframe takes its barycentric coordinates from the vertex "
                          "order: draw three vertices per triangle, not an index buffer")
     program = render_program(ctx, style.texturing)
-    tile = default_texture() if style.texture is None else style.texture
-    texture = scope.track(ctx.texture((tile.shape[1], tile.shape[0]), 3,
-                                      np.ascontiguousarray(tile).tobytes()))
-    texture.build_mipmaps()  # trilinear filtering
-    texture.use(0)
-    _set(program, "surface_texture", 0)
+    if "surface_texture" in program:  # "none" and "weights" sample no texture
+        tile = default_texture() if style.texture is None else style.texture
+        texture = scope.track(ctx.texture((tile.shape[1], tile.shape[0]), 3,
+                                          np.ascontiguousarray(tile).tobytes()))
+        texture.build_mipmaps()  # trilinear filtering
+        texture.use(0)
+        _set(program, "surface_texture", 0)
     _set(program, "mvp", tuple(np.asarray(mvp, np.float32).T.ravel()))
     _set(program, "eye", tuple(map(float, eye)))
     _set(program, "light_dir", tuple(map(float, light)))
