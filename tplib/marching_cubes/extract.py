@@ -49,10 +49,6 @@ class Passes:
         """How many cells fall in each of the 256 cases, shape (256,)."""
         return np.bincount(self.cases.ravel(), minlength=256)
 
-    @property
-    def triangle_count(self) -> int:
-        return len(self.records)
-
 
 def cell_cases(volume: np.ndarray) -> np.ndarray:
     """The marching-cubes case of every cell of a corner volume, in numpy."""
@@ -65,8 +61,9 @@ def cell_cases(volume: np.ndarray) -> np.ndarray:
     return case
 
 
-def _arguments(density, bounds, cells, library, interpolation, normals, gradient_step,
-               occlusion_rays, occlusion_steps, occlusion_length, method, seed, uniforms):
+def surface_arguments(density, bounds, cells, library, interpolation, normals, gradient_step,
+                      occlusion_rays, occlusion_steps, occlusion_length, method, seed, uniforms):
+    """The validated (grid, density, vertex options) of extract, picture and shading.surface."""
     grid = make_grid(bounds, cells)
     spec = make_density(density, grid, library, seed=seed, uniforms=uniforms)
     options = vertex_options(interpolation, normals, gradient_step, occlusion_rays,
@@ -82,9 +79,10 @@ def extract_passes(density, *, bounds, cells, interpolation: str = "linear",
                    method: str = "transform_feedback", library: str = "", seed: int = 1,
                    uniforms: dict | None = None) -> Passes:
     """Run passes 1-3 and keep each one's output and GPU time (see :func:`extract`)."""
-    grid, spec, options = _arguments(density, bounds, cells, library, interpolation, normals,
-                                     gradient_step, occlusion_rays, occlusion_steps,
-                                     occlusion_length, method, seed, uniforms)
+    grid, spec, options = surface_arguments(density, bounds, cells, library, interpolation,
+                                            normals, gradient_step, occlusion_rays,
+                                            occlusion_steps, occlusion_length, method, seed,
+                                            uniforms)
     return gl.call(_passes_gl, spec, grid, options, bool(instanced), method)
 
 
@@ -132,9 +130,10 @@ def extract(density, *, bounds, cells, interpolation: str = "linear", normals: s
         No surface gives an empty mesh (0 points, 0 cells).  Save with ``mesh.save("x.stl")``
         (or .ply, .obj).
     """
-    grid, spec, options = _arguments(density, bounds, cells, library, interpolation, normals,
-                                     gradient_step, occlusion_rays, occlusion_steps,
-                                     occlusion_length, method, seed, uniforms)
+    grid, spec, options = surface_arguments(density, bounds, cells, library, interpolation,
+                                            normals, gradient_step, occlusion_rays,
+                                            occlusion_steps, occlusion_length, method, seed,
+                                            uniforms)
     records, vertices, triangles = gl.call(_extract_gl, spec, grid, options, bool(welded), method)
     return to_mesh(grid, records, vertices, welded, triangles)
 
@@ -166,10 +165,7 @@ def to_mesh(grid: Grid | None, records, vertices, welded: bool, triangles=None):
     if len(vertices) == 0:
         return pv.PolyData()
     n_tri = len(vertices) // 3 if triangles is None else len(triangles)
-    if triangles is not None:
-        points, normals, occlusion = vertices["position"], vertices["normal"], vertices["occlusion"]
-        connectivity = triangles
-    elif welded:
+    if welded and triangles is None:
         ids = edge_ids(grid, records).ravel()
         unique, first, inverse = np.unique(ids, return_index=True, return_inverse=True)
         points = vertices["position"][first]
@@ -178,9 +174,9 @@ def to_mesh(grid: Grid | None, records, vertices, welded: bool, triangles=None):
         normals /= np.linalg.norm(normals, axis=1, keepdims=True)
         occlusion = vertices["occlusion"][first]
         connectivity = inverse.reshape(n_tri, 3)
-    else:
+    else:  # already welded (triangles given), or a soup of three vertices per triangle
         points, normals, occlusion = vertices["position"], vertices["normal"], vertices["occlusion"]
-        connectivity = np.arange(3 * n_tri).reshape(n_tri, 3)
+        connectivity = np.arange(3 * n_tri).reshape(n_tri, 3) if triangles is None else triangles
     faces = np.hstack([np.full((n_tri, 1), 3), connectivity]).ravel()
     mesh = pv.PolyData(np.asarray(points, np.float32), faces)
     mesh.point_data["Normals"] = np.asarray(normals, np.float32)
@@ -217,9 +213,9 @@ def picture(density, *, bounds, cells, size=(512, 512), yaw: float = 30.0, pitch
     The camera looks at the centre of ``bounds``; other parameters as in :func:`extract` and
     :func:`tplib.marching_cubes.render`.  Returns a uint8 picture (height, width, 4).
     """
-    grid, spec, options = _arguments(density, bounds, cells, library, interpolation, normals,
-                                     gradient_step, occlusion_rays, 16, None, method, seed,
-                                     uniforms)
+    grid, spec, options = surface_arguments(density, bounds, cells, library, interpolation,
+                                            normals, gradient_step, occlusion_rays, 16, None,
+                                            method, seed, uniforms)
     choose("texturing", texturing, TEXTURINGS)
     width, height = picture_size(size)
     mvp, eye = Camera(float(yaw), float(pitch), distance).matrices(grid.lo, grid.hi, width / height)

@@ -99,13 +99,6 @@ def bind(ctx, program, seed: int = 1) -> None:
             program[name].value = FIRST_UNIT + i
 
 
-def release_all() -> None:
-    """Release every uploaded noise volume (GL thread); they are made again when needed."""
-    while _uploaded:
-        for tex in _uploaded.popitem()[1]:
-            tex.release()
-
-
 def _check_quality(quality: str) -> str:
     if quality not in QUALITIES:
         raise ValueError(f"quality must be one of {QUALITIES}, got {quality!r}")

@@ -17,8 +17,8 @@ import numpy as np
 from .. import gl
 from . import noise as _noise
 from . import terms
-from .grid import choose, make_density, make_grid
-from .passes import METHODS, build_density, render, surface_gl, vertex_options
+from .extract import surface_arguments
+from .passes import build_density, render, surface_gl
 
 CACHE_SIZE = 16
 _surfaces: OrderedDict = OrderedDict()
@@ -63,11 +63,9 @@ def surface(density, *, bounds, cells, seed: int = 1, interpolation: str = "line
         Three vertices per triangle (the same inputs give the cached array back: do not
         modify it).
     """
-    grid = make_grid(bounds, cells)
-    spec = make_density(density, grid, library(), seed=seed, uniforms=uniforms)
-    options = vertex_options(interpolation, normals, gradient_step, occlusion_rays,
-                             occlusion_steps)
-    choose("method", method, METHODS)
+    grid, spec, options = surface_arguments(density, bounds, cells, library(), interpolation,
+                                            normals, gradient_step, occlusion_rays,
+                                            occlusion_steps, None, method, seed, uniforms)
     key = (spec.glsl, None if spec.volume is None else spec.volume.tobytes(), grid, options,
            spec.seed, spec.uniforms, method)
     if key in _surfaces:

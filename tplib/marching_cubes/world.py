@@ -100,7 +100,9 @@ def build_world(density: str = COMPOSITE, *, blocks=BLOCKS, block_cells: int = B
     grids = [make_grid((origin + size * b, origin + size * (np.array(b) + 1)), block_cells)
              for b in indices]
     spec = make_density(density, grids[0], library, seed=seed, uniforms=uniforms)
-    bar = _progress(len(indices), progress)
+    from tqdm.auto import tqdm
+
+    bar = tqdm(total=len(indices), desc="blocks", unit="block", disable=not progress)
     parts, counts = [], np.zeros(blocks, np.int64)
     start = time.perf_counter()
     for b, grid in zip(indices, grids):
@@ -117,18 +119,3 @@ def _block_gl(ctx, spec, grid, options, method):
     with gl.Scope() as scope:
         return surface_gl(ctx, scope, spec, grid, options, method=method, read_back=True,
                           skip_empty=True).vertices
-
-
-class _NoBar:
-    def update(self, n):
-        pass
-
-    def close(self):
-        pass
-
-
-def _progress(total, show):
-    if not show:
-        return _NoBar()
-    from tqdm.auto import tqdm
-    return tqdm(total=total, desc="blocks", unit="block")

@@ -5,6 +5,7 @@
 // Invocations run along the flat word index, so neighbouring SIMD lanes read neighbouring
 // stretches of the row (the row passes' 16 x 4 layout would make each lane read its own row).
 layout(local_size_x = LOCAL_SIZE) in;
+#include "marching_cubes/compute/flat_index.glsl"
 #define SIGNS_ACCESS restrict
 #include "marching_cubes/compute/grid.glsl"
 #include "marching_cubes/compute/density.glsl"
@@ -19,7 +20,7 @@ float corner_value(ivec3 corner) { return imageLoad(density_image, corner).r; }
 #endif
 
 void main() {
-    uint id = gl_GlobalInvocationID.x + gl_GlobalInvocationID.y * gl_NumWorkGroups.x * gl_WorkGroupSize.x;
+    uint id = flat_index();
     if (id >= invocations) return;
     int w = int(id % uint(words));
     uint yz = id / uint(words);

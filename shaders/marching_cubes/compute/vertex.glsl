@@ -2,7 +2,4 @@
 // over the samples compute/density.glsl gives.
 #include "marching_cubes/compute/density.glsl"
 #include "marching_cubes/vertex.glsl"
-
-uint flat_index() {
-    return gl_GlobalInvocationID.x + gl_GlobalInvocationID.y * gl_NumWorkGroups.x * gl_WorkGroupSize.x;
-}
+#include "marching_cubes/compute/flat_index.glsl"
