@@ -22,6 +22,24 @@ FIGURE_MODULES: list[str] = [
 ]
 
 
+def new_figure(**kwargs):
+    """A matplotlib Figure drawn by its own Agg canvas (``layout="constrained"`` unless given):
+    no pyplot, so the notebook's backend (inline) is left alone and its later ``plt.show()``
+    calls still display."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure as MatplotlibFigure
+
+    fig = MatplotlibFigure(**{"layout": "constrained", **kwargs})
+    FigureCanvasAgg(fig)
+    return fig
+
+
+def figure_pixels(fig) -> np.ndarray:
+    """The figure's pixels, RGB uint8."""
+    fig.canvas.draw()
+    return np.asarray(fig.canvas.buffer_rgba())[..., :3].copy()
+
+
 @dataclass(frozen=True)
 class Figure:
     """One registered figure: its file name (``q04_parallax``), its title and how to make it."""

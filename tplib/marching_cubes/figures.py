@@ -3,27 +3,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..figures import figure
+from ..figures import figure, figure_pixels, new_figure
 from . import shapes
 
 SPHERE_BOUNDS = ((-1.2, -1.2, -1.2), (1.2, 1.2, 1.2))
-
-
-def _new_figure(**kwargs):
-    """A matplotlib Figure drawn by its own Agg canvas: no pyplot, so the notebook's backend
-    (inline) is left alone and its later ``plt.show()`` calls still display."""
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
-    fig = Figure(layout="constrained", **kwargs)
-    FigureCanvasAgg(fig)
-    return fig
-
-
-def _matplotlib_image(fig) -> np.ndarray:
-    """The figure's pixels, RGB uint8."""
-    fig.canvas.draw()
-    return np.asarray(fig.canvas.buffer_rgba())[..., :3].copy()
 
 
 def density_slices_figure(volume, bounds, slices, *, title=""):
@@ -53,7 +36,7 @@ def density_slices_figure(volume, bounds, slices, *, title=""):
     slices = [int(k) for k in slices]
     if not slices or not all(0 <= k <= nz for k in slices):
         raise ValueError(f"slices must be indices from 0 to {nz}, got {slices}")
-    fig = _new_figure(figsize=(3.6 * len(slices), 3.8), dpi=80)
+    fig = new_figure(figsize=(3.6 * len(slices), 3.8), dpi=80)
     axes = fig.subplots(1, len(slices), squeeze=False)
     limit = np.abs(volume).max()
     for ax, k in zip(axes[0], slices):
@@ -66,7 +49,7 @@ def density_slices_figure(volume, bounds, slices, *, title=""):
     axes[0][0].set_ylabel("y")
     if title:
         fig.suptitle(title, fontsize=10)
-    return _matplotlib_image(fig)
+    return figure_pixels(fig)
 
 
 @figure("q05_faceted_sphere", "The lab's starting picture: midpoint vertices and face normals, 16³ cells")
@@ -99,7 +82,7 @@ def instanced_vs_loop():
     bounds = SPHERE_BOUNDS
     a = build_density(shapes.SPHERE, bounds=bounds, cells=32, instanced=True)
     b = build_density(shapes.SPHERE, bounds=bounds, cells=32, instanced=False)
-    fig = _new_figure(figsize=(9, 3.2), dpi=80)
+    fig = new_figure(figsize=(9, 3.2), dpi=80)
     axes = fig.subplots(1, 3)
     for ax, img, title in zip(axes, (a[:, :, 16], b[:, :, 16], np.abs(a - b).max(axis=2)),
                               ("glDrawArraysInstanced (33 instances)", "33 × glDrawArrays",
@@ -107,7 +90,7 @@ def instanced_vs_loop():
         ax.imshow(img.T, origin="lower", cmap="viridis")
         ax.set_title(title, fontsize=9)
         ax.axis("off")
-    return _matplotlib_image(fig)
+    return figure_pixels(fig)
 
 
 @figure("q08_integer_vs_filtered", "Q8: the triangle table read through isampler2D + texelFetch, and as a filtered float texture")
@@ -115,7 +98,7 @@ def integer_vs_filtered():
     from .inspect import read_triangle_table
 
     exact, blurred = read_triangle_table(), read_triangle_table(filtered=True)
-    fig = _new_figure(figsize=(7, 4.4), dpi=80)
+    fig = new_figure(figsize=(7, 4.4), dpi=80)
     axes = fig.subplots(1, 2)
     for ax, table, title in ((axes[0], exact, "isampler2D + texelFetch: exact"),
                              (axes[1], blurred, "sampler2D, LINEAR, texture(): averaged")):
@@ -125,4 +108,4 @@ def integer_vs_filtered():
         ax.set_xlabel("entry (3 per triangle)")
     axes[0].set_ylabel("case (first 64)")
     fig.colorbar(im, ax=axes, label="edge number (-1: end)")
-    return _matplotlib_image(fig)
+    return figure_pixels(fig)

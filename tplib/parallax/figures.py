@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..figures import figure
+from ..figures import figure, figure_pixels, new_figure
 from .quad import tangent_frame, triangles
 from .render import MODES, SHOW, default_surface, render
 
@@ -12,31 +12,18 @@ from .render import MODES, SHOW, default_surface, render
 VIEW = dict(camera_pitch=45.0, camera_yaw=15.0, camera_distance=3.4, size=384)
 
 
-def to_image(fig) -> np.ndarray:
-    """A matplotlib figure as an RGB uint8 array (and the figure closed)."""
-    import matplotlib.pyplot as plt
-
-    fig.canvas.draw()
-    image = np.asarray(fig.canvas.buffer_rgba())[..., :3].copy()
-    plt.close(fig)
-    return image
-
-
 def panels(images, titles, *, columns=None, width=3.0):
     """Pictures side by side with a title over each, as one RGB image."""
-    import matplotlib.pyplot as plt
-
     columns = columns or len(images)
     rows = -(-len(images) // columns)
-    fig, axes = plt.subplots(rows, columns, figsize=(width * columns, width * rows + 0.4 * rows),
-                             squeeze=False)
+    fig = new_figure(figsize=(width * columns, width * rows + 0.4 * rows), layout="tight")
+    axes = fig.subplots(rows, columns, squeeze=False)
     for ax in axes.flat:
         ax.axis("off")
     for ax, image, title in zip(axes.flat, images, titles):
         ax.imshow(image, cmap="gray" if np.ndim(image) == 2 else None, vmin=0, vmax=255)
         ax.set_title(title, fontsize=10)
-    fig.tight_layout()
-    return to_image(fig)
+    return figure_pixels(fig)
 
 
 def draw_tbn_frames(ax, rotation: float = 0.0) -> None:
@@ -73,13 +60,11 @@ def draw_tbn_frames(ax, rotation: float = 0.0) -> None:
 
 def tbn_image(rotation: float = 0.0) -> np.ndarray:
     """:func:`draw_tbn_frames` as an RGB image."""
-    import matplotlib.pyplot as plt
-
-    fig = plt.figure(figsize=(5, 4.5))
+    fig = new_figure(figsize=(5, 4.5), layout=None)
     ax = fig.add_subplot(projection="3d")
     draw_tbn_frames(ax, rotation)
     ax.set_title("T (red), B (green), N (blue) of each triangle")
-    return to_image(fig)
+    return figure_pixels(fig)
 
 
 def varyings_image(rotation: float = 0.0, size: int = 192) -> np.ndarray:
