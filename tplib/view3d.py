@@ -83,7 +83,8 @@ def show(mesh, *, window_size=(640, 420), title: str | None = None, **add_mesh_k
     """
     import pyvista as pv
 
-    if backend() == "html":
+    chosen = backend()
+    if chosen == "html":
         _without_vtk_wasm()
     pl = mesh if isinstance(mesh, pv.Plotter) else plotter(window_size)
     if not isinstance(mesh, pv.Plotter):
@@ -93,7 +94,7 @@ def show(mesh, *, window_size=(640, 420), title: str | None = None, **add_mesh_k
             pl.add_mesh(mesh, **add_mesh_kwargs)
     if title:
         pl.add_text(title, font_size=10)
-    return pl.show(jupyter_backend=backend())
+    return pl.show(jupyter_backend=chosen)
 
 
 def _without_vtk_wasm() -> None:

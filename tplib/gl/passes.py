@@ -66,13 +66,18 @@ def read_texture(texture, dtype: str = "f4") -> np.ndarray:
         2D textures: shape (height, width, components); 3D textures: (depth, height, width)
         for one component, else (depth, height, width, components).
     """
+    return _texture_view(texture, dtype).copy()
+
+
+def _texture_view(texture, dtype: str) -> np.ndarray:
+    """:func:`read_texture` as a read-only view of the bytes read (no copy yet)."""
     if dtype not in _DTYPES:
         raise ValueError(f"dtype must be one of {sorted(_DTYPES)}, got {dtype!r}")
     data = np.frombuffer(texture.read(), _DTYPES[dtype])
     shape = tuple(reversed(texture.size))
     if texture.components > 1 or isinstance(texture, moderngl.Texture):
         shape = shape + (texture.components,)
-    return data.reshape(shape).copy()
+    return data.reshape(shape)
 
 
 def render_pass(ctx: moderngl.Context, draw, size: tuple[int, int], *, dtype: str = "f1",
@@ -111,8 +116,8 @@ def render_pass(ctx: moderngl.Context, draw, size: tuple[int, int], *, dtype: st
         fbo.use()
         fbo.clear(*clear, depth=1.0)
         draw()
-        image = read_texture(color, dtype)
-    return image[::-1].copy() if flip else image
+        image = _texture_view(color, dtype)
+    return (image[::-1] if flip else image).copy()  # one copy per picture
 
 
 def layered_pass(ctx: moderngl.Context, program, size: tuple[int, int, int], *,
