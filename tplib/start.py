@@ -38,8 +38,4 @@ def first_picture(light_angle: float = 45.0, size: int = 256) -> np.ndarray:
 def _draw(ctx, light, size):
     prog = gl.program(ctx, vertex="common/fullscreen.vert", fragment="start/first_picture.frag")
     prog["light_dir"].value = light
-    vao = ctx.vertex_array(prog, [])
-    try:
-        return gl.render_pass(ctx, lambda: vao.render(vertices=3), (size, size))
-    finally:
-        vao.release()
+    return gl.fullscreen_pass(ctx, prog, (size, size))

@@ -7,12 +7,13 @@ from .context import GLUnavailableError, Limits, backend_name, call, limits, on_
 from .programs import compute, live_programs, program
 from .shaders import (ShaderDiagnostic, ShaderError, load_source, read_shader, shader_lines,
                       shader_root)
-from .passes import Scope, layered_pass, read_records, read_texture, render_pass, transform_feedback
+from .passes import (Scope, fullscreen_pass, layered_pass, read_records, read_texture,
+                     render_pass, transform_feedback)
 from .rawgl import live_objects
 
 __all__ = [
     "GLUnavailableError", "Limits", "Scope", "ShaderDiagnostic", "ShaderError", "backend_name",
-    "call", "compute", "layered_pass", "limits", "live_objects", "live_programs", "load_source", "on_gl_thread",
+    "call", "compute", "fullscreen_pass", "layered_pass", "limits", "live_objects", "live_programs", "load_source", "on_gl_thread",
     "program", "read_records", "read_shader", "read_texture", "render_pass", "shader_lines",
     "shader_root",
     "transform_feedback",

@@ -1,6 +1,7 @@
 """The passes both parts of the lab are made of, so no GL boilerplate is written twice.
 
 * :func:`render_pass`        draw into an offscreen framebuffer, read it back as numpy.
+* :func:`fullscreen_pass`    one full-screen triangle through ``render_pass``.
 * :func:`layered_pass`       draw one quad per slice into a 3D texture (``gl_Layer``).
 * :func:`transform_feedback` capture what a geometry shader emits, never truncated.
 
@@ -118,6 +119,16 @@ def render_pass(ctx: moderngl.Context, draw, size: tuple[int, int], *, dtype: st
         draw()
         image = _texture_view(color, dtype)
     return (image[::-1] if flip else image).copy()  # one copy per picture
+
+
+def fullscreen_pass(ctx: moderngl.Context, program, size: tuple[int, int], **options
+                    ) -> np.ndarray:
+    """One full-screen triangle drawn with ``program`` (its vertex stage
+    ``common/fullscreen.vert``) by :func:`render_pass`, whose keywords ``options`` takes:
+    every pixel runs the fragment shader once."""
+    with Scope() as scope:
+        vao = scope.track(ctx.vertex_array(program, []))
+        return render_pass(ctx, lambda: vao.render(vertices=3), size, **options)
 
 
 def layered_pass(ctx: moderngl.Context, program, size: tuple[int, int, int], *,

@@ -292,8 +292,5 @@ def _plane(ctx, body, vectors, size, seed):
         if name in prog:
             prog[name].value = value
     _noise.bind(ctx, prog, seed)
-    with gl.Scope() as scope:
-        vao = scope.track(ctx.vertex_array(prog, []))
-        image = gl.render_pass(ctx, lambda: vao.render(vertices=3), size, dtype="f4",
-                               depth=False, flip=False)
+    image = gl.fullscreen_pass(ctx, prog, size, dtype="f4", depth=False, flip=False)
     return image[..., 0]

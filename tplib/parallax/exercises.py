@@ -147,10 +147,7 @@ def _offset_grid(ctx, code, height_scale):
                       snippets={"parallax_offset": code})
     if prog.get("height_scale", None) is not None:  # unused by the code: optimised away
         prog["height_scale"].value = height_scale
-    with gl.Scope() as scope:
-        vao = scope.track(ctx.vertex_array(prog, []))
-        image = gl.render_pass(ctx, lambda: vao.render(vertices=3), (GRID, GRID), dtype="f4",
-                               depth=False)
+    image = gl.fullscreen_pass(ctx, prog, (GRID, GRID), dtype="f4", depth=False)
     return image[..., :2].astype(np.float64)
 
 
