@@ -26,6 +26,16 @@ def _freeze(d):
     return tuple(sorted((d or {}).items()))
 
 
+def set_uniforms(program, values: dict) -> None:
+    """Set each of ``values`` (``{name: value}``) that ``program`` still has: the compiler
+    drops a uniform the code does not use (in one mode, or a density that ignores ``ws``),
+    and setting a dropped one would raise."""
+    for name, value in values.items():
+        member = program.get(name, None)
+        if member is not None:
+            member.value = value
+
+
 def program(ctx: moderngl.Context, *, vertex: str, fragment: str | None = None,
             geometry: str | None = None, snippets: dict[str, str] | None = None,
             defines: dict[str, object] | None = None, varyings: tuple[str, ...] = ()):

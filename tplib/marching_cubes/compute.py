@@ -343,7 +343,7 @@ class _Extraction:
         for name in ("vertices", "generate"):
             _bind_density(ctx, programs[name], self.density, self.grid)
             set_vertex_uniforms(programs[name], self.grid, self.options)
-        _set(programs["generate"], dict(self.uniforms, edge_corners=tables.EDGE_CORNERS,
+        gl.set_uniforms(programs["generate"], dict(self.uniforms, edge_corners=tables.EDGE_CORNERS,
                                         edge_axis=tables.EDGE_AXIS))
         for first in range(0, self.total, self.per_chunk):
             n = min(self.per_chunk, self.total - first)
@@ -456,16 +456,10 @@ def release_workspace(ctx) -> None:
         _WORKSPACE.pop(key).release()
 
 
-def _set(program, uniforms: dict) -> None:
-    for name, value in uniforms.items():
-        if name in program:  # the compiler drops uniforms a pass does not use
-            program[name].value = value
-
-
 def _over_rows(ctx, program, size: tuple[int, int, int], uniforms: dict) -> None:
     """One invocation per (word or segment, y, z) of ``size``, in work groups of 16 (y) x 4 (z),
     then make the pass's storage writes visible to the next pass."""
-    _set(program, uniforms)
+    gl.set_uniforms(program, uniforms)
     program.run(-(-size[1] // 16), -(-size[2] // 4), size[0])
     ctx.memory_barrier()
 
@@ -473,7 +467,7 @@ def _over_rows(ctx, program, size: tuple[int, int, int], uniforms: dict) -> None
 def _dispatch(ctx, program, invocations: int, uniforms: dict) -> None:
     """Run ``invocations`` invocations (rounded up to work groups, folded into y past the
     per-dimension limit), then make their storage writes visible to the next pass."""
-    _set(program, dict(uniforms, invocations=invocations))
+    gl.set_uniforms(program, dict(uniforms, invocations=invocations))
     groups = max(1, -(-invocations // _LOCAL))
     gx = min(groups, _MAX_GROUPS)
     program.run(gx, -(-groups // gx), 1)

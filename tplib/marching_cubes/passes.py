@@ -115,8 +115,8 @@ def density_texture_gl(ctx, spec: Density, grid: Grid, *, instanced: bool = True
         texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
         return texture
     program = density_program(ctx, spec)
-    _set(program, "origin", grid.lo)  # unused (optimised away) by a constant density
-    _set(program, "spacing", grid.spacing)
+    # unused (optimised away) by a constant density
+    gl.set_uniforms(program, {"origin": grid.lo, "spacing": grid.spacing})
     _noise.bind(ctx, program, spec.seed)
     set_density_uniforms(program, spec)
     return gl.layered_pass(ctx, program, grid.corners, instanced=instanced)
@@ -611,34 +611,26 @@ def use_density_texture(program, volume) -> None:
     volume.filter = (moderngl.LINEAR, moderngl.LINEAR)
     volume.repeat_x = volume.repeat_y = volume.repeat_z = False
     volume.use(0)
-    _set(program, "density", 0)
+    gl.set_uniforms(program, {"density": 0})
 
 
 def set_grid_uniforms(program, grid: Grid) -> None:
     """``origin``, ``spacing`` and ``corners``: where the density's samples lie."""
-    _set(program, "origin", grid.lo)
-    _set(program, "spacing", grid.spacing)
-    _set(program, "corners", tuple(float(n) for n in grid.corners))
+    gl.set_uniforms(program, {"origin": grid.lo, "spacing": grid.spacing,
+                              "corners": tuple(float(n) for n in grid.corners)})
 
 
 def set_vertex_uniforms(program, grid: Grid, options: VertexOptions) -> None:
     """The uniforms of ``vertex.glsl``: gradient step and occlusion rays (the ray length
     defaults to 8 cells)."""
-    _set(program, "gradient_step", options.gradient_step)
-    _set(program, "occlusion_rays", options.occlusion_rays)
-    _set(program, "occlusion_steps", options.occlusion_steps)
-    _set(program, "occlusion_length", options.occlusion_length or 8.0 * max(grid.spacing))
+    gl.set_uniforms(program, {
+        "gradient_step": options.gradient_step, "occlusion_rays": options.occlusion_rays,
+        "occlusion_steps": options.occlusion_steps,
+        "occlusion_length": options.occlusion_length or 8.0 * max(grid.spacing)})
     if options.occlusion_rays and "ray_directions" in program:
         rays = np.zeros((MAX_RAYS, 3), np.float32)
         rays[:options.occlusion_rays] = ray_directions(options.occlusion_rays)
         program["ray_directions"].write(rays.tobytes())
-
-
-def _set(program, name, value):
-    """Set a uniform the compiler may have optimised away (e.g. unused in one mode)."""
-    member = program.get(name, None)
-    if member is not None:
-        member.value = value
 
 
 # ---------------------------------------------------------------- pass 4: render
@@ -910,15 +902,12 @@ def draw_gl(ctx, scope, vbo, count, mvp, eye, light, size, style: Style = Style(
                                           np.ascontiguousarray(tile).tobytes()))
         texture.build_mipmaps()  # trilinear filtering
         texture.use(0)
-        _set(program, "surface_texture", 0)
-    _set(program, "mvp", tuple(np.asarray(mvp, np.float32).T.ravel()))
-    _set(program, "eye", tuple(map(float, eye)))
-    _set(program, "light_dir", tuple(map(float, light)))
-    _set(program, "base_colour", style.colour)
-    _set(program, "texture_scale", style.texture_scale)
-    _set(program, "sharpness", style.sharpness)
-    _set(program, "use_occlusion", style.occlusion)
-    _set(program, "wireframe", style.wireframe)
+        program["surface_texture"].value = 0
+    gl.set_uniforms(program, {
+        "mvp": tuple(np.asarray(mvp, np.float32).T.ravel()), "eye": tuple(map(float, eye)),
+        "light_dir": tuple(map(float, light)), "base_colour": style.colour,
+        "texture_scale": style.texture_scale, "sharpness": style.sharpness,
+        "use_occlusion": style.occlusion, "wireframe": style.wireframe})
     # an attribute a texturing does not read (the occlusion of "weights") is optimised away:
     # skip its bytes instead
     layout = (("in_vert", "3f", "12x"), ("in_norm", "3f", "12x"), ("in_occ", "1f", "4x"))

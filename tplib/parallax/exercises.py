@@ -145,8 +145,7 @@ def run_parallax_offset(code: str, height_scale: float = 0.1) -> np.ndarray:
 def _offset_grid(ctx, code, height_scale):
     prog = gl.program(ctx, vertex="common/fullscreen.vert", fragment=OFFSET_TEMPLATE,
                       snippets={"parallax_offset": code})
-    if prog.get("height_scale", None) is not None:  # unused by the code: optimised away
-        prog["height_scale"].value = height_scale
+    gl.set_uniforms(prog, {"height_scale": height_scale})  # dropped if the code ignores it
     image = gl.fullscreen_pass(ctx, prog, (GRID, GRID), dtype="f4", depth=False)
     return image[..., :2].astype(np.float64)
 
