@@ -4,7 +4,7 @@ import math
 import numpy as np
 import pytest
 
-from tplib.validate import finite, in_range
+from tplib.validate import finite, in_range, is_integer
 
 
 def test_finite_and_in_range_give_floats_back():
@@ -29,3 +29,9 @@ def test_bad_numbers_are_refused(call, message):
 def test_finite_refuses_bools_and_strings(slip):
     with pytest.raises(ValueError, match="must be a number"):
         finite("gradient_step", slip)
+
+
+def test_is_integer_takes_ints_and_numpy_ints_but_no_bool_float_or_str():
+    assert is_integer(3) and is_integer(np.int64(3)) and is_integer(np.uint8(0))
+    for value in (True, np.bool_(True), 3.0, np.float32(3), "3", None):
+        assert not is_integer(value), value

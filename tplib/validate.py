@@ -7,6 +7,14 @@ ValueError: pitch must be from -89 to 89 degrees, got 95.0
 from __future__ import annotations
 
 import math
+import numbers
+
+import numpy as np
+
+
+def is_integer(value) -> bool:
+    """An int or a numpy integer, not a bool (``True`` as a count is a slip)."""
+    return isinstance(value, numbers.Integral) and not isinstance(value, (bool, np.bool_))
 
 
 def finite(name: str, value) -> float:

@@ -16,6 +16,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..checks import CheckResult
+from ..validate import is_integer
 from . import compute, shading, terms
 from .extract import to_mesh
 from .noise import QUALITIES, octave_uniforms
@@ -54,7 +55,7 @@ class DensityBuilder:
 
         if step not in terms.REPORT_STEPS:
             raise ValueError(f"step must be one of {', '.join(terms.REPORT_STEPS)}, got {step!r}")
-        if isinstance(cells, bool) or not isinstance(cells, (int, np.integer)) or not 4 <= cells <= 256:
+        if not is_integer(cells) or not 4 <= cells <= 256:
             raise ValueError(f"cells must be an integer from 4 to 256, got {cells!r}")
         self.cells, self.size = int(cells), tuple(size)
         self._listeners, self._shown = [], None

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import gl
+from ..validate import is_integer
 from . import noise as _noise
 
 
@@ -88,14 +89,13 @@ def make_grid(bounds, cells) -> Grid:
     for axis, l, h in zip("xyz", lo, hi):
         if not l < h:
             raise ValueError(f"bounds: {axis}min must be below {axis}max, got {l} >= {h}")
-    if isinstance(cells, (int, np.integer)) and not isinstance(cells, bool):
+    if is_integer(cells):
         cells = (cells,) * 3
     try:
         cells = tuple(cells)
     except TypeError:
         raise ValueError(f"cells must be an int or (nx, ny, nz), got {cells!r}") from None
-    if len(cells) != 3 or not all(isinstance(n, (int, np.integer)) and not isinstance(n, bool)
-                                  for n in cells):
+    if len(cells) != 3 or not all(is_integer(n) for n in cells):
         raise ValueError(f"cells must be an int or three ints (nx, ny, nz), got {cells!r}")
     cells = tuple(int(n) for n in cells)
     limit = gl.limits().max_3d_texture_size

@@ -6,6 +6,7 @@ import moderngl
 import numpy as np
 
 from .. import gl
+from ..validate import is_integer
 from . import tables
 from .passes import table_textures_gl
 
@@ -124,7 +125,7 @@ def table_html(records: np.ndarray, rows: int = 8) -> str:
     """
     import html
 
-    if not (isinstance(rows, (int, np.integer)) and not isinstance(rows, bool) and rows >= 1):
+    if not (is_integer(rows) and rows >= 1):
         raise ValueError(f"rows must be a positive int, got {rows!r}")
     records = np.asarray(records)
     names = records.dtype.names or ("value",)

@@ -22,6 +22,8 @@ from collections import OrderedDict
 
 import numpy as np
 
+from ..validate import is_integer
+
 SIZE = 16            #: texels along each side of a volume (the lab's 16³)
 COUNT = 4            #: volumes bound as noiseVol0 .. noiseVol3
 FIRST_UNIT = 8       #: texture units 8..11, clear of the units the passes use
@@ -32,7 +34,7 @@ _uploaded: OrderedDict = OrderedDict()
 
 def check_seed(seed) -> int:
     """Validate a noise seed: an integer from 0 to 2**32 - 1."""
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= seed < 2**32:
+    if not is_integer(seed) or not 0 <= seed < 2**32:
         raise ValueError(f"seed must be an integer from 0 to 2**32 - 1, got {seed!r}")
     return int(seed)
 
@@ -184,7 +186,7 @@ def rotation(octave: int) -> np.ndarray:
     Rodrigues' formula: ``1.1 · octave`` radians around the axis (1, 2, 3)/√14; octave 0 is the
     identity.
     """
-    if isinstance(octave, bool) or not isinstance(octave, (int, np.integer)) or octave < 0:
+    if not is_integer(octave) or octave < 0:
         raise ValueError(f"octave must be an integer >= 0, got {octave!r}")
     a = np.array([1.0, 2.0, 3.0]) / np.sqrt(14.0)
     angle = 1.1 * octave

@@ -17,7 +17,6 @@ thread, for chaining without read-backs; :func:`surface_gl` is the one chain of 
 from __future__ import annotations
 
 import math
-import numbers
 import time
 from dataclasses import dataclass
 
@@ -25,7 +24,7 @@ import moderngl
 import numpy as np
 
 from .. import gl
-from ..validate import finite, in_range
+from ..validate import finite, in_range, is_integer
 from . import noise as _noise
 from . import tables
 from .grid import Density, Grid, choose, make_density, make_grid, vector3
@@ -266,10 +265,6 @@ class VertexOptions:
     occlusion_length: float | None = None
 
 
-def _is_integer(value) -> bool:
-    return isinstance(value, numbers.Integral) and not isinstance(value, (bool, np.bool_))
-
-
 def vertex_options(interpolation="linear", normals="gradient", gradient_step=1.0,
                    occlusion_rays=0, occlusion_steps=16, occlusion_length=None) -> VertexOptions:
     """Validate the options of :func:`gen_vertices` (same names and meanings).
@@ -287,10 +282,10 @@ def vertex_options(interpolation="linear", normals="gradient", gradient_step=1.0
     choose("normals", normals, NORMALS)
     if not 0 < finite("gradient_step", gradient_step) <= 8:
         raise ValueError(f"gradient_step must be a number of cells in (0, 8], got {gradient_step!r}")
-    if not (_is_integer(occlusion_rays) and 0 <= occlusion_rays <= MAX_RAYS):
+    if not (is_integer(occlusion_rays) and 0 <= occlusion_rays <= MAX_RAYS):
         raise ValueError(f"occlusion_rays must be an integer from 0 (off) to {MAX_RAYS}, "
                          f"got {occlusion_rays!r}")
-    if not (_is_integer(occlusion_steps) and 1 <= occlusion_steps <= 256):
+    if not (is_integer(occlusion_steps) and 1 <= occlusion_steps <= 256):
         raise ValueError(f"occlusion_steps must be an integer from 1 to 256, got {occlusion_steps!r}")
     if occlusion_length is not None and not finite("occlusion_length", occlusion_length) > 0:
         raise ValueError(f"occlusion_length must be a positive distance, got {occlusion_length!r}")
@@ -556,9 +551,9 @@ def ray_directions(count: int, seed: int = 7) -> np.ndarray:
     ndarray, shape (count, 3), float32
         Unit vectors.
     """
-    if not (_is_integer(count) and 1 <= count <= MAX_RAYS):
+    if not (is_integer(count) and 1 <= count <= MAX_RAYS):
         raise ValueError(f"count must be an integer from 1 to {MAX_RAYS}, got {count!r}")
-    if not _is_integer(seed):
+    if not is_integer(seed):
         raise ValueError(f"seed must be an integer, got {seed!r}")
     key = (int(count), int(seed))
     if key not in _RAYS:

@@ -10,6 +10,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from ..validate import is_integer
 from .noise import check_seed
 
 DEFAULT_SIZE = 256
@@ -31,7 +32,7 @@ def rock_texture(size: int = DEFAULT_SIZE, seed: int = DEFAULT_SEED) -> np.ndarr
     ndarray (size, size, 3), uint8
         Periodic: it tiles without seams.
     """
-    if not isinstance(size, (int, np.integer)) or isinstance(size, bool) or not 16 <= size <= 2048:
+    if not is_integer(size) or not 16 <= size <= 2048:
         raise ValueError(f"size must be an integer from 16 to 2048, got {size!r}")
     return _rock(int(size), check_seed(seed)).copy()
 

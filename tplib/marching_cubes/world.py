@@ -8,6 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import gl
+from ..validate import is_integer
 from .grid import choose, make_density, make_grid, vector3
 from .passes import METHODS, VERTEX, render, surface_gl, vertex_options
 from .shapes import COMPOSITE
@@ -86,8 +87,7 @@ def build_world(density: str = COMPOSITE, *, blocks=BLOCKS, block_cells: int = B
         raise TypeError("the world's density must be GLSL code (a str): each block samples it "
                         "at its own offset")
     if not (np.ndim(blocks) == 1 and len(blocks) == 3
-            and all(isinstance(b, (int, np.integer)) and not isinstance(b, bool) and b >= 1
-                    for b in blocks)):
+            and all(is_integer(b) and b >= 1 for b in blocks)):
         raise ValueError(f"blocks must be three positive ints, got {blocks!r}")
     blocks = tuple(int(b) for b in blocks)
     size = np.array(vector3("block_size", block_size))

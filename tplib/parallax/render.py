@@ -17,7 +17,7 @@ import numpy as np
 import moderngl
 
 from .. import gl
-from ..validate import finite, in_range
+from ..validate import finite, in_range, is_integer
 from .quad import VERTEX_DTYPE, vertices
 from .textures import Surface, tiles
 
@@ -232,7 +232,7 @@ def _params(mode, height_scale, light, camera_yaw, camera_pitch, camera_distance
         raise ValueError(f"unknown show={show!r}; choose None or one of {SHOW}")
     width, height = (size, size) if np.isscalar(size) else tuple(size)
     for n in (width, height):
-        if not isinstance(n, (int, np.integer)) or isinstance(n, bool) or not 8 <= n <= 2048:
+        if not is_integer(n) or not 8 <= n <= 2048:
             raise ValueError(f"size must be a positive integer from 8 to 2048 (or a pair of them), "
                              f"got {size!r}")
     light = np.asarray(light, dtype=np.float64)
@@ -240,8 +240,7 @@ def _params(mode, height_scale, light, camera_yaw, camera_pitch, camera_distance
         raise ValueError(f"light must be 3 finite numbers (x, y, z), got {light.tolist()!r}")
     if not isinstance(self_shadow, (bool, np.bool_)):
         raise ValueError(f"self_shadow must be True or False, got {self_shadow!r}")
-    if (not isinstance(layers, (int, np.integer)) or isinstance(layers, bool)
-            or not 4 <= layers <= 256):
+    if not is_integer(layers) or not 4 <= layers <= 256:
         raise ValueError(f"layers must be an integer from 4 to 256, got {layers!r}")
     if surface is None:
         surface = default_surface()

@@ -23,6 +23,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ..validate import is_integer
+
 PATTERNS = ("tiles", "bricks")
 MAX_SIZE = 1024
 
@@ -138,7 +140,7 @@ def tiles(size: int = 512, *, pattern: str = "tiles", count: int = 4, seed: int 
         raise ValueError(f"unknown pattern {pattern!r}; choose one of {PATTERNS}")
     if not isinstance(count, (int, np.integer)) or not 1 <= count <= 64:
         raise ValueError(f"count must be an integer from 1 to 64, got {count!r}")
-    if not isinstance(seed, (int, np.integer)) or isinstance(seed, bool) or seed < 0:
+    if not is_integer(seed) or seed < 0:
         raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
     bump = _check_bump(bump)
     height, tile_id = _relief(int(size), pattern, int(count))
