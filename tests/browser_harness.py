@@ -542,8 +542,3 @@ class Dropdown(_Control):
         """The label of the option shown."""
         select = self.root.locator("select")
         return select.evaluate("s => s.options[s.selectedIndex].text")
-
-    def choose(self, label: str) -> str:
-        """Pick the option ``label`` (as the mouse would); return the option shown."""
-        self.root.locator("select").select_option(label=label)
-        return self.value

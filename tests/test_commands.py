@@ -1,4 +1,5 @@
 """The two commands: doctor and figures, and the notebook display helpers."""
+import os
 import subprocess
 import sys
 
@@ -10,6 +11,9 @@ import tplib.gl as gl
 from tplib import widgets
 from tplib.figures import write_figures
 
+# A backend that cannot make a context here: x11 with no X server
+NO_CONTEXT = {**os.environ, "TPLIB_GL_BACKEND": "x11", "DISPLAY": ":99"}
+
 
 def test_doctor_names_the_renderer_and_passes():
     proc = subprocess.run([sys.executable, "-m", "tplib", "doctor"], capture_output=True, text=True)
@@ -20,9 +24,8 @@ def test_doctor_names_the_renderer_and_passes():
 
 
 def test_doctor_fails_with_the_install_hint_when_no_context():
-    env = {**__import__("os").environ, "TPLIB_GL_BACKEND": "x11", "DISPLAY": ":99"}
     proc = subprocess.run([sys.executable, "-m", "tplib", "doctor"], capture_output=True,
-                          text=True, env=env)
+                          text=True, env=NO_CONTEXT)
     assert proc.returncode == 1
     assert "apt-get install libegl1" in proc.stdout
     # x11 really asks GLX for a context (glcontext has no backend *named* x11)
@@ -43,9 +46,8 @@ def test_doctor_fails_with_the_install_hint_when_the_limits_cannot_be_read():
 
 
 def test_figures_without_a_context_prints_the_install_hint_not_a_traceback(tmp_path):
-    env = {**__import__("os").environ, "TPLIB_GL_BACKEND": "x11", "DISPLAY": ":99"}
     proc = subprocess.run([sys.executable, "-m", "tplib", "figures", "--out", str(tmp_path),
-                           "--only", "q00_"], capture_output=True, text=True, env=env)
+                           "--only", "q00_"], capture_output=True, text=True, env=NO_CONTEXT)
     assert proc.returncode == 1
     assert "apt-get install libegl1" in proc.stderr and "Traceback" not in proc.stderr
 

@@ -5,6 +5,7 @@ import pytest
 import pyvista as pv
 from scipy.spatial import cKDTree
 
+from meshes import check_closed_and_oriented
 import tplib.gl as gl
 from tplib import marching_cubes as mc
 from tplib.marching_cubes import shapes, tables
@@ -90,11 +91,7 @@ def test_sphere_128_area_watertight_and_outward():
     mesh = mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=128, welded=True)
     assert areas(mesh).sum() == pytest.approx(4 * np.pi, rel=1e-3)
     tri = mesh.faces.reshape(-1, 4)[:, 1:]
-    directed = np.concatenate([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]])
-    _, n = np.unique(np.sort(directed, axis=1), axis=0, return_counts=True)
-    assert (n == 2).all()  # every edge in exactly two triangles
-    _, n = np.unique(directed, axis=0, return_counts=True)
-    assert (n == 1).all()  # each directed edge once: consistent orientation
+    check_closed_and_oriented(tri)
     p = mesh.points[tri].astype(np.float64)
     normal = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
     assert (np.einsum("ij,ij->i", normal, p.mean(axis=1)) > 0).all()  # outward

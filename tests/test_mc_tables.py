@@ -5,6 +5,7 @@ import itertools
 import numpy as np
 import pytest
 
+from meshes import check_closed_and_oriented
 from tplib.marching_cubes import tables
 
 
@@ -76,15 +77,6 @@ def cpu_marching_cubes(field):
     t = fa / (fa - fb)
     verts = a + t[:, None] * (b - a)
     return inverse.reshape(-1, 3), verts
-
-
-def check_closed_and_oriented(tris):
-    directed = np.concatenate([tris[:, [0, 1]], tris[:, [1, 2]], tris[:, [2, 0]]])
-    keys, counts = np.unique(directed, axis=0, return_counts=True)
-    assert (counts == 1).all(), "a directed edge is used twice: orientation flips"
-    undirected = np.sort(directed, axis=1)
-    _, counts = np.unique(undirected, axis=0, return_counts=True)
-    assert (counts == 2).all(), "an edge is not in exactly two triangles: a hole"
 
 
 def test_sphere_is_closed_oriented_outward():

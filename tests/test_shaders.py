@@ -1,4 +1,5 @@
 """Shader loading: includes, snippets, and errors mapped back to the right file and line."""
+import os
 import subprocess
 import sys
 
@@ -85,7 +86,7 @@ def test_unused_snippet_is_refused():
 def test_unknown_backend_is_refused_with_the_choices():
     code = "import tplib.gl as gl; gl.limits()"
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                          env={**__import__("os").environ, "TPLIB_GL_BACKEND": "vulkan"})
+                          env={**os.environ, "TPLIB_GL_BACKEND": "vulkan"})
     assert proc.returncode != 0
     assert "TPLIB_GL_BACKEND='vulkan'" in proc.stderr and "'egl'" in proc.stderr
 
@@ -183,10 +184,6 @@ def test_a_warning_naming_error_does_not_hide_the_real_error():
 
 
 def test_an_edited_shader_file_is_recompiled_and_the_old_program_released(tmp_path, monkeypatch):
-    import os
-
-    import numpy as np
-
     monkeypatch.setattr(gl.shaders, "_extra_dirs", [*gl.shaders._extra_dirs, tmp_path])
     stage = tmp_path / "edit_me.frag"
 
