@@ -6,12 +6,10 @@ import pytest
 import tplib.gl as gl
 
 
-def _gradient(ctx, size):
+def _gradient(ctx, size, dtype="f4"):
     prog = gl.program(ctx, vertex="common/fullscreen.vert", fragment="gradient.frag")
     prog["size"].value = size
-    with gl.Scope() as scope:
-        vao = scope.track(ctx.vertex_array(prog, []))
-        return gl.render_pass(ctx, lambda: vao.render(vertices=3), size, dtype="f4")
+    return gl.fullscreen_pass(ctx, prog, size, dtype=dtype)
 
 
 def test_fragment_pass_matches_numpy():
@@ -28,14 +26,7 @@ def test_fragment_pass_matches_numpy():
 
 
 def test_uint8_image_pass_is_normalised():
-    def draw(ctx):
-        prog = gl.program(ctx, vertex="common/fullscreen.vert", fragment="gradient.frag")
-        prog["size"].value = (16, 16)
-        with gl.Scope() as scope:
-            vao = scope.track(ctx.vertex_array(prog, []))
-            return gl.render_pass(ctx, lambda: vao.render(vertices=3), (16, 16))
-
-    image = gl.call(draw)
+    image = gl.call(_gradient, (16, 16), "f1")
     assert image.dtype == np.uint8
     expected = np.round((np.arange(16) + 0.5) / 16 * 255)
     np.testing.assert_allclose(image[0, :, 0], expected, atol=1)
@@ -70,9 +61,14 @@ def test_instanced_and_loop_layered_passes_are_identical():
 TAG = np.dtype([("tag", "<i4", 2)])
 
 
-def _emit(ctx, points, per_point, capacity):
-    prog = gl.program(ctx, vertex="emit_points.vert", geometry="emit_points.geom",
+def _emit_program(ctx):
+    """Each point emits ``per_point`` points tagged (point, k), captured as ``tag``."""
+    return gl.program(ctx, vertex="emit_points.vert", geometry="emit_points.geom",
                       varyings=("tag",))
+
+
+def _emit(ctx, points, per_point, capacity):
+    prog = _emit_program(ctx)
     prog["per_point"].value = per_point
     with gl.Scope() as scope:
         vao = scope.track(ctx.vertex_array(prog, []))
@@ -93,8 +89,7 @@ def test_transform_feedback_grows_past_initial_buffer():
 
 def test_transform_feedback_refuses_to_grow_past_max_records():
     def run(ctx):
-        prog = gl.program(ctx, vertex="emit_points.vert", geometry="emit_points.geom",
-                          varyings=("tag",))
+        prog = _emit_program(ctx)
         prog["per_point"].value = 4
         with gl.Scope() as scope:
             vao = scope.track(ctx.vertex_array(prog, []))
@@ -162,8 +157,7 @@ def test_a_failing_layered_pass_leaves_no_object_behind(assert_no_gl_leak):
 def test_a_failing_transform_feedback_releases_its_buffer(assert_no_gl_leak):
     """moderngl refuses a draw mode the geometry shader does not take: the buffer goes too."""
     def wrong_mode(ctx):
-        prog = gl.program(ctx, vertex="emit_points.vert", geometry="emit_points.geom",
-                          varyings=("tag",))
+        prog = _emit_program(ctx)
         with gl.Scope() as scope:
             vao = scope.track(ctx.vertex_array(prog, []))
             with pytest.raises(moderngl.Error, match="expects POINTS"):
@@ -181,8 +175,7 @@ def test_leak_counter_off_the_gl_thread_is_refused():
 
 def test_transform_feedback_refuses_a_primitive_size_the_geometry_shader_does_not_emit():
     def wrong_size(ctx):
-        prog = gl.program(ctx, vertex="emit_points.vert", geometry="emit_points.geom",
-                          varyings=("tag",))
+        prog = _emit_program(ctx)
         with gl.Scope() as scope:
             vao = scope.track(ctx.vertex_array(prog, []))
             gl.transform_feedback(ctx, vao, mode=moderngl.POINTS, vertices=3, record_dtype=TAG,
