@@ -19,6 +19,13 @@ FIGURE_MODULES: list[str] = [
     "tplib.parallax.figures",
     "tplib.marching_cubes.figures",
     "tplib.marching_cubes.shape_figures",
+    "tplib.diagrams.triangle_uv",
+    "tplib.diagrams.cross_section",
+    "tplib.diagrams.one_cell",
+    "tplib.diagrams.case_classes",
+    "tplib.diagrams.host_calls",
+    "tplib.diagrams.occlusion",
+    "tplib.diagrams.stretching",
 ]
 
 

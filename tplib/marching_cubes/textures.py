@@ -70,3 +70,35 @@ def _make_rock(size, seed):
     grain[cracks] = 0.03
     colour = grain[..., None] * np.array([1.0, 0.88, 0.74])
     return (np.clip(colour, 0, 1) * 255).astype(np.uint8)
+
+
+def grid_texture(size: int = DEFAULT_SIZE, cells: int = 8) -> np.ndarray:
+    """A texture with structure, for seeing stretching (Q12): a checkerboard of two light
+    tones with dark grid lines, ``cells`` squares each way.
+
+    Parameters
+    ----------
+    size : int
+        Width and height in texels, 16 to 2048, a multiple of ``cells``.
+    cells : int
+        Squares along each side, 1 to size / 4.
+
+    Returns
+    -------
+    ndarray (size, size, 3), uint8
+        Periodic: it tiles without seams.
+    """
+    if not is_integer(size) or not 16 <= size <= 2048:
+        raise ValueError(f"size must be an integer from 16 to 2048, got {size!r}")
+    if not is_integer(cells) or not 1 <= cells <= size // 4 or size % cells:
+        raise ValueError(f"cells must be an integer from 1 to {size // 4} dividing size={size}, "
+                         f"got {cells!r}")
+    step = size // cells
+    i = np.arange(size)
+    checker = ((i[:, None] // step + i[None, :] // step) % 2).astype(bool)
+    image = np.where(checker[..., None], np.array([235, 200, 120]), np.array([120, 170, 220]))
+    line = np.maximum(1, step // 10)
+    on_line = (i % step < line)
+    image[on_line, :] = (30, 30, 30)
+    image[:, on_line] = (30, 30, 30)
+    return image.astype(np.uint8)
