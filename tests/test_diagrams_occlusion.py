@@ -1,0 +1,35 @@
+"""Occlusion made visible (tplib.diagrams.occlusion): the rays marched in numpy through
+build_density's volume block the same rays as gen_vertices (its outocc), and the term
+converges to the 64-ray one as the rays grow."""
+import numpy as np
+
+from tplib.diagrams import occlusion
+from tplib.marching_cubes import build_density
+
+
+def test_numpy_rays_block_what_the_pass_blocked():
+    density, grid = occlusion.rock()
+    volume = build_density(density, **grid)
+    for rays in (8, 32):
+        vertices = occlusion.occlusion_of(rays)
+        picks = np.linspace(0, len(vertices) - 1, 60).astype(int)
+        fractions = np.array([occlusion.vertex_rays(int(i), vertices, rays, volume=volume)
+                              .open_fraction for i in picks])
+        gpu = vertices["occlusion"][picks]
+        # trilinear weights on the GPU have a few bits: a ray grazing a surface may flip
+        assert (np.abs(fractions - gpu) < 1e-6).mean() > 0.9
+        assert np.abs(fractions - gpu).max() <= 1.0 / rays + 1e-6
+        assert 0.05 < gpu.std()  # not all open or all blocked: the check can see a difference
+
+
+def test_occlusion_converges_as_rays_grow():
+    errors = occlusion.convergence()
+    means = [errors[n][0] for n in occlusion.RAY_COUNTS]
+    assert all(a > b for a, b in zip(means, means[1:]))
+    assert means[-1] < 0.5 * means[0]
+
+
+def test_occlusion_is_a_fraction_of_the_rays():
+    v = occlusion.occlusion_of(8)["occlusion"]
+    np.testing.assert_allclose(v * 8, np.round(v * 8), atol=1e-5)
+    assert v.min() >= 0 and v.max() <= 1
