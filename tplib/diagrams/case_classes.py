@@ -168,7 +168,8 @@ def _draw_case(ax, case: int, title: str, face=None, corners_of=None):
 
 def case_classes_figure() -> np.ndarray:
     """The 15 classes, each drawn once with its triangles (vertices at edge midpoints), its
-    member count and triangle count; then one ambiguous face cut both ways by the tables.
+    member count and triangle count; then how the tables cut an ambiguous face (always the
+    same way: no hole) and what reusing a case's triangles for its complement would do.
 
     Returns
     -------
@@ -217,7 +218,7 @@ def case_classes_figure() -> np.ndarray:
 
 
 @figure("q05_case_classes", "Q5: the 256 cases in 15 classes (rotations + inside/outside swap), "
-        "counts from the lab's tables, and one ambiguous face cut both ways "
+        "counts from the lab's tables, and how they cut an ambiguous face (no hole) "
         "(03_marching_cubes_passes)")
 def _q05_case_classes():
     return case_classes_figure()

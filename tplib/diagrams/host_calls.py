@@ -9,6 +9,7 @@ report names one of the lab's host functions, ``compute_density_pass_init`` (the
 """
 from __future__ import annotations
 
+import textwrap
 from dataclasses import dataclass
 
 import numpy as np
@@ -177,7 +178,6 @@ def host_calls_figure(sizes: PassSizes) -> np.ndarray:
     ax.text(3.4, y, "the lab's C++: the OpenGL calls such a pass makes (the report names "
             "compute_density_pass_init)", fontsize=9, weight="bold")
     ax.text(9.2, y, "tplib (moderngl)", fontsize=9, weight="bold")
-    import textwrap
     for name in passes:
         for call in rows.get(name, []):
             y -= 0.48

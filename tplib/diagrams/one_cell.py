@@ -9,6 +9,7 @@ sliders; :func:`cell_view` the pyvista 3D view.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 from matplotlib.patches import Rectangle
@@ -96,8 +97,10 @@ def step_cell(i: int, j: int, k: int, *, density=SPHERE, bounds=SPHERE_BOUNDS,
     for axis, v, n in zip("ijk", cell, grid.cells):
         if not 0 <= v < n:
             raise ValueError(f"cell {axis} must be from 0 to {n - 1}, got {v}")
-    volume = build_density(density, bounds=bounds, cells=cells)
-    records = list_triangles(density, bounds=bounds, cells=cells)
+    if isinstance(density, str):  # a slider moves the cell: passes 1 and 2 run once
+        volume, records = _passes(density, grid.lo, grid.hi, grid.cells)
+    else:
+        volume, records = _passes.__wrapped__(density, grid.lo, grid.hi, grid.cells)
     mine = records[(records["cell"] == np.array(cell)).all(axis=1)]
     linear = gen_vertices(density, mine, bounds=bounds, cells=cells, interpolation="linear")
     midpoint = gen_vertices(density, mine, bounds=bounds, cells=cells, interpolation="midpoint")
@@ -109,6 +112,16 @@ def step_cell(i: int, j: int, k: int, *, density=SPHERE, bounds=SPHERE_BOUNDS,
     cut = tuple(e for e in range(12) if tables.EDGE_TABLE[case] >> e & 1)
     return CellStep(cell, corners, positions, densities, bits, case, tables.TRIANGLES[case], cut,
                     mine, linear, midpoint, volume, bounds, grid.cells)
+
+
+@lru_cache(maxsize=4)
+def _passes(density, lo, hi, cells):
+    """build_density's volume and list_triangles' records (read-only: cached)."""
+    volume = build_density(density, bounds=(lo, hi), cells=cells)
+    records = list_triangles(density, bounds=(lo, hi), cells=cells)
+    volume.setflags(write=False)
+    records.setflags(write=False)
+    return volume, records
 
 
 def _cube_axes(ax, step: CellStep, *, normals=True):
