@@ -217,22 +217,37 @@ def occlusion_figure(*, length_cells: float = LENGTH_CELLS) -> np.ndarray:
 
 
 def occlusion_panel():
-    """The notebook's form: ray count and ray length sliders; the grey picture and one
-    vertex's rays side by side."""
+    """The notebook's form: ray count, ray length and vertex sliders; the grey picture and the
+    chosen vertex's rays side by side (vertex -1: the one nearest half open)."""
     import ipywidgets as w
 
     from ..widgets import interact
 
-    def draw(rays, length_cells):
+    n_vertices = len(occlusion_of(1))
+
+    def draw(rays, length_cells, vertex):
         vertices = occlusion_of(rays, length_cells=length_cells)
-        vr = vertex_rays(chosen_vertex(vertices), vertices, rays, length_cells=length_cells)
+        chosen = chosen_vertex(vertices) if vertex < 0 else vertex
+        vr = vertex_rays(chosen, vertices, rays, length_cells=length_cells)
         return np.hstack([grey_picture(vertices), rays_picture(vertices, vr)])
 
     controls = {"rays": w.IntSlider(value=16, min=1, max=64, description="rays"),
                 "length_cells": w.FloatSlider(value=LENGTH_CELLS, min=1.0, max=24.0, step=1.0,
-                                              description="ray length (cells)")}
+                                              description="ray length (cells)"),
+                "vertex": w.IntSlider(value=-1, min=-1, max=n_vertices - 1, description="vertex")}
     box, _ = interact(draw, controls)
     return box
+
+
+def rays_view(rays: int = 32, vertex: int | None = None, *, length_cells: float = LENGTH_CELLS):
+    """One vertex's rays in a pyvista view the student can turn (static under nbval)."""
+    from .. import view3d
+
+    vertices = occlusion_of(rays, length_cells=length_cells)
+    chosen = chosen_vertex(vertices) if vertex is None else int(vertex)
+    vr = vertex_rays(chosen, vertices, rays, length_cells=length_cells)
+    return view3d.show(_plotter(vertices, (640, 480), vr),
+                       title=f"vertex {chosen}: {int(vr.blocked.sum())} of {rays} rays blocked")
 
 
 @figure("q12_occlusion", "Q12: the occlusion term alone as the rays grow (4 → 32, against 64), "
