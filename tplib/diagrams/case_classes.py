@@ -86,7 +86,8 @@ def case_classes(inversion: bool = True) -> tuple[CaseClass, ...]:
         rep = min(members, key=lambda c: (bin(c).count("1"), c))
         classes.append(CaseClass(rep, members,
                                  tuple(len(tables.TRIANGLES[c]) for c in members)))
-    return tuple(sorted(classes, key=lambda k: (k.inside_corners, len(k.members), k.representative)))
+    return tuple(sorted(classes,
+                        key=lambda k: (k.inside_corners, len(k.members), k.representative)))
 
 
 def face_corners(axis: int, side: int) -> tuple[int, ...]:
@@ -187,7 +188,7 @@ def case_classes_figure() -> np.ndarray:
     axl = fig.add_subplot(grid[0:3, 5])
     axl.axis("off")
     total = sum(len(k.members) for k in classes)
-    axl.text(0, 1, "red dot: corner inside\n(density >= 0)\n\ngreen: the table's\n"
+    axl.text(0, 1, "red dot: corner inside\n(solid)\n\ngreen: the table's\n"
              "triangles, vertices at\nedge midpoints\n\n"
              f"{len(classes)} classes under the\n24 rotations + swapping\ninside/outside;\n"
              f"members sum to {total}\n\nwithout the swap:\n{len(case_classes(False))} classes",

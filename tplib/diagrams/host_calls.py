@@ -147,7 +147,8 @@ def host_calls_figure(sizes: PassSizes) -> np.ndarray:
     for x, name in zip(xs, passes):
         box(x, 6.4, 3.0, 0.8, name, "#cfe0f5", 11)
     data = [
-        (0.4, 7.55, f"density: 3D texture R32F\n{nx}×{ny}×{nz} texels = {_size(sizes.density_bytes)}"),
+        (0.4, 7.55, f"density: 3D texture R32F\n{nx}×{ny}×{nz} texels = "
+                    f"{_size(sizes.density_bytes)}"),
         (4.1, 7.55, f"tables: isampler2D 16×256 + 256×1\n{_size(sizes.table_bytes)}"),
         (5.95, 5.3, f"records buffer: {sizes.records} × {RECORD.itemsize} B\n"
                     f"(outtripos, outtriedge) = {_size(sizes.record_bytes)}"),

@@ -15,7 +15,8 @@ from functools import lru_cache
 import numpy as np
 
 from ..figures import figure, figure_pixels, new_figure
-from ..marching_cubes import build_density, gen_vertices, list_triangles, ray_directions, shading, terms
+from ..marching_cubes import (build_density, gen_vertices, list_triangles, ray_directions,
+                              shading, terms)
 from ..marching_cubes.grid import make_grid
 from ..marching_cubes.shape_figures import composite_body
 
@@ -135,7 +136,8 @@ def _plotter(vertices, size, rays: VertexRays | None = None):
             pl.add_mesh(pv.Line(rays.position, end), color="red" if b else "limegreen",
                         line_width=3)
         pl.add_mesh(pv.Sphere(radius=0.04 * rays.length, center=rays.position), color="blue")
-        pl.add_mesh(pv.Arrow(start=rays.position, direction=rays.normal, scale=0.8 * rays.length), color="blue")
+        pl.add_mesh(pv.Arrow(start=rays.position, direction=rays.normal,
+                             scale=0.8 * rays.length), color="blue")
         side = np.cross(rays.normal, [0.3, 0.5, 0.8])  # look across the hemisphere
         side /= np.linalg.norm(side)
         pl.camera.focal_point = rays.position + 0.4 * rays.length * rays.normal

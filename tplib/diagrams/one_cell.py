@@ -172,7 +172,8 @@ def _text(step: CellStep) -> str:
               f"cut edges: {', '.join(map(str, step.cut_edges)) or 'none'}",
               f"list_triangles' records of this cell: {len(step.records)}"]
     for r in step.records:
-        lines.append(f"  outtripos {tuple(r['cell'].tolist())}  outtriedge {tuple(r['edges'].tolist())}")
+        lines.append(f"  outtripos {tuple(r['cell'].tolist())}  "
+                     f"outtriedge {tuple(r['edges'].tolist())}")
     if len(step.linear):
         lines += ["", "gen_vertices on each cut edge a-b:",
                   "edge  a-b   t(linear)  linear vertex (x, y, z)"]
@@ -201,7 +202,8 @@ def one_cell_figure(step: CellStep) -> np.ndarray:
                    extent=(-0.5, sl.shape[0] - 0.5, -0.5, sl.shape[1] - 0.5))
     ax.contour(np.arange(sl.shape[0]), np.arange(sl.shape[1]), sl.T, levels=[0.0], colors="k")
     i, j = step.cell[:2]
-    ax.add_patch(Rectangle((i, j), 1, 1, fill=False, ec="lime", lw=2.5, label=f"cell ({i}, {j}, {k})"))
+    ax.add_patch(Rectangle((i, j), 1, 1, fill=False, ec="lime", lw=2.5,
+                           label=f"cell ({i}, {j}, {k})"))
     ax.set_xlabel("corner index i (x)")
     ax.set_ylabel("corner index j (y)")
     ax.set_title(f"build_density, slice k = {k}\n(the cell's lower face)", fontsize=10)

@@ -169,7 +169,8 @@ def stretching_panel():
                       texture_scale=TEXTURE_SCALE,
                       **(CLOSE_VIEW if view == "close-up" else FULL_VIEW))
 
-    controls = {"texturing": w.ToggleButtons(options=["naive", "triplanar"], description="texturing"),
+    controls = {"texturing": w.ToggleButtons(options=["naive", "triplanar"],
+                                             description="texturing"),
                 "texture": w.ToggleButtons(options=["grid", "rock"], description="texture"),
                 "view": w.ToggleButtons(options=["close-up", "whole rock"], description="view")}
     box, _ = interact(draw, controls)

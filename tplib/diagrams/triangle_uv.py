@@ -87,8 +87,8 @@ def triangle_uv_figure(f: TriangleFrame) -> np.ndarray:
     _arrow(ax, p[0], f.e1[:2], "tab:blue", "E1 = P2 - P1")
     _arrow(ax, p[0], f.e2[:2], "tab:cyan", "E2 = P3 - P1")
     centre = p.mean(axis=0)
-    _arrow(ax, centre, f.tangent[:2], "tab:red", f"T = ({f.tangent[0]:+.2f}, {f.tangent[1]:+.2f}, {f.tangent[2]:+.2f})")
-    _arrow(ax, centre, f.bitangent[:2], "tab:green", f"B = ({f.bitangent[0]:+.2f}, {f.bitangent[1]:+.2f}, {f.bitangent[2]:+.2f})")
+    for vec, colour, name in ((f.tangent, "tab:red", "T"), (f.bitangent, "tab:green", "B")):
+        _arrow(ax, centre, vec[:2], colour, f"{name} = ({vec[0]:+.2f}, {vec[1]:+.2f}, {vec[2]:+.2f})")
     ax.set_xlabel("x (object space)")
     ax.set_ylabel("y (object space; z = 0, N = +z)")
     ax.set_title("object space: E1, E2 and the T, B they give", fontsize=10)
@@ -98,13 +98,14 @@ def triangle_uv_figure(f: TriangleFrame) -> np.ndarray:
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2, fontsize=8)
     det = f.du1 * f.dv2 - f.du2 * f.dv1
     t0 = t[0]
-    bx.annotate("", xy=t0 + (f.du1, 0), xytext=t0, arrowprops=dict(arrowstyle="-|>", color="tab:orange", lw=2))
-    bx.annotate("", xy=t0 + (f.du1, f.dv1), xytext=t0 + (f.du1, 0), arrowprops=dict(arrowstyle="-|>", color="tab:purple", lw=2))
-    bx.annotate("", xy=t0 + (f.du2, 0), xytext=t0, arrowprops=dict(arrowstyle="-|>", color="tab:brown", lw=2, ls="--"))
-    bx.annotate("", xy=t0 + (f.du2, f.dv2), xytext=t0 + (f.du2, 0), arrowprops=dict(arrowstyle="-|>", color="tab:pink", lw=2, ls="--"))
-    for colour, label in (("tab:orange", f"ΔU1 = {f.du1:+.2f}"), ("tab:purple", f"ΔV1 = {f.dv1:+.2f}"),
-                          ("tab:brown", f"ΔU2 = {f.du2:+.2f}"), ("tab:pink", f"ΔV2 = {f.dv2:+.2f}")):
-        bx.plot([], [], color=colour, lw=2, label=label)
+    steps = (((f.du1, 0), (0, 0), "tab:orange", "-", f"ΔU1 = {f.du1:+.2f}"),
+             ((f.du1, f.dv1), (f.du1, 0), "tab:purple", "-", f"ΔV1 = {f.dv1:+.2f}"),
+             ((f.du2, 0), (0, 0), "tab:brown", "--", f"ΔU2 = {f.du2:+.2f}"),
+             ((f.du2, f.dv2), (f.du2, 0), "tab:pink", "--", f"ΔV2 = {f.dv2:+.2f}"))
+    for tip, tail, colour, style, label in steps:
+        bx.annotate("", xy=t0 + tip, xytext=t0 + tail,
+                    arrowprops=dict(arrowstyle="-|>", color=colour, lw=2, ls=style))
+        bx.plot([], [], color=colour, lw=2, ls=style, label=label)
     bx.set_xlabel("u")
     bx.set_ylabel("v")
     bx.set_title(f"UV space: ΔU1·ΔV2 − ΔU2·ΔV1 = {det:+.3f}", fontsize=10)
@@ -112,7 +113,8 @@ def triangle_uv_figure(f: TriangleFrame) -> np.ndarray:
     lo, hi = np.minimum(t.min(axis=0), 0) - 0.15, np.maximum(t.max(axis=0), 1) + 0.15
     bx.set_xlim(lo[0], hi[0])
     bx.set_ylim(lo[1], hi[1])
-    fig.suptitle("[T; B] = 1/(ΔU1ΔV2 − ΔU2ΔV1) · [[ΔV2, −ΔV1], [−ΔU2, ΔU1]] · [E1; E2]", fontsize=11)
+    fig.suptitle("[T; B] = 1/(ΔU1ΔV2 − ΔU2ΔV1) · [[ΔV2, −ΔV1], [−ΔU2, ΔU1]] · [E1; E2]",
+                 fontsize=11)
     return figure_pixels(fig)
 
 
