@@ -16,9 +16,13 @@ import numpy as np
 from timing import wall_times_ms
 from tplib import gl
 from tplib import marching_cubes as mc
-from tplib.marching_cubes import passes as P
+from tplib.camera import OrbitCamera
 from tplib.marching_cubes import shapes
+from tplib.marching_cubes.build_density import density_texture_gl
+from tplib.marching_cubes.gen_vertices import vertex_options, vertices_gl
 from tplib.marching_cubes.grid import make_density, make_grid
+from tplib.marching_cubes.list_triangles import CELLS_PER_POINT, triangle_records_gl
+from tplib.marching_cubes.render import Style, draw_gl, light_direction
 from tplib.marching_cubes.world import build_world
 
 REPEATS = 7
@@ -37,35 +41,35 @@ def median_and_min_ms(fn, repeats=REPEATS):
 
 VARIANTS = {  # list_triangles: (cells per geometry-shader point, skip empty groups)
     "list_triangles (lab: 1 cell/point, every cell)": (1, False),
-    "list_triangles (default: 8 cells/point, every cell)": (P.CELLS_PER_POINT, False),
-    "list_triangles (active groups only, as the world)": (P.CELLS_PER_POINT, True),
+    "list_triangles (default: 8 cells/point, every cell)": (CELLS_PER_POINT, False),
+    "list_triangles (active groups only, as the world)": (CELLS_PER_POINT, True),
 }
 
 
 def _pass_times(ctx, spec, grid, cells_per_point, skip_empty):
     """Each pass once, finished, on the GL thread: {pass: ms}."""
     out = {}
-    options = P.vertex_options()
+    options = vertex_options()
     with gl.Scope() as scope:
         t = time.perf_counter()
-        volume = scope.track(P.density_texture_gl(ctx, spec, grid))
+        volume = scope.track(density_texture_gl(ctx, spec, grid))
         ctx.finish()
         out["build_density"] = time.perf_counter() - t
         t = time.perf_counter()
-        records, count = P.triangle_records_gl(ctx, volume, grid, cells_per_point=cells_per_point,
+        records, count = triangle_records_gl(ctx, volume, grid, cells_per_point=cells_per_point,
                                                skip_empty=skip_empty)
         scope.track(records)
         ctx.finish()
         out["list_triangles"] = time.perf_counter() - t
         t = time.perf_counter()
-        vbo, n = P.vertices_gl(ctx, volume, grid, records, count, options)
+        vbo, n = vertices_gl(ctx, volume, grid, records, count, options)
         scope.track(vbo)
         ctx.finish()
         out["gen_vertices"] = time.perf_counter() - t
-        mvp, eye = P.Camera().matrices(grid.lo, grid.hi, 1.0)
+        mvp, eye = OrbitCamera().matrices(grid.lo, grid.hi, 1.0)
         t = time.perf_counter()
-        P.draw_gl(ctx, scope, vbo, n, mvp, eye, P.light_direction(eye), (512, 512),
-                  P.Style(texturing="triplanar"))
+        draw_gl(ctx, scope, vbo, n, mvp, eye, light_direction(eye), (512, 512),
+                  Style(texturing="triplanar"))
         out["render 512² + read-back"] = time.perf_counter() - t
     return {k: 1e3 * v for k, v in out.items()}, count
 
@@ -80,7 +84,7 @@ def run(sizes=SIZES, repeats=REPEATS):
     rows = []
     for name, (code, bounds) in SHAPES.items():
         for n in sizes:
-            grid = make_grid(bounds, n)
+            grid = make_grid(bounds, n, texture_limit=gl.limits().max_3d_texture_size)
             spec = make_density(code, grid)
             for variant, (k, skip) in VARIANTS.items():
                 gl.call(_pass_times, spec, grid, k, skip)  # warm-up
@@ -89,7 +93,7 @@ def run(sizes=SIZES, repeats=REPEATS):
                 for stage in samples[0][0]:
                     if stage == "list_triangles":
                         label = variant
-                    elif (k, skip) == (P.CELLS_PER_POINT, False):  # the default
+                    elif (k, skip) == (CELLS_PER_POINT, False):  # the default
                         label = stage
                     else:
                         continue

@@ -12,14 +12,13 @@ GL thread, frame) plus ``tplib.widgets.to_png``.  Medians of ``REPEATS`` after `
 """
 from __future__ import annotations
 
-import importlib
 import statistics
 import time
 
 from tplib import gl, widgets
 import tplib.parallax as px
 
-_render = importlib.import_module("tplib.parallax.render")
+from tplib.parallax import renderer as _render
 
 SIZE = 512
 WARMUP = 3

@@ -50,9 +50,15 @@ import numpy as np
 from timing import median_ms
 from tplib import gl
 from tplib import marching_cubes as mc
-from tplib.marching_cubes import compute, shapes
-from tplib.marching_cubes import passes as P
+from tplib.camera import OrbitCamera
+from tplib.marching_cubes import _compute as compute
+from tplib.marching_cubes import shapes
+from tplib.marching_cubes.build_density import density_texture_gl, texture_to_volume
+from tplib.marching_cubes.gen_vertices import VERTEX, vertex_options, vertices_gl
 from tplib.marching_cubes.grid import make_density, make_grid
+from tplib.marching_cubes.list_triangles import triangle_records_gl
+from tplib.marching_cubes.render import Style, draw_gl, light_direction
+from tplib.marching_cubes.surface import surface_gl
 
 SIZES = (32, 64, 128, 256)
 QUICK_SIZES = (32, 64, 128)
@@ -99,7 +105,7 @@ COLUMNS = [  # (key, heading, format)
 
 def _gpu_stages(ctx, spec, grid, repeats):
     """The GL-thread stages, each timed with ctx.finish() inside the clock."""
-    options = P.vertex_options()
+    options = vertex_options()
 
     def timed(fn):
         def run():
@@ -107,18 +113,18 @@ def _gpu_stages(ctx, spec, grid, repeats):
             ctx.finish()
         return median_ms(run, repeats)
 
-    row = {"density_ms": timed(lambda: P.density_texture_gl(ctx, spec, grid).release())}
+    row = {"density_ms": timed(lambda: density_texture_gl(ctx, spec, grid).release())}
     with gl.Scope() as scope:
-        volume = scope.track(P.density_texture_gl(ctx, spec, grid))
+        volume = scope.track(density_texture_gl(ctx, spec, grid))
 
         def transform_feedback():
             with gl.Scope() as inner:
-                records, count = P.triangle_records_gl(ctx, volume, grid)
+                records, count = triangle_records_gl(ctx, volume, grid)
                 inner.track(records)
-                vbo, n = P.vertices_gl(ctx, volume, grid, records, count, options)
+                vbo, n = vertices_gl(ctx, volume, grid, records, count, options)
                 if vbo is not None:
                     inner.track(vbo)
-                    gl.read_records(vbo, n, P.VERTEX)
+                    gl.read_records(vbo, n, VERTEX)
 
         row["extract_tf_ms"] = timed(transform_feedback)
         row["extract_compute_ms"] = timed(lambda: compute.triangles_gl(ctx, volume, grid, options))
@@ -126,17 +132,17 @@ def _gpu_stages(ctx, spec, grid, repeats):
         row["triangles"] = len(compute.triangles_gl(ctx, volume, grid, options)) // 3
         # drawn as pictures are: the welded mesh through its index buffer, slabs nearest first
         drawn = compute.vertex_buffer_gl(ctx, volume, grid, options, indexed=True)
-        mvp, eye = P.Camera().matrices(grid.lo, grid.hi, RENDER[0] / RENDER[1])
-        style = P.Style(texturing="triplanar")
+        mvp, eye = OrbitCamera().matrices(grid.lo, grid.hi, RENDER[0] / RENDER[1])
+        style = Style(texturing="triplanar")
 
         def render():
             with gl.Scope() as inner:
-                P.draw_gl(ctx, inner, drawn.vertices, drawn.count, mvp, eye,
-                          P.light_direction(eye), RENDER, style, index_buffer=drawn.indices,
+                draw_gl(ctx, inner, drawn.vertices, drawn.count, mvp, eye,
+                          light_direction(eye), RENDER, style, index_buffer=drawn.indices,
                           slabs=drawn.slabs)
 
         row["render_ms"] = timed(render) if drawn.count else float("nan")
-        return row, P.texture_to_volume(volume)
+        return row, texture_to_volume(volume)
 
 
 def _formula_to_mesh(ctx, spec, grid, options, method="compute"):
@@ -146,7 +152,8 @@ def _formula_to_mesh(ctx, spec, grid, options, method="compute"):
         vertices, triangles = compute.mesh_gl(ctx, spec, grid, options)
         return vertices["position"], vertices["normal"], triangles
     with gl.Scope() as scope:
-        vertices = P.surface_gl(ctx, scope, spec, grid, options, read_back=True).vertices
+        vertices = surface_gl(ctx, scope, spec, grid, options, method="transform_feedback",
+                              output="vertices").vertices
         return vertices["position"], vertices["normal"], None
 
 
@@ -161,7 +168,7 @@ def _vtk_image(volume, grid):
 def measure(name: str, n: int, repeats: int) -> dict:
     """One row of the table: one shape at n³ cells."""
     code, bounds, numpy_density = SHAPES[name]
-    grid = make_grid(bounds, n)
+    grid = make_grid(bounds, n, texture_limit=gl.limits().max_3d_texture_size)
     spec = make_density(code, grid)
     row, volume = gl.call(_gpu_stages, spec, grid, repeats)
     row = {"shape": name, "cells": n, **row}
@@ -183,7 +190,7 @@ def measure(name: str, n: int, repeats: int) -> dict:
         key = "picture_tf_ms" if method == "transform_feedback" else "picture_compute_ms"
         row[key] = median_ms(lambda: mc.picture(code, bounds=bounds, cells=n, size=RENDER,
                                                 texturing="triplanar", method=method), repeats)
-    options = P.vertex_options()
+    options = vertex_options()
     row["formula_tplib_ms"] = median_ms(
         lambda: gl.call(_formula_to_mesh, spec, grid, options), repeats)
     axes = grid.axes()
@@ -237,7 +244,7 @@ def peak_rss_alone(way: str, shape: str, n: int) -> None:
 
     Run in a fresh process (``--peak-rss``) so no other stage's memory counts."""
     code, bounds, numpy_density = SHAPES[shape]
-    grid = make_grid(bounds, n)
+    grid = make_grid(bounds, n, texture_limit=gl.limits().max_3d_texture_size)
     if way == "numpy + VTK FE":
         for _ in range(3):
             x, y, z = np.meshgrid(*grid.axes(), indexing="ij", sparse=True)
@@ -247,7 +254,7 @@ def peak_rss_alone(way: str, shape: str, n: int) -> None:
                 [0.0], scalars="density", method="flying_edges").points)
     else:
         spec = make_density(code, grid)
-        options = P.vertex_options()
+        options = vertex_options()
         for _ in range(3):
             points = gl.call(_formula_to_mesh, spec, grid, options, way)[0]
     assert len(points) > 0

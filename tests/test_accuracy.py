@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from tplib.marching_cubes import VERTEX
-from tplib.marching_cubes.accuracy import sphere_errors
+from tplib.marching_cubes.lab.accuracy import sphere_errors
 from tplib.marching_cubes.shading import surface
 
 

@@ -3,7 +3,7 @@ import numpy as np
 
 from tplib.gl import programs
 from tplib.marching_cubes import terms
-from tplib.marching_cubes.density_widgets import DensityBuilder, check_report_step
+from tplib.marching_cubes.lab.density_builder import DensityBuilder, check_report_step
 
 
 def test_each_report_picture_is_one_preset():

@@ -7,9 +7,14 @@ import pytest
 
 import tplib.gl as gl
 from tplib import marching_cubes as mc
-from tplib.marching_cubes import compute, shapes
+from tplib.camera import OrbitCamera
+from tplib.marching_cubes import _compute as compute
+from tplib.marching_cubes import shapes
+from tplib.marching_cubes import surface as surface_module
+from tplib.marching_cubes.gen_vertices import VERTEX, vertex_options
 from tplib.marching_cubes.grid import make_density, make_grid
-from tplib.marching_cubes.passes import VERTEX, surface_gl, vertex_options
+from tplib.marching_cubes.render import Style, _render_gl, draw_gl, light_direction
+from tplib.marching_cubes.surface import auto_method, surface_gl
 
 SPHERE_BOUNDS = ((-1.2, -1.2, -1.2), (1.2, 1.2, 1.2))
 CASES = [
@@ -29,13 +34,14 @@ def sorted_rows(points):
 def both_paths(density, bounds, cells, chunk_bytes=None, source="texture", **options):
     """The transform-feedback passes on a density texture, and the compute path on the same
     texture (``source="texture"``) or evaluating the formula in place (``"formula"``)."""
-    grid = make_grid(bounds, cells)
+    grid = make_grid(bounds, cells, texture_limit=gl.limits().max_3d_texture_size)
     spec = make_density(density, grid)
     opts = vertex_options(**options)
 
     def run(ctx):
         with gl.Scope() as scope:
-            tf = surface_gl(ctx, scope, spec, grid, opts, read_back=True, with_records=True)
+            tf = surface_gl(ctx, scope, spec, grid, opts, method="transform_feedback",
+                            output="records")
             fast = compute.triangles_gl(ctx, tf.volume if source == "texture" else spec, grid,
                                         opts, chunk_bytes=chunk_bytes, with_records=True)
             return (tf.vertices, tf.records), fast
@@ -140,12 +146,12 @@ def test_no_gl_object_leak_over_repeated_calls(assert_no_gl_leak):
 
 
 def test_auto_method_switches_above_the_measured_crossover():
-    assert compute.auto_method(16) == "transform_feedback"
-    assert compute.auto_method((16, 16, 17)) == "compute"
-    assert compute.auto_method(128) == "compute"
-    assert compute.auto_method((300, 300, 2)) == "compute"
+    assert auto_method(16) == "transform_feedback"
+    assert auto_method((16, 16, 17)) == "compute"
+    assert auto_method(128) == "compute"
+    assert auto_method((300, 300, 2)) == "compute"
     with pytest.raises(ValueError, match="positive"):
-        compute.auto_method(0)
+        auto_method(0)
 
 
 def test_unknown_method_is_refused():
@@ -168,7 +174,7 @@ def test_world_and_shading_surface_by_the_compute_path_equal_the_teaching_path(m
     # the world skips empty groups on the teaching path, so the order differs: compare as sets
     np.testing.assert_array_equal(sorted_rows(fast.vertices["position"]),
                                   sorted_rows(tf.vertices["position"]))
-    a = shading.surface(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=18)
+    a = shading.surface(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=18, method="transform_feedback")
     b = shading.surface(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=18, method="compute")
     assert len(a) > 100
     np.testing.assert_array_equal(b["position"], a["position"])
@@ -181,15 +187,13 @@ def test_world_and_shading_surface_by_the_compute_path_equal_the_teaching_path(m
 @contextlib.contextmanager
 def density_texture_spy():
     """Lists the density textures built while the block runs."""
-    from tplib.marching_cubes import passes as P
-
     made = []
-    original = P.density_texture_gl
-    P.density_texture_gl = lambda *a, **k: made.append(a[2]) or original(*a, **k)
+    original = surface_module.density_texture_gl
+    surface_module.density_texture_gl = lambda *a, **k: made.append(a[2]) or original(*a, **k)
     try:
         yield made
     finally:
-        P.density_texture_gl = original
+        surface_module.density_texture_gl = original
 
 
 def test_formula_in_place_uses_the_seed_and_the_weight_uniforms():
@@ -218,7 +222,7 @@ def test_formula_in_place_uses_the_seed_and_the_weight_uniforms():
 
 @pytest.mark.parametrize("chunk_bytes", [None, 1000 * 3 * VERTEX.itemsize + 5])
 def test_welded_mesh_indexes_the_triangles_of_the_soup(chunk_bytes):
-    grid = make_grid(SPHERE_BOUNDS, 40)
+    grid = make_grid(SPHERE_BOUNDS, 40, texture_limit=gl.limits().max_3d_texture_size)
     spec = make_density(shapes.SPHERE, grid)
     opts = vertex_options()
 
@@ -234,7 +238,7 @@ def test_welded_mesh_indexes_the_triangles_of_the_soup(chunk_bytes):
 
 
 def test_welded_mesh_needs_gradient_normals():
-    grid = make_grid(SPHERE_BOUNDS, 8)
+    grid = make_grid(SPHERE_BOUNDS, 8, texture_limit=gl.limits().max_3d_texture_size)
     spec = make_density(shapes.SPHERE, grid)
     with pytest.raises(ValueError, match="normals='gradient'"):
         gl.call(compute.mesh_gl, spec, grid, vertex_options(normals="face"))
@@ -258,16 +262,15 @@ def test_picture_of_the_welded_mesh_equals_the_teaching_path(wireframe, monkeypa
 
 
 def test_wireframe_refuses_an_index_buffer():
-    grid = make_grid(SPHERE_BOUNDS, 12)
+    grid = make_grid(SPHERE_BOUNDS, 12, texture_limit=gl.limits().max_3d_texture_size)
     spec = make_density(shapes.SPHERE, grid)
 
     def run(ctx):
-        from tplib.marching_cubes import passes as P
         vbo, ibo, n, _ = compute.vertex_buffer_gl(ctx, spec, grid, vertex_options(), indexed=True)
-        mvp, eye = P.Camera().matrices(grid.lo, grid.hi, 1.0)
+        mvp, eye = OrbitCamera().matrices(grid.lo, grid.hi, 1.0)
         with gl.Scope() as scope:
-            P.draw_gl(ctx, scope, vbo, n, mvp, eye, P.light_direction(eye), (16, 16),
-                      P.Style(wireframe=True), index_buffer=ibo)
+            draw_gl(ctx, scope, vbo, n, mvp, eye, light_direction(eye), (16, 16),
+                      Style(wireframe=True), index_buffer=ibo)
 
     with pytest.raises(ValueError, match="wireframe"):
         gl.call(run)
@@ -279,22 +282,22 @@ def test_slabs_cover_the_triangles_in_z_order_and_keep_the_picture(indexed, chun
     # the compute path's triangles come in cell order, z slowest: each slab is the range of
     # triangles whose cells lie between its two z, and drawing the slabs nearest the eye first
     # changes the speed, not the picture (compared with the soup drawn in one call)
-    from tplib.marching_cubes import passes as P
 
-    grid = make_grid(((-3.05, -3.05, -2.0), (3.05, 3.05, 2.0)), (40, 36, 30))
+    grid = make_grid(((-3.05, -3.05, -2.0), (3.05, 3.05, 2.0)), (40, 36, 30),
+                     texture_limit=gl.limits().max_3d_texture_size)
     spec = make_density(shapes.COMPOSITE, grid)
     opts = vertex_options()
 
     def run(ctx):
-        mvp, eye = P.Camera().matrices(grid.lo, grid.hi, 1.0)
-        view = (mvp, eye, P.light_direction(eye), (160, 160), P.Style("triplanar"))
+        mvp, eye = OrbitCamera().matrices(grid.lo, grid.hi, 1.0)
+        view = (mvp, eye, light_direction(eye), (160, 160), Style("triplanar"))
         soup = compute.triangles_gl(ctx, spec, grid, opts)
-        reference = P._render_gl(ctx, soup, *view)
+        reference = _render_gl(ctx, soup, *view)
         # the buffers belong to the workspace until the next compute call: use them first
         drawn = compute.vertex_buffer_gl(ctx, spec, grid, opts, indexed=indexed,
                                          chunk_bytes=chunk_bytes)
         with gl.Scope() as scope:
-            by_slabs = P.draw_gl(ctx, scope, drawn.vertices, drawn.count, *view,
+            by_slabs = draw_gl(ctx, scope, drawn.vertices, drawn.count, *view,
                                  index_buffer=drawn.indices, slabs=drawn.slabs)
         return drawn, soup, reference, by_slabs
 

@@ -2,7 +2,7 @@
 import pytest
 
 from tplib.checks import CheckResult
-from tplib.marching_cubes.exercises import check_cube_case
+from tplib.marching_cubes.lab.exercises import check_cube_case
 
 
 def right(d):

@@ -9,7 +9,8 @@ from meshes import check_closed_and_oriented
 import tplib.gl as gl
 from tplib import marching_cubes as mc
 from tplib.marching_cubes import shapes, tables
-from tplib.marching_cubes.extract import edge_ids
+from tplib.marching_cubes.mesh import edge_ids
+from tplib.marching_cubes.render import TEXTURINGS
 
 SPHERE_BOUNDS = ((-1.2, -1.2, -1.2), (1.2, 1.2, 1.2))
 COMPOSITE_BOUNDS = shapes.COMPOSITE_BOUNDS
@@ -59,19 +60,20 @@ def test_records_are_the_tables_applied_to_each_cell():
 
 
 def test_overflowing_record_buffer_grows_and_loses_nothing():
-    from tplib.marching_cubes import passes as P
+    from tplib.marching_cubes.build_density import density_texture_gl
     from tplib.marching_cubes.grid import make_density, make_grid
-    grid = make_grid(SPHERE_BOUNDS, (21, 18, 13))  # partial groups and runs at the far ends
+    from tplib.marching_cubes.list_triangles import RECORD, triangle_records_gl
+    grid = make_grid(SPHERE_BOUNDS, (21, 18, 13), texture_limit=gl.limits().max_3d_texture_size)  # partial groups and runs at the far ends
     spec = make_density(shapes.SPHERE, grid)
 
     def run(ctx, capacity, cells_per_point, skip_empty):
         with gl.Scope() as scope:
-            volume = scope.track(P.density_texture_gl(ctx, spec, grid))
-            buffer, count = P.triangle_records_gl(ctx, volume, grid, capacity=capacity,
+            volume = scope.track(density_texture_gl(ctx, spec, grid))
+            buffer, count = triangle_records_gl(ctx, volume, grid, capacity=capacity,
                                                   cells_per_point=cells_per_point,
                                                   skip_empty=skip_empty)
             scope.track(buffer)
-            return gl.read_records(buffer, count, P.RECORD)
+            return gl.read_records(buffer, count, RECORD)
 
     small = gl.call(run, 1, 8, True)
     large = gl.call(run, 100_000, 8, True)
@@ -176,7 +178,7 @@ def test_render_draws_the_sphere_where_the_camera_sees_it():
     assert area == pytest.approx(np.pi * expected_radius ** 2, rel=0.05)
     rows, cols = np.nonzero(covered)
     assert abs(rows.mean() - 63.5) < 1.5 and abs(cols.mean() - 63.5) < 1.5
-    modes = {m: mc.render(v, size=(64, 64), texturing=m).tobytes() for m in mc.passes.TEXTURINGS}
+    modes = {m: mc.render(v, size=(64, 64), texturing=m).tobytes() for m in TEXTURINGS}
     assert len(set(modes.values())) == 4  # none, naive, triplanar, weights: four pictures
     assert mc.render(v, size=(64, 64), wireframe=True).tobytes() != modes["none"]
 
@@ -214,10 +216,10 @@ def test_end_to_end_picture_equals_render_of_the_extracted_vertices():
     v = mc.gen_vertices(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=20)
     # render() aims at the mesh's own box; aim it at the grid's centre like picture() does
     lo, hi = np.array(SPHERE_BOUNDS)
-    from tplib.marching_cubes.passes import Camera
+    from tplib.camera import OrbitCamera
     import math
     radius = np.linalg.norm(hi - lo) / 2
-    distance = radius / math.sin(math.radians(Camera.fov) / 2) * 0.9
+    distance = radius / math.sin(math.radians(OrbitCamera.fov) / 2) * 0.9
     via_numpy = mc.render(v, distance=distance, target=(0, 0, 0), **kwargs)
     assert np.abs(direct.astype(int) - via_numpy).max() <= 1
     assert mc.picture("-1.0", bounds=SPHERE_BOUNDS, cells=4, size=(64, 64)).tobytes() == \

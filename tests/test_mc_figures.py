@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from tplib import marching_cubes as mc
-from tplib.marching_cubes import figures
+from tplib.marching_cubes.lab import figures
 
 BOUNDS = ((-1.2, -1.2, -1.2), (1.2, 1.2, 1.2))
 

@@ -3,27 +3,28 @@ import numpy as np
 import pytest
 
 from tplib import marching_cubes as mc
-from tplib.marching_cubes import inspect, tables
+from tplib.marching_cubes import tables
+from tplib.marching_cubes.lab import gpu_state
 
 
 def test_integer_table_reads_back_exactly_and_filtered_float_does_not():
-    exact = inspect.read_triangle_table()
+    exact = gpu_state.read_triangle_table()
     np.testing.assert_array_equal(exact, tables.triangle_table())
-    blurred = inspect.read_triangle_table(filtered=True)
+    blurred = gpu_state.read_triangle_table(filtered=True)
     wrong = blurred != tables.triangle_table()
     assert wrong.mean() > 0.3
     assert (blurred != np.round(blurred)).any()  # edge numbers that are not integers
     # at texel centres the bilinear weights are 1 and 0: the right numbers, by exact coordinates
-    centred = inspect.read_triangle_table(filtered=True, half_texel=True)
+    centred = gpu_state.read_triangle_table(filtered=True, half_texel=True)
     np.testing.assert_array_equal(centred, tables.triangle_table())
     with pytest.raises(ValueError, match="half_texel is for the filtered lookup"):
-        inspect.read_triangle_table(half_texel=True)
+        gpu_state.read_triangle_table(half_texel=True)
 
 
 def test_units_listed_from_the_live_programs():
     v = mc.gen_vertices("1.0 - length(ws)", bounds=((-1.2,) * 3, (1.2,) * 3), cells=8)
     mc.render(v, size=(32, 32), texturing="triplanar")
-    rows = inspect.texture_units()
+    rows = gpu_state.texture_units()
     found = {(r["pass"], r["sampler"]): (r["type"], r["unit"]) for r in rows}
     assert found[("list_triangles", "density")] == ("sampler3D", 0)
     assert found[("list_triangles", "case_triangles")] == ("isampler2D", 1)
@@ -35,11 +36,23 @@ def test_units_listed_from_the_live_programs():
 def test_records_table_shows_the_first_rows_and_counts_the_rest():
     records = np.zeros(12, mc.RECORD)
     records[1] = ((3, 4, 5), (0, 8, 3))
-    html = inspect.table_html(records, rows=3)
+    html = gpu_state.table_html(records, rows=3)
     assert html.count("<tr>") == 4 and "<th>cell</th>" in html and "<th>edges</th>" in html
     assert "[3 4 5]" in html and "[0 8 3]" in html and "9 more rows" in html
 
 
 def test_records_table_refuses_a_bad_row_count():
     with pytest.raises(ValueError, match="rows must be a positive int"):
-        inspect.table_html(np.zeros(3, mc.RECORD), rows=0)
+        gpu_state.table_html(np.zeros(3, mc.RECORD), rows=0)
+
+
+def test_layered_draw_source_is_the_instanced_branch_at_its_line():
+    text = gpu_state.layered_draw_source()
+    header, body = text.split("\n", 1)
+    line = int(header.split("line ")[1].split(",")[0])
+    from pathlib import Path
+    import tplib.gl
+    file_lines = (Path(tplib.gl.__file__).parent / "passes.py").read_text().splitlines()
+    assert file_lines[line - 1].strip() == "if instanced:"
+    assert body.startswith("if instanced:\n")
+    assert "instances=nz" in body and "for z in range(nz):" in body

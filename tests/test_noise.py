@@ -143,7 +143,7 @@ def test_every_pass_reads_the_noise_of_its_seed_and_its_uniforms():
 
     bounds, cells = ((0.1, -0.2, 0.3), (0.5, 0.1, 0.6)), (12, 9, 7)  # finer than a texel: mip 0
     code = "Noise_MQ_unsigned(ws, noiseVol1) * gain"
-    points = make_grid(bounds, cells).points()
+    points = make_grid(bounds, cells, texture_limit=4096).points()  # 13 corners: any GL takes it
     gpu = mc.build_density(code, bounds=bounds, cells=cells, library="uniform float gain;",
                            seed=3, uniforms={"gain": 2.0})
     twin = 2.0 * noise.lookup(points, noise.noise_volumes(3)[1], "MQ")

@@ -121,14 +121,14 @@ def test_own_surface():
 
 
 @pytest.mark.parametrize("kwargs, match", [
-    ({"mode": "bump"}, r"unknown mode 'bump'; choose one of \('flat', 'normal', 'parallax'"),
-    ({"size": 0}, "positive integer"), ({"size": -5}, "positive integer"),
-    ({"size": (64, 0)}, "positive integer"),
+    ({"mode": "bump"}, r"mode must be one of 'flat', 'normal', 'parallax'"),
+    ({"size": 0}, "size must be from 8 to 4096"), ({"size": -5}, "size must be from 8 to 4096"),
+    ({"size": (64, 0)}, "size must be from 8 to 4096"),
     ({"light": (0.0, float("nan"), 1.0)}, "light must be 3 finite numbers"),
     ({"light": (1.0, 2.0)}, "light must be 3 finite numbers"),
     ({"height_scale": -0.1}, "height_scale must be from 0"),
     ({"camera_pitch": 90}, "camera_pitch must be from -85"),
-    ({"show": "colour"}, "unknown show"),
+    ({"show": "colour"}, "show must be one of"),
     ({"self_shadow": "no"}, "self_shadow must be True or False"),
     ({"layers": 2}, "layers must be an integer from 4 to 256"),
     ({"surface": np.zeros((8, 8, 3), np.uint8)}, "Surface"),

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from tplib.marching_cubes import render, shading, textures
-from tplib.marching_cubes.shading_exercises import triplanar_weights
+from tplib.marching_cubes.lab.shading_exercises import triplanar_weights
 
 BOUNDS = ((-1.0, -1.0, -1.0), (1.0, 1.0, 1.0))
 FLAT = "0.2 - ws.z"     # solid below z = 0.2: the surface faces +z

@@ -3,7 +3,7 @@ with the typical wrong ones; the triplanar weights helper."""
 import numpy as np
 import pytest
 
-from tplib.marching_cubes import shading_exercises as ex
+from tplib.marching_cubes.lab import shading_exercises as ex
 
 
 def test_interpolation_check():

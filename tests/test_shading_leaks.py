@@ -1,6 +1,7 @@
 """The Q9-Q12 paths release what they make: density volumes, records, vertex buffers, the
 shading's textures and framebuffers (the noise volumes are made once per seed, then kept)."""
-from tplib.marching_cubes import passes, render, shading, terms
+from tplib.marching_cubes import render, shading, terms
+from tplib.marching_cubes.render import TEXTURINGS
 
 BOUNDS = ((-1.0,) * 3, (1.0,) * 3)
 
@@ -9,7 +10,7 @@ def _everything(i):
     body, _ = terms.compose({"sphere": 1.0, "noise": 0.5}, uniform=True)
     uniforms = terms.weight_uniforms({"sphere": 1.0, "noise": 0.1 * i})
     v = shading.surface(body, bounds=BOUNDS, cells=12, uniforms=uniforms, occlusion_rays=4)
-    for texturing in passes.TEXTURINGS:
+    for texturing in TEXTURINGS:
         render(v, texturing=texturing, wireframe=True, size=(32, 32))
     shading.volume(body, bounds=BOUNDS, cells=6, uniforms=uniforms)
     terms.evaluate_plane("return Noise_HQ(ws, noiseVol3);", (0, 0, 0.1 * i), (1, 0, 0), (0, 1, 0),

@@ -17,8 +17,8 @@ import numpy as np
 FIGURE_MODULES: list[str] = [
     "tplib.start_figures",
     "tplib.parallax.figures",
-    "tplib.marching_cubes.figures",
-    "tplib.marching_cubes.shape_figures",
+    "tplib.marching_cubes.lab.figures",
+    "tplib.marching_cubes.lab.shape_figures",
 ]
 
 

@@ -39,3 +39,41 @@ def in_range(name: str, value, lo: float, hi: float, unit: str = "") -> float:
     if not lo <= value <= hi:
         raise ValueError(f"{name} must be from {lo:g} to {hi:g}{unit}, got {value!r}")
     return value
+
+
+PICTURE_SIZE = (8, 4096)
+"""The pixels a picture may have each way, in every part: from 8 to 4096."""
+
+
+def picture_size(size, name: str = "size") -> tuple[int, int]:
+    """A picture size as ``(width, height)``: one integer (a square) or two, each from 8 to 4096
+    pixels (:data:`PICTURE_SIZE`).
+
+    Raises
+    ------
+    ValueError
+        Not one or two integers, or one outside 8 to 4096.
+    """
+    low, high = PICTURE_SIZE
+    pair = (size, size) if is_integer(size) else size
+    try:
+        width, height = pair
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be (width, height) or one integer, got {size!r}") from None
+    if not (is_integer(width) and is_integer(height)):
+        raise ValueError(f"{name} must be integers (width, height), got {size!r}")
+    if not (low <= width <= high and low <= height <= high):
+        raise ValueError(f"{name} must be from {low} to {high} pixels each way, got {size!r}")
+    return int(width), int(height)
+
+
+def choice(name: str, value, allowed) -> str:
+    """``value`` if it is one of ``allowed``; a ValueError listing them otherwise.
+
+    >>> choice("up", "x", ("y", "z"))
+    Traceback (most recent call last):
+    ValueError: up must be one of 'y', 'z', got 'x'
+    """
+    if not isinstance(value, str) or value not in allowed:
+        raise ValueError(f"{name} must be one of {', '.join(map(repr, allowed))}, got {value!r}")
+    return value

@@ -1,21 +1,40 @@
-"""Part 2 of the lab (Q5-Q8): marching cubes on the GPU in four passes.
+"""Part 2 of the lab (Q5-Q12): marching cubes on the GPU in four passes.
 
-* :func:`build_density`, :func:`list_triangles`,
-  :func:`gen_vertices`, :func:`render` — the lab's passes, each on its own (numpy in and out).
+* :func:`build_density`, :func:`list_triangles`, :func:`gen_vertices`, :func:`render` — the
+  lab's passes, one module each, each on its own (numpy in and out).
 * :func:`extract` — the passes chained on the GPU, a pyvista mesh; :func:`extract_passes`
-  keeps every pass's output for inspection.
+  keeps every pass's output for inspection; :func:`picture` draws them straight away.
 * :func:`build_world` — the lab's 3 × 3 × 8 blocks of 32³ cells.
+* ``method="auto"`` (the default) takes the lab's passes on small grids and the compute path
+  above :data:`COMPUTE_ABOVE_CELLS` (:func:`auto_method`).
+
+Subpackages: :mod:`.densities` (terms, noise, shapes), :mod:`.lab` (what the notebooks read:
+exercises, figures, the density builder, the GPU state); ``_compute`` is private machinery.
 
 >>> mesh = extract("1.0 - length(ws)", bounds=((-1.2,) * 3, (1.2,) * 3), cells=64)  # doctest: +SKIP
+
+References
+----------
+.. [1] R. Geiss, "Generating Complex Procedural Terrains Using the GPU", GPU Gems 3, ch. 1,
+   Addison-Wesley, 2007.
+.. [2] W. E. Lorensen and H. E. Cline, "Marching cubes: A high resolution 3D surface
+   construction algorithm", SIGGRAPH Computer Graphics 21(4), 163-169, 1987.
 """
-from .extract import Passes, cell_cases, extract, extract_passes, picture
+from . import shading, tables, textures
+from .build_density import build_density
+from .densities import noise, shapes, terms
+from .extract import Passes, extract, extract_passes, picture
+from .gen_vertices import VERTEX, gen_vertices, ray_directions
 from .grid import Grid
-from .inspect import read_triangle_table, texture_units
-from .passes import (RECORD, VERTEX, build_density, gen_vertices, list_triangles, ray_directions,
-                     render)
+from .lab.gpu_state import read_triangle_table, texture_units
+from .list_triangles import RECORD, list_triangles
+from .render import render
+from .surface import COMPUTE_ABOVE_CELLS, METHODS, auto_method
+from .tables import cell_cases
 from .world import World, build_world
 
-__all__ = ["Grid", "Passes", "RECORD", "VERTEX", "World", "build_density", "build_world",
-           "cell_cases", "extract", "extract_passes", "gen_vertices",
-           "list_triangles", "picture", "ray_directions", "read_triangle_table", "render",
-           "texture_units"]
+__all__ = ["COMPUTE_ABOVE_CELLS", "Grid", "METHODS", "Passes", "RECORD", "VERTEX", "World",
+           "auto_method", "build_density", "build_world", "cell_cases", "extract",
+           "extract_passes", "gen_vertices", "list_triangles", "noise", "picture",
+           "ray_directions", "read_triangle_table", "render", "shading", "shapes", "tables", "terms",
+           "texture_units", "textures"]

@@ -18,7 +18,7 @@ import numpy as np
 
 from .. import gl
 from ..validate import is_integer
-from . import noise as _noise
+from .densities import noise as _noise
 
 
 MAX_CORNERS = 512 ** 3
@@ -67,8 +67,16 @@ class Grid:
         return np.stack(np.meshgrid(*self.axes(), indexing="ij"), axis=-1)
 
 
-def make_grid(bounds, cells) -> Grid:
+def make_grid(bounds, cells, *, texture_limit: int) -> Grid:
     """Validate ``bounds`` and ``cells`` into a :class:`Grid`.
+
+    Parameters
+    ----------
+    bounds : ((xmin, ymin, zmin), (xmax, ymax, zmax))
+    cells : int or (nx, ny, nz)
+    texture_limit : int
+        The GL's largest 3D texture side (``tplib.gl.limits().max_3d_texture_size``): given by
+        the caller, so that checking arguments does not start the GL thread.
 
     Raises
     ------
@@ -98,7 +106,7 @@ def make_grid(bounds, cells) -> Grid:
     if len(cells) != 3 or not all(is_integer(n) for n in cells):
         raise ValueError(f"cells must be an int or three ints (nx, ny, nz), got {cells!r}")
     cells = tuple(int(n) for n in cells)
-    limit = gl.limits().max_3d_texture_size
+    limit = int(texture_limit)
     for axis, n in zip("xyz", cells):
         if not 1 <= n <= limit - 1:
             raise ValueError(
@@ -247,10 +255,3 @@ def vector3(name: str, value, low: float = -math.inf, high: float = math.inf):
         what = "finite numbers" if math.isinf(low) else f"numbers from {low:g} to {high:g}"
         raise ValueError(f"{name} must be three {what}, got {value!r}")
     return v
-
-
-def choose(name: str, value, allowed) -> str:
-    """Refuse an unknown mode with the list of allowed ones."""
-    if value not in allowed:
-        raise ValueError(f"{name} must be one of {', '.join(map(repr, allowed))}, got {value!r}")
-    return value

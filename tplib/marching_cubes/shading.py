@@ -1,6 +1,6 @@
 """Surfaces and their shading (Q9–Q12): a density → its surface → a picture, for the notebooks.
 
-:func:`surface` runs the lab's first three passes (:func:`tplib.marching_cubes.passes.surface_gl`,
+:func:`surface` runs the lab's first three passes (:func:`tplib.marching_cubes.surface.surface_gl`,
 by transform feedback or the compute path), whose density pass binds the noise volumes, so a
 density may call ``Noise_MQ(ws, noiseVol0)`` and friends (``shaders/common/noise.glsl`` is
 placed before it).  Its vertices are cached: a widget that only changes the shading or the
@@ -15,10 +15,11 @@ from collections import OrderedDict
 import numpy as np
 
 from .. import gl
-from . import noise as _noise
-from . import terms
-from .extract import surface_arguments
-from .passes import build_density, render, surface_gl
+from .build_density import build_density
+from .densities import noise as _noise
+from .densities import terms
+from .render import render
+from .surface import surface_arguments, surface_gl
 
 CACHE_SIZE = 16
 _surfaces: OrderedDict = OrderedDict()
@@ -40,7 +41,7 @@ def clear_cache() -> None:
 def surface(density, *, bounds, cells, seed: int = 1, interpolation: str = "linear",
             normals: str = "gradient", gradient_step: float = 1.0, occlusion_rays: int = 0,
             occlusion_steps: int = 16, uniforms: dict | None = None,
-            method: str = "transform_feedback") -> np.ndarray:
+            method: str = "auto") -> np.ndarray:
     """The triangles where ``density`` is 0, by the GPU passes, with the noise volumes bound.
 
     Parameters
@@ -54,7 +55,7 @@ def surface(density, *, bounds, cells, seed: int = 1, interpolation: str = "line
         Which noise volumes ``noiseVol0..3`` hold (:func:`tplib.marching_cubes.noise.bind`).
     uniforms : dict, optional
         Uniform values of the density shader, e.g. ``terms.weight_uniforms(weights)``.
-    method : {"transform_feedback", "compute"}
+    method : {"auto", "transform_feedback", "compute"}
         As in :func:`tplib.marching_cubes.extract` (the same triangles).
 
     Returns
@@ -63,7 +64,7 @@ def surface(density, *, bounds, cells, seed: int = 1, interpolation: str = "line
         Three vertices per triangle (the same inputs give the cached array back: do not
         modify it).
     """
-    grid, spec, options = surface_arguments(density, bounds, cells, library(), interpolation,
+    grid, spec, options, method = surface_arguments(density, bounds, cells, library(), interpolation,
                                             normals, gradient_step, occlusion_rays,
                                             occlusion_steps, None, method, seed, uniforms)
     key = (spec.glsl, None if spec.volume is None else spec.volume.tobytes(), grid, options,
@@ -95,12 +96,12 @@ def volume(density, *, bounds, cells, seed: int = 1, uniforms: dict | None = Non
 
 def _surface_gl(ctx, spec, grid, options, method):
     with gl.Scope() as scope:
-        return surface_gl(ctx, scope, spec, grid, options, method=method, read_back=True).vertices
+        return surface_gl(ctx, scope, spec, grid, options, method=method, output="vertices").vertices
 
 
 def picture(density, *, bounds, cells, seed: int = 1, interpolation: str = "linear",
             normals: str = "gradient", gradient_step: float = 1.0, occlusion_rays: int = 0,
-            uniforms: dict | None = None, method: str = "transform_feedback",
+            uniforms: dict | None = None, method: str = "auto",
             **style) -> np.ndarray:
     """:func:`surface` then :func:`tplib.marching_cubes.render` (``style`` holds render's
     keywords: ``texturing``, ``up``, the camera, ...)."""

@@ -366,3 +366,14 @@ def cube_case(corner_values) -> int:
     """The case (0-255) of one cell from its 8 corner densities, in corner order."""
     values = np.asarray(corner_values, dtype=float).reshape(8)
     return int(sum(1 << c for c in range(8) if values[c] >= 0))
+
+
+def cell_cases(volume: np.ndarray) -> np.ndarray:
+    """The marching-cubes case of every cell of a corner volume, in numpy."""
+    volume = np.asarray(volume)
+    n = np.array(volume.shape) - 1
+    inside = volume >= 0
+    case = np.zeros(tuple(n), np.int32)
+    for c, (x, y, z) in enumerate(CORNERS):
+        case |= inside[x:x + n[0], y:y + n[1], z:z + n[2]].astype(np.int32) << c
+    return case

@@ -11,7 +11,7 @@ from functools import lru_cache
 import numpy as np
 
 from ..validate import is_integer
-from .noise import check_seed
+from .densities.noise import check_seed
 
 DEFAULT_SIZE = 256
 DEFAULT_SEED = 3

@@ -9,9 +9,11 @@ import numpy as np
 
 from .. import gl
 from ..validate import is_integer
-from .grid import choose, make_density, make_grid, vector3
-from .passes import METHODS, VERTEX, render, surface_gl, vertex_options
-from .shapes import COMPOSITE
+from .densities.shapes import COMPOSITE
+from .gen_vertices import VERTEX, vertex_options
+from .grid import make_density, make_grid, vector3
+from .render import render
+from .surface import resolve_method, surface_gl
 
 BLOCKS = (3, 3, 8)
 BLOCK_CELLS = 32
@@ -39,7 +41,7 @@ class World:
     @property
     def mesh(self):
         """The world as one pyvista mesh (a triangle soup with Normals and occlusion)."""
-        from .extract import to_mesh
+        from .mesh import to_mesh  # pyvista, loaded when asked for
         return to_mesh(None, None, self.vertices, welded=False)
 
     def picture(self, **kwargs) -> np.ndarray:
@@ -53,7 +55,7 @@ class World:
 
 def build_world(density: str = COMPOSITE, *, blocks=BLOCKS, block_cells: int = BLOCK_CELLS,
                 block_size=BLOCK_SIZE, origin=WORLD_ORIGIN, progress: bool = True,
-                library: str = "", method: str = "transform_feedback", seed: int = 1,
+                library: str = "", method: str = "auto", seed: int = 1,
                 uniforms: dict | None = None, **vertex_kwargs) -> World:
     """Build the lab's world block by block.
 
@@ -73,9 +75,9 @@ def build_world(density: str = COMPOSITE, *, blocks=BLOCKS, block_cells: int = B
         Show a progress bar (tqdm; a widget bar in a notebook).
     library, seed, uniforms
         As in :func:`tplib.marching_cubes.build_density`.
-    method : {"transform_feedback", "compute"}
+    method : {"auto", "transform_feedback", "compute"}
         How each block's triangles are made, as in :func:`tplib.marching_cubes.extract`
-        (``compute.auto_method(block_cells)`` picks the faster).
+        (``"auto"``: :func:`tplib.marching_cubes.auto_method` of a block's cells).
     vertex_kwargs
         ``interpolation``, ``normals``, ``occlusion_rays``, ... as in ``gen_vertices``.
 
@@ -95,10 +97,11 @@ def build_world(density: str = COMPOSITE, *, blocks=BLOCKS, block_cells: int = B
         raise ValueError(f"block_size must be three positive numbers, got {block_size!r}")
     origin = np.array(vector3("origin", origin))
     options = vertex_options(**vertex_kwargs)
-    choose("method", method, METHODS)
     indices = list(np.ndindex(*blocks))
-    grids = [make_grid((origin + size * b, origin + size * (np.array(b) + 1)), block_cells)
-             for b in indices]
+    limit = gl.limits().max_3d_texture_size
+    grids = [make_grid((origin + size * b, origin + size * (np.array(b) + 1)), block_cells,
+                       texture_limit=limit) for b in indices]
+    method = resolve_method(method, grids[0])
     spec = make_density(density, grids[0], library, seed=seed, uniforms=uniforms)
     from tqdm.auto import tqdm
 
@@ -117,5 +120,5 @@ def build_world(density: str = COMPOSITE, *, blocks=BLOCKS, block_cells: int = B
 
 def _block_gl(ctx, spec, grid, options, method):
     with gl.Scope() as scope:
-        return surface_gl(ctx, scope, spec, grid, options, method=method, read_back=True,
+        return surface_gl(ctx, scope, spec, grid, options, method=method, output="vertices",
                           skip_empty=True).vertices

@@ -5,7 +5,7 @@
 * :func:`tiles`, :class:`Surface` — the colour, normal and depth maps (made here, or yours).
 """
 from .quad import TangentFrame, tangent_frame, triangles
-from .render import (MODES, SHOW, TEXTURE_UNITS, default_surface, matrices, read_varying, render,
+from .renderer import (MODES, SHOW, TEXTURE_UNITS, default_surface, matrices, read_varying, render,
                      shader_frame, shifted_text_coords, texels_shown)
 from .textures import Surface, decode_normals, encode_normals, normal_map, tiles
 

@@ -5,7 +5,7 @@ import numpy as np
 
 from ..figures import figure, figure_pixels, new_figure
 from .quad import tangent_frame, triangles
-from .render import MODES, SHOW, default_surface, render
+from .renderer import MODES, SHOW, default_surface, render
 
 #: The view of the figures: from above the quad, slightly to the side, so relief shows; far
 #: enough for the whole quad to be in the picture.

@@ -1,9 +1,10 @@
 """Figures of Q9–Q12 (``04``–``06`` notebooks): each is one setting of a notebook's widgets."""
 from __future__ import annotations
 
-from ..figures import figure
-from . import shading, terms
-from .passes import render
+from ...figures import figure
+from .. import shading
+from ..densities import terms
+from ..render import render
 
 SIZE = (320, 320)
 SPHERE = dict(bounds=((-1.25,) * 3, (1.25,) * 3), cells=12)   # coarse: the faults show

@@ -9,7 +9,6 @@ sampler uniform is set to ``i`` (the lab's ``glUniform1i``).
 """
 from __future__ import annotations
 
-import math
 from collections import OrderedDict
 from functools import lru_cache
 
@@ -17,7 +16,8 @@ import numpy as np
 import moderngl
 
 from .. import gl
-from ..validate import finite, in_range, is_integer
+from ..camera import look_at, orbit_eye, perspective, rotation_z
+from ..validate import choice, finite, in_range, is_integer, picture_size
 from .quad import VERTEX_DTYPE, vertices
 from .textures import Surface, tiles
 
@@ -33,6 +33,7 @@ VERTEX = "parallax/quad.vert"
 FRAGMENT = "parallax/quad.frag"
 FOV_DEGREES = 45.0
 DEFAULT_LIGHT = (0.5, 1.0, 0.6)
+NEAR, FAR = 0.1, 100.0
 
 
 @lru_cache(maxsize=1)
@@ -68,7 +69,7 @@ def render(mode: str = "normal", *, height_scale: float = 0.1, light=DEFAULT_LIG
     rotation : float
         Model matrix: the quad turned by this many degrees about its normal (z).
     size : int or (int, int)
-        Image width and height in pixels, 8 to 2048 each.
+        Image width and height in pixels, 8 to 4096 each.
     self_shadow : bool
         For ``steep`` and ``pom``: the relief casts shadows (a ray walked towards the light).
     layers : int
@@ -104,8 +105,7 @@ def read_varying(name: str, **kwargs) -> np.ndarray:
     ndarray (H, W, 3) float32
         NaN where the quad does not cover the pixel.
     """
-    if name not in SHOW:
-        raise ValueError(f"unknown varying {name!r}; choose one of {SHOW}")
+    choice("varying", name, SHOW)
     kwargs = dict(kwargs, show=name)
     params = _params(**{**_defaults(), **kwargs})
     return _read_floats(dict(params, raw=True), 3)
@@ -173,7 +173,7 @@ def shader_frame(rotation: float = 0.0) -> dict[str, np.ndarray]:
     dict of ndarray (6, 3) float32: ``"tangent"``, ``"bitangent"``, ``"normal"``
     """
     rotation = finite("rotation", rotation)
-    records = gl.call(_capture_frame, _model(rotation))
+    records = gl.call(_capture_frame, rotation_z(rotation))
     return {name: records[field] for name, field in
             (("tangent", "vf_T"), ("bitangent", "vf_B"), ("normal", "vf_N"))}
 
@@ -202,9 +202,9 @@ def matrices(camera_yaw=0.0, camera_pitch=0.0, camera_distance=2.8, rotation=0.0
     aspect = finite("aspect", aspect)
     if aspect <= 0:
         raise ValueError(f"aspect must be a positive number (width / height), got {aspect!r}")
-    eye = _eye(yaw, pitch, distance)
-    return {"model": _model(rotation), "view": _look_at(eye), "projection": _perspective(aspect),
-            "eye": eye}
+    eye = orbit_eye(yaw, pitch, distance)
+    return {"model": rotation_z(rotation), "view": look_at(eye),
+            "projection": perspective(FOV_DEGREES, aspect, NEAR, FAR), "eye": eye}
 
 
 def _read_floats(params, channels):
@@ -226,15 +226,10 @@ def _defaults():
 
 def _params(mode, height_scale, light, camera_yaw, camera_pitch, camera_distance, rotation,
             size, self_shadow, layers, show, surface):
-    if mode not in MODES:
-        raise ValueError(f"unknown mode {mode!r}; choose one of {MODES}")
-    if show is not None and show not in SHOW:
-        raise ValueError(f"unknown show={show!r}; choose None or one of {SHOW}")
-    width, height = (size, size) if np.isscalar(size) else tuple(size)
-    for n in (width, height):
-        if not is_integer(n) or not 8 <= n <= 2048:
-            raise ValueError(f"size must be a positive integer from 8 to 2048 (or a pair of them), "
-                             f"got {size!r}")
+    choice("mode", mode, MODES)
+    if show is not None:
+        choice("show", show, SHOW)
+    width, height = picture_size(size)
     light = np.asarray(light, dtype=np.float64)
     if light.shape != (3,) or not np.isfinite(light).all():
         raise ValueError(f"light must be 3 finite numbers (x, y, z), got {light.tolist()!r}")
@@ -264,39 +259,6 @@ def _params(mode, height_scale, light, camera_yaw, camera_pitch, camera_distance
 
 
 # --- matrices (numpy, row-major; transposed when uploaded) --------------------------------
-
-def _eye(yaw, pitch, distance):
-    y, p = math.radians(yaw), math.radians(pitch)
-    return distance * np.array([math.cos(p) * math.sin(y), math.sin(p), math.cos(p) * math.cos(y)])
-
-
-def _look_at(eye, target=(0.0, 0.0, 0.0), up=(0.0, 1.0, 0.0)):
-    f = np.asarray(target) - eye
-    f = f / np.linalg.norm(f)
-    s = np.cross(f, up)
-    s = s / np.linalg.norm(s)
-    u = np.cross(s, f)
-    m = np.eye(4)
-    m[0, :3], m[1, :3], m[2, :3] = s, u, -f
-    m[:3, 3] = -m[:3, :3] @ eye
-    return m
-
-
-def _perspective(aspect, near=0.1, far=100.0):
-    f = 1.0 / math.tan(math.radians(FOV_DEGREES) / 2)
-    m = np.zeros((4, 4))
-    m[0, 0], m[1, 1] = f / aspect, f
-    m[2, 2], m[2, 3] = (far + near) / (near - far), 2 * far * near / (near - far)
-    m[3, 2] = -1.0
-    return m
-
-
-def _model(rotation):
-    a = math.radians(rotation)
-    m = np.eye(4)
-    m[:2, :2] = [[math.cos(a), -math.sin(a)], [math.sin(a), math.cos(a)]]
-    return m
-
 
 def _mat(m):
     return np.ascontiguousarray(m.T, dtype="f4").tobytes()  # GLSL reads column-major

@@ -17,8 +17,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..checks import CheckResult
-from ..validate import in_range
+from ...checks import CheckResult
+from ...validate import in_range
 
 
 def _call(fn, *args):

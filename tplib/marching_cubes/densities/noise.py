@@ -22,7 +22,8 @@ from collections import OrderedDict
 
 import numpy as np
 
-from ..validate import is_integer
+from ...camera import axis_rotation
+from ...validate import is_integer
 
 SIZE = 16            #: texels along each side of a volume (the lab's 16³)
 COUNT = 4            #: volumes bound as noiseVol0 .. noiseVol3
@@ -188,10 +189,7 @@ def rotation(octave: int) -> np.ndarray:
     """
     if not is_integer(octave) or octave < 0:
         raise ValueError(f"octave must be an integer >= 0, got {octave!r}")
-    a = np.array([1.0, 2.0, 3.0]) / np.sqrt(14.0)
-    angle = 1.1 * octave
-    k = np.array([[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]])
-    return np.eye(3) + np.sin(angle) * k + (1.0 - np.cos(angle)) * (k @ k)
+    return axis_rotation(np.array([1.0, 2.0, 3.0]) / np.sqrt(14.0), 1.1 * octave)
 
 
 def lookup(points, volume: np.ndarray, quality: str = "MQ") -> np.ndarray:

@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..checks import CheckResult
-from . import tables
+from ...checks import CheckResult
+from .. import tables
 
 
 def _cases_to_try(rng):

@@ -44,7 +44,8 @@ truncated.  The shared vertices must fit one block (4.7 million vertices on llvm
 
 When it pays
 ------------
-:func:`auto_method` says which path to use for a grid; see its docstring for the measurement.
+:func:`tplib.marching_cubes.surface.auto_method` says which path to use for a grid; the measurement
+is in ``benchmarks/README.md``.
 """
 from __future__ import annotations
 
@@ -53,12 +54,14 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .. import gl
-from . import noise as _noise
-from . import tables
-from .grid import Density, Grid
-from .passes import (RECORD, VERTEX, VertexOptions, set_density_uniforms, set_grid_uniforms,
-                     set_vertex_uniforms, use_density_texture, vertex_defines)
+from ... import gl
+from .. import tables
+from ..build_density import set_density_uniforms
+from ..densities import noise as _noise
+from ..gen_vertices import (VERTEX, VertexOptions, set_grid_uniforms, set_vertex_uniforms,
+                            use_density_texture, vertex_defines)
+from ..grid import Density, Grid
+from ..list_triangles import RECORD
 
 _LOCAL = 64          # invocations per work group of the passes over a flat index
 _SCAN_RUN = 64       # values one invocation of the prefix sum adds up
@@ -67,46 +70,12 @@ _TRIANGLE_BYTES = 3 * VERTEX.itemsize  # three vertex records
 _INDICES_BYTES = 3 * 4  # three uint32 vertex indices
 _RECORD_BYTES = 8  # (x | y << 16, case | triangle number << 8 | z << 11)
 
-COMPUTE_ABOVE_CELLS = 16 ** 3
-"""Grids with more cells than this are drawn faster by the compute path (see auto_method)."""
-
-
-def auto_method(cells) -> str:
-    """The extraction method that gives a grid of ``cells`` its mesh or picture sooner.
-
-    ``"compute"`` above :data:`COMPUTE_ABOVE_CELLS` (16³) cells in all, else
-    ``"transform_feedback"`` (the lab's passes, which the notebooks show pass by pass).
-
-    Measured on Mesa llvmpipe, 2 shared cores, medians of 9 ``extract`` and ``picture`` (256²)
-    calls, sphere and composite (2026-12-14, with the density evaluated in place and the
-    welded mesh drawn): from 4³ to 16³ the two paths are within about 1 ms of each other
-    (1-7 ms; the compute path runs more, smaller passes); from 24³ up the compute path wins
-    every case (24³: 3.3-7.7 ms against 4.3-8.1 ms; 48³: 7.7-15.7 ms against 14.7-26.5 ms),
-    and the gap grows with the grid (see ``python -m benchmarks``: 5-8× faster extraction
-    at 256³).
-
-    Parameters
-    ----------
-    cells : int or (nx, ny, nz)
-        Cells per axis.
-
-    Returns
-    -------
-    str
-        ``"compute"`` or ``"transform_feedback"``.
-    """
-    n = np.broadcast_to(np.asarray(cells, dtype=np.int64), (3,))
-    if np.any(n <= 0):
-        raise ValueError(f"cells must be positive, got {cells!r}")
-    return "compute" if int(np.prod(n)) > COMPUTE_ABOVE_CELLS else "transform_feedback"
-
-
 def triangles_gl(ctx, density, grid: Grid, options: VertexOptions, *,
                  chunk_bytes: int | None = None, with_records: bool = False):
     """Passes 2 and 3 of the lab by the compute path, on the GL thread, read back as numpy.
 
     The counterpart of ``triangle_records_gl`` followed by ``vertices_gl``
-    (:mod:`tplib.marching_cubes.passes`): the same triangles in the same order, the same
+    (:mod:`tplib.marching_cubes.list_triangles`, :mod:`~tplib.marching_cubes.gen_vertices`): the same triangles in the same order, the same
     vertex records.
 
     Parameters

@@ -15,12 +15,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..checks import CheckResult
-from ..validate import is_integer
-from . import compute, shading, terms
-from .extract import to_mesh
-from .noise import QUALITIES, octave_uniforms
-from .passes import TEXTURINGS, VERTEX, render
+from ...checks import CheckResult
+from ...validate import is_integer
+from .. import shading
+from ..densities import terms
+from ..densities.noise import QUALITIES, octave_uniforms
+from ..gen_vertices import VERTEX
+from ..mesh import to_mesh
+from ..render import TEXTURINGS, render
+from ..surface import auto_method
 
 OCTAVES = 4  #: noise octaves offered (octave k reads noiseVol{k})
 
@@ -35,7 +38,7 @@ class DensityBuilder:
         The report picture to start from, a key of ``terms.REPORT_STEPS``.
     cells : int
         Grid cells along each axis, 4 to 256 (64: about 50 ms a picture on llvmpipe); the
-        surface is made by the path :func:`tplib.marching_cubes.compute.auto_method` picks.
+        surface is made by the path :func:`tplib.marching_cubes.auto_method` picks.
     size : (int, int)
         Picture size (width, height).
 
@@ -51,7 +54,7 @@ class DensityBuilder:
     def __init__(self, step: str = "noise", cells: int = 64, size=(384, 384)):
         import ipywidgets as w
 
-        from ..widgets import ImageView
+        from ...widgets import ImageView
 
         if step not in terms.REPORT_STEPS:
             raise ValueError(f"step must be one of {', '.join(terms.REPORT_STEPS)}, got {step!r}")
@@ -143,9 +146,9 @@ class DensityBuilder:
 
     @property
     def method(self) -> str:
-        """The extraction path for the grid, :func:`tplib.marching_cubes.compute.auto_method`
+        """The extraction path for the grid, :func:`tplib.marching_cubes.auto_method`
         (the same triangles either way; the compute path is faster above 16³ cells)."""
-        return compute.auto_method(self.cells)
+        return auto_method(self.cells)
 
     def vertices(self) -> np.ndarray:
         """The surface of the current setting (:func:`shading.surface`; cached, do not modify)."""

@@ -2,13 +2,17 @@
 read back through the GPU, as integers and, wrongly, as a filtered float texture (Q8)."""
 from __future__ import annotations
 
+import ast
+import inspect
+import textwrap
+
 import moderngl
 import numpy as np
 
-from .. import gl
-from ..validate import is_integer
-from . import tables
-from .passes import table_textures_gl
+from ... import gl
+from ...validate import is_integer
+from .. import tables
+from ..list_triangles import table_textures_gl
 
 _GLSL_TYPES = {0x8B5E: "sampler2D", 0x8B5F: "sampler3D", 0x8DCA: "isampler2D",
                0x8DCB: "isampler3D", 0x8DD2: "usampler2D"}
@@ -145,3 +149,29 @@ def _fmt(value) -> str:
     if value.dtype.kind == "f":
         return np.array2string(value, precision=4, suppress_small=True)
     return np.array2string(value) if value.ndim else str(value)
+
+
+def layered_draw_source() -> str:
+    """The draw calls of :func:`tplib.gl.layered_pass` (Q6): the ``if instanced:`` branch with
+    its ``glDrawArraysInstanced`` and the loop of ``glDrawArrays``, as the file has them.
+
+    Found in the function's syntax tree (the ``if`` that tests ``instanced``), so a change of
+    indentation or wording elsewhere in the function does not move it.
+
+    Returns
+    -------
+    str
+        A first line naming the file and line, then the branch's source.
+    """
+    from ...gl import passes as gl_passes
+
+    source, first = inspect.getsourcelines(gl_passes.layered_pass)
+    source = textwrap.dedent("".join(source))
+    for node in ast.walk(ast.parse(source)):
+        if (isinstance(node, ast.If) and isinstance(node.test, ast.Name)
+                and node.test.id == "instanced"):
+            segment = ast.get_source_segment(source, node, padded=True)
+            line = first + node.lineno - 1
+            return (f"# tplib/gl/passes.py, line {line}, layered_pass: glDrawArraysInstanced, "
+                    f"or glDrawArrays in a loop\n" + textwrap.dedent(segment))
+    raise LookupError("layered_pass has no 'if instanced:' branch any more")

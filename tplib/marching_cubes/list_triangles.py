@@ -1,0 +1,142 @@
+"""Pass 2 of the lab, ``list_triangles``: one record per triangle (cell ``outtripos``, edges
+``outtriedge``), made by a geometry shader and transform feedback, the case tables read from
+``isampler2D`` textures (``shaders/marching_cubes/list_triangles.*``).
+
+References
+----------
+.. [1] R. Geiss, "Generating Complex Procedural Terrains Using the GPU", GPU Gems 3, ch. 1,
+   Addison-Wesley, 2007.
+.. [2] W. E. Lorensen and H. E. Cline, "Marching cubes: A high resolution 3D surface
+   construction algorithm", SIGGRAPH Computer Graphics 21(4), 163-169, 1987.
+"""
+from __future__ import annotations
+
+import moderngl
+import numpy as np
+
+from .. import gl
+from . import tables
+from .build_density import density_texture_gl
+from .grid import Grid, make_density, make_grid
+
+RECORD = np.dtype([("cell", "<i4", 3), ("edges", "<i4", 3)])
+"""One record of :func:`list_triangles`: the cell (i, j, k) and the edges of one triangle."""
+
+
+def list_triangles(density, *, bounds, cells, library: str = "", seed: int = 1,
+                   uniforms: dict | None = None) -> np.ndarray:
+    """Pass 2: one record per triangle, made by a geometry shader and transform feedback.
+
+    Parameters
+    ----------
+    density, bounds, cells, library, seed, uniforms
+        As in :func:`build_density` (the density pass runs first, on the GPU).
+
+    Returns
+    -------
+    ndarray of :data:`RECORD`
+        ``cell`` (i, j, k), the lab's ``outtripos``, and ``edges`` (three edge numbers, see
+        :mod:`tplib.marching_cubes.tables`), the lab's ``outtriedge``; in grid order (i
+        fastest, then j, then k), a cell's triangles in the table's order.
+
+    Raises
+    ------
+    ShaderError, ValueError, TypeError
+        As in :func:`build_density`.
+    """
+    grid = make_grid(bounds, cells, texture_limit=gl.limits().max_3d_texture_size)
+    spec = make_density(density, grid, library, seed=seed, uniforms=uniforms)
+    return gl.call(_list_triangles_readback, spec, grid)
+
+
+def _list_triangles_readback(ctx, spec, grid):
+    with gl.Scope() as scope:
+        volume = scope.track(density_texture_gl(ctx, spec, grid))
+        buffer, count = triangle_records_gl(ctx, volume, grid)
+        scope.track(buffer)
+        return gl.read_records(buffer, count, RECORD)
+
+
+def table_textures_gl(ctx, scope):
+    """The case tables as integer textures (NEAREST: integer texels cannot be filtered)."""
+    counts = scope.track(ctx.texture((256, 1), 1, tables.triangle_counts().tobytes(), dtype="i4"))
+    table = scope.track(ctx.texture((16, 256), 1, tables.triangle_table().tobytes(), dtype="i4"))
+    for t in (counts, table):
+        t.filter = (moderngl.NEAREST, moderngl.NEAREST)
+    return counts, table
+
+
+CELLS_PER_POINT = 8
+"""Cells one geometry-shader invocation of list_triangles handles (a run along x).  The lab
+uses 1; llvmpipe pays per invocation, so runs of 8 are faster (see the benchmark), with the
+same records in the same order."""
+
+GROUP = (CELLS_PER_POINT, 4, 4)
+"""Cells per group for skipping empty space: a first step lists the groups the surface
+crosses, and only their cells run the case step."""
+
+
+def triangle_records_gl(ctx, volume, grid: Grid, *, capacity: int | None = None,
+                        cells_per_point: int = CELLS_PER_POINT, skip_empty: bool = False):
+    """Pass 2 on the GL thread: (buffer of :data:`RECORD`, count); the caller releases it.
+
+    By default the records come in grid order (cells x fastest, a cell's triangles in table
+    order), exactly as the lab's one point per cell gives them (``cells_per_point=1``).
+    ``skip_empty`` first lists the active groups of :data:`GROUP` cells (those whose corners
+    are neither all inside nor all outside) and runs the cells of those groups only: the same
+    records, in group order, about twice as fast at 128³ (see the benchmark); the world uses
+    it, where the order of the records does not matter.  It needs ``cells_per_point`` equal
+    to ``GROUP[0]``.
+    """
+    nx, ny, nz = grid.cells
+    with gl.Scope() as scope:
+        defines = {"CELLS_PER_POINT": cells_per_point, "GROUPS": int(skip_empty),
+                   "MAX_RECORDS": tables.MAX_TRIANGLES * cells_per_point}
+        if skip_empty:
+            if cells_per_point != GROUP[0]:
+                raise ValueError(f"skip_empty needs cells_per_point={GROUP[0]}")
+            defines["GROUP"] = "ivec3({}, {}, {})".format(*GROUP)
+            groups = tuple(-(-n // g) for n, g in zip(grid.cells, GROUP))
+            active, n_active = _active_groups_gl(ctx, volume, grid, groups, defines["GROUP"])
+            scope.track(active)
+            if n_active == 0:
+                return ctx.buffer(reserve=RECORD.itemsize), 0
+            active.bind_to_storage_buffer(0)
+            points = n_active * GROUP[1] * GROUP[2]
+        else:
+            points = -(-nx // cells_per_point) * ny * nz
+        program = gl.program(ctx, vertex="marching_cubes/list_triangles.vert",
+                             geometry="marching_cubes/list_triangles.geom", defines=defines,
+                             varyings=("outtripos", "outtriedge"))
+        counts, table = table_textures_gl(ctx, scope)
+        volume.use(0)
+        counts.use(1)
+        table.use(2)
+        program["density"].value = 0
+        program["case_triangles"].value = 1
+        program["triangle_table"].value = 2
+        program["cells"].value = (nx, ny, nz)
+        if skip_empty:
+            program["groups"].value = groups
+        vao = scope.track(ctx.vertex_array(program, []))
+        if capacity is None:  # a surface crosses about as many cells as a face of the grid has
+            capacity = 4 * (nx * ny + ny * nz + nx * nz)
+        return gl.transform_feedback(ctx, vao, mode=moderngl.POINTS, vertices=points,
+                                     record_dtype=RECORD, capacity=capacity)
+
+
+def _active_groups_gl(ctx, volume, grid, groups, group_define):
+    """The indices of the groups of cells the surface crosses: (int32 buffer, count)."""
+    program = gl.program(ctx, vertex="marching_cubes/list_triangles_groups.vert",
+                         geometry="marching_cubes/list_triangles_groups.geom",
+                         defines={"GROUP": group_define}, varyings=("outgroup",))
+    volume.use(0)
+    program["density"].value = 0
+    program["groups"].value = groups
+    program["cells"].value = grid.cells
+    total = groups[0] * groups[1] * groups[2]
+    with gl.Scope() as scope:
+        vao = scope.track(ctx.vertex_array(program, []))
+        return gl.transform_feedback(ctx, vao, mode=moderngl.POINTS, vertices=total,
+                                     record_dtype=np.int32, capacity=total)
+
