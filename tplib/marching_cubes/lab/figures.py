@@ -71,7 +71,7 @@ def density_slices():
 @figure("q05_world", "The lab's world: 3 × 3 × 8 blocks of 32³ cells, drawn together")
 def world_picture():
     from ..world import build_world
-    world = build_world(progress=False)
+    world = build_world(progress=False, method="transform_feedback")  # the lab's passes
     return world.picture(size=(384, 512), texturing="triplanar")
 
 

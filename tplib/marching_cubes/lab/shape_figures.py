@@ -23,7 +23,10 @@ def _sphere(interpolation, normals):
 
 
 def _shape(body, cells=64, occlusion_rays=0, up="y", **style):
-    v = shading.surface(body, bounds=terms.SHAPE_BOUNDS, cells=cells, occlusion_rays=occlusion_rays)
+    # the lab's passes draw the lab's figures (the compute path gives the same triangles in
+    # another order, which can tip a pixel where two triangles meet at equal depth)
+    v = shading.surface(body, bounds=terms.SHAPE_BOUNDS, cells=cells, occlusion_rays=occlusion_rays,
+                        method="transform_feedback")
     view = dict(COMPOSITE_VIEW) if up == "z" else dict(up="y", yaw=30.0, pitch=25.0)
     view.update(style)
     return render(v, size=SIZE, **view)
