@@ -4,7 +4,7 @@ import math
 import numpy as np
 import pytest
 
-from tplib.validate import finite, in_range, is_integer
+from tplib.validate import choice, finite, in_range, is_integer, picture_size
 
 
 def test_finite_and_in_range_give_floats_back():
@@ -35,3 +35,28 @@ def test_is_integer_takes_ints_and_numpy_ints_but_no_bool_float_or_str():
     assert is_integer(3) and is_integer(np.int64(3)) and is_integer(np.uint8(0))
     for value in (True, np.bool_(True), 3.0, np.float32(3), "3", None):
         assert not is_integer(value), value
+
+
+def test_picture_size_takes_one_or_two_integers_in_the_one_range():
+    assert picture_size(256) == (256, 256)
+    assert picture_size((np.int64(320), 8)) == (320, 8)
+    assert picture_size([4096, 4096]) == (4096, 4096)
+
+
+@pytest.mark.parametrize("size, message", [
+    (7, "size must be from 8 to 4096 pixels each way, got 7"),
+    ((64, 4097), "size must be from 8 to 4096"),
+    ((64.0, 64), "size must be integers"), (True, "size must be"), ("big", "size must be"),
+    ((1, 2, 3), "size must be (width, height)"),
+])
+def test_picture_size_names_the_range(size, message):
+    with pytest.raises(ValueError, match=message.replace("(", r"\(").replace(")", r"\)")):
+        picture_size(size)
+
+
+def test_choice_lists_the_allowed_names():
+    assert choice("up", "z", ("y", "z")) == "z"
+    with pytest.raises(ValueError, match="up must be one of 'y', 'z', got 'x'"):
+        choice("up", "x", ("y", "z"))
+    with pytest.raises(ValueError, match="got None"):
+        choice("up", None, ("y", "z"))

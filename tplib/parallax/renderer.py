@@ -9,13 +9,13 @@ sampler uniform is set to ``i`` (the lab's ``glUniform1i``).
 """
 from __future__ import annotations
 
-from collections import OrderedDict
 from functools import lru_cache
 
 import numpy as np
 import moderngl
 
 from .. import gl
+from .._workspace import ContextCache
 from ..camera import look_at, orbit_eye, perspective, rotation_z
 from ..validate import choice, finite, in_range, is_integer, picture_size
 from .quad import VERTEX_DTYPE, vertices
@@ -266,16 +266,16 @@ def _mat(m):
 
 # --- the GL thread --------------------------------------------------------------------------
 
-_textures: OrderedDict = OrderedDict()  # surface digest -> (colour, normal, height) textures
 _TEXTURE_CACHE = 4
-_vbo: dict = {}
+_textures = ContextCache(keep=_TEXTURE_CACHE)  # surface digest -> (colour, normal, height)
+_vbo = ContextCache()
 
 
 def _surface_textures(ctx, surface: Surface):
-    key = (surface.digest, id(ctx))
-    if key in _textures:
-        _textures.move_to_end(key)
-        return _textures[key]
+    return _textures.get(ctx, surface.digest, lambda: _upload_surface(ctx, surface))
+
+
+def _upload_surface(ctx, surface: Surface):
     made = []
     for array, mipmaps in ((surface.colour, True), (surface.normal, True), (surface.depth, False)):
         rows = np.ascontiguousarray(array[::-1])  # GL's row 0 is v = 0, the bottom
@@ -287,17 +287,11 @@ def _surface_textures(ctx, surface: Surface):
         else:
             tex.filter = (moderngl.LINEAR, moderngl.LINEAR)
         made.append(tex)
-    _textures[key] = tuple(made)
-    while len(_textures) > _TEXTURE_CACHE:
-        for tex in _textures.popitem(last=False)[1]:
-            tex.release()
-    return _textures[key]
+    return tuple(made)
 
 
 def _quad_buffer(ctx):
-    if id(ctx) not in _vbo:
-        _vbo[id(ctx)] = ctx.buffer(vertices().tobytes())
-    return _vbo[id(ctx)]
+    return _vbo.get(ctx, "quad", lambda: ctx.buffer(vertices().tobytes()))
 
 
 def _vertex_array(ctx, prog):

@@ -55,6 +55,7 @@ from typing import NamedTuple
 import numpy as np
 
 from ... import gl
+from ..._workspace import ContextCache
 from .. import tables
 from ..build_density import set_density_uniforms
 from ..densities import noise as _noise
@@ -395,34 +396,28 @@ def _records(packed: np.ndarray) -> np.ndarray:
 
 # Buffers kept from one call to the next, by role: a slider that re-extracts the surface every
 # frame would otherwise allocate (and fault in) tens of MiB per frame.
-_WORKSPACE: dict = {}
+_WORKSPACE = ContextCache()
 
 
 def _workspace(ctx, role: str, size: int):
     """The buffer for ``role``, at least ``size`` bytes (grown by half when too small)."""
-    key = (id(ctx), role)
-    buffer = _WORKSPACE.get(key)
+    buffer = _WORKSPACE.peek(ctx, role)
     if buffer is None or buffer.size < size:
         grown = max(size, 4) if buffer is None else max(size, buffer.size * 3 // 2)
-        if buffer is not None:
-            buffer.release()
-        buffer = _WORKSPACE[key] = ctx.buffer(reserve=grown)
+        buffer = _WORKSPACE.put(ctx, role, ctx.buffer(reserve=grown))
     return buffer
 
 
 def _table(ctx, role: str, table: np.ndarray):
     """A constant table (int32) as a storage buffer, made once per context."""
-    key = (id(ctx), role)
-    if key not in _WORKSPACE:
-        _WORKSPACE[key] = ctx.buffer(np.ascontiguousarray(table, np.int32).tobytes())
-    return _WORKSPACE[key]
+    return _WORKSPACE.get(ctx, role,
+                          lambda: ctx.buffer(np.ascontiguousarray(table, np.int32).tobytes()))
 
 
 def release_workspace(ctx) -> None:
     """Release the buffers the compute path keeps between calls (GL thread), e.g. after a
     big grid: at 256³ they hold about 55 MiB for the sphere."""
-    for key in [k for k in _WORKSPACE if k[0] == id(ctx)]:
-        _WORKSPACE.pop(key).release()
+    _WORKSPACE.release(ctx)
 
 
 def _over_rows(ctx, program, size: tuple[int, int, int], uniforms: dict) -> None:

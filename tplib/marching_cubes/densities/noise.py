@@ -18,10 +18,10 @@ coordinate: ``Noise(p) == Noise(p + 1)``.
 """
 from __future__ import annotations
 
-from collections import OrderedDict
 
 import numpy as np
 
+from ..._workspace import ContextCache
 from ...camera import axis_rotation
 from ...validate import is_integer
 
@@ -30,7 +30,7 @@ COUNT = 4            #: volumes bound as noiseVol0 .. noiseVol3
 FIRST_UNIT = 8       #: texture units 8..11, clear of the units the passes use
 QUALITIES = ("LQ", "MQ", "HQ")
 _KEEP_SEEDS = 4      # uploaded seeds kept per context
-_uploaded: OrderedDict = OrderedDict()
+_uploaded = ContextCache(keep=_KEEP_SEEDS)
 
 
 def check_seed(seed) -> int:
@@ -81,10 +81,7 @@ def bind(ctx, program, seed: int = 1) -> None:
     names = [f"noiseVol{i}" for i in range(COUNT)]
     if not any(name in program for name in names):
         return  # nothing to bind: nothing uploaded
-    key = (id(ctx), check_seed(seed))
-    if key in _uploaded:
-        _uploaded.move_to_end(key)
-    else:
+    def upload():
         textures = []
         for volume in noise_volumes(seed):
             tex = ctx.texture3d((SIZE, SIZE, SIZE), 4, volume.tobytes(), dtype="f2")
@@ -92,11 +89,9 @@ def bind(ctx, program, seed: int = 1) -> None:
             tex.build_mipmaps()
             tex.filter = (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR)
             textures.append(tex)
-        _uploaded[key] = textures
-        while len(_uploaded) > _KEEP_SEEDS:
-            for tex in _uploaded.popitem(last=False)[1]:
-                tex.release()
-    for i, (name, tex) in enumerate(zip(names, _uploaded[key])):
+        return textures
+
+    for i, (name, tex) in enumerate(zip(names, _uploaded.get(ctx, check_seed(seed), upload))):
         if name in program:
             tex.use(location=FIRST_UNIT + i)
             program[name].value = FIRST_UNIT + i
