@@ -100,3 +100,25 @@ def test_random_closed_fields_are_watertight(seed):
     tris, _ = cpu_marching_cubes(field)
     assert len(tris) > 500
     check_closed_and_oriented(tris)
+
+
+def test_the_generator_writes_the_committed_tables_exactly():
+    pytest.importorskip("vtk")
+    from pathlib import Path
+
+    from tplib.marching_cubes import make_tables
+
+    generated = make_tables.source()
+    assert generated in Path(tables.__file__).read_text(encoding="utf-8")
+    assert make_tables.make_edge_table(tables.TRIANGLES) == tables.EDGE_TABLE
+
+
+def test_the_shaders_cube_constants_are_the_tables():
+    import re
+
+    defines = tables.cube_defines()
+    corners = [tuple(map(int, c)) for c in re.findall(r"ivec3\((\d), (\d), (\d)\)", defines["CUBE_CORNERS"])]
+    assert tuple(corners) == tables.CORNERS
+    a = tuple(map(int, re.findall(r"\d+", defines["CUBE_EDGE_A"].split("(", 1)[1])))
+    b = tuple(map(int, re.findall(r"\d+", defines["CUBE_EDGE_B"].split("(", 1)[1])))
+    assert tuple(zip(a, b)) == tables.EDGE_CORNERS

@@ -4,7 +4,7 @@
 // INTERPOLATION: 0 midpoint of the edge, 1 linear (where the density crosses 0).
 // NORMALS: 0 face normal, 1 gradient of the density (central differences, step in cells).
 // OCCLUSION: 0 no rays (outocc = 1), 1 occlusion_rays rays marched through the density.
-#include "marching_cubes/cube.glsl"
+#include "marching_cubes/include/cube.glsl"
 layout(points) in;
 layout(triangle_strip, max_vertices = 3) out;
 
@@ -16,8 +16,8 @@ out float outocc;
 
 // edge_position, gradient_normal and occlusion over the density texture, with their uniforms
 // (origin, spacing, ...): the formulas both extraction paths share
-#include "marching_cubes/density_texture.glsl"
-#include "marching_cubes/vertex.glsl"
+#include "marching_cubes/include/density_texture.glsl"
+#include "marching_cubes/include/vertex.glsl"
 
 vec3 edge_vertex(ivec3 cell, int edge) {
     return edge_position(cell + CORNER[EDGE_A[edge]], cell + CORNER[EDGE_B[edge]]);

@@ -3,7 +3,7 @@
 // its case (bit c set when corner c is inside, density >= 0) and emit one point -- one record --
 // per triangle of the case.  Captured by transform feedback: the cell (outtripos) and the
 // triangle's 3 edge numbers (outtriedge).
-#include "marching_cubes/cube.glsl"
+#include "marching_cubes/include/cube.glsl"
 layout(points) in;
 layout(points, max_vertices = MAX_RECORDS) out;  // 5 triangles per cell at most
 

@@ -18,6 +18,7 @@ import numpy as np
 
 from .. import gl
 from ..validate import choice, finite, is_integer
+from . import tables
 from .build_density import density_texture_gl
 from .grid import Grid, make_density, make_grid
 from .list_triangles import RECORD, triangle_records_gl
@@ -197,7 +198,7 @@ def vertices_gl(ctx, volume, grid: Grid, records, count: int, options: VertexOpt
         return None, 0
     program = gl.program(ctx, vertex="marching_cubes/gen_vertices.vert",
                          geometry="marching_cubes/gen_vertices.geom",
-                         defines=vertex_defines(options),
+                         defines={**vertex_defines(options), **tables.cube_defines()},
                          varyings=("outvert", "outnorm", "outocc"))
     use_density_texture(program, volume)
     set_grid_uniforms(program, grid)

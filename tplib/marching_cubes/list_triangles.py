@@ -91,7 +91,7 @@ def triangle_records_gl(ctx, volume, grid: Grid, *, capacity: int | None = None,
     nx, ny, nz = grid.cells
     with gl.Scope() as scope:
         defines = {"CELLS_PER_POINT": cells_per_point, "GROUPS": int(skip_empty),
-                   "MAX_RECORDS": tables.MAX_TRIANGLES * cells_per_point}
+                   "MAX_RECORDS": tables.MAX_TRIANGLES * cells_per_point, **tables.cube_defines()}
         if skip_empty:
             if cells_per_point != GROUP[0]:
                 raise ValueError(f"skip_empty needs cells_per_point={GROUP[0]}")
@@ -127,8 +127,8 @@ def triangle_records_gl(ctx, volume, grid: Grid, *, capacity: int | None = None,
 
 def _active_groups_gl(ctx, volume, grid, groups, group_define):
     """The indices of the groups of cells the surface crosses: (int32 buffer, count)."""
-    program = gl.program(ctx, vertex="marching_cubes/list_triangles_groups.vert",
-                         geometry="marching_cubes/list_triangles_groups.geom",
+    program = gl.program(ctx, vertex="marching_cubes/skip_empty/active_groups.vert",
+                         geometry="marching_cubes/skip_empty/active_groups.geom",
                          defines={"GROUP": group_define}, varyings=("outgroup",))
     volume.use(0)
     program["density"].value = 0

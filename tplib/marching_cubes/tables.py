@@ -26,12 +26,21 @@ where density > 0; a sample exactly 0 counts as inside, as in VTK).
 triangles as edge triples (0 to 5 triangles); each triangle's vertex order is counter-clockwise
 seen from outside, so ``cross(v1 - v0, v2 - v0)`` points out of the solid, towards lower density.
 
-How the data was produced: once, by a throwaway script that ran VTK's ``vtkMarchingCubes`` on
-each of the 256 single-cell cases (corner values +1 inside, -1 outside), read back which edge
-midpoint each output vertex is, and kept VTK's vertex order (checked to face outward).  These
-are the classic Lorensen tables as VTK ships them, so triangle counts equal VTK's marching cubes
-and flying edges.  The checks in ``tests/test_mc_tables.py`` test independent properties (sign
-changes, closed surfaces, orientation), not this table against itself.
+How the data was produced: by :mod:`tplib.marching_cubes.make_tables`
+(``python -m tplib.marching_cubes.make_tables``), which runs VTK's ``vtkMarchingCubes`` on each
+of the 256 single-cell cases (corner values +1 inside, -1 outside), reads back which edge
+midpoint each output vertex is, and keeps VTK's vertex order (checked to face outward).  These
+are the classic Lorensen tables as VTK ships them [1]_, so triangle counts equal VTK's marching
+cubes and flying edges.  ``tests/test_mc_tables.py`` checks that the generator writes this text
+exactly, and tests independent properties (sign changes, closed surfaces, orientation).
+
+``CORNERS`` and ``EDGE_CORNERS`` are also the shaders' cube constants:
+``shaders/marching_cubes/include/cube.glsl`` takes them as the defines of :func:`cube_defines`.
+
+References
+----------
+.. [1] W. E. Lorensen and H. E. Cline, "Marching cubes: A high resolution 3D surface
+   construction algorithm", SIGGRAPH Computer Graphics 21(4), 163-169, 1987.
 """
 from __future__ import annotations
 
@@ -345,6 +354,15 @@ TRIANGLES = (
     ((0, 8, 3),),  # 254
     (),  # 255
 )
+
+
+def cube_defines() -> dict[str, str]:
+    """``CORNERS`` and ``EDGE_CORNERS`` as GLSL array constructors, the ``#define`` values that
+    ``include/cube.glsl`` reads (``CUBE_CORNERS``, ``CUBE_EDGE_A``, ``CUBE_EDGE_B``)."""
+    corners = ", ".join("ivec3({}, {}, {})".format(*c) for c in CORNERS)
+    return {"CUBE_CORNERS": f"ivec3[8]({corners})",
+            "CUBE_EDGE_A": "int[12]({})".format(", ".join(str(a) for a, _ in EDGE_CORNERS)),
+            "CUBE_EDGE_B": "int[12]({})".format(", ".join(str(b) for _, b in EDGE_CORNERS))}
 
 
 def triangle_counts() -> np.ndarray:

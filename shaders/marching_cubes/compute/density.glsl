@@ -42,5 +42,5 @@ float sample_density(vec3 ws) {
     return mix(y0, y1, f.z);
 }
 #else
-#include "marching_cubes/density_texture.glsl"
+#include "marching_cubes/include/density_texture.glsl"
 #endif

@@ -6,7 +6,7 @@
 // vertex offset plus the edge's rank among the word's cut edges is the vertex's index.
 layout(local_size_x = LOCAL_SIZE) in;
 #include "marching_cubes/compute/grid.glsl"
-#include "marching_cubes/compute/vertex.glsl"
+#include "marching_cubes/compute/vertex_formulas.glsl"
 layout(std430, binding = 3) restrict readonly buffer Records { uvec2 records[]; };
 #if OUTPUT_INDICES
 layout(std430, binding = 4) restrict writeonly buffer Triangles { uint triangles[]; };

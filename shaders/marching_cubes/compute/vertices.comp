@@ -4,7 +4,7 @@
 // gradient normals the whole vertex record (VERTEX: position, normal, occlusion; 7 floats) is
 // made here; with face normals only the position (the rest depends on each triangle).
 layout(local_size_x = LOCAL_SIZE) in;
-#include "marching_cubes/compute/vertex.glsl"
+#include "marching_cubes/compute/vertex_formulas.glsl"
 layout(std430, binding = 6) restrict readonly buffer VertexRecords { uvec2 vertex_records[]; };
 layout(std430, binding = 4) restrict writeonly buffer Shared { float shared_vertices[]; };
 uniform uint invocations;

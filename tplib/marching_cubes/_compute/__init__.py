@@ -33,7 +33,7 @@ Passes 5 and 6 give every SIMD lane the same work, which is what makes them fast
 a 1-invocation-per-cell pass with an atomic counter was measured 20x slower.
 
 The triangles are those of the transform-feedback path: same tables, same case rule
-(corner inside when density >= 0), same vertex formulas (``shaders/marching_cubes/vertex.glsl``,
+(corner inside when density >= 0), same vertex formulas (``shaders/marching_cubes/include/vertex.glsl``,
 which ``gen_vertices.geom`` includes too), in the same order (cells in x-fastest order, a
 cell's triangles in table order): positions are bit-identical, normals agree to about 1e-6.
 

@@ -287,7 +287,7 @@ def evaluate_plane(body: str, origin, axis_u, axis_v, size: tuple[int, int], *,
 
 def _plane(ctx, body, vectors, size, seed):
     prog = gl.program(ctx, vertex="common/fullscreen.vert",
-                      fragment="marching_cubes/density_plane.frag", snippets={"density": body})
+                      fragment="marching_cubes/tools/density_plane.frag", snippets={"density": body})
     gl.set_uniforms(prog, dict(zip(("origin", "axis_u", "axis_v"), vectors)))
     _noise.bind(ctx, prog, seed)
     image = gl.fullscreen_pass(ctx, prog, size, dtype="f4", depth=False, flip=False)

@@ -92,7 +92,7 @@ def read_triangle_table(filtered: bool = False, *, half_texel: bool = False) -> 
 
 
 def _readback_gl(ctx, filtered, half_texel):
-    prog = gl.program(ctx, vertex="marching_cubes/table_readback.vert",
+    prog = gl.program(ctx, vertex="marching_cubes/tools/table_readback.vert",
                       defines={"FILTERED": int(filtered),
                                "HALF_TEXEL": "0.5" if half_texel else "0.0"},
                       varyings=("entry",))
