@@ -1,11 +1,51 @@
-"""Fixtures shared by the unit tests."""
+"""Fixtures and options shared by the unit tests.
+
+* ``-m gl`` / ``-m "not gl"``: the tests that run OpenGL (modules marked ``pytestmark =
+  pytest.mark.gl``) or the plain-numpy ones.
+* Every ``gl`` test is checked for leaked GL objects of the kinds no cache keeps (vertex arrays,
+  samplers); ``@pytest.mark.no_leak_check`` opts a test out.  ``assert_no_gl_leak`` checks
+  every kind over repeated rounds, after a warm-up that fills the caches.
+* ``--update-references`` rewrites ``tests/reference/*.png`` from this run's pictures.
+"""
 from pathlib import Path
 
 import pytest
 
+import reference_images
 import tplib.gl as gl
 
 TEST_SHADERS = Path(__file__).parent / "glsl"
+
+
+def pytest_addoption(parser):
+    parser.addoption("--update-references", action="store_true", default=False,
+                     help="write tests/reference/*.png from this run's pictures instead of "
+                          "comparing with them")
+
+
+def pytest_configure(config):
+    config.addinivalue_line("markers", "gl: the test runs OpenGL through tplib.gl "
+                                       "(deselect with -m 'not gl')")
+    config.addinivalue_line("markers", "no_leak_check: skip the automatic check that a gl test "
+                                       "leaves no uncached GL object behind")
+    reference_images.UPDATE = config.getoption("--update-references")
+
+
+UNCACHED_KINDS = ("VertexArray", "Sampler")
+"""GL object kinds no tplib cache keeps: any left alive after a test is a leak."""
+
+
+@pytest.fixture(autouse=True)
+def _gl_leak_check(request):
+    """After each ``gl`` test, the live vertex arrays and samplers are as many as before."""
+    if (request.node.get_closest_marker("gl") is None
+            or request.node.get_closest_marker("no_leak_check") is not None):
+        yield
+        return
+    before = {k: v for k, v in live_gl_objects().items() if k in UNCACHED_KINDS}
+    yield
+    after = {k: v for k, v in live_gl_objects().items() if k in UNCACHED_KINDS}
+    assert after == before, f"GL objects leaked by the test: {before} -> {after}"
 
 
 @pytest.fixture(scope="session", autouse=True)

@@ -1,17 +1,17 @@
-"""Stored reference pictures: compare, or (re)write them with TPLIB_UPDATE_REFERENCES=1.
+"""Stored reference pictures: compare, or (re)write them with ``pytest --update-references``.
 
 llvmpipe is deterministic, so on the machine that wrote them the pictures match byte for
 byte; the tolerance leaves room for another driver's rounding, not for a changed shader.
 """
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import numpy as np
 
 REFERENCE_DIR = Path(__file__).parent / "reference"
-UPDATE = os.environ.get("TPLIB_UPDATE_REFERENCES") == "1"
+UPDATE = False
+"""Set by ``pytest --update-references`` (tests/conftest.py)."""
 
 
 def check_reference(name: str, image: np.ndarray, *, level: int = 8,
@@ -19,7 +19,7 @@ def check_reference(name: str, image: np.ndarray, *, level: int = 8,
     """Assert ``image`` equals ``reference/NAME.png`` up to the tolerance.
 
     The tolerance: at most ``fraction`` of the pixels may differ, in any channel, by more than
-    ``level`` (of 255).  With ``TPLIB_UPDATE_REFERENCES=1`` the file is written instead.
+    ``level`` (of 255).  With ``pytest --update-references`` the file is written instead.
     """
     from PIL import Image
 
@@ -28,7 +28,7 @@ def check_reference(name: str, image: np.ndarray, *, level: int = 8,
         REFERENCE_DIR.mkdir(exist_ok=True)
         Image.fromarray(image).save(path, optimize=True)
         return
-    assert path.exists(), f"{path} is missing; write it with TPLIB_UPDATE_REFERENCES=1"
+    assert path.exists(), f"{path} is missing; write it with pytest --update-references"
     expected = np.asarray(Image.open(path))
     assert expected.shape == image.shape, f"{name}: shape {image.shape}, reference {expected.shape}"
     error = np.abs(expected.astype(np.int16) - image.astype(np.int16)).max(axis=-1)

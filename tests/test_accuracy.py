@@ -7,6 +7,8 @@ from tplib.marching_cubes import VERTEX
 from tplib.marching_cubes.lab.accuracy import sphere_errors
 from tplib.marching_cubes.shading import surface
 
+pytestmark = pytest.mark.gl
+
 
 def _vertices(p, n):
     v = np.zeros(len(p), VERTEX)

@@ -27,7 +27,9 @@ import browser_harness as bh
 from plain_context import PLAIN_CONTEXT
 
 reason = bh.skip_reason()
-pytestmark = pytest.mark.skipif(reason is not None, reason=reason or "")
+# GL runs in the notebooks' kernels, not in this process: no in-process leak check
+pytestmark = [pytest.mark.gl, pytest.mark.no_leak_check,
+              pytest.mark.skipif(reason is not None, reason=reason or "")]
 
 
 @pytest.fixture(scope="module")

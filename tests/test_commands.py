@@ -11,6 +11,8 @@ import tplib.gl as gl
 from tplib import widgets
 from tplib.figures import write_figures
 
+pytestmark = pytest.mark.gl
+
 # A backend that cannot make a context here: x11 with no X server
 NO_CONTEXT = {**os.environ, "TPLIB_GL_BACKEND": "x11", "DISPLAY": ":99"}
 

@@ -5,6 +5,8 @@ import pytest
 
 from tplib.marching_cubes import shading, terms
 
+pytestmark = pytest.mark.gl
+
 # A non-square grid of 49 x 31 pixels on planes at several heights z: pixel centres every 0.125,
 # so samples land exactly on the singular axes x, y in {-1, 0, 1} of the pillars.
 WIDTH, HEIGHT = 49, 31          # 49 columns of x, 31 rows of y (non-square)

@@ -1,9 +1,12 @@
 """The term-by-term builder of 05_density_functions: each control changes what it should."""
+import pytest
 import numpy as np
 
 from tplib.gl import programs
 from tplib.marching_cubes import terms
 from tplib.marching_cubes.lab.density_builder import DensityBuilder, check_report_step
+
+pytestmark = pytest.mark.gl
 
 
 def test_each_report_picture_is_one_preset():

@@ -5,6 +5,8 @@ import pytest
 
 import tplib.gl as gl
 
+pytestmark = pytest.mark.gl
+
 
 def _gradient(ctx, size, dtype="f4"):
     prog = gl.program(ctx, vertex="common/fullscreen.vert", fragment="gradient.frag")

@@ -29,6 +29,8 @@ from plain_context import PLAIN_CONTEXT
 from tplib import gl
 from tplib.start import first_picture
 
+pytestmark = pytest.mark.gl
+
 SIZE = 96
 
 

@@ -16,6 +16,8 @@ from tplib.marching_cubes.grid import make_density, make_grid
 from tplib.marching_cubes.render import Style, _render_gl, draw_gl, light_direction
 from tplib.marching_cubes.surface import auto_method, surface_gl
 
+pytestmark = pytest.mark.gl
+
 SPHERE_BOUNDS = ((-1.2, -1.2, -1.2), (1.2, 1.2, 1.2))
 CASES = [
     pytest.param(shapes.SPHERE, SPHERE_BOUNDS, 48, id="sphere"),

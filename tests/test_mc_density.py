@@ -6,6 +6,8 @@ import pytest
 import tplib.gl as gl
 from tplib import marching_cubes as mc
 
+pytestmark = pytest.mark.gl
+
 BOUNDS = ((-1.25, -0.5, 0.25), (1.5, 1.0, 2.0))  # off the origin, not a cube
 CELLS = (22, 12, 17)
 

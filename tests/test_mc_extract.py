@@ -12,6 +12,8 @@ from tplib.marching_cubes import shapes, tables
 from tplib.marching_cubes.mesh import edge_ids
 from tplib.marching_cubes.render import TEXTURINGS
 
+pytestmark = pytest.mark.gl
+
 SPHERE_BOUNDS = ((-1.2, -1.2, -1.2), (1.2, 1.2, 1.2))
 COMPOSITE_BOUNDS = shapes.COMPOSITE_BOUNDS
 

@@ -8,6 +8,8 @@ import pytest
 from tplib import marching_cubes as mc
 from tplib.marching_cubes.lab import figures
 
+pytestmark = pytest.mark.gl
+
 BOUNDS = ((-1.2, -1.2, -1.2), (1.2, 1.2, 1.2))
 
 

@@ -6,6 +6,8 @@ from tplib import marching_cubes as mc
 from tplib.marching_cubes import tables
 from tplib.marching_cubes.lab import gpu_state
 
+pytestmark = pytest.mark.gl
+
 
 def test_integer_table_reads_back_exactly_and_filtered_float_does_not():
     exact = gpu_state.read_triangle_table()

@@ -5,6 +5,8 @@ import pytest
 from tplib import marching_cubes as mc
 from tplib.marching_cubes import world
 
+pytestmark = pytest.mark.gl
+
 
 def soup_area(v):
     p = v["position"].astype(np.float64).reshape(-1, 3, 3)

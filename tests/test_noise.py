@@ -5,6 +5,8 @@ import pytest
 
 from tplib.marching_cubes import noise, shading, terms
 
+pytestmark = pytest.mark.gl
+
 SIZE = (23, 17)  # a non-square plane of samples
 
 

@@ -6,6 +6,8 @@ from tplib import gl
 from tplib.parallax.exercises import (check_parallax_offset, check_tangent_frame,
                                       run_parallax_offset)
 
+pytestmark = pytest.mark.gl
+
 LAB_LINES = ("vec2 p = viewDir.xy / viewDir.z * (height * height_scale);\n"
              "text_coords = text_coords - p;")
 

@@ -1,8 +1,11 @@
 """The Part 1 figures are registered and are pictures of what they say."""
+import pytest
 import numpy as np
 
 from tplib.figures import registry
 from tplib.parallax import default_surface
+
+pytestmark = pytest.mark.gl
 
 NAMES = ["q01_colour_map", "q01_normal_map", "q01_lit_result", "q02_tbn_frames", "q03_varyings",
          "q04_height_map", "q04_parallax_result", "q04_modes"]

@@ -1,6 +1,9 @@
 """Rendering, varyings, the frame readback and the exercise checks release what they make."""
+import pytest
 import tplib.parallax as px
 from tplib.parallax.exercises import check_parallax_offset
+
+pytestmark = pytest.mark.gl
 
 
 def _everything(i):

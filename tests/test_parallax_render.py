@@ -7,6 +7,8 @@ from tplib.parallax import (MODES, SHOW, Surface, default_surface, normal_map, r
 from tplib.parallax import matrices as px_matrices
 from reference_images import check_reference
 
+pytestmark = pytest.mark.gl
+
 VIEW = dict(camera_pitch=35.0, camera_yaw=20.0, size=128)
 
 

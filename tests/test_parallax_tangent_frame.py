@@ -4,6 +4,8 @@ import pytest
 
 from tplib.parallax import shader_frame, tangent_frame, triangles
 
+pytestmark = pytest.mark.gl
+
 
 def test_lab_quad_by_hand():
     # triangle 1: P1=(-1,1), P2=(-1,-1), P3=(1,-1); UVs (0,1), (0,0), (1,0)

@@ -7,6 +7,8 @@ import pytest
 
 import tplib.gl as gl
 
+pytestmark = pytest.mark.gl
+
 
 def test_include_is_expanded_once_with_line_bookkeeping():
     src = gl.load_source("start/first_picture.frag")

@@ -7,6 +7,8 @@ import pytest
 from tplib.marching_cubes import render, shading, textures
 from tplib.marching_cubes.lab.shading_exercises import triplanar_weights
 
+pytestmark = pytest.mark.gl
+
 BOUNDS = ((-1.0, -1.0, -1.0), (1.0, 1.0, 1.0))
 FLAT = "0.2 - ws.z"     # solid below z = 0.2: the surface faces +z
 STEEP = "0.2 - ws.x"    # solid on the -x side: the surface faces +x (a wall)

@@ -1,7 +1,10 @@
 """The Q9-Q12 paths release what they make: density volumes, records, vertex buffers, the
 shading's textures and framebuffers (the noise volumes are made once per seed, then kept)."""
+import pytest
 from tplib.marching_cubes import render, shading, terms
 from tplib.marching_cubes.render import TEXTURINGS
+
+pytestmark = pytest.mark.gl
 
 BOUNDS = ((-1.0,) * 3, (1.0,) * 3)
 

@@ -1,7 +1,10 @@
 """The figures of Q9–Q12: every one is registered, non-blank and distinct from the others."""
+import pytest
 import numpy as np
 
 from tplib.figures import registry
+
+pytestmark = pytest.mark.gl
 
 NAMES = ["q09_gradient_normals", "q10_smooth_sphere", "q11_cylinder", "q11_cone", "q11_pillars",
          "q11_hollow_centre", "q11_helix", "q11_falloff", "q11_noise", "q12_naive",

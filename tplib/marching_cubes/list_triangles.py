@@ -68,7 +68,7 @@ def table_textures_gl(ctx, scope):
 
 CELLS_PER_POINT = 8
 """Cells one geometry-shader invocation of list_triangles handles (a run along x).  The lab
-uses 1; llvmpipe pays per invocation, so runs of 8 are faster (see the benchmark), with the
+uses 1; llvmpipe pays per invocation, so runs of 8 are faster (``benchmarks/README.md``), with the
 same records in the same order."""
 
 GROUP = (CELLS_PER_POINT, 4, 4)
@@ -84,7 +84,7 @@ def triangle_records_gl(ctx, volume, grid: Grid, *, capacity: int | None = None,
     order), exactly as the lab's one point per cell gives them (``cells_per_point=1``).
     ``skip_empty`` first lists the active groups of :data:`GROUP` cells (those whose corners
     are neither all inside nor all outside) and runs the cells of those groups only: the same
-    records, in group order, about twice as fast at 128³ (see the benchmark); the world uses
+    records, in group order, sooner (``benchmarks/README.md``); the world uses
     it, where the order of the records does not matter.  It needs ``cells_per_point`` equal
     to ``GROUP[0]``.
     """

@@ -6,6 +6,15 @@ The public functions validate their arguments in plain Python, then run on the G
 Textures go to the shader the moderngl way: ``texture.use(location=i)`` binds the texture to
 unit ``i`` (the lab's ``glActiveTexture(GL_TEXTURE0 + i)`` then ``glBindTexture``) and the
 sampler uniform is set to ``i`` (the lab's ``glUniform1i``).
+
+References
+----------
+.. [1] T. Kaneko, T. Takahei, M. Inami, N. Kawakami, Y. Yanagida, T. Maeda and S. Tachi,
+   "Detailed shape representation with parallax mapping", Proceedings of ICAT 2001,
+   205-208, 2001 (the ``parallax`` mode).
+.. [2] N. Tatarchuk, "Dynamic parallax occlusion mapping with approximate soft shadows",
+   Proceedings of the 2006 Symposium on Interactive 3D Graphics and Games (I3D), 63-69,
+   2006 (the ``steep`` and ``pom`` modes, ``self_shadow``).
 """
 from __future__ import annotations
 

@@ -24,13 +24,13 @@ This path does the same work in compute passes (``shaders/marching_cubes/compute
 The density comes either as build_density's texture or as the GLSL density itself
 (``compute/density.glsl``): then no volume is written at all -- each pass that needs a sample
 evaluates the function there (the corner values are build_density's, so the triangles are the
-same; the trilinear lookups of the gradient are written out over eight corners).  At 256³ on
-llvmpipe writing the float volume took 90-130 ms, longer than the whole extraction;
+same; the trilinear lookups of the gradient are written out over eight corners).  Writing the
+float volume can cost more than the whole extraction (``benchmarks/README.md``);
 ``surface_gl`` takes this way for GLSL densities without occlusion rays (a ray step would
 evaluate eight corners).
 
-Passes 5 and 6 give every SIMD lane the same work, which is what makes them fast on llvmpipe;
-a 1-invocation-per-cell pass with an atomic counter was measured 20x slower.
+Passes 5 and 6 give every SIMD lane the same work, which is what makes them fast on llvmpipe
+(a 1-invocation-per-cell pass with an atomic counter is much slower: ``benchmarks/README.md``).
 
 The triangles are those of the transform-feedback path: same tables, same case rule
 (corner inside when density >= 0), same vertex formulas (``shaders/marching_cubes/include/vertex.glsl``,
@@ -164,9 +164,8 @@ class DrawBuffers(NamedTuple):
         range of them (``first`` and ``count`` in vertices, as ``count``) between two world
         z.  Drawing the slabs nearest the eye along z first lets the depth test reject hidden
         fragments before they are shaded (llvmpipe tests depth early): the same picture,
-        measured 13-20 % faster at 128³ and 512² for the default camera (which looks mostly
-        along z; for a camera looking along x or y the order gains nothing, and costs
-        nothing).
+        sooner for the default camera, which looks mostly along z (for a camera looking
+        along x or y the order gains nothing, and costs nothing; ``benchmarks/README.md``).
     """
 
     vertices: object
