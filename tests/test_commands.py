@@ -102,8 +102,8 @@ def test_image_view_keeps_last_good_picture_on_error():
     (("45", 64), "light_angle must be a number, got '45'"),
     ((True, 64), "light_angle must be a number, got True"),
     ((float("inf"), 64), "light_angle must be a finite number"),
-    ((45.0, True), "size must be an integer from 8 to 4096, got True"),
-    ((45.0, 4), "size must be an integer from 8 to 4096, got 4"),
+    ((45.0, True), "size must be one integer"),
+    ((45.0, 4), "size must be from 8 to 4096 pixels each way, got 4"),
 ])
 def test_first_picture_refuses_bad_input_with_the_allowed_values(args, message):
     from tplib.start import first_picture

@@ -6,7 +6,7 @@ import math
 import numpy as np
 
 from . import gl
-from .validate import finite, is_integer
+from .validate import finite, is_integer, picture_size
 
 
 def first_picture(light_angle: float = 45.0, size: int = 256) -> np.ndarray:
@@ -28,8 +28,9 @@ def first_picture(light_angle: float = 45.0, size: int = 256) -> np.ndarray:
     ValueError
         ``light_angle`` not a finite number, or ``size`` not an integer from 8 to 4096.
     """
-    if not is_integer(size) or not 8 <= size <= 4096:
-        raise ValueError(f"size must be an integer from 8 to 4096, got {size!r}")
+    if not is_integer(size):
+        raise ValueError(f"size must be one integer (the picture is square), got {size!r}")
+    size, _ = picture_size(size)
     a = math.radians(finite("light_angle", light_angle))
     light = (math.cos(a), math.sin(a), 0.8)
     return gl.call(_draw, light, int(size))

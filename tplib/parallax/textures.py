@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..validate import is_integer
+from ..validate import choice, is_integer
 
 PATTERNS = ("tiles", "bricks")
 MAX_SIZE = 1024
@@ -136,8 +136,7 @@ def tiles(size: int = 512, *, pattern: str = "tiles", count: int = 4, seed: int 
     """
     if not isinstance(size, (int, np.integer)) or not 16 <= size <= MAX_SIZE:
         raise ValueError(f"size must be an integer from 16 to {MAX_SIZE}, got {size!r}")
-    if pattern not in PATTERNS:
-        raise ValueError(f"unknown pattern {pattern!r}; choose one of {PATTERNS}")
+    choice("pattern", pattern, PATTERNS)
     if not isinstance(count, (int, np.integer)) or not 1 <= count <= 64:
         raise ValueError(f"count must be an integer from 1 to 64, got {count!r}")
     if not is_integer(seed) or seed < 0:

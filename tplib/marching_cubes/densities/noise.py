@@ -23,7 +23,7 @@ import numpy as np
 
 from ..._workspace import ContextCache
 from ...camera import axis_rotation
-from ...validate import is_integer
+from ...validate import choice, is_integer
 
 SIZE = 16            #: texels along each side of a volume (the lab's 16³)
 COUNT = 4            #: volumes bound as noiseVol0 .. noiseVol3
@@ -98,9 +98,7 @@ def bind(ctx, program, seed: int = 1) -> None:
 
 
 def _check_quality(quality: str) -> str:
-    if quality not in QUALITIES:
-        raise ValueError(f"quality must be one of {QUALITIES}, got {quality!r}")
-    return quality
+    return choice("quality", quality, QUALITIES)
 
 
 MAX_OCTAVES = 8

@@ -16,7 +16,7 @@ from __future__ import annotations
 import numpy as np
 
 from ...checks import CheckResult
-from ...validate import is_integer
+from ...validate import choice, is_integer
 from .. import shading
 from ..densities import terms
 from ..densities.noise import QUALITIES, octave_uniforms
@@ -56,8 +56,7 @@ class DensityBuilder:
 
         from ...widgets import ImageView
 
-        if step not in terms.REPORT_STEPS:
-            raise ValueError(f"step must be one of {', '.join(terms.REPORT_STEPS)}, got {step!r}")
+        choice("step", step, tuple(terms.REPORT_STEPS))
         if not is_integer(cells) or not 4 <= cells <= 256:
             raise ValueError(f"cells must be an integer from 4 to 256, got {cells!r}")
         self.cells, self.size = int(cells), tuple(size)
@@ -225,8 +224,7 @@ def check_report_step(builder: DensityBuilder, step: str = "hollow_centre") -> C
         PASS when exactly the terms of ``step`` are ticked, each at weight 1; otherwise which
         term is missing, extra or weighted differently.
     """
-    if step not in terms.REPORT_STEPS:
-        raise ValueError(f"step must be one of {', '.join(terms.REPORT_STEPS)}, got {step!r}")
+    choice("step", step, tuple(terms.REPORT_STEPS))
     wanted = terms.REPORT_STEPS[step]
     weights = builder.weights()
     missing = [n for n in wanted if n not in weights]
