@@ -6,6 +6,8 @@ import pytest
 
 from tplib.diagrams import cross_section as cs
 
+pytestmark = pytest.mark.gl
+
 TEXEL = 1 / 512
 
 

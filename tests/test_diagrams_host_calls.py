@@ -3,9 +3,12 @@ grid, and every tplib function its table names exists."""
 import importlib
 
 import numpy as np
+import pytest
 
 from tplib.diagrams import host_calls
 from tplib.marching_cubes import RECORD, VERTEX, cell_cases, tables
+
+pytestmark = pytest.mark.gl
 
 
 def test_sizes_are_numpys():

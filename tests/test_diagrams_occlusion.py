@@ -2,9 +2,12 @@
 build_density's volume block the same rays as gen_vertices (its outocc), and the term
 converges to the 64-ray one as the rays grow."""
 import numpy as np
+import pytest
 
 from tplib.diagrams import occlusion
 from tplib.marching_cubes import build_density
+
+pytestmark = pytest.mark.gl
 
 
 def test_numpy_rays_block_what_the_pass_blocked():

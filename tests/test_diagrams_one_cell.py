@@ -8,6 +8,8 @@ from scipy.ndimage import map_coordinates
 from tplib.diagrams import one_cell
 from tplib.marching_cubes import tables
 
+pytestmark = pytest.mark.gl
+
 CELLS = [(1, 1, 1), (0, 2, 2), (2, 3, 1), (3, 3, 3), (4, 1, 2)]
 
 

@@ -5,15 +5,19 @@ import math
 import numpy as np
 import pytest
 
+from tplib.camera import OrbitCamera
 from tplib.diagrams import stretching
 from tplib.marching_cubes.textures import grid_texture
+
+pytestmark = pytest.mark.gl
 
 
 def test_texels_per_pixel_match_the_pixel_footprint():
     numbers = stretching.stretching()
     view = stretching.CLOSE_VIEW
     # the wall faces the camera: a pixel covers 2 d tan(fov/2) / height world units
-    world_per_pixel = 2 * view["distance"] * math.tan(math.radians(40.0) / 2) / stretching.SIZE[1]
+    half_fov = math.radians(OrbitCamera.fov) / 2
+    world_per_pixel = 2 * view["distance"] * math.tan(half_fov) / stretching.SIZE[1]
     expected = world_per_pixel / stretching.TEXTURE_SCALE * 256
     nx, ny = numbers["naive"]
     tx, ty = numbers["triplanar"]

@@ -6,6 +6,8 @@ import pytest
 from tplib.diagrams import triangle_uv
 from tplib.parallax import shader_frame
 
+pytestmark = pytest.mark.gl
+
 
 @pytest.mark.parametrize("uv", [(1.0, 0.0), (0.8, 0.2), (1.4, -0.3), (0.3, 0.6)])
 def test_t_and_b_solve_the_edge_equations(uv):

@@ -15,6 +15,7 @@ import numpy as np
 
 from ..figures import figure, figure_pixels, new_figure
 from ..parallax import default_surface, read_varying, render, shifted_text_coords
+from ..validate import picture_size
 
 LANDING_MODES = ("parallax", "offset_limited", "steep", "pom")
 SIZE = 96
@@ -108,8 +109,9 @@ def cross_section(*, height_scale: float = 0.1, camera_pitch: float = 55.0, laye
     view_args = dict(height_scale=height_scale, camera_pitch=camera_pitch, layers=layers,
                      camera_yaw=camera_yaw, size=size, surface=surface)
     x, y = PIXEL if pixel is None else (int(pixel[0]), int(pixel[1]))
-    if not (0 <= x < size and 0 <= y < size):
-        raise ValueError(f"pixel must be inside the {size}×{size} picture, got {pixel!r}")
+    width, height = picture_size(size)
+    if not (0 <= x < width and 0 <= y < height):
+        raise ValueError(f"pixel must be inside the {width}×{height} picture, got {pixel!r}")
     camera = {k: view_args[k] for k in ("camera_pitch", "camera_yaw", "size", "surface")}
     uv = read_varying("text_coords", **camera)[y, x, :2].astype(np.float64)
     view = read_varying("tangent_view_dir", **camera)[y, x].astype(np.float64)

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 from matplotlib.patches import FancyArrowPatch, FancyBboxPatch
 
+from .. import gl
 from ..figures import figure, figure_pixels, new_figure
 from ..marching_cubes import RECORD, VERTEX, build_density, gen_vertices, list_triangles, tables
 from ..marching_cubes.grid import make_grid
@@ -51,7 +52,7 @@ HOST_CALLS = (
     HostCall("list_triangles", "tables as integer textures",
              "glActiveTexture + glBindTexture of GL_R32I textures, isampler2D, texelFetch",
              "ctx.texture((16, 256), 1, dtype='i4'), filter NEAREST; texture.use(location=i)",
-             "tplib.marching_cubes.passes:table_textures_gl"),
+             "tplib.marching_cubes.list_triangles:table_textures_gl"),
     HostCall("list_triangles", "transform feedback with its varyings",
              "glTransformFeedbackVaryings(prog, 2, {\"outtripos\", \"outtriedge\"}, "
              "GL_INTERLEAVED_ATTRIBS); glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, buf); "
@@ -79,11 +80,11 @@ HOST_CALLS = (
              "glTransformFeedbackVaryings({\"outvert\", \"outnorm\"}); glDrawArrays(GL_POINTS)",
              "ctx.vertex_array(prog, [(records, '3i 3i', 'in_tripos', 'in_triedge')]); "
              "vao.transform(vertices, mode=POINTS)",
-             "tplib.marching_cubes.passes:vertices_gl"),
+             "tplib.marching_cubes.gen_vertices:vertices_gl"),
     HostCall("render", "draw the triangles",
              "glBindBuffer(GL_ARRAY_BUFFER, vertices); glDrawArrays(GL_TRIANGLES, 0, n)",
              "ctx.vertex_array(prog, [(vbo, '3f 3f 1f', ...)]); vao.render(TRIANGLES)",
-             "tplib.marching_cubes.passes:draw_gl"),
+             "tplib.marching_cubes.render:draw_gl"),
 )
 
 
@@ -103,7 +104,7 @@ class PassSizes:
 
 def pass_sizes(density=SPHERE, *, bounds=SPHERE_BOUNDS, cells=CELLS) -> PassSizes:
     """Run the passes on ``density`` and measure their outputs."""
-    grid = make_grid(bounds, cells)
+    grid = make_grid(bounds, cells, texture_limit=gl.limits().max_3d_texture_size)
     volume = build_density(density, bounds=bounds, cells=cells)
     records = list_triangles(density, bounds=bounds, cells=cells)
     vertices = gen_vertices(density, records, bounds=bounds, cells=cells)

@@ -14,11 +14,12 @@ from functools import lru_cache
 
 import numpy as np
 
+from .. import gl
 from ..figures import figure, figure_pixels, new_figure
 from ..marching_cubes import (build_density, gen_vertices, list_triangles, ray_directions,
                               shading, terms)
 from ..marching_cubes.grid import make_grid
-from ..marching_cubes.shape_figures import composite_body
+from ..marching_cubes.lab.shape_figures import composite_body
 
 CELLS = 40
 RAY_COUNTS = (4, 8, 16, 32)
@@ -35,6 +36,11 @@ def rock() -> tuple[str, dict]:
                                          library=shading.library())
 
 
+def _grid(grid: dict):
+    """The :class:`~tplib.marching_cubes.grid.Grid` of a ``rock()``-style grid dict."""
+    return make_grid(grid["bounds"], grid["cells"], texture_limit=gl.limits().max_3d_texture_size)
+
+
 @lru_cache(maxsize=4)
 def _records(density, bounds, cells, library):
     return list_triangles(density, bounds=bounds, cells=cells, library=library)
@@ -46,7 +52,7 @@ def occlusion_of(rays: int, *, length_cells: float = LENGTH_CELLS, steps: int = 
     so the same vertex order for every ray count)."""
     density, grid = (density, grid) if density is not None else rock()
     records = _records(density, grid["bounds"], grid["cells"], grid["library"])
-    spacing = max(make_grid(grid["bounds"], grid["cells"]).spacing)
+    spacing = max(_grid(grid).spacing)
     return gen_vertices(density, records, occlusion_rays=rays, occlusion_steps=steps,
                         occlusion_length=length_cells * spacing, **grid)
 
@@ -56,7 +62,7 @@ def sample_trilinear(volume: np.ndarray, grid, points) -> np.ndarray:
     between corner samples, clamped to the grid (the texture's CLAMP_TO_EDGE)."""
     from scipy.ndimage import map_coordinates
 
-    g = make_grid(grid["bounds"], grid["cells"])
+    g = _grid(grid)
     coords = (np.asarray(points, float) - np.array(g.lo)) / np.array(g.spacing)
     return map_coordinates(volume, coords.reshape(-1, 3).T, order=1, mode="nearest").reshape(
         np.shape(points)[:-1])
@@ -86,7 +92,7 @@ def vertex_rays(vertex: int, vertices: np.ndarray, rays: int, *, length_cells=LE
     density, grid = (density, grid) if density is not None else rock()
     if volume is None:
         volume = build_density(density, **grid)
-    spacing = max(make_grid(grid["bounds"], grid["cells"]).spacing)
+    spacing = max(_grid(grid).spacing)
     length = length_cells * spacing
     p = vertices["position"][vertex].astype(np.float64)
     n = vertices["normal"][vertex].astype(np.float64)

@@ -15,6 +15,7 @@ import numpy as np
 from matplotlib.patches import Rectangle
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
+from .. import gl
 from ..figures import figure, figure_pixels, new_figure
 from ..marching_cubes import build_density, gen_vertices, list_triangles, tables
 from ..marching_cubes.grid import make_grid
@@ -92,7 +93,7 @@ def step_cell(i: int, j: int, k: int, *, density=SPHERE, bounds=SPHERE_BOUNDS,
     ValueError
         A cell index outside the grid (the message gives the range).
     """
-    grid = make_grid(bounds, cells)
+    grid = make_grid(bounds, cells, texture_limit=gl.limits().max_3d_texture_size)
     cell = tuple(int(v) for v in (i, j, k))
     for axis, v, n in zip("ijk", cell, grid.cells):
         if not 0 <= v < n:
@@ -231,7 +232,7 @@ def one_cell_panel(*, density=SPHERE, bounds=SPHERE_BOUNDS, cells=CELLS, cell=DE
 
     from ..widgets import interact
 
-    n = make_grid(bounds, cells).cells
+    n = make_grid(bounds, cells, texture_limit=gl.limits().max_3d_texture_size).cells
     controls = {name: w.IntSlider(value=v, min=0, max=m - 1, description=name,
                                   continuous_update=True)
                 for name, v, m in zip("ijk", cell, n)}

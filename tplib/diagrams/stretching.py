@@ -17,7 +17,7 @@ import numpy as np
 
 from ..figures import figure, figure_pixels, new_figure
 from ..marching_cubes import render, shading, terms
-from ..marching_cubes.shape_figures import composite_body
+from ..marching_cubes.lab.shape_figures import composite_body
 from ..marching_cubes.textures import DEFAULT_SIZE, grid_texture, rock_texture
 
 TEXTURE_SCALE = 1.5           # world units per tile, as q12_naive / q12_triplanar
@@ -32,9 +32,10 @@ STEP = 4                      # pixels between the two samples of a difference
 
 @lru_cache(maxsize=1)
 def rock_vertices() -> np.ndarray:
-    """The Q12 rock (composite with noise, 64³ cells), as q12_naive and q12_triplanar draw it."""
+    """The Q12 rock (composite with noise, 64³ cells), as q12_naive and q12_triplanar draw it:
+    by the lab's passes, whose triangle order those figures' pixels depend on."""
     return shading.surface(composite_body("noise"), bounds=terms.SHAPE_BOUNDS, cells=64,
-                           occlusion_rays=16)
+                           occlusion_rays=16, method="transform_feedback")
 
 
 def ramp_texture(size: int = DEFAULT_SIZE) -> np.ndarray:

@@ -18,18 +18,19 @@ coordinate: ``Noise(p) == Noise(p + 1)``.
 """
 from __future__ import annotations
 
-from collections import OrderedDict
 
 import numpy as np
 
-from ..validate import is_integer
+from ..._workspace import ContextCache
+from ...camera import axis_rotation
+from ...validate import choice, is_integer
 
 SIZE = 16            #: texels along each side of a volume (the lab's 16³)
 COUNT = 4            #: volumes bound as noiseVol0 .. noiseVol3
 FIRST_UNIT = 8       #: texture units 8..11, clear of the units the passes use
 QUALITIES = ("LQ", "MQ", "HQ")
 _KEEP_SEEDS = 4      # uploaded seeds kept per context
-_uploaded: OrderedDict = OrderedDict()
+_uploaded = ContextCache(keep=_KEEP_SEEDS)
 
 
 def check_seed(seed) -> int:
@@ -80,10 +81,7 @@ def bind(ctx, program, seed: int = 1) -> None:
     names = [f"noiseVol{i}" for i in range(COUNT)]
     if not any(name in program for name in names):
         return  # nothing to bind: nothing uploaded
-    key = (id(ctx), check_seed(seed))
-    if key in _uploaded:
-        _uploaded.move_to_end(key)
-    else:
+    def upload():
         textures = []
         for volume in noise_volumes(seed):
             tex = ctx.texture3d((SIZE, SIZE, SIZE), 4, volume.tobytes(), dtype="f2")
@@ -91,20 +89,16 @@ def bind(ctx, program, seed: int = 1) -> None:
             tex.build_mipmaps()
             tex.filter = (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR)
             textures.append(tex)
-        _uploaded[key] = textures
-        while len(_uploaded) > _KEEP_SEEDS:
-            for tex in _uploaded.popitem(last=False)[1]:
-                tex.release()
-    for i, (name, tex) in enumerate(zip(names, _uploaded[key])):
+        return textures
+
+    for i, (name, tex) in enumerate(zip(names, _uploaded.get(ctx, check_seed(seed), upload))):
         if name in program:
             tex.use(location=FIRST_UNIT + i)
             program[name].value = FIRST_UNIT + i
 
 
 def _check_quality(quality: str) -> str:
-    if quality not in QUALITIES:
-        raise ValueError(f"quality must be one of {QUALITIES}, got {quality!r}")
-    return quality
+    return choice("quality", quality, QUALITIES)
 
 
 MAX_OCTAVES = 8
@@ -188,10 +182,7 @@ def rotation(octave: int) -> np.ndarray:
     """
     if not is_integer(octave) or octave < 0:
         raise ValueError(f"octave must be an integer >= 0, got {octave!r}")
-    a = np.array([1.0, 2.0, 3.0]) / np.sqrt(14.0)
-    angle = 1.1 * octave
-    k = np.array([[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]])
-    return np.eye(3) + np.sin(angle) * k + (1.0 - np.cos(angle)) * (k @ k)
+    return axis_rotation(np.array([1.0, 2.0, 3.0]) / np.sqrt(14.0), 1.1 * octave)
 
 
 def lookup(points, volume: np.ndarray, quality: str = "MQ") -> np.ndarray:
