@@ -77,8 +77,12 @@ def test_on_surface_is_called_when_the_surface_changes_only():
 
 def test_check_report_step():
     b = DensityBuilder(step="pillars", cells=8, size=(32, 32))
+    result = check_report_step(b, "hollow_centre")  # a preset, nothing ticked by hand
+    assert not result and result.waiting and "hollow_centre" in result.message
+    b.checkboxes["horizontal_pillar"].value = False
     result = check_report_step(b, "hollow_centre")
-    assert not result and "tick hollow_centre" in result.message
+    assert not result.waiting and "tick horizontal_pillar, hollow_centre" in result.message
+    b.checkboxes["horizontal_pillar"].value = True
     b.checkboxes["hollow_centre"].value = True
     assert check_report_step(b, "hollow_centre")
     b.sliders["pillars"].value = 2.0

@@ -15,8 +15,15 @@ WRONG = {
     "strict": (lambda d: sum(1 << c for c in range(8) if d[c] > 0), ">= 0, not > 0"),
     "float": (lambda d: float(right(d)), "an int"),
     "raises": (lambda d: d[8], "IndexError"),
-    "the stub": (lambda d: 0, "list_triangles.geom"),
+    "off by one": (lambda d: (right(d) + 1) % 256, "list_triangles.geom"),
 }
+
+
+def test_the_shipped_answer_waits():
+    """0 for every cell (the notebook's cube_case as shipped) is no answer yet, not a wrong one."""
+    result = check_cube_case(lambda d: 0)
+    assert result.waiting and not result and str(result).startswith("WAITING")
+    assert "cube_case" in result.message
 
 
 def test_right_answer_passes():

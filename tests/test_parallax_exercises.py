@@ -49,7 +49,7 @@ def test_tangent_check_passes_the_reference():
 
 @pytest.mark.parametrize("answer, hint", [
     (swapped_uv, "swapped"), (swapped_uv_same_det, "swapped"), (no_determinant, "divide by the determinant"),
-    (wrong_sign, "sign"), (normalised, "normalised"), (not_written, "NotImplementedError"),
+    (wrong_sign, "sign"), (normalised, "normalised"),
     (lambda e1, e2, d1, d2: (e1, e2), "T and B wrong"),
     (lambda e1, e2, d1, d2: (np.zeros(2), np.zeros(2)), "3-vectors"),
 ])
@@ -57,6 +57,14 @@ def test_tangent_check_fails_wrong_answers(answer, hint):
     result = check_tangent_frame(answer)
     assert not result.passed and hint in result.message, result.message
     assert repr(result).startswith("FAIL")
+
+
+def test_unwritten_answers_wait():
+    """The shipped placeholders (a raise, a string of comments) are no answer yet."""
+    for result in (check_tangent_frame(not_written),
+                   check_parallax_offset("\n// your two lines: vec2 p = ...;\n/* more */\n")):
+        assert result.waiting and not result.passed, result
+        assert repr(result).startswith("WAITING")
 
 
 def test_offset_check_passes_the_lab_lines():
@@ -67,7 +75,7 @@ def test_offset_check_passes_the_lab_lines():
 
 @pytest.mark.parametrize("code, hint", [
     (LAB_LINES.replace("- p", "+ p"), "you added the offset"),
-    ("// my answer here", "did not change"),
+    ("text_coords = text_coords;", "did not change"),
     ("text_coords -= viewDir.xy * (height * height_scale);", "offset limiting"),
     ("text_coords -= viewDir.xy / viewDir.z * height_scale;", "multiply by (height"),
     ("text_coords -= viewDir.xy * 0.5;", "is not text_coords"),

@@ -46,7 +46,7 @@ def test_triplanar_check():
     assert ex.check_triplanar_weights(lambda n: ex.triplanar_weights(n))
     assert ex.check_triplanar_weights(lambda n: np.abs(n) / np.abs(n).sum(-1, keepdims=True))
     wrong = {
-        "no abs": lambda n: n / n.sum(-1, keepdims=True),
+        "no abs": lambda n: n / np.abs(n).sum(-1, keepdims=True),
         "not normalised": lambda n: np.abs(n),
         "squared": lambda n: n ** 2,  # sums to 1 for unit normals, but not the lab's weights
     }
@@ -55,6 +55,20 @@ def test_triplanar_check():
         result = ex.check_triplanar_weights(fn)
         assert not result, name
         assert hints[name] in result.message, (name, result.message)
+
+
+def test_the_shipped_starting_points_wait():
+    """The notebooks' unanswered cells (midpoint, one-sided inward normal, n / Σn) wait for an
+    answer; a change of them is judged."""
+    def shipped_normal(density, p, d):
+        grad = np.stack([density(p + e) - density(p) for e in np.eye(3) * d], axis=-1)
+        return grad / np.linalg.norm(grad, axis=-1, keepdims=True)
+
+    for result in (ex.check_interpolation_t(lambda d0, d1: 0.5 + 0 * d0),
+                   ex.check_gradient_normal(shipped_normal),
+                   ex.check_triplanar_weights(lambda n: n / n.sum(axis=1, keepdims=True))):
+        assert result.waiting and not result, result
+    assert not ex.check_gradient_normal(lambda f, p, d: -shipped_normal(f, p, d)).waiting
 
 
 def test_triplanar_weights_sum_to_one_and_follow_the_normal():

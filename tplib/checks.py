@@ -1,12 +1,17 @@
-"""The verdict an exercise check returns: pass or fail, with a message (a hint on a failure).
+"""The verdict an exercise check returns: pass, fail, or waiting for an answer, with a message.
 
 A check never raises because of the student's answer (the notebook cells run under nbval):
-it returns a :class:`CheckResult`, which a notebook shows as a green PASS or a red FAIL.
+it returns a :class:`CheckResult`, which a notebook shows as a green PASS, a red FAIL (a wrong
+answer, with a hint) or a neutral WAITING (the exercise as shipped, nothing written yet: what to
+write and where).
 """
 from __future__ import annotations
 
 import html
 from dataclasses import dataclass
+
+# verdict → colour of its block in the notebook (WAITING: neutral grey, not an error)
+COLOURS = {"PASS": "#1b7f3b", "FAIL": "#b00020", "WAITING": "#555555"}
 
 
 @dataclass(frozen=True)
@@ -18,21 +23,48 @@ class CheckResult:
     passed : bool
         Also the truth value of the result (``assert check(answer)`` in tests).
     message : str
-        What was measured, and a hint when it failed.
+        What was measured and a hint when it failed; what to write and where when waiting.
+    waiting : bool
+        True when the answer is the shipped placeholder (nothing written yet): neither pass
+        nor fail.  Made by :func:`waiting`.
     """
 
     passed: bool
     message: str
+    waiting: bool = False
+
+    def __post_init__(self):
+        if self.passed and self.waiting:
+            raise ValueError("a check result is passed or waiting, not both")
 
     def __bool__(self) -> bool:
         return self.passed
 
+    @property
+    def verdict(self) -> str:
+        """``"PASS"``, ``"FAIL"`` or ``"WAITING"``."""
+        return "PASS" if self.passed else "WAITING" if self.waiting else "FAIL"
+
+    def _label(self) -> str:
+        return "WAITING for your answer" if self.waiting else self.verdict
+
     def __str__(self) -> str:
-        return f"{'PASS' if self.passed else 'FAIL'}: {self.message}"
+        return f"{self._label()}: {self.message}"
 
     __repr__ = __str__
 
     def _repr_html_(self) -> str:
-        colour = "#1b7f3b" if self.passed else "#b00020"
-        return (f"<pre style='color:{colour};white-space:pre-wrap'><b>"
-                f"{'PASS' if self.passed else 'FAIL'}</b>: {html.escape(self.message)}</pre>")
+        return (f"<pre style='color:{COLOURS[self.verdict]};white-space:pre-wrap'><b>"
+                f"{self._label()}</b>: {html.escape(self.message)}</pre>")
+
+
+def waiting(message: str) -> CheckResult:
+    """The verdict for an exercise nobody has answered yet.
+
+    Parameters
+    ----------
+    message : str
+        What to write and where (the cell, the function or string to fill in), never the
+        answer.
+    """
+    return CheckResult(False, message, waiting=True)

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..checks import CheckResult
+from ..checks import CheckResult, waiting
 from ..validate import is_integer
 from . import compute, shading, terms
 from .extract import to_mesh
@@ -228,6 +228,12 @@ def check_report_step(builder: DensityBuilder, step: str = "hollow_centre") -> C
     weights = builder.weights()
     missing = [n for n in wanted if n not in weights]
     extra = [n for n in weights if n not in wanted]
+    if (missing or extra) and any(weights == dict.fromkeys(names, 1.0)
+                                  for names in terms.REPORT_STEPS.values()):
+        # a preset of the menu, nothing ticked by hand yet: the exercise as shipped
+        return waiting(f"the builder above shows a preset of its menu: build the report's "
+                       f"'{step}' picture by hand with its checkboxes, as the exercise says, "
+                       "then run this cell again.")
     if missing or extra:
         parts = ([f"tick {', '.join(missing)}"] if missing else []) + (
             [f"untick {', '.join(extra)}"] if extra else [])

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..checks import CheckResult
+from ..checks import CheckResult, waiting
 from . import tables
 
 
@@ -49,10 +49,22 @@ def check_cube_case(student_cube_case) -> CheckResult:
         except Exception as exc:  # the student's bug, reported as a hint
             return CheckResult(False, f"your function raised {type(exc).__name__}: {exc}")
         if not isinstance(got, (int, np.integer)) or got != expected:
+            if _always_zero(student_cube_case):
+                return waiting("cube_case in the cell above returns 0 for every cell, as shipped: "
+                               "write the loop over the 8 corners where '# your code here' is, "
+                               "then run the cell again.")
             return CheckResult(False, f"corners {np.round(values, 3).tolist()}: expected case "
                                       f"{expected}, got {got!r}.\nhint: "
                                       + _hint(values, got, expected))
     return CheckResult(True, "all 256 cases right, and corners exactly at 0 count as inside")
+
+
+def _always_zero(student_cube_case) -> bool:
+    """True when the answer gives case 0 for every cell: the exercise's shipped placeholder."""
+    try:
+        return all(student_cube_case(list(v)) == 0 for v in _cases_to_try(np.random.default_rng(0)))
+    except Exception:  # raised, or not a number: an answer, judged by the check
+        return False
 
 
 def _hint(values, got, expected) -> str:

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..checks import CheckResult
+from ..checks import CheckResult, waiting
 from ..validate import in_range
 
 
@@ -54,10 +54,11 @@ def check_interpolation_t(fn) -> CheckResult:
     if t.shape != expected.shape:
         return CheckResult(False, f"t must have one value per edge, shape {expected.shape}, "
                                   f"got {t.shape}")
-    if np.allclose(t, 0.5):
-        return CheckResult(False, "t is always 0.5: that is the midpoint (the jagged sphere of "
-                                  "Q10). Use the two densities: t = where the line through "
-                                  "(0, d0) and (1, d1) crosses 0.")
+    if np.allclose(t, 0.5):  # the shipped placeholder: the midpoint
+        return waiting("my_t in the cell above still returns 0.5 (the midpoint, as shipped): "
+                       "change the line marked '# <- your answer' so that it returns, for each "
+                       "edge, the fraction t from corner 0 where the density crosses 0; then "
+                       "run the cell again.")
     if np.allclose(t, 1.0 - expected):
         return CheckResult(False, "t is measured from the wrong corner: you get 1 − t. At t = 0 "
                                   "the vertex is on corner 0, so t must be small when d0 is "
@@ -113,6 +114,13 @@ def check_gradient_normal(fn, d: float = 1.0 / 256.0) -> CheckResult:
         return error
     if n.shape != p.shape:
         return CheckResult(False, f"give one normal per point, shape {p.shape}, got {n.shape}")
+    # the shipped starting point: the normalised one-sided difference
+    shipped = np.stack([_test_density(p + e) - _test_density(p) for e in np.eye(3) * d], axis=-1)
+    if np.allclose(n, shipped / np.linalg.norm(shipped, axis=-1, keepdims=True), atol=1e-12):
+        return waiting("my_normal in the cell above is still the shipped starting point: change "
+                       "it (the line marked '# <- fix this' and the one above) so that it "
+                       "returns the outward unit normal of the density at each point, as "
+                       "gen_vertices computes it; then run the cell again.")
     length = np.linalg.norm(n, axis=-1)
     if not np.allclose(length, 1.0, atol=1e-6):
         return CheckResult(False, f"the normals have lengths from {length.min():.3g} to "
@@ -178,6 +186,13 @@ def check_triplanar_weights(fn) -> CheckResult:
     if w.shape != normals.shape:
         return CheckResult(False, f"give three weights per normal, shape {normals.shape}, "
                                   f"got {w.shape}")
+    with np.errstate(all="ignore"):  # the shipped starting point: n / (n.x + n.y + n.z)
+        shipped = normals / normals.sum(axis=1, keepdims=True)
+    if np.allclose(w, shipped, atol=1e-12, equal_nan=True):
+        return waiting("my_weights in the cell above is still the shipped starting point: "
+                       "change the line marked '# <- fix this' so that it returns the lab's "
+                       "three blend weights per normal (render.frag's triplanar_weights); then "
+                       "run the cell again.")
     if np.any(w < -1e-12):
         return CheckResult(False, "some weights are negative: a face looking down −z must use "
                                   "the xy projection as much as one looking up. Take |n.x|, "

@@ -7,10 +7,12 @@ quotes it, so an exercise cell runs top to bottom as shipped.
 """
 from __future__ import annotations
 
+import re
+
 import numpy as np
 
 from .. import gl
-from ..checks import CheckResult
+from ..checks import CheckResult, waiting
 from .quad import tangent_frame, triangles
 
 OFFSET_TEMPLATE = "parallax/offset_exercise.frag"
@@ -51,6 +53,10 @@ def check_tangent_frame(student) -> CheckResult:
         try:
             answer = student(e1.copy(), e2.copy(), d1.copy(), d2.copy())
             tan, bit = (np.asarray(v, dtype=np.float64) for v in answer)
+        except NotImplementedError:  # the shipped placeholder
+            return waiting("tangent_bitangent in the cell above is not written yet: replace its "
+                           "raise line with Q2's formula for T and B, return T, B, then run the "
+                           "cell again.")
         except Exception as exc:  # the student's bug, reported as a hint
             return CheckResult(False, f"your function raised {type(exc).__name__}: {exc}. "
                                       "It must return two vectors (T, B).")
@@ -172,6 +178,10 @@ def check_parallax_offset(code: str) -> CheckResult:
     if not isinstance(code, str):
         return CheckResult(False, f"your answer must be GLSL in a str (between ''' and '''), "
                                   f"got {type(code).__name__}.")
+    if not re.sub(r"//[^\n]*|/\*.*?\*/", "", code, flags=re.S).strip():  # comments only: as shipped
+        return waiting("the string in the cell above holds no GLSL yet: write the lab's two "
+                       "lines between its ''' marks (vec2 p = ...; then text_coords = ...;), "
+                       "then run the cell again.")
     scale, other_scale = 0.1, 0.04
     try:
         got = run_parallax_offset(code, scale)
