@@ -59,17 +59,17 @@ CHROMIUM_FLAGS = [
 RUN_ALL_TIMEOUT_S = 180
 PICTURE_TIMEOUT_S = 30
 
-# JupyterLab settings for the test server.  Comms over subshells stays ON (JupyterLab 4.6's
-# default, written out so that the hazard the tests exist for is always exercised).  All cells
-# are attached to the DOM so the widgets of every cell can be found and clicked.
+# JupyterLab settings for the test server, on top of the repository's own (jupyter_config/:
+# no news pop-up, no update check), which the server reads as a student's does.  Comms over
+# subshells stays ON (JupyterLab 4.6's default, written out so that the hazard the tests exist
+# for is always exercised).  All cells are attached to the DOM so the widgets of every cell can
+# be found and clicked.
+JUPYTER_CONFIG = REPO / "jupyter_config"
 LAB_SETTINGS = {
     "@jupyterlab/apputils-extension/kernels-settings.jupyterlab-settings": {
         "commsOverSubshells": "perCommTarget",
     },
     "@jupyterlab/notebook-extension/tracker.jupyterlab-settings": {"windowingMode": "none"},
-    "@jupyterlab/apputils-extension/notification.jupyterlab-settings": {
-        "fetchNews": "false", "checkForUpdates": False,
-    },
 }
 
 
@@ -127,8 +127,7 @@ class JupyterLab:
              "--ServerApp.ip=127.0.0.1", "--ServerApp.port=0", f"--IdentityProvider.token={self.token}",
              f"--ServerApp.root_dir={self.root}", "--LabApp.expose_app_in_browser=True",
              f"--LabServerApp.user_settings_dir={self._settings_dir()}",
-             f"--LabServerApp.workspaces_dir={self.tmp / 'workspaces'}",
-             "--LabApp.news_url=", "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate"],
+             f"--LabServerApp.workspaces_dir={self.tmp / 'workspaces'}"],
             env=self._environment(), cwd=self.root, stdout=self._log, stderr=subprocess.STDOUT,
             start_new_session=True,
         )
@@ -158,6 +157,7 @@ class JupyterLab:
         env = dict(os.environ)
         env["JUPYTER_PATH"] = os.pathsep.join([str(data), env.get("JUPYTER_PATH", "")]).rstrip(os.pathsep)
         env["JUPYTER_CONFIG_DIR"] = str(self.tmp / "jupyter-config")
+        env["JUPYTER_CONFIG_PATH"] = str(JUPYTER_CONFIG)
         env["JUPYTER_RUNTIME_DIR"] = str(self.tmp / "jupyter-runtime")
         env["IPYTHONDIR"] = str(self.tmp / "ipython")
         env["PYTHONPATH"] = os.pathsep.join([str(REPO), env.get("PYTHONPATH", "")]).rstrip(os.pathsep)
