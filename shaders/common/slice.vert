@@ -6,6 +6,9 @@ out int v_slice;
 
 void main() {
     vec2 corner = vec2(gl_VertexID & 1, gl_VertexID >> 1);  // (0,0) (1,0) (0,1) (1,1)
+    // Q6: the slice (layer) this quad writes (an exercise replaces the block)
+#begin snippet slice_layer
     v_slice = gl_InstanceID + slice_offset;
+#end snippet
     gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
 }

@@ -30,10 +30,13 @@ vec3 surface_colour(vec3 n) {
 #if TEXTURING == 1
     return texture(surface_texture, p.xy).rgb;
 #elif TEXTURING == 2
+    // Q12: the triplanar blend (an exercise replaces the block)
+#begin snippet triplanar_blend
     vec3 w = triplanar_weights(n, sharpness);
     return w.x * texture(surface_texture, p.yz).rgb
          + w.y * texture(surface_texture, p.xz).rgb
          + w.z * texture(surface_texture, p.xy).rgb;
+#end snippet
 #else
     return base_colour;
 #endif

@@ -18,7 +18,10 @@ vec3 edge_position(ivec3 a, ivec3 b) {
 #if INTERPOLATION == 1
     float da = corner_density(a);
     float db = corner_density(b);
+    // Q10: where along the edge the density crosses 0 (an exercise replaces the block)
+#begin snippet edge_interpolation
     t = clamp(da / (da - db), 0.0, 1.0);  // from a (lower index) to b: welding is exact
+#end snippet
 #endif
     return origin + (vec3(a) + t * vec3(b - a)) * spacing;
 }
@@ -26,8 +29,10 @@ vec3 edge_position(ivec3 a, ivec3 b) {
 // Central differences of the trilinear density, gradient_step cells either side.  Next to the
 // box's faces a sample point would leave the grid (where the texture only repeats its last
 // sample): it is clamped to the grid, and the difference divided by the clamped distance.
+// Q9: an exercise replaces the block (h, the step in world units, is given to it).
 vec3 gradient_normal(vec3 ws) {
     vec3 h = gradient_step * spacing;
+#begin snippet gradient_normal
     vec3 lo = origin;
     vec3 hi = origin + (corners - 1.0) * spacing;
     vec3 g;
@@ -38,6 +43,7 @@ vec3 gradient_normal(vec3 ws) {
         g[i] = (sample_density(up) - sample_density(down)) / (up[i] - down[i]);
     }
     return -normalize(g);  // density grows into the solid: the outward normal points down it
+#end snippet
 }
 
 float occlusion(vec3 ws, vec3 n) {

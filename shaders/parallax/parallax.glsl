@@ -5,8 +5,11 @@
 // The lab's parallax mapping: one height read, one offset.
 vec2 parallax_mapping(vec2 text_coords, vec3 viewDir) {
     float height = texture(height_tex, text_coords).r;
+    // Q4 (the exercise runs its own lines in offset_exercise.frag)
+#begin snippet parallax_offset
     vec2 p = viewDir.xy / viewDir.z * (height * height_scale);
     text_coords = text_coords - p;
+#end snippet
     return text_coords;
 }
 

@@ -12,6 +12,7 @@ in vec3 vf_T;
 in vec3 vf_B;
 in vec3 vf_N;
 
+uniform vec3 light_pos;        // world space (quad.vert moves it into tangent space)
 uniform sampler2D colour_tex;  // texture unit 0
 uniform sampler2D normal_tex;  // texture unit 1
 uniform sampler2D height_tex;  // texture unit 2
@@ -63,12 +64,17 @@ void main() {
     }
 
     vec3 base = texture(colour_tex, uv).rgb;
-    vec3 n = vec3(0.0, 0.0, 1.0);  // "flat": the quad's own normal, in tangent space
-    if (mode >= 1) {
+    vec3 colour;
+    if (mode == 0) {  // "flat": the quad's own normal, in tangent space
+        colour = phong(base, vec3(0.0, 0.0, 1.0), light_dir, view_dir, 32.0);
+    } else {
+        // Q1: decode the normal map and light the fragment (an exercise replaces the block)
+#begin snippet normal_lighting
         vec3 rgb = floor(texture(normal_tex, uv).rgb * 255.0 + 0.5);  // the bytes, 0..255
-        n = normalize((rgb - 128.0) / 127.0);                           // 128 is exactly zero
+        vec3 n = normalize((rgb - 128.0) / 127.0);                      // 128 is exactly zero
+        colour = phong(base, n, light_dir, view_dir, 32.0);
+#end snippet
     }
-    vec3 colour = phong(base, n, light_dir, view_dir, 32.0);
     if (self_shadow && mode >= 4) {
         colour = mix(base * 0.15, colour, parallax_shadow(uv, depth, light_dir));
     }

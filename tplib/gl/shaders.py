@@ -14,6 +14,10 @@ Directives understood by tplib (not GLSL)
 ``#include "common/lighting.glsl"``  path relative to the shader root; each file once.
 ``#snippet NAME``                    replaced by the snippet ``NAME`` given by the caller
                                      (a student's code); its lines are numbered 1, 2, ...
+``#begin snippet NAME`` ... ``#end snippet``
+                                     an exercise's hook: the lines between are the file's own
+                                     (the reference answer) unless the caller gives ``NAME``,
+                                     whose code then replaces them
 """
 from __future__ import annotations
 
@@ -24,6 +28,8 @@ from pathlib import Path
 LINE_BLOCK = 100_000
 _INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"\s*$')
 _SNIPPET = re.compile(r"^\s*#\s*snippet\s+(\w+)\s*$")
+_BEGIN = re.compile(r"^\s*#\s*begin\s+snippet\s+(\w+)\s*$")
+_END = re.compile(r"^\s*#\s*end\s+snippet\s*$")
 # Mesa: "0:12(3): error: ..."   NVIDIA: "0(12) : error C0000: ..."   AMD/Intel: "ERROR: 0:12: ..."
 _LOG_LINE = re.compile(
     r"(?:^|\s)(?:\d+:(?P<mesa>\d+)\(\d+\)|\d+\((?P<nv>\d+)\)|(?P<amd_error>ERROR):\s*\d+:(?P<amd>\d+))"
@@ -245,10 +251,29 @@ def load_source(name: str, snippets: dict[str, str] | None = None,
                 out.extend(source.origins[d_index].lines)
             start = 1
         out.append(f"#line {index * LINE_BLOCK + start + 1}")
+        skip_to = 0  # the #end snippet line of a block the caller's code replaced
         for number, line in enumerate(lines[start:], start=start + 1):
+            if number <= skip_to:
+                continue
             inc = _INCLUDE.match(line)
             snip = _SNIPPET.match(line)
-            if inc:
+            begin = _BEGIN.match(line)
+            if begin and begin.group(1) not in snippets:
+                out.append("")  # the block's own lines follow, numbered as in the file
+            elif begin:
+                key = begin.group(1)
+                end = _block_end(lines, number, label)
+                used.add(key)
+                s_lines = snippets[key].splitlines() or [""]
+                s_index = emit_origin(_Origin(SNIPPET_LABEL, s_lines, is_snippet=True))
+                out.append(f"#line {s_index * LINE_BLOCK + 1}")
+                out.extend(s_lines)
+                out.append(f"#line {index * LINE_BLOCK + end + 1}")
+                source.after_snippet[(index, end + 1)] = source.origins[s_index]
+                skip_to = end
+            elif _END.match(line):
+                out.append("")
+            elif inc:
                 target = _resolve(inc.group(1))
                 if target in stack:
                     raise ValueError(f"{label}, line {number}: #include cycle through {inc.group(1)}")
@@ -277,6 +302,38 @@ def load_source(name: str, snippets: dict[str, str] | None = None,
     source.files = sorted(included)
     source.text = "\n".join(out) + "\n"
     return source
+
+
+def _block_end(lines: list[str], begin: int, label: str) -> int:
+    """The line number of the ``#end snippet`` closing the block opened at line ``begin``."""
+    for number in range(begin + 1, len(lines) + 1):
+        if _END.match(lines[number - 1]):
+            return number
+        if _BEGIN.match(lines[number - 1]):
+            break
+    raise ValueError(f"{label}, line {begin}: '#begin snippet' without its '#end snippet'")
+
+
+def snippet_block(name: str, key: str) -> tuple[int, list[str]]:
+    """The lines of the ``#begin snippet KEY`` block of a shader file (an exercise's answer).
+
+    Returns
+    -------
+    (int, list of str)
+        The file's line number of the block's first line, and the block's lines.
+
+    Raises
+    ------
+    ValueError
+        No such block in the file (or no ``#end snippet`` for it).
+    """
+    lines = _resolve(name).read_text(encoding="utf-8").splitlines()
+    for number, line in enumerate(lines, start=1):
+        begin = _BEGIN.match(line)
+        if begin and begin.group(1) == key:
+            end = _block_end(lines, number, name)
+            return number + 1, lines[number:end - 1]
+    raise ValueError(f"{name} has no '#begin snippet {key}' block")
 
 
 def diagnose(log: str, sources: dict[str, Source]) -> list[ShaderDiagnostic]:

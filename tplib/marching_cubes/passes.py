@@ -99,21 +99,25 @@ def texture_to_volume(texture) -> np.ndarray:
     return np.ascontiguousarray(gl.read_texture(texture, "f4").transpose(2, 1, 0))
 
 
-def density_program(ctx, spec: Density):
+def density_program(ctx, spec: Density, exercise: dict | None = None):
+    """The program of pass 1; ``exercise`` is a student's code for the ``#begin snippet``
+    blocks of its shaders (``{"slice_layer": ...}``, Q6)."""
     return gl.program(ctx, vertex="common/slice.vert", geometry="common/slice.geom",
                       fragment="marching_cubes/build_density.frag",
-                      snippets={"density": spec.glsl, "library": spec.library})
+                      snippets={"density": spec.glsl, "library": spec.library, **(exercise or {})})
 
 
-def density_texture_gl(ctx, spec: Density, grid: Grid, *, instanced: bool = True):
+def density_texture_gl(ctx, spec: Density, grid: Grid, *, instanced: bool = True,
+                       exercise: dict | None = None):
     """Pass 1 on the GL thread: a Texture3D of size ``grid.corners`` (caller releases).
 
-    The pass binds the noise volumes of ``spec.seed`` and sets ``spec.uniforms`` itself."""
+    The pass binds the noise volumes of ``spec.seed`` and sets ``spec.uniforms`` itself;
+    ``exercise`` as for :func:`density_program`."""
     if spec.volume is not None:
         texture = ctx.texture3d(grid.corners, 1, spec.volume.transpose(2, 1, 0).tobytes(), dtype="f4")
         texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
         return texture
-    program = density_program(ctx, spec)
+    program = density_program(ctx, spec, exercise)
     # unused (optimised away) by a constant density
     gl.set_uniforms(program, {"origin": grid.lo, "spacing": grid.spacing})
     _noise.bind(ctx, program, spec.seed)
@@ -187,7 +191,8 @@ crosses, and only their cells run the case step."""
 
 
 def triangle_records_gl(ctx, volume, grid: Grid, *, capacity: int | None = None,
-                        cells_per_point: int = CELLS_PER_POINT, skip_empty: bool = False):
+                        cells_per_point: int = CELLS_PER_POINT, skip_empty: bool = False,
+                        exercise: dict | None = None):
     """Pass 2 on the GL thread: (buffer of :data:`RECORD`, count); the caller releases it.
 
     By default the records come in grid order (cells x fastest, a cell's triangles in table
@@ -196,7 +201,8 @@ def triangle_records_gl(ctx, volume, grid: Grid, *, capacity: int | None = None,
     are neither all inside nor all outside) and runs the cells of those groups only: the same
     records, in group order, about twice as fast at 128³ (see the benchmark); the world uses
     it, where the order of the records does not matter.  It needs ``cells_per_point`` equal
-    to ``GROUP[0]``.
+    to ``GROUP[0]``.  ``exercise`` is a student's code for the geometry shader's
+    ``case_index`` block (Q5).
     """
     nx, ny, nz = grid.cells
     with gl.Scope() as scope:
@@ -217,7 +223,7 @@ def triangle_records_gl(ctx, volume, grid: Grid, *, capacity: int | None = None,
             points = -(-nx // cells_per_point) * ny * nz
         program = gl.program(ctx, vertex="marching_cubes/list_triangles.vert",
                              geometry="marching_cubes/list_triangles.geom", defines=defines,
-                             varyings=("outtripos", "outtriedge"))
+                             varyings=("outtripos", "outtriedge"), snippets=exercise)
         counts, table = table_textures_gl(ctx, scope)
         volume.use(0)
         counts.use(1)
@@ -573,15 +579,17 @@ def ray_directions(count: int, seed: int = 7) -> np.ndarray:
     return _RAYS[key].copy()
 
 
-def vertices_gl(ctx, volume, grid: Grid, records, count: int, options: VertexOptions):
+def vertices_gl(ctx, volume, grid: Grid, records, count: int, options: VertexOptions,
+                exercise: dict | None = None):
     """Pass 3 on the GL thread: (buffer of :data:`VERTEX`, vertex count), or (None, 0) for no
-    record.  The caller releases the buffer."""
+    record.  The caller releases the buffer.  ``exercise`` is a student's code for the
+    ``edge_interpolation`` (Q10) or ``gradient_normal`` (Q9) block of ``vertex.glsl``."""
     if count == 0:
         return None, 0
     program = gl.program(ctx, vertex="marching_cubes/gen_vertices.vert",
                          geometry="marching_cubes/gen_vertices.geom",
                          defines=vertex_defines(options),
-                         varyings=("outvert", "outnorm", "outocc"))
+                         varyings=("outvert", "outnorm", "outocc"), snippets=exercise)
     use_density_texture(program, volume)
     set_grid_uniforms(program, grid)
     set_vertex_uniforms(program, grid, options)
@@ -863,9 +871,11 @@ def no_surface_picture(width: int, height: int) -> np.ndarray:
 
 
 
-def render_program(ctx, texturing: str):
+def render_program(ctx, texturing: str, exercise: dict | None = None):
+    """The program of pass 4; ``exercise`` is a student's code for its ``triplanar_blend``
+    block (Q12)."""
     return gl.program(ctx, vertex="marching_cubes/render.vert", fragment="marching_cubes/render.frag",
-                      defines={"TEXTURING": TEXTURINGS.index(texturing)})
+                      defines={"TEXTURING": TEXTURINGS.index(texturing)}, snippets=exercise)
 
 
 def _render_gl(ctx, data, mvp, eye, light, size, style):
@@ -875,7 +885,7 @@ def _render_gl(ctx, data, mvp, eye, light, size, style):
 
 
 def draw_gl(ctx, scope, vbo, count, mvp, eye, light, size, style: Style = Style(),
-            index_buffer=None, slabs=()):
+            index_buffer=None, slabs=(), exercise: dict | None = None):
     """Draw ``count`` vertices of :data:`VERTEX` from ``vbo`` (GL thread) → picture.
 
     With ``index_buffer`` (uint32, three per triangle), ``count`` indices into ``vbo``; the
@@ -885,12 +895,13 @@ def draw_gl(ctx, scope, vbo, count, mvp, eye, light, size, style: Style = Style(
     same picture, sooner.
 
     ``mvp`` and ``eye`` from :meth:`Camera.matrices`, ``light`` from :func:`light_direction`;
-    the GL objects made here are tracked by ``scope``.
+    the GL objects made here are tracked by ``scope``; ``exercise`` as for
+    :func:`render_program`.
     """
     if index_buffer is not None and style.wireframe:
         raise ValueError("the wireframe takes its barycentric coordinates from the vertex "
                          "order: draw three vertices per triangle, not an index buffer")
-    program = render_program(ctx, style.texturing)
+    program = render_program(ctx, style.texturing, exercise)
     if "surface_texture" in program:  # "none" and "weights" sample no texture
         tile = default_texture() if style.texture is None else style.texture
         texture = scope.track(ctx.texture((tile.shape[1], tile.shape[0]), 3,

@@ -345,8 +345,9 @@ def _vertex_array(ctx, prog):
     return ctx.vertex_array(prog, [(_quad_buffer(ctx), layout, *names)])
 
 
-def _draw(ctx, params, dtype):
-    prog = gl.program(ctx, vertex=VERTEX, fragment=FRAGMENT)
+def _draw(ctx, params, dtype, exercise=None):
+    # exercise: a student's code for the fragment shader's normal_lighting block (Q1)
+    prog = gl.program(ctx, vertex=VERTEX, fragment=FRAGMENT, snippets=exercise)
     for name in ("model", "view", "projection"):
         prog[name].write(_mat(params[name]))
     for name in ("light_pos", "view_pos", "mode", "height_scale", "self_shadow", "min_layers",
