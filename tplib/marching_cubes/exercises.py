@@ -1,16 +1,28 @@
 """Checks of the students' answers for Part 2 (Q5-Q8).
 
+* Q5 :func:`check_case_index`   GLSL: the case of a cell, run inside ``list_triangles.geom``
+  (:func:`check_cube_case` is the same in numpy).
+* Q6 :func:`check_slice_layer`  GLSL: the slice each instanced quad writes, run inside
+  ``common/slice.vert`` by ``build_density``, one instanced draw and the loop of draws.
+* Q7 :func:`check_texture_units`  which unit each sampler of a pass reads, against the live
+  program (:func:`tplib.marching_cubes.inspect.texture_units`).
+* Q8 :func:`check_integer_table`  why the tables are ``isampler2D`` read with ``texelFetch``:
+  a choice checked against the table read back both ways.
+
 Each check runs the student's answer on test cases and returns a
 :class:`tplib.checks.CheckResult` (shown as PASS or FAIL plus a hint).  A check never raises
-because of the answer: an exception becomes a FAIL whose hint quotes it, so an exercise cell
-runs top to bottom as shipped.
+because of the answer: an exception or a GLSL compile error (on the student's own line) becomes
+a FAIL whose hint quotes it, so an exercise cell runs top to bottom as shipped; the untouched
+cell gets :func:`tplib.answers.waiting`.  A GLSL exercise's PASS shows the lab's lines.
 """
 from __future__ import annotations
 
 import numpy as np
 
+from .. import answers, gl
 from ..checks import CheckResult
 from . import tables
+from .grid import make_density, make_grid
 
 
 def _cases_to_try(rng):
@@ -67,3 +79,370 @@ def _hint(values, got, expected) -> str:
         return "a corner exactly at density 0 counts as inside: compare with >= 0, not > 0"
     return ("look at how list_triangles.geom forms cube_case: one bit per corner, bit c "
             "(worth 2**c) set when corner c has density >= 0")
+
+
+# --------------------------------------------------------------------- shared by the checks
+def _glsl_answer(question: str, code):
+    """None when ``code`` can be run, else the verdict (waiting, or FAIL: not a str)."""
+    if answers.untouched(code):
+        return answers.waiting(question)
+    if not isinstance(code, str):
+        return CheckResult(False, f"your answer must be GLSL in a str (between ''' and "
+                                  f"'''), got {type(code).__name__}.")
+    return None
+
+
+def _run_gl(fn, *args):
+    """``(result, None)`` or ``(None, FAIL)`` when the student's code does not compile or
+    breaks the pass (the compile error names the line of the student's code)."""
+    try:
+        return gl.call(fn, *args), None
+    except gl.ShaderError as exc:
+        return None, CheckResult(False, str(exc))
+    except KeyError as exc:  # the pass sets a uniform the compiler dropped with the code
+        return None, CheckResult(False, f"your code never reads {exc}, so the compiler "
+                                        "dropped it; the lab's lines read it.")
+    except Exception as exc:  # the student's code broke the pass: a FAIL, never a raise
+        return None, CheckResult(False, f"the pass could not run your code: "
+                                        f"{type(exc).__name__}: {exc}")
+
+
+# ------------------------------------------------------------------ Q5: the case in GLSL
+CASE_CELLS = 16  #: cells per side of the case test grid (4096 cells: every case appears)
+
+
+def case_test_volume() -> np.ndarray:
+    """The corner densities :func:`check_case_index` runs on: random signs, 8 % exactly 0.
+
+    Returns
+    -------
+    ndarray (CASE_CELLS + 1,) * 3, float32, indexed [i, j, k]
+    """
+    rng = np.random.default_rng(5)
+    shape = (CASE_CELLS + 1,) * 3
+    volume = rng.uniform(0.1, 1.0, shape) * rng.choice([-1.0, 1.0], shape)
+    volume[rng.random(shape) < 0.08] = 0.0
+    return volume.astype(np.float32)
+
+
+def _cases(volume, inside=np.greater_equal, bit=lambda c: c):
+    """The case of every cell (grid order) for a rule: corner c inside -> bit ``bit(c)``."""
+    n = volume.shape[0] - 1
+    case = np.zeros((n, n, n), np.int64)
+    for c, (dx, dy, dz) in enumerate(tables.CORNERS):
+        corner = volume[dx:dx + n, dy:dy + n, dz:dz + n]
+        case |= inside(corner, 0.0).astype(np.int64) << bit(c)
+    return case
+
+
+def _records(case):
+    """The records list_triangles emits for per-cell cases ``case`` [i, j, k], grid order."""
+    from .passes import RECORD
+
+    table, counts = tables.triangle_table(), tables.triangle_counts()
+    order = case.transpose(2, 1, 0).reshape(-1)  # k slowest, i fastest
+    n = case.shape[0]
+    kk, jj, ii = np.meshgrid(np.arange(n), np.arange(n), np.arange(n), indexing="ij")
+    cells = np.stack([ii, jj, kk], axis=-1).reshape(-1, 3)
+    repeat = counts[order]
+    rec = np.zeros(int(repeat.sum()), RECORD)
+    rec["cell"] = np.repeat(cells, repeat, axis=0)
+    t = np.concatenate([np.arange(r) for r in repeat]) if len(rec) else np.zeros(0, int)
+    rows = table[np.repeat(order, repeat)]
+    rec["edges"] = np.stack([rows[np.arange(len(t)), 3 * t + i] for i in range(3)], axis=-1)
+    return rec
+
+
+def _case_records_gl(ctx, volume, code):
+    from .passes import triangle_records_gl
+
+    grid = make_grid(((0, 0, 0), (1, 1, 1)), CASE_CELLS)
+    spec = make_density(volume, grid)
+    with gl.Scope() as scope:
+        from .passes import density_texture_gl, RECORD
+        texture = scope.track(density_texture_gl(ctx, spec, grid))
+        buffer, count = triangle_records_gl(ctx, texture, grid, cells_per_point=1,
+                                            capacity=tables.MAX_TRIANGLES * CASE_CELLS ** 3,
+                                            exercise={"case_index": code})
+        scope.track(buffer)
+        return gl.read_records(buffer, count, RECORD)
+
+
+def check_case_index(code) -> CheckResult:
+    """Check the student's GLSL for Q5: the case of a cell, inside ``list_triangles.geom``.
+
+    The code replaces the ``case_index`` block of the geometry shader, where ``cell`` (ivec3,
+    the cell's lowest corner), ``density`` (the sampler3D of pass 1) and ``CORNER[8]`` (the
+    corner offsets, :mod:`tplib.marching_cubes.tables`) are defined; it must declare and set
+    ``int cube_case``.  The pass then runs on :func:`case_test_volume` (16³ cells with every
+    case, corners exactly at 0) and its records are compared with the records of the right
+    cases.
+
+    Parameters
+    ----------
+    code : str
+        GLSL statements.
+
+    Returns
+    -------
+    CheckResult
+        PASS with the lab's lines, or FAIL naming the mistake (``>`` for ``>=``, inverted
+        bits, reversed bit order), the first wrong cell, or the compile error on your line.
+    """
+    early = _glsl_answer("q05", code)
+    if early is not None:
+        return early
+    volume = case_test_volume()
+    got, error = _run_gl(_case_records_gl, volume, code)
+    if error is not None:
+        return error
+    right = _records(_cases(volume))
+    if len(got) == len(right) and (got == right).all():
+        return answers.passed("q05", f"the records of all {CASE_CELLS ** 3} cells (every one "
+                                     "of the 256 cases, corners exactly at 0 among them) are "
+                                     "the lab's.")
+    wrong = {
+        "a corner exactly at density 0 is inside: compare with >= 0.0, not > 0.0":
+            _cases(volume, np.greater),
+        "the bits are inverted: bit c is set when corner c is INSIDE (density >= 0)":
+            _cases(volume, np.less),
+        "the bit order is reversed: corner c sets bit c (1 << c), corner 0 is bit 0":
+            _cases(volume, bit=lambda c: 7 - c),
+    }
+    for hint, case in wrong.items():
+        records = _records(case)
+        if len(got) == len(records) and (got == records).all():
+            return CheckResult(False, f"your records are not the lab's ({len(got)} triangles, "
+                                      f"the lab's {len(right)}).\nhint: {hint}.")
+    return CheckResult(False, f"{len(got)} triangles listed where the lab lists {len(right)}; "
+                              f"{_first_wrong_cell(got, right, volume)}\nhint: one bit per "
+                              "corner: corner c (CORNER[c]) sets bit c of cube_case when its "
+                              "density, read with texelFetch, is inside.")
+
+
+def _first_wrong_cell(got, right, volume) -> str:
+    def by_cell(records):
+        out = {}
+        for rec in records:
+            out.setdefault(tuple(int(v) for v in rec["cell"]), []).append(tuple(rec["edges"]))
+        return out
+
+    g, r = by_cell(got), by_cell(right)
+    for cell in sorted(set(g) | set(r), key=lambda c: (c[2], c[1], c[0])):
+        if g.get(cell) != r.get(cell):
+            i, j, k = cell
+            corners = [float(volume[i + dx, j + dy, k + dz]) for dx, dy, dz in tables.CORNERS]
+            case = tables.cube_case(corners)
+            return (f"first wrong cell {cell}, corners {np.round(corners, 2).tolist()}: case "
+                    f"{case}, {len(r.get(cell, []))} triangles; yours gave "
+                    f"{len(g.get(cell, []))}.")
+    return "the records are in another order."
+
+
+# --------------------------------------------------------------- Q6: the layer of a slice
+SLICE_BOUNDS = ((0.0, 0.0, 0.0), (1.0, 1.0, 1.0))
+SLICE_CELLS = 7
+_SLICE_DENSITY = "return 1.0 + ws.x + 10.0 * ws.y + 100.0 * ws.z;"  # no layer holds 0
+
+
+def _slice_volumes_gl(ctx, code):
+    from .passes import density_texture_gl, texture_to_volume
+
+    grid = make_grid(SLICE_BOUNDS, SLICE_CELLS)
+    spec = make_density(_SLICE_DENSITY, grid)
+    out = []
+    for instanced in (True, False):
+        texture = density_texture_gl(ctx, spec, grid, instanced=instanced,
+                                     exercise={"slice_layer": code})
+        try:
+            out.append(texture_to_volume(texture))
+        finally:
+            texture.release()
+    return out
+
+
+def check_slice_layer(code) -> CheckResult:
+    """Check the student's GLSL for Q6: which slice (layer) each quad of ``build_density``
+    writes.
+
+    The code replaces the ``slice_layer`` block of ``common/slice.vert``, where
+    ``gl_InstanceID`` and the uniform ``slice_offset`` (0 for the one instanced draw, the
+    slice for each draw of the loop) are defined; it must set ``v_slice``, which the geometry
+    shader writes to ``gl_Layer``.  Pass 1 then fills an 8³ volume with ``1 + x + 10 y + 100 z``
+    both ways, compared with numpy.
+
+    Returns
+    -------
+    CheckResult
+        PASS with the lab's lines, or FAIL saying which layer got which slice (off by one,
+        all in layer 0, the loop of draws forgotten) or the compile error on your line.
+    """
+    early = _glsl_answer("q06", code)
+    if early is not None:
+        return early
+    volumes, error = _run_gl(_slice_volumes_gl, code)
+    if error is not None:
+        if "slice_offset" in error.message:
+            return CheckResult(False, "right or not for the one instanced draw, your code never "
+                                      "reads slice_offset, so the loop of glDrawArrays (one "
+                                      "slice per draw, gl_InstanceID = 0 each time) cannot "
+                                      "choose its slice.\nhint: the loop gives the slice in "
+                                      "slice_offset.")
+        return error
+    n = SLICE_CELLS + 1
+    z = np.arange(n) / SLICE_CELLS
+    for way, volume in zip(("the one instanced draw", "the loop of draws"), volumes):
+        expected = 1.0 + 100.0 * z
+        held = volume[0, 0, :] - 1.0  # at x = y = 0: 100 z of the slice the layer holds
+        if not np.allclose(held + 1.0, expected, atol=1e-3):
+            said = ", ".join(f"layer {k} ← " + (f"slice {m:.0f}" if abs(m - round(m)) < 1e-2
+                                                    and 0 <= round(m) < n else "nothing")
+                             for k, m in enumerate(held / (100.0 / SLICE_CELLS)))
+            hint = ("every quad writes layer 0: the instance number says which slice"
+                    if np.allclose(volume[0, 0, 1:], 0) else
+                    "a layer was never written: quad number i must write slice i, from 0 to "
+                    f"{n - 1}")
+            return CheckResult(False, f"{way}: {said}.\nhint: {hint}.")
+    return answers.passed("q06", f"every layer k of the {n}³ texture holds slice k, for one "
+                                 "instanced draw and for the loop of draws.")
+
+
+# ------------------------------------------------------------ Q7: the units of the samplers
+def _run_pass(pass_name):
+    """Run ``pass_name`` (and those before it) once on a small sphere, so that its program is
+    live for :func:`tplib.marching_cubes.inspect.texture_units`."""
+    from . import passes
+
+    kw = dict(bounds=((-1.2,) * 3, (1.2,) * 3), cells=8)
+    if pass_name == "build_density":
+        passes.build_density("1.0 - length(ws)", **kw)
+    elif pass_name == "list_triangles":
+        passes.list_triangles("1.0 - length(ws)", **kw)
+    else:
+        vertices = passes.gen_vertices("1.0 - length(ws)", **kw)
+        if pass_name == "render":
+            passes.render(vertices, size=(16, 16), texturing="triplanar")
+
+
+def check_texture_units(answer, pass_name: str = "list_triangles") -> CheckResult:
+    """Check the student's answer to Q7: which texture unit each sampler of a pass reads.
+
+    Parameters
+    ----------
+    answer : dict
+        ``{sampler uniform name: unit}`` for every sampler of the pass, e.g. for
+        ``list_triangles`` its ``density``, ``case_triangles`` and ``triangle_table``.
+    pass_name : str
+        A key of :data:`tplib.marching_cubes.inspect.PASS_FILES`.
+
+    Returns
+    -------
+    CheckResult
+        PASS when the answer is what the live program reports (the pass is run once first);
+        FAIL naming the sampler that is missing, extra or on another unit.
+    """
+    from .inspect import PASS_FILES, texture_units
+
+    if pass_name not in PASS_FILES:
+        raise ValueError(f"pass_name must be one of {', '.join(PASS_FILES)}, got {pass_name!r}")
+    if answers.untouched(answer):
+        return answers.waiting("q07")
+    if not isinstance(answer, dict):
+        return CheckResult(False, f"answer with a dict {{sampler name: unit}}, got "
+                                  f"{type(answer).__name__}.")
+    _run_pass(pass_name)
+    truth = {r["sampler"]: r["unit"] for r in texture_units() if r["pass"] == pass_name}
+    missing = sorted(set(truth) - set(answer))
+    extra = sorted(set(answer) - set(truth))
+    if missing or extra:
+        return CheckResult(False, (f"{pass_name}'s samplers are {', '.join(sorted(truth))}"
+                                   + (f"; you left out {', '.join(missing)}" if missing else "")
+                                   + (f"; it has no sampler {', '.join(extra)}" if extra else "")
+                                   + ". Read the uniform declarations of "
+                                   f"shaders/{PASS_FILES[pass_name]}."))
+    for name, unit in answer.items():
+        if not isinstance(unit, (int, np.integer)) or isinstance(unit, bool):
+            return CheckResult(False, f"{name}: a texture unit is an int (0, 1, ...), got "
+                                      f"{unit!r}.")
+    wrong = {n: u for n, u in answer.items() if u != truth[n]}
+    if wrong:
+        swapped = len(wrong) == 2 and sorted(wrong.values()) == sorted(truth[n] for n in wrong)
+        return CheckResult(False, f"{len(wrong)} of {len(truth)} wrong: "
+                                  + ", ".join(f"{n} is not on unit {u}" for n, u in wrong.items())
+                                  + (" (two units swapped)" if swapped else "")
+                                  + ".\nhint: find where the pass calls texture.use(unit) "
+                                  "(glActiveTexture + glBindTexture) and sets the sampler "
+                                  "uniform to that unit (glUniform1i).")
+    return answers.passed("q07", f"{pass_name}: " + ", ".join(
+        f"{n} reads unit {u}" for n, u in sorted(truth.items(), key=lambda x: x[1]))
+        + " — what the live program reports.")
+
+
+# ------------------------------------------------------- Q8: why isampler2D and texelFetch
+INTEGER_TABLE_CHOICES = {
+    "a": "Nothing goes wrong: filtering only smooths, and whole numbers come out whole.",
+    "b": "LINEAR filtering blends neighbouring entries of the table into edge numbers that do "
+         "not exist (and blends the -1 end markers in); texelFetch on an isampler2D reads "
+         "one texel, exactly.",
+    "c": "texelFetch is only faster: the numbers read are the same either way.",
+    "d": "A float texture cannot hold -1, so the end markers would be lost.",
+}
+"""The choices of Q8's question (the notebook shows them)."""
+
+
+def integer_table_measurement() -> dict:
+    """The triangle table read back through the GPU both ways (what Q8's check rests on).
+
+    Returns
+    -------
+    dict
+        ``exact``: texelFetch on the isampler2D equals :func:`tables.triangle_table`;
+        ``wrong``: entries (of 4096) the filtered float read gets wrong; ``not_whole``: of
+        those, entries that are not whole numbers; ``minus_one_kept``: the filtered read
+        still holds -1 where the table has it and its neighbours do.
+    """
+    from .inspect import read_triangle_table
+
+    table = tables.triangle_table()
+    exact = read_triangle_table()
+    blurred = read_triangle_table(filtered=True)
+    wrong = ~np.isclose(blurred, table, atol=1e-4)
+    return {"exact": bool(np.array_equal(exact, table)), "wrong": int(wrong.sum()),
+            "not_whole": int((np.abs(blurred - np.round(blurred)) > 1e-4).sum()),
+            "minus_one_kept": bool(np.any(np.isclose(blurred, -1.0)))}
+
+
+def check_integer_table(choice) -> CheckResult:
+    """Check the student's answer to Q8: one letter of :data:`INTEGER_TABLE_CHOICES`.
+
+    The right letter is not stored: each choice is judged by the measurement of
+    :func:`integer_table_measurement` (a choice is right when the table read back both ways
+    agrees with what it claims).
+
+    Returns
+    -------
+    CheckResult
+        PASS with the measured numbers, or FAIL with the number that contradicts the choice.
+    """
+    if answers.untouched(choice):
+        return answers.waiting("q08")
+    if not isinstance(choice, str) or choice.strip().lower() not in INTEGER_TABLE_CHOICES:
+        return CheckResult(False, f"answer with one letter of {', '.join(INTEGER_TABLE_CHOICES)}, "
+                                  f"got {choice!r}.")
+    choice = choice.strip().lower()
+    m = integer_table_measurement()
+    facts = (f"read back through the GPU, texelFetch on the isampler2D gives the table "
+             f"{'exactly' if m['exact'] else 'with errors'}; the filtered float read gets "
+             f"{m['wrong']} of 4096 entries wrong, {m['not_whole']} of them not whole numbers")
+    claims = {  # what each choice says about the measurement
+        "a": m["wrong"] == 0, "c": m["wrong"] == 0,
+        "b": m["exact"] and m["not_whole"] > 0,
+        "d": not m["minus_one_kept"],
+    }
+    if claims[choice] and not any(claims[c] for c in claims if c != choice):
+        return answers.passed("q08", f"{facts}. Every entry is an edge number (0-11) or -1: an "
+                                     "average of two of them names another edge, so the table "
+                                     "must be read one texel at a time, as integers.")
+    return CheckResult(False, f"the measurement says otherwise: {facts}"
+                              + (", and -1 survives the float texture" if choice == "d" else "")
+                              + ". Look at the figure integer_vs_filtered.")
