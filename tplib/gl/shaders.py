@@ -269,7 +269,11 @@ def load_source(name: str, snippets: dict[str, str] | None = None,
                 out.append(f"#line {s_index * LINE_BLOCK + 1}")
                 out.extend(s_lines)
                 out.append(f"#line {index * LINE_BLOCK + end + 1}")
-                source.after_snippet[(index, end + 1)] = source.origins[s_index]
+                # a missing ';' is reported at the next statement, past any '#endif'
+                after = next((n for n in range(end + 1, len(lines) + 1)
+                              if lines[n - 1].strip() and not lines[n - 1].lstrip()
+                              .startswith(("#", "//"))), end + 1)
+                source.after_snippet[(index, after)] = source.origins[s_index]
                 skip_to = end
             elif _END.match(line):
                 out.append("")

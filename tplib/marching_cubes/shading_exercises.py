@@ -1,6 +1,16 @@
-"""Exercises of Q9, Q10 and Q12, each with a check that says pass or fail and gives a hint.
+"""Exercises of Q9, Q10, Q11 and Q12, each with a check that says pass or fail and gives a hint.
 
-The student writes a small numpy function that mirrors one line of the lab's shaders:
+The student writes GLSL into the lab's own shaders (the ``#begin snippet`` blocks, see
+:mod:`tplib.answers`); compile errors are reported on the student's own line:
+
+* Q10 :func:`check_edge_interpolation`  ``t`` along an edge, in ``vertex.glsl`` (gen_vertices).
+* Q9  :func:`check_gradient_glsl`       the gradient normal, in ``vertex.glsl``.
+* Q11 :func:`check_density_shape`       a density, compared with a hidden target shape by the
+  overlap of their solids (intersection over union of the inside corners).
+* Q12 :func:`check_triplanar_blend`     the blend, in ``render.frag``, drawn on a floor, a wall
+  and a slanted face.
+
+A warm-up in numpy mirrors one line of the lab's shaders:
 
 * Q10 :func:`check_interpolation_t`  where along an edge the density crosses 0
   (``gen_vertices``: ``v0 + (v1 − v0) · l0 / (l0 − l1)``).
@@ -17,8 +27,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import answers, gl
 from ..checks import CheckResult
 from ..validate import in_range
+from .exercises import _glsl_answer, _run_gl
 
 
 def _call(fn, *args):
@@ -193,3 +205,339 @@ def check_triplanar_weights(fn) -> CheckResult:
                                   "proportional to |n| itself (sharpness 1), not to its square.")
     return CheckResult(True, "weights |n|/Σ|n|: non-negative, summing to 1, each projection "
                              "used in proportion to how squarely the face looks along its axis.")
+
+
+
+# ================================================================ the GLSL exercises
+#: the surface Q9 and Q10 run on: an ellipsoid (its normal is not the radius), inside the box
+ELLIPSOID = "1.0 - length(ws / vec3(1.3, 1.0, 0.7))"
+ELLIPSOID_BOUNDS = ((-1.6, -1.6, -1.6), (1.6, 1.6, 1.6))
+ELLIPSOID_CELLS = 20
+
+
+def _ellipsoid_vertices_gl(ctx, options, exercise):
+    """(vertices with ``exercise``, the lab's vertices, records, corner volume) on the
+    ellipsoid: the same records go through gen_vertices twice."""
+    from .grid import make_density, make_grid
+    from .passes import (RECORD, VERTEX, density_texture_gl, texture_to_volume,
+                         triangle_records_gl, vertices_gl)
+
+    grid = make_grid(ELLIPSOID_BOUNDS, ELLIPSOID_CELLS)
+    spec = make_density(ELLIPSOID, grid)
+    with gl.Scope() as scope:
+        volume = scope.track(density_texture_gl(ctx, spec, grid))
+        records, count = triangle_records_gl(ctx, volume, grid)
+        scope.track(records)
+        out = []
+        for code in (exercise, None):
+            vbo, n = vertices_gl(ctx, volume, grid, records, count, options, exercise=code)
+            scope.track(vbo)
+            out.append(gl.read_records(vbo, n, VERTEX))
+        return (*out, gl.read_records(records, count, RECORD), texture_to_volume(volume))
+
+
+def _edge_t(vertices, records, volume):
+    """Along which fraction of its edge each vertex lies (from the edge's lower corner a),
+    and that edge's corner densities (da, db)."""
+    from .grid import make_grid
+    from . import tables
+
+    grid = make_grid(ELLIPSOID_BOUNDS, ELLIPSOID_CELLS)
+    corner = np.array(tables.CORNERS)
+    edges = np.array(tables.EDGE_CORNERS)
+    cell = np.repeat(records["cell"], 3, axis=0)
+    edge = records["edges"].reshape(-1)
+    a = cell + corner[edges[edge, 0]]
+    b = cell + corner[edges[edge, 1]]
+    local = (vertices["position"] - np.array(grid.lo)) / np.array(grid.spacing)
+    t = np.sum((local - a) * (b - a), axis=-1)
+    da, db = volume[tuple(a.T)], volume[tuple(b.T)]
+    return t, da, db
+
+
+def check_edge_interpolation(code) -> CheckResult:
+    """Check the student's GLSL for Q10: where along an edge the vertex goes.
+
+    The code replaces the ``edge_interpolation`` block of ``vertex.glsl`` (pass 3,
+    gen_vertices), where ``da`` and ``db`` (floats, the densities at the edge's two corners
+    ``a`` and ``b``, of opposite signs) and ``float t`` (0.5 before it) are defined; it must set
+    ``t``, the fraction of the edge from ``a``.  Run on an ellipsoid (20³ cells), the vertices
+    are compared with the lab's.
+
+    Returns
+    -------
+    CheckResult
+        PASS with the lab's line, or FAIL naming the mistake (the midpoint, ``1 − t``, t
+        outside [0, 1]) or the compile error on your line.
+    """
+    from .passes import vertex_options
+
+    early = _glsl_answer("q10", code)
+    if early is not None:
+        return early
+    options = vertex_options(interpolation="linear", normals="face")
+    got, error = _run_gl(_ellipsoid_vertices_gl, options, {"edge_interpolation": code})
+    if error is not None:
+        return error
+    yours, lab, records, volume = got
+    if len(yours) != len(lab):
+        return CheckResult(False, f"{len(yours)} vertices where the lab makes {len(lab)}.")
+    spacing = (ELLIPSOID_BOUNDS[1][0] - ELLIPSOID_BOUNDS[0][0]) / ELLIPSOID_CELLS
+    worst = float(np.abs(yours["position"] - lab["position"]).max()) / spacing
+    if worst < 1e-4:
+        return answers.passed("q10", f"all {len(lab)} vertices of the ellipsoid where the lab "
+                                     "puts them: where the density, linear along the edge, "
+                                     "crosses 0.")
+    t, da, db = _edge_t(yours, records, volume)
+    right = da / (da - db)
+    if np.allclose(t, 0.5, atol=1e-4):
+        hint = ("t is 0.5 on every edge: the midpoint, the jagged sphere of Q10. Use the two "
+                "densities")
+    elif np.allclose(t, 1.0 - right, atol=1e-4):
+        hint = ("you get 1 − t: t is measured from corner a, so it is small when da is close "
+                "to 0")
+    elif np.any(t < -1e-4) or np.any(t > 1 + 1e-4):
+        hint = (f"t goes from {t.min():.3g} to {t.max():.3g}: the vertex leaves its edge. "
+                "With da and db of opposite signs, da − db never vanishes and da / (da − db) "
+                "is in [0, 1]")
+    else:
+        hint = (f"t is off by up to {np.abs(t - right).max():.3g}. Along the edge the density "
+                "is da + t·(db − da): where is it 0?")
+    return CheckResult(False, f"vertices up to {worst:.3g} cells from the lab's.\nhint: {hint}.")
+
+
+def check_gradient_glsl(code) -> CheckResult:
+    """Check the student's GLSL for Q9: the normal from the gradient of the density.
+
+    The code is the body of ``vec3 gradient_normal(vec3 ws)`` in ``vertex.glsl`` (pass 3),
+    after ``vec3 h = gradient_step * spacing;`` (the step, world units per axis); it can call
+    ``float sample_density(vec3 p)`` (the density texture, trilinear) and must ``return`` the
+    unit outward normal.  Run on an ellipsoid (density 1 − length(ws / (1.3, 1, 0.7)), positive
+    inside), the normals are compared with the lab's.
+
+    Returns
+    -------
+    CheckResult
+        PASS with the lab's lines, or FAIL naming the mistake (pointing inward, not
+        normalised, a one-sided difference) or the compile error on your line.
+    """
+    from .passes import vertex_options
+
+    early = _glsl_answer("q09", code)
+    if early is not None:
+        return early
+    options = vertex_options(interpolation="linear", normals="gradient")
+    got, error = _run_gl(_ellipsoid_vertices_gl, options, {"gradient_normal": code})
+    if error is not None:
+        return error
+    yours, lab = got[0]["normal"].astype(np.float64), got[1]["normal"].astype(np.float64)
+    if len(yours) != len(lab):
+        return CheckResult(False, f"{len(yours)} vertices where the lab makes {len(lab)}.")
+    length = np.linalg.norm(yours, axis=-1)
+    with np.errstate(all="ignore"):
+        cosine = np.clip(np.sum(yours * lab, axis=-1) / length, -1.0, 1.0)
+    if not np.isfinite(cosine).all():
+        return CheckResult(False, "some normals are zero or not a number: every axis needs "
+                                  "its own difference, sample_density(ws + h·e) − "
+                                  "sample_density(ws − h·e).")
+    if np.median(cosine) < -0.99:
+        return CheckResult(False, "the normals point inward. The density is positive inside "
+                                  "(1 − length(p)): it grows toward the solid, so the gradient "
+                                  "points in. The outward normal is minus the gradient.")
+    worst = float(np.degrees(np.arccos(cosine)).max())
+    if worst > 0.5:  # the trilinear lookups' own rounding reaches a few 0.01°
+        return CheckResult(False, f"the normals are up to {worst:.2f}° from the lab's. "
+                                  "hint: a difference on both sides of ws, "
+                                  "sample_density(ws + h·e) − sample_density(ws − h·e) on each "
+                                  "axis e, is exact to second order; one side only is not.")
+    if not np.allclose(length, 1.0, atol=1e-3):
+        return CheckResult(False, f"the right directions, but lengths from {length.min():.3g} "
+                                  f"to {length.max():.3g}: the lighting takes a unit normal, "
+                                  "normalise it.")
+    return answers.passed("q09", f"{len(lab)} normals of the ellipsoid within {worst:.1e}° of "
+                                 "the lab's, unit length, outward.")
+
+
+# ---------------------------------------------------------------- Q11: a density for a shape
+SHAPE_CELLS = 40  #: cells per side of the grid the shapes are compared on
+PASS_OVERLAP = 0.97  #: the intersection over union a density must reach
+
+
+def shape_targets() -> dict:
+    """The shapes Q11's check can ask for: ``{name: the report picture's terms}`` (the
+    notebook shows each one drawn, not its formula)."""
+    from .terms import REPORT_STEPS
+
+    return {name: terms for name, terms in REPORT_STEPS.items() if "noise" not in terms}
+
+
+def _corner_positions():
+    from .terms import SHAPE_BOUNDS
+
+    axes = [np.linspace(lo, hi, SHAPE_CELLS + 1) for lo, hi in zip(*SHAPE_BOUNDS)]
+    return np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1)
+
+
+def _overlap(a, b) -> float:
+    union = np.count_nonzero(a | b)
+    return 1.0 if union == 0 else np.count_nonzero(a & b) / union
+
+
+def check_density_shape(code, target: str = "falloff") -> CheckResult:
+    """Check the student's GLSL density for Q11 against a target shape, by volume overlap.
+
+    The code is a density in ``ws`` as :func:`tplib.marching_cubes.build_density` takes it
+    (an expression, or statements ending in ``return``); pass 1 evaluates it at the
+    41³ corners of the report's box.  The solid (density ≥ 0) is compared with the target's:
+    PASS when their intersection over union is at least :data:`PASS_OVERLAP`.  A formula that
+    differs from the lab's but makes the same solid passes; no formula text is compared.
+
+    Parameters
+    ----------
+    code : str
+    target : str
+        A key of :func:`shape_targets` (default ``"falloff"``: pillars, horizontal pillar,
+        hollow centre, helix and falloff, the report's shape before the noise).
+
+    Returns
+    -------
+    CheckResult
+        PASS, or FAIL with the overlap, where the solids differ and, when it matches, which
+        term is missing or has the wrong sign; a compile error on your line.
+    """
+    from . import terms as _terms
+    from .passes import build_density
+
+    targets = shape_targets()
+    if target not in targets:
+        raise ValueError(f"target must be one of {', '.join(targets)}, got {target!r}")
+    early = _glsl_answer("q11", code)
+    if early is not None:
+        return early
+    try:
+        volume = build_density(code, bounds=_terms.SHAPE_BOUNDS, cells=SHAPE_CELLS)
+    except gl.ShaderError as exc:
+        return CheckResult(False, str(exc))
+    except Exception as exc:  # the student's answer broke the pass: a FAIL, never a raise
+        return CheckResult(False, f"the density could not run: {type(exc).__name__}: {exc}")
+    if not np.isfinite(volume).all():
+        return CheckResult(False, "your density is not a number (NaN or infinite) at "
+                                  f"{np.count_nonzero(~np.isfinite(volume))} corners: guard "
+                                  "each 1/length with max(length, 0.001).")
+    ws = _corner_positions()
+    parts = {name: _terms.TERMS[name].twin(ws) for name in targets[target]}
+    wanted = sum(parts.values()) >= 0
+    solid = volume >= 0
+    overlap = _overlap(solid, wanted)
+    if overlap >= PASS_OVERLAP:
+        return answers.passed("q11", f"your solid and the target's overlap at {overlap:.1%} "
+                                     f"(intersection over union of the {SHAPE_CELLS + 1}³ "
+                                     "corners).")
+    extra = np.count_nonzero(solid & ~wanted)
+    missing = np.count_nonzero(wanted & ~solid)
+    message = (f"your solid and the target's overlap at {overlap:.1%} (PASS from "
+               f"{PASS_OVERLAP:.0%}): {extra} corners solid in yours only, {missing} in the "
+               "target's only.")
+    total = sum(parts.values())
+    for name, part in parts.items():
+        if _overlap(solid, total - part >= 0) >= PASS_OVERLAP:
+            return CheckResult(False, f"{message}\nhint: your shape has everything but one "
+                                      f"term; which part of the target is not in yours?")
+        if _overlap(solid, total - 2 * part >= 0) >= PASS_OVERLAP:
+            return CheckResult(False, f"{message}\nhint: one term has the wrong sign: the "
+                                      f"solid is where the density is positive ({name}?).")
+    hint = ("your solid is too big: a term that takes matter away is missing"
+            if extra > missing else "your solid is too small: a term that adds matter is missing")
+    return CheckResult(False, f"{message}\nhint: {hint}.")
+
+
+
+# ------------------------------------------------------------ Q12: the triplanar blend in GLSL
+#: the faces Q12's check draws: (name, unit normal, camera yaw and pitch looking at it)
+TRIPLANAR_FACES = (
+    ("floor (normal +z)", (0.0, 0.0, 1.0), 0.0, 0.0),
+    ("wall (normal −x)", (-1.0, 0.0, 0.0), -90.0, 0.0),
+    ("slope (normal (0.6, 0.8, 0))", (0.6, 0.8, 0.0), 90.0, 53.13),
+)
+
+
+def _face(normal):
+    """Two triangles of :data:`VERTEX`: a 2 × 2 square through (0.3, 0.2, 0.1), facing
+    ``normal``."""
+    from .passes import VERTEX
+
+    n = np.asarray(normal, np.float64)
+    u = np.cross(n, (0.0, 0.0, 1.0) if abs(n[2]) < 0.9 else (1.0, 0.0, 0.0))
+    u /= np.linalg.norm(u)
+    v = np.cross(n, u)
+    centre = np.array([0.3, 0.2, 0.1])
+    quad = [centre + a * u + b * v for a, b in ((-1, -1), (1, -1), (1, 1), (-1, 1))]
+    data = np.zeros(6, VERTEX)
+    data["position"] = [quad[i] for i in (0, 1, 2, 0, 2, 3)]
+    data["normal"] = n
+    data["occlusion"] = 1.0
+    return data
+
+
+def _triplanar_pictures_gl(ctx, code, size=48):
+    from .passes import Camera, Style, draw_gl, light_direction
+
+    pictures = []
+    for _, normal, yaw, pitch in TRIPLANAR_FACES:
+        data = _face(normal)
+        lo, hi = data["position"].min(axis=0), data["position"].max(axis=0)
+        mvp, eye = Camera(yaw, pitch).matrices(lo, hi, 1.0)
+        pair = []
+        for exercise in ({"triplanar_blend": code}, None):
+            with gl.Scope() as scope:
+                vbo = scope.track(ctx.buffer(data.tobytes()))
+                pair.append(draw_gl(ctx, scope, vbo, len(data), mvp, eye, light_direction(eye),
+                                    (size, size), Style("triplanar", texture_scale=0.7),
+                                    exercise=exercise).astype(np.float64) / 255.0)
+        pictures.append(pair)
+    return pictures
+
+
+def check_triplanar_blend(code) -> CheckResult:
+    """Check the student's GLSL for Q12: the triplanar blend of the rock texture.
+
+    The code replaces the ``triplanar_blend`` block of ``render.frag`` (pass 4), the body of
+    ``vec3 surface_colour(vec3 n)``: ``n`` (the unit normal), ``p`` (the position in texture
+    tiles) and ``sampler2D surface_texture`` are defined; it must ``return`` the colour.  A
+    floor, a wall facing −x and a slope are drawn with it and with the lab's lines.
+
+    Returns
+    -------
+    CheckResult
+        PASS with the lab's lines, or FAIL naming the face that differs and the usual mistake
+        (a weight paired with the wrong projection, a missing ``abs``, weights not summing to
+        1), or the compile error on your line.
+    """
+    early = _glsl_answer("q12", code)
+    if early is not None:
+        return early
+    pictures, error = _run_gl(_triplanar_pictures_gl, code)
+    if error is not None:
+        return error
+    wrong = []
+    for (name, *_), (yours, lab) in zip(TRIPLANAR_FACES, pictures):
+        difference = np.abs(yours[..., :3] - lab[..., :3])
+        if difference.mean() > 1.0 / 255 or difference.max() > 12.0 / 255:
+            brighter = (yours[..., :3] - lab[..., :3]).mean()
+            wrong.append((name, difference.mean(), brighter))
+    if not wrong:
+        return answers.passed("q12", "the floor, the wall facing −x and the slope look as the "
+                                     "lab draws them.")
+    names = [w[0] for w in wrong]
+    said = "; ".join(f"{n}: off by {m * 255:.0f}/255 on average" for n, m, _ in wrong)
+    if names == [TRIPLANAR_FACES[2][0]]:
+        hint = ("only the slope differs, where two weights are not 0: "
+                + ("it is brighter: do the weights sum to 1?" if wrong[0][2] > 0 else
+                   "how much of each projection does it take?"))
+    elif TRIPLANAR_FACES[1][0] in names and TRIPLANAR_FACES[0][0] not in names:
+        hint = ("the wall faces −x: a face looking down an axis uses that axis' projection as "
+                "much as one looking up it")
+    else:
+        hint = ("on a face looking along one axis only that axis' weight is 1: which "
+                "projection must it then show (the two other coordinates)?")
+    return CheckResult(False, f"{said}.\nhint: {hint}.")
