@@ -49,7 +49,7 @@ def test_tangent_check_passes_the_reference():
 
 @pytest.mark.parametrize("answer, hint", [
     (swapped_uv, "swapped"), (swapped_uv_same_det, "swapped"), (no_determinant, "divide by the determinant"),
-    (wrong_sign, "sign"), (normalised, "normalised"), (not_written, "NotImplementedError"),
+    (wrong_sign, "sign"), (normalised, "normalised"), (not_written, "no answer yet"),
     (lambda e1, e2, d1, d2: (e1, e2), "T and B wrong"),
     (lambda e1, e2, d1, d2: (np.zeros(2), np.zeros(2)), "3-vectors"),
 ])
@@ -67,7 +67,8 @@ def test_offset_check_passes_the_lab_lines():
 
 @pytest.mark.parametrize("code, hint", [
     (LAB_LINES.replace("- p", "+ p"), "you added the offset"),
-    ("// my answer here", "did not change"),
+    ("// my answer here", "no answer yet"),
+    ("text_coords = text_coords;", "did not change"),
     ("text_coords -= viewDir.xy * (height * height_scale);", "offset limiting"),
     ("text_coords -= viewDir.xy / viewDir.z * height_scale;", "multiply by (height"),
     ("text_coords -= viewDir.xy * 0.5;", "is not text_coords"),
@@ -89,5 +90,5 @@ def test_offset_compile_error_points_at_the_students_line():
 
 
 def test_offset_check_of_a_non_string_fails_without_raising():
-    result = check_parallax_offset(None)
+    result = check_parallax_offset(3)
     assert not result.passed and "str" in result.message

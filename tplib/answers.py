@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import re
 
+from . import gl
 from .checks import CheckResult
 from .gl.shaders import read_shader, snippet_block
 
@@ -66,6 +67,33 @@ def waiting(question: str) -> CheckResult:
                               "run it again.")
 
 
+def unrunnable(question: str, code) -> CheckResult | None:
+    """The verdict on a GLSL answer that cannot be run (the untouched cell: :func:`waiting`;
+    not a str: FAIL), else None: the check runs it."""
+    if untouched(code):
+        return waiting(question)
+    if not isinstance(code, str):
+        return CheckResult(False, f"your answer must be GLSL in a str (between ''' and "
+                                  f"'''), got {type(code).__name__}.")
+    return None
+
+
+def run_gl(fn, *args):
+    """Run ``gl.call(fn, *args)``, where ``fn`` runs a student's code: ``(result, None)``, or
+    ``(None, FAIL)`` when the code does not compile (the error names the line of the student's
+    code) or breaks the pass."""
+    try:
+        return gl.call(fn, *args), None
+    except gl.ShaderError as exc:
+        return None, CheckResult(False, str(exc))
+    except KeyError as exc:  # the pass sets a uniform the compiler dropped with the code
+        return None, CheckResult(False, f"your code never reads {exc}, so the compiler "
+                                        "dropped it; the lab's lines read it.")
+    except Exception as exc:  # the student's code broke the pass: a FAIL, never a raise
+        return None, CheckResult(False, f"the pass could not run your code: "
+                                        f"{type(exc).__name__}: {exc}")
+
+
 def listing(question: str) -> str:
     """The shader file of a GLSL exercise with the answer's lines blanked.
 
@@ -91,7 +119,7 @@ def listing(question: str) -> str:
             end = next(i for i in range(number + 1, len(lines)) if _END.match(lines[i]))
             indent = re.match(r"\s*", lines[number + 1] if end > number + 1 else "").group(0)
             out.append(f"{number + 2:4d} | {indent}// ... your code: {begin.group(1)} "
-                       f"({end - number - 1} lines in the lab) ...")
+                       f"({end - number - 1} line{'s' if end - number - 1 > 1 else ''} in the lab) ...")
             number = end + 1
             continue
         out.append(f"{number + 1:4d} | {line}")

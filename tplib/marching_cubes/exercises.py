@@ -81,32 +81,6 @@ def _hint(values, got, expected) -> str:
             "(worth 2**c) set when corner c has density >= 0")
 
 
-# --------------------------------------------------------------------- shared by the checks
-def _glsl_answer(question: str, code):
-    """None when ``code`` can be run, else the verdict (waiting, or FAIL: not a str)."""
-    if answers.untouched(code):
-        return answers.waiting(question)
-    if not isinstance(code, str):
-        return CheckResult(False, f"your answer must be GLSL in a str (between ''' and "
-                                  f"'''), got {type(code).__name__}.")
-    return None
-
-
-def _run_gl(fn, *args):
-    """``(result, None)`` or ``(None, FAIL)`` when the student's code does not compile or
-    breaks the pass (the compile error names the line of the student's code)."""
-    try:
-        return gl.call(fn, *args), None
-    except gl.ShaderError as exc:
-        return None, CheckResult(False, str(exc))
-    except KeyError as exc:  # the pass sets a uniform the compiler dropped with the code
-        return None, CheckResult(False, f"your code never reads {exc}, so the compiler "
-                                        "dropped it; the lab's lines read it.")
-    except Exception as exc:  # the student's code broke the pass: a FAIL, never a raise
-        return None, CheckResult(False, f"the pass could not run your code: "
-                                        f"{type(exc).__name__}: {exc}")
-
-
 # ------------------------------------------------------------------ Q5: the case in GLSL
 CASE_CELLS = 16  #: cells per side of the case test grid (4096 cells: every case appears)
 
@@ -189,11 +163,11 @@ def check_case_index(code) -> CheckResult:
         PASS with the lab's lines, or FAIL naming the mistake (``>`` for ``>=``, inverted
         bits, reversed bit order), the first wrong cell, or the compile error on your line.
     """
-    early = _glsl_answer("q05", code)
+    early = answers.unrunnable("q05", code)
     if early is not None:
         return early
     volume = case_test_volume()
-    got, error = _run_gl(_case_records_gl, volume, code)
+    got, error = answers.run_gl(_case_records_gl, volume, code)
     if error is not None:
         return error
     right = _records(_cases(volume))
@@ -277,10 +251,10 @@ def check_slice_layer(code) -> CheckResult:
         PASS with the lab's lines, or FAIL saying which layer got which slice (off by one,
         all in layer 0, the loop of draws forgotten) or the compile error on your line.
     """
-    early = _glsl_answer("q06", code)
+    early = answers.unrunnable("q06", code)
     if early is not None:
         return early
-    volumes, error = _run_gl(_slice_volumes_gl, code)
+    volumes, error = answers.run_gl(_slice_volumes_gl, code)
     if error is not None:
         if "slice_offset" in error.message:
             return CheckResult(False, "right or not for the one instanced draw, your code never "

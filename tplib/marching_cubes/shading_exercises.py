@@ -30,7 +30,6 @@ import numpy as np
 from .. import answers, gl
 from ..checks import CheckResult
 from ..validate import in_range
-from .exercises import _glsl_answer, _run_gl
 
 
 def _call(fn, *args):
@@ -272,11 +271,11 @@ def check_edge_interpolation(code) -> CheckResult:
     """
     from .passes import vertex_options
 
-    early = _glsl_answer("q10", code)
+    early = answers.unrunnable("q10", code)
     if early is not None:
         return early
     options = vertex_options(interpolation="linear", normals="face")
-    got, error = _run_gl(_ellipsoid_vertices_gl, options, {"edge_interpolation": code})
+    got, error = answers.run_gl(_ellipsoid_vertices_gl, options, {"edge_interpolation": code})
     if error is not None:
         return error
     yours, lab, records, volume = got
@@ -323,11 +322,11 @@ def check_gradient_glsl(code) -> CheckResult:
     """
     from .passes import vertex_options
 
-    early = _glsl_answer("q09", code)
+    early = answers.unrunnable("q09", code)
     if early is not None:
         return early
     options = vertex_options(interpolation="linear", normals="gradient")
-    got, error = _run_gl(_ellipsoid_vertices_gl, options, {"gradient_normal": code})
+    got, error = answers.run_gl(_ellipsoid_vertices_gl, options, {"gradient_normal": code})
     if error is not None:
         return error
     yours, lab = got[0]["normal"].astype(np.float64), got[1]["normal"].astype(np.float64)
@@ -411,7 +410,7 @@ def check_density_shape(code, target: str = "falloff") -> CheckResult:
     targets = shape_targets()
     if target not in targets:
         raise ValueError(f"target must be one of {', '.join(targets)}, got {target!r}")
-    early = _glsl_answer("q11", code)
+    early = answers.unrunnable("q11", code)
     if early is not None:
         return early
     try:
@@ -513,10 +512,10 @@ def check_triplanar_blend(code) -> CheckResult:
         (a weight paired with the wrong projection, a missing ``abs``, weights not summing to
         1), or the compile error on your line.
     """
-    early = _glsl_answer("q12", code)
+    early = answers.unrunnable("q12", code)
     if early is not None:
         return early
-    pictures, error = _run_gl(_triplanar_pictures_gl, code)
+    pictures, error = answers.run_gl(_triplanar_pictures_gl, code)
     if error is not None:
         return error
     wrong = []

@@ -1,17 +1,103 @@
-"""Checks of the students' answers for Part 1: the tangent frame (Q2) and the parallax offset (Q4).
+"""Checks of the students' answers for Part 1: Q1 the normal map decoded and lit (GLSL, in
+``quad.frag``), Q2 the tangent frame (numpy), Q3 the space of each varying, Q4 the parallax
+offset (GLSL).
 
 Each check runs the student's answer, compares it with the reference on test cases, and
 returns a :class:`CheckResult` (shown as "PASS" or "FAIL" plus a hint).  A check never
-raises because of the answer: an exception or a GLSL compile error becomes a FAIL whose hint
-quotes it, so an exercise cell runs top to bottom as shipped.
+raises because of the answer: an exception or a GLSL compile error (on the student's own line)
+becomes a FAIL whose hint quotes it, so an exercise cell runs top to bottom as shipped; the
+untouched cell gets :func:`tplib.answers.waiting`.  A GLSL exercise's PASS shows the lab's
+lines.
 """
 from __future__ import annotations
 
 import numpy as np
 
-from .. import gl
+from .. import answers, gl
 from ..checks import CheckResult
+from .render import _defaults, _draw, _params
 from .quad import tangent_frame, triangles
+
+
+# --- Q1: the normal map, decoded and lit, in GLSL --------------------------------------------
+
+#: the views Q1's check draws: the quad turned by the model matrix (so that world and tangent
+#: space differ) under two lights
+NORMAL_VIEWS = (
+    dict(rotation=60.0, light=(1.2, 0.4, 0.8), camera_yaw=20.0, camera_pitch=-15.0),
+    dict(rotation=-35.0, light=(-1.0, -0.9, 0.5), camera_yaw=-10.0, camera_pitch=25.0),
+)
+NORMAL_SIZE = 96
+
+# what typical wrong answers draw, to name the mistake (the right lines are in quad.frag)
+_NORMAL_MISTAKES = {
+    "the normal map stores n as colour, 0.5·n + 0.5 (0..1): decode it with rgb · 2 − 1 first":
+        "vec3 n = normalize(texture(normal_tex, uv).rgb);\n"
+        "colour = phong(base, n, light_dir, view_dir, 32.0);",
+    "the normal map's normals are in tangent space, and so are light_dir and view_dir: light "
+    "with those, not with the world-space light_pos and vf_frag_pos":
+        "vec3 n = normalize(texture(normal_tex, uv).rgb * 2.0 - 1.0);\n"
+        "colour = phong(base, n, normalize(light_pos - vf_frag_pos), view_dir, 32.0);",
+    "a normal is a direction: the lighting takes it of length 1 (normalize it)":
+        "vec3 n = texture(normal_tex, uv).rgb * 2.0 - 1.0;\n"
+        "colour = phong(base, n, light_dir, view_dir, 32.0);",
+}
+
+
+def _normal_pictures_gl(ctx, codes):
+    out = []
+    for view in NORMAL_VIEWS:
+        params = _params(**{**_defaults(), "mode": "normal",
+                                    "size": NORMAL_SIZE, **view})
+        out.append([_draw(ctx, params, "f4", None if code is None else
+                                  {"normal_lighting": code})[..., :3].astype(np.float64)
+                    for code in codes])
+    return out
+
+
+def _same_picture(a, b) -> bool:
+    difference = np.abs(a - b)
+    return difference.mean() < 1.5 / 255 and np.quantile(difference, 0.995) < 12.0 / 255
+
+
+def check_normal_lighting(code) -> CheckResult:
+    """Check the student's GLSL for Q1: decode the normal map and light the fragment.
+
+    The code replaces the ``normal_lighting`` block of ``shaders/parallax/quad.frag`` (the
+    modes that read the normal map), where ``uv`` (the texture coordinates), ``base`` (the
+    colour map's colour), ``normal_tex`` (the normal map's sampler), ``light_dir`` and
+    ``view_dir`` (unit vectors towards the light and the eye, tangent space), ``light_pos`` and
+    ``vf_frag_pos`` (world space) and ``phong(base, n, l, v, shininess)`` are defined; it must
+    set ``vec3 colour`` (declared before it).  The quad, turned by the model matrix, is drawn
+    under two lights with it and with the lab's lines.
+
+    Returns
+    -------
+    CheckResult
+        PASS with the lab's lines, or FAIL naming the mistake (no ``· 2 − 1`` decode, the
+        light in world space, the normal not normalised) or the compile error on your line.
+    """
+    early = answers.unrunnable("q01", code)
+    if early is not None:
+        return early
+    codes = [code, None, *_NORMAL_MISTAKES.values()]
+    pictures, error = answers.run_gl(_normal_pictures_gl, codes)
+    if error is not None:
+        return error
+    if all(_same_picture(view[0], view[1]) for view in pictures):
+        return answers.passed("q01", "the turned quad, under two lights, is shaded as the lab "
+                                     "shades it: the bevels catch the light on the side facing "
+                                     "it (shading, not a cast shadow).")
+    for k, hint in enumerate(_NORMAL_MISTAKES, start=2):
+        if all(_same_picture(view[0], view[k]) for view in pictures):
+            return CheckResult(False, f"your picture is not the lab's.\nhint: {hint}.")
+    worst = max(float(np.abs(view[0] - view[1]).mean()) for view in pictures)
+    return CheckResult(False, f"your picture differs from the lab's by {worst * 255:.0f}/255 on "
+                              "average.\nhint: read the normal from normal_tex at uv, turn "
+                              "the colour (0..1) back into a vector (−1..1), and light base "
+                              "with phong in tangent space.")
+
+
 
 OFFSET_TEMPLATE = "parallax/offset_exercise.frag"
 GRID = 16  # test cases per side of the offset grid
@@ -43,6 +129,11 @@ def check_tangent_frame(student) -> CheckResult:
         PASS, or FAIL with a hint naming the usual mistake (ΔU and ΔV swapped, the sign of
         the determinant, no division by it, normalised vectors) or the exception raised.
     """
+    if answers.untouched(student):
+        return answers.waiting("q02")
+    if not callable(student):
+        return CheckResult(False, f"your answer must be a function (E1, E2, dUV1, dUV2) -> "
+                                  f"(T, B), got {type(student).__name__}.")
     positions, uvs = _tangent_cases()
     expected = tangent_frame(positions, uvs)
     got_t, got_b = [], []
@@ -50,7 +141,11 @@ def check_tangent_frame(student) -> CheckResult:
         e1, e2, d1, d2 = p[1] - p[0], p[2] - p[0], t[1] - t[0], t[2] - t[0]
         try:
             answer = student(e1.copy(), e2.copy(), d1.copy(), d2.copy())
+            if answer is None:  # the shipped stub
+                return answers.waiting("q02")
             tan, bit = (np.asarray(v, dtype=np.float64) for v in answer)
+        except NotImplementedError:  # the shipped stub
+            return answers.waiting("q02")
         except Exception as exc:  # the student's bug, reported as a hint
             return CheckResult(False, f"your function raised {type(exc).__name__}: {exc}. "
                                       "It must return two vectors (T, B).")
@@ -66,7 +161,7 @@ def check_tangent_frame(student) -> CheckResult:
         return np.allclose(a, b, rtol=1e-6, atol=1e-6)
 
     if close(tan, ref_t) and close(bit, ref_b):
-        return CheckResult(True, "T and B solve E1 = ΔU1·T + ΔV1·B, E2 = ΔU2·T + ΔV2·B on the "
+        return answers.passed("q02", "T and B solve E1 = ΔU1·T + ΔV1·B, E2 = ΔU2·T + ΔV2·B on the "
                                  "lab's quad and on 8 random triangles.")
     if (close(tan, ref_b) or close(tan, -ref_b)) and (close(bit, ref_t) or close(bit, -ref_t)):
         return CheckResult(False, "your T is the bitangent and your B the tangent: ΔU and ΔV "
@@ -88,9 +183,10 @@ def check_tangent_frame(student) -> CheckResult:
                                   "other triangles too).")
     wrong = "T and B" if not (close(tan, ref_t) or close(bit, ref_b)) else (
         "T" if not close(tan, ref_t) else "B")
-    return CheckResult(False, f"{wrong} wrong. Check each term: T = (ΔV2·E1 − ΔV1·E2) / det, "
-                              "B = (−ΔU2·E1 + ΔU1·E2) / det. On the lab's first triangle T should "
-                              "be (2, 0, 0) and B (0, 2, 0).")
+    return CheckResult(False, f"{wrong} wrong. Check that your T and B solve E1 = ΔU1·T + ΔV1·B "
+                              "and E2 = ΔU2·T + ΔV2·B: on the lab's first triangle T should be "
+                              "(2, 0, 0) and B (0, 2, 0); write the 2 × 2 system as a matrix "
+                              "and invert it.")
 
 
 # --- Q4: the parallax offset line in GLSL ----------------------------------------------------
@@ -169,9 +265,9 @@ def check_parallax_offset(code: str) -> CheckResult:
     CheckResult
         PASS, or FAIL with a hint (a compile error is quoted, with the line of ``code``).
     """
-    if not isinstance(code, str):
-        return CheckResult(False, f"your answer must be GLSL in a str (between ''' and '''), "
-                                  f"got {type(code).__name__}.")
+    early = answers.unrunnable("q04", code)
+    if early is not None:
+        return early
     scale, other_scale = 0.1, 0.04
     try:
         got = run_parallax_offset(code, scale)
@@ -189,9 +285,9 @@ def check_parallax_offset(code: str) -> CheckResult:
         if not np.allclose(got_other, uv - p * (other_scale / scale), atol=1e-5):
             return CheckResult(False, f"right for height_scale = {scale} but not for "
                                       f"{other_scale}: use the uniform height_scale, not a number.")
-        return CheckResult(True, "text_coords − viewDir.xy / viewDir.z · height · height_scale, "
-                                 f"on {GRID * GRID} view directions and heights, for two "
-                                 "values of height_scale.")
+        return answers.passed("q04", "text_coords − viewDir.xy / viewDir.z · height · "
+                                     f"height_scale, on {GRID * GRID} view directions and "
+                                     "heights, for two values of height_scale.")
     if close(uv + p):
         return CheckResult(False, "you added the offset: the lab subtracts it (text_coords = "
                                   "text_coords - p), because the height texture holds depth "
@@ -208,3 +304,80 @@ def check_parallax_offset(code: str) -> CheckResult:
     return CheckResult(False, "text_coords is not text_coords − viewDir.xy / viewDir.z · "
                               "(height · height_scale); largest difference "
                               f"{np.nanmax(np.abs(got - (uv - p))):.3g}.")
+
+
+# --- Q3: the space of each varying ------------------------------------------------------------
+
+#: the varyings of ``quad.vert`` Q3 asks about
+VARYINGS = ("vf_text_coords", "vf_frag_pos", "vf_tangent_light_pos", "vf_tangent_view_pos",
+            "vf_tangent_frag_pos")
+#: the spaces a varying can be in, and the matrices that can have put it there
+SPACES = ("object", "world", "tangent", "camera", "clip")
+MATRICES = ("none", "model", "TBN", "view", "projection")
+
+# what quad.vert does (tests/test_parallax_exercises.py measures it on the GPU)
+_VARYING_TRUTH = {
+    "vf_text_coords": ("object", "none"),
+    "vf_frag_pos": ("world", "model"),
+    "vf_tangent_light_pos": ("tangent", "TBN"),
+    "vf_tangent_view_pos": ("tangent", "TBN"),
+    "vf_tangent_frag_pos": ("tangent", "TBN"),
+}
+
+
+def check_varying_spaces(answer) -> CheckResult:
+    """Check the student's answer to Q3: which space each varying of ``quad.vert`` is in, and
+    which matrix put it there.
+
+    Parameters
+    ----------
+    answer : dict
+        ``{varying: (space, matrix)}`` for each of :data:`VARYINGS`, the space one of
+        :data:`SPACES`, the matrix one of :data:`MATRICES` (``"none"``: the attribute is
+        passed on as it is).
+
+    Returns
+    -------
+    CheckResult
+        PASS, or FAIL naming the first varying that is wrong (the report's «vf_frag_pos passe
+        dans le repère objet» among them) with a hint on what to measure.
+    """
+    if answers.untouched(answer) or (isinstance(answer, dict) and all(
+            answers.untouched(v) or (isinstance(v, tuple) and all(map(answers.untouched, v)))
+            for v in answer.values())):
+        return answers.waiting("q03")
+    if not isinstance(answer, dict):
+        return CheckResult(False, f"answer with a dict {{varying: (space, matrix)}}, got "
+                                  f"{type(answer).__name__}.")
+    missing = [v for v in VARYINGS if v not in answer]
+    if missing:
+        return CheckResult(False, f"give (space, matrix) for {', '.join(missing)} too.")
+    for varying in VARYINGS:
+        pair = answer[varying]
+        if not (isinstance(pair, (tuple, list)) and len(pair) == 2):
+            return CheckResult(False, f"{varying}: give a pair (space, matrix), got {pair!r}.")
+        space, matrix = pair
+        if space not in SPACES or matrix not in MATRICES:
+            return CheckResult(False, f"{varying}: the space is one of {', '.join(SPACES)} and "
+                                      f"the matrix one of {', '.join(MATRICES)}; got {pair!r}.")
+    for varying in VARYINGS:
+        space, matrix = answer[varying]
+        right_space, right_matrix = _VARYING_TRUTH[varying]
+        if space != right_space:
+            hint = {
+                "vf_frag_pos": "turn the quad with the rotation slider: does vf_frag_pos change "
+                               "for the same texel? Which matrix does quad.vert multiply "
+                               "position by?",
+                "vf_text_coords": "does quad.vert multiply text_coords by any matrix?",
+            }.get(varying, "these vectors are multiplied by TBN: the rows of TBN are T, B and "
+                           "N, so TBN · v gives v's components along T, B and N")
+            return CheckResult(False, f"{varying} is not in {space} space.\nhint: {hint}.")
+        if matrix != right_matrix:
+            return CheckResult(False, f"{varying} is in {space} space, but not because of "
+                                      f"{'no matrix' if matrix == 'none' else matrix}.\nhint: "
+                                      "read the line of quad.vert that sets it.")
+    return answers.passed("q03", "texture coordinates stay as the mesh gives them (object "
+                                 "space), the fragment position goes to world space by the "
+                                 "model matrix, the light, eye and fragment positions into "
+                                 "tangent space by TBN, where the normal map's normals are: "
+                                 "the lighting compares vectors in one space.")
