@@ -1,0 +1,71 @@
+"""Exercise blocks in the lab's shaders: the reference compiled by default, a student's code in
+its place (errors on the student's line), the listing blanked and the reference revealed only
+after a pass."""
+import numpy as np
+import pytest
+
+from tplib import answers, gl
+from tplib.gl.shaders import snippet_block
+from tplib.marching_cubes.exercises import check_slice_layer
+
+
+@pytest.mark.parametrize("question", sorted(answers.BLOCKS))
+def test_every_block_exists_and_compiles_as_the_files_own_lines(question):
+    name, block = answers.BLOCKS[question]
+    first, lines = snippet_block(name, block)
+    assert lines and first > 1
+    source = gl.load_source(name if name.endswith((".frag", ".geom", ".vert"))
+                            else "parallax/quad.frag" if "parallax" in name
+                            else "marching_cubes/gen_vertices.geom",
+                            defines={"INTERPOLATION": 1, "NORMALS": 1, "MAX_RAYS": 1,
+                                     "OCCLUSION": 0, "CELLS_PER_POINT": 1, "GROUPS": 0,
+                                     "MAX_RECORDS": 5, "TEXTURING": 2},
+                            snippets={"density": "return 0.0;", "library": ""})
+    text = source.text
+    assert all(line in text for line in lines if line.strip())  # the reference, compiled
+    assert "#begin snippet" not in text and "#end snippet" not in text
+
+
+def test_a_students_code_replaces_the_block_and_its_errors_land_on_its_line():
+    code = "v_slice = gl_InstanceID + slice_offset;\nint x = ;"
+    source = gl.load_source("common/slice.vert", snippets={"slice_layer": code})
+    assert "int x = ;" in source.text
+    assert "v_slice = gl_InstanceID + slice_offset;" in source.text  # the student's line only once
+    assert source.text.count("v_slice = gl_InstanceID + slice_offset;") == 1
+    result = check_slice_layer(code)
+    assert not result.passed and "your code, line 2" in result.message
+
+
+def test_a_block_without_its_end_is_refused(tmp_path):
+    (tmp_path / "open_block.vert").write_text("#version 430\n#begin snippet x\nvoid main() {}\n")
+    gl.shaders.add_search_dir(tmp_path)
+    with pytest.raises(ValueError, match="without its '#end snippet'"):
+        gl.load_source("open_block.vert", snippets={"x": "void main() {}"})
+
+
+@pytest.mark.parametrize("question", sorted(answers.BLOCKS))
+def test_the_listing_blanks_the_answer(question):
+    name, block = answers.BLOCKS[question]
+    _, lines = snippet_block(name, block)
+    listing = answers.listing(question)
+    assert f"your code: {block}" in listing
+    for line in lines:
+        if len(line.strip()) > 2 and not line.strip().startswith("//"):  # not a lone brace
+            assert line.strip() not in listing, line
+
+
+def test_the_reference_is_revealed_only_after_the_check_passed():
+    answers._passed.discard("q06")
+    assert "pass the check of q06 first" in answers.reveal("q06")
+    result = check_slice_layer("v_slice = gl_InstanceID + slice_offset;")
+    assert result.passed
+    assert "the lab's lines" in result.message and "v_slice = gl_InstanceID" in result.message
+    assert "v_slice = gl_InstanceID + slice_offset;" in answers.reveal("q06")
+
+
+@pytest.mark.parametrize("answer, waits", [
+    (None, True), (..., True), ("// your code here", True), ("  /* later */ \n", True),
+    ({"a": ..., "b": None}, True), ("t = 0.5;", False), ({"a": 1}, False), (0, False),
+])
+def test_untouched_placeholders_are_recognised(answer, waits):
+    assert answers.untouched(answer) is waits

@@ -1,0 +1,208 @@
+"""Every question's check, Q1-Q12: the reference answer passes, two named typical wrong answers
+fail with the hint for their mistake, broken GLSL fails on the student's own line, and the
+untouched cell waits (never raises)."""
+import numpy as np
+import pytest
+
+from tplib import answers
+from tplib.gl.shaders import snippet_block
+from tplib.marching_cubes import exercises as mc, shading_exercises as sh, terms
+from tplib.parallax import exercises as px
+from tplib.parallax.render import read_varying, shader_frame
+
+
+def lab(question):
+    """The lab's own lines of a GLSL exercise, read from its shader file."""
+    name, block = answers.BLOCKS[question]
+    return "\n".join(snippet_block(name, block)[1])
+
+
+def tangent_frame(e1, e2, d1, d2):
+    det = d1[0] * d2[1] - d2[0] * d1[1]
+    return (d2[1] * e1 - d1[1] * e2) / det, (-d2[0] * e1 + d1[0] * e2) / det
+
+
+def determinant_sign(e1, e2, d1, d2):  # det written ΔU2·ΔV1 − ΔU1·ΔV2
+    t, b = tangent_frame(e1, e2, d1, d2)
+    return -t, -b
+
+
+def unnormalised_wrongly_normalised(e1, e2, d1, d2):  # T and B normalised before use
+    t, b = tangent_frame(e1, e2, d1, d2)
+    return t / np.linalg.norm(t), b / np.linalg.norm(b)
+
+
+TRIPLANAR = ("vec3 w = abs(n) / (abs(n.x) + abs(n.y) + abs(n.z));\n"
+             "return w.x * texture(surface_texture, p.yz).rgb\n"
+             "     + w.y * texture(surface_texture, p.xz).rgb\n"
+             "     + w.z * texture(surface_texture, p.xy).rgb;")
+GRADIENT = ("vec3 g;\nfor (int i = 0; i < 3; ++i) {\n    vec3 e = vec3(0.0);\n    e[i] = h[i];\n"
+            "    g[i] = (sample_density(ws + e) - sample_density(ws - e)) / (2.0 * h[i]);\n}\n"
+            "return -normalize(g);")
+NORMAL = ("vec3 n = normalize(texture(normal_tex, uv).rgb * 2.0 - 1.0);\n"
+          "colour = phong(base, n, light_dir, view_dir, 32.0);")
+SHAPE = terms.compose({n: 1.0 for n in terms.REPORT_STEPS["falloff"]})[0]
+SPACES = {"vf_text_coords": ("object", "none"), "vf_frag_pos": ("world", "model"),
+          "vf_tangent_light_pos": ("tangent", "TBN"), "vf_tangent_view_pos": ("tangent", "TBN"),
+          "vf_tangent_frag_pos": ("tangent", "TBN")}
+UNITS = {"density": 0, "case_triangles": 1, "triangle_table": 2}
+
+# question: (check, reference answers, {wrong answer's name: (answer, words of its hint)})
+EXERCISES = {
+    "q01": (px.check_normal_lighting, [lab("q01"), NORMAL], {
+        "no *2-1 decode": (NORMAL.replace(" * 2.0 - 1.0", ""), "rgb · 2 − 1"),
+        "light in world space": (NORMAL.replace("light_dir, view_dir",
+                                                "normalize(light_pos - vf_frag_pos), view_dir"),
+                                 "tangent space"),
+        "normal not normalised": (NORMAL.replace("normalize(texture(normal_tex, uv).rgb * 2.0 - 1.0)",
+                                                 "texture(normal_tex, uv).rgb * 2.0 - 1.0"),
+                                  "normalize it"),
+    }),
+    "q02": (px.check_tangent_frame, [tangent_frame], {
+        "sign of the determinant": (determinant_sign, "wrong sign"),
+        "T normalised before use": (unnormalised_wrongly_normalised, "you normalised T and B"),
+    }),
+    "q03": (px.check_varying_spaces, [SPACES], {
+        "the report's object space for vf_frag_pos": ({**SPACES, "vf_frag_pos": ("object", "model")},
+                                                      "vf_frag_pos is not in object space"),
+        "object space for the tangent vectors": (
+            {**SPACES, "vf_tangent_light_pos": ("object", "TBN")}, "rows of TBN"),
+        "fragment position by TBN": ({**SPACES, "vf_frag_pos": ("world", "TBN")}, "not because of TBN"),
+    }),
+    "q04": (px.check_parallax_offset, [lab("q04")], {
+        "offset added": (lab("q04").replace("- p", "+ p"), "you added the offset"),
+        "no division by viewDir.z": ("text_coords -= viewDir.xy * (height * height_scale);",
+                                     "offset limiting"),
+        "height missing": ("text_coords -= viewDir.xy / viewDir.z * height_scale;", "multiply by (height"),
+    }),
+    "q05": (mc.check_case_index, [lab("q05")], {
+        "> for >=": (lab("q05").replace(">=", ">"), ">= 0.0, not > 0.0"),
+        "reversed bit order": (lab("q05").replace("1 << c", "1 << (7 - c)"), "bit order is reversed"),
+        "inverted bits": (lab("q05").replace(">=", "<"), "inverted"),
+    }),
+    "q06": (mc.check_slice_layer, [lab("q06")], {
+        "off by one slice": ("v_slice = gl_InstanceID + slice_offset + 1;", "layer 0 ← nothing"),
+        "the loop of draws forgotten": ("v_slice = gl_InstanceID;", "slice_offset"),
+        "all in layer 0": ("v_slice = slice_offset;", "every quad writes layer 0"),
+    }),
+    "q07": (mc.check_texture_units, [UNITS], {
+        "units swapped": ({**UNITS, "case_triangles": 2, "triangle_table": 1}, "two units swapped"),
+        "a sampler left out": ({"density": 0, "case_triangles": 1}, "left out triangle_table"),
+    }),
+    "q08": (mc.check_integer_table, ["b"], {
+        "filtering is harmless": ("a", "the measurement says otherwise"),
+        "texelFetch only faster": ("c", "entries wrong"),
+    }),
+    "q09": (sh.check_gradient_glsl, [lab("q09"), GRADIENT], {
+        "pointing inward (the report's normalize(grad))": (GRADIENT.replace("-normalize(g)", "normalize(g)"),
+                                                           "point inward"),
+        "not normalised": (GRADIENT.replace("return -normalize(g);", "return -g;"), "normalise it"),
+        "one-sided difference": (GRADIENT.replace("sample_density(ws - e)) / (2.0 * h[i])",
+                                                  "sample_density(ws)) / h[i]"), "one side only"),
+    }),
+    "q10": (sh.check_edge_interpolation, [lab("q10"), "t = da / (da - db);"], {
+        "midpoint": ("t = 0.5;", "midpoint"),
+        "1 - t": ("t = db / (db - da);", "1 − t"),
+        "t outside [0, 1]": ("t = da / (db - da);", "leaves its edge"),
+    }),
+    "q11": (sh.check_density_shape, [SHAPE], {
+        "a term's sign (the hollow centre's)": (
+            SHAPE.replace("f += 1.0 * (\n        -(", "f += -1.0 * (\n        -("), "wrong sign"),
+        "the falloff missing": (terms.compose({n: 1.0 for n in terms.REPORT_STEPS["helix"]})[0],
+                                "everything but one term"),
+    }),
+    "q12": (sh.check_triplanar_blend, [lab("q12"), TRIPLANAR], {
+        "x weight with the xy projection": (
+            TRIPLANAR.replace("p.yz", "p.QQ").replace("w.z * texture(surface_texture, p.xy)",
+                                                      "w.z * texture(surface_texture, p.yz)")
+            .replace("p.QQ", "p.xy"), "which projection"),
+        "abs missing": (TRIPLANAR.replace("abs(n) /", "n /"), "the wall faces −x"),
+        "weights not normalised": (TRIPLANAR.replace(" / (abs(n.x) + abs(n.y) + abs(n.z))", ""),
+                                   "sum to 1"),
+    }),
+}
+CASES = [(q, name) for q, (_, _, wrong) in EXERCISES.items() for name in wrong]
+GLSL = [q for q in EXERCISES if q in answers.BLOCKS or q == "q11"]
+
+
+def test_every_question_has_a_check():
+    assert sorted(EXERCISES) == [f"q{n:02d}" for n in range(1, 13)]
+    assert all(len(wrong) >= 2 for _, _, wrong in EXERCISES.values())
+
+
+@pytest.mark.parametrize("question", sorted(EXERCISES))
+def test_the_reference_answer_passes(question):
+    check, rights, _ = EXERCISES[question]
+    for right in rights:
+        result = check(right)
+        assert result.passed, result.message
+        assert str(result).startswith("PASS")
+
+
+@pytest.mark.parametrize("question, wrong", CASES)
+def test_a_typical_wrong_answer_fails_with_its_hint(question, wrong):
+    check, _, wrongs = EXERCISES[question]
+    answer, words = wrongs[wrong]
+    result = check(answer)
+    assert not result.passed and str(result).startswith("FAIL")
+    assert words in result.message, result.message
+    assert "the lab's lines" not in result.message  # nothing revealed by a FAIL
+
+
+@pytest.mark.parametrize("question", GLSL)
+def test_broken_glsl_fails_on_the_students_line(question):
+    check, rights, _ = EXERCISES[question]
+    code = rights[-1] + "\nfloat broken = undefined_name;"
+    result = check(code)
+    line = code.count("\n") + 1
+    assert not result.passed and f"your code, line {line}" in result.message, result.message
+
+
+@pytest.mark.parametrize("question", sorted(EXERCISES))
+def test_the_untouched_cell_waits(question):
+    check = EXERCISES[question][0]
+    placeholder = {"q02": lambda e1, e2, d1, d2: None, "q03": {v: (..., ...) for v in SPACES},
+                   "q07": {s: ... for s in UNITS}, "q08": ...}.get(question, answers.PLACEHOLDER)
+    result = check(placeholder)
+    assert not result.passed and "no answer yet" in result.message
+
+
+@pytest.mark.parametrize("question", sorted(EXERCISES))
+def test_a_wrong_type_fails_without_raising(question):
+    result = EXERCISES[question][0](3.5)
+    assert not result.passed
+
+
+def test_q03s_truth_is_what_the_gpu_computes():
+    """vf_frag_pos = model · position (world, not object, once the quad is turned); the
+    tangent vectors = TBN · (their world values), TBN's rows the vertex shader's T, B, N."""
+    rotation = 50.0
+    uv = read_varying("text_coords", rotation=rotation, size=32)[..., :2]
+    frag = read_varying("frag_pos", rotation=rotation, size=32)
+    tangent_frag = read_varying("tangent_frag_pos", rotation=rotation, size=32)
+    drawn = np.isfinite(frag[..., 0])
+    assert drawn.sum() > 200
+    a = np.radians(rotation)
+    model = np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0], [0, 0, 1]])
+    p_object = np.concatenate([2 * uv - 1, np.zeros(uv.shape[:-1] + (1,))], axis=-1)[drawn]
+    world = p_object @ model.T
+    assert np.allclose(frag[drawn], world, atol=2e-3)            # world space ...
+    assert not np.allclose(frag[drawn], p_object, atol=0.1)      # ... not object space
+    frame = shader_frame(rotation)
+    tbn = np.stack([frame["tangent"][0], frame["bitangent"][0], frame["normal"][0]])
+    assert np.allclose(tangent_frag[drawn], frag[drawn] @ tbn.T, atol=2e-3)  # TBN · world
+    assert px._VARYING_TRUTH["vf_frag_pos"] == ("world", "model")
+    assert px._VARYING_TRUTH["vf_tangent_frag_pos"] == ("tangent", "TBN")
+
+
+def test_q08s_right_letter_follows_the_measurement():
+    m = mc.integer_table_measurement()
+    assert m["exact"] and m["wrong"] > 0 and m["not_whole"] > 0
+
+
+def test_q11_passes_another_formula_for_the_same_solid_and_fails_a_near_miss():
+    # the density scaled by 2 is the same solid: the overlap, not the text, decides
+    body = SHAPE.replace("return f;", "return 2.0 * f;")
+    assert sh.check_density_shape(body).passed
+    result = sh.check_density_shape(SHAPE.replace("return f;", "return f - 0.8;"))
+    assert not result.passed and "overlap" in result.message
