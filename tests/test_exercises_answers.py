@@ -69,3 +69,18 @@ def test_the_reference_is_revealed_only_after_the_check_passed():
 ])
 def test_untouched_placeholders_are_recognised(answer, waits):
     assert answers.untouched(answer) is waits
+
+
+@pytest.mark.parametrize("question", [f"q{n:02d}" for n in range(1, 13)])
+def test_hints_come_in_steps_and_the_last_is_not_the_answer(question):
+    steps = answers.HINTS[question]
+    assert len(steps) >= 3
+    assert answers.hint(question, 1).startswith(f"hint 1 of {len(steps)}")
+    last = answers.hint(question, 99)
+    if question in answers.BLOCKS:
+        _, lines = snippet_block(*answers.BLOCKS[question])
+        code = [line.split("//")[0].strip() for line in lines]
+        assert not any(len(c) > 3 and c in last for c in code), last
+    for formula in ("da / (da - db)", "-normalize", "1 << c", ">= 0.0", "* 2.0 - 1.0",
+                    "viewDir.xy / viewDir.z *", "(ΔV2·E1", "abs(n) /"):
+        assert formula not in last

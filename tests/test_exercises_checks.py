@@ -206,3 +206,28 @@ def test_q11_passes_another_formula_for_the_same_solid_and_fails_a_near_miss():
     assert sh.check_density_shape(body).passed
     result = sh.check_density_shape(SHAPE.replace("return f;", "return f - 0.8;"))
     assert not result.passed and "overlap" in result.message
+
+
+# ---- the measurements behind the notebooks' «Le rapport dit … / En réalité …» boxes
+def test_q1_the_relief_is_shading_not_a_cast_shadow():
+    m = px.shading_not_shadow()
+    assert m["flat_pixels"] > 1000 and m["bevel_pixels"] > 1000
+    assert m["flat_difference"] < 1.5 / 255    # flat texels: as without the normal map
+    assert m["bevel_difference"] > 20 / 255    # the bevels alone are shaded differently
+
+
+def test_q3_frag_pos_is_world_space_and_tangent_values_tangent_space():
+    m = px.varying_space_errors(rotation=50.0)
+    assert m["frag_pos_vs_world"] < 1e-4 < 0.3 < m["frag_pos_vs_object"]
+    assert m["tangent_frag_pos_vs_tbn"] < 1e-4
+
+
+def test_q9_the_reports_normalised_gradient_points_inward():
+    m = sh.gradient_direction_on_sphere()
+    assert m["report_cosine"] < -0.999 and m["lab_cosine"] > 0.999
+
+
+def test_q10_the_weights_are_densities_not_distances():
+    m = sh.interpolation_weights()
+    assert m["with_densities"] < 1e-4
+    assert m["with_distances"] > 0.5 and m["distances_outside"] > 0.9

@@ -29,6 +29,71 @@ BLOCKS = {
     "q12": ("marching_cubes/render.frag", "triplanar_blend"),
 }
 
+#: the hints of each exercise, in the order a notebook shows them (one more each time the
+#: student asks); the last one points at the idea, never at the code
+HINTS = {
+    "q01": ("The normal map stores a unit vector per texel as a colour: each channel in 0..1.",
+            "A colour c in 0..1 came from a component n in −1..1 by c = 0.5·n + 0.5.",
+            "light_dir and view_dir are in tangent space, like the normal map's normals; "
+            "phong(base, n, l, v, shininess) wants all three there and of length 1."),
+    "q02": ("Write E1 = ΔU1·T + ΔV1·B and E2 = ΔU2·T + ΔV2·B as one matrix equation.",
+            "The 2 × 2 matrix is [[ΔU1, ΔV1], [ΔU2, ΔV2]]: what is its inverse?",
+            "Its determinant is ΔU1·ΔV2 − ΔU2·ΔV1; check your T on the lab's first triangle, "
+            "where it is (2, 0, 0)."),
+    "q03": ("Read quad.vert: which matrix multiplies each value before it is written?",
+            "Turn the quad with the rotation slider: which varyings change for the same texel?",
+            "The rows of TBN are T, B and N: TBN · v gives v's components along the surface's "
+            "own axes."),
+    "q04": ("The offset moves the texture coordinates along the view direction projected on "
+            "the surface (viewDir.xy).",
+            "Deeper points (larger height) must move further; height_scale scales the relief.",
+            "At a grazing view viewDir.z is small and the offset must grow; the height texture "
+            "holds depth, and the eye looks into the surface."),
+    "q05": ("A cell has 8 corners; the case has one bit per corner.",
+            "Corner c of the cell is at cell + CORNER[c]; texelFetch reads its density exactly.",
+            "A corner is inside when its density is positive or exactly 0; corner 0 is the "
+            "lowest bit."),
+    "q06": ("One instanced draw runs the 4 vertices of the quad once per slice: "
+            "gl_InstanceID = 0, 1, 2, ...",
+            "The loop of glDrawArrays draws one instance each time, so gl_InstanceID is always "
+            "0 there.",
+            "The loop tells each draw its slice in the uniform slice_offset."),
+    "q07": ("A sampler uniform holds a texture unit number, set with glUniform1i.",
+            "Find, in the pass's code, texture.use(location=i) (glActiveTexture + "
+            "glBindTexture) and the sampler set to i.",
+            "texture_units() lists what the live program holds: compare it with your answer."),
+    "q08": ("What is the average of edge 3 and edge 11? Is it an edge of the same triangle?",
+            "Look at the figure integer_vs_filtered: where do the two tables differ?",
+            "texelFetch takes integer texel coordinates and never filters."),
+    "q09": ("The gradient of the density points toward where it grows.",
+            "Inside the solid the density is positive: it grows inward.",
+            "A difference on both sides of ws along each axis is exact to second order."),
+    "q10": ("Along the edge the density goes linearly from da (at t = 0) to db (at t = 1).",
+            "Write the density at t and solve for the t where it is 0.",
+            "da and db have opposite signs: your t must stay in [0, 1], and be small when da "
+            "is close to 0."),
+    "q11": ("Build the target term by term: add one, look at the picture, compare.",
+            "The solid is where the sum is positive: a term with a minus sign takes matter away.",
+            "The overlap counts the corners inside both solids over those inside either."),
+    "q12": ("A face looking along x sees the texture well in the plane of y and z.",
+            "Each weight says how squarely the face looks along its axis; a face looking down "
+            "an axis counts as much as one looking up.",
+            "Three weights mix three colours: they must add up to 1, or the texture "
+            "brightens."),
+}
+
+
+def hint(question: str, step: int = 1) -> str:
+    """Hint ``step`` (1, 2, ...) of ``question``; past the last, the last again."""
+    if question not in HINTS:
+        raise ValueError(f"question must be one of {', '.join(HINTS)}, got {question!r}")
+    steps = HINTS[question]
+    if not isinstance(step, int) or step < 1:
+        raise ValueError(f"step must be an integer from 1 to {len(steps)}, got {step!r}")
+    step = min(step, len(steps))
+    return f"hint {step} of {len(steps)} ({question}): {steps[step - 1]}"
+
+
 #: what an exercise cell holds before the student writes anything
 PLACEHOLDER = "// your code here"
 

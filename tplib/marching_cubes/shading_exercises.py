@@ -540,3 +540,78 @@ def check_triplanar_blend(code) -> CheckResult:
         hint = ("on a face looking along one axis only that axis' weight is 1: which "
                 "projection must it then show (the two other coordinates)?")
     return CheckResult(False, f"{said}.\nhint: {hint}.")
+
+
+# ------------------------------------------- the report corrected (the notebooks' boxes' numbers)
+def gradient_direction_on_sphere(cells: int = 24) -> dict:
+    """Q9's correction: for the sphere ``1 − length(ws)`` the report's ``grad =
+    normalize(grad)`` points inward; the outward normal is minus it.
+
+    The sphere's vertices are made by the lab's passes; at each, the density's gradient by
+    central differences (numpy, step 1/256) is compared with the outward radius ``p / |p|``.
+
+    Returns
+    -------
+    dict
+        ``report_cosine``: mean cosine between the report's normalize(grad) and the outward
+        radius (−1: inward); ``lab_cosine``: the same for the lab's normals (``outnorm``, +1).
+    """
+    from .passes import gen_vertices
+
+    vertices = gen_vertices("1.0 - length(ws)", bounds=((-1.3,) * 3, (1.3,) * 3), cells=cells)
+    p = vertices["position"].astype(np.float64)
+    d = 1.0 / 256.0
+
+    def density(q):
+        return 1.0 - np.linalg.norm(q, axis=-1)
+
+    grad = np.stack([density(p + e) - density(p - e) for e in np.eye(3) * d], axis=-1)
+    report = grad / np.linalg.norm(grad, axis=-1, keepdims=True)
+    radius = p / np.linalg.norm(p, axis=-1, keepdims=True)
+    lab = vertices["normal"].astype(np.float64)
+    return {"report_cosine": float(np.sum(report * radius, axis=-1).mean()),
+            "lab_cosine": float(np.sum(lab * radius, axis=-1).mean())}
+
+
+def interpolation_weights(cells: int = 16) -> dict:
+    """Q10's correction: in ``v0 + (v1 − v0) · l0 / (l0 − l1)`` the l are the densities at the
+    corners, not distances (the report: «l_0 et l_1, la distance respective entre notre point
+    et les angles v_0 et v_1»).
+
+    The sphere ``1 − length(ws)`` is extracted by the lab's passes; for each vertex, where it
+    lies along its edge (t) is compared with the formula fed the corner densities, and fed
+    the distances from the vertex to the two corners.
+
+    Returns
+    -------
+    dict
+        ``with_densities``: largest |t − l0 / (l0 − l1)| with l the densities (≈ 0);
+        ``with_distances``: the same with l the distances (large: the distances are both
+        positive, so l0 / (l0 − l1) leaves [0, 1]); ``distances_outside``: the fraction of
+        vertices for which it does.
+    """
+    from .grid import make_grid
+    from .passes import build_density, gen_vertices, list_triangles
+    from . import tables
+
+    kw = dict(bounds=((-1.3,) * 3, (1.3,) * 3), cells=cells)
+    grid = make_grid(**kw)
+    records = list_triangles("1.0 - length(ws)", **kw)
+    vertices = gen_vertices("1.0 - length(ws)", records, normals="face", **kw)
+    volume = build_density("1.0 - length(ws)", **kw)
+    corner, edges = np.array(tables.CORNERS), np.array(tables.EDGE_CORNERS)
+    cell = np.repeat(records["cell"], 3, axis=0)
+    edge = records["edges"].reshape(-1)
+    a, b = cell + corner[edges[edge, 0]], cell + corner[edges[edge, 1]]
+    spacing, lo = np.array(grid.spacing), np.array(grid.lo)
+    local = (vertices["position"] - lo) / spacing
+    t = np.sum((local - a) * (b - a), axis=-1)
+    l0, l1 = volume[tuple(a.T)].astype(np.float64), volume[tuple(b.T)].astype(np.float64)
+    v0, v1 = lo + a * spacing, lo + b * spacing
+    r0 = np.linalg.norm(vertices["position"] - v0, axis=-1)
+    r1 = np.linalg.norm(vertices["position"] - v1, axis=-1)
+    with np.errstate(all="ignore"):
+        by_distance = r0 / (r0 - r1)
+    return {"with_densities": float(np.abs(t - l0 / (l0 - l1)).max()),
+            "with_distances": float(np.nanmax(np.abs(t - by_distance))),
+            "distances_outside": float(np.mean(~((by_distance >= 0) & (by_distance <= 1))))}
