@@ -231,3 +231,12 @@ def test_q10_the_weights_are_densities_not_distances():
     m = sh.interpolation_weights()
     assert m["with_densities"] < 1e-4
     assert m["with_distances"] > 0.5 and m["distances_outside"] > 0.9
+
+
+def test_q11s_target_is_drawn_and_is_the_shape_the_check_wants():
+    from tplib.marching_cubes.passes import BACKGROUND
+    picture = sh.target_picture("falloff", size=(64, 64))
+    background = np.all(np.abs(picture[..., :3] / 255 - BACKGROUND) < 2 / 255, axis=-1)
+    assert 0.1 < background.mean() < 0.9  # a shape, framed
+    with pytest.raises(ValueError, match="target must be one of"):
+        sh.target_picture("noise")

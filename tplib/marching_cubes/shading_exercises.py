@@ -370,6 +370,33 @@ def shape_targets() -> dict:
     return {name: terms for name, terms in REPORT_STEPS.items() if "noise" not in terms}
 
 
+def target_picture(target: str = "falloff", *, size=(320, 320), yaw: float = 35.0,
+                   pitch: float = 20.0) -> np.ndarray:
+    """The target shape of :func:`check_density_shape` drawn (the z axis up), without showing
+    its formula.
+
+    Parameters
+    ----------
+    target : str
+        A key of :func:`shape_targets`.
+    size, yaw, pitch
+        As in :func:`tplib.marching_cubes.render`.
+
+    Returns
+    -------
+    ndarray (height, width, 4) uint8
+    """
+    from . import shading, terms as _terms
+    from .passes import render
+
+    targets = shape_targets()
+    if target not in targets:
+        raise ValueError(f"target must be one of {', '.join(targets)}, got {target!r}")
+    body = _terms.compose({name: 1.0 for name in targets[target]})[0]
+    vertices = shading.surface(body, bounds=_terms.SHAPE_BOUNDS, cells=64)
+    return render(vertices, size=size, yaw=yaw, pitch=pitch, up="z")
+
+
 def _corner_positions():
     from .terms import SHAPE_BOUNDS
 
