@@ -27,7 +27,7 @@ def determinant_sign(e1, e2, d1, d2):  # det written ΔU2·ΔV1 − ΔU1·ΔV2
     return -t, -b
 
 
-def unnormalised_wrongly_normalised(e1, e2, d1, d2):  # T and B normalised before use
+def normalised_before_use(e1, e2, d1, d2):  # T and B normalised before use
     t, b = tangent_frame(e1, e2, d1, d2)
     return t / np.linalg.norm(t), b / np.linalg.norm(b)
 
@@ -60,7 +60,8 @@ EXERCISES = {
     }),
     "q02": (px.check_tangent_frame, [tangent_frame], {
         "sign of the determinant": (determinant_sign, "wrong sign"),
-        "T normalised before use": (unnormalised_wrongly_normalised, "you normalised T and B"),
+        "T normalised before use": (normalised_before_use, "you normalised T and B"),
+        "no return": (lambda e1, e2, d1, d2: None, "returned None"),
     }),
     "q03": (px.check_varying_spaces, [SPACES], {
         "the report's object space for vf_frag_pos": ({**SPACES, "vf_frag_pos": ("object", "model")},
@@ -161,7 +162,10 @@ def test_broken_glsl_fails_on_the_students_line(question):
 @pytest.mark.parametrize("question", sorted(EXERCISES))
 def test_the_untouched_cell_waits(question):
     check = EXERCISES[question][0]
-    placeholder = {"q02": lambda e1, e2, d1, d2: None, "q03": {v: (..., ...) for v in SPACES},
+    def stub(e1, e2, d1, d2):  # the shipped cell of Q2
+        raise NotImplementedError("your code: return T, B")
+
+    placeholder = {"q02": stub, "q03": {v: (..., ...) for v in SPACES},
                    "q07": {s: ... for s in UNITS}, "q08": ...}.get(question, answers.PLACEHOLDER)
     result = check(placeholder)
     assert not result.passed and "no answer yet" in result.message

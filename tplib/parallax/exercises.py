@@ -141,8 +141,9 @@ def check_tangent_frame(student) -> CheckResult:
         e1, e2, d1, d2 = p[1] - p[0], p[2] - p[0], t[1] - t[0], t[2] - t[0]
         try:
             answer = student(e1.copy(), e2.copy(), d1.copy(), d2.copy())
-            if answer is None:  # the shipped stub
-                return answers.waiting("q02")
+            if answer is None:
+                return CheckResult(False, "your function returned None: end it with "
+                                          "return T, B.")
             tan, bit = (np.asarray(v, dtype=np.float64) for v in answer)
         except NotImplementedError:  # the shipped stub
             return answers.waiting("q02")
