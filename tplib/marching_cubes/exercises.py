@@ -21,8 +21,10 @@ import numpy as np
 
 from .. import answers, gl
 from ..checks import CheckResult
-from . import tables
+from . import passes, tables
 from .grid import make_density, make_grid
+from .inspect import PASS_FILES, read_triangle_table, texture_units
+from .passes import RECORD, density_texture_gl, texture_to_volume, triangle_records_gl
 
 
 def _cases_to_try(rng):
@@ -111,7 +113,6 @@ def _cases(volume, inside=np.greater_equal, bit=lambda c: c):
 
 def _records(case):
     """The records list_triangles emits for per-cell cases ``case`` [i, j, k], grid order."""
-    from .passes import RECORD
 
     table, counts = tables.triangle_table(), tables.triangle_counts()
     order = case.transpose(2, 1, 0).reshape(-1)  # k slowest, i fastest
@@ -128,12 +129,10 @@ def _records(case):
 
 
 def _case_records_gl(ctx, volume, code):
-    from .passes import triangle_records_gl
 
     grid = make_grid(((0, 0, 0), (1, 1, 1)), CASE_CELLS)
     spec = make_density(volume, grid)
     with gl.Scope() as scope:
-        from .passes import density_texture_gl, RECORD
         texture = scope.track(density_texture_gl(ctx, spec, grid))
         buffer, count = triangle_records_gl(ctx, texture, grid, cells_per_point=1,
                                             capacity=tables.MAX_TRIANGLES * CASE_CELLS ** 3,
@@ -220,7 +219,6 @@ _SLICE_DENSITY = "return 1.0 + ws.x + 10.0 * ws.y + 100.0 * ws.z;"  # no layer h
 
 
 def _slice_volumes_gl(ctx, code):
-    from .passes import density_texture_gl, texture_to_volume
 
     grid = make_grid(SLICE_BOUNDS, SLICE_CELLS)
     spec = make_density(_SLICE_DENSITY, grid)
@@ -285,7 +283,6 @@ def check_slice_layer(code) -> CheckResult:
 def _run_pass(pass_name):
     """Run ``pass_name`` (and those before it) once on a small sphere, so that its program is
     live for :func:`tplib.marching_cubes.inspect.texture_units`."""
-    from . import passes
 
     kw = dict(bounds=((-1.2,) * 3, (1.2,) * 3), cells=8)
     if pass_name == "build_density":
@@ -315,7 +312,6 @@ def check_texture_units(answer, pass_name: str = "list_triangles") -> CheckResul
         PASS when the answer is what the live program reports (the pass is run once first);
         FAIL naming the sampler that is missing, extra or on another unit.
     """
-    from .inspect import PASS_FILES, texture_units
 
     if pass_name not in PASS_FILES:
         raise ValueError(f"pass_name must be one of {', '.join(PASS_FILES)}, got {pass_name!r}")
@@ -375,7 +371,6 @@ def integer_table_measurement() -> dict:
         those, entries that are not whole numbers; ``minus_one_kept``: the filtered read
         still holds -1 where the table has it and its neighbours do.
     """
-    from .inspect import read_triangle_table
 
     table = tables.triangle_table()
     exact = read_triangle_table()

@@ -30,6 +30,11 @@ import numpy as np
 from .. import answers, gl
 from ..checks import CheckResult
 from ..validate import in_range
+from . import shading, tables, terms
+from .grid import make_density, make_grid
+from .passes import (RECORD, VERTEX, Camera, Style, build_density, density_texture_gl, draw_gl,
+                     gen_vertices, light_direction, list_triangles, render, texture_to_volume,
+                     triangle_records_gl, vertex_options, vertices_gl)
 
 
 def _call(fn, *args):
@@ -217,9 +222,6 @@ ELLIPSOID_CELLS = 20
 def _ellipsoid_vertices_gl(ctx, options, exercise):
     """(vertices with ``exercise``, the lab's vertices, records, corner volume) on the
     ellipsoid: the same records go through gen_vertices twice."""
-    from .grid import make_density, make_grid
-    from .passes import (RECORD, VERTEX, density_texture_gl, texture_to_volume,
-                         triangle_records_gl, vertices_gl)
 
     grid = make_grid(ELLIPSOID_BOUNDS, ELLIPSOID_CELLS)
     spec = make_density(ELLIPSOID, grid)
@@ -238,8 +240,6 @@ def _ellipsoid_vertices_gl(ctx, options, exercise):
 def _edge_t(vertices, records, volume):
     """Along which fraction of its edge each vertex lies (from the edge's lower corner a),
     and that edge's corner densities (da, db)."""
-    from .grid import make_grid
-    from . import tables
 
     grid = make_grid(ELLIPSOID_BOUNDS, ELLIPSOID_CELLS)
     corner = np.array(tables.CORNERS)
@@ -269,7 +269,6 @@ def check_edge_interpolation(code) -> CheckResult:
         PASS with the lab's line, or FAIL naming the mistake (the midpoint, ``1 − t``, t
         outside [0, 1]) or the compile error on your line.
     """
-    from .passes import vertex_options
 
     early = answers.unrunnable("q10", code)
     if early is not None:
@@ -320,7 +319,6 @@ def check_gradient_glsl(code) -> CheckResult:
         PASS with the lab's lines, or FAIL naming the mistake (pointing inward, not
         normalised, a one-sided difference) or the compile error on your line.
     """
-    from .passes import vertex_options
 
     early = answers.unrunnable("q09", code)
     if early is not None:
@@ -365,9 +363,8 @@ PASS_OVERLAP = 0.97  #: the intersection over union a density must reach
 def shape_targets() -> dict:
     """The shapes Q11's check can ask for: ``{name: the report picture's terms}`` (the
     notebook shows each one drawn, not its formula)."""
-    from .terms import REPORT_STEPS
 
-    return {name: terms for name, terms in REPORT_STEPS.items() if "noise" not in terms}
+    return {name: chosen for name, chosen in terms.REPORT_STEPS.items() if "noise" not in chosen}
 
 
 def target_picture(target: str = "falloff", *, size=(320, 320), yaw: float = 35.0,
@@ -386,21 +383,18 @@ def target_picture(target: str = "falloff", *, size=(320, 320), yaw: float = 35.
     -------
     ndarray (height, width, 4) uint8
     """
-    from . import shading, terms as _terms
-    from .passes import render
 
     targets = shape_targets()
     if target not in targets:
         raise ValueError(f"target must be one of {', '.join(targets)}, got {target!r}")
-    body = _terms.compose({name: 1.0 for name in targets[target]})[0]
-    vertices = shading.surface(body, bounds=_terms.SHAPE_BOUNDS, cells=64)
+    body = terms.compose({name: 1.0 for name in targets[target]})[0]
+    vertices = shading.surface(body, bounds=terms.SHAPE_BOUNDS, cells=64)
     return render(vertices, size=size, yaw=yaw, pitch=pitch, up="z")
 
 
 def _corner_positions():
-    from .terms import SHAPE_BOUNDS
 
-    axes = [np.linspace(lo, hi, SHAPE_CELLS + 1) for lo, hi in zip(*SHAPE_BOUNDS)]
+    axes = [np.linspace(lo, hi, SHAPE_CELLS + 1) for lo, hi in zip(*terms.SHAPE_BOUNDS)]
     return np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1)
 
 
@@ -431,8 +425,6 @@ def check_density_shape(code, target: str = "falloff") -> CheckResult:
         PASS, or FAIL with the overlap, where the solids differ and, when it matches, which
         term is missing or has the wrong sign; a compile error on your line.
     """
-    from . import terms as _terms
-    from .passes import build_density
 
     targets = shape_targets()
     if target not in targets:
@@ -441,7 +433,7 @@ def check_density_shape(code, target: str = "falloff") -> CheckResult:
     if early is not None:
         return early
     try:
-        volume = build_density(code, bounds=_terms.SHAPE_BOUNDS, cells=SHAPE_CELLS)
+        volume = build_density(code, bounds=terms.SHAPE_BOUNDS, cells=SHAPE_CELLS)
     except gl.ShaderError as exc:
         return CheckResult(False, str(exc))
     except Exception as exc:  # the student's answer broke the pass: a FAIL, never a raise
@@ -451,7 +443,7 @@ def check_density_shape(code, target: str = "falloff") -> CheckResult:
                                   f"{np.count_nonzero(~np.isfinite(volume))} corners: guard "
                                   "each 1/length with max(length, 0.001).")
     ws = _corner_positions()
-    parts = {name: _terms.TERMS[name].twin(ws) for name in targets[target]}
+    parts = {name: terms.TERMS[name].twin(ws) for name in targets[target]}
     wanted = sum(parts.values()) >= 0
     solid = volume >= 0
     overlap = _overlap(solid, wanted)
@@ -490,7 +482,6 @@ TRIPLANAR_FACES = (
 def _face(normal):
     """Two triangles of :data:`VERTEX`: a 2 × 2 square through (0.3, 0.2, 0.1), facing
     ``normal``."""
-    from .passes import VERTEX
 
     n = np.asarray(normal, np.float64)
     u = np.cross(n, (0.0, 0.0, 1.0) if abs(n[2]) < 0.9 else (1.0, 0.0, 0.0))
@@ -506,7 +497,6 @@ def _face(normal):
 
 
 def _triplanar_pictures_gl(ctx, code, size=48):
-    from .passes import Camera, Style, draw_gl, light_direction
 
     pictures = []
     for _, normal, yaw, pitch in TRIPLANAR_FACES:
@@ -583,7 +573,6 @@ def gradient_direction_on_sphere(cells: int = 24) -> dict:
         ``report_cosine``: mean cosine between the report's normalize(grad) and the outward
         radius (−1: inward); ``lab_cosine``: the same for the lab's normals (``outnorm``, +1).
     """
-    from .passes import gen_vertices
 
     vertices = gen_vertices("1.0 - length(ws)", bounds=((-1.3,) * 3, (1.3,) * 3), cells=cells)
     p = vertices["position"].astype(np.float64)
@@ -617,9 +606,6 @@ def interpolation_weights(cells: int = 16) -> dict:
         positive, so l0 / (l0 − l1) leaves [0, 1]); ``distances_outside``: the fraction of
         vertices for which it does.
     """
-    from .grid import make_grid
-    from .passes import build_density, gen_vertices, list_triangles
-    from . import tables
 
     kw = dict(bounds=((-1.3,) * 3, (1.3,) * 3), cells=cells)
     grid = make_grid(**kw)

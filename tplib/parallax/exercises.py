@@ -15,7 +15,8 @@ import numpy as np
 
 from .. import answers, gl
 from ..checks import CheckResult
-from .render import _defaults, _draw, _params
+from .render import (_defaults, _draw, _model, _params, default_surface, read_varying, render,
+                     shader_frame, shifted_text_coords)
 from .quad import tangent_frame, triangles
 
 
@@ -402,7 +403,6 @@ def shading_not_shadow(light=(1.5, 0.3, 0.6), size: int = 160) -> dict:
         colour difference on flat pixels, 0..1) and ``bevel_difference`` (the mean on bevel
         pixels).
     """
-    from .render import default_surface, render, shifted_text_coords
 
     normal = render("normal", light=light, size=size)[..., :3].astype(np.float64) / 255
     flat = render("flat", light=light, size=size)[..., :3].astype(np.float64) / 255
@@ -440,7 +440,6 @@ def varying_space_errors(rotation: float = 50.0, size: int = 48) -> dict:
         large once the quad is turned), ``tangent_frag_pos_vs_tbn`` (vf_tangent_frag_pos
         against TBN · vf_frag_pos, TBN's rows the T, B, N the shader computed: 0).
     """
-    from .render import _model, read_varying, shader_frame
 
     kw = dict(rotation=rotation, size=size)
     uv = read_varying("text_coords", **kw)[..., :2]
