@@ -64,10 +64,9 @@ void main() {
     }
 
     vec3 base = texture(colour_tex, uv).rgb;
-    vec3 colour;
-    if (mode == 0) {  // "flat": the quad's own normal, in tangent space
-        colour = phong(base, vec3(0.0, 0.0, 1.0), light_dir, view_dir, 32.0);
-    } else {
+    // "flat": the quad's own normal, in tangent space
+    vec3 colour = phong(base, vec3(0.0, 0.0, 1.0), light_dir, view_dir, 32.0);
+    if (mode >= 1) {
         // Q1: decode the normal map and light the fragment (an exercise replaces the block)
 #begin snippet normal_lighting
         vec3 rgb = floor(texture(normal_tex, uv).rgb * 255.0 + 0.5);  // the bytes, 0..255
