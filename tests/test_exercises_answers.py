@@ -55,7 +55,7 @@ def test_the_listing_blanks_the_answer(question):
 
 
 def test_the_reference_is_revealed_only_after_the_check_passed():
-    answers._passed.discard("q06")
+    answers._passed.pop("q06", None)
     assert "pass the check of q06 first" in answers.reveal("q06")
     result = check_slice_layer("v_slice = gl_InstanceID + slice_offset;")
     assert result.passed
@@ -84,3 +84,14 @@ def test_hints_come_in_steps_and_the_last_is_not_the_answer(question):
     for formula in ("da / (da - db)", "-normalize", "1 << c", ">= 0.0", "* 2.0 - 1.0",
                     "viewDir.xy / viewDir.z *", "(ΔV2·E1", "abs(n) /"):
         assert formula not in last
+
+
+def test_a_non_glsl_question_reveals_its_answer_after_its_pass():
+    from tplib.marching_cubes import shading_exercises as sh, terms
+
+    answers._passed.pop("q11", None)
+    assert "first" in answers.reveal("q11")
+    body = terms.compose({n: 1.0 for n in sh.shape_targets()["falloff"]})[0]
+    assert body not in str(sh.check_density_shape("return 1.0 - length(ws);"))
+    result = sh.check_density_shape(body.replace("return f;", "return 3.0 * f;"))
+    assert result.passed and body in result.message and body in answers.reveal("q11")

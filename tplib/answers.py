@@ -5,7 +5,8 @@ The GLSL exercises (Q1, Q4, Q5, Q6, Q9, Q10, Q12) are ``#begin snippet NAME`` ..
 snippet`` blocks of the lab's own shader files: the file's lines between are the reference
 answer, which a student's code replaces when a check runs it (:mod:`tplib.gl.shaders`).  A
 notebook shows :func:`listing` (the file with the answer blanked) before the exercise, and the
-check's PASS carries the reference lines (:func:`passed`); :func:`reveal` shows them again.
+check's PASS carries the reference lines (:func:`passed`); :func:`reveal` shows them again
+(for every question, Q1-Q12, once its check passed).
 
 Every check turns the untouched placeholder of its exercise cell into :func:`waiting` (no
 answer yet), not into a FAIL.
@@ -101,12 +102,15 @@ _BEGIN = re.compile(r"^\s*#\s*begin\s+snippet\s+(\w+)\s*$")
 _END = re.compile(r"^\s*#\s*end\s+snippet\s*$")
 _COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/", re.DOTALL)
 
-_passed: set[str] = set()  # the questions whose check passed in this session
+_passed: dict[str, str] = {}  # question -> what its PASS revealed, in this session
 
 
-def _question(question: str) -> str:
-    if question not in BLOCKS:
-        raise ValueError(f"question must be one of {', '.join(BLOCKS)}, got {question!r}")
+QUESTIONS = tuple(f"q{n:02d}" for n in range(1, 13))
+
+
+def _question(question: str, among=BLOCKS) -> str:
+    if question not in among:
+        raise ValueError(f"question must be one of {', '.join(among)}, got {question!r}")
     return question
 
 
@@ -201,19 +205,25 @@ def reference(question: str) -> str:
     return f"--- shaders/{name}, lines {first}-{first + len(lines) - 1}, the lab's lines:\n{body}"
 
 
-def passed(question: str, message: str) -> CheckResult:
-    """A PASS for ``question`` carrying the lab's reference lines (GLSL exercises) and
-    remembering that it passed, for :func:`reveal`."""
-    _passed.add(question)
+def passed(question: str, message: str, answer: str | None = None) -> CheckResult:
+    """A PASS for ``question`` carrying the lab's answer, remembered for :func:`reveal`.
+
+    The answer is the reference lines of the shader file for a GLSL exercise, else ``answer``
+    (e.g. the target's formula of Q11) when the check gives one.
+    """
+    _question(question, QUESTIONS)
     if question in BLOCKS:
-        message = f"{message}\n\n{reference(question)}"
+        answer = reference(question)
+    if answer:
+        message = f"{message}\n\n{answer}"
+    _passed[question] = answer or message
     return CheckResult(True, message)
 
 
 def reveal(question: str) -> str:
-    """The lab's reference lines of ``question``, once its check passed in this session;
-    before that, a line saying so."""
-    _question(question)
+    """The lab's answer to ``question`` (for a GLSL exercise its reference lines), once its
+    check passed in this session; before that, a line saying so."""
+    _question(question, QUESTIONS)
     if question not in _passed:
-        return f"pass the check of {question} first: its PASS shows the lab's lines."
-    return reference(question)
+        return f"pass the check of {question} first: its PASS shows the lab's answer."
+    return _passed[question]

@@ -448,9 +448,10 @@ def check_density_shape(code, target: str = "falloff") -> CheckResult:
     solid = volume >= 0
     overlap = _overlap(solid, wanted)
     if overlap >= PASS_OVERLAP:
+        formula = terms.compose({name: 1.0 for name in targets[target]})[0]
         return answers.passed("q11", f"your solid and the target's overlap at {overlap:.1%} "
                                      f"(intersection over union of the {SHAPE_CELLS + 1}³ "
-                                     "corners).")
+                                     "corners).", f"the target's density:\n{formula}")
     extra = np.count_nonzero(solid & ~wanted)
     missing = np.count_nonzero(wanted & ~solid)
     message = (f"your solid and the target's overlap at {overlap:.1%} (PASS from "
