@@ -4,8 +4,10 @@ import numpy as np
 import pytest
 
 from tplib.marching_cubes import VERTEX
-from tplib.marching_cubes.accuracy import sphere_errors
+from tplib.marching_cubes.lab.accuracy import sphere_errors
 from tplib.marching_cubes.shading import surface
+
+pytestmark = pytest.mark.gl
 
 
 def _vertices(p, n):

@@ -6,7 +6,11 @@ import pytest
 
 from tplib import answers, gl
 from tplib.gl.shaders import snippet_block
-from tplib.marching_cubes.exercises import check_slice_layer
+from tplib.marching_cubes.densities import terms
+from tplib.marching_cubes.lab.exercises import check_slice_layer
+from tplib.marching_cubes.lab.shape_exercises import check_density_shape, shape_targets
+
+pytestmark = pytest.mark.gl
 
 
 @pytest.mark.parametrize("question", sorted(answers.BLOCKS))
@@ -87,11 +91,9 @@ def test_hints_come_in_steps_and_the_last_is_not_the_answer(question):
 
 
 def test_a_non_glsl_question_reveals_its_answer_after_its_pass():
-    from tplib.marching_cubes import shading_exercises as sh, terms
-
     answers._passed.pop("q11", None)
     assert "first" in answers.reveal("q11")
-    body = terms.compose({n: 1.0 for n in sh.shape_targets()["falloff"]})[0]
-    assert body not in str(sh.check_density_shape("return 1.0 - length(ws);"))
-    result = sh.check_density_shape(body.replace("return f;", "return 3.0 * f;"))
+    body = terms.compose({n: 1.0 for n in shape_targets()["falloff"]})[0]
+    assert body not in str(check_density_shape("return 1.0 - length(ws);"))
+    result = check_density_shape(body.replace("return f;", "return 3.0 * f;"))
     assert result.passed and body in result.message and body in answers.reveal("q11")

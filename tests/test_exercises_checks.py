@@ -6,9 +6,14 @@ import pytest
 
 from tplib import answers
 from tplib.gl.shaders import snippet_block
-from tplib.marching_cubes import exercises as mc, shading_exercises as sh, terms
+from tplib.marching_cubes.densities import terms
+from tplib.marching_cubes.lab import accuracy, exercises as mc, shading_exercises as sh
+from tplib.marching_cubes.lab import shape_exercises as shape
+from tplib.marching_cubes.render import BACKGROUND
 from tplib.parallax import exercises as px
-from tplib.parallax.render import read_varying, shader_frame
+from tplib.parallax.renderer import read_varying, shader_frame
+
+pytestmark = pytest.mark.gl
 
 
 def lab(question):
@@ -106,7 +111,7 @@ EXERCISES = {
         "1 - t": ("t = db / (db - da);", "1 − t"),
         "t outside [0, 1]": ("t = da / (db - da);", "leaves its edge"),
     }),
-    "q11": (sh.check_density_shape, [SHAPE], {
+    "q11": (shape.check_density_shape, [SHAPE], {
         "a term's sign (the hollow centre's)": (
             SHAPE.replace("f += 1.0 * (\n        -(", "f += -1.0 * (\n        -("), "wrong sign"),
         "the falloff missing": (terms.compose({n: 1.0 for n in terms.REPORT_STEPS["helix"]})[0],
@@ -207,8 +212,8 @@ def test_q08s_right_letter_follows_the_measurement():
 def test_q11_passes_another_formula_for_the_same_solid_and_fails_a_near_miss():
     # the density scaled by 2 is the same solid: the overlap, not the text, decides
     body = SHAPE.replace("return f;", "return 2.0 * f;")
-    assert sh.check_density_shape(body).passed
-    result = sh.check_density_shape(SHAPE.replace("return f;", "return f - 0.8;"))
+    assert shape.check_density_shape(body).passed
+    result = shape.check_density_shape(SHAPE.replace("return f;", "return f - 0.8;"))
     assert not result.passed and "overlap" in result.message
 
 
@@ -227,20 +232,19 @@ def test_q3_frag_pos_is_world_space_and_tangent_values_tangent_space():
 
 
 def test_q9_the_reports_normalised_gradient_points_inward():
-    m = sh.gradient_direction_on_sphere()
+    m = accuracy.gradient_direction_on_sphere()
     assert m["report_cosine"] < -0.999 and m["lab_cosine"] > 0.999
 
 
 def test_q10_the_weights_are_densities_not_distances():
-    m = sh.interpolation_weights()
+    m = accuracy.interpolation_weights()
     assert m["with_densities"] < 1e-4
     assert m["with_distances"] > 0.5 and m["distances_outside"] > 0.9
 
 
 def test_q11s_target_is_drawn_and_is_the_shape_the_check_wants():
-    from tplib.marching_cubes.passes import BACKGROUND
-    picture = sh.target_picture("falloff", size=(64, 64))
+    picture = shape.target_picture("falloff", size=(64, 64))
     background = np.all(np.abs(picture[..., :3] / 255 - BACKGROUND) < 2 / 255, axis=-1)
     assert 0.1 < background.mean() < 0.9  # a shape, framed
     with pytest.raises(ValueError, match="target must be one of"):
-        sh.target_picture("noise")
+        shape.target_picture("noise")

@@ -25,8 +25,8 @@ BLOCKS = {
     "q04": ("parallax/parallax.glsl", "parallax_offset"),
     "q05": ("marching_cubes/list_triangles.geom", "case_index"),
     "q06": ("common/slice.vert", "slice_layer"),
-    "q09": ("marching_cubes/vertex.glsl", "gradient_normal"),
-    "q10": ("marching_cubes/vertex.glsl", "edge_interpolation"),
+    "q09": ("marching_cubes/include/vertex.glsl", "gradient_normal"),
+    "q10": ("marching_cubes/include/vertex.glsl", "edge_interpolation"),
     "q12": ("marching_cubes/render.frag", "triplanar_blend"),
 }
 

@@ -26,12 +26,21 @@ where density > 0; a sample exactly 0 counts as inside, as in VTK).
 triangles as edge triples (0 to 5 triangles); each triangle's vertex order is counter-clockwise
 seen from outside, so ``cross(v1 - v0, v2 - v0)`` points out of the solid, towards lower density.
 
-How the data was produced: once, by a throwaway script that ran VTK's ``vtkMarchingCubes`` on
-each of the 256 single-cell cases (corner values +1 inside, -1 outside), read back which edge
-midpoint each output vertex is, and kept VTK's vertex order (checked to face outward).  These
-are the classic Lorensen tables as VTK ships them, so triangle counts equal VTK's marching cubes
-and flying edges.  The checks in ``tests/test_mc_tables.py`` test independent properties (sign
-changes, closed surfaces, orientation), not this table against itself.
+How the data was produced: by :mod:`tplib.marching_cubes.make_tables`
+(``python -m tplib.marching_cubes.make_tables``), which runs VTK's ``vtkMarchingCubes`` on each
+of the 256 single-cell cases (corner values +1 inside, -1 outside), reads back which edge
+midpoint each output vertex is, and keeps VTK's vertex order (checked to face outward).  These
+are the classic Lorensen tables as VTK ships them [1]_, so triangle counts equal VTK's marching
+cubes and flying edges.  ``tests/test_mc_tables.py`` checks that the generator writes this text
+exactly, and tests independent properties (sign changes, closed surfaces, orientation).
+
+``CORNERS`` and ``EDGE_CORNERS`` are also the shaders' cube constants:
+``shaders/marching_cubes/include/cube.glsl`` takes them as the defines of :func:`cube_defines`.
+
+References
+----------
+.. [1] W. E. Lorensen and H. E. Cline, "Marching cubes: A high resolution 3D surface
+   construction algorithm", SIGGRAPH Computer Graphics 21(4), 163-169, 1987.
 """
 from __future__ import annotations
 
@@ -347,6 +356,15 @@ TRIANGLES = (
 )
 
 
+def cube_defines() -> dict[str, str]:
+    """``CORNERS`` and ``EDGE_CORNERS`` as GLSL array constructors, the ``#define`` values that
+    ``include/cube.glsl`` reads (``CUBE_CORNERS``, ``CUBE_EDGE_A``, ``CUBE_EDGE_B``)."""
+    corners = ", ".join("ivec3({}, {}, {})".format(*c) for c in CORNERS)
+    return {"CUBE_CORNERS": f"ivec3[8]({corners})",
+            "CUBE_EDGE_A": "int[12]({})".format(", ".join(str(a) for a, _ in EDGE_CORNERS)),
+            "CUBE_EDGE_B": "int[12]({})".format(", ".join(str(b) for _, b in EDGE_CORNERS))}
+
+
 def triangle_counts() -> np.ndarray:
     """Number of triangles of each case, shape (256,), int32."""
     return np.array([len(t) for t in TRIANGLES], np.int32)
@@ -366,3 +384,14 @@ def cube_case(corner_values) -> int:
     """The case (0-255) of one cell from its 8 corner densities, in corner order."""
     values = np.asarray(corner_values, dtype=float).reshape(8)
     return int(sum(1 << c for c in range(8) if values[c] >= 0))
+
+
+def cell_cases(volume: np.ndarray) -> np.ndarray:
+    """The marching-cubes case of every cell of a corner volume, in numpy."""
+    volume = np.asarray(volume)
+    n = np.array(volume.shape) - 1
+    inside = volume >= 0
+    case = np.zeros(tuple(n), np.int32)
+    for c, (x, y, z) in enumerate(CORNERS):
+        case |= inside[x:x + n[0], y:y + n[1], z:z + n[2]].astype(np.int32) << c
+    return case

@@ -14,9 +14,10 @@ from __future__ import annotations
 import numpy as np
 
 from .. import answers, gl
+from ..camera import rotation_z
 from ..checks import CheckResult
-from .render import (_defaults, _draw, _model, _params, default_surface, read_varying, render,
-                     shader_frame, shifted_text_coords)
+from .renderer import (_defaults, _draw, _params, default_surface, read_varying, render,
+                       shader_frame, shifted_text_coords)
 from .quad import tangent_frame, triangles
 
 
@@ -403,7 +404,6 @@ def shading_not_shadow(light=(1.5, 0.3, 0.6), size: int = 160) -> dict:
         colour difference on flat pixels, 0..1) and ``bevel_difference`` (the mean on bevel
         pixels).
     """
-
     normal = render("normal", light=light, size=size)[..., :3].astype(np.float64) / 255
     flat = render("flat", light=light, size=size)[..., :3].astype(np.float64) / 255
     uv = shifted_text_coords("normal", light=light, size=size)
@@ -440,14 +440,13 @@ def varying_space_errors(rotation: float = 50.0, size: int = 48) -> dict:
         large once the quad is turned), ``tangent_frag_pos_vs_tbn`` (vf_tangent_frag_pos
         against TBN · vf_frag_pos, TBN's rows the T, B, N the shader computed: 0).
     """
-
     kw = dict(rotation=rotation, size=size)
     uv = read_varying("text_coords", **kw)[..., :2]
     frag = read_varying("frag_pos", **kw)
     tangent_frag = read_varying("tangent_frag_pos", **kw)
     drawn = np.isfinite(frag[..., 0])
     p_object = np.concatenate([2 * uv - 1, np.zeros(uv.shape[:-1] + (1,))], axis=-1)[drawn]
-    world = p_object @ _model(rotation)[:3, :3].T
+    world = p_object @ rotation_z(rotation)[:3, :3].T
     frame = shader_frame(rotation)
     tbn = np.stack([frame["tangent"][0], frame["bitangent"][0], frame["normal"][0]])
     return {"frag_pos_vs_world": float(np.abs(frag[drawn] - world).max()),

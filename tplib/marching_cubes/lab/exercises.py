@@ -5,7 +5,7 @@
 * Q6 :func:`check_slice_layer`  GLSL: the slice each instanced quad writes, run inside
   ``common/slice.vert`` by ``build_density``, one instanced draw and the loop of draws.
 * Q7 :func:`check_texture_units`  which unit each sampler of a pass reads, against the live
-  program (:func:`tplib.marching_cubes.inspect.texture_units`).
+  program (:func:`tplib.marching_cubes.lab.gpu_state.texture_units`).
 * Q8 :func:`check_integer_table`  why the tables are ``isampler2D`` read with ``texelFetch``:
   a choice checked against the table read back both ways.
 
@@ -19,12 +19,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import answers, gl
-from ..checks import CheckResult
-from . import passes, tables
-from .grid import make_density, make_grid
-from .inspect import PASS_FILES, read_triangle_table, texture_units
-from .passes import RECORD, density_texture_gl, texture_to_volume, triangle_records_gl
+from ... import answers, gl
+from ...checks import CheckResult
+from .. import tables
+from ..build_density import build_density, density_texture_gl, texture_to_volume
+from ..gen_vertices import gen_vertices
+from ..grid import make_density, make_grid
+from ..list_triangles import RECORD, list_triangles, triangle_records_gl
+from ..render import render
+from .gpu_state import PASS_FILES, read_triangle_table, texture_units
 
 
 def _cases_to_try(rng):
@@ -113,7 +116,6 @@ def _cases(volume, inside=np.greater_equal, bit=lambda c: c):
 
 def _records(case):
     """The records list_triangles emits for per-cell cases ``case`` [i, j, k], grid order."""
-
     table, counts = tables.triangle_table(), tables.triangle_counts()
     order = case.transpose(2, 1, 0).reshape(-1)  # k slowest, i fastest
     n = case.shape[0]
@@ -129,8 +131,8 @@ def _records(case):
 
 
 def _case_records_gl(ctx, volume, code):
-
-    grid = make_grid(((0, 0, 0), (1, 1, 1)), CASE_CELLS)
+    grid = make_grid(((0, 0, 0), (1, 1, 1)), CASE_CELLS,
+                     texture_limit=gl.limits().max_3d_texture_size)
     spec = make_density(volume, grid)
     with gl.Scope() as scope:
         texture = scope.track(density_texture_gl(ctx, spec, grid))
@@ -219,8 +221,7 @@ _SLICE_DENSITY = "return 1.0 + ws.x + 10.0 * ws.y + 100.0 * ws.z;"  # no layer h
 
 
 def _slice_volumes_gl(ctx, code):
-
-    grid = make_grid(SLICE_BOUNDS, SLICE_CELLS)
+    grid = make_grid(SLICE_BOUNDS, SLICE_CELLS, texture_limit=gl.limits().max_3d_texture_size)
     spec = make_density(_SLICE_DENSITY, grid)
     out = []
     for instanced in (True, False):
@@ -282,17 +283,16 @@ def check_slice_layer(code) -> CheckResult:
 # ------------------------------------------------------------ Q7: the units of the samplers
 def _run_pass(pass_name):
     """Run ``pass_name`` (and those before it) once on a small sphere, so that its program is
-    live for :func:`tplib.marching_cubes.inspect.texture_units`."""
-
+    live for :func:`tplib.marching_cubes.lab.gpu_state.texture_units`."""
     kw = dict(bounds=((-1.2,) * 3, (1.2,) * 3), cells=8)
     if pass_name == "build_density":
-        passes.build_density("1.0 - length(ws)", **kw)
+        build_density("1.0 - length(ws)", **kw)
     elif pass_name == "list_triangles":
-        passes.list_triangles("1.0 - length(ws)", **kw)
+        list_triangles("1.0 - length(ws)", **kw)
     else:
-        vertices = passes.gen_vertices("1.0 - length(ws)", **kw)
+        vertices = gen_vertices("1.0 - length(ws)", **kw)
         if pass_name == "render":
-            passes.render(vertices, size=(16, 16), texturing="triplanar")
+            render(vertices, size=(16, 16), texturing="triplanar")
 
 
 def check_texture_units(answer, pass_name: str = "list_triangles") -> CheckResult:
@@ -304,7 +304,7 @@ def check_texture_units(answer, pass_name: str = "list_triangles") -> CheckResul
         ``{sampler uniform name: unit}`` for every sampler of the pass, e.g. for
         ``list_triangles`` its ``density``, ``case_triangles`` and ``triangle_table``.
     pass_name : str
-        A key of :data:`tplib.marching_cubes.inspect.PASS_FILES`.
+        A key of :data:`tplib.marching_cubes.lab.gpu_state.PASS_FILES`.
 
     Returns
     -------
@@ -312,7 +312,6 @@ def check_texture_units(answer, pass_name: str = "list_triangles") -> CheckResul
         PASS when the answer is what the live program reports (the pass is run once first);
         FAIL naming the sampler that is missing, extra or on another unit.
     """
-
     if pass_name not in PASS_FILES:
         raise ValueError(f"pass_name must be one of {', '.join(PASS_FILES)}, got {pass_name!r}")
     if answers.untouched(answer):
@@ -371,7 +370,6 @@ def integer_table_measurement() -> dict:
         those, entries that are not whole numbers; ``minus_one_kept``: the filtered read
         still holds -1 where the table has it and its neighbours do.
     """
-
     table = tables.triangle_table()
     exact = read_triangle_table()
     blurred = read_triangle_table(filtered=True)

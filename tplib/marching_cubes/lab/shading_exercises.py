@@ -3,10 +3,10 @@
 The student writes GLSL into the lab's own shaders (the ``#begin snippet`` blocks, see
 :mod:`tplib.answers`); compile errors are reported on the student's own line:
 
-* Q10 :func:`check_edge_interpolation`  ``t`` along an edge, in ``vertex.glsl`` (gen_vertices).
-* Q9  :func:`check_gradient_glsl`       the gradient normal, in ``vertex.glsl``.
-* Q11 :func:`check_density_shape`       a density, compared with a hidden target shape by the
-  overlap of their solids (intersection over union of the inside corners).
+* Q10 :func:`check_edge_interpolation`  ``t`` along an edge, in ``include/vertex.glsl`` (gen_vertices).
+* Q9  :func:`check_gradient_glsl`       the gradient normal, in ``include/vertex.glsl``.
+* Q11 :func:`tplib.marching_cubes.lab.shape_exercises.check_density_shape`  a density, compared
+  with a hidden target shape by the overlap of their solids.
 * Q12 :func:`check_triplanar_blend`     the blend, in ``render.frag``, drawn on a floor, a wall
   and a slanted face.
 
@@ -27,14 +27,16 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import answers, gl
-from ..checks import CheckResult
-from ..validate import in_range
-from . import shading, tables, terms
-from .grid import make_density, make_grid
-from .passes import (RECORD, VERTEX, Camera, Style, build_density, density_texture_gl, draw_gl,
-                     gen_vertices, light_direction, list_triangles, render, texture_to_volume,
-                     triangle_records_gl, vertex_options, vertices_gl)
+from ... import answers, gl
+from ...camera import OrbitCamera
+from ...checks import CheckResult
+from ...validate import in_range
+from .. import tables
+from ..build_density import density_texture_gl, texture_to_volume
+from ..gen_vertices import VERTEX, vertex_options, vertices_gl
+from ..grid import make_density, make_grid
+from ..list_triangles import RECORD, triangle_records_gl
+from ..render import Style, draw_gl, light_direction
 
 
 def _call(fn, *args):
@@ -211,7 +213,6 @@ def check_triplanar_weights(fn) -> CheckResult:
                              "used in proportion to how squarely the face looks along its axis.")
 
 
-
 # ================================================================ the GLSL exercises
 #: the surface Q9 and Q10 run on: an ellipsoid (its normal is not the radius), inside the box
 ELLIPSOID = "1.0 - length(ws / vec3(1.3, 1.0, 0.7))"
@@ -222,8 +223,7 @@ ELLIPSOID_CELLS = 20
 def _ellipsoid_vertices_gl(ctx, options, exercise):
     """(vertices with ``exercise``, the lab's vertices, records, corner volume) on the
     ellipsoid: the same records go through gen_vertices twice."""
-
-    grid = make_grid(ELLIPSOID_BOUNDS, ELLIPSOID_CELLS)
+    grid = make_grid(ELLIPSOID_BOUNDS, ELLIPSOID_CELLS, texture_limit=gl.limits().max_3d_texture_size)
     spec = make_density(ELLIPSOID, grid)
     with gl.Scope() as scope:
         volume = scope.track(density_texture_gl(ctx, spec, grid))
@@ -240,8 +240,7 @@ def _ellipsoid_vertices_gl(ctx, options, exercise):
 def _edge_t(vertices, records, volume):
     """Along which fraction of its edge each vertex lies (from the edge's lower corner a),
     and that edge's corner densities (da, db)."""
-
-    grid = make_grid(ELLIPSOID_BOUNDS, ELLIPSOID_CELLS)
+    grid = make_grid(ELLIPSOID_BOUNDS, ELLIPSOID_CELLS, texture_limit=gl.limits().max_3d_texture_size)
     corner = np.array(tables.CORNERS)
     edges = np.array(tables.EDGE_CORNERS)
     cell = np.repeat(records["cell"], 3, axis=0)
@@ -257,7 +256,7 @@ def _edge_t(vertices, records, volume):
 def check_edge_interpolation(code) -> CheckResult:
     """Check the student's GLSL for Q10: where along an edge the vertex goes.
 
-    The code replaces the ``edge_interpolation`` block of ``vertex.glsl`` (pass 3,
+    The code replaces the ``edge_interpolation`` block of ``include/vertex.glsl`` (pass 3,
     gen_vertices), where ``da`` and ``db`` (floats, the densities at the edge's two corners
     ``a`` and ``b``, of opposite signs) and ``float t`` (0.5 before it) are defined; it must set
     ``t``, the fraction of the edge from ``a``.  Run on an ellipsoid (20³ cells), the vertices
@@ -269,7 +268,6 @@ def check_edge_interpolation(code) -> CheckResult:
         PASS with the lab's line, or FAIL naming the mistake (the midpoint, ``1 − t``, t
         outside [0, 1]) or the compile error on your line.
     """
-
     early = answers.unrunnable("q10", code)
     if early is not None:
         return early
@@ -307,7 +305,7 @@ def check_edge_interpolation(code) -> CheckResult:
 def check_gradient_glsl(code) -> CheckResult:
     """Check the student's GLSL for Q9: the normal from the gradient of the density.
 
-    The code is the body of ``vec3 gradient_normal(vec3 ws)`` in ``vertex.glsl`` (pass 3),
+    The code is the body of ``vec3 gradient_normal(vec3 ws)`` in ``include/vertex.glsl`` (pass 3),
     after ``vec3 h = gradient_step * spacing;`` (the step, world units per axis); it can call
     ``float sample_density(vec3 p)`` (the density texture, trilinear) and must ``return`` the
     unit outward normal.  Run on an ellipsoid (density 1 − length(ws / (1.3, 1, 0.7)), positive
@@ -319,7 +317,6 @@ def check_gradient_glsl(code) -> CheckResult:
         PASS with the lab's lines, or FAIL naming the mistake (pointing inward, not
         normalised, a one-sided difference) or the compile error on your line.
     """
-
     early = answers.unrunnable("q09", code)
     if early is not None:
         return early
@@ -355,122 +352,6 @@ def check_gradient_glsl(code) -> CheckResult:
                                  "the lab's, unit length, outward.")
 
 
-# ---------------------------------------------------------------- Q11: a density for a shape
-SHAPE_CELLS = 40  #: cells per side of the grid the shapes are compared on
-PASS_OVERLAP = 0.97  #: the intersection over union a density must reach
-
-
-def shape_targets() -> dict:
-    """The shapes Q11's check can ask for: ``{name: the report picture's terms}`` (the
-    notebook shows each one drawn, not its formula)."""
-
-    return {name: chosen for name, chosen in terms.REPORT_STEPS.items() if "noise" not in chosen}
-
-
-def target_picture(target: str = "falloff", *, size=(320, 320), yaw: float = 35.0,
-                   pitch: float = 20.0) -> np.ndarray:
-    """The target shape of :func:`check_density_shape` drawn (the z axis up), without showing
-    its formula.
-
-    Parameters
-    ----------
-    target : str
-        A key of :func:`shape_targets`.
-    size, yaw, pitch
-        As in :func:`tplib.marching_cubes.render`.
-
-    Returns
-    -------
-    ndarray (height, width, 4) uint8
-    """
-
-    targets = shape_targets()
-    if target not in targets:
-        raise ValueError(f"target must be one of {', '.join(targets)}, got {target!r}")
-    body = terms.compose({name: 1.0 for name in targets[target]})[0]
-    vertices = shading.surface(body, bounds=terms.SHAPE_BOUNDS, cells=64)
-    return render(vertices, size=size, yaw=yaw, pitch=pitch, up="z")
-
-
-def _corner_positions():
-
-    axes = [np.linspace(lo, hi, SHAPE_CELLS + 1) for lo, hi in zip(*terms.SHAPE_BOUNDS)]
-    return np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1)
-
-
-def _overlap(a, b) -> float:
-    union = np.count_nonzero(a | b)
-    return 1.0 if union == 0 else np.count_nonzero(a & b) / union
-
-
-def check_density_shape(code, target: str = "falloff") -> CheckResult:
-    """Check the student's GLSL density for Q11 against a target shape, by volume overlap.
-
-    The code is a density in ``ws`` as :func:`tplib.marching_cubes.build_density` takes it
-    (an expression, or statements ending in ``return``); pass 1 evaluates it at the
-    41³ corners of the report's box.  The solid (density ≥ 0) is compared with the target's:
-    PASS when their intersection over union is at least :data:`PASS_OVERLAP`.  A formula that
-    differs from the lab's but makes the same solid passes; no formula text is compared.
-
-    Parameters
-    ----------
-    code : str
-    target : str
-        A key of :func:`shape_targets` (default ``"falloff"``: pillars, horizontal pillar,
-        hollow centre, helix and falloff, the report's shape before the noise).
-
-    Returns
-    -------
-    CheckResult
-        PASS, or FAIL with the overlap, where the solids differ and, when it matches, which
-        term is missing or has the wrong sign; a compile error on your line.
-    """
-
-    targets = shape_targets()
-    if target not in targets:
-        raise ValueError(f"target must be one of {', '.join(targets)}, got {target!r}")
-    early = answers.unrunnable("q11", code)
-    if early is not None:
-        return early
-    try:
-        volume = build_density(code, bounds=terms.SHAPE_BOUNDS, cells=SHAPE_CELLS)
-    except gl.ShaderError as exc:
-        return CheckResult(False, str(exc))
-    except Exception as exc:  # the student's answer broke the pass: a FAIL, never a raise
-        return CheckResult(False, f"the density could not run: {type(exc).__name__}: {exc}")
-    if not np.isfinite(volume).all():
-        return CheckResult(False, "your density is not a number (NaN or infinite) at "
-                                  f"{np.count_nonzero(~np.isfinite(volume))} corners: guard "
-                                  "each 1/length with max(length, 0.001).")
-    ws = _corner_positions()
-    parts = {name: terms.TERMS[name].twin(ws) for name in targets[target]}
-    wanted = sum(parts.values()) >= 0
-    solid = volume >= 0
-    overlap = _overlap(solid, wanted)
-    if overlap >= PASS_OVERLAP:
-        formula = terms.compose({name: 1.0 for name in targets[target]})[0]
-        return answers.passed("q11", f"your solid and the target's overlap at {overlap:.1%} "
-                                     f"(intersection over union of the {SHAPE_CELLS + 1}³ "
-                                     "corners).", f"the target's density:\n{formula}")
-    extra = np.count_nonzero(solid & ~wanted)
-    missing = np.count_nonzero(wanted & ~solid)
-    message = (f"your solid and the target's overlap at {overlap:.1%} (PASS from "
-               f"{PASS_OVERLAP:.0%}): {extra} corners solid in yours only, {missing} in the "
-               "target's only.")
-    total = sum(parts.values())
-    for name, part in parts.items():
-        if _overlap(solid, total - part >= 0) >= PASS_OVERLAP:
-            return CheckResult(False, f"{message}\nhint: your shape has everything but one "
-                                      f"term; which part of the target is not in yours?")
-        if _overlap(solid, total - 2 * part >= 0) >= PASS_OVERLAP:
-            return CheckResult(False, f"{message}\nhint: one term has the wrong sign: the "
-                                      f"solid is where the density is positive ({name}?).")
-    hint = ("your solid is too big: a term that takes matter away is missing"
-            if extra > missing else "your solid is too small: a term that adds matter is missing")
-    return CheckResult(False, f"{message}\nhint: {hint}.")
-
-
-
 # ------------------------------------------------------------ Q12: the triplanar blend in GLSL
 #: the faces Q12's check draws: (name, unit normal, camera yaw and pitch looking at it)
 TRIPLANAR_FACES = (
@@ -483,7 +364,6 @@ TRIPLANAR_FACES = (
 def _face(normal):
     """Two triangles of :data:`VERTEX`: a 2 × 2 square through (0.3, 0.2, 0.1), facing
     ``normal``."""
-
     n = np.asarray(normal, np.float64)
     u = np.cross(n, (0.0, 0.0, 1.0) if abs(n[2]) < 0.9 else (1.0, 0.0, 0.0))
     u /= np.linalg.norm(u)
@@ -498,12 +378,11 @@ def _face(normal):
 
 
 def _triplanar_pictures_gl(ctx, code, size=48):
-
     pictures = []
     for _, normal, yaw, pitch in TRIPLANAR_FACES:
         data = _face(normal)
         lo, hi = data["position"].min(axis=0), data["position"].max(axis=0)
-        mvp, eye = Camera(yaw, pitch).matrices(lo, hi, 1.0)
+        mvp, eye = OrbitCamera(yaw, pitch).matrices(lo, hi, 1.0)
         pair = []
         for exercise in ({"triplanar_blend": code}, None):
             with gl.Scope() as scope:
@@ -558,74 +437,3 @@ def check_triplanar_blend(code) -> CheckResult:
         hint = ("on a face looking along one axis only that axis' weight is 1: which "
                 "projection must it then show (the two other coordinates)?")
     return CheckResult(False, f"{said}.\nhint: {hint}.")
-
-
-# ------------------------------------------- the report corrected (the notebooks' boxes' numbers)
-def gradient_direction_on_sphere(cells: int = 24) -> dict:
-    """Q9's correction: for the sphere ``1 − length(ws)`` the report's ``grad =
-    normalize(grad)`` points inward; the outward normal is minus it.
-
-    The sphere's vertices are made by the lab's passes; at each, the density's gradient by
-    central differences (numpy, step 1/256) is compared with the outward radius ``p / |p|``.
-
-    Returns
-    -------
-    dict
-        ``report_cosine``: mean cosine between the report's normalize(grad) and the outward
-        radius (−1: inward); ``lab_cosine``: the same for the lab's normals (``outnorm``, +1).
-    """
-
-    vertices = gen_vertices("1.0 - length(ws)", bounds=((-1.3,) * 3, (1.3,) * 3), cells=cells)
-    p = vertices["position"].astype(np.float64)
-    d = 1.0 / 256.0
-
-    def density(q):
-        return 1.0 - np.linalg.norm(q, axis=-1)
-
-    grad = np.stack([density(p + e) - density(p - e) for e in np.eye(3) * d], axis=-1)
-    report = grad / np.linalg.norm(grad, axis=-1, keepdims=True)
-    radius = p / np.linalg.norm(p, axis=-1, keepdims=True)
-    lab = vertices["normal"].astype(np.float64)
-    return {"report_cosine": float(np.sum(report * radius, axis=-1).mean()),
-            "lab_cosine": float(np.sum(lab * radius, axis=-1).mean())}
-
-
-def interpolation_weights(cells: int = 16) -> dict:
-    """Q10's correction: in ``v0 + (v1 − v0) · l0 / (l0 − l1)`` the l are the densities at the
-    corners, not distances (the report: «l_0 et l_1, la distance respective entre notre point
-    et les angles v_0 et v_1»).
-
-    The sphere ``1 − length(ws)`` is extracted by the lab's passes; for each vertex, where it
-    lies along its edge (t) is compared with the formula fed the corner densities, and fed
-    the distances from the vertex to the two corners.
-
-    Returns
-    -------
-    dict
-        ``with_densities``: largest |t − l0 / (l0 − l1)| with l the densities (≈ 0);
-        ``with_distances``: the same with l the distances (large: the distances are both
-        positive, so l0 / (l0 − l1) leaves [0, 1]); ``distances_outside``: the fraction of
-        vertices for which it does.
-    """
-
-    kw = dict(bounds=((-1.3,) * 3, (1.3,) * 3), cells=cells)
-    grid = make_grid(**kw)
-    records = list_triangles("1.0 - length(ws)", **kw)
-    vertices = gen_vertices("1.0 - length(ws)", records, normals="face", **kw)
-    volume = build_density("1.0 - length(ws)", **kw)
-    corner, edges = np.array(tables.CORNERS), np.array(tables.EDGE_CORNERS)
-    cell = np.repeat(records["cell"], 3, axis=0)
-    edge = records["edges"].reshape(-1)
-    a, b = cell + corner[edges[edge, 0]], cell + corner[edges[edge, 1]]
-    spacing, lo = np.array(grid.spacing), np.array(grid.lo)
-    local = (vertices["position"] - lo) / spacing
-    t = np.sum((local - a) * (b - a), axis=-1)
-    l0, l1 = volume[tuple(a.T)].astype(np.float64), volume[tuple(b.T)].astype(np.float64)
-    v0, v1 = lo + a * spacing, lo + b * spacing
-    r0 = np.linalg.norm(vertices["position"] - v0, axis=-1)
-    r1 = np.linalg.norm(vertices["position"] - v1, axis=-1)
-    with np.errstate(all="ignore"):
-        by_distance = r0 / (r0 - r1)
-    return {"with_densities": float(np.abs(t - l0 / (l0 - l1)).max()),
-            "with_distances": float(np.nanmax(np.abs(t - by_distance))),
-            "distances_outside": float(np.mean(~((by_distance >= 0) & (by_distance <= 1))))}

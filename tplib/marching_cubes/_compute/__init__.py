@@ -24,16 +24,16 @@ This path does the same work in compute passes (``shaders/marching_cubes/compute
 The density comes either as build_density's texture or as the GLSL density itself
 (``compute/density.glsl``): then no volume is written at all -- each pass that needs a sample
 evaluates the function there (the corner values are build_density's, so the triangles are the
-same; the trilinear lookups of the gradient are written out over eight corners).  At 256³ on
-llvmpipe writing the float volume took 90-130 ms, longer than the whole extraction;
+same; the trilinear lookups of the gradient are written out over eight corners).  Writing the
+float volume can cost more than the whole extraction (``benchmarks/README.md``);
 ``surface_gl`` takes this way for GLSL densities without occlusion rays (a ray step would
 evaluate eight corners).
 
-Passes 5 and 6 give every SIMD lane the same work, which is what makes them fast on llvmpipe;
-a 1-invocation-per-cell pass with an atomic counter was measured 20x slower.
+Passes 5 and 6 give every SIMD lane the same work, which is what makes them fast on llvmpipe
+(a 1-invocation-per-cell pass with an atomic counter is much slower: ``benchmarks/README.md``).
 
 The triangles are those of the transform-feedback path: same tables, same case rule
-(corner inside when density >= 0), same vertex formulas (``shaders/marching_cubes/vertex.glsl``,
+(corner inside when density >= 0), same vertex formulas (``shaders/marching_cubes/include/vertex.glsl``,
 which ``gen_vertices.geom`` includes too), in the same order (cells in x-fastest order, a
 cell's triangles in table order): positions are bit-identical, normals agree to about 1e-6.
 
@@ -44,7 +44,8 @@ truncated.  The shared vertices must fit one block (4.7 million vertices on llvm
 
 When it pays
 ------------
-:func:`auto_method` says which path to use for a grid; see its docstring for the measurement.
+:func:`tplib.marching_cubes.surface.auto_method` says which path to use for a grid; the measurement
+is in ``benchmarks/README.md``.
 """
 from __future__ import annotations
 
@@ -53,12 +54,15 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .. import gl
-from . import noise as _noise
-from . import tables
-from .grid import Density, Grid
-from .passes import (RECORD, VERTEX, VertexOptions, set_density_uniforms, set_grid_uniforms,
-                     set_vertex_uniforms, use_density_texture, vertex_defines)
+from ... import gl
+from ..._workspace import ContextCache
+from .. import tables
+from ..build_density import set_density_uniforms
+from ..densities import noise as _noise
+from ..gen_vertices import (VERTEX, VertexOptions, set_grid_uniforms, set_vertex_uniforms,
+                            use_density_texture, vertex_defines)
+from ..grid import Density, Grid
+from ..list_triangles import RECORD
 
 _LOCAL = 64          # invocations per work group of the passes over a flat index
 _SCAN_RUN = 64       # values one invocation of the prefix sum adds up
@@ -67,46 +71,12 @@ _TRIANGLE_BYTES = 3 * VERTEX.itemsize  # three vertex records
 _INDICES_BYTES = 3 * 4  # three uint32 vertex indices
 _RECORD_BYTES = 8  # (x | y << 16, case | triangle number << 8 | z << 11)
 
-COMPUTE_ABOVE_CELLS = 16 ** 3
-"""Grids with more cells than this are drawn faster by the compute path (see auto_method)."""
-
-
-def auto_method(cells) -> str:
-    """The extraction method that gives a grid of ``cells`` its mesh or picture sooner.
-
-    ``"compute"`` above :data:`COMPUTE_ABOVE_CELLS` (16³) cells in all, else
-    ``"transform_feedback"`` (the lab's passes, which the notebooks show pass by pass).
-
-    Measured on Mesa llvmpipe, 2 shared cores, medians of 9 ``extract`` and ``picture`` (256²)
-    calls, sphere and composite (2026-12-14, with the density evaluated in place and the
-    welded mesh drawn): from 4³ to 16³ the two paths are within about 1 ms of each other
-    (1-7 ms; the compute path runs more, smaller passes); from 24³ up the compute path wins
-    every case (24³: 3.3-7.7 ms against 4.3-8.1 ms; 48³: 7.7-15.7 ms against 14.7-26.5 ms),
-    and the gap grows with the grid (see ``python -m benchmarks``: 5-8× faster extraction
-    at 256³).
-
-    Parameters
-    ----------
-    cells : int or (nx, ny, nz)
-        Cells per axis.
-
-    Returns
-    -------
-    str
-        ``"compute"`` or ``"transform_feedback"``.
-    """
-    n = np.broadcast_to(np.asarray(cells, dtype=np.int64), (3,))
-    if np.any(n <= 0):
-        raise ValueError(f"cells must be positive, got {cells!r}")
-    return "compute" if int(np.prod(n)) > COMPUTE_ABOVE_CELLS else "transform_feedback"
-
-
 def triangles_gl(ctx, density, grid: Grid, options: VertexOptions, *,
                  chunk_bytes: int | None = None, with_records: bool = False):
     """Passes 2 and 3 of the lab by the compute path, on the GL thread, read back as numpy.
 
     The counterpart of ``triangle_records_gl`` followed by ``vertices_gl``
-    (:mod:`tplib.marching_cubes.passes`): the same triangles in the same order, the same
+    (:mod:`tplib.marching_cubes.list_triangles`, :mod:`~tplib.marching_cubes.gen_vertices`): the same triangles in the same order, the same
     vertex records.
 
     Parameters
@@ -194,9 +164,8 @@ class DrawBuffers(NamedTuple):
         range of them (``first`` and ``count`` in vertices, as ``count``) between two world
         z.  Drawing the slabs nearest the eye along z first lets the depth test reject hidden
         fragments before they are shaded (llvmpipe tests depth early): the same picture,
-        measured 13-20 % faster at 128³ and 512² for the default camera (which looks mostly
-        along z; for a camera looking along x or y the order gains nothing, and costs
-        nothing).
+        sooner for the default camera, which looks mostly along z (for a camera looking
+        along x or y the order gains nothing, and costs nothing; ``benchmarks/README.md``).
     """
 
     vertices: object
@@ -426,34 +395,28 @@ def _records(packed: np.ndarray) -> np.ndarray:
 
 # Buffers kept from one call to the next, by role: a slider that re-extracts the surface every
 # frame would otherwise allocate (and fault in) tens of MiB per frame.
-_WORKSPACE: dict = {}
+_WORKSPACE = ContextCache()
 
 
 def _workspace(ctx, role: str, size: int):
     """The buffer for ``role``, at least ``size`` bytes (grown by half when too small)."""
-    key = (id(ctx), role)
-    buffer = _WORKSPACE.get(key)
+    buffer = _WORKSPACE.peek(ctx, role)
     if buffer is None or buffer.size < size:
         grown = max(size, 4) if buffer is None else max(size, buffer.size * 3 // 2)
-        if buffer is not None:
-            buffer.release()
-        buffer = _WORKSPACE[key] = ctx.buffer(reserve=grown)
+        buffer = _WORKSPACE.put(ctx, role, ctx.buffer(reserve=grown))
     return buffer
 
 
 def _table(ctx, role: str, table: np.ndarray):
     """A constant table (int32) as a storage buffer, made once per context."""
-    key = (id(ctx), role)
-    if key not in _WORKSPACE:
-        _WORKSPACE[key] = ctx.buffer(np.ascontiguousarray(table, np.int32).tobytes())
-    return _WORKSPACE[key]
+    return _WORKSPACE.get(ctx, role,
+                          lambda: ctx.buffer(np.ascontiguousarray(table, np.int32).tobytes()))
 
 
 def release_workspace(ctx) -> None:
     """Release the buffers the compute path keeps between calls (GL thread), e.g. after a
     big grid: at 256³ they hold about 55 MiB for the sphere."""
-    for key in [k for k in _WORKSPACE if k[0] == id(ctx)]:
-        _WORKSPACE.pop(key).release()
+    _WORKSPACE.release(ctx)
 
 
 def _over_rows(ctx, program, size: tuple[int, int, int], uniforms: dict) -> None:
