@@ -99,5 +99,5 @@ def test_offset_compile_error_points_at_the_students_line():
 
 
 def test_offset_check_of_a_non_string_fails_without_raising():
-    result = check_parallax_offset(None)
+    result = check_parallax_offset(3)
     assert not result.passed and "str" in result.message

@@ -76,21 +76,25 @@ def texture_to_volume(texture) -> np.ndarray:
     return np.ascontiguousarray(gl.read_texture(texture, "f4").transpose(2, 1, 0))
 
 
-def density_program(ctx, spec: Density):
+def density_program(ctx, spec: Density, exercise: dict | None = None):
+    """The program of pass 1; ``exercise`` is a student's code for the ``#begin snippet``
+    blocks of its shaders (``{"slice_layer": ...}``, Q6)."""
     return gl.program(ctx, vertex="common/slice.vert", geometry="common/slice.geom",
                       fragment="marching_cubes/build_density.frag",
-                      snippets={"density": spec.glsl, "library": spec.library})
+                      snippets={"density": spec.glsl, "library": spec.library, **(exercise or {})})
 
 
-def density_texture_gl(ctx, spec: Density, grid: Grid, *, instanced: bool = True):
+def density_texture_gl(ctx, spec: Density, grid: Grid, *, instanced: bool = True,
+                       exercise: dict | None = None):
     """Pass 1 on the GL thread: a Texture3D of size ``grid.corners`` (caller releases).
 
-    The pass binds the noise volumes of ``spec.seed`` and sets ``spec.uniforms`` itself."""
+    The pass binds the noise volumes of ``spec.seed`` and sets ``spec.uniforms`` itself;
+    ``exercise`` as for :func:`density_program`."""
     if spec.volume is not None:
         texture = ctx.texture3d(grid.corners, 1, spec.volume.transpose(2, 1, 0).tobytes(), dtype="f4")
         texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
         return texture
-    program = density_program(ctx, spec)
+    program = density_program(ctx, spec, exercise)
     # unused (optimised away) by a constant density
     gl.set_uniforms(program, {"origin": grid.lo, "spacing": grid.spacing})
     _noise.bind(ctx, program, spec.seed)

@@ -191,15 +191,17 @@ def ray_directions(count: int, seed: int = 7) -> np.ndarray:
     return _RAYS[key].copy()
 
 
-def vertices_gl(ctx, volume, grid: Grid, records, count: int, options: VertexOptions):
+def vertices_gl(ctx, volume, grid: Grid, records, count: int, options: VertexOptions,
+                exercise: dict | None = None):
     """Pass 3 on the GL thread: (buffer of :data:`VERTEX`, vertex count), or (None, 0) for no
-    record.  The caller releases the buffer."""
+    record.  The caller releases the buffer.  ``exercise`` is a student's code for the
+    ``edge_interpolation`` (Q10) or ``gradient_normal`` (Q9) block of ``include/vertex.glsl``."""
     if count == 0:
         return None, 0
     program = gl.program(ctx, vertex="marching_cubes/gen_vertices.vert",
                          geometry="marching_cubes/gen_vertices.geom",
                          defines={**vertex_defines(options), **tables.cube_defines()},
-                         varyings=("outvert", "outnorm", "outocc"))
+                         varyings=("outvert", "outnorm", "outocc"), snippets=exercise)
     use_density_texture(program, volume)
     set_grid_uniforms(program, grid)
     set_vertex_uniforms(program, grid, options)

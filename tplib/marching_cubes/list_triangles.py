@@ -77,7 +77,8 @@ crosses, and only their cells run the case step."""
 
 
 def triangle_records_gl(ctx, volume, grid: Grid, *, capacity: int | None = None,
-                        cells_per_point: int = CELLS_PER_POINT, skip_empty: bool = False):
+                        cells_per_point: int = CELLS_PER_POINT, skip_empty: bool = False,
+                        exercise: dict | None = None):
     """Pass 2 on the GL thread: (buffer of :data:`RECORD`, count); the caller releases it.
 
     By default the records come in grid order (cells x fastest, a cell's triangles in table
@@ -86,7 +87,8 @@ def triangle_records_gl(ctx, volume, grid: Grid, *, capacity: int | None = None,
     are neither all inside nor all outside) and runs the cells of those groups only: the same
     records, in group order, sooner (``benchmarks/README.md``); the world uses
     it, where the order of the records does not matter.  It needs ``cells_per_point`` equal
-    to ``GROUP[0]``.
+    to ``GROUP[0]``.  ``exercise`` is a student's code for the geometry shader's
+    ``case_index`` block (Q5).
     """
     nx, ny, nz = grid.cells
     with gl.Scope() as scope:
@@ -107,7 +109,7 @@ def triangle_records_gl(ctx, volume, grid: Grid, *, capacity: int | None = None,
             points = -(-nx // cells_per_point) * ny * nz
         program = gl.program(ctx, vertex="marching_cubes/list_triangles.vert",
                              geometry="marching_cubes/list_triangles.geom", defines=defines,
-                             varyings=("outtripos", "outtriedge"))
+                             varyings=("outtripos", "outtriedge"), snippets=exercise)
         counts, table = table_textures_gl(ctx, scope)
         volume.use(0)
         counts.use(1)

@@ -192,9 +192,11 @@ def no_surface_picture(width: int, height: int) -> np.ndarray:
 
 
 
-def render_program(ctx, texturing: str):
+def render_program(ctx, texturing: str, exercise: dict | None = None):
+    """The program of pass 4; ``exercise`` is a student's code for its ``triplanar_blend``
+    block (Q12)."""
     return gl.program(ctx, vertex="marching_cubes/render.vert", fragment="marching_cubes/render.frag",
-                      defines={"TEXTURING": TEXTURINGS.index(texturing)})
+                      defines={"TEXTURING": TEXTURINGS.index(texturing)}, snippets=exercise)
 
 
 def _render_gl(ctx, data, mvp, eye, light, size, style):
@@ -204,7 +206,7 @@ def _render_gl(ctx, data, mvp, eye, light, size, style):
 
 
 def draw_gl(ctx, scope, vbo, count, mvp, eye, light, size, style: Style = Style(),
-            index_buffer=None, slabs=()):
+            index_buffer=None, slabs=(), exercise: dict | None = None):
     """Draw ``count`` vertices of :data:`VERTEX` from ``vbo`` (GL thread) → picture.
 
     With ``index_buffer`` (uint32, three per triangle), ``count`` indices into ``vbo``; the
@@ -214,12 +216,13 @@ def draw_gl(ctx, scope, vbo, count, mvp, eye, light, size, style: Style = Style(
     same picture, sooner.
 
     ``mvp`` and ``eye`` from :meth:`tplib.camera.OrbitCamera.matrices`, ``light`` from :func:`light_direction`;
-    the GL objects made here are tracked by ``scope``.
+    the GL objects made here are tracked by ``scope``; ``exercise`` as for
+    :func:`render_program`.
     """
     if index_buffer is not None and style.wireframe:
         raise ValueError("the wireframe takes its barycentric coordinates from the vertex "
                          "order: draw three vertices per triangle, not an index buffer")
-    program = render_program(ctx, style.texturing)
+    program = render_program(ctx, style.texturing, exercise)
     if "surface_texture" in program:  # "none" and "weights" sample no texture
         tile = default_texture() if style.texture is None else style.texture
         texture = scope.track(ctx.texture((tile.shape[1], tile.shape[0]), 3,
