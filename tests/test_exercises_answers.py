@@ -58,6 +58,14 @@ def test_the_listing_blanks_the_answer(question):
             assert line.strip() not in listing, line
 
 
+def test_the_q12_listing_hides_the_weights_too():
+    """The blend weights (abs, their sum) are half of Q12's answer: render.frag includes them
+    from their own file, so the listing shown before the exercise holds neither."""
+    listing = answers.listing("q12")
+    assert "triplanar.glsl" in listing
+    assert "abs(" not in listing and "w.x + w.y + w.z" not in listing
+
+
 def test_the_reference_is_revealed_only_after_the_check_passed():
     answers._passed.pop("q06", None)
     assert "pass the check of q06 first" in answers.reveal("q06")

@@ -42,31 +42,15 @@ def test_gradient_normal_check():
         assert hints[name] in result.message, (name, result.message)
 
 
-def test_triplanar_check():
-    assert ex.check_triplanar_weights(lambda n: ex.triplanar_weights(n))
-    assert ex.check_triplanar_weights(lambda n: np.abs(n) / np.abs(n).sum(-1, keepdims=True))
-    wrong = {
-        "no abs": lambda n: n / np.abs(n).sum(-1, keepdims=True),
-        "not normalised": lambda n: np.abs(n),
-        "squared": lambda n: n ** 2,  # sums to 1 for unit normals, but not the lab's weights
-    }
-    hints = {"no abs": "negative", "not normalised": "sum to", "squared": "square"}
-    for name, fn in wrong.items():
-        result = ex.check_triplanar_weights(fn)
-        assert not result, name
-        assert hints[name] in result.message, (name, result.message)
-
-
 def test_the_shipped_starting_points_wait():
-    """The notebooks' unanswered cells (midpoint, one-sided inward normal, n / Σn) wait for an
+    """The notebooks' unanswered cells (midpoint, one-sided inward normal) wait for an
     answer; a change of them is judged."""
     def shipped_normal(density, p, d):
         grad = np.stack([density(p + e) - density(p) for e in np.eye(3) * d], axis=-1)
         return grad / np.linalg.norm(grad, axis=-1, keepdims=True)
 
     for result in (ex.check_interpolation_t(lambda d0, d1: 0.5 + 0 * d0),
-                   ex.check_gradient_normal(shipped_normal),
-                   ex.check_triplanar_weights(lambda n: n / n.sum(axis=1, keepdims=True))):
+                   ex.check_gradient_normal(shipped_normal)):
         assert result.waiting and not result, result
     assert not ex.check_gradient_normal(lambda f, p, d: -shipped_normal(f, p, d)).waiting
 
@@ -100,5 +84,5 @@ def test_triplanar_weights_refuse_bad_input(normals, sharpness, message):
 
 
 def test_a_result_prints_pass_or_fail():
-    assert str(ex.check_triplanar_weights(np.abs)).startswith("FAIL: ")
+    assert str(ex.check_interpolation_t(lambda d0, d1: d1 / (d1 - d0))).startswith("FAIL: ")
     assert "PASS" in ex.check_interpolation_t(ex.interpolation_t)._repr_html_()

@@ -18,12 +18,9 @@ uniform bool wireframe;
 uniform sampler2D surface_texture;
 out vec4 colour;
 
-// weights of the yz, xz and xy projections: |n|^k / (|n.x|^k + |n.y|^k + |n.z|^k)
-vec3 triplanar_weights(vec3 n, float k) {
-    vec3 a = abs(n) / max(max(abs(n.x), abs(n.y)), abs(n.z));  // largest = 1: no underflow
-    vec3 w = pow(a, vec3(k));
-    return w / (w.x + w.y + w.z);
-}
+// vec3 triplanar_weights(vec3 n, float k): the blend weights (in their own file, so that
+// the listing of Q12's exercise does not show them)
+#include "marching_cubes/include/triplanar.glsl"
 
 vec3 surface_colour(vec3 n) {
     vec3 p = ws / texture_scale;

@@ -16,10 +16,8 @@ A warm-up in numpy mirrors one line of the lab's shaders:
   (``gen_vertices``: ``v0 + (v1 − v0) · l0 / (l0 − l1)``).
 * Q9  :func:`check_gradient_normal`  the normal from central differences of the density
   (``gen_vertices``: ``grad.x = density(p + (d,0,0)) − density(p − (d,0,0))`` ...).
-* Q12 :func:`check_triplanar_weights`  the blend weights of the three projections
-  (``render``: ``poidsx = |n.x| / (|n.x| + |n.y| + |n.z|)`` ...).
-
-:func:`triplanar_weights` is the reference helper (with the sharpness exponent as an extra).
+:func:`triplanar_weights` is the blend weights in numpy (with the sharpness exponent as an
+extra), for the measurements shown after Q12's check.
 A check never raises on a wrong answer (the notebook cells run under nbval): it returns a
 :class:`tplib.checks.CheckResult` whose text says what went wrong.
 """
@@ -187,45 +185,6 @@ def triplanar_weights(normals, sharpness: float = 1.0) -> np.ndarray:
     # divide by the largest component first: |n|^64 would underflow for small components
     w = (n / n.max(axis=-1, keepdims=True)) ** sharpness
     return w / w.sum(axis=-1, keepdims=True)
-
-
-def check_triplanar_weights(fn) -> CheckResult:
-    """Check ``fn(normals) -> weights`` (normals (N, 3) unit vectors, weights (N, 3)).
-
-    Passes when the weights equal ``|n.x|, |n.y|, |n.z|`` divided by their sum (the lab's).
-    """
-    rng = np.random.default_rng(12)
-    normals = rng.normal(size=(400, 3))
-    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
-    normals[:3] = [(0, 0, -1), (1, 0, 0), (0.6, -0.8, 0)]
-    w, error = _call(fn, normals.copy())
-    if error is not None:
-        return error
-    if w.shape != normals.shape:
-        return CheckResult(False, f"give three weights per normal, shape {normals.shape}, "
-                                  f"got {w.shape}")
-    with np.errstate(all="ignore"):  # the shipped starting point: n / (n.x + n.y + n.z)
-        shipped = normals / normals.sum(axis=1, keepdims=True)
-    if np.allclose(w, shipped, atol=1e-12, equal_nan=True):
-        return waiting("my_weights in the cell above is still the shipped starting point: "
-                       "change the line marked '# <- fix this' so that it returns the lab's "
-                       "three blend weights per normal (render.frag's triplanar_weights); then "
-                       "run the cell again.")
-    if np.any(w < -1e-12):
-        return CheckResult(False, "some weights are negative: a face looking down −z must use "
-                                  "the xy projection as much as one looking up. Take |n.x|, "
-                                  "|n.y|, |n.z|.")
-    total = w.sum(axis=-1)
-    if not np.allclose(total, 1.0, atol=1e-9):
-        return CheckResult(False, f"the weights sum to {total.min():.3g} .. {total.max():.3g}, "
-                                  "not 1: the blend would brighten or darken the texture. "
-                                  "Divide by |n.x| + |n.y| + |n.z|.")
-    worst = float(np.abs(w - triplanar_weights(normals, 1.0)).max())
-    if worst > 1e-9:
-        return CheckResult(False, f"weights off by up to {worst:.3g}: the lab's weights are "
-                                  "proportional to |n| itself (sharpness 1), not to its square.")
-    return CheckResult(True, "weights |n|/Σ|n|: non-negative, summing to 1, each projection "
-                             "used in proportion to how squarely the face looks along its axis.")
 
 
 # ================================================================ the GLSL exercises
