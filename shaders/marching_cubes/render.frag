@@ -12,7 +12,7 @@ uniform vec3 eye;
 uniform vec3 light_dir;        // towards the light
 uniform vec3 base_colour;      // TEXTURING 0
 uniform float texture_scale;   // world units per texture tile
-uniform float sharpness;       // exponent on |n| before normalising (1: the lab's weights)
+uniform float sharpness;       // an exponent on the weights (1: the lab's weights)
 uniform bool use_occlusion;
 uniform bool wireframe;
 uniform sampler2D surface_texture;
