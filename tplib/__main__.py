@@ -14,7 +14,7 @@ def main(argv: list[str] | None = None) -> int:
     figures.add_argument("--only", default=None, help="only figures whose name contains this")
     args = parser.parse_args(argv)
     if args.command == "doctor":
-        from .gl.doctor import doctor
+        from .doctor import doctor
 
         return doctor()
     from .figures import write_figures

@@ -6,7 +6,9 @@ import time
 
 import numpy as np
 
-from . import context
+from . import __version__
+from .gl import context
+from .start import first_picture
 
 
 def doctor(out=print) -> int:
@@ -14,9 +16,6 @@ def doctor(out=print) -> int:
 
     Returns the process exit status: 0 when everything the lab needs works, 1 otherwise.
     """
-    from .. import __version__
-    from ..start import first_picture
-
     try:
         out(f"tplib {__version__}, Python {sys.version.split()[0]}, "
             f"backend {context.backend_name()!r}")
