@@ -331,6 +331,6 @@ def test_densities_the_compute_passes_cannot_evaluate_take_the_texture(density, 
 
 
 def test_a_wrong_density_still_points_at_the_students_line_on_the_compute_path():
-    with pytest.raises(gl.ShaderError, match="your code, line 2"):
+    with pytest.raises(gl.ShaderError, match="your density, line 2"):
         mc.extract("float r = length(ws);\nreturn 1.0 - r +;", bounds=SPHERE_BOUNDS, cells=20,
                    method="compute")

@@ -66,7 +66,7 @@ def test_numpy_volume_is_uploaded_as_is_and_float64_converted():
 def test_glsl_error_points_at_the_students_line():
     with pytest.raises(gl.ShaderError) as info:
         mc.build_density("float f = 1.0;\nf += lenght(ws);\nreturn f;", bounds=BOUNDS, cells=4)
-    assert "your code, line 2" in str(info.value)
+    assert "your density, line 2" in str(info.value)
     # nothing else broken: the next density works
     assert mc.build_density("1.0", bounds=BOUNDS, cells=2).min() == 1.0
 

@@ -203,7 +203,7 @@ def test_render_refuses_bad_modes():
 
 
 def test_glsl_error_in_the_density_names_the_students_line_and_nothing_breaks():
-    with pytest.raises(gl.ShaderError, match="your code, line 3"):
+    with pytest.raises(gl.ShaderError, match="your density, line 3"):
         mc.extract("float f = 1.0;\nf -= length(ws);\nreturn f +;", bounds=SPHERE_BOUNDS, cells=8)
     assert mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=8).n_cells > 0
 

@@ -15,6 +15,31 @@ for the life of the process and never runs anything else: EGL does not destroy a
 is current, and callbacks from any thread are marshalled onto the GL thread.  :func:`call` is
 the only door into it; moderngl objects never leave it, callers get numpy arrays back.
 
+The thread's stack
+------------------
+Mesa's GLSL compiler recurses over the expression tree: a long density (about 20 000 terms,
+120 kB) overflowed the 8 MiB stack of an ordinary thread and killed the process (SIGSEGV).
+The GL thread is started with :data:`GL_THREAD_STACK` (virtual memory, used only as deep as
+the compiler goes), and snippets above :data:`tplib.gl.shaders.MAX_SNIPPET_CHARS` are refused.
+
+Mesa's shader cache
+-------------------
+Mesa keeps compiled shaders on disk (``~/.cache/mesa_shader_cache``) and, with a warm cache,
+has been seen to accept a shader that a cold one refuses (``#version 450`` in a snippet).
+So that a result never depends on what an earlier run left there, tplib turns the on-disk
+cache off for its process (``MESA_SHADER_CACHE_DISABLE=true``, set before the context is made,
+unless the environment already says otherwise); a compile costs the same either way on
+llvmpipe, and tplib keeps its own in-process program cache.
+
+Runaway loops and lost contexts
+-------------------------------
+llvmpipe stops every loop after 65 535 iterations, so ``while (true) {}`` ends there instead
+of hanging; a GPU driver may instead hang, then reset the GPU.  After each job the GL thread
+asks ``glGetGraphicsResetStatus``; when the driver reports a reset, the context is made again
+(every cached object is dropped with the old one) and the job's caller gets
+:class:`GLContextLostError`, so the kernel keeps working.  The context is not created with
+the robustness flag (moderngl does not offer it), so a driver may also report nothing.
+
 Backend
 -------
 ``TPLIB_GL_BACKEND`` chooses the glcontext backend: ``egl`` (default, headless, works with
@@ -31,9 +56,11 @@ from concurrent.futures import Future
 from dataclasses import dataclass
 
 from . import rawgl
+from .cache import clear_all
 
 BACKENDS = ("egl", "x11")
 REQUIRED_GL_VERSION = 430  # compute shaders and SSBOs; 3D textures, GS and TF come with it
+GL_THREAD_STACK = 512 * 2**20  # bytes; Mesa's compiler recurses per term of an expression
 
 INSTALL_HINT = """\
 tplib renders offscreen with OpenGL >= 4.3 through EGL.  No such context could be made.
@@ -48,6 +75,11 @@ Then check with:  python -m tplib doctor"""
 
 class GLUnavailableError(RuntimeError):
     """No OpenGL context with what the lab needs could be created."""
+
+
+class GLContextLostError(RuntimeError):
+    """The driver reset the GPU during a job (a runaway shader, for example); the context
+    has been made again, and the next call works on the new one."""
 
 
 @dataclass(frozen=True)
@@ -103,7 +135,11 @@ class _GLThread:
         self._thread = threading.Thread(
             target=self._main, args=(ready,), name="tplib-gl", daemon=True
         )
-        self._thread.start()
+        previous = threading.stack_size(GL_THREAD_STACK)  # applies to threads started now
+        try:
+            self._thread.start()
+        finally:
+            threading.stack_size(previous)
         ready.wait()
 
     def _main(self, ready: threading.Event) -> None:
@@ -119,9 +155,31 @@ class _GLThread:
             try:
                 if self._startup_error is not None:
                     raise self._startup_error
-                future.set_result(fn(*args, **kwargs))
+                result = fn(*args, **kwargs)
+                self._check_reset()
+                future.set_result(result)
             except BaseException as exc:
+                try:
+                    self._check_reset()
+                except GLContextLostError as lost:
+                    exc = lost
                 future.set_exception(exc)
+
+    def _check_reset(self) -> None:
+        """Make the context again if the driver reports that it was reset."""
+        if self.ctx is None or rawgl.graphics_reset_status() == 0:
+            return
+        old = self.ctx
+        clear_all(old)  # the objects died with the context
+        try:
+            old.release()
+        except Exception:  # a lost context may refuse even that; it is dropped either way
+            pass
+        self.ctx, self.limits = _create_context(backend_name())
+        raise GLContextLostError(
+            "the GPU driver reset the OpenGL context during this call (a shader that runs too "
+            "long, e.g. a loop that never ends, can cause it); tplib made a new context, so "
+            "the next call works: fix the shader and run it again")
 
     # -- the door ---------------------------------------------------------------------------
     def call(self, fn, *args, **kwargs):
@@ -179,6 +237,7 @@ def _create_context(backend: str):
         import moderngl
     except ImportError as exc:  # pragma: no cover - moderngl is a hard dependency
         raise GLUnavailableError(f"moderngl is not importable ({exc}).\n{INSTALL_HINT}") from exc
+    os.environ.setdefault("MESA_SHADER_CACHE_DISABLE", "true")  # read when the display opens
     try:
         settings = {"backend": backend} if backend != "x11" else {}  # x11: glcontext's default
         ctx = moderngl.create_standalone_context(require=REQUIRED_GL_VERSION, **settings)

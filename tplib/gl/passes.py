@@ -14,6 +14,7 @@ import numpy as np
 import moderngl
 
 from . import rawgl
+from .cache import ContextCache
 
 
 class Scope:
@@ -249,15 +250,12 @@ def transform_feedback(ctx: moderngl.Context, vao: moderngl.VertexArray, *, mode
 # separate lines and triangles)
 _GEOMETRY_OUTPUT_VERTICES = {moderngl.POINTS: 1, moderngl.LINE_STRIP: 2, moderngl.TRIANGLE_STRIP: 3}
 
-_per_context: dict = {}
+_per_context = ContextCache("transform feedback: query and framebuffer")
 
 
 def _primitives_query(ctx: moderngl.Context):
     """One primitives-generated query per context, reused: moderngl cannot release queries."""
-    key = (id(ctx), "query")
-    if key not in _per_context:
-        _per_context[key] = ctx.query(primitives=True)
-    return _per_context[key]
+    return _per_context.get_or_make(ctx, "query", lambda: ctx.query(primitives=True))
 
 
 def _feedback_framebuffer(ctx: moderngl.Context):
@@ -266,10 +264,11 @@ def _feedback_framebuffer(ctx: moderngl.Context):
     A surfaceless EGL context has no complete default framebuffer, and a draw call fails with
     GL_INVALID_FRAMEBUFFER_OPERATION even with rasterisation discarded.
     """
-    key = (id(ctx), "framebuffer")
-    if key not in _per_context:
-        _per_context[key] = ctx.framebuffer([ctx.texture((1, 1), 1, dtype="f1")])
-    return _per_context[key]
+    def make():
+        texture = ctx.texture((1, 1), 1, dtype="f1")
+        return ctx.framebuffer([texture]), texture  # both released with the entry
+
+    return _per_context.get_or_make(ctx, "framebuffer", make)[0]
 
 
 def read_records(buffer: moderngl.Buffer, count: int, record_dtype) -> np.ndarray:

@@ -10,16 +10,22 @@ modification times.
 from __future__ import annotations
 
 import os
-from collections import OrderedDict
+import re
+import warnings
 
 import moderngl
 
+from .cache import ContextCache
 from .context import on_gl_thread
-from .shaders import ShaderError, Source, diagnose, load_source
+from .objects import release_on_failure
+from .shaders import ShaderError, Source, diagnose, load_source, strip_comments
 
 CACHE_SIZE = 64
 _STAGES = ("vertex_shader", "geometry_shader", "fragment_shader")
-_cache: OrderedDict = OrderedDict()
+# entries (files, stamp, program): the files it was built from and their stamp when it was
+_cache = ContextCache("programs", CACHE_SIZE, release=lambda entry: entry[2].release())
+# "uniform vec3 origin;"  "layout(location = 2) uniform float a, b[3];"  (not uniform blocks)
+_UNIFORM = re.compile(r"\buniform\s+([^;{}]*);")
 
 
 def _freeze(d):
@@ -27,13 +33,57 @@ def _freeze(d):
 
 
 def set_uniforms(program, values: dict) -> None:
-    """Set each of ``values`` (``{name: value}``) that ``program`` still has: the compiler
-    drops a uniform the code does not use (in one mode, or a density that ignores ``ws``),
-    and setting a dropped one would raise."""
+    """Set each of ``values`` (``{name: value}``) that ``program`` still has.
+
+    The compiler drops a uniform the code does not use (in one mode, or a density that
+    ignores ``ws``), and setting a dropped one would raise: such names are skipped quietly.
+    A name that the program's source does not declare at all is a misspelling: it is skipped
+    with a ``UserWarning``, once per program and name (as vispy.gloo does).
+    """
     for name, value in values.items():
         member = program.get(name, None)
         if member is not None:
             member.value = value
+        else:
+            _warn_undeclared(program, name)
+
+
+def declared_uniforms(program) -> frozenset | None:
+    """The uniform names declared in the source of a program built by :func:`program` or
+    :func:`compute` (``None`` for a program made another way)."""
+    extra = getattr(program, "extra", None)
+    return extra.get("declared") if isinstance(extra, dict) else None
+
+
+def _warn_undeclared(program, name: str) -> None:
+    declared = declared_uniforms(program)
+    if declared is None or name in declared or name.split("[")[0] in declared:
+        return
+    warned = program.extra.setdefault("warned", set())
+    if name in warned:
+        return
+    warned.add(name)
+    warnings.warn(f"uniform {name!r} is not declared by {program.extra['files']}, so setting it "
+                  f"does nothing; its uniforms are {sorted(declared)}", UserWarning, stacklevel=3)
+
+
+def _declared(sources) -> frozenset:
+    names = set()
+    for src in sources:
+        for match in _UNIFORM.finditer(strip_comments(src.text)):
+            declarators = match.group(1).split(",")
+            first = declarators[0].split("=")[0].split("[")[0].split()
+            names.update(first[-1:])  # "highp vec3 origin" -> "origin"
+            for more in declarators[1:]:
+                names.update(more.split("=")[0].split("[")[0].split()[:1])
+    return frozenset(names)
+
+
+def _tag(obj, sources, names):
+    """Record what :func:`set_uniforms` needs to tell a misspelt uniform from a dropped one."""
+    obj.extra = {"declared": _declared(sources),
+                 "files": " + ".join(f for f in names.values() if f), "warned": set()}
+    return obj
 
 
 def program(ctx: moderngl.Context, *, vertex: str, fragment: str | None = None,
@@ -64,19 +114,19 @@ def program(ctx: moderngl.Context, *, vertex: str, fragment: str | None = None,
     """
     _require_gl_thread("program")
     key = ("program", vertex, fragment, geometry, _freeze(snippets), _freeze(defines),
-           tuple(varyings), id(ctx))
-    cached = _lookup(key)
+           tuple(varyings))
+    cached = _lookup(ctx, key)
     if cached is not None:
         return cached
     names = dict(zip(_STAGES, (vertex, geometry, fragment)))
     sources = {stage: load_source(file, snippets, defines) for stage, file in names.items() if file}
     _check_snippets(snippets, sources.values(), names)
     try:
-        prog = ctx.program(**{stage: src.text for stage, src in sources.items()},
-                           varyings=tuple(varyings))
+        prog = release_on_failure(lambda: ctx.program(
+            **{stage: src.text for stage, src in sources.items()}, varyings=tuple(varyings)))
     except moderngl.Error as exc:
         raise _shader_error(str(exc), sources, names) from None
-    return _remember(key, prog, sources.values())
+    return _remember(ctx, key, _tag(prog, sources.values(), names), sources.values())
 
 
 def compute(ctx: moderngl.Context, name: str, *, snippets: dict[str, str] | None = None,
@@ -101,17 +151,17 @@ def compute(ctx: moderngl.Context, name: str, *, snippets: dict[str, str] | None
         On a compile error, naming the original file (or "your code") and line.
     """
     _require_gl_thread("compute")
-    key = ("compute", name, _freeze(snippets), _freeze(defines), id(ctx))
-    cached = _lookup(key)
+    key = ("compute", name, _freeze(snippets), _freeze(defines))
+    cached = _lookup(ctx, key)
     if cached is not None:
         return cached
     source = load_source(name, snippets, defines)
     _check_snippets(snippets, [source], {"compute_shader": name})
     try:
-        shader = ctx.compute_shader(source.text)
+        shader = release_on_failure(lambda: ctx.compute_shader(source.text))
     except moderngl.Error as exc:
         raise _shader_error(str(exc), {"compute_shader": source}, {"compute_shader": name}) from None
-    return _remember(key, shader, [source])
+    return _remember(ctx, key, _tag(shader, [source], {"compute_shader": name}), [source])
 
 
 def _require_gl_thread(what: str) -> None:
@@ -137,7 +187,7 @@ def _shader_error(log: str, sources: dict[str, Source], names: dict[str, str]) -
     files = ", ".join(f for f in names.values() if f)
     if diagnostics and diagnostics[0].in_snippet:
         d = diagnostics[0]
-        summary = f"GLSL {kind} error in your code, line {d.line}: {d.message}"
+        summary = f"GLSL {kind} error in {d.file}, line {d.line}: {d.message}"
     else:
         summary = f"GLSL {kind} error in {files}"
     return ShaderError(summary, diagnostics, log)
@@ -155,27 +205,22 @@ def _stamp(files) -> tuple:
     return tuple(stamps)
 
 
-def _lookup(key):
+def _lookup(ctx, key):
     """The cached object for ``key`` if its files are unchanged, else None (the stale one
     released)."""
-    entry = _cache.get(key)
+    entry = _cache.get(ctx, key)
     if entry is None:
         return None
     files, stamp, obj = entry
     if _stamp(files) != stamp:
-        del _cache[key]
-        obj.release()
+        _cache.discard(ctx, key)
         return None
-    _cache.move_to_end(key)
     return obj
 
 
-def _remember(key, obj, sources):
+def _remember(ctx, key, obj, sources):
     files = sorted({f for src in sources for f in src.files})
-    _cache[key] = (files, _stamp(files), obj)
-    while len(_cache) > CACHE_SIZE:
-        _, (_, _, old) = _cache.popitem(last=False)
-        old.release()
+    _cache.put(ctx, key, (files, _stamp(files), obj))
     return obj
 
 
@@ -189,8 +234,8 @@ def live_programs(ctx: moderngl.Context) -> list[tuple[dict[str, str], moderngl.
         has) and the program itself (to list its uniforms, on the GL thread).
     """
     rows = []
-    for key, (_, _, prog) in _cache.items():
-        if key[0] == "program" and key[-1] == id(ctx):
+    for key, (_, _, prog) in _cache.items(ctx):
+        if key[0] == "program":
             files = dict(zip(("vertex", "fragment", "geometry"), key[1:4]))
             rows.append(({stage: f for stage, f in files.items() if f}, prog))
     return rows

@@ -6,10 +6,11 @@
   ``gl_Layer`` picking the slice; that needs the whole texture attached *layered*, which is
   exactly what this GL 4.5 call does on a framebuffer moderngl made.
 * ``glGetIntegerv``: limits moderngl's ``ctx.info`` leaves out.
-* ``glIs*``: counting the GL objects alive in the driver, for leak tests that do not trust
-  tplib's own bookkeeping.
+* ``glIs*``, ``glCreateProgram``, ``glDelete*``: counting and releasing GL objects in the
+  driver, independently of moderngl (:mod:`tplib.gl.objects`).
 
-Only call these on the GL thread (:mod:`tplib.gl.context`).
+Only call these on the GL thread (:mod:`tplib.gl.context`).  This module imports nothing
+of tplib, so every other module of the GL layer can use it.
 """
 from __future__ import annotations
 
@@ -67,23 +68,6 @@ def attach_layered(framebuffer_glo: int, texture_glo: int, level: int = 0) -> No
              ctypes.c_int)(framebuffer_glo, GL_COLOR_ATTACHMENT0, texture_glo, level)
 
 
-_KINDS = ("Buffer", "Texture", "Framebuffer", "VertexArray", "Program", "Query", "Sampler")
-
-
-def live_objects(max_name: int = 4096) -> dict[str, int]:
-    """Count GL objects alive in the driver, per kind, by asking ``glIs<Kind>`` for each name.
-
-    Independent of moderngl and of tplib's bookkeeping: a pass that forgets to release an
-    object makes one of these counts grow.  Runs on the GL thread only (off it no context is
-    current and every count would read 0): ``gl.call(lambda ctx: gl.live_objects())``.
-    """
-    from .context import on_gl_thread  # here: context imports this module
-
-    if not on_gl_thread():
-        raise RuntimeError("tplib.gl.live_objects() counts the GL thread's objects: run it as "
-                           "tplib.gl.call(lambda ctx: tplib.gl.live_objects())")
-    counts = {}
-    for kind in _KINDS:
-        is_kind = function(f"glIs{kind}", ctypes.c_ubyte, ctypes.c_uint)
-        counts[kind] = sum(1 for name in range(1, max_name) if is_kind(name))
-    return counts
+def graphics_reset_status() -> int:
+    """``glGetGraphicsResetStatus``: 0 (``GL_NO_ERROR``) unless the driver reset the context."""
+    return int(function("glGetGraphicsResetStatus", ctypes.c_uint)())

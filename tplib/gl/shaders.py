@@ -14,6 +14,16 @@ Directives understood by tplib (not GLSL)
 ``#include "common/lighting.glsl"``  path relative to the shader root; each file once.
 ``#snippet NAME``                    replaced by the snippet ``NAME`` given by the caller
                                      (a student's code); its lines are numbered 1, 2, ...
+
+Student code is checked before it reaches the compiler
+------------------------------------------------------
+A snippet is the student's own text, so what the compiler cannot report on the right line is
+refused here, on the student's line (:class:`ShaderError`, owner = the snippet's name):
+``#line`` and ``#version`` (they would break the numbering above), non-ASCII characters outside
+comments (Mesa reports them as "unexpected end of file"), an unclosed ``/*`` (reported at the
+end of the whole source otherwise), an ``#include`` of a missing file, and a ``#define`` of a
+name the template uses.  Above :data:`MAX_SNIPPET_CHARS` characters or
+:data:`MAX_SNIPPET_LINES` lines a snippet is refused with ``ValueError``.
 """
 from __future__ import annotations
 
@@ -34,6 +44,21 @@ _LOG_LINE = re.compile(
 _ERROR_WORD = re.compile(r"^(?:preprocessor\s+)?error(?:\s+C\d+)?\s*:\s*", re.IGNORECASE)
 
 SNIPPET_LABEL = "your code"
+# what the student reads for the snippets of the density pass: which of the two inputs it is
+SNIPPET_LABELS = {"density": "your density", "library": "your library"}
+# the GL thread's stack (8 MiB by default) let Mesa's compiler crash near 120 kB; on the GL
+# thread's large stack (tplib.gl.context.GL_THREAD_STACK) this size compiles
+MAX_SNIPPET_CHARS = 200_000
+MAX_SNIPPET_LINES = LINE_BLOCK - 1  # the line numbering encodes the origin above this
+_DIRECTIVE = re.compile(r"^\s*#\s*(line|version)\b")
+_DEFINE = re.compile(r"^\s*#\s*define\s+(\w+)")
+_COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/", re.DOTALL)
+
+
+def strip_comments(text: str) -> str:
+    """``text`` with every comment blanked by spaces (newlines kept), so positions and line
+    numbers stay those of the original.  An unclosed ``/*`` is left as it is."""
+    return _COMMENT.sub(lambda m: re.sub(r"[^\n]", " ", m.group()), text)
 
 
 def shader_root() -> Path:
@@ -68,9 +93,10 @@ def search_path() -> list[Path]:
 
 @dataclass
 class _Origin:
-    label: str  # what the student reads: "shaders/parallax/quad.frag" or "your code"
+    label: str  # what the student reads: "shaders/parallax/quad.frag" or "your density"
     lines: list[str]
     is_snippet: bool = False
+    owner: str | None = None  # the snippet's name ("density", "library", ...)
 
 
 @dataclass
@@ -102,6 +128,7 @@ class ShaderDiagnostic:
     source_line: str
     message: str
     in_snippet: bool
+    owner: str | None = None  # the snippet's name when in_snippet ("density", "library", ...)
 
     def __str__(self) -> str:
         where = f"{self.file}, line {self.line}" if self.line else self.file
@@ -131,12 +158,22 @@ class ShaderError(Exception):
         self.line = first.line if first else None
         self.source_line = first.source_line if first else ""
         self.message = first.message if first else summary
+        self.owner = first.owner if first else None
         body = "\n".join(str(d) for d in diagnostics) or log.strip()
         super().__init__(f"{summary}\n{body}")
 
 
 def read_shader(name: str) -> str:
-    """The text of one file under the shader root (for notebooks that show the code)."""
+    """The text of one file under the shader search path (for notebooks that show the code).
+
+    Raises
+    ------
+    ValueError
+        ``name`` is absolute or goes up with ``..``: only files under the shader folders
+        are read.
+    FileNotFoundError
+        No such file in the search path.
+    """
     return _resolve(name).read_text(encoding="utf-8")
 
 
@@ -171,9 +208,15 @@ def shader_lines(name: str, first: str, last: str | None = None) -> str:
 
 
 def _resolve(name: str) -> Path:
+    if not isinstance(name, str):
+        raise TypeError(f"a shader file name must be a str, got {type(name).__name__}")
+    relative = Path(name)
+    if relative.is_absolute() or ".." in relative.parts or not name.strip():
+        raise ValueError(f"shader file {name!r} must be a path relative to the shader folder, "
+                         "without '..', e.g. 'common/phong.glsl'")
     for root in search_path():
-        path = (root / name).resolve()
-        if path.is_file():
+        path = (root / relative).resolve()
+        if path.is_file() and path.is_relative_to(root):
             return path
     raise FileNotFoundError(
         f"shader file {name!r} not found in the shader search path: "
@@ -262,21 +305,179 @@ def load_source(name: str, snippets: dict[str, str] | None = None,
                     raise ValueError(f"{label}, line {number}: no code given for snippet {key!r}")
                 used.add(key)
                 s_lines = snippets[key].splitlines() or [""]
-                s_index = emit_origin(_Origin(SNIPPET_LABEL, s_lines, is_snippet=True))
+                s_origin = _Origin(SNIPPET_LABELS.get(key, SNIPPET_LABEL), s_lines,
+                                   is_snippet=True, owner=key)
+                s_index = emit_origin(s_origin)
+                _check_snippet(s_origin)
                 out.append(f"#line {s_index * LINE_BLOCK + 1}")
-                out.extend(s_lines)
+                for s_number, s_line in enumerate(_compilable(s_lines), start=1):
+                    s_inc = _INCLUDE.match(s_line)
+                    if not s_inc:
+                        out.append(s_line)
+                        continue
+                    try:
+                        target = _resolve(s_inc.group(1))
+                    except (FileNotFoundError, ValueError) as exc:
+                        raise _refused(s_origin, s_number, None, str(exc)) from None
+                    if target not in included:
+                        included.add(target)
+                        expand(target, stack + (path,))
+                    out.append(f"#line {s_index * LINE_BLOCK + s_number + 1}")
                 out.append(f"#line {index * LINE_BLOCK + number + 1}")
-                source.after_snippet[(index, number + 1)] = source.origins[s_index]
+                # the compiler meets the end of the student's code at the next line of code
+                code_after = strip_comments("\n".join(lines[number:])).splitlines()
+                next_code = next((number + 1 + i for i, text in enumerate(code_after)
+                                  if text.strip()), number + 1)
+                source.after_snippet[(index, next_code)] = source.origins[s_index]
             else:
                 out.append(line)
 
     top = _resolve(name)
     included.add(top)
     expand(top, ())
+    _check_defines(source.origins)
     source.snippets_used = used
     source.files = sorted(included)
     source.text = "\n".join(out) + "\n"
     return source
+
+
+def _refused(origin: _Origin, line: int, column: int | None, message: str) -> ShaderError:
+    """A :class:`ShaderError` raised before compiling, on the student's line."""
+    text = origin.lines[line - 1].strip() if 1 <= line <= len(origin.lines) else ""
+    where = f"{origin.label}, line {line}" + (f", column {column}" if column else "")
+    diagnostic = ShaderDiagnostic("source", origin.label, line, text, message, True, origin.owner)
+    return ShaderError(f"GLSL refused in {where}: {message}", [diagnostic], log="")
+
+
+def _check_snippet(origin: _Origin) -> None:
+    """What the compiler would report on the wrong line, refused on the student's line."""
+    text = "\n".join(origin.lines)
+    if len(text) > MAX_SNIPPET_CHARS or len(origin.lines) > MAX_SNIPPET_LINES:
+        raise ValueError(
+            f"{origin.label} has {len(text)} characters in {len(origin.lines)} lines; the most "
+            f"tplib compiles is {MAX_SNIPPET_CHARS} characters and {MAX_SNIPPET_LINES} lines "
+            "(write a loop or a function instead of repeating terms)")
+    code = strip_comments(text)
+    unclosed = code.find("/*")
+    if unclosed >= 0:
+        line = code.count("\n", 0, unclosed) + 1
+        raise _refused(origin, line, None, "this '/*' comment is never closed: add '*/'")
+    _check_balance(origin, code)
+    for number, line in enumerate(code.splitlines(), start=1):
+        directive = _DIRECTIVE.match(line)
+        if directive:
+            raise _refused(origin, number, None,
+                           f"'#{directive.group(1)}' is not allowed in {origin.label}: tplib "
+                           "sets the GLSL version and numbers your lines itself; remove it")
+        for column, char in enumerate(line, start=1):
+            if ord(char) > 127:
+                raise _refused(origin, number, column,
+                               f"column {column}: the character {char!r} is not ASCII; GLSL "
+                               "code is ASCII only (write it in a // comment if you need it)")
+
+
+_PAIRS = {")": "(", "}": "{"}
+_CONDITIONAL = re.compile(r"^\s*#\s*(if|ifdef|ifndef|endif)\b")
+
+
+def _check_balance(origin: _Origin, code: str) -> None:
+    """Braces, parentheses and ``#if``/``#endif`` must pair up inside one snippet: otherwise
+    the compiler reports the end of the whole source, or a template line."""
+    open_at: list[tuple[str, int]] = []
+    conditionals: list[int] = []
+    for number, line in enumerate(code.splitlines(), start=1):
+        directive = _CONDITIONAL.match(line)
+        if directive:
+            if directive.group(1) != "endif":
+                conditionals.append(number)
+            elif not conditionals:
+                raise _refused(origin, number, None, "this '#endif' has no '#if' before it")
+            else:
+                conditionals.pop()
+            continue
+        if line.lstrip().startswith("#"):  # '#error (', '#define F(x)': not code brackets
+            continue
+        for char in line:
+            if char in "({":
+                open_at.append((char, number))
+            elif char in _PAIRS:
+                if not open_at or open_at[-1][0] != _PAIRS[char]:
+                    raise _refused(origin, number, None,
+                                   f"this '{char}' closes nothing opened in {origin.label}")
+                open_at.pop()
+    if open_at:
+        char, number = open_at[-1]
+        closer = {v: k for k, v in _PAIRS.items()}[char]
+        raise _refused(origin, number, None, f"this '{char}' is never closed: add '{closer}'")
+    if conditionals:
+        raise _refused(origin, conditionals[-1], None, "this '#if' has no '#endif'")
+
+
+def _compilable(lines: list[str]) -> list[str]:
+    """The student's lines as sent to the compiler: non-ASCII inside comments (French
+    accents) become spaces, which no compiler chokes on; the lines shown stay the student's."""
+    text = "\n".join(lines)
+    if text.isascii():
+        return lines
+    kept = strip_comments(text)
+    return ["".join(c if c.isascii() or k != " " else " " for c, k in zip(line, blank))
+            for line, blank in zip(lines, kept.split("\n"))]
+
+
+def _check_defines(origins: list[_Origin]) -> None:
+    """A student ``#define`` of a name the template uses would rewrite the template."""
+    template = [(o, n, line) for o in origins if not o.is_snippet
+                for n, line in enumerate(o.lines, start=1)]
+    for origin in origins:
+        if not origin.is_snippet:
+            continue
+        for number, line in enumerate(strip_comments("\n".join(origin.lines)).splitlines(), 1):
+            define = _DEFINE.match(line)
+            if not define:
+                continue
+            name = define.group(1)
+            used = next(((o, n) for o, n, text in template
+                         if re.search(rf"\b{name}\b", strip_comments(text))), None)
+            if used:
+                raise _refused(origin, number, None,
+                               f"'#define {name}' changes `{name}`, which {used[0].label} uses "
+                               f"(line {used[1]}); give your macro another name")
+
+
+# "function `main' redefined", "`float f(float)' has static recursion", "'x' : redefinition"
+_QUOTED_NAME = re.compile(r"[`'\"](?:\w+\s+)?(\w+)\s*(?:\([^)]*\))?['\"]")
+
+
+def _retarget(diagnostic: ShaderDiagnostic, source: Source) -> ShaderDiagnostic:
+    """A template-level error caused by the student (a redefinition of the template's
+    ``main``, recursion reported at line 0) moved to the student's line that causes it."""
+    m = _QUOTED_NAME.search(diagnostic.message)
+    if not m:
+        return diagnostic
+    name = m.group(1)
+    definition = re.compile(rf"^\s*(?:\w+\s+)+{name}\s*(?:\(|=|;|\[)|^\s*#\s*define\s+{name}\b")
+    prototype = re.compile(rf"\b{name}\s*\([^)]*\)\s*;")
+    for origin in source.origins:
+        if not origin.is_snippet:
+            continue
+        code = strip_comments("\n".join(origin.lines)).splitlines()
+        found = [i for i, text in enumerate(code, 1) if definition.search(text)]
+        bodies = [i for i in found if not prototype.search(code[i - 1])]  # not 'float g(float);'
+        line = (bodies or found or [None])[0]
+        if line is None:
+            continue
+        if "recursion" in diagnostic.message:
+            message = (f"`{name}` is recursive (it calls itself, directly or through another "
+                       "function), which GLSL does not allow; write it as a loop")
+        elif diagnostic.line:
+            message = (f"`{name}` is defined by {diagnostic.file} (line {diagnostic.line}); give "
+                       f"yours another name ({diagnostic.message})")
+        else:
+            message = diagnostic.message
+        return ShaderDiagnostic(diagnostic.stage, origin.label, line,
+                                origin.lines[line - 1].strip(), message, True, origin.owner)
+    return diagnostic
 
 
 def diagnose(log: str, sources: dict[str, Source]) -> list[ShaderDiagnostic]:
@@ -298,6 +499,7 @@ def diagnose(log: str, sources: dict[str, Source]) -> list[ShaderDiagnostic]:
         The errors, those in the student's own code first.
     """
     diagnostics: list[ShaderDiagnostic] = []
+    position: dict[int, int] = {}  # id(diagnostic) -> where it is in the expanded source
     stage = next(iter(sources))
     for raw in log.splitlines():
         if raw.strip() in sources:
@@ -317,6 +519,8 @@ def diagnose(log: str, sources: dict[str, Source]) -> list[ShaderDiagnostic]:
             message = message[severity.end():]
         reported = int(m.group("mesa") or m.group("nv") or m.group("amd"))
         origin, local = sources[stage].locate(reported)
+        if origin.is_snippet and local > len(origin.lines):  # reported past the last line
+            local = max((i for i, line in enumerate(origin.lines, 1) if line.strip()), default=1)
         snippet = sources[stage].after_snippet.get(divmod(reported, LINE_BLOCK))
         if snippet is not None and "syntax error" in message.lower():
             # the compiler saw the end of the student's code only at the template's next line
@@ -324,8 +528,16 @@ def diagnose(log: str, sources: dict[str, Source]) -> list[ShaderDiagnostic]:
             local = max((i for i, line in enumerate(snippet.lines, 1) if line.strip()), default=1)
             message += " (found just after your last line: is a ';' missing?)"
         text = origin.lines[local - 1].strip() if 1 <= local <= len(origin.lines) else ""
-        diagnostics.append(ShaderDiagnostic(stage.replace("_", " "), origin.label, local, text,
-                                            message, origin.is_snippet))
+        diagnostic = ShaderDiagnostic(stage.replace("_", " "), origin.label, local, text,
+                                      message, origin.is_snippet, origin.owner)
+        if not origin.is_snippet:
+            diagnostic = _retarget(diagnostic, sources[stage])
+        diagnostics.append(diagnostic)
+        labels = [o.label for o in sources[stage].origins]
+        position[id(diagnostic)] = (labels.index(diagnostic.file) * LINE_BLOCK
+                                    + (diagnostic.line or 0)) if diagnostic.file in labels else 0
     # the student's own lines first: that is where they will look
-    diagnostics.sort(key=lambda d: not d.in_snippet)
+    # (the compiler goes top to bottom: the first is the one to fix first, even when a
+    # template-level error was moved to the student's line)
+    diagnostics.sort(key=lambda d: (not d.in_snippet, position[id(d)]))
     return diagnostics

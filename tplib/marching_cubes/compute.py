@@ -467,7 +467,9 @@ def _over_rows(ctx, program, size: tuple[int, int, int], uniforms: dict) -> None
 def _dispatch(ctx, program, invocations: int, uniforms: dict) -> None:
     """Run ``invocations`` invocations (rounded up to work groups, folded into y past the
     per-dimension limit), then make their storage writes visible to the next pass."""
-    gl.set_uniforms(program, dict(uniforms, invocations=invocations))
+    if "invocations" in gl.declared_uniforms(program):  # the passes that guard by it (not scans)
+        uniforms = dict(uniforms, invocations=invocations)
+    gl.set_uniforms(program, uniforms)
     groups = max(1, -(-invocations // _LOCAL))
     gx = min(groups, _MAX_GROUPS)
     program.run(gx, -(-groups // gx), 1)
