@@ -272,3 +272,17 @@ def test_bad_exercise_code(kind):
 def test_the_table_is_large_enough():
     kinds = {k[0] for k in DENSITY_KINDS} | {"library: " + k[0] for k in LIBRARY_KINDS}
     assert len(kinds) >= 60
+
+
+NOISE = "Noise_MQ(ws, noiseVol0) - length(ws)"  # gets shaders/common/noise.glsl before the library
+
+
+@pytest.mark.parametrize("entry", list(ENTRY_POINTS))
+def test_a_library_error_keeps_its_line_when_the_noise_file_comes_first(entry):
+    call, keep = ENTRY_POINTS[entry]
+    reference = _reference(entry)
+    with pytest.raises(gl.ShaderError) as info:
+        call(NOISE, "float k = 1.0;\nfloat j = q;")
+    _assert_refused(info, gl.ShaderError, "library", 2)
+    assert info.value.source_line == "float j = q;"
+    assert _same(keep(call(GOOD, "")), reference)

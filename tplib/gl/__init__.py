@@ -6,8 +6,7 @@ on the GL thread.  See :mod:`tplib.gl.context` for why.
 from .context import GLContextLostError, GLUnavailableError, Limits, backend_name, call, limits, on_gl_thread
 from .programs import compute, declared_uniforms, live_programs, program, set_uniforms
 from .shaders import (ShaderDiagnostic, ShaderError, load_source, read_shader, shader_lines,
-                      strip_comments,
-                      shader_root)
+                      shader_root, snippet_after, strip_comments)
 from .passes import (Scope, fullscreen_pass, layered_pass, read_records, read_texture,
                      render_pass, transform_feedback)
 from .objects import live_objects
@@ -16,6 +15,6 @@ __all__ = [
     "GLContextLostError", "GLUnavailableError", "Limits", "Scope", "ShaderDiagnostic", "ShaderError", "backend_name",
     "call", "compute", "declared_uniforms", "fullscreen_pass", "layered_pass", "limits", "live_objects", "live_programs", "load_source", "on_gl_thread",
     "program", "read_records", "read_shader", "read_texture", "render_pass", "set_uniforms",
-    "shader_lines", "shader_root", "strip_comments",
+    "shader_lines", "shader_root", "snippet_after", "strip_comments",
     "transform_feedback",
 ]

@@ -163,6 +163,29 @@ class ShaderError(Exception):
         super().__init__(f"{summary}\n{body}")
 
 
+class _AfterFile(str):
+    """Snippet text made of a shader file, then the student's code (see :func:`snippet_after`)."""
+
+    file: str
+    file_lines: int
+
+
+def snippet_after(name: str, code: str) -> str:
+    """The text of shader file ``name`` followed by ``code``, as one snippet whose errors are
+    still numbered as the student wrote them.
+
+    For a library that needs shared GLSL before the student's own (the noise functions):
+    the result is a ``str`` (search it, hash it as usual), and :func:`load_source` reports a
+    line of the file as that file's line and line 1 of ``code`` as line 1 of the snippet.
+    """
+    if not isinstance(code, str):
+        raise TypeError(f"snippet code must be GLSL source as a str, got {type(code).__name__}")
+    prelude = read_shader(name).rstrip("\n")
+    text = _AfterFile(prelude + "\n" + code)
+    text.file, text.file_lines = name, prelude.count("\n") + 1
+    return text
+
+
 def read_shader(name: str) -> str:
     """The text of one file under the shader search path (for notebooks that show the code).
 
@@ -304,7 +327,15 @@ def load_source(name: str, snippets: dict[str, str] | None = None,
                 if key not in snippets:
                     raise ValueError(f"{label}, line {number}: no code given for snippet {key!r}")
                 used.add(key)
-                s_lines = snippets[key].splitlines() or [""]
+                text = snippets[key]
+                if isinstance(text, _AfterFile):  # the file first, numbered as that file
+                    prelude = _resolve(text.file)
+                    p_index = emit_origin(_Origin(_label(prelude), text.splitlines()[:text.file_lines]))
+                    out.append(f"#line {p_index * LINE_BLOCK + 1}")
+                    out.extend(source.origins[p_index].lines)
+                    included.add(prelude)  # its edits invalidate cached programs too
+                    text = text.split("\n", text.file_lines)[-1] if text.count("\n") >= text.file_lines else ""
+                s_lines = text.splitlines() or [""]
                 s_origin = _Origin(SNIPPET_LABELS.get(key, SNIPPET_LABEL), s_lines,
                                    is_snippet=True, owner=key)
                 s_index = emit_origin(s_origin)

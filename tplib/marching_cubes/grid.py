@@ -194,7 +194,7 @@ def make_density(density, grid: Grid, library: str = "", *, seed: int = 1,
                                  "expression such as '1.0 - length(ws)'")
             code = f"return {visible};"  # an int converts to float implicitly (GLSL 4)
         if _NOISE.search(code + library):
-            library = gl.read_shader(_NOISE_LIBRARY) + "\n" + library
+            library = gl.snippet_after(_NOISE_LIBRARY, library)  # its lines stay the student's
         return Density(glsl=code, library=library, seed=seed, uniforms=uniforms)
     if isinstance(density, np.ndarray):
         if density.dtype.kind not in "fiub":
