@@ -147,7 +147,8 @@ LIBRARY_KINDS = [
     ("#define of ws", "#define ws vec3(0.0)", gl.ShaderError, "library", 1),
     ("#define of spacing", "float k;\n#define spacing 2.0", gl.ShaderError, "library", 2),
     ("recursion", "float f(float x) { return f(x); }", gl.ShaderError, "library", 1),
-    ("recursion on line 3", "float k = 1.0;\n\nfloat f(float x) {\n  return x > 0.0 ? f(x - 1.0) : k;\n}",
+    ("recursion on line 3",
+     "float k = 1.0;\n\nfloat f(float x) {\n  return x > 0.0 ? f(x - 1.0) : k;\n}",
      gl.ShaderError, "library", 3),
     ("mutual recursion", "float g(float x);\nfloat f(float x) { return g(x); }\n"
      "float g(float x) { return f(x); }", gl.ShaderError, "library", 2),

@@ -3,7 +3,9 @@
 Everything that touches moderngl lives here or is called through :func:`call`, which runs it
 on the GL thread.  See :mod:`tplib.gl.context` for why.
 """
-from .context import GLContextLostError, GLUnavailableError, Limits, backend_name, call, limits, on_gl_thread
+from .cache import ContextCache
+from .context import (GLContextLostError, GLUnavailableError, Limits, backend_name, call, limits,
+                      on_gl_thread)
 from .programs import compute, declared_uniforms, live_programs, program, set_uniforms
 from .shaders import (ShaderDiagnostic, ShaderError, load_source, read_shader, shader_lines,
                       shader_root, snippet_after, strip_comments)
@@ -12,9 +14,10 @@ from .passes import (Scope, fullscreen_pass, layered_pass, read_records, read_te
 from .objects import live_objects
 
 __all__ = [
-    "GLContextLostError", "GLUnavailableError", "Limits", "Scope", "ShaderDiagnostic", "ShaderError", "backend_name",
-    "call", "compute", "declared_uniforms", "fullscreen_pass", "layered_pass", "limits", "live_objects", "live_programs", "load_source", "on_gl_thread",
-    "program", "read_records", "read_shader", "read_texture", "render_pass", "set_uniforms",
-    "shader_lines", "shader_root", "snippet_after", "strip_comments",
+    "ContextCache", "GLContextLostError", "GLUnavailableError", "Limits", "Scope",
+    "ShaderDiagnostic", "ShaderError", "backend_name", "call", "compute", "declared_uniforms",
+    "fullscreen_pass", "layered_pass", "limits", "live_objects", "live_programs", "load_source",
+    "on_gl_thread", "program", "read_records", "read_shader", "read_texture", "render_pass",
+    "set_uniforms", "shader_lines", "shader_root", "snippet_after", "strip_comments",
     "transform_feedback",
 ]

@@ -306,7 +306,8 @@ def load_source(name: str, snippets: dict[str, str] | None = None,
                 raise ValueError(f"{label}: the first line must be '#version ...'")
             out.append(lines[0])
             if defines:
-                d_index = emit_origin(_Origin("<defines>", [f"#define {k} {v}" for k, v in defines.items()]))
+                d_lines = [f"#define {k} {v}" for k, v in defines.items()]
+                d_index = emit_origin(_Origin("<defines>", d_lines))
                 out.append(f"#line {d_index * LINE_BLOCK + 1}")
                 out.extend(source.origins[d_index].lines)
             start = 1
@@ -327,33 +328,7 @@ def load_source(name: str, snippets: dict[str, str] | None = None,
                 if key not in snippets:
                     raise ValueError(f"{label}, line {number}: no code given for snippet {key!r}")
                 used.add(key)
-                text = snippets[key]
-                if isinstance(text, _AfterFile):  # the file first, numbered as that file
-                    prelude = _resolve(text.file)
-                    p_index = emit_origin(_Origin(_label(prelude), text.splitlines()[:text.file_lines]))
-                    out.append(f"#line {p_index * LINE_BLOCK + 1}")
-                    out.extend(source.origins[p_index].lines)
-                    included.add(prelude)  # its edits invalidate cached programs too
-                    text = text.split("\n", text.file_lines)[-1] if text.count("\n") >= text.file_lines else ""
-                s_lines = text.splitlines() or [""]
-                s_origin = _Origin(SNIPPET_LABELS.get(key, SNIPPET_LABEL), s_lines,
-                                   is_snippet=True, owner=key)
-                s_index = emit_origin(s_origin)
-                _check_snippet(s_origin)
-                out.append(f"#line {s_index * LINE_BLOCK + 1}")
-                for s_number, s_line in enumerate(_compilable(s_lines), start=1):
-                    s_inc = _INCLUDE.match(s_line)
-                    if not s_inc:
-                        out.append(s_line)
-                        continue
-                    try:
-                        target = _resolve(s_inc.group(1))
-                    except (FileNotFoundError, ValueError) as exc:
-                        raise _refused(s_origin, s_number, None, str(exc)) from None
-                    if target not in included:
-                        included.add(target)
-                        expand(target, stack + (path,))
-                    out.append(f"#line {s_index * LINE_BLOCK + s_number + 1}")
+                s_index = expand_snippet(key, stack + (path,))
                 out.append(f"#line {index * LINE_BLOCK + number + 1}")
                 # the compiler meets the end of the student's code at the next line of code
                 code_after = strip_comments("\n".join(lines[number:])).splitlines()
@@ -362,6 +337,37 @@ def load_source(name: str, snippets: dict[str, str] | None = None,
                 source.after_snippet[(index, next_code)] = source.origins[s_index]
             else:
                 out.append(line)
+
+    def expand_snippet(key: str, stack: tuple[Path, ...]) -> int:
+        """Write snippet ``key`` (numbered 1, 2, ... as the student wrote it); its index."""
+        text = snippets[key]
+        if isinstance(text, _AfterFile):  # a shader file first, numbered as that file
+            prelude = _resolve(text.file)
+            included.add(prelude)  # its edits invalidate cached programs too
+            p_lines = text.split("\n")[:text.file_lines]
+            out.append(f"#line {emit_origin(_Origin(_label(prelude), p_lines)) * LINE_BLOCK + 1}")
+            out.extend(p_lines)
+            text = "\n".join(text.split("\n")[text.file_lines:])
+        lines = text.splitlines() or [""]
+        origin = _Origin(SNIPPET_LABELS.get(key, SNIPPET_LABEL), lines, is_snippet=True,
+                         owner=key)
+        index = emit_origin(origin)
+        _check_snippet(origin)
+        out.append(f"#line {index * LINE_BLOCK + 1}")
+        for number, line in enumerate(_compilable(lines), start=1):
+            inc = _INCLUDE.match(line)
+            if not inc:
+                out.append(line)
+                continue
+            try:
+                target = _resolve(inc.group(1))
+            except (FileNotFoundError, ValueError) as exc:
+                raise _refused(origin, number, None, str(exc)) from None
+            if target not in included:
+                included.add(target)
+                expand(target, stack)
+            out.append(f"#line {index * LINE_BLOCK + number + 1}")
+        return index
 
     top = _resolve(name)
     included.add(top)
