@@ -27,9 +27,10 @@ Mesa's shader cache
 Mesa keeps compiled shaders on disk (``~/.cache/mesa_shader_cache``) and, with a warm cache,
 has been seen to accept a shader that a cold one refuses (``#version 450`` in a snippet).
 So that a result never depends on what an earlier run left there, tplib turns the on-disk
-cache off for its process (``MESA_SHADER_CACHE_DISABLE=true``, set before the context is made,
-unless the environment already says otherwise); a compile costs the same either way on
-llvmpipe, and tplib keeps its own in-process program cache.
+cache off for its process (``MESA_SHADER_CACHE_DISABLE=true``, set when ``tplib.gl`` is
+imported, before any EGL display is opened, unless the environment already says otherwise).
+tplib keeps its own in-process program cache, so only a process's first compile of each
+program pays; on llvmpipe Mesa's warm cache did not make that first compile faster (issue 14).
 
 Runaway loops and lost contexts
 -------------------------------
@@ -57,6 +58,10 @@ from dataclasses import dataclass
 
 from . import rawgl
 from .cache import clear_all
+
+# Mesa reads this when an EGL display is first opened, perhaps by VTK before tplib's first
+# call: so at import (see "Mesa's shader cache" above)
+os.environ.setdefault("MESA_SHADER_CACHE_DISABLE", "true")
 
 BACKENDS = ("egl", "x11")
 REQUIRED_GL_VERSION = 430  # compute shaders and SSBOs; 3D textures, GS and TF come with it
@@ -128,6 +133,9 @@ class _GLThread:
         self.ctx = None
         self.limits: Limits | None = None
         self._startup_error: BaseException | None = None
+        # contexts lost to a reset, kept referenced so that no new context gets their id():
+        # caches keyed by id(ctx) outside ContextCache must never hand their objects on
+        self._lost: list = []
 
     # -- the thread -------------------------------------------------------------------------
     def _start(self) -> None:
@@ -170,6 +178,7 @@ class _GLThread:
         if self.ctx is None or rawgl.graphics_reset_status() == 0:
             return
         old = self.ctx
+        self._lost.append(old)
         clear_all(old)  # the objects died with the context
         try:
             old.release()
@@ -237,7 +246,6 @@ def _create_context(backend: str):
         import moderngl
     except ImportError as exc:  # pragma: no cover - moderngl is a hard dependency
         raise GLUnavailableError(f"moderngl is not importable ({exc}).\n{INSTALL_HINT}") from exc
-    os.environ.setdefault("MESA_SHADER_CACHE_DISABLE", "true")  # read when the display opens
     try:
         settings = {"backend": backend} if backend != "x11" else {}  # x11: glcontext's default
         ctx = moderngl.create_standalone_context(require=REQUIRED_GL_VERSION, **settings)
