@@ -9,6 +9,7 @@ import sys
 import warnings
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import tplib.gl as gl
@@ -257,3 +258,15 @@ def test_context_cache_releases_the_least_recently_used_and_a_contexts_entries()
 def test_program_cache_is_a_context_cache_bounded_by_its_size():
     assert isinstance(programs._cache, ContextCache)
     assert programs._cache.maxsize == programs.CACHE_SIZE
+
+
+# -- 11: llvmpipe's loop limit (documented in tplib.gl.context) -----------------------------
+
+def test_llvmpipe_cuts_a_loop_at_65535_iterations():
+    if not gl.limits().software:
+        pytest.skip("the loop limit is llvmpipe's; a GPU driver runs the loop (or hangs)")
+    import tplib.marching_cubes as mc
+
+    body = "float x = 0.0;\nfor (int i = 0; i < 100000; i++) { x += 1.0; }\nreturn x;"
+    volume = mc.build_density(body, bounds=((-1,) * 3, (1,) * 3), cells=1)
+    assert np.all(volume == 65535.0)  # not 100000: cut silently

@@ -34,8 +34,9 @@ program pays; on llvmpipe Mesa's warm cache did not make that first compile fast
 
 Runaway loops and lost contexts
 -------------------------------
-llvmpipe stops every loop after 65 535 iterations, so ``while (true) {}`` ends there instead
-of hanging; a GPU driver may instead hang, then reset the GPU.  After each job the GL thread
+llvmpipe stops every loop after 65 535 iterations, silently: ``while (true) {}`` ends instead
+of hanging, and a loop meant to run 100 000 times runs 65 535 times, with no error.  A GPU
+driver runs it all, or hangs on a runaway loop and then resets the GPU.  After each job the GL thread
 asks ``glGetGraphicsResetStatus``; when the driver reports a reset, the context is made again
 (every cached object is dropped with the old one) and the job's caller gets
 :class:`GLContextLostError`, so the kernel keeps working.  The context is not created with
