@@ -12,7 +12,7 @@ import pytest
 
 import tplib.gl as gl
 import tplib.marching_cubes as mc
-from tplib.gl.shaders import MAX_SNIPPET_CHARS, MAX_SNIPPET_LINES
+from tplib.gl.student_code import MAX_SNIPPET_CHARS, MAX_SNIPPET_LINES
 from tplib.marching_cubes import terms
 from tplib.parallax import exercises as parallax
 

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 import tplib.gl as gl
-from tplib.gl import programs, shaders
+from tplib.gl import programs, shaders, student_code
 from tplib.gl.cache import ContextCache
 
 GL_DIR = Path(gl.__file__).parent
@@ -93,8 +93,8 @@ def test_a_density_that_overflowed_the_old_stack_compiles_in_a_fresh_process():
 
 
 def test_a_source_above_the_limit_is_refused_with_the_limit():
-    too_long = "1.0" + " + 0.0" * (shaders.MAX_SNIPPET_CHARS // 6)
-    with pytest.raises(ValueError, match=f"the most tplib compiles is {shaders.MAX_SNIPPET_CHARS} "
+    too_long = "1.0" + " + 0.0" * (student_code.MAX_SNIPPET_CHARS // 6)
+    with pytest.raises(ValueError, match=f"the most tplib compiles is {student_code.MAX_SNIPPET_CHARS} "
                                          "characters"):
         gl.load_source("snippet.frag", snippets={"body": too_long})
 

@@ -118,7 +118,8 @@ def test_missing_semicolon_at_the_end_of_a_snippet_points_at_the_students_last_l
 # diagnose() on the log formats of other drivers, with a hand-made Source: origin 0 is the
 # template (its line 3 is the one after the snippet), origin 1 the student's two lines.
 def _hand_made_source():
-    from tplib.gl.shaders import Source, _Origin
+    from tplib.gl.diagnostics import Origin as _Origin
+    from tplib.gl.shaders import Source
 
     template = _Origin("shaders/t.frag", ["#version 430", "float f() {", "}", "void main() {}"])
     student = _Origin("your code", ["float a = 1.0;", "return a + b;"], is_snippet=True)
@@ -127,7 +128,7 @@ def _hand_made_source():
     return source
 
 
-STUDENT_LINE_2 = gl.shaders.LINE_BLOCK + 2  # what '#line' makes the driver print
+STUDENT_LINE_2 = gl.diagnostics.LINE_BLOCK + 2  # what '#line' makes the driver print
 
 
 @pytest.mark.parametrize("log", [
@@ -137,7 +138,7 @@ STUDENT_LINE_2 = gl.shaders.LINE_BLOCK + 2  # what '#line' makes the driver prin
 ], ids=["mesa", "nvidia", "amd"])
 def test_diagnose_maps_each_drivers_format_to_the_students_line(log):
     text = f"GLSL Compiler failed\n\nfragment_shader\n===============\n{log}\n"
-    (d,) = gl.shaders.diagnose(text, {"fragment_shader": _hand_made_source()})
+    (d,) = gl.diagnostics.diagnose(text, {"fragment_shader": _hand_made_source()})
     assert (d.file, d.line, d.source_line, d.in_snippet) == ("your code", 2, "return a + b;", True)
     assert d.stage == "fragment shader"
     assert "b" in d.message and not d.message.lower().startswith(("error", "c1008"))
@@ -149,7 +150,7 @@ def test_diagnose_maps_each_drivers_format_to_the_students_line(log):
     "ERROR: 0:3: '}' : syntax error syntax error",
 ], ids=["mesa", "nvidia", "amd"])
 def test_diagnose_puts_a_syntax_error_after_the_snippet_on_its_last_line(log):
-    (d,) = gl.shaders.diagnose(f"fragment_shader\n{log}\n", {"fragment_shader": _hand_made_source()})
+    (d,) = gl.diagnostics.diagnose(f"fragment_shader\n{log}\n", {"fragment_shader": _hand_made_source()})
     assert (d.file, d.line, d.source_line) == ("your code", 2, "return a + b;")
     assert "';' missing" in d.message
 
@@ -161,7 +162,7 @@ def test_diagnose_puts_a_syntax_error_after_the_snippet_on_its_last_line(log):
     "ERROR: 1 compilation errors.  No code generated.",
 ], ids=["mesa", "nvidia", "amd", "amd-summary"])
 def test_diagnose_leaves_out_warnings_that_mention_error(log):
-    assert gl.shaders.diagnose(f"fragment_shader\n{log}\n",
+    assert gl.diagnostics.diagnose(f"fragment_shader\n{log}\n",
                                {"fragment_shader": _hand_made_source()}) == []
 
 
@@ -169,7 +170,7 @@ def test_diagnose_reads_the_stage_headers_and_mesa_preprocessor_errors():
     vertex = _hand_made_source()
     log = ("vertex_shader\n=============\n0:2(1): warning: unused\n"
            "fragment_shader\n===============\n0:4(1): preprocessor error: #error stop here\n")
-    (d,) = gl.shaders.diagnose(log, {"vertex_shader": vertex, "fragment_shader": vertex})
+    (d,) = gl.diagnostics.diagnose(log, {"vertex_shader": vertex, "fragment_shader": vertex})
     assert (d.stage, d.line, d.message) == ("fragment shader", 4, "#error stop here")
 
 

@@ -7,8 +7,8 @@ from .cache import ContextCache
 from .context import (GLContextLostError, GLUnavailableError, Limits, backend_name, call, limits,
                       on_gl_thread)
 from .programs import compute, declared_uniforms, live_programs, program, set_uniforms
-from .shaders import (ShaderDiagnostic, ShaderError, load_source, read_shader, shader_lines,
-                      shader_root, snippet_after, strip_comments)
+from .diagnostics import ShaderDiagnostic, ShaderError, strip_comments
+from .shaders import load_source, read_shader, shader_lines, shader_root, snippet_after
 from .passes import (Scope, fullscreen_pass, layered_pass, read_records, read_texture,
                      render_pass, transform_feedback)
 from .objects import live_objects

@@ -20,7 +20,7 @@ The thread's stack
 Mesa's GLSL compiler recurses over the expression tree: a long density (about 20 000 terms,
 120 kB) overflowed the 8 MiB stack of an ordinary thread and killed the process (SIGSEGV).
 The GL thread is started with :data:`GL_THREAD_STACK` (virtual memory, used only as deep as
-the compiler goes), and snippets above :data:`tplib.gl.shaders.MAX_SNIPPET_CHARS` are refused.
+the compiler goes), and snippets above :data:`tplib.gl.student_code.MAX_SNIPPET_CHARS` are refused.
 
 Mesa's shader cache
 -------------------

@@ -18,7 +18,8 @@ import moderngl
 from .cache import ContextCache
 from .context import on_gl_thread
 from .objects import release_on_failure
-from .shaders import ShaderError, Source, diagnose, load_source, strip_comments
+from .diagnostics import ShaderError, diagnose, strip_comments
+from .shaders import Source, load_source
 
 CACHE_SIZE = 64
 _STAGES = ("vertex_shader", "geometry_shader", "fragment_shader")

@@ -1,0 +1,129 @@
+"""What a student's snippet may hold, checked before it reaches the compiler.
+
+A snippet is the student's own text, so what the compiler cannot report on the right line is
+refused here, on the student's line (:class:`ShaderError`, owner = the snippet's name):
+``#line`` and ``#version`` (they would break tplib's numbering), non-ASCII characters outside
+comments (Mesa reports them as "unexpected end of file"), an unclosed ``/*`` (reported at the
+end of the whole source otherwise), unbalanced brackets or ``#if``, and a ``#define`` of a name
+the template uses.  Above :data:`MAX_SNIPPET_CHARS` characters or :data:`MAX_SNIPPET_LINES`
+lines a snippet is refused with ``ValueError``.
+"""
+from __future__ import annotations
+
+import re
+
+from .diagnostics import LINE_BLOCK, Origin, ShaderDiagnostic, ShaderError, strip_comments
+
+SNIPPET_LABEL = "your code"
+# what the student reads for the snippets of the density pass: which of the two inputs it is
+SNIPPET_LABELS = {"density": "your density", "library": "your library"}
+# the GL thread's stack (8 MiB by default) let Mesa's compiler crash near 120 kB; on the GL
+# thread's large stack (tplib.gl.context.GL_THREAD_STACK) this size compiles
+MAX_SNIPPET_CHARS = 200_000
+MAX_SNIPPET_LINES = LINE_BLOCK - 1  # the line numbering encodes the origin above this
+_DIRECTIVE = re.compile(r"^\s*#\s*(line|version)\b")
+_DEFINE = re.compile(r"^\s*#\s*define\s+(\w+)")
+
+def refused(origin: Origin, line: int, column: int | None, message: str) -> ShaderError:
+    """A :class:`ShaderError` raised before compiling, on the student's line."""
+    text = origin.lines[line - 1].strip() if 1 <= line <= len(origin.lines) else ""
+    where = f"{origin.label}, line {line}" + (f", column {column}" if column else "")
+    diagnostic = ShaderDiagnostic("source", origin.label, line, text, message, True, origin.owner)
+    return ShaderError(f"GLSL refused in {where}: {message}", [diagnostic], log="")
+
+
+def check_snippet(origin: Origin) -> None:
+    """What the compiler would report on the wrong line, refused on the student's line."""
+    text = "\n".join(origin.lines)
+    if len(text) > MAX_SNIPPET_CHARS or len(origin.lines) > MAX_SNIPPET_LINES:
+        raise ValueError(
+            f"{origin.label} has {len(text)} characters in {len(origin.lines)} lines; the most "
+            f"tplib compiles is {MAX_SNIPPET_CHARS} characters and {MAX_SNIPPET_LINES} lines "
+            "(write a loop or a function instead of repeating terms)")
+    code = strip_comments(text)
+    unclosed = code.find("/*")
+    if unclosed >= 0:
+        line = code.count("\n", 0, unclosed) + 1
+        raise refused(origin, line, None, "this '/*' comment is never closed: add '*/'")
+    _check_balance(origin, code)
+    for number, line in enumerate(code.splitlines(), start=1):
+        directive = _DIRECTIVE.match(line)
+        if directive:
+            raise refused(origin, number, None,
+                           f"'#{directive.group(1)}' is not allowed in {origin.label}: tplib "
+                           "sets the GLSL version and numbers your lines itself; remove it")
+        for column, char in enumerate(line, start=1):
+            if ord(char) > 127:
+                raise refused(origin, number, column,
+                               f"column {column}: the character {char!r} is not ASCII; GLSL "
+                               "code is ASCII only (write it in a // comment if you need it)")
+
+
+_PAIRS = {")": "(", "}": "{"}
+_CONDITIONAL = re.compile(r"^\s*#\s*(if|ifdef|ifndef|endif)\b")
+
+
+def _check_balance(origin: Origin, code: str) -> None:
+    """Braces, parentheses and ``#if``/``#endif`` must pair up inside one snippet: otherwise
+    the compiler reports the end of the whole source, or a template line."""
+    open_at: list[tuple[str, int]] = []
+    conditionals: list[int] = []
+    for number, line in enumerate(code.splitlines(), start=1):
+        directive = _CONDITIONAL.match(line)
+        if directive:
+            if directive.group(1) != "endif":
+                conditionals.append(number)
+            elif not conditionals:
+                raise refused(origin, number, None, "this '#endif' has no '#if' before it")
+            else:
+                conditionals.pop()
+            continue
+        if line.lstrip().startswith("#"):  # '#error (', '#define F(x)': not code brackets
+            continue
+        for char in line:
+            if char in "({":
+                open_at.append((char, number))
+            elif char in _PAIRS:
+                if not open_at or open_at[-1][0] != _PAIRS[char]:
+                    raise refused(origin, number, None,
+                                   f"this '{char}' closes nothing opened in {origin.label}")
+                open_at.pop()
+    if open_at:
+        char, number = open_at[-1]
+        closer = {v: k for k, v in _PAIRS.items()}[char]
+        raise refused(origin, number, None, f"this '{char}' is never closed: add '{closer}'")
+    if conditionals:
+        raise refused(origin, conditionals[-1], None, "this '#if' has no '#endif'")
+
+
+def compilable(lines: list[str]) -> list[str]:
+    """The student's lines as sent to the compiler: non-ASCII inside comments (French
+    accents) become spaces, which no compiler chokes on; the lines shown stay the student's."""
+    text = "\n".join(lines)
+    if text.isascii():
+        return lines
+    kept = strip_comments(text)
+    return ["".join(c if c.isascii() or k != " " else " " for c, k in zip(line, blank))
+            for line, blank in zip(lines, kept.split("\n"))]
+
+
+def check_defines(origins: list[Origin]) -> None:
+    """A student ``#define`` of a name the template uses would rewrite the template."""
+    template = [(o, n, line) for o in origins if not o.is_snippet
+                for n, line in enumerate(o.lines, start=1)]
+    for origin in origins:
+        if not origin.is_snippet:
+            continue
+        for number, line in enumerate(strip_comments("\n".join(origin.lines)).splitlines(), 1):
+            define = _DEFINE.match(line)
+            if not define:
+                continue
+            name = define.group(1)
+            used = next(((o, n) for o, n, text in template
+                         if re.search(rf"\b{name}\b", strip_comments(text))), None)
+            if used:
+                raise refused(origin, number, None,
+                               f"'#define {name}' changes `{name}`, which {used[0].label} uses "
+                               f"(line {used[1]}); give your macro another name")
+
+
