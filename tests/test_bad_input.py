@@ -204,7 +204,7 @@ def _same(a, b):
     return np.array_equal(a, b)
 
 
-def _assert_refused(exc_info, exception, owner, line):
+def _assert_refused(exc_info, exception, owner, line, text):
     err = exc_info.value
     assert type(err) is exception, f"{type(err).__name__}: {err}"
     if exception is gl.ShaderError:
@@ -212,7 +212,8 @@ def _assert_refused(exc_info, exception, owner, line):
         assert err.line == line, str(err)
         label = {"density": "your density", "library": "your library"}.get(owner, "your code")
         assert err.file == label and f"{label}, line {line}" in str(err), str(err)
-        assert err.source_line, str(err)  # the student's own line is quoted
+        # the student's own line is quoted, as they wrote it (not as tplib wrapped it)
+        assert err.source_line == text.splitlines()[line - 1].strip(), str(err)
 
 
 @pytest.mark.parametrize("entry", list(ENTRY_POINTS))
@@ -223,7 +224,7 @@ def test_bad_density(kind, entry):
     reference = _reference(entry)
     with pytest.raises(Exception) as info:
         call(density, "")
-    _assert_refused(info, exception, owner, line)
+    _assert_refused(info, exception, owner, line, density)
     assert _same(keep(call(GOOD, "")), reference)
 
 
@@ -235,7 +236,7 @@ def test_bad_library(kind, entry):
     reference = _reference(entry)
     with pytest.raises(Exception) as info:
         call(GOOD, library)
-    _assert_refused(info, exception, owner, line)
+    _assert_refused(info, exception, owner, line, library)
     assert _same(keep(call(GOOD, "")), reference)
 
 
@@ -249,7 +250,7 @@ def test_bad_body_in_the_density_plane(kind):
     reference = _references.setdefault("plane", PLANE("return " + GOOD + ";"))
     with pytest.raises(Exception) as info:
         PLANE(body)
-    _assert_refused(info, exception, owner, line)
+    _assert_refused(info, exception, owner, line, body)
     assert np.array_equal(PLANE("return " + GOOD + ";"), reference)
 
 
@@ -262,7 +263,7 @@ def test_bad_exercise_code(kind):
     reference = _references.setdefault("offset", parallax.run_parallax_offset(GOOD_OFFSET))
     with pytest.raises(Exception) as info:
         parallax.run_parallax_offset(code)
-    _assert_refused(info, exception, owner, line)
+    _assert_refused(info, exception, owner, line, code)
     # the check never raises: it quotes the error, on the student's line
     verdict = parallax.check_parallax_offset(code)
     assert not verdict.passed and f"your code, line {line}" in verdict.message
@@ -284,6 +285,5 @@ def test_a_library_error_keeps_its_line_when_the_noise_file_comes_first(entry):
     reference = _reference(entry)
     with pytest.raises(gl.ShaderError) as info:
         call(NOISE, "float k = 1.0;\nfloat j = q;")
-    _assert_refused(info, gl.ShaderError, "library", 2)
-    assert info.value.source_line == "float j = q;"
+    _assert_refused(info, gl.ShaderError, "library", 2, "float k = 1.0;\nfloat j = q;")
     assert _same(keep(call(GOOD, "")), reference)

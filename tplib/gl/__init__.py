@@ -9,6 +9,7 @@ from .context import (GLContextLostError, GLUnavailableError, Limits, backend_na
 from .programs import compute, declared_uniforms, live_programs, program, set_uniforms
 from .diagnostics import ShaderDiagnostic, ShaderError, strip_comments
 from .shaders import load_source, read_shader, shader_lines, shader_root, snippet_after
+from .student_code import expression_body
 from .passes import (Scope, fullscreen_pass, layered_pass, read_records, read_texture,
                      render_pass, transform_feedback)
 from .objects import live_objects
@@ -16,6 +17,7 @@ from .objects import live_objects
 __all__ = [
     "ContextCache", "GLContextLostError", "GLUnavailableError", "Limits", "Scope",
     "ShaderDiagnostic", "ShaderError", "backend_name", "call", "compute", "declared_uniforms",
+    "expression_body",
     "fullscreen_pass", "layered_pass", "limits", "live_objects", "live_programs", "load_source",
     "on_gl_thread", "program", "read_records", "read_shader", "read_texture", "render_pass",
     "set_uniforms", "shader_lines", "shader_root", "snippet_after", "strip_comments",

@@ -267,8 +267,9 @@ def load_source(name: str, snippets: dict[str, str] | None = None,
             out.extend(p_lines)
             text = "\n".join(text.split("\n")[text.file_lines:])
         lines = text.splitlines() or [""]
-        origin = Origin(SNIPPET_LABELS.get(key, SNIPPET_LABEL), lines, is_snippet=True,
-                         owner=key)
+        shown = getattr(text, "shown", None) or lines  # an expression_body: the student's text
+        origin = Origin(SNIPPET_LABELS.get(key, SNIPPET_LABEL), shown, is_snippet=True,
+                        owner=key)
         index = emit_origin(origin)
         check_snippet(origin)
         out.append(f"#line {index * LINE_BLOCK + 1}")

@@ -24,6 +24,35 @@ MAX_SNIPPET_LINES = LINE_BLOCK - 1  # the line numbering encodes the origin abov
 _DIRECTIVE = re.compile(r"^\s*#\s*(line|version)\b")
 _DEFINE = re.compile(r"^\s*#\s*define\s+(\w+)")
 
+class _Expression(str):
+    """A function body made from an expression; ``shown`` is the student's text."""
+
+    shown: list[str]
+
+
+def expression_body(code: str) -> str:
+    """The GLSL expression ``code`` as a function body, ``return code;``.
+
+    Its comments are dropped (a ``//`` would swallow what follows) and so is a trailing ``;``,
+    one line per line of ``code``, so the line numbers stay the student's; an error is quoted
+    from ``code`` as written.  An ``int`` expression converts to ``float`` implicitly (GLSL 4).
+
+    Raises
+    ------
+    ValueError
+        ``code`` is only a ``;`` or a comment.
+    """
+    visible = strip_comments(code)
+    visible = "\n".join(line.rstrip() for line in visible.rstrip().splitlines())
+    visible = visible[:-1].rstrip() if visible.endswith(";") else visible
+    if not visible.strip():
+        raise ValueError("the expression is only a ';' or a comment: give a GLSL expression "
+                         "such as '1.0 - length(ws)'")
+    body = _Expression(f"return {visible};")
+    body.shown = code.splitlines()
+    return body
+
+
 def refused(origin: Origin, line: int, column: int | None, message: str) -> ShaderError:
     """A :class:`ShaderError` raised before compiling, on the student's line."""
     text = origin.lines[line - 1].strip() if 1 <= line <= len(origin.lines) else ""

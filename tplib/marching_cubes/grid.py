@@ -183,16 +183,8 @@ def make_density(density, grid: Grid, library: str = "", *, seed: int = 1,
         if not code:
             raise ValueError("the density is empty: give a GLSL expression such as "
                              "'1.0 - length(ws)' or statements ending with 'return ...;'")
-        visible = gl.strip_comments(code)  # 'return' in a comment is no statement
-        if not _RETURN.search(visible):
-            # an expression: its comments dropped (a '//' would swallow the ')'), and a
-            # trailing ';' too; one line per line of the student's, so the numbers stay theirs
-            visible = "\n".join(line.rstrip() for line in visible.rstrip().splitlines())
-            visible = visible[:-1].rstrip() if visible.endswith(";") else visible
-            if not visible.strip():
-                raise ValueError("the density is only a ';' or a comment: give a GLSL "
-                                 "expression such as '1.0 - length(ws)'")
-            code = f"return {visible};"  # an int converts to float implicitly (GLSL 4)
+        if not _RETURN.search(gl.strip_comments(code)):  # 'return' in a comment is no statement
+            code = gl.expression_body(code)  # 'return ...;', errors quoted as the student wrote
         if _NOISE.search(code + library):
             library = gl.snippet_after(_NOISE_LIBRARY, library)  # its lines stay the student's
         return Density(glsl=code, library=library, seed=seed, uniforms=uniforms)
