@@ -11,6 +11,8 @@ import tplib.gl as gl
 from tplib import widgets
 from tplib.figures import write_figures
 
+pytestmark = pytest.mark.gl
+
 # A backend that cannot make a context here: x11 with no X server
 NO_CONTEXT = {**os.environ, "TPLIB_GL_BACKEND": "x11", "DISPLAY": ":99"}
 
@@ -100,8 +102,8 @@ def test_image_view_keeps_last_good_picture_on_error():
     (("45", 64), "light_angle must be a number, got '45'"),
     ((True, 64), "light_angle must be a number, got True"),
     ((float("inf"), 64), "light_angle must be a finite number"),
-    ((45.0, True), "size must be an integer from 8 to 4096, got True"),
-    ((45.0, 4), "size must be an integer from 8 to 4096, got 4"),
+    ((45.0, True), "size must be one integer"),
+    ((45.0, 4), "size must be from 8 to 4096 pixels each way, got 4"),
 ])
 def test_first_picture_refuses_bad_input_with_the_allowed_values(args, message):
     from tplib.start import first_picture

@@ -1,0 +1,454 @@
+"""Exercises of Q9, Q10, Q11 and Q12, each with a check that says pass or fail and gives a hint.
+
+The student writes GLSL into the lab's own shaders (the ``#begin snippet`` blocks, see
+:mod:`tplib.answers`); compile errors are reported on the student's own line:
+
+* Q10 :func:`check_edge_interpolation`  ``t`` along an edge, in ``include/vertex.glsl`` (gen_vertices).
+* Q9  :func:`check_gradient_glsl`       the gradient normal, in ``include/vertex.glsl``.
+* Q11 :func:`tplib.marching_cubes.lab.shape_exercises.check_density_shape`  a density, compared
+  with a hidden target shape by the overlap of their solids.
+* Q12 :func:`check_triplanar_blend`     the blend, in ``render.frag``, drawn on a floor, a wall
+  and a slanted face.
+
+A warm-up in numpy mirrors one line of the lab's shaders:
+
+* Q10 :func:`check_interpolation_t`  where along an edge the density crosses 0
+  (``gen_vertices``: ``v0 + (v1 − v0) · l0 / (l0 − l1)``).
+* Q9  :func:`check_gradient_normal`  the normal from central differences of the density
+  (``gen_vertices``: ``grad.x = density(p + (d,0,0)) − density(p − (d,0,0))`` ...).
+* Q12 :func:`check_triplanar_weights`  the blend weights of the three projections
+  (``render``: ``poidsx = |n.x| / (|n.x| + |n.y| + |n.z|)`` ...).
+
+:func:`triplanar_weights` is the reference helper (with the sharpness exponent as an extra).
+A check never raises on a wrong answer (the notebook cells run under nbval): it returns a
+:class:`tplib.checks.CheckResult` whose text says what went wrong.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ... import answers, gl
+from ...camera import OrbitCamera
+from ...checks import CheckResult, waiting
+from ...validate import in_range
+from .. import tables
+from ..build_density import density_texture_gl, texture_to_volume
+from ..gen_vertices import VERTEX, vertex_options, vertices_gl
+from ..grid import make_density, make_grid
+from ..list_triangles import RECORD, triangle_records_gl
+from ..render import Style, draw_gl, light_direction
+
+
+def _call(fn, *args):
+    try:
+        with np.errstate(all="ignore"):  # a division by 0 is judged by the check, not warned
+            return np.asarray(fn(*args), dtype=np.float64), None
+    except Exception as exc:  # the student's bug is reported, not raised
+        return None, CheckResult(False, f"your function raised {type(exc).__name__}: {exc}")
+
+
+# ---------------------------------------------------------------- Q10: linear interpolation
+def interpolation_t(d0, d1):
+    """Reference: the fraction t of the edge from corner 0 to corner 1 where the density,
+    linear along the edge, crosses 0 (``d0`` and ``d1`` of opposite signs)."""
+    d0, d1 = np.asarray(d0, np.float64), np.asarray(d1, np.float64)
+    return d0 / (d0 - d1)
+
+
+def check_interpolation_t(fn) -> CheckResult:
+    """Check ``fn(d0, d1) -> t`` (numpy arrays of corner densities, opposite signs).
+
+    The vertex is then ``v0 + t · (v1 − v0)``.  Passes when t is within 1e-9 of the exact
+    crossing on 1000 random edges and on edges where the surface is close to one corner.
+    """
+    rng = np.random.default_rng(10)
+    d0 = rng.uniform(0.01, 2.0, 1000) * rng.choice([-1, 1], 1000)
+    d1 = -np.sign(d0) * rng.uniform(0.01, 2.0, 1000)
+    d0[:3], d1[:3] = (1e-3, -1e-3, 0.5), (-2.0, 1.5, -0.5)
+    t, error = _call(fn, d0.copy(), d1.copy())
+    if error is not None:
+        return error
+    expected = interpolation_t(d0, d1)
+    if t.shape != expected.shape:
+        return CheckResult(False, f"t must have one value per edge, shape {expected.shape}, "
+                                  f"got {t.shape}")
+    if np.allclose(t, 0.5):  # the shipped placeholder: the midpoint
+        return waiting("my_t in the cell above still returns 0.5 (the midpoint, as shipped): "
+                       "change the line marked '# <- your answer' so that it returns, for each "
+                       "edge, the fraction t from corner 0 where the density crosses 0; then "
+                       "run the cell again.")
+    if np.allclose(t, 1.0 - expected):
+        return CheckResult(False, "t is measured from the wrong corner: you get 1 − t. At t = 0 "
+                                  "the vertex is on corner 0, so t must be small when d0 is "
+                                  "close to 0.")
+    if np.any(~np.isfinite(t)) or np.any(t < -1e-9) or np.any(t > 1 + 1e-9):
+        return CheckResult(False, "some t are outside [0, 1]: the vertex left its edge. Check "
+                                  "the sign of the denominator (d0 − d1 with d0, d1 of opposite "
+                                  "signs never vanishes).")
+    worst = float(np.abs(t - expected).max())
+    if worst > 1e-9:
+        return CheckResult(False, f"t is off by up to {worst:.3g}. The density along the edge is "
+                                  "d0 + t·(d1 − d0); solve d0 + t·(d1 − d0) = 0 for t.")
+    return CheckResult(True, "t = d0 / (d0 − d1) on every edge: the vertex sits where the "
+                             "linear density crosses 0 (the smooth sphere of Q10).")
+
+
+# --------------------------------------------------------------------- Q9: gradient normal
+def _test_density(p):
+    """An ellipsoid, not a sphere: the normal is not simply p / |p|."""
+    p = np.asarray(p, np.float64)
+    return 1.0 - np.sqrt((p[..., 0] / 1.3) ** 2 + p[..., 1] ** 2 + (p[..., 2] / 0.7) ** 2)
+
+
+def _exact_normal(p):
+    p = np.asarray(p, np.float64)
+    g = np.stack([p[..., 0] / 1.3 ** 2, p[..., 1], p[..., 2] / 0.7 ** 2], axis=-1)
+    return g / np.linalg.norm(g, axis=-1, keepdims=True)
+
+
+def gradient_normal(density, p, d):
+    """Reference: the outward unit normal at points ``p`` (..., 3) from central differences
+    of ``density`` with step ``d``.  Density grows into the solid, so the outward normal is
+    the *negative* normalised gradient."""
+    p = np.asarray(p, np.float64)
+    grad = np.stack([density(p + e) - density(p - e) for e in np.eye(3) * d], axis=-1)
+    return -grad / np.linalg.norm(grad, axis=-1, keepdims=True)
+
+
+def check_gradient_normal(fn, d: float = 1.0 / 256.0) -> CheckResult:
+    """Check ``fn(density, p, d) -> normals`` on an ellipsoid (density > 0 inside).
+
+    ``density`` is a numpy function of positions (..., 3); ``p`` has shape (N, 3).  Passes when
+    every normal is a unit vector pointing outward within 0.01° of the exact normal.
+    """
+    rng = np.random.default_rng(9)
+    directions = rng.normal(size=(500, 3))
+    directions /= np.linalg.norm(directions, axis=1, keepdims=True)
+    radius = 1.0 / np.sqrt((directions[:, 0] / 1.3) ** 2 + directions[:, 1] ** 2
+                           + (directions[:, 2] / 0.7) ** 2)
+    p = directions * radius[:, None]  # on the surface
+    n, error = _call(fn, _test_density, p.copy(), d)
+    if error is not None:
+        return error
+    if n.shape != p.shape:
+        return CheckResult(False, f"give one normal per point, shape {p.shape}, got {n.shape}")
+    # the shipped starting point: the normalised one-sided difference
+    shipped = np.stack([_test_density(p + e) - _test_density(p) for e in np.eye(3) * d], axis=-1)
+    if np.allclose(n, shipped / np.linalg.norm(shipped, axis=-1, keepdims=True), atol=1e-12):
+        return waiting("my_normal in the cell above is still the shipped starting point: change "
+                       "it (the line marked '# <- fix this' and the one above) so that it "
+                       "returns the outward unit normal of the density at each point, as "
+                       "gen_vertices computes it; then run the cell again.")
+    length = np.linalg.norm(n, axis=-1)
+    if not np.allclose(length, 1.0, atol=1e-6):
+        return CheckResult(False, f"the normals have lengths from {length.min():.3g} to "
+                                  f"{length.max():.3g}: normalise the gradient (the report's "
+                                  "grad = normalize(grad)).")
+    exact = _exact_normal(p)
+    cosine = np.clip(np.sum(n * exact, axis=-1), -1.0, 1.0)
+    if np.all(cosine < -0.99):
+        return CheckResult(False, "the normals point inward. The density is positive inside "
+                                  "(1 − length(p)), so it grows toward the solid: the outward "
+                                  "normal is minus the gradient.")
+    worst = float(np.degrees(np.arccos(cosine)).max())
+    if worst > 0.01:
+        return CheckResult(False, f"the normals are up to {worst:.3f}° off. Use central "
+                                  "differences, density(p + d·e) − density(p − d·e), on each "
+                                  "axis e; a one-sided difference is only first-order accurate.")
+    return CheckResult(True, f"gradient normals within {worst:.1e}° of the exact ones on an "
+                             "ellipsoid.")
+
+
+# --------------------------------------------------------------------- Q12: triplanar weights
+def triplanar_weights(normals, sharpness: float = 1.0) -> np.ndarray:
+    """The triplanar blend weights of unit normals: ``|n|^k / Σ|n|^k`` per axis.
+
+    Parameters
+    ----------
+    normals : array_like, shape (..., 3)
+        Surface normals (need not be unit length; the zero vector is refused).
+    sharpness : float
+        The exponent k, 1 to 64.  k = 1 is the lab's ``|n.x| / (|n.x| + |n.y| + |n.z|)``;
+        larger k narrows the zones where two projections blend.
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+        Weights of the yz, xz and xy projections (x, y, z), each in [0, 1], summing to 1.
+    """
+    n = np.abs(np.asarray(normals, np.float64))
+    if n.shape[-1:] != (3,):
+        raise ValueError(f"normals must have shape (..., 3), got {n.shape}")
+    if not np.isfinite(n).all():
+        raise ValueError("normals must be finite numbers (no NaN or inf)")
+    if np.any(n.max(axis=-1) == 0.0):
+        raise ValueError("a normal is the zero vector: it has no direction to blend by")
+    sharpness = in_range("sharpness", sharpness, 1.0, 64.0)
+    # divide by the largest component first: |n|^64 would underflow for small components
+    w = (n / n.max(axis=-1, keepdims=True)) ** sharpness
+    return w / w.sum(axis=-1, keepdims=True)
+
+
+def check_triplanar_weights(fn) -> CheckResult:
+    """Check ``fn(normals) -> weights`` (normals (N, 3) unit vectors, weights (N, 3)).
+
+    Passes when the weights equal ``|n.x|, |n.y|, |n.z|`` divided by their sum (the lab's).
+    """
+    rng = np.random.default_rng(12)
+    normals = rng.normal(size=(400, 3))
+    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    normals[:3] = [(0, 0, -1), (1, 0, 0), (0.6, -0.8, 0)]
+    w, error = _call(fn, normals.copy())
+    if error is not None:
+        return error
+    if w.shape != normals.shape:
+        return CheckResult(False, f"give three weights per normal, shape {normals.shape}, "
+                                  f"got {w.shape}")
+    with np.errstate(all="ignore"):  # the shipped starting point: n / (n.x + n.y + n.z)
+        shipped = normals / normals.sum(axis=1, keepdims=True)
+    if np.allclose(w, shipped, atol=1e-12, equal_nan=True):
+        return waiting("my_weights in the cell above is still the shipped starting point: "
+                       "change the line marked '# <- fix this' so that it returns the lab's "
+                       "three blend weights per normal (render.frag's triplanar_weights); then "
+                       "run the cell again.")
+    if np.any(w < -1e-12):
+        return CheckResult(False, "some weights are negative: a face looking down −z must use "
+                                  "the xy projection as much as one looking up. Take |n.x|, "
+                                  "|n.y|, |n.z|.")
+    total = w.sum(axis=-1)
+    if not np.allclose(total, 1.0, atol=1e-9):
+        return CheckResult(False, f"the weights sum to {total.min():.3g} .. {total.max():.3g}, "
+                                  "not 1: the blend would brighten or darken the texture. "
+                                  "Divide by |n.x| + |n.y| + |n.z|.")
+    worst = float(np.abs(w - triplanar_weights(normals, 1.0)).max())
+    if worst > 1e-9:
+        return CheckResult(False, f"weights off by up to {worst:.3g}: the lab's weights are "
+                                  "proportional to |n| itself (sharpness 1), not to its square.")
+    return CheckResult(True, "weights |n|/Σ|n|: non-negative, summing to 1, each projection "
+                             "used in proportion to how squarely the face looks along its axis.")
+
+
+# ================================================================ the GLSL exercises
+#: the surface Q9 and Q10 run on: an ellipsoid (its normal is not the radius), inside the box
+ELLIPSOID = "1.0 - length(ws / vec3(1.3, 1.0, 0.7))"
+ELLIPSOID_BOUNDS = ((-1.6, -1.6, -1.6), (1.6, 1.6, 1.6))
+ELLIPSOID_CELLS = 20
+
+
+def _ellipsoid_vertices_gl(ctx, options, exercise):
+    """(vertices with ``exercise``, the lab's vertices, records, corner volume) on the
+    ellipsoid: the same records go through gen_vertices twice."""
+    grid = make_grid(ELLIPSOID_BOUNDS, ELLIPSOID_CELLS, texture_limit=gl.limits().max_3d_texture_size)
+    spec = make_density(ELLIPSOID, grid)
+    with gl.Scope() as scope:
+        volume = scope.track(density_texture_gl(ctx, spec, grid))
+        records, count = triangle_records_gl(ctx, volume, grid)
+        scope.track(records)
+        out = []
+        for code in (exercise, None):
+            vbo, n = vertices_gl(ctx, volume, grid, records, count, options, exercise=code)
+            scope.track(vbo)
+            out.append(gl.read_records(vbo, n, VERTEX))
+        return (*out, gl.read_records(records, count, RECORD), texture_to_volume(volume))
+
+
+def _edge_t(vertices, records, volume):
+    """Along which fraction of its edge each vertex lies (from the edge's lower corner a),
+    and that edge's corner densities (da, db)."""
+    grid = make_grid(ELLIPSOID_BOUNDS, ELLIPSOID_CELLS, texture_limit=gl.limits().max_3d_texture_size)
+    corner = np.array(tables.CORNERS)
+    edges = np.array(tables.EDGE_CORNERS)
+    cell = np.repeat(records["cell"], 3, axis=0)
+    edge = records["edges"].reshape(-1)
+    a = cell + corner[edges[edge, 0]]
+    b = cell + corner[edges[edge, 1]]
+    local = (vertices["position"] - np.array(grid.lo)) / np.array(grid.spacing)
+    t = np.sum((local - a) * (b - a), axis=-1)
+    da, db = volume[tuple(a.T)], volume[tuple(b.T)]
+    return t, da, db
+
+
+def check_edge_interpolation(code) -> CheckResult:
+    """Check the student's GLSL for Q10: where along an edge the vertex goes.
+
+    The code replaces the ``edge_interpolation`` block of ``include/vertex.glsl`` (pass 3,
+    gen_vertices), where ``da`` and ``db`` (floats, the densities at the edge's two corners
+    ``a`` and ``b``, of opposite signs) and ``float t`` (0.5 before it) are defined; it must set
+    ``t``, the fraction of the edge from ``a``.  Run on an ellipsoid (20³ cells), the vertices
+    are compared with the lab's.
+
+    Returns
+    -------
+    CheckResult
+        PASS with the lab's line, or FAIL naming the mistake (the midpoint, ``1 − t``, t
+        outside [0, 1]) or the compile error on your line.
+    """
+    early = answers.unrunnable("q10", code)
+    if early is not None:
+        return early
+    options = vertex_options(interpolation="linear", normals="face")
+    got, error = answers.run_gl(_ellipsoid_vertices_gl, options, {"edge_interpolation": code})
+    if error is not None:
+        return error
+    yours, lab, records, volume = got
+    if len(yours) != len(lab):
+        return CheckResult(False, f"{len(yours)} vertices where the lab makes {len(lab)}.")
+    spacing = (ELLIPSOID_BOUNDS[1][0] - ELLIPSOID_BOUNDS[0][0]) / ELLIPSOID_CELLS
+    worst = float(np.abs(yours["position"] - lab["position"]).max()) / spacing
+    if worst < 1e-4:
+        return answers.passed("q10", f"all {len(lab)} vertices of the ellipsoid where the lab "
+                                     "puts them: where the density, linear along the edge, "
+                                     "crosses 0.")
+    t, da, db = _edge_t(yours, records, volume)
+    right = da / (da - db)
+    if np.allclose(t, 0.5, atol=1e-4):
+        hint = ("t is 0.5 on every edge: the midpoint, the jagged sphere of Q10. Use the two "
+                "densities")
+    elif np.allclose(t, 1.0 - right, atol=1e-4):
+        hint = ("you get 1 − t: t is measured from corner a, so it is small when da is close "
+                "to 0")
+    elif np.any(t < -1e-4) or np.any(t > 1 + 1e-4):
+        hint = (f"t goes from {t.min():.3g} to {t.max():.3g}: the vertex leaves its edge. "
+                "With da and db of opposite signs, da − db never vanishes and da / (da − db) "
+                "is in [0, 1]")
+    else:
+        hint = (f"t is off by up to {np.abs(t - right).max():.3g}. Along the edge the density "
+                "is da + t·(db − da): where is it 0?")
+    return CheckResult(False, f"vertices up to {worst:.3g} cells from the lab's.\nhint: {hint}.")
+
+
+def check_gradient_glsl(code) -> CheckResult:
+    """Check the student's GLSL for Q9: the normal from the gradient of the density.
+
+    The code is the body of ``vec3 gradient_normal(vec3 ws)`` in ``include/vertex.glsl`` (pass 3),
+    after ``vec3 h = gradient_step * spacing;`` (the step, world units per axis); it can call
+    ``float sample_density(vec3 p)`` (the density texture, trilinear) and must ``return`` the
+    unit outward normal.  Run on an ellipsoid (density 1 − length(ws / (1.3, 1, 0.7)), positive
+    inside), the normals are compared with the lab's.
+
+    Returns
+    -------
+    CheckResult
+        PASS with the lab's lines, or FAIL naming the mistake (pointing inward, not
+        normalised, a one-sided difference) or the compile error on your line.
+    """
+    early = answers.unrunnable("q09", code)
+    if early is not None:
+        return early
+    options = vertex_options(interpolation="linear", normals="gradient")
+    got, error = answers.run_gl(_ellipsoid_vertices_gl, options, {"gradient_normal": code})
+    if error is not None:
+        return error
+    yours, lab = got[0]["normal"].astype(np.float64), got[1]["normal"].astype(np.float64)
+    if len(yours) != len(lab):
+        return CheckResult(False, f"{len(yours)} vertices where the lab makes {len(lab)}.")
+    length = np.linalg.norm(yours, axis=-1)
+    with np.errstate(all="ignore"):
+        cosine = np.clip(np.sum(yours * lab, axis=-1) / length, -1.0, 1.0)
+    if not np.isfinite(cosine).all():
+        return CheckResult(False, "some normals are zero or not a number: every axis needs "
+                                  "its own difference, sample_density(ws + h·e) − "
+                                  "sample_density(ws − h·e).")
+    if np.median(cosine) < -0.99:
+        return CheckResult(False, "the normals point inward. The density is positive inside "
+                                  "(1 − length(p)): it grows toward the solid, so the gradient "
+                                  "points in. The outward normal is minus the gradient.")
+    worst = float(np.degrees(np.arccos(cosine)).max())
+    if worst > 0.5:  # the trilinear lookups' own rounding reaches a few 0.01°
+        return CheckResult(False, f"the normals are up to {worst:.2f}° from the lab's. "
+                                  "hint: a difference on both sides of ws, "
+                                  "sample_density(ws + h·e) − sample_density(ws − h·e) on each "
+                                  "axis e, is exact to second order; one side only is not.")
+    if not np.allclose(length, 1.0, atol=1e-3):
+        return CheckResult(False, f"the right directions, but lengths from {length.min():.3g} "
+                                  f"to {length.max():.3g}: the lighting takes a unit normal, "
+                                  "normalise it.")
+    return answers.passed("q09", f"{len(lab)} normals of the ellipsoid within {worst:.1e}° of "
+                                 "the lab's, unit length, outward.")
+
+
+# ------------------------------------------------------------ Q12: the triplanar blend in GLSL
+#: the faces Q12's check draws: (name, unit normal, camera yaw and pitch looking at it)
+TRIPLANAR_FACES = (
+    ("floor (normal +z)", (0.0, 0.0, 1.0), 0.0, 0.0),
+    ("wall (normal −x)", (-1.0, 0.0, 0.0), -90.0, 0.0),
+    ("slope (normal (0.6, 0.8, 0))", (0.6, 0.8, 0.0), 90.0, 53.13),
+)
+
+
+def _face(normal):
+    """Two triangles of :data:`VERTEX`: a 2 × 2 square through (0.3, 0.2, 0.1), facing
+    ``normal``."""
+    n = np.asarray(normal, np.float64)
+    u = np.cross(n, (0.0, 0.0, 1.0) if abs(n[2]) < 0.9 else (1.0, 0.0, 0.0))
+    u /= np.linalg.norm(u)
+    v = np.cross(n, u)
+    centre = np.array([0.3, 0.2, 0.1])
+    quad = [centre + a * u + b * v for a, b in ((-1, -1), (1, -1), (1, 1), (-1, 1))]
+    data = np.zeros(6, VERTEX)
+    data["position"] = [quad[i] for i in (0, 1, 2, 0, 2, 3)]
+    data["normal"] = n
+    data["occlusion"] = 1.0
+    return data
+
+
+def _triplanar_pictures_gl(ctx, code, size=48):
+    pictures = []
+    for _, normal, yaw, pitch in TRIPLANAR_FACES:
+        data = _face(normal)
+        lo, hi = data["position"].min(axis=0), data["position"].max(axis=0)
+        mvp, eye = OrbitCamera(yaw, pitch).matrices(lo, hi, 1.0)
+        pair = []
+        for exercise in ({"triplanar_blend": code}, None):
+            with gl.Scope() as scope:
+                vbo = scope.track(ctx.buffer(data.tobytes()))
+                pair.append(draw_gl(ctx, scope, vbo, len(data), mvp, eye, light_direction(eye),
+                                    (size, size), Style("triplanar", texture_scale=0.7),
+                                    exercise=exercise).astype(np.float64) / 255.0)
+        pictures.append(pair)
+    return pictures
+
+
+def check_triplanar_blend(code) -> CheckResult:
+    """Check the student's GLSL for Q12: the triplanar blend of the rock texture.
+
+    The code replaces the ``triplanar_blend`` block of ``render.frag`` (pass 4), the body of
+    ``vec3 surface_colour(vec3 n)``: ``n`` (the unit normal), ``p`` (the position in texture
+    tiles) and ``sampler2D surface_texture`` are defined; it must ``return`` the colour.  A
+    floor, a wall facing −x and a slope are drawn with it and with the lab's lines.
+
+    Returns
+    -------
+    CheckResult
+        PASS with the lab's lines, or FAIL naming the face that differs and the usual mistake
+        (a weight paired with the wrong projection, a missing ``abs``, weights not summing to
+        1), or the compile error on your line.
+    """
+    early = answers.unrunnable("q12", code)
+    if early is not None:
+        return early
+    pictures, error = answers.run_gl(_triplanar_pictures_gl, code)
+    if error is not None:
+        return error
+    wrong = []
+    for (name, *_), (yours, lab) in zip(TRIPLANAR_FACES, pictures):
+        difference = np.abs(yours[..., :3] - lab[..., :3])
+        if difference.mean() > 1.0 / 255 or difference.max() > 12.0 / 255:
+            brighter = (yours[..., :3] - lab[..., :3]).mean()
+            wrong.append((name, difference.mean(), brighter))
+    if not wrong:
+        return answers.passed("q12", "the floor, the wall facing −x and the slope look as the "
+                                     "lab draws them.")
+    names = [w[0] for w in wrong]
+    said = "; ".join(f"{n}: off by {m * 255:.0f}/255 on average" for n, m, _ in wrong)
+    if names == [TRIPLANAR_FACES[2][0]]:
+        hint = ("only the slope differs, where two weights are not 0: "
+                + ("it is brighter: do the weights sum to 1?" if wrong[0][2] > 0 else
+                   "how much of each projection does it take?"))
+    elif TRIPLANAR_FACES[1][0] in names and TRIPLANAR_FACES[0][0] not in names:
+        hint = ("the wall faces −x: a face looking down an axis uses that axis' projection as "
+                "much as one looking up it")
+    else:
+        hint = ("on a face looking along one axis only that axis' weight is 1: which "
+                "projection must it then show (the two other coordinates)?")
+    return CheckResult(False, f"{said}.\nhint: {hint}.")
