@@ -287,3 +287,36 @@ def test_a_library_error_keeps_its_line_when_the_noise_file_comes_first(entry):
         call(NOISE, "float k = 1.0;\nfloat j = q;")
     _assert_refused(info, gl.ShaderError, "library", 2, "float k = 1.0;\nfloat j = q;")
     assert _same(keep(call(GOOD, "")), reference)
+
+
+# every GLSL exercise check (Q1-Q12, the table of tests/test_exercises_checks.py): a check
+# never raises; its FAIL names the student's line; the right answer passes after it
+def _glsl_checks():
+    import test_exercises_checks as table
+
+    return {q: table.EXERCISES[q] for q in table.GLSL}
+
+
+# (id, code made from the right answer, line of the mistake counted from the answer's end)
+CHECK_KINDS = [
+    ("unclosed comment", lambda right: right + "\n/* not finished", 1),
+    ("#version", lambda right: right + "\n#version 450", 1),
+    ("non-ASCII", lambda right: right + "\nfloat x = 1.0 × 2.0;", 1),
+    ("extra brace", lambda right: right + "\n}", 1),
+    ("#include of a missing file", lambda right: right + '\n#include "nope.glsl"', 1),
+    ("undeclared name", lambda right: right + "\nfloat broken = undefined_name;", 1),
+]
+
+
+@pytest.mark.parametrize("question", sorted(_glsl_checks()))
+@pytest.mark.parametrize("kind", CHECK_KINDS, ids=[k[0] for k in CHECK_KINDS])
+def test_bad_glsl_in_an_exercise_check_fails_on_the_students_line(kind, question):
+    check, rights, _ = _glsl_checks()[question]
+    _, make, after = kind
+    code = make(rights[-1])
+    line = rights[-1].count("\n") + 1 + after
+    verdict = check(code)  # never raises
+    assert not verdict.passed, verdict.message
+    assert any(f"your {what}, line {line}" in verdict.message for what in ("code", "density")), \
+        verdict.message
+    assert check(rights[-1]).passed
