@@ -1,19 +1,46 @@
 """Notebook display helpers: a picture updated in place, captioned panels, sliders bound to a
 render function.
 
-Sliders update *one* image in place (no new output per move, no flicker): the image is an
-``ipywidgets.Image`` whose PNG bytes are replaced.  When a render fails (a student's GLSL does
-not compile, a parameter is out of range) the last good picture stays and the error is shown
-under it.  Widget callbacks may arrive on any thread (JupyterLab's subshells); the GL layer
-moves the rendering onto its own thread, so nothing here needs to care.
+Sliders update *one* picture in place (no new output per move, no flicker).  When a render fails
+(a student's GLSL does not compile, a parameter is out of range) the last good picture stays and
+the error is shown under it.
+
+Pictures follow the hand.  A change that comes from the browser (a slider being dragged) is
+drawn by the view's own worker thread, latest value wins: a value that arrives while a picture
+is being made replaces the one waiting, stale values are dropped, never queued.  While the
+values keep coming each picture goes out as a JPEG (a few ms to encode, against 10-30 ms for a
+PNG); after :data:`SETTLE_S` without a new value the lossless PNG of the last value follows,
+byte for byte what ``to_png(render())`` gives.  A change made by code (a cell, nbval) is drawn
+at once, as a PNG, before the code goes on.  The rendering itself happens on tplib's GL thread
+(:func:`tplib.gl.call`), whichever thread asks.
+
+The picture is a :class:`Picture`, an anywidget view (``picture.js``): it tells the kernel when
+each frame is on screen, so the worker never sends a frame the browser would have to queue, and
+it reports mouse drags and wheel turns for :mod:`tplib.orbit`.
 """
 from __future__ import annotations
 
 import html
 import io
+import secrets
+import threading
+import time
+from collections import deque
+from pathlib import Path
 from typing import Callable
 
 import numpy as np
+
+
+def _checked(image) -> np.ndarray:
+    """``image`` as an array, refused unless it is an (H, W), (H, W, 1), (H, W, 3) or
+    (H, W, 4) uint8 image (the message says which are allowed)."""
+    image = np.asarray(image)
+    if image.dtype != np.uint8:
+        raise ValueError(f"expected a uint8 image, got dtype {image.dtype}; scale and cast it first")
+    if image.ndim not in (2, 3) or (image.ndim == 3 and image.shape[2] not in (1, 3, 4)):
+        raise ValueError(f"expected shape (H, W), (H, W, 3) or (H, W, 4), got {image.shape}")
+    return image
 
 
 def to_png(image: np.ndarray) -> bytes:
@@ -26,16 +53,79 @@ def to_png(image: np.ndarray) -> bytes:
     """
     from PIL import Image
 
-    image = np.asarray(image)
-    if image.dtype != np.uint8:
-        raise ValueError(f"expected a uint8 image, got dtype {image.dtype}; scale and cast it first")
-    if image.ndim not in (2, 3) or (image.ndim == 3 and image.shape[2] not in (1, 3, 4)):
-        raise ValueError(f"expected shape (H, W), (H, W, 3) or (H, W, 4), got {image.shape}")
+    image = _checked(image)
     if image.ndim == 3 and image.shape[2] == 1:
         image = image[..., 0]
     buffer = io.BytesIO()
     Image.fromarray(image).save(buffer, format="PNG", compress_level=1)
     return buffer.getvalue()
+
+
+SETTLE_S = 0.08  #: seconds without a new value before the lossless picture follows
+ACK_TIMEOUT_S = 0.25  #: the longest a frame waits for the browser to show the previous one
+JPEG_QUALITY = 85
+
+
+def to_jpeg(image: np.ndarray, quality: int = JPEG_QUALITY) -> bytes:
+    """Encode a uint8 image as JPEG bytes (the frames shown while a control moves; alpha is
+    dropped)."""
+    from PIL import Image
+
+    image = _checked(image)
+    if image.ndim == 3:
+        image = image[..., :3] if image.shape[2] == 4 else image[..., 0] if image.shape[2] == 1 else image
+    buffer = io.BytesIO()
+    Image.fromarray(image).save(buffer, format="JPEG", quality=quality)
+    return buffer.getvalue()
+
+
+def _from_widget_message() -> bool:
+    """Whether the code running now handles a widget message from the browser (a comm message,
+    on whichever thread the kernel runs it), rather than a cell's code."""
+    try:
+        from IPython import get_ipython
+
+        kernel = getattr(get_ipython(), "kernel", None)
+        parent = kernel.get_parent() if kernel is not None else None
+    except Exception:  # no kernel, or one without parents: code, not the browser
+        return False
+    return bool(parent) and parent.get("header", {}).get("msg_type") == "comm_msg"
+
+
+def _picture_class():
+    import anywidget
+    import traitlets
+
+    class Picture(anywidget.AnyWidget):
+        """An ``<img>`` whose bytes are replaced in place (``format``: "png" or "jpeg"), which
+        acknowledges each frame shown and, with ``orbit``, reports drags and wheel turns."""
+
+        _esm = Path(__file__).with_name("picture.js").read_text()
+        value = traitlets.Bytes(b"").tag(sync=True)
+        format = traitlets.Unicode("png").tag(sync=True)
+        frame = traitlets.Int(0).tag(sync=True)
+        orbit = traitlets.Bool(False).tag(sync=True)
+
+    return Picture
+
+
+_PICTURE = []
+
+
+def Picture(**kwargs):
+    """A new :class:`Picture` widget (the class is made on first use: anywidget loads late)."""
+    if not _PICTURE:
+        _PICTURE.append(_picture_class())
+    return _PICTURE[0](**kwargs)
+
+
+class _Job:
+    """One value to draw: ``render`` (full quality), ``draft`` (the cheap frame, or None for
+    ``render`` itself) and ``done`` (run after the lossless picture is shown)."""
+
+    def __init__(self, render, draft, done):
+        self.render, self.draft, self.done = render, draft, done
+        self.image = None  # the full-quality picture, when the draft already made it
 
 
 class ImageView:
@@ -51,33 +141,45 @@ class ImageView:
     Attributes
     ----------
     widget : ipywidgets.VBox
-        What the notebook displays: the image and an error line under it.
+        What the notebook displays: the picture and an error line under it.
     image : ndarray or None
-        The picture shown now (the last good one).
+        The full-quality picture shown now (the last good one).
+    image_widget : Picture
+        The picture's widget (its ``value`` holds the bytes shown).
+    timings : collections.deque
+        The last frames sent by the live loop: ``(kind, render_s, encode_s, send_s, bytes)``,
+        kind "draft" or "final" (what the browser benchmark reads).
     """
 
     def __init__(self, image: np.ndarray | None = None, width: int | None = None):
         import ipywidgets as w
 
-        self.image_widget = w.Image(format="png")
-        self.image_widget.add_class("tplib-view")  # how a browser test finds the picture
-        # Without a width of its own an <img> in a VBox is stretched to the cell's width
-        # (a 320-pixel picture blown up to 900): show it at its width unless told otherwise.
+        self.image_widget = Picture()
+        # Without a width of its own the picture is stretched to the cell's width (a 320-pixel
+        # picture blown up to 900): show it at its width unless told otherwise.
         self._width = int(width) if width else None
         if self._width:
             self.image_widget.layout.width = f"{self._width}px"
         self.error = w.HTML("")
         self.widget = w.VBox([self.image_widget, self.error])
         self.image = None
+        self.timings = deque(maxlen=512)
+        self._cond = threading.Condition()
+        self._send_lock = threading.Lock()
+        self._job = self._unsettled = None
+        self._last_request = 0.0
+        self._sent = self._shown = 0
+        self._followups = {}
+        self._thread = None
+        self.image_widget.on_msg(self._on_message)
         if image is not None:
             self.show(image)
 
+    # -- drawing now (from code)
     def show(self, image: np.ndarray) -> None:
-        """Replace the picture and clear any error message."""
-        self.image_widget.value = to_png(image)
-        self.image = np.asarray(image)
-        if self._width is None:
-            self.image_widget.layout.width = f"{self.image.shape[1]}px"
+        """Replace the picture (lossless) and clear any error message."""
+        image = _checked(image)
+        self._send(to_png(image), "png", image)
         self.error.value = ""
 
     def show_error(self, exc: BaseException) -> None:
@@ -89,7 +191,7 @@ class ImageView:
         )
 
     def update(self, render: Callable[[], np.ndarray]) -> bool:
-        """Show ``render()``; on an exception keep the old picture and show the error.
+        """Show ``render()`` now; on an exception keep the old picture and show the error.
 
         Returns True when the picture was replaced.  A picture that cannot be shown (not a
         uint8 image) is an error too: from a slider callback it would otherwise go to the
@@ -102,12 +204,148 @@ class ImageView:
             return False
         return True
 
+    # -- drawing live (from the browser)
+    def request(self, render: Callable[[], np.ndarray], *, draft: Callable | None = None,
+                done: Callable[[], None] | None = None) -> bool | None:
+        """Draw ``render()``, live when the request comes from the browser.
+
+        From a widget message (a control moved in the browser) the view's worker draws it,
+        latest request wins: a request replaces the one waiting, and the picture goes out as
+        a JPEG of ``draft()`` (default ``render()``), then, :data:`SETTLE_S` after the last
+        request, as the PNG of ``render()`` (the draft's own picture when there is no
+        ``draft``).  From code (a cell, nbval, a test) it is :meth:`update`, at once.
+
+        Parameters
+        ----------
+        render : callable
+            ``render() -> uint8 image``, the full-quality picture.
+        draft : callable, optional
+            ``draft() -> uint8 image``, a cheaper picture of the same value (smaller, coarser
+            grid) shown while the control moves.
+        done : callable, optional
+            Called with no argument once the full-quality picture of this request is shown,
+            in a widget message's handler (where an ``Output`` widget captures what it
+            displays), or at once from code; not called when the render failed or a newer
+            request replaced this one.
+
+        Returns
+        -------
+        bool or None
+            From code, whether the picture was replaced (as :meth:`update`); None when the
+            worker will draw it.
+        """
+        if not _from_widget_message():
+            shown = self.update(render)
+            if shown and done is not None:
+                done()
+            return shown
+        with self._cond:
+            self._job = _Job(render, draft, done)
+            self._last_request = time.monotonic()
+            if self._thread is None:
+                self._thread = threading.Thread(target=self._loop, name="tplib-live", daemon=True)
+                self._thread.start()
+            self._cond.notify_all()
+
+    def _loop(self):
+        while True:
+            with self._cond:
+                while True:
+                    if self._job is not None:
+                        job, self._job, final = self._job, None, False
+                        break
+                    if self._unsettled is not None:
+                        wait = self._last_request + SETTLE_S - time.monotonic()
+                        if wait <= 0:
+                            job, self._unsettled, final = self._unsettled, None, True
+                            break
+                        self._cond.wait(wait)
+                    else:
+                        self._cond.wait()
+            try:
+                self._final(job) if final else self._draft(job)
+            except Exception as exc:  # shown to the student; this value gets no final picture
+                self.show_error(exc)
+
+    def _draft(self, job: _Job):
+        t0 = time.perf_counter()
+        image = _checked((job.draft or job.render)())
+        t1 = time.perf_counter()
+        data = to_jpeg(image)
+        t2 = time.perf_counter()
+        job.image = image if job.draft is None else None
+        self._wait_shown()
+        self._send(data, "jpeg")
+        self.timings.append(("draft", t1 - t0, t2 - t1, time.perf_counter() - t2, len(data)))
+        with self._cond:
+            if self._job is None:
+                self._unsettled = job
+
+    def _final(self, job: _Job):
+        t0 = time.perf_counter()
+        image = job.image if job.image is not None else _checked(job.render())
+        t1 = time.perf_counter()
+        data = to_png(image)
+        t2 = time.perf_counter()
+        with self._cond:
+            if self._job is not None:  # a newer value came while this was drawn: drop it
+                return
+        self._wait_shown()
+        self._send(data, "png", image)
+        self.error.value = ""
+        self.timings.append(("final", t1 - t0, t2 - t1, time.perf_counter() - t2, len(data)))
+        if job.done is not None:
+            self._follow_up(job.done)
+
+    def _send(self, data: bytes, kind: str, image: np.ndarray | None = None):
+        with self._send_lock:
+            self._sent += 1
+            with self.image_widget.hold_sync():
+                self.image_widget.format = kind
+                self.image_widget.frame = self._sent
+                self.image_widget.value = data
+            if image is not None:
+                self.image = np.asarray(image)
+                if self._width is None:
+                    self.image_widget.layout.width = f"{self.image.shape[1]}px"
+
+    def _wait_shown(self):
+        """Wait (a little) until the browser showed the last frame sent."""
+        deadline = time.monotonic() + ACK_TIMEOUT_S
+        with self._cond:
+            while self._shown < self._sent and time.monotonic() < deadline:
+                self._cond.wait(deadline - time.monotonic())
+
+    def _follow_up(self, callback):
+        """Run ``callback`` in the handler of a widget message: ask the browser for a pong."""
+        key = secrets.token_hex(4)
+        self._followups[key] = callback
+        self.image_widget.send({"type": "ping", "id": key})
+
+    def _on_message(self, _widget, content, _buffers):
+        kind = content.get("type") if isinstance(content, dict) else None
+        if kind == "shown":
+            with self._cond:
+                self._shown = max(self._shown, int(content.get("frame", 0)))
+                self._cond.notify_all()
+        elif kind == "pong":
+            callback = self._followups.pop(content.get("id"), None)
+            if callback is not None:
+                try:
+                    callback()
+                except Exception as exc:  # shown to the student
+                    self.show_error(exc)
+
     def _repr_mimebundle_(self, **kwargs):
         return self.widget._repr_mimebundle_(**kwargs)
 
 
 def interact(render: Callable[..., np.ndarray], controls: dict, *, width: int | None = None):
     """Bind widgets to a render function; the picture updates in place when one changes.
+
+    A slider moved in the browser redraws while it is dragged (unless it was made with
+    ``continuous_update=False``), latest value wins: JPEG frames while it moves, the PNG of the
+    last value once it rests (:meth:`ImageView.request`).
 
     Parameters
     ----------
@@ -132,7 +370,8 @@ def interact(render: Callable[..., np.ndarray], controls: dict, *, width: int | 
     view.update(lambda: render(**values()))
 
     def on_change(_change):
-        view.update(lambda: render(**values()))
+        now = values()  # the value of this request, not of whenever it is drawn
+        view.request(lambda: render(**now))
 
     for control in controls.values():
         control.observe(on_change, names="value")

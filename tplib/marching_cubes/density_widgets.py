@@ -13,6 +13,8 @@ itself changed.  :func:`check_report_step` is the notebook's exercise.
 """
 from __future__ import annotations
 
+import time
+
 import numpy as np
 
 from ..checks import CheckResult
@@ -23,6 +25,7 @@ from .noise import QUALITIES, octave_uniforms
 from .passes import TEXTURINGS, VERTEX, render
 
 OCTAVES = 4  #: noise octaves offered (octave k reads noiseVol{k})
+FRAME_BUDGET_S = 1 / 15  #: the longest a picture may take while a control moves
 
 
 class DensityBuilder:
@@ -59,21 +62,22 @@ class DensityBuilder:
             raise ValueError(f"cells must be an integer from 4 to 256, got {cells!r}")
         self.cells, self.size = int(cells), tuple(size)
         self._listeners, self._shown = [], None
+        self._draft_cells = self.cells  # the grid of the pictures shown while a control moves
         self.checkboxes = {name: w.Checkbox(value=False, description=name, indent=False,
                                             layout=w.Layout(width="150px"))
                            for name in terms.COMPOSITE}
         self.sliders = {name: w.FloatSlider(value=1.0, min=0.0, max=3.0, step=0.05,
-                                            description=f"{name} weight", continuous_update=False,
+                                            description=f"{name} weight",
                                             style={"description_width": "175px"},  # whole names
                                             layout=w.Layout(width="400px"))
                         for name in terms.COMPOSITE}
         (frequency, amplitude), = terms.REPORT_NOISE["octaves"]
         self.octaves = w.IntSlider(value=1, min=1, max=OCTAVES, description="octaves")
         self.frequencies = [w.FloatLogSlider(value=frequency * 2 ** k, base=2, min=-4, max=3,
-                                             step=0.25, description=f"frequency {k}",
-                                             continuous_update=False) for k in range(OCTAVES)]
+                                             step=0.25, description=f"frequency {k}")
+                            for k in range(OCTAVES)]
         self.amplitudes = [w.FloatSlider(value=amplitude / 2 ** k, min=0.0, max=3.0, step=0.05,
-                                         description=f"amplitude {k}", continuous_update=False)
+                                         description=f"amplitude {k}")
                            for k in range(OCTAVES)]
         self.quality = w.Dropdown(options=QUALITIES, value=terms.REPORT_NOISE["quality"],
                                   description="lookup")
@@ -81,11 +85,9 @@ class DensityBuilder:
         self.seed = w.BoundedIntText(value=1, min=0, max=2**31, description="seed")
         self.texturing = w.Dropdown(options=TEXTURINGS, value="none", description="texturing")
         self.occlusion = w.IntSlider(value=0, min=0, max=32, step=4, description="occlusion rays",
-                                     continuous_update=False, style={"description_width": "110px"})
-        self.yaw = w.FloatSlider(value=35.0, min=-180, max=180, step=5, description="yaw",
-                                 continuous_update=False)
-        self.pitch = w.FloatSlider(value=20.0, min=-60, max=85, step=5, description="pitch",
-                                   continuous_update=False)
+                                     style={"description_width": "110px"})
+        self.yaw = w.FloatSlider(value=35.0, min=-180, max=180, step=5, description="yaw")
+        self.pitch = w.FloatSlider(value=20.0, min=-60, max=85, step=5, description="pitch")
         self.preset = w.Dropdown(options=list(terms.REPORT_STEPS), value=step,
                                  description="report picture", style={"description_width": "initial"})
         self.info = w.HTML()
@@ -147,16 +149,18 @@ class DensityBuilder:
         (the same triangles either way; the compute path is faster above 16³ cells)."""
         return compute.auto_method(self.cells)
 
-    def vertices(self) -> np.ndarray:
-        """The surface of the current setting (:func:`shading.surface`; cached, do not modify)."""
+    def vertices(self, cells: int | None = None) -> np.ndarray:
+        """The surface of the current setting (:func:`shading.surface`; cached, do not modify),
+        on ``cells`` cells per axis (default: the builder's)."""
         weights = self.weights()
         if not weights:
             return _NO_SURFACE
-        return shading.surface(self.body(), bounds=terms.SHAPE_BOUNDS, cells=self.cells,
+        cells = self.cells if cells is None else cells
+        return shading.surface(self.body(), bounds=terms.SHAPE_BOUNDS, cells=cells,
                                seed=self.seed.value, occlusion_rays=self.occlusion.value,
                                uniforms={**terms.weight_uniforms(weights),
                                          **octave_uniforms(self._octaves())},
-                               method=self.method)
+                               method=compute.auto_method(cells))
 
     def picture(self) -> np.ndarray:
         """The picture of the current setting (:func:`tplib.marching_cubes.render`, the z axis
@@ -181,18 +185,33 @@ class DensityBuilder:
             raise ValueError(f"callback must be callable, got {callback!r}")
         self._listeners.append(callback)
 
-    def update(self) -> bool:
-        """Redraw (the picture stays as it was, with the error under it, on a failure)."""
+    def update(self) -> bool | None:
+        """Redraw (the picture stays as it was, with the error under it, on a failure).
+
+        From code the picture is drawn now (returns whether it was replaced); a control moved
+        in the browser is drawn live (:meth:`tplib.widgets.ImageView.request`, returns None):
+        while it moves on a grid coarser than ``cells`` when a picture at ``cells`` would take
+        longer than :data:`FRAME_BUDGET_S`, then at ``cells``.
+        """
         if getattr(self, "_quiet", False):
             return False
         drawn = []  # the surface of the picture: made once per redraw
 
-        def draw():
-            drawn.append(self.vertices())
+        def draw(cells=self.cells):
+            drawn.append(self.vertices(cells))
             return self._draw(drawn[-1])
 
-        done = self.view.update(draw)
-        if done:
+        def draft():
+            start = time.perf_counter()
+            image = draw(self._draft_cells)
+            took = time.perf_counter() - start
+            if took > FRAME_BUDGET_S and self._draft_cells > 16:
+                self._draft_cells //= 2
+            elif took < FRAME_BUDGET_S / 4 and self._draft_cells < self.cells:
+                self._draft_cells = min(self.cells, self._draft_cells * 2)
+            return image
+
+        def done():
             v = drawn[-1]
             self.info.value = (f"{len(v) // 3} triangles ({self.method} path); terms: "
                                f"{', '.join(self.weights()) or 'none'}")
@@ -200,7 +219,8 @@ class DensityBuilder:
                 self._shown = v
                 for callback in self._listeners:
                     callback(self)
-        return done
+
+        return self.view.request(draw, draft=draft, done=done)
 
 
 _NO_SURFACE = np.zeros(0, VERTEX)

@@ -1,0 +1,129 @@
+"""tplib.widgets' live loop: what a slider dragged in the browser gets, driven here without a
+browser (the browser's side is played by hand: it acknowledges each frame shown and answers
+pings; ``_from_widget_message`` is forced true, as in a widget message's handler).
+
+The real browser runs these in test_browser.py; here the rules themselves are checked:
+latest value wins (a value never drawn after a newer one, fewer renders than values), JPEG
+frames while moving, and at rest the PNG of the last value, byte for byte ``to_png(render())``.
+"""
+from __future__ import annotations
+
+import io
+import threading
+import time
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from tplib import widgets
+
+
+def picture_of(value: int, size: int = 48) -> np.ndarray:
+    """A picture that differs with ``value`` (a gradient shifted by it)."""
+    y, x = np.mgrid[0:size, 0:size]
+    return np.stack([(x * 5 + value * 7) % 256, (y * 3 + value) % 256,
+                     np.full_like(x, value % 256)], axis=-1).astype(np.uint8)
+
+
+@pytest.fixture
+def browser_side(monkeypatch):
+    """Requests count as widget messages; a view made by ``browser_side(view)`` gets its frames
+    acknowledged as they are set and its pings answered, recording every frame's format."""
+    monkeypatch.setattr(widgets, "_from_widget_message", lambda: True)
+
+    def attach(view: widgets.ImageView) -> list:
+        formats = []
+
+        def shown(change):
+            formats.append(view.image_widget.format)
+            view._on_message(None, {"type": "shown", "frame": view.image_widget.frame}, [])
+
+        view.image_widget.observe(shown, names="value")
+        view.image_widget.send = lambda content, buffers=None: threading.Thread(
+            target=view._on_message, args=(None, {"type": "pong", "id": content["id"]}, [])).start()
+        return formats
+
+    return attach
+
+
+def wait_until_at_rest(view: widgets.ImageView, timeout: float = 10.0) -> None:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        with view._cond:
+            busy = view._job is not None or view._unsettled is not None
+        if not busy and view.timings and view.timings[-1][0] == "final":
+            return
+        time.sleep(0.02)
+    raise AssertionError(f"the view did not come to rest; timings {list(view.timings)[-5:]}")
+
+
+def test_latest_value_wins_and_the_last_picture_is_the_lossless_render(browser_side):
+    view = widgets.ImageView(picture_of(0))
+    formats = browser_side(view)
+    rendered = []
+
+    def render(value):
+        rendered.append(value)
+        time.sleep(0.02)  # a picture takes longer than the values take to come
+        return picture_of(value)
+
+    for value in range(1, 31):
+        view.request(lambda value=value: render(value))
+        time.sleep(0.003)
+    wait_until_at_rest(view)
+
+    assert rendered[-1] == 30
+    assert rendered == sorted(rendered), f"a stale value was drawn after a newer one: {rendered}"
+    assert len(rendered) < 30 / 2, f"stale values were queued, not dropped: {rendered}"
+    assert formats[0] == "jpeg" and formats[-1] == "png" and formats.count("png") == 1, formats
+    # the lossless picture is the draft's own render, encoded as PNG: byte for byte
+    assert view.image_widget.value == widgets.to_png(picture_of(30))
+    assert np.array_equal(view.image, picture_of(30))
+    shown = np.asarray(Image.open(io.BytesIO(view.image_widget.value)))
+    assert np.array_equal(shown, picture_of(30))
+
+
+def test_a_draft_is_shown_while_moving_and_the_full_render_at_rest(browser_side):
+    view = widgets.ImageView(picture_of(0))
+    browser_side(view)
+    frames = []
+    view.image_widget.observe(lambda c: frames.append(
+        (view.image_widget.format, Image.open(io.BytesIO(c["new"])).size)), names="value")
+    done = []
+    view.request(lambda: picture_of(5, 64), draft=lambda: picture_of(5, 16),
+                 done=lambda: done.append(threading.current_thread().name))
+    wait_until_at_rest(view)
+    deadline = time.monotonic() + 5
+    while not done and time.monotonic() < deadline:
+        time.sleep(0.01)
+    assert frames == [("jpeg", (16, 16)), ("png", (64, 64))]
+    assert view.image_widget.value == widgets.to_png(picture_of(5, 64))
+    assert len(done) == 1  # after the lossless picture, once
+
+
+def test_a_failing_render_keeps_the_last_good_picture(browser_side):
+    view = widgets.ImageView(picture_of(1))
+    browser_side(view)
+    view.request(lambda: picture_of(2))
+    wait_until_at_rest(view)
+    good = view.image_widget.value
+
+    def broken():
+        raise ValueError("height_scale must be from 0 to 0.2, got 9")
+
+    view.request(broken)
+    deadline = time.monotonic() + 5
+    while "height_scale" not in view.error.value and time.monotonic() < deadline:
+        time.sleep(0.01)
+    assert "height_scale must be from 0 to 0.2" in view.error.value
+    time.sleep(widgets.SETTLE_S * 2)
+    assert view.image_widget.value == good and np.array_equal(view.image, picture_of(2))
+
+
+def test_from_code_a_request_draws_at_once():
+    view = widgets.ImageView(picture_of(1))
+    done = []
+    assert view.request(lambda: picture_of(3), done=lambda: done.append(1)) is True
+    assert view.image_widget.value == widgets.to_png(picture_of(3)) and done == [1]
+    assert view.image_widget.format == "png"

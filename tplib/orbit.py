@@ -1,0 +1,178 @@
+"""Drag to orbit: the lab's own render (``render.frag``: triplanar, occlusion, the report's
+colour) turned by dragging the mouse on the picture and zoomed by the wheel.
+
+The camera is three sliders, ``yaw``, ``pitch`` and ``zoom``: a drag moves the sliders and the
+sliders move the camera, so each follows the other.  The picture is drawn live
+(:meth:`tplib.widgets.ImageView.request`): while the camera moves, JPEG frames, smaller ones
+when a frame at full size would take longer than :data:`FRAME_BUDGET_S`; at rest, the lossless
+picture at full size.
+
+>>> view = orbit_render(mesh, texturing="triplanar")   # doctest: +SKIP
+>>> view                                                # drag it, turn the wheel
+"""
+from __future__ import annotations
+
+import time
+from typing import Callable
+
+import numpy as np
+
+from .validate import finite
+
+DEGREES_PER_PIXEL = 0.5  #: how far a drag of one CSS pixel turns the camera
+WHEEL_PER_DOUBLING = 500.0  #: wheel pixels (deltaY) that halve the distance
+FRAME_BUDGET_S = 1 / 15  #: the longest a frame may take while the camera moves
+PITCH_LIMIT = 85.0  #: degrees above or below the horizon the camera may go
+ZOOM_RANGE = (0.25, 4.0)
+
+
+class OrbitView:
+    """A picture turned by the mouse, with its camera sliders.
+
+    Parameters
+    ----------
+    draw : callable
+        ``draw(yaw=, pitch=, zoom=, size=(width, height), **others) -> uint8 image``: the
+        camera in degrees, ``zoom`` the inverse of the distance (1: the default framing),
+        ``others`` the values of ``controls``.
+    yaw, pitch, zoom : float
+        The first camera.
+    size : (int, int)
+        Picture size at rest (width, height).
+    controls : dict, optional
+        More ``{keyword: ipywidgets control}`` passed to ``draw`` (texturing, wireframe...).
+
+    Attributes
+    ----------
+    yaw, pitch, zoom : ipywidgets.FloatSlider, FloatSlider, FloatLogSlider
+    view : tplib.widgets.ImageView
+    widget : ipywidgets.VBox
+        What the notebook displays: the sliders above the picture.
+    """
+
+    def __init__(self, draw: Callable[..., np.ndarray], *, yaw: float = 30.0,
+                 pitch: float = 25.0, zoom: float = 1.0, size=(384, 384),
+                 controls: dict | None = None):
+        import ipywidgets as w
+
+        from .widgets import ImageView
+
+        if not callable(draw):
+            raise ValueError(f"draw must be callable, got {draw!r}")
+        self.draw, self.size = draw, (int(size[0]), int(size[1]))
+        self.yaw = w.FloatSlider(value=_wrap(finite("yaw", yaw)), min=-180, max=180, step=1,
+                                 description="yaw")
+        self.pitch = w.FloatSlider(value=float(np.clip(finite("pitch", pitch), -PITCH_LIMIT,
+                                                       PITCH_LIMIT)),
+                                   min=-PITCH_LIMIT, max=PITCH_LIMIT, step=1, description="pitch")
+        self.zoom = w.FloatLogSlider(value=float(np.clip(finite("zoom", zoom), *ZOOM_RANGE)),
+                                     base=2, min=np.log2(ZOOM_RANGE[0]), max=np.log2(ZOOM_RANGE[1]),
+                                     step=0.05, description="zoom")
+        self.controls = {"yaw": self.yaw, "pitch": self.pitch, "zoom": self.zoom,
+                         **(controls or {})}
+        self._scale = 1.0  # of the frames drawn while the camera moves
+        self._quiet = False
+        self.view = ImageView(width=self.size[0])
+        self.view.image_widget.orbit = True
+        self.view.image_widget.on_msg(self._on_message)
+        for control in self.controls.values():
+            control.observe(lambda _change: self.update(), names="value")
+        self.view.update(lambda: self.picture())
+        self.widget = w.VBox([w.HBox(list(self.controls.values()),
+                                     layout=w.Layout(flex_flow="row wrap")), self.view.widget])
+
+    def values(self) -> dict:
+        """``{keyword: value}`` of every control (the camera's included)."""
+        return {name: control.value for name, control in self.controls.items()}
+
+    def picture(self, size=None, values: dict | None = None) -> np.ndarray:
+        """The full-quality picture of the current values (or of ``values``)."""
+        return self.draw(size=size or self.size, **(values or self.values()))
+
+    def update(self) -> bool | None:
+        """Redraw the picture (live when a control moved in the browser)."""
+        if self._quiet:
+            return None
+        now = self.values()
+
+        def draft():
+            start = time.perf_counter()
+            scale = self._scale
+            size = tuple(max(8, int(round(n * scale))) for n in self.size)
+            image = self.picture(size, now)
+            took = time.perf_counter() - start
+            if took > FRAME_BUDGET_S and scale > 0.25:
+                self._scale = scale / 2
+            elif took < FRAME_BUDGET_S / 4 and scale < 1.0:
+                self._scale = scale * 2
+            return image
+
+        return self.view.request(lambda: self.picture(values=now), draft=draft)
+
+    def drag(self, dx: float, dy: float, wheel: float = 0.0) -> None:
+        """Move the camera as a mouse drag of ``dx``, ``dy`` CSS pixels over the picture and a
+        wheel turn of ``wheel`` pixels would (the sliders follow; one redraw)."""
+        dx, dy, wheel = finite("dx", dx), finite("dy", dy), finite("wheel", wheel)
+        self._quiet = True
+        try:
+            self.yaw.value = _wrap(self.yaw.value - dx * DEGREES_PER_PIXEL)
+            self.pitch.value = float(np.clip(self.pitch.value + dy * DEGREES_PER_PIXEL,
+                                             -PITCH_LIMIT, PITCH_LIMIT))
+            self.zoom.value = float(np.clip(self.zoom.value * 2 ** (-wheel / WHEEL_PER_DOUBLING),
+                                            *ZOOM_RANGE))
+        finally:
+            self._quiet = False
+        self.update()
+
+    def _on_message(self, _widget, content, _buffers):
+        if isinstance(content, dict) and content.get("type") == "orbit":
+            try:
+                self.drag(content.get("dx", 0), content.get("dy", 0), content.get("wheel", 0))
+            except ValueError as exc:  # a malformed message: say so under the picture
+                self.view.show_error(exc)
+
+    def _repr_mimebundle_(self, **kwargs):
+        return self.widget._repr_mimebundle_(**kwargs)
+
+
+def _wrap(yaw: float) -> float:
+    """``yaw`` in degrees brought into -180..180."""
+    return float((yaw + 180.0) % 360.0 - 180.0)
+
+
+def orbit_render(vertices, *, size=(384, 384), yaw: float = 30.0, pitch: float = 25.0,
+                 zoom: float = 1.0, controls: dict | None = None, **render_options) -> OrbitView:
+    """An :class:`OrbitView` of :func:`tplib.marching_cubes.render` (the lab's pass 4).
+
+    Parameters
+    ----------
+    vertices : ndarray of VERTEX or pyvista.PolyData
+        What :func:`tplib.marching_cubes.render` draws.
+    size, yaw, pitch, zoom, controls
+        As :class:`OrbitView`; ``zoom`` 1 is ``render``'s own framing (the mesh fills the
+        picture), 2 half its distance.
+    **render_options
+        The other keywords of ``render`` (``texturing``, ``up``, ``texture``...), fixed.
+
+    Returns
+    -------
+    OrbitView
+    """
+    from .marching_cubes import render
+    from .marching_cubes.passes import Camera, _as_vertices
+
+    data = _as_vertices(vertices)
+    if "distance" in render_options:
+        raise ValueError("orbit_render sets the distance from zoom: pass zoom=, not distance=")
+    base = None
+    if len(data):
+        lo, hi = data["position"].min(axis=0), data["position"].max(axis=0)
+        _, eye = Camera(up=render_options.get("up", "y")).matrices(lo, hi, 1.0)
+        base = float(np.linalg.norm(eye - (lo + hi) / 2))
+
+    def draw(yaw, pitch, zoom, size, **others):
+        distance = None if base is None else base / zoom
+        return render(data, yaw=yaw, pitch=pitch, distance=distance, size=size,
+                      **render_options, **others)
+
+    return OrbitView(draw, yaw=yaw, pitch=pitch, zoom=zoom, size=size, controls=controls)

@@ -1,0 +1,84 @@
+// The browser side of tplib.widgets.Picture (an anywidget view, no build step).
+//
+// Shows the bytes of `value` (PNG or JPEG, `format`) in an <img class="tplib-view">, tells the
+// kernel when each frame is on screen ("shown": the kernel sends the next frame only then, so
+// no frame waits in the browser behind a newer one), answers "ping" with "pong" (the kernel
+// runs follow-up work in that message's handler, where an Output widget captures), and, when
+// `orbit` is set, sends mouse drags and wheel turns over the picture ("orbit": dx, dy, wheel
+// in CSS pixels, summed over at most one message per 15 ms).
+
+function render({ model, el }) {
+  const img = document.createElement("img");
+  img.className = "tplib-view";
+  img.draggable = false;
+  img.style.display = "block";
+  img.style.width = "100%";
+  el.appendChild(img);
+  let url = null;
+
+  function show() {
+    const bytes = model.get("value");
+    if (!bytes || bytes.byteLength === 0) return;
+    const frame = model.get("frame");
+    const next = URL.createObjectURL(new Blob([bytes], { type: "image/" + model.get("format") }));
+    const previous = url;
+    url = next;
+    img.src = next;
+    img.decode().catch(() => {}).then(() => {
+      if (previous) URL.revokeObjectURL(previous);
+      model.send({ type: "shown", frame });
+    });
+  }
+  model.on("change:value", show);
+  show();
+
+  function onMessage(msg) {
+    if (msg && msg.type === "ping") model.send({ type: "pong", id: msg.id });
+  }
+  model.on("msg:custom", onMessage);
+
+  let last = null;
+  let pending = { dx: 0, dy: 0, wheel: 0 };
+  let timer = null;
+  function flush() {
+    timer = null;
+    if (pending.dx || pending.dy || pending.wheel) {
+      model.send({ type: "orbit", ...pending });
+      pending = { dx: 0, dy: 0, wheel: 0 };
+    }
+  }
+  function queue() {
+    if (timer === null) timer = setTimeout(flush, 15);
+  }
+  img.addEventListener("pointerdown", (e) => {
+    if (!model.get("orbit")) return;
+    last = { x: e.clientX, y: e.clientY };
+    img.setPointerCapture(e.pointerId);
+    e.preventDefault();
+  });
+  img.addEventListener("pointermove", (e) => {
+    if (last === null) return;
+    pending.dx += e.clientX - last.x;
+    pending.dy += e.clientY - last.y;
+    last = { x: e.clientX, y: e.clientY };
+    queue();
+  });
+  const release = () => { last = null; };
+  img.addEventListener("pointerup", release);
+  img.addEventListener("pointercancel", release);
+  img.addEventListener("wheel", (e) => {
+    if (!model.get("orbit")) return;
+    e.preventDefault();
+    pending.wheel += e.deltaY;
+    queue();
+  }, { passive: false });
+  img.style.cursor = model.get("orbit") ? "grab" : "";
+
+  return () => {
+    model.off("change:value", show);
+    model.off("msg:custom", onMessage);
+    if (url) URL.revokeObjectURL(url);
+  };
+}
+
+export default { render };
