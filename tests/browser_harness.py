@@ -345,11 +345,17 @@ class Notebook:
         """The PNG (or other) bytes the ``<img>`` shows, fetched from its blob/data URL."""
         img = self.picture_locator(which)
         img.wait_for(state="attached")
+        # A live view revokes a frame's blob URL once the next one is on screen: a fetch that
+        # lost that race reads the frame shown now instead.
         data = img.evaluate(
-            """async img => { const r = await fetch(img.src); const b = new Uint8Array(await r.arrayBuffer());
-                              let s = ''; for (let i = 0; i < b.length; i += 0x8000)
-                                s += String.fromCharCode.apply(null, b.subarray(i, i + 0x8000));
-                              return btoa(s); }"""
+            """async img => { for (let tries = 0; ; tries++) {
+                                try { const r = await fetch(img.src);
+                                      const b = new Uint8Array(await r.arrayBuffer());
+                                      let s = ''; for (let i = 0; i < b.length; i += 0x8000)
+                                        s += String.fromCharCode.apply(null, b.subarray(i, i + 0x8000));
+                                      return btoa(s); }
+                                catch (e) { if (tries > 20) throw e;
+                                            await new Promise(r => setTimeout(r, 20)); } } }"""
         )
         return base64.b64decode(data)
 
@@ -358,6 +364,24 @@ class Notebook:
         from PIL import Image
 
         return np.asarray(Image.open(io.BytesIO(self.picture_bytes(which))))
+
+    def now_ms(self) -> float:
+        """The page's clock (``performance.now()``, ms): the time base of :meth:`frames`."""
+        return self.page.evaluate("performance.now()")
+
+    def record_frames(self, which=0) -> None:
+        """Start recording every picture the ``<img>`` shows (see :meth:`frames`)."""
+        self.picture_locator(which).evaluate(
+            """img => { img.__tplibFrames = [];
+                        if (!img.__tplibRecording) {
+                          img.__tplibRecording = true;
+                          img.addEventListener('load', () => img.__tplibFrames.push(
+                            [performance.now(), img.dataset.format || '']));
+                        } }""")
+
+    def frames(self, which=0) -> list[tuple[float, str]]:
+        """The pictures shown since :meth:`record_frames`: (page time in ms, format)."""
+        return [tuple(f) for f in self.picture_locator(which).evaluate("img => img.__tplibFrames")]
 
     def _getter(self, which):
         return which.picture if isinstance(which, _Control) else (lambda: self.picture(which))
@@ -428,14 +452,18 @@ class _Control:
         if count != 1:
             raise AssertionError(f"{count} controls described {description!r} in {notebook.name}, expected 1")
 
-    def picture(self) -> np.ndarray:
-        """The picture in the same cell as this control: its tplib ImageView, or else the
+    def picture_locator(self):
+        """The ``<img>`` in the same cell as this control: its tplib ImageView, or else the
         last image of the cell's output (a matplotlib figure redrawn in an Output widget)."""
         cell = self.root.locator("xpath=ancestor::div[contains(@class, 'jp-Cell ')][1]")
         views = cell.locator("img.tplib-view")
         if views.count():
-            return self.notebook.picture(views.first)
-        return self.notebook.picture(cell.locator(".jp-OutputArea-output img").last)
+            return views.first
+        return cell.locator(".jp-OutputArea-output img").last
+
+    def picture(self) -> np.ndarray:
+        """The picture in the same cell as this control (:meth:`picture_locator`)."""
+        return self.notebook.picture(self.picture_locator())
 
     def rerender_on_main_thread(self) -> None:
         """Set the control to another value and back from the kernel's main thread, as a
@@ -499,6 +527,29 @@ class Slider(_Control):
         page.mouse.move(track["x"] + fraction * track["width"], y0, steps=8)
         page.mouse.up()
         return self.value
+
+    def drag_slowly(self, fraction: float, seconds: float = 2.0, release: bool = True) -> tuple:
+        """Drag the handle to ``fraction`` (0..1) of the track over ``seconds``, a mouse move
+        about every 16 ms as a hand would; return the page times (ms) of the press and of the
+        release (None with ``release=False``: the button stays down)."""
+        page = self.notebook.page
+        self.handle.scroll_into_view_if_needed()
+        track = self.root.locator(".noUi-base").first.bounding_box()
+        box = self.handle.bounding_box()
+        x0, y0 = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+        x1 = track["x"] + fraction * track["width"]
+        page.mouse.move(x0, y0)
+        page.mouse.down()
+        pressed = self.notebook.now_ms()
+        start = time.monotonic()
+        while (elapsed := time.monotonic() - start) < seconds:
+            page.mouse.move(x0 + (x1 - x0) * elapsed / seconds, y0)
+            time.sleep(0.016)
+        page.mouse.move(x1, y0)
+        if not release:
+            return pressed, None
+        page.mouse.up()
+        return pressed, self.notebook.now_ms()
 
     def click_at(self, fraction: float) -> float:
         """Click the track at ``fraction`` (0..1) of its width; return the new value shown."""

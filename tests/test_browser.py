@@ -91,6 +91,32 @@ def test_start_here_slider_follows_keyboard_and_mouse(open_notebook):
         assert not np.array_equal(shown, before), f"{how}: the picture did not change"
 
 
+def test_a_drag_redraws_while_moving_and_ends_on_the_lossless_render(open_notebook):
+    """Pictures follow the hand: while the mouse drags the slider (button still down) the
+    picture is redrawn more than once; after the release the picture is, byte for byte, the
+    PNG of tplib's render of the value the slider shows."""
+    from tplib.start import first_picture
+    from tplib.widgets import to_png
+
+    nb = open_notebook("00_start_here.ipynb")
+    nb.run_all()
+    slider = nb.slider("light_angle")
+    img = slider.picture_locator()
+    size = nb.picture(img).shape[0]
+    nb.record_frames(img)
+    pressed, _ = slider.drag_slowly(0.9 if slider.position < 0.5 else 0.1, seconds=2.0,
+                                    release=False)
+    during = [f for f in nb.frames(img) if f[0] > pressed]
+    nb.page.mouse.up()
+    value = slider.value
+    assert len(during) > 1, f"{len(during)} picture(s) shown during a 2-second drag: {during}"
+    assert {fmt for _, fmt in during} <= {"jpeg", "png"}, during
+    expected = first_picture(value, size)
+    nb.wait_for_picture(expected, img, tolerance=0)
+    assert nb.frames(img)[-1][1] == "png"
+    assert nb.picture_bytes(img) == to_png(expected)
+
+
 # The control experiment: `plain` is a moderngl context of the usual kind, made on the thread
 # that runs this code (the kernel's main thread).  Every light_angle callback records its
 # thread and tries a tiny render with `plain`.

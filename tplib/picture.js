@@ -23,6 +23,8 @@ function render({ model, el }) {
     const next = URL.createObjectURL(new Blob([bytes], { type: "image/" + model.get("format") }));
     const previous = url;
     url = next;
+    img.dataset.format = model.get("format");  // what a browser test reads: "jpeg" or "png"
+    img.dataset.frame = String(frame);
     img.src = next;
     img.decode().catch(() => {}).then(() => {
       if (previous) URL.revokeObjectURL(previous);
