@@ -188,6 +188,16 @@ class JupyterLab:
                 time.sleep(0.25)
         raise TimeoutError(f"JupyterLab did not answer within {timeout} s:\n{self.log()}")
 
+    def write_notebook(self, name: str, cells: list[str]) -> None:
+        """Write a notebook of these code cells into the server's root (for a test of a
+        widget no lab notebook shows yet)."""
+        cell = {"cell_type": "code", "execution_count": None, "metadata": {}, "outputs": []}
+        notebook = {"cells": [{**cell, "source": source} for source in cells],
+                    "metadata": {"kernelspec": {"name": "python3", "display_name": "Python 3",
+                                                "language": "python"}},
+                    "nbformat": 4, "nbformat_minor": 5}
+        (self.root / name).write_text(json.dumps(notebook))
+
     def log(self) -> str:
         """The server's output so far (kernel tracebacks land here too)."""
         self._log.flush()
@@ -383,6 +393,31 @@ class Notebook:
         """The pictures shown since :meth:`record_frames`: (page time in ms, format)."""
         return [tuple(f) for f in self.picture_locator(which).evaluate("img => img.__tplibFrames")]
 
+    def wait_for_frame(self, which=0, after_ms: float = 0.0, fmt: str | None = None,
+                       timeout: float = PICTURE_TIMEOUT_S) -> float | None:
+        """Page time of the first picture recorded after ``after_ms`` (of format ``fmt``,
+        "jpeg" or "png"), waiting for it; None when none came within ``timeout``."""
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            for t, shown in self.frames(which):
+                if t > after_ms and (fmt is None or shown == fmt):
+                    return t
+            time.sleep(0.01)
+        return None
+
+    def wait_at_rest(self, which=0, quiet_s: float = 0.4, timeout: float = PICTURE_TIMEOUT_S) -> None:
+        """Wait until no picture was recorded for ``quiet_s`` seconds."""
+        deadline = time.monotonic() + timeout
+        count, quiet_since = len(self.frames(which)), time.monotonic()
+        while time.monotonic() < deadline:
+            time.sleep(0.05)
+            now = len(self.frames(which))
+            if now != count:
+                count, quiet_since = now, time.monotonic()
+            elif time.monotonic() - quiet_since > quiet_s:
+                return
+        self._fail("the picture did not come to rest", timeout)
+
     def _getter(self, which):
         return which.picture if isinstance(which, _Control) else (lambda: self.picture(which))
 
@@ -558,6 +593,26 @@ class Slider(_Control):
         self.notebook.page.mouse.click(track["x"] + fraction * track["width"],
                                        track["y"] + track["height"] / 2)
         return self.value
+
+
+def drag_picture(notebook: Notebook, img, dx: float, dy: float, seconds: float = 1.0) -> tuple:
+    """Drag the mouse over the picture ``img`` (a locator) by ``dx``, ``dy`` CSS pixels from
+    its centre over ``seconds``; return the page times (ms) of the press and the release."""
+    page = notebook.page
+    img.scroll_into_view_if_needed()
+    box = img.bounding_box()
+    x0, y0 = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    page.mouse.move(x0, y0)
+    page.mouse.down()
+    pressed = notebook.now_ms()
+    start = time.monotonic()
+    while (elapsed := time.monotonic() - start) < seconds:
+        f = elapsed / seconds
+        page.mouse.move(round(x0 + dx * f), round(y0 + dy * f))
+        time.sleep(0.016)
+    page.mouse.move(x0 + dx, y0 + dy)
+    page.mouse.up()
+    return pressed, notebook.now_ms()
 
 
 class Checkbox(_Control):

@@ -235,3 +235,47 @@ def test_density_term_and_weight(open_notebook):
     assert loaded.strip() == "[]", f"trame-vtklocal was loaded by the kernel of 05: {loaded}"
     page_errors = nb.stderr_texts()
     assert not page_errors, f"stderr on the page of 05: {page_errors[0][:2000]}"
+
+
+# -- tplib.orbit: dragging on the lab's picture turns the camera, its sliders follow ----------
+
+BOX = "0.8 - max(abs(ws.x), max(abs(ws.y), abs(ws.z)))"  # a box: turning it shows
+ORBIT = dict(size=(256, 256), yaw=10, pitch=20, texturing="triplanar")
+
+
+def test_dragging_the_picture_orbits_and_the_sliders_follow(lab, browser):
+    """A drag on the picture turns the camera while it moves (more than one picture before
+    the release), the yaw and pitch sliders show where it went, the last picture is the
+    full-quality render of those values (tolerance 0), and a key on a slider turns it back."""
+    from tplib import orbit
+    from tplib.marching_cubes import extract
+
+    lab.write_notebook("orbit_test.ipynb", [
+        "from tplib import orbit\nfrom tplib.marching_cubes import extract\n"
+        f"mesh = extract({BOX!r}, bounds=((-1.2,) * 3, (1.2,) * 3), cells=24)\n"
+        f"orbit_view = orbit.orbit_render(mesh, **{ORBIT!r})\norbit_view"])
+    nb = bh.Notebook(lab, browser, "orbit_test.ipynb")
+    try:
+        nb.run_all()
+        mesh = extract(BOX, bounds=((-1.2,) * 3, (1.2,) * 3), cells=24)
+        here = orbit.orbit_render(mesh, **ORBIT)  # the same view, rendered by this process
+        yaw, pitch = nb.slider("yaw"), nb.slider("pitch")
+        img = yaw.picture_locator()
+        nb.wait_for_picture(here.view.image, img, tolerance=0)
+
+        nb.record_frames(img)
+        pressed, released = bh.drag_picture(nb, img, dx=120, dy=-40, seconds=1.5)
+        during = [t for t, _ in nb.frames(img) if pressed < t <= released]
+        assert len(during) > 1, f"{len(during)} picture(s) shown while dragging the picture"
+        assert nb.wait_for_frame(img, released, fmt="png") is not None
+        nb.wait_at_rest(img)
+        values = eval(nb.kernel_exec("print(orbit_view.values())"))
+        assert values["yaw"] == pytest.approx(10 - 120 * orbit.DEGREES_PER_PIXEL)
+        assert values["pitch"] == pytest.approx(20 - 40 * orbit.DEGREES_PER_PIXEL)
+        assert (yaw.value, pitch.value) == (round(values["yaw"]), round(values["pitch"]))
+        nb.wait_for_picture(here.picture(values=values), img, tolerance=0)
+
+        value = yaw.press("ArrowRight")
+        nb.wait_for_picture(here.picture(values={**values, "yaw": value}), img, tolerance=0)
+    finally:
+        nb.close()

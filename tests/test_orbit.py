@@ -26,21 +26,26 @@ def test_drag_turns_the_camera_and_the_sliders_follow(box):
     view = orbit.orbit_render(box, size=(96, 96), yaw=10, pitch=20)
     before = view.view.image.copy()
     view.drag(40, -10)  # right and up, in CSS pixels
-    assert view.yaw.value == pytest.approx(10 - 40 * orbit.DEGREES_PER_PIXEL)
-    assert view.pitch.value == pytest.approx(20 - 10 * orbit.DEGREES_PER_PIXEL)
+    assert view.camera["yaw"] == pytest.approx(10 - 40 * orbit.DEGREES_PER_PIXEL)
+    assert view.camera["pitch"] == pytest.approx(20 - 10 * orbit.DEGREES_PER_PIXEL)
+    assert (view.yaw.value, view.pitch.value) == (-10, 15)
     turned = view.view.image
     assert not np.array_equal(turned, before)
     # zoom 1 is render's own framing (the distance recomputed: a pixel may round otherwise)
     expected = render(box, yaw=-10, pitch=15, size=(96, 96))
     assert np.abs(turned.astype(int) - expected.astype(int)).max() <= 1
+    view.drag(1, 1)  # less than a slider step: the camera moves, the sliders show it rounded
+    assert view.camera["yaw"] == pytest.approx(-10.5) and view.yaw.value in (-10, -11)
     # far drags wrap the yaw and stop the pitch at its limit
     view.drag(400, 1000)
-    assert -180 <= view.yaw.value <= 180 and view.pitch.value == orbit.PITCH_LIMIT
+    assert -180 <= view.camera["yaw"] <= 180 and view.pitch.value == orbit.PITCH_LIMIT
 
 
 def test_the_sliders_turn_the_camera(box):
     view = orbit.orbit_render(box, size=(96, 96), yaw=10, pitch=20)
-    view.yaw.value = 60
+    view.drag(5, 0)
+    view.yaw.value = 60  # a student's move, not an echo of the drag
+    assert view.camera["yaw"] == 60
     assert np.abs(view.view.image.astype(int)
                   - render(box, yaw=60, pitch=20, size=(96, 96)).astype(int)).max() <= 1
 
@@ -49,11 +54,11 @@ def test_the_wheel_zooms(box):
     view = orbit.orbit_render(box, size=(96, 96), yaw=10, pitch=20)
     area = covered(view.view.image)
     view.drag(0, 0, wheel=orbit.WHEEL_PER_DOUBLING)  # wheel down: twice as far
-    assert view.zoom.value == pytest.approx(0.5)
+    assert view.camera["zoom"] == pytest.approx(0.5)
     farther = covered(view.view.image)
     assert 0.15 < farther / area < 0.4, (area, farther)  # about 1 / 2², perspective aside
     view.drag(0, 0, wheel=-2 * orbit.WHEEL_PER_DOUBLING)
-    assert view.zoom.value == pytest.approx(2.0) and covered(view.view.image) > area
+    assert view.camera["zoom"] == pytest.approx(2.0) and covered(view.view.image) > area
 
 
 def test_bad_drag_and_distance_are_refused(box):

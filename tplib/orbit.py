@@ -12,7 +12,10 @@ picture at full size.
 """
 from __future__ import annotations
 
+import math
+import threading
 import time
+from collections import deque
 from typing import Callable
 
 import numpy as np
@@ -24,6 +27,8 @@ WHEEL_PER_DOUBLING = 500.0  #: wheel pixels (deltaY) that halve the distance
 FRAME_BUDGET_S = 1 / 15  #: the longest a frame may take while the camera moves
 PITCH_LIMIT = 85.0  #: degrees above or below the horizon the camera may go
 ZOOM_RANGE = (0.25, 4.0)
+CAMERA = ("yaw", "pitch", "zoom")
+ECHO_S = 1.0  #: how long after a drag a slider value it set is taken as the browser's echo
 
 
 class OrbitView:
@@ -44,6 +49,9 @@ class OrbitView:
 
     Attributes
     ----------
+    camera : dict
+        ``{"yaw", "pitch", "zoom"}``: the camera drawn (a drag moves it by fractions of the
+        sliders' steps; the sliders show it rounded).
     yaw, pitch, zoom : ipywidgets.FloatSlider, FloatSlider, FloatLogSlider
     view : tplib.widgets.ImageView
     widget : ipywidgets.VBox
@@ -70,20 +78,40 @@ class OrbitView:
                                      step=0.05, description="zoom")
         self.controls = {"yaw": self.yaw, "pitch": self.pitch, "zoom": self.zoom,
                          **(controls or {})}
+        # The camera itself, in floats; its sliders show it rounded to their steps.  While a
+        # drag moves them, the browser sends some of the values it was sent back (snapped to
+        # the step, or older than the latest): those echoes are not the student's moves.
+        self.camera = {name: self.controls[name].value for name in CAMERA}
+        self._echoes = {name: deque(maxlen=64) for name in CAMERA}
+        self._last_drag = -float("inf")
         self._scale = 1.0  # of the frames drawn while the camera moves
         self._quiet = False
+        self._drag_lock = threading.Lock()
         self.view = ImageView(width=self.size[0])
         self.view.image_widget.orbit = True
         self.view.image_widget.on_msg(self._on_message)
-        for control in self.controls.values():
-            control.observe(lambda _change: self.update(), names="value")
+        for name, control in self.controls.items():
+            control.observe(lambda change, name=name: self._on_control(name, change["new"]),
+                            names="value")
         self.view.update(lambda: self.picture())
         self.widget = w.VBox([w.HBox(list(self.controls.values()),
                                      layout=w.Layout(flex_flow="row wrap")), self.view.widget])
 
     def values(self) -> dict:
-        """``{keyword: value}`` of every control (the camera's included)."""
-        return {name: control.value for name, control in self.controls.items()}
+        """``{keyword: value}`` of the camera and of every other control."""
+        return {**{name: control.value for name, control in self.controls.items()},
+                **self.camera}
+
+    def _on_control(self, name, value):
+        if self._quiet:
+            return
+        if name in CAMERA:
+            recent = time.monotonic() - self._last_drag < ECHO_S
+            if recent and any(math.isclose(value, sent, rel_tol=1e-9, abs_tol=1e-9)
+                              for sent in self._echoes[name]):
+                return
+            self.camera[name] = value
+        self.update()
 
     def picture(self, size=None, values: dict | None = None) -> np.ndarray:
         """The full-quality picture of the current values (or of ``values``)."""
@@ -113,16 +141,28 @@ class OrbitView:
         """Move the camera as a mouse drag of ``dx``, ``dy`` CSS pixels over the picture and a
         wheel turn of ``wheel`` pixels would (the sliders follow; one redraw)."""
         dx, dy, wheel = finite("dx", dx), finite("dy", dy), finite("wheel", wheel)
+        # The browser's messages may be handled on two threads at once (the kernel's main
+        # thread and a subshell's): each drag must read the sliders the last one wrote.
+        with self._drag_lock:
+            self._move(dx, dy, wheel)
+        self.update()
+
+    def _move(self, dx, dy, wheel):
+        camera = self.camera
+        camera["yaw"] = _wrap(camera["yaw"] - dx * DEGREES_PER_PIXEL)
+        camera["pitch"] = float(np.clip(camera["pitch"] + dy * DEGREES_PER_PIXEL,
+                                        -PITCH_LIMIT, PITCH_LIMIT))
+        camera["zoom"] = float(np.clip(camera["zoom"] * 2 ** (-wheel / WHEEL_PER_DOUBLING),
+                                       *ZOOM_RANGE))
+        self._last_drag = time.monotonic()
         self._quiet = True
         try:
-            self.yaw.value = _wrap(self.yaw.value - dx * DEGREES_PER_PIXEL)
-            self.pitch.value = float(np.clip(self.pitch.value + dy * DEGREES_PER_PIXEL,
-                                             -PITCH_LIMIT, PITCH_LIMIT))
-            self.zoom.value = float(np.clip(self.zoom.value * 2 ** (-wheel / WHEEL_PER_DOUBLING),
-                                            *ZOOM_RANGE))
+            for name in CAMERA:
+                shown = _on_step(self.controls[name], camera[name])
+                self._echoes[name].append(shown)
+                self.controls[name].value = shown
         finally:
             self._quiet = False
-        self.update()
 
     def _on_message(self, _widget, content, _buffers):
         if isinstance(content, dict) and content.get("type") == "orbit":
@@ -133,6 +173,14 @@ class OrbitView:
 
     def _repr_mimebundle_(self, **kwargs):
         return self.widget._repr_mimebundle_(**kwargs)
+
+
+def _on_step(slider, value: float) -> float:
+    """``value`` rounded to the slider's step (of the exponent, for a log slider)."""
+    if hasattr(slider, "base"):
+        exponent = round(math.log(value, slider.base) / slider.step) * slider.step
+        return float(slider.base ** exponent)
+    return float(round(value / slider.step) * slider.step)
 
 
 def _wrap(yaw: float) -> float:

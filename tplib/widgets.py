@@ -147,8 +147,9 @@ class ImageView:
     image_widget : Picture
         The picture's widget (its ``value`` holds the bytes shown).
     timings : collections.deque
-        The last frames sent by the live loop: ``(kind, render_s, encode_s, send_s, bytes)``,
-        kind "draft" or "final" (what the browser benchmark reads).
+        The last frames sent by the live loop: ``(kind, render_s, encode_s, wait_s, send_s,
+        bytes)``, kind "draft" or "final", ``wait_s`` the time spent waiting for the browser to
+        show the frame before (what the browser benchmark reads).
     """
 
     def __init__(self, image: np.ndarray | None = None, width: int | None = None):
@@ -275,8 +276,10 @@ class ImageView:
         t2 = time.perf_counter()
         job.image = image if job.draft is None else None
         self._wait_shown()
+        t3 = time.perf_counter()
         self._send(data, "jpeg")
-        self.timings.append(("draft", t1 - t0, t2 - t1, time.perf_counter() - t2, len(data)))
+        self.timings.append(("draft", t1 - t0, t2 - t1, t3 - t2, time.perf_counter() - t3,
+                             len(data)))
         with self._cond:
             if self._job is None:
                 self._unsettled = job
@@ -291,9 +294,11 @@ class ImageView:
             if self._job is not None:  # a newer value came while this was drawn: drop it
                 return
         self._wait_shown()
+        t3 = time.perf_counter()
         self._send(data, "png", image)
         self.error.value = ""
-        self.timings.append(("final", t1 - t0, t2 - t1, time.perf_counter() - t2, len(data)))
+        self.timings.append(("final", t1 - t0, t2 - t1, t3 - t2, time.perf_counter() - t3,
+                             len(data)))
         if job.done is not None:
             self._follow_up(job.done)
 
