@@ -20,6 +20,7 @@ it reports mouse drags and wheel turns for :mod:`tplib.orbit`.
 """
 from __future__ import annotations
 
+import functools
 import html
 import io
 import secrets
@@ -72,8 +73,8 @@ def to_jpeg(image: np.ndarray, quality: int = JPEG_QUALITY) -> bytes:
     from PIL import Image
 
     image = _checked(image)
-    if image.ndim == 3:
-        image = image[..., :3] if image.shape[2] == 4 else image[..., 0] if image.shape[2] == 1 else image
+    if image.ndim == 3 and image.shape[2] in (1, 4):  # grey as (H, W); RGBA as RGB
+        image = image[..., 0] if image.shape[2] == 1 else image[..., :3]
     buffer = io.BytesIO()
     Image.fromarray(image).save(buffer, format="JPEG", quality=quality)
     return buffer.getvalue()
@@ -92,6 +93,7 @@ def _from_widget_message() -> bool:
     return bool(parent) and parent.get("header", {}).get("msg_type") == "comm_msg"
 
 
+@functools.cache
 def _picture_class():
     import anywidget
     import traitlets
@@ -109,14 +111,12 @@ def _picture_class():
     return Picture
 
 
-_PICTURE = []
-
-
 def Picture(**kwargs):
-    """A new :class:`Picture` widget (the class is made on first use: anywidget loads late)."""
-    if not _PICTURE:
-        _PICTURE.append(_picture_class())
-    return _PICTURE[0](**kwargs)
+    """A new picture widget: an anywidget view of ``picture.js`` with the traits ``value``
+    (the bytes shown), ``format``, ``frame`` (a counter) and ``orbit``.  Its class is made on
+    first use, so that ``to_png`` (the figures command) loads neither ipywidgets nor
+    anywidget (0.4 s)."""
+    return _picture_class()(**kwargs)
 
 
 class _Job:
