@@ -5,7 +5,8 @@
 
 Drives JupyterLab + headless Chromium through the browser test harness
 (``tests/browser_harness.py``: the notebooks as they are, comms over subshells on) and measures,
-for each slider below:
+for each slider below (00's ``light_angle``, a 256² picture of about 2 ms, gives the floor
+that the browser ↔ kernel round trip sets):
 
 * ``key p50 / p90``: a key press (ArrowRight / ArrowLeft, alternately) → the next picture on
   screen (the ``<img>``'s load event), page clock, ``KEYS`` presses, each after the picture
@@ -42,6 +43,8 @@ COLUMNS = ("notebook", "slider", "key p50 ms", "key p90 ms", "drag pictures/s",
 
 # (notebook, slider description, the ImageView's name in the kernel, code run first)
 SLIDERS = [
+    # 00's picture costs ~2 ms: its row is the floor the browser ↔ kernel round trip sets
+    ("00_start_here.ipynb", "light_angle", "view", ""),
     ("02_parallax_mapping.ipynb", "height_scale", "parallax_view", ""),
     ("05_density_functions.ipynb", "pillars weight", "builder.view",
      "builder.checkboxes['pillars'].value = True; follow.value = False"),
