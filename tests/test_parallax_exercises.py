@@ -6,6 +6,8 @@ from tplib import gl
 from tplib.parallax.exercises import (check_parallax_offset, check_tangent_frame,
                                       run_parallax_offset)
 
+pytestmark = pytest.mark.gl
+
 LAB_LINES = ("vec2 p = viewDir.xy / viewDir.z * (height * height_scale);\n"
              "text_coords = text_coords - p;")
 
@@ -49,7 +51,7 @@ def test_tangent_check_passes_the_reference():
 
 @pytest.mark.parametrize("answer, hint", [
     (swapped_uv, "swapped"), (swapped_uv_same_det, "swapped"), (no_determinant, "divide by the determinant"),
-    (wrong_sign, "sign"), (normalised, "normalised"), (not_written, "NotImplementedError"),
+    (wrong_sign, "sign"), (normalised, "normalised"),
     (lambda e1, e2, d1, d2: (e1, e2), "T and B wrong"),
     (lambda e1, e2, d1, d2: (np.zeros(2), np.zeros(2)), "3-vectors"),
 ])
@@ -57,6 +59,14 @@ def test_tangent_check_fails_wrong_answers(answer, hint):
     result = check_tangent_frame(answer)
     assert not result.passed and hint in result.message, result.message
     assert repr(result).startswith("FAIL")
+
+
+def test_unwritten_answers_wait():
+    """The shipped placeholders (a raise, a string of comments) are no answer yet."""
+    for result in (check_tangent_frame(not_written),
+                   check_parallax_offset("\n// your two lines: vec2 p = ...;\n/* more */\n")):
+        assert result.waiting and not result.passed, result
+        assert repr(result).startswith("WAITING")
 
 
 def test_offset_check_passes_the_lab_lines():
@@ -67,7 +77,7 @@ def test_offset_check_passes_the_lab_lines():
 
 @pytest.mark.parametrize("code, hint", [
     (LAB_LINES.replace("- p", "+ p"), "you added the offset"),
-    ("// my answer here", "did not change"),
+    ("text_coords = text_coords;", "did not change"),
     ("text_coords -= viewDir.xy * (height * height_scale);", "offset limiting"),
     ("text_coords -= viewDir.xy / viewDir.z * height_scale;", "multiply by (height"),
     ("text_coords -= viewDir.xy * 0.5;", "is not text_coords"),
@@ -89,5 +99,5 @@ def test_offset_compile_error_points_at_the_students_line():
 
 
 def test_offset_check_of_a_non_string_fails_without_raising():
-    result = check_parallax_offset(None)
+    result = check_parallax_offset(3)
     assert not result.passed and "str" in result.message

@@ -17,12 +17,15 @@ import time
 
 import numpy as np
 
-from ..checks import CheckResult
-from ..validate import is_integer
-from . import compute, shading, terms
-from .extract import to_mesh
-from .noise import QUALITIES, octave_uniforms
-from .passes import TEXTURINGS, VERTEX, render
+from ...checks import CheckResult, waiting
+from ...validate import choice, is_integer
+from .. import shading
+from ..densities import terms
+from ..densities.noise import QUALITIES, octave_uniforms
+from ..gen_vertices import VERTEX
+from ..mesh import to_mesh
+from ..render import TEXTURINGS, render
+from ..surface import auto_method
 
 OCTAVES = 4  #: noise octaves offered (octave k reads noiseVol{k})
 FRAME_BUDGET_S = 1 / 15  #: the longest a picture may take while a control moves
@@ -38,7 +41,7 @@ class DensityBuilder:
         The report picture to start from, a key of ``terms.REPORT_STEPS``.
     cells : int
         Grid cells along each axis, 4 to 256 (64: about 50 ms a picture on llvmpipe); the
-        surface is made by the path :func:`tplib.marching_cubes.compute.auto_method` picks.
+        surface is made by the path :func:`tplib.marching_cubes.auto_method` picks.
     size : (int, int)
         Picture size (width, height).
 
@@ -54,10 +57,9 @@ class DensityBuilder:
     def __init__(self, step: str = "noise", cells: int = 64, size=(384, 384)):
         import ipywidgets as w
 
-        from ..widgets import ImageView
+        from ...widgets import ImageView
 
-        if step not in terms.REPORT_STEPS:
-            raise ValueError(f"step must be one of {', '.join(terms.REPORT_STEPS)}, got {step!r}")
+        choice("step", step, tuple(terms.REPORT_STEPS))
         if not is_integer(cells) or not 4 <= cells <= 256:
             raise ValueError(f"cells must be an integer from 4 to 256, got {cells!r}")
         self.cells, self.size = int(cells), tuple(size)
@@ -145,9 +147,9 @@ class DensityBuilder:
 
     @property
     def method(self) -> str:
-        """The extraction path for the grid, :func:`tplib.marching_cubes.compute.auto_method`
+        """The extraction path for the grid, :func:`tplib.marching_cubes.auto_method`
         (the same triangles either way; the compute path is faster above 16³ cells)."""
-        return compute.auto_method(self.cells)
+        return auto_method(self.cells)
 
     def vertices(self, cells: int | None = None) -> np.ndarray:
         """The surface of the current setting (:func:`shading.surface`; cached, do not modify),
@@ -242,12 +244,17 @@ def check_report_step(builder: DensityBuilder, step: str = "hollow_centre") -> C
         PASS when exactly the terms of ``step`` are ticked, each at weight 1; otherwise which
         term is missing, extra or weighted differently.
     """
-    if step not in terms.REPORT_STEPS:
-        raise ValueError(f"step must be one of {', '.join(terms.REPORT_STEPS)}, got {step!r}")
+    choice("step", step, tuple(terms.REPORT_STEPS))
     wanted = terms.REPORT_STEPS[step]
     weights = builder.weights()
     missing = [n for n in wanted if n not in weights]
     extra = [n for n in weights if n not in wanted]
+    if (missing or extra) and any(weights == dict.fromkeys(names, 1.0)
+                                  for names in terms.REPORT_STEPS.values()):
+        # a preset of the menu, nothing ticked by hand yet: the exercise as shipped
+        return waiting(f"the builder above shows a preset of its menu: build the report's "
+                       f"'{step}' picture by hand with its checkboxes, as the exercise says, "
+                       "then run this cell again.")
     if missing or extra:
         parts = ([f"tick {', '.join(missing)}"] if missing else []) + (
             [f"untick {', '.join(extra)}"] if extra else [])

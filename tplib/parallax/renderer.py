@@ -6,18 +6,27 @@ The public functions validate their arguments in plain Python, then run on the G
 Textures go to the shader the moderngl way: ``texture.use(location=i)`` binds the texture to
 unit ``i`` (the lab's ``glActiveTexture(GL_TEXTURE0 + i)`` then ``glBindTexture``) and the
 sampler uniform is set to ``i`` (the lab's ``glUniform1i``).
+
+References
+----------
+.. [1] T. Kaneko, T. Takahei, M. Inami, N. Kawakami, Y. Yanagida, T. Maeda and S. Tachi,
+   "Detailed shape representation with parallax mapping", Proceedings of ICAT 2001,
+   205-208, 2001 (the ``parallax`` mode).
+.. [2] N. Tatarchuk, "Dynamic parallax occlusion mapping with approximate soft shadows",
+   Proceedings of the 2006 Symposium on Interactive 3D Graphics and Games (I3D), 63-69,
+   2006 (the ``steep`` and ``pom`` modes, ``self_shadow``).
 """
 from __future__ import annotations
 
-import math
-from collections import OrderedDict
 from functools import lru_cache
 
 import numpy as np
 import moderngl
 
 from .. import gl
-from ..validate import finite, in_range, is_integer
+from .._workspace import ContextCache
+from ..camera import look_at, orbit_eye, perspective, rotation_z
+from ..validate import choice, finite, in_range, is_integer, picture_size
 from .quad import VERTEX_DTYPE, vertices
 from .textures import Surface, tiles
 
@@ -33,6 +42,7 @@ VERTEX = "parallax/quad.vert"
 FRAGMENT = "parallax/quad.frag"
 FOV_DEGREES = 45.0
 DEFAULT_LIGHT = (0.5, 1.0, 0.6)
+NEAR, FAR = 0.1, 100.0
 
 
 @lru_cache(maxsize=1)
@@ -68,7 +78,7 @@ def render(mode: str = "normal", *, height_scale: float = 0.1, light=DEFAULT_LIG
     rotation : float
         Model matrix: the quad turned by this many degrees about its normal (z).
     size : int or (int, int)
-        Image width and height in pixels, 8 to 2048 each.
+        Image width and height in pixels, 8 to 4096 each.
     self_shadow : bool
         For ``steep`` and ``pom``: the relief casts shadows (a ray walked towards the light).
     layers : int
@@ -104,8 +114,7 @@ def read_varying(name: str, **kwargs) -> np.ndarray:
     ndarray (H, W, 3) float32
         NaN where the quad does not cover the pixel.
     """
-    if name not in SHOW:
-        raise ValueError(f"unknown varying {name!r}; choose one of {SHOW}")
+    choice("varying", name, SHOW)
     kwargs = dict(kwargs, show=name)
     params = _params(**{**_defaults(), **kwargs})
     return _read_floats(dict(params, raw=True), 3)
@@ -173,7 +182,7 @@ def shader_frame(rotation: float = 0.0) -> dict[str, np.ndarray]:
     dict of ndarray (6, 3) float32: ``"tangent"``, ``"bitangent"``, ``"normal"``
     """
     rotation = finite("rotation", rotation)
-    records = gl.call(_capture_frame, _model(rotation))
+    records = gl.call(_capture_frame, rotation_z(rotation))
     return {name: records[field] for name, field in
             (("tangent", "vf_T"), ("bitangent", "vf_B"), ("normal", "vf_N"))}
 
@@ -202,9 +211,9 @@ def matrices(camera_yaw=0.0, camera_pitch=0.0, camera_distance=2.8, rotation=0.0
     aspect = finite("aspect", aspect)
     if aspect <= 0:
         raise ValueError(f"aspect must be a positive number (width / height), got {aspect!r}")
-    eye = _eye(yaw, pitch, distance)
-    return {"model": _model(rotation), "view": _look_at(eye), "projection": _perspective(aspect),
-            "eye": eye}
+    eye = orbit_eye(yaw, pitch, distance)
+    return {"model": rotation_z(rotation), "view": look_at(eye),
+            "projection": perspective(FOV_DEGREES, aspect, NEAR, FAR), "eye": eye}
 
 
 def _read_floats(params, channels):
@@ -226,15 +235,10 @@ def _defaults():
 
 def _params(mode, height_scale, light, camera_yaw, camera_pitch, camera_distance, rotation,
             size, self_shadow, layers, show, surface):
-    if mode not in MODES:
-        raise ValueError(f"unknown mode {mode!r}; choose one of {MODES}")
-    if show is not None and show not in SHOW:
-        raise ValueError(f"unknown show={show!r}; choose None or one of {SHOW}")
-    width, height = (size, size) if np.isscalar(size) else tuple(size)
-    for n in (width, height):
-        if not is_integer(n) or not 8 <= n <= 2048:
-            raise ValueError(f"size must be a positive integer from 8 to 2048 (or a pair of them), "
-                             f"got {size!r}")
+    choice("mode", mode, MODES)
+    if show is not None:
+        choice("show", show, SHOW)
+    width, height = picture_size(size)
     light = np.asarray(light, dtype=np.float64)
     if light.shape != (3,) or not np.isfinite(light).all():
         raise ValueError(f"light must be 3 finite numbers (x, y, z), got {light.tolist()!r}")
@@ -265,55 +269,22 @@ def _params(mode, height_scale, light, camera_yaw, camera_pitch, camera_distance
 
 # --- matrices (numpy, row-major; transposed when uploaded) --------------------------------
 
-def _eye(yaw, pitch, distance):
-    y, p = math.radians(yaw), math.radians(pitch)
-    return distance * np.array([math.cos(p) * math.sin(y), math.sin(p), math.cos(p) * math.cos(y)])
-
-
-def _look_at(eye, target=(0.0, 0.0, 0.0), up=(0.0, 1.0, 0.0)):
-    f = np.asarray(target) - eye
-    f = f / np.linalg.norm(f)
-    s = np.cross(f, up)
-    s = s / np.linalg.norm(s)
-    u = np.cross(s, f)
-    m = np.eye(4)
-    m[0, :3], m[1, :3], m[2, :3] = s, u, -f
-    m[:3, 3] = -m[:3, :3] @ eye
-    return m
-
-
-def _perspective(aspect, near=0.1, far=100.0):
-    f = 1.0 / math.tan(math.radians(FOV_DEGREES) / 2)
-    m = np.zeros((4, 4))
-    m[0, 0], m[1, 1] = f / aspect, f
-    m[2, 2], m[2, 3] = (far + near) / (near - far), 2 * far * near / (near - far)
-    m[3, 2] = -1.0
-    return m
-
-
-def _model(rotation):
-    a = math.radians(rotation)
-    m = np.eye(4)
-    m[:2, :2] = [[math.cos(a), -math.sin(a)], [math.sin(a), math.cos(a)]]
-    return m
-
-
 def _mat(m):
     return np.ascontiguousarray(m.T, dtype="f4").tobytes()  # GLSL reads column-major
 
 
 # --- the GL thread --------------------------------------------------------------------------
 
-_textures: OrderedDict = OrderedDict()  # surface digest -> (colour, normal, height) textures
 _TEXTURE_CACHE = 4
-_vbo: dict = {}
+_textures = ContextCache(keep=_TEXTURE_CACHE)  # surface digest -> (colour, normal, height)
+_vbo = ContextCache()
 
 
 def _surface_textures(ctx, surface: Surface):
-    key = (surface.digest, id(ctx))
-    if key in _textures:
-        _textures.move_to_end(key)
-        return _textures[key]
+    return _textures.get(ctx, surface.digest, lambda: _upload_surface(ctx, surface))
+
+
+def _upload_surface(ctx, surface: Surface):
     made = []
     for array, mipmaps in ((surface.colour, True), (surface.normal, True), (surface.depth, False)):
         rows = np.ascontiguousarray(array[::-1])  # GL's row 0 is v = 0, the bottom
@@ -325,17 +296,11 @@ def _surface_textures(ctx, surface: Surface):
         else:
             tex.filter = (moderngl.LINEAR, moderngl.LINEAR)
         made.append(tex)
-    _textures[key] = tuple(made)
-    while len(_textures) > _TEXTURE_CACHE:
-        for tex in _textures.popitem(last=False)[1]:
-            tex.release()
-    return _textures[key]
+    return tuple(made)
 
 
 def _quad_buffer(ctx):
-    if id(ctx) not in _vbo:
-        _vbo[id(ctx)] = ctx.buffer(vertices().tobytes())
-    return _vbo[id(ctx)]
+    return _vbo.get(ctx, "quad", lambda: ctx.buffer(vertices().tobytes()))
 
 
 def _vertex_array(ctx, prog):
@@ -345,8 +310,9 @@ def _vertex_array(ctx, prog):
     return ctx.vertex_array(prog, [(_quad_buffer(ctx), layout, *names)])
 
 
-def _draw(ctx, params, dtype):
-    prog = gl.program(ctx, vertex=VERTEX, fragment=FRAGMENT)
+def _draw(ctx, params, dtype, exercise=None):
+    # exercise: a student's code for the fragment shader's normal_lighting block (Q1)
+    prog = gl.program(ctx, vertex=VERTEX, fragment=FRAGMENT, snippets=exercise)
     for name in ("model", "view", "projection"):
         prog[name].write(_mat(params[name]))
     for name in ("light_pos", "view_pos", "mode", "height_scale", "self_shadow", "min_layers",
