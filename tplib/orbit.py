@@ -206,8 +206,9 @@ def orbit_render(vertices, *, size=(384, 384), yaw: float = 30.0, pitch: float =
     -------
     OrbitView
     """
+    from .camera import OrbitCamera
     from .marching_cubes import render
-    from .marching_cubes.passes import Camera, _as_vertices
+    from .marching_cubes.render import _as_vertices
 
     data = _as_vertices(vertices)
     if "distance" in render_options:
@@ -215,7 +216,7 @@ def orbit_render(vertices, *, size=(384, 384), yaw: float = 30.0, pitch: float =
     base = None
     if len(data):
         lo, hi = data["position"].min(axis=0), data["position"].max(axis=0)
-        _, eye = Camera(up=render_options.get("up", "y")).matrices(lo, hi, 1.0)
+        _, eye = OrbitCamera(up=render_options.get("up", "y")).matrices(lo, hi, 1.0)
         base = float(np.linalg.norm(eye - (lo + hi) / 2))
 
     def draw(yaw, pitch, zoom, size, **others):

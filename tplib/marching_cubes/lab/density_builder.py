@@ -162,7 +162,7 @@ class DensityBuilder:
                                seed=self.seed.value, occlusion_rays=self.occlusion.value,
                                uniforms={**terms.weight_uniforms(weights),
                                          **octave_uniforms(self._octaves())},
-                               method=compute.auto_method(cells))
+                               method=auto_method(cells))
 
     def picture(self) -> np.ndarray:
         """The picture of the current setting (:func:`tplib.marching_cubes.render`, the z axis
