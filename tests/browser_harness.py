@@ -352,13 +352,18 @@ class Notebook:
         return which
 
     def picture_bytes(self, which=0) -> bytes:
-        """The PNG (or other) bytes the ``<img>`` shows, fetched from its blob/data URL."""
+        """The PNG (or other) bytes the ``<img>`` shows, fetched from its blob/data URL; for a
+        live view, the picture at rest (it waits while a JPEG draft is shown)."""
         img = self.picture_locator(which)
         img.wait_for(state="attached")
-        # A live view revokes a frame's blob URL once the next one is on screen: a fetch that
-        # lost that race reads the frame shown now instead.
+        # A live view shows JPEG frames while a control moves and the PNG once it rests: read
+        # the picture at rest (a draft is never what a test compares).  It revokes a frame's
+        # blob URL once the next one is on screen: a fetch that lost that race reads the frame
+        # shown now instead.
         data = img.evaluate(
-            """async img => { for (let tries = 0; ; tries++) {
+            """async img => { for (let waited = 0; img.dataset.format === 'jpeg' && waited < 10000; waited += 20)
+                                await new Promise(r => setTimeout(r, 20));
+                              for (let tries = 0; ; tries++) {
                                 try { const r = await fetch(img.src);
                                       const b = new Uint8Array(await r.arrayBuffer());
                                       let s = ''; for (let i = 0; i < b.length; i += 0x8000)
