@@ -161,7 +161,9 @@ def test_broken_glsl_fails_on_the_students_line(question):
     code = rights[-1] + "\nfloat broken = undefined_name;"
     result = check(code)
     line = code.count("\n") + 1
-    assert not result.passed and f"your code, line {line}" in result.message, result.message
+    # a density exercise's code is "your density" (tplib.gl.student_code.SNIPPET_LABELS)
+    assert not result.passed, result.message
+    assert any(f"your {what}, line {line}" in result.message for what in ("code", "density"))
 
 
 @pytest.mark.parametrize("question", sorted(EXERCISES))
