@@ -48,7 +48,7 @@ SLIDERS = [
     ("02_parallax_mapping.ipynb", "height_scale", "parallax_view", ""),
     ("05_density_functions.ipynb", "pillars weight", "builder.view",
      "builder.checkboxes['pillars'].value = True; follow.value = False"),
-    ("06_triplanar_texturing.ipynb", "yaw", "picture_view", ""),
+    ("06_triplanar_texturing.ipynb", "yaw", "rock_view.view", ""),
 ]
 
 KEY_CLOCK = """() => { window.__tplibKeys = [];
