@@ -325,7 +325,8 @@ def notebook_namespace() -> dict:
     from tplib.marching_cubes.lab import shading_exercises
     from tplib.marching_cubes.lab.density_builder import DensityBuilder, check_report_step
 
-    return {"np": np, "ex": shading_exercises, "check_report_step": check_report_step,
+    return {"np": np, "ex": shading_exercises, "sx": shading_exercises,
+            "check_report_step": check_report_step,
             # notebook 05's builder as made there (step "noise"), smaller
             "builder": DensityBuilder(step="noise", cells=8, size=(32, 32))}
 
