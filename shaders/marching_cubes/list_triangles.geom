@@ -1,6 +1,6 @@
 #version 430
 // Pass 2 (list_triangles): for each cell of the run, read its 8 corners with texelFetch, form
-// its case (bit c set when corner c is inside, density >= 0) and emit one point -- one record --
+// its case (one bit per corner, set when the corner is inside) and emit one point -- one record --
 // per triangle of the case.  Captured by transform feedback: the cell (outtripos) and the
 // triangle's 3 edge numbers (outtriedge).
 #include "marching_cubes/include/cube.glsl"
