@@ -18,6 +18,9 @@ Directives understood by tplib (not GLSL)
                                      an exercise's hook: the lines between are the file's own
                                      (the reference answer) unless the caller gives ``NAME``,
                                      whose code then replaces them
+
+A snippet is checked before it reaches the compiler (:mod:`tplib.gl.student_code`), and the
+driver's log is mapped back to origins by :mod:`tplib.gl.diagnostics`.
 """
 from __future__ import annotations
 
@@ -25,21 +28,14 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
-LINE_BLOCK = 100_000
+from .diagnostics import LINE_BLOCK, Origin, ShaderError, strip_comments
+from .student_code import (SNIPPET_LABEL, SNIPPET_LABELS, check_defines, check_snippet,
+                           compilable, refused)
+
 _INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"\s*$')
 _SNIPPET = re.compile(r"^\s*#\s*snippet\s+(\w+)\s*$")
 _BEGIN = re.compile(r"^\s*#\s*begin\s+snippet\s+(\w+)\s*$")
 _END = re.compile(r"^\s*#\s*end\s+snippet\s*$")
-# Mesa: "0:12(3): error: ..."   NVIDIA: "0(12) : error C0000: ..."   AMD/Intel: "ERROR: 0:12: ..."
-_LOG_LINE = re.compile(
-    r"(?:^|\s)(?:\d+:(?P<mesa>\d+)\(\d+\)|\d+\((?P<nv>\d+)\)|(?P<amd_error>ERROR):\s*\d+:(?P<amd>\d+))"
-    r"\s*:\s*(?P<msg>.*)"
-)
-# the severity that opens a Mesa or NVIDIA message: "error:", "preprocessor error:",
-# "error C1008:"; anything else ("warning: `error_sum' used uninitialized") is not an error
-_ERROR_WORD = re.compile(r"^(?:preprocessor\s+)?error(?:\s+C\d+)?\s*:\s*", re.IGNORECASE)
-
-SNIPPET_LABEL = "your code"
 
 
 def shader_root() -> Path:
@@ -73,76 +69,58 @@ def search_path() -> list[Path]:
 
 
 @dataclass
-class _Origin:
-    label: str  # what the student reads: "shaders/parallax/quad.frag" or "your code"
-    lines: list[str]
-    is_snippet: bool = False
-
-
-@dataclass
 class Source:
     """An expanded GLSL source and the table that maps its line numbers back to origins."""
 
     text: str
-    origins: list[_Origin] = field(default_factory=list)
+    origins: list[Origin] = field(default_factory=list)
     snippets_used: set[str] = field(default_factory=set)
     files: list[Path] = field(default_factory=list)  # every file read: the stage, its includes
     # the template line that follows each snippet -> that snippet's origin, where a syntax
     # error at the end of the student's code (a missing ';') is reported by the compiler
-    after_snippet: dict[tuple[int, int], _Origin] = field(default_factory=dict)
+    after_snippet: dict[tuple[int, int], Origin] = field(default_factory=dict)
 
-    def locate(self, reported_line: int) -> tuple[_Origin, int]:
+    def locate(self, reported_line: int) -> tuple[Origin, int]:
         index, local = divmod(reported_line, LINE_BLOCK)
         if 0 <= index < len(self.origins):
             return self.origins[index], local
         return self.origins[0], reported_line
 
 
-@dataclass(frozen=True)
-class ShaderDiagnostic:
-    """One compiler message, mapped back to where the student can read it."""
+class _AfterFile(str):
+    """Snippet text made of a shader file, then the student's code (see :func:`snippet_after`)."""
 
-    stage: str
     file: str
-    line: int | None
-    source_line: str
-    message: str
-    in_snippet: bool
-
-    def __str__(self) -> str:
-        where = f"{self.file}, line {self.line}" if self.line else self.file
-        text = f"{where} ({self.stage}): {self.message}"
-        if self.source_line:
-            text += f"\n    {self.line:>4} | {self.source_line}"
-        return text
+    file_lines: int
 
 
-class ShaderError(Exception):
-    """A GLSL compile or link error, reported against the original file and line.
+def snippet_after(name: str, code: str) -> str:
+    """The text of shader file ``name`` followed by ``code``, as one snippet whose errors are
+    still numbered as the student wrote them.
 
-    Attributes
-    ----------
-    diagnostics : list of ShaderDiagnostic
-        Every error message, mapped back.  The first is also exposed as ``file``, ``line``,
-        ``source_line`` and ``message``.
-    log : str
-        The driver's raw log.
+    For a library that needs shared GLSL before the student's own (the noise functions):
+    the result is a ``str`` (search it, hash it as usual), and :func:`load_source` reports a
+    line of the file as that file's line and line 1 of ``code`` as line 1 of the snippet.
     """
-
-    def __init__(self, summary: str, diagnostics: list[ShaderDiagnostic], log: str):
-        self.diagnostics = diagnostics
-        self.log = log
-        first = diagnostics[0] if diagnostics else None
-        self.file = first.file if first else None
-        self.line = first.line if first else None
-        self.source_line = first.source_line if first else ""
-        self.message = first.message if first else summary
-        body = "\n".join(str(d) for d in diagnostics) or log.strip()
-        super().__init__(f"{summary}\n{body}")
+    if not isinstance(code, str):
+        raise TypeError(f"snippet code must be GLSL source as a str, got {type(code).__name__}")
+    prelude = read_shader(name).rstrip("\n")
+    text = _AfterFile(prelude + "\n" + code)
+    text.file, text.file_lines = name, prelude.count("\n") + 1
+    return text
 
 
 def read_shader(name: str) -> str:
-    """The text of one file under the shader root (for notebooks that show the code)."""
+    """The text of one file under the shader search path (for notebooks that show the code).
+
+    Raises
+    ------
+    ValueError
+        ``name`` is absolute or goes up with ``..``: only files under the shader folders
+        are read.
+    FileNotFoundError
+        No such file in the search path.
+    """
     return _resolve(name).read_text(encoding="utf-8")
 
 
@@ -177,9 +155,15 @@ def shader_lines(name: str, first: str, last: str | None = None) -> str:
 
 
 def _resolve(name: str) -> Path:
+    if not isinstance(name, str):
+        raise TypeError(f"a shader file name must be a str, got {type(name).__name__}")
+    relative = Path(name)
+    if relative.is_absolute() or ".." in relative.parts or not name.strip():
+        raise ValueError(f"shader file {name!r} must be a path relative to the shader folder, "
+                         "without '..', e.g. 'common/phong.glsl'")
     for root in search_path():
-        path = (root / name).resolve()
-        if path.is_file():
+        path = (root / relative).resolve()
+        if path.is_file() and path.is_relative_to(root):
             return path
     raise FileNotFoundError(
         f"shader file {name!r} not found in the shader search path: "
@@ -232,21 +216,22 @@ def load_source(name: str, snippets: dict[str, str] | None = None,
     included: set[Path] = set()
     used: set[str] = set()
 
-    def emit_origin(origin: _Origin) -> int:
+    def emit_origin(origin: Origin) -> int:
         source.origins.append(origin)
         return len(source.origins) - 1
 
     def expand(path: Path, stack: tuple[Path, ...]) -> None:
         label = _label(path)
         lines = path.read_text(encoding="utf-8").splitlines()
-        index = emit_origin(_Origin(label, lines))
+        index = emit_origin(Origin(label, lines))
         start = 0
         if not stack:  # the stage file: #version first, then the defines
             if not lines or not lines[0].lstrip().startswith("#version"):
                 raise ValueError(f"{label}: the first line must be '#version ...'")
             out.append(lines[0])
             if defines:
-                d_index = emit_origin(_Origin("<defines>", [f"#define {k} {v}" for k, v in defines.items()]))
+                d_lines = [f"#define {k} {v}" for k, v in defines.items()]
+                d_index = emit_origin(Origin("<defines>", d_lines))
                 out.append(f"#line {d_index * LINE_BLOCK + 1}")
                 out.extend(source.origins[d_index].lines)
             start = 1
@@ -264,10 +249,7 @@ def load_source(name: str, snippets: dict[str, str] | None = None,
                 key = begin.group(1)
                 end = _block_end(lines, number, label)
                 used.add(key)
-                s_lines = snippets[key].splitlines() or [""]
-                s_index = emit_origin(_Origin(SNIPPET_LABEL, s_lines, is_snippet=True))
-                out.append(f"#line {s_index * LINE_BLOCK + 1}")
-                out.extend(s_lines)
+                s_index = expand_snippet(key, stack + (path,))
                 out.append(f"#line {index * LINE_BLOCK + end + 1}")
                 # a missing ';' is reported at the next statement, past any '#endif'
                 after = next((n for n in range(end + 1, len(lines) + 1)
@@ -290,18 +272,52 @@ def load_source(name: str, snippets: dict[str, str] | None = None,
                 if key not in snippets:
                     raise ValueError(f"{label}, line {number}: no code given for snippet {key!r}")
                 used.add(key)
-                s_lines = snippets[key].splitlines() or [""]
-                s_index = emit_origin(_Origin(SNIPPET_LABEL, s_lines, is_snippet=True))
-                out.append(f"#line {s_index * LINE_BLOCK + 1}")
-                out.extend(s_lines)
+                s_index = expand_snippet(key, stack + (path,))
                 out.append(f"#line {index * LINE_BLOCK + number + 1}")
-                source.after_snippet[(index, number + 1)] = source.origins[s_index]
+                # the compiler meets the end of the student's code at the next line of code
+                code_after = strip_comments("\n".join(lines[number:])).splitlines()
+                next_code = next((number + 1 + i for i, text in enumerate(code_after)
+                                  if text.strip()), number + 1)
+                source.after_snippet[(index, next_code)] = source.origins[s_index]
             else:
                 out.append(line)
+
+    def expand_snippet(key: str, stack: tuple[Path, ...]) -> int:
+        """Write snippet ``key`` (numbered 1, 2, ... as the student wrote it); its index."""
+        text = snippets[key]
+        if isinstance(text, _AfterFile):  # a shader file first, numbered as that file
+            prelude = _resolve(text.file)
+            included.add(prelude)  # its edits invalidate cached programs too
+            p_lines = text.split("\n")[:text.file_lines]
+            out.append(f"#line {emit_origin(Origin(_label(prelude), p_lines)) * LINE_BLOCK + 1}")
+            out.extend(p_lines)
+            text = "\n".join(text.split("\n")[text.file_lines:])
+        lines = text.splitlines() or [""]
+        shown = getattr(text, "shown", None) or lines  # an expression_body: the student's text
+        origin = Origin(SNIPPET_LABELS.get(key, SNIPPET_LABEL), shown, is_snippet=True,
+                        owner=key)
+        index = emit_origin(origin)
+        check_snippet(origin)
+        out.append(f"#line {index * LINE_BLOCK + 1}")
+        for number, line in enumerate(compilable(lines), start=1):
+            inc = _INCLUDE.match(line)
+            if not inc:
+                out.append(line)
+                continue
+            try:
+                target = _resolve(inc.group(1))
+            except (FileNotFoundError, ValueError) as exc:
+                raise refused(origin, number, None, str(exc)) from None
+            if target not in included:
+                included.add(target)
+                expand(target, stack)
+            out.append(f"#line {index * LINE_BLOCK + number + 1}")
+        return index
 
     top = _resolve(name)
     included.add(top)
     expand(top, ())
+    check_defines(source.origins)
     source.snippets_used = used
     source.files = sorted(included)
     source.text = "\n".join(out) + "\n"
@@ -338,55 +354,3 @@ def snippet_block(name: str, key: str) -> tuple[int, list[str]]:
             end = _block_end(lines, number, name)
             return number + 1, lines[number:end - 1]
     raise ValueError(f"{name} has no '#begin snippet {key}' block")
-
-
-def diagnose(log: str, sources: dict[str, Source]) -> list[ShaderDiagnostic]:
-    """Map each error line of a moderngl/driver log back to its origin.
-
-    Parameters
-    ----------
-    log : str
-        The text of moderngl's exception: one section per stage, headed by the stage name
-        (``fragment_shader``), or ``Program`` for the link log.  Error lines in the formats of
-        Mesa (``0:12(3): error: ...``), NVIDIA (``0(12) : error C1008: ...``) and AMD, Intel
-        and Apple (``ERROR: 0:12: ...``) are understood; warnings are left out.
-    sources : dict
-        moderngl's stage names (``vertex_shader``, ...) to their :class:`Source`.
-
-    Returns
-    -------
-    list of ShaderDiagnostic
-        The errors, those in the student's own code first.
-    """
-    diagnostics: list[ShaderDiagnostic] = []
-    stage = next(iter(sources))
-    for raw in log.splitlines():
-        if raw.strip() in sources:
-            stage = raw.strip()
-            continue
-        if raw.strip() == "Program":  # the link log: its line numbers belong to no one stage
-            stage = None
-            continue
-        m = _LOG_LINE.search(raw)
-        if not m or stage is None:
-            continue
-        message = m.group("msg").strip()
-        if m.group("amd_error") is None:
-            severity = _ERROR_WORD.match(message)
-            if severity is None:  # a warning or a note
-                continue
-            message = message[severity.end():]
-        reported = int(m.group("mesa") or m.group("nv") or m.group("amd"))
-        origin, local = sources[stage].locate(reported)
-        snippet = sources[stage].after_snippet.get(divmod(reported, LINE_BLOCK))
-        if snippet is not None and "syntax error" in message.lower():
-            # the compiler saw the end of the student's code only at the template's next line
-            origin = snippet
-            local = max((i for i, line in enumerate(snippet.lines, 1) if line.strip()), default=1)
-            message += " (found just after your last line: is a ';' missing?)"
-        text = origin.lines[local - 1].strip() if 1 <= local <= len(origin.lines) else ""
-        diagnostics.append(ShaderDiagnostic(stage.replace("_", " "), origin.label, local, text,
-                                            message, origin.is_snippet))
-    # the student's own lines first: that is where they will look
-    diagnostics.sort(key=lambda d: not d.in_snippet)
-    return diagnostics

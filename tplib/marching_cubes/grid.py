@@ -191,10 +191,10 @@ def make_density(density, grid: Grid, library: str = "", *, seed: int = 1,
         if not code:
             raise ValueError("the density is empty: give a GLSL expression such as "
                              "'1.0 - length(ws)' or statements ending with 'return ...;'")
-        if not _RETURN.search(code):
-            code = f"return float({code});"
+        if not _RETURN.search(gl.strip_comments(code)):  # 'return' in a comment is no statement
+            code = gl.expression_body(code)  # 'return ...;', errors quoted as the student wrote
         if _NOISE.search(code + library):
-            library = gl.read_shader(_NOISE_LIBRARY) + "\n" + library
+            library = gl.snippet_after(_NOISE_LIBRARY, library)  # its lines stay the student's
         return Density(glsl=code, library=library, seed=seed, uniforms=uniforms)
     if isinstance(density, np.ndarray):
         if density.dtype.kind not in "fiub":
