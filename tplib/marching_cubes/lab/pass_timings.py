@@ -1,0 +1,115 @@
+"""What the lab's passes cost, as notebook 03 measures it: Q6's one instanced draw against a
+loop of draws, and each pass timed on grids of growing size.
+
+These are the measurements of a teaching page (medians of a few runs, on whatever GL the
+notebook runs on); ``benchmarks/bench_marching_cubes.py`` is the benchmark.  Nothing here
+asserts a time.
+"""
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from ..build_density import build_density
+from ..extract import extract_passes
+from ..render import render
+
+PASSES = ("build_density", "list_triangles", "gen_vertices")
+
+
+def median_ms(fn, repeats: int = 5) -> float:
+    """The median wall time of ``fn()`` in milliseconds, over ``repeats`` calls after one
+    warm-up call (programs compiled, caches filled)."""
+    if not isinstance(repeats, int) or repeats < 1:
+        raise ValueError(f"repeats must be an integer of at least 1, got {repeats!r}")
+    fn()
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        fn()
+        times.append(1e3 * (time.perf_counter() - start))
+    return float(np.median(times))
+
+
+def instanced_or_loop(density, *, bounds, cells, repeats: int = 5) -> dict:
+    """Q6: ``build_density`` by one ``glDrawArraysInstanced`` and by a loop of ``glDrawArrays``
+    (one per slice), compared and timed.
+
+    Parameters
+    ----------
+    density, bounds, cells
+        As in :func:`tplib.marching_cubes.build_density`.
+    repeats : int
+        Timed calls of each way (after a warm-up); the medians are returned.
+
+    Returns
+    -------
+    dict
+        ``slices`` (z layers of the texture, one quad each), ``identical`` (the two textures
+        read back are equal bit for bit), ``instanced_ms`` and ``loop_ms`` (median times, with
+        the read-back), ``per_draw_us`` (the difference per extra draw of the loop, in µs).
+    """
+    one = build_density(density, bounds=bounds, cells=cells, instanced=True)
+    loop = build_density(density, bounds=bounds, cells=cells, instanced=False)
+    slices = one.shape[2]
+    t_one = median_ms(lambda: build_density(density, bounds=bounds, cells=cells), repeats)
+    t_loop = median_ms(lambda: build_density(density, bounds=bounds, cells=cells,
+                                             instanced=False), repeats)
+    return {"slices": slices, "identical": one.tobytes() == loop.tobytes(),
+            "instanced_ms": t_one, "loop_ms": t_loop,
+            "per_draw_us": 1e3 * (t_loop - t_one) / max(slices - 1, 1)}
+
+
+def pass_milliseconds(density, *, bounds, cells, repeats: int = 3,
+                      size=(512, 512)) -> dict:
+    """Each pass of the lab (geometry shaders and transform feedback) timed on one grid.
+
+    Parameters
+    ----------
+    density, bounds, cells
+        As in :func:`tplib.marching_cubes.extract_passes`.
+    repeats : int
+        Runs after a warm-up; the medians are returned.
+    size : (int, int)
+        The picture ``render`` draws.
+
+    Returns
+    -------
+    dict
+        ``cells`` (cell count), ``triangles``, the GPU milliseconds of ``build_density``,
+        ``list_triangles`` and ``gen_vertices`` (``ctx.finish()`` inside, read-backs
+        excluded), ``render`` (wall time of :func:`tplib.marching_cubes.render`, read-back
+        included), and the work units: ``list_triangles_us_per_1000_cells``,
+        ``gen_vertices_us_per_1000_triangles``.
+    """
+    if not isinstance(repeats, int) or repeats < 1:
+        raise ValueError(f"repeats must be an integer of at least 1, got {repeats!r}")
+
+    def run():
+        return extract_passes(density, bounds=bounds, cells=cells, method="transform_feedback")
+
+    run()  # warm-up
+    runs = [run() for _ in range(repeats)]
+    out = {name: float(np.median([r.milliseconds[name] for r in runs])) for name in PASSES}
+    out["render"] = median_ms(lambda: render(runs[0].vertices, size=size), repeats)
+    n_cells, triangles = runs[0].grid.cell_count, len(runs[0].records)
+    out.update(cells=n_cells, triangles=triangles,
+               list_triangles_us_per_1000_cells=1e6 * out["list_triangles"] / n_cells,
+               gen_vertices_us_per_1000_triangles=1e6 * out["gen_vertices"] / max(triangles, 1))
+    return out
+
+
+def pass_table(density, *, bounds, grids=(32, 64, 128), repeats: int = 3,
+               size=(512, 512)) -> str:
+    """:func:`pass_milliseconds` for each grid of ``grids`` (cells per side), as a text table."""
+    lines = [f"{'cells':>7} {'triangles':>9} " + " ".join(f"{p:>15}" for p in PASSES)
+             + f" {'render ' + 'x'.join(map(str, size)):>13}"
+             + "  list_triangles per 1000 cells, gen_vertices per 1000 triangles"]
+    for n in grids:
+        m = pass_milliseconds(density, bounds=bounds, cells=n, repeats=repeats, size=size)
+        lines.append(f"{n:>6}³ {m['triangles']:>9} "
+                     + " ".join(f"{m[p]:>12.1f} ms" for p in PASSES)
+                     + f" {m['render']:>10.1f} ms  {m['list_triangles_us_per_1000_cells']:>6.0f} µs"
+                     + f" {m['gen_vertices_us_per_1000_triangles']:>20.0f} µs")
+    return "\n".join(lines)
