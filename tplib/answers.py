@@ -185,13 +185,16 @@ def run_gl(fn, *args):
                                         f"{type(exc).__name__}: {exc}")
 
 
-def listing(question: str) -> str:
+def listing(question: str, first: str | None = None, last: str | None = None) -> str:
     """The shader file of a GLSL exercise with the answer's lines blanked.
 
     Parameters
     ----------
     question : str
         ``"q01"`` ... one of :data:`BLOCKS`.
+    first, last : str, optional
+        Show only the excerpt from the first line containing ``first`` to the next line
+        containing ``last`` (as :func:`tplib.gl.shader_lines`); default: the whole file.
 
     Returns
     -------
@@ -215,7 +218,16 @@ def listing(question: str) -> str:
             continue
         out.append(f"{number + 1:4d} | {line}")
         number += 1
-    return "\n".join(out)
+    if first is None:
+        return "\n".join(out)
+    start = next((i for i in range(1, len(out)) if first in out[i]), None)
+    if start is None:
+        raise ValueError(f"no line of {name} outside the exercise contains {first!r}")
+    end = start if last is None else next(
+        (i for i in range(start, len(out)) if last in out[i]), None)
+    if end is None:
+        raise ValueError(f"no line of {name} after {first!r} contains {last!r}")
+    return "\n".join([out[0], *out[start:end + 1]])
 
 
 def reference(question: str) -> str:
