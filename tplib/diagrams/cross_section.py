@@ -206,23 +206,44 @@ def cross_section_picture(*, height_scale=0.1, camera_pitch=55.0, layers=16, cam
     return cross_section_figure(c, picture)
 
 
-def cross_section_panel():
-    """The notebook's form: height_scale, camera pitch and layers sliders, plus the pixel."""
+def cross_section_panel(controls: dict | None = None):
+    """The notebook's form: the section follows height_scale, camera pitch (and yaw) and layers
+    sliders; two more sliders choose the pixel.
+
+    Parameters
+    ----------
+    controls : dict, optional
+        The notebook's own parallax sliders ``{"height_scale": ..., "camera_pitch": ...,
+        "layers": ..., "camera_yaw": ...}`` (``camera_yaw`` optional; other entries, such as
+        ``mode``, are ignored): the section then follows those same widgets, shown where the
+        notebook shows them, and this panel shows the pixel sliders only.  Default: the
+        panel makes and shows its own height_scale, camera pitch and layers sliders.
+    """
     import ipywidgets as w
 
     from ..widgets import interact
 
-    controls = {
-        "height_scale": w.FloatSlider(value=0.1, min=0.0, max=0.3, step=0.01,
-                                      description="height_scale"),
-        "camera_pitch": w.FloatSlider(value=55.0, min=5.0, max=80.0, step=1.0,
-                                      description="camera pitch"),
-        "layers": w.IntSlider(value=16, min=4, max=64, description="layers"),
-        "x": w.IntSlider(value=PIXEL[0], min=0, max=SIZE - 1, description="pixel x"),
-        "y": w.IntSlider(value=PIXEL[1], min=0, max=SIZE - 1, description="pixel y"),
-    }
-    box, _ = interact(lambda x, y, **kw: cross_section_picture(pixel=(x, y), **kw), controls)
-    return box
+    pixel = {"x": w.IntSlider(value=PIXEL[0], min=0, max=SIZE - 1, description="pixel x"),
+             "y": w.IntSlider(value=PIXEL[1], min=0, max=SIZE - 1, description="pixel y")}
+    if controls is None:
+        shared = {
+            "height_scale": w.FloatSlider(value=0.1, min=0.0, max=0.3, step=0.01,
+                                          description="height_scale"),
+            "camera_pitch": w.FloatSlider(value=55.0, min=5.0, max=80.0, step=1.0,
+                                          description="camera pitch"),
+            "layers": w.IntSlider(value=16, min=4, max=64, description="layers"),
+        }
+    else:
+        missing = {"height_scale", "camera_pitch", "layers"} - set(controls)
+        if missing:
+            raise ValueError(f"controls must hold the sliders {sorted(missing)} too")
+        shared = {k: controls[k] for k in ("height_scale", "camera_pitch", "layers",
+                                           "camera_yaw") if k in controls}
+    box, view = interact(lambda x, y, **kw: cross_section_picture(pixel=(x, y), **kw),
+                         {**shared, **pixel})
+    if controls is None:
+        return box
+    return w.VBox([w.HBox(list(pixel.values())), view.widget])
 
 
 @figure("q04_cross_section", "Q4: one pixel's view ray through the relief, where parallax, offset "
