@@ -255,6 +255,36 @@ def test_context_cache_releases_the_least_recently_used_and_a_contexts_entries()
         ContextCache("bad", maxsize=0)
 
 
+def test_context_cache_keeps_contexts_apart_and_releases_tuples_and_dicts_whole():
+    released, ctx_a, ctx_b = [], object(), object()
+    cache = ContextCache("test", maxsize=2)
+    pair = cache.get_or_make(ctx_a, "quad", lambda: (_Object(released, "1a"), _Object(released, "1b")))
+    other = cache.get_or_make(ctx_b, "quad", lambda: {"t": _Object(released, "b")})
+    assert cache.get(ctx_b, "quad") is other and cache.get(ctx_a, "quad") is pair
+    cache.get_or_make(ctx_a, "more", lambda: _Object(released, "more"))  # evicts b's, the oldest
+    assert released == ["b"]
+    cache.clear(ctx_a)
+    assert sorted(released) == ["1a", "1b", "b", "more"] and len(cache) == 0
+    assert cache.get(ctx_a, "quad", default="none") == "none"
+
+
+def test_every_cache_of_gl_objects_is_a_context_cache():
+    """One cache helper (issue 10): the parts' caches are ContextCaches, so a lost context's
+    clear_all reaches them, and no module outside gl/cache.py keys anything by id(ctx)."""
+    from tplib.marching_cubes import _compute
+    from tplib.marching_cubes.densities import noise
+    from tplib.parallax import renderer
+    for cache in (_compute._WORKSPACE, noise._uploaded, renderer._textures, renderer._vbo):
+        assert isinstance(cache, ContextCache) and cache in gl.cache.caches()
+    root = GL_DIR.parent
+    keyed = sorted(str(p.relative_to(root)) for p in root.rglob("*.py")
+                   for node in ast.walk(ast.parse(p.read_text()))
+                   if isinstance(node, ast.Call) and getattr(node.func, "id", None) == "id"
+                   and [getattr(a, "id", None) for a in node.args] == ["ctx"])
+    assert keyed == ["gl/cache.py"] * len(keyed) and keyed, keyed
+    assert not (root / "_workspace.py").exists()
+
+
 def test_program_cache_is_a_context_cache_bounded_by_its_size():
     assert isinstance(programs._cache, ContextCache)
     assert programs._cache.maxsize == programs.CACHE_SIZE

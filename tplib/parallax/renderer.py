@@ -24,7 +24,6 @@ import numpy as np
 import moderngl
 
 from .. import gl
-from .._workspace import ContextCache
 from ..camera import look_at, orbit_eye, perspective, rotation_z
 from ..validate import choice, finite, in_range, is_integer, picture_size
 from .quad import VERTEX_DTYPE, vertices
@@ -276,12 +275,12 @@ def _mat(m):
 # --- the GL thread --------------------------------------------------------------------------
 
 _TEXTURE_CACHE = 4
-_textures = ContextCache(keep=_TEXTURE_CACHE)  # surface digest -> (colour, normal, height)
-_vbo = ContextCache()
+_textures = gl.ContextCache("parallax surface textures", maxsize=_TEXTURE_CACHE)  # surface digest -> (colour, normal, height)
+_vbo = gl.ContextCache("parallax quad vertex buffer")
 
 
 def _surface_textures(ctx, surface: Surface):
-    return _textures.get(ctx, surface.digest, lambda: _upload_surface(ctx, surface))
+    return _textures.get_or_make(ctx, surface.digest, lambda: _upload_surface(ctx, surface))
 
 
 def _upload_surface(ctx, surface: Surface):
@@ -300,7 +299,7 @@ def _upload_surface(ctx, surface: Surface):
 
 
 def _quad_buffer(ctx):
-    return _vbo.get(ctx, "quad", lambda: ctx.buffer(vertices().tobytes()))
+    return _vbo.get_or_make(ctx, "quad", lambda: ctx.buffer(vertices().tobytes()))
 
 
 def _vertex_array(ctx, prog):

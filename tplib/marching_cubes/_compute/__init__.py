@@ -55,7 +55,6 @@ from typing import NamedTuple
 import numpy as np
 
 from ... import gl
-from ..._workspace import ContextCache
 from .. import tables
 from ..build_density import set_density_uniforms
 from ..densities import noise as _noise
@@ -395,12 +394,12 @@ def _records(packed: np.ndarray) -> np.ndarray:
 
 # Buffers kept from one call to the next, by role: a slider that re-extracts the surface every
 # frame would otherwise allocate (and fault in) tens of MiB per frame.
-_WORKSPACE = ContextCache()
+_WORKSPACE = gl.ContextCache("compute path workspace")
 
 
 def _workspace(ctx, role: str, size: int):
     """The buffer for ``role``, at least ``size`` bytes (grown by half when too small)."""
-    buffer = _WORKSPACE.peek(ctx, role)
+    buffer = _WORKSPACE.get(ctx, role)
     if buffer is None or buffer.size < size:
         grown = max(size, 4) if buffer is None else max(size, buffer.size * 3 // 2)
         buffer = _WORKSPACE.put(ctx, role, ctx.buffer(reserve=grown))
@@ -409,14 +408,14 @@ def _workspace(ctx, role: str, size: int):
 
 def _table(ctx, role: str, table: np.ndarray):
     """A constant table (int32) as a storage buffer, made once per context."""
-    return _WORKSPACE.get(ctx, role,
-                          lambda: ctx.buffer(np.ascontiguousarray(table, np.int32).tobytes()))
+    data = np.ascontiguousarray(table, np.int32).tobytes()
+    return _WORKSPACE.get_or_make(ctx, role, lambda: ctx.buffer(data))
 
 
 def release_workspace(ctx) -> None:
     """Release the buffers the compute path keeps between calls (GL thread), e.g. after a
     big grid: at 256³ they hold about 55 MiB for the sphere."""
-    _WORKSPACE.release(ctx)
+    _WORKSPACE.clear(ctx)
 
 
 def _over_rows(ctx, program, size: tuple[int, int, int], uniforms: dict) -> None:

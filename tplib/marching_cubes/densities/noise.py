@@ -18,10 +18,9 @@ coordinate: ``Noise(p) == Noise(p + 1)``.
 """
 from __future__ import annotations
 
-
 import numpy as np
 
-from ..._workspace import ContextCache
+from ... import gl
 from ...camera import axis_rotation
 from ...validate import choice, is_integer
 
@@ -30,7 +29,7 @@ COUNT = 4            #: volumes bound as noiseVol0 .. noiseVol3
 FIRST_UNIT = 8       #: texture units 8..11, clear of the units the passes use
 QUALITIES = ("LQ", "MQ", "HQ")
 _KEEP_SEEDS = 4      # uploaded seeds kept per context
-_uploaded = ContextCache(keep=_KEEP_SEEDS)
+_uploaded = gl.ContextCache("noise volumes", maxsize=_KEEP_SEEDS)
 
 
 def check_seed(seed) -> int:
@@ -91,7 +90,7 @@ def bind(ctx, program, seed: int = 1) -> None:
             textures.append(tex)
         return textures
 
-    for i, (name, tex) in enumerate(zip(names, _uploaded.get(ctx, check_seed(seed), upload))):
+    for i, (name, tex) in enumerate(zip(names, _uploaded.get_or_make(ctx, check_seed(seed), upload))):
         if name in program:
             tex.use(location=FIRST_UNIT + i)
             program[name].value = FIRST_UNIT + i
