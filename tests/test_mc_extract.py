@@ -350,3 +350,73 @@ def test_gradient_normals_are_right_in_the_outermost_cells(method, step):
     angle = np.degrees(np.arccos(np.clip(normals @ n, -1.0, 1.0)))
     assert angle[edge].max() < 1.0, angle[edge].max()
     assert angle[~edge].max() < 1.0
+
+
+# -- the transform-feedback path's memory cap (issue 14, item 4) ---------------------------------
+
+def _numpy_triangle_count(volume):
+    """Triangles of marching cubes on ``volume`` by the case table, in numpy (independent of GL)."""
+    n = tuple(s - 1 for s in volume.shape)
+    inside, case = volume >= 0, np.zeros(n, np.int64)
+    for c, (dx, dy, dz) in enumerate(tables.CORNERS):
+        case |= inside[dx:dx + n[0], dy:dy + n[1], dz:dz + n[2]].astype(np.int64) << c
+    return int(tables.triangle_counts()[case].sum())
+
+
+def test_the_default_budget_refuses_a_random_volume_at_160_cubed():
+    """What crashed (4.8 GB by transform feedback at 160³, a segfault at 200³) is over the
+    stated budget, so it is refused before any buffer is made; a 128³ sphere is far under."""
+    from tplib.marching_cubes.gen_vertices import VERTEX
+    from tplib.marching_cubes.grid import make_grid
+    from tplib.marching_cubes.list_triangles import RECORD, TRIANGLE_BYTES, max_triangles
+    assert TRIANGLE_BYTES == RECORD.itemsize + 3 * VERTEX.itemsize
+    rng = np.random.default_rng(0)
+    volume = rng.choice(np.array([-1.0, 1.0], np.float32), size=(161,) * 3)
+    grid = make_grid(SPHERE_BOUNDS, 160, texture_limit=2048)
+    assert _numpy_triangle_count(volume) > max_triangles(grid)
+    assert 4 * np.pi * 128 ** 2 < max_triangles(make_grid(SPHERE_BOUNDS, 128, texture_limit=2048))
+
+
+_OVER_BUDGET = """
+import sys, numpy as np, tplib.marching_cubes as mc
+# the module (the package's attribute of that name is the pass's function)
+sys.modules["tplib.marching_cubes.list_triangles"].TRANSFORM_FEEDBACK_BYTES = 1 << 20   # 9709 triangles: a small grid is over it
+B = ((-1.2,) * 3, (1.2,) * 3)
+volume = np.random.default_rng(0).choice(np.array([-1.0, 1.0], np.float32), size=(25,) * 3)
+for call in (lambda: mc.extract(volume, bounds=B, cells=24, method="transform_feedback"),
+             lambda: mc.picture(volume, bounds=B, cells=24, size=(16, 16),
+                                method="transform_feedback")):
+    try:
+        call()
+        print("no refusal")
+    except ValueError as error:
+        print("refused:", error)
+print("compute:", mc.extract(volume, bounds=B, cells=24, method="compute").n_cells)
+print("sphere:", mc.extract("1.0 - length(ws)", bounds=B, cells=24,
+                            method="transform_feedback").n_cells)
+"""
+
+
+def test_the_transform_feedback_path_refuses_a_surface_over_its_budget_in_a_fresh_process():
+    """With a 1 MiB budget (to keep the test cheap), a random ±1 volume at 24³ is refused with
+    a ValueError naming the limit and the fix, never a crash; the compute path makes the same
+    surface, and a sphere under the budget is unchanged."""
+    import os
+    import subprocess
+    import sys
+    volume = np.random.default_rng(0).choice(np.array([-1.0, 1.0], np.float32), size=(25,) * 3)
+    expected = _numpy_triangle_count(volume)
+    run = subprocess.run([sys.executable, "-c", _OVER_BUDGET], capture_output=True, text=True,
+                         timeout=300, env=os.environ)
+    assert run.returncode == 0, run.stderr[-2000:]
+    lines = run.stdout.splitlines()
+    refusals = [line for line in lines if line.startswith("refused:")]
+    assert len(refusals) == 2, run.stdout
+    for line in refusals:
+        assert f"the surface has {expected} triangles" in line
+        assert "at most 9709 in TRANSFORM_FEEDBACK_BYTES = 1048576 bytes" in line
+        assert "use fewer cells or method='compute'" in line
+    assert f"compute: {expected}" in lines
+    sphere = mc.extract("1.0 - length(ws)", bounds=SPHERE_BOUNDS, cells=24,
+                        method="transform_feedback").n_cells
+    assert f"sphere: {sphere}" in lines

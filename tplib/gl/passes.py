@@ -208,7 +208,8 @@ def transform_feedback(ctx: moderngl.Context, vao: moderngl.VertexArray, *, mode
     capacity : int
         First guess of the number of records.
     max_records : int, optional
-        Refuse (``MemoryError``) to grow beyond this.
+        Refuse (``MemoryError``, its ``records`` attribute the count emitted) to grow beyond
+        this; the first buffer is never larger either.
 
     Returns
     -------
@@ -217,6 +218,8 @@ def transform_feedback(ctx: moderngl.Context, vao: moderngl.VertexArray, *, mode
     """
     record_dtype = np.dtype(record_dtype)
     capacity = max(int(capacity), 1)
+    if max_records is not None:
+        capacity = min(capacity, max(int(max_records), 1))
     emitted = _GEOMETRY_OUTPUT_VERTICES.get(vao.program.geometry_output)
     if emitted is not None and emitted != vertices_per_primitive:
         # the query counts primitives: a wrong factor would read too few or too many records
@@ -239,10 +242,12 @@ def transform_feedback(ctx: moderngl.Context, vao: moderngl.VertexArray, *, mode
             return buffer, records
         buffer.release()
         if max_records is not None and records > max_records:
-            raise MemoryError(
+            error = MemoryError(
                 f"the pass emits {records} records, more than the limit of {max_records}; "
                 "use a coarser grid or a smaller block"
             )
+            error.records = records  # for a caller that words its own refusal
+            raise error
         capacity = records
 
 

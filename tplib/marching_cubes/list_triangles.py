@@ -76,6 +76,25 @@ GROUP = (CELLS_PER_POINT, 4, 4)
 crosses, and only their cells run the case step."""
 
 
+TRANSFORM_FEEDBACK_BYTES = 1 << 30
+"""The most memory (bytes) the transform-feedback path's two captures may hold together: one
+:data:`RECORD` (24 bytes) and three vertices (84 bytes) per triangle, so 1 GiB is about 9.9
+million triangles.  A surface with more is refused before its buffers are made (a random ±1
+volume at 160³ has 13 million triangles: 1.3 GiB; a failed allocation of that size may crash
+the driver, llvmpipe included).  The compute path makes the same triangles in chunks of one
+storage block."""
+
+TRIANGLE_BYTES = RECORD.itemsize + 3 * 28  # a record and three VERTEX records of 28 bytes
+
+
+def max_triangles(grid: Grid) -> int:
+    """The most triangles the transform-feedback path captures for ``grid``: what
+    :data:`TRANSFORM_FEEDBACK_BYTES` holds, and never more than the grid can have
+    (:data:`~tplib.marching_cubes.tables.MAX_TRIANGLES` per cell)."""
+    cells = grid.cells[0] * grid.cells[1] * grid.cells[2]
+    return min(TRANSFORM_FEEDBACK_BYTES // TRIANGLE_BYTES, tables.MAX_TRIANGLES * cells)
+
+
 def triangle_records_gl(ctx, volume, grid: Grid, *, capacity: int | None = None,
                         cells_per_point: int = CELLS_PER_POINT, skip_empty: bool = False,
                         exercise: dict | None = None):
@@ -123,8 +142,17 @@ def triangle_records_gl(ctx, volume, grid: Grid, *, capacity: int | None = None,
         vao = scope.track(ctx.vertex_array(program, []))
         if capacity is None:  # a surface crosses about as many cells as a face of the grid has
             capacity = 4 * (nx * ny + ny * nz + nx * nz)
-        return gl.transform_feedback(ctx, vao, mode=moderngl.POINTS, vertices=points,
-                                     record_dtype=RECORD, capacity=capacity)
+        limit = max_triangles(grid)
+        try:
+            return gl.transform_feedback(ctx, vao, mode=moderngl.POINTS, vertices=points,
+                                         record_dtype=RECORD, capacity=capacity,
+                                         max_records=limit)
+        except MemoryError as error:
+            raise ValueError(
+                f"the surface has {error.records} triangles, more than the transform-feedback "
+                f"path holds: at most {limit} in TRANSFORM_FEEDBACK_BYTES = "
+                f"{TRANSFORM_FEEDBACK_BYTES} bytes ({TRIANGLE_BYTES} bytes each); use fewer "
+                "cells or method='compute', which makes them in chunks") from None
 
 
 def _active_groups_gl(ctx, volume, grid, groups, group_define):
