@@ -12,6 +12,7 @@ import pytest
 
 import tplib.gl as gl
 import tplib.marching_cubes as mc
+import tplib.parallax as px
 from tplib.gl.student_code import MAX_SNIPPET_CHARS, MAX_SNIPPET_LINES
 from tplib.marching_cubes import terms
 from tplib.parallax import exercises as parallax
@@ -320,3 +321,116 @@ def test_bad_glsl_in_an_exercise_check_fails_on_the_students_line(kind, question
     assert any(f"your {what}, line {line}" in verdict.message for what in ("code", "density")), \
         verdict.message
     assert check(rights[-1]).passed
+
+
+# -- impossible arguments and densities that are not finite (issue 14, items 2, 3 and 8) --------
+
+NAN, INF = float("nan"), float("inf")
+SPHERE_NAN = "sqrt(1.0 - dot(ws, ws))"  # NaN wherever |ws| > 1: 100 % NaN normals before
+_AXIS = np.linspace(-1.2, 1.2, CELLS + 1)
+# numpy's count of the corners where 1 - |ws|² < 0 (the GPU must count the same)
+SPHERE_NAN_COUNT = int((np.sum(np.stack(np.meshgrid(_AXIS, _AXIS, _AXIS)) ** 2, axis=0) > 1).sum())
+NAN_VOLUME = np.where(np.arange(125).reshape(5, 5, 5) == 62, np.nan, 1.0)  # NaN at (2, 2, 2)
+
+
+def _picture(**kw):
+    return mc.picture(GOOD, bounds=BOUNDS, cells=CELLS, **{"size": (16, 16), **kw})
+
+
+def _extract(density, **kw):
+    return mc.extract(density, bounds=BOUNDS, cells=CELLS, **kw)
+
+
+# (id, call, exception, text the message must hold); after each, the next good call of the
+# entry point it went through ("picture" or "extract") gives the reference result
+ARGUMENT_KINDS = [
+    ("picture: NaN pitch", lambda: _picture(pitch=NAN), ValueError, "pitch must be a finite"),
+    ("picture: NaN yaw", lambda: _picture(yaw=NAN), ValueError, "yaw must be a finite"),
+    ("picture: pitch 95", lambda: _picture(pitch=95), ValueError, "pitch must be from -89 to 89"),
+    ("picture: distance -5", lambda: _picture(distance=-5), ValueError,
+     "distance must be positive"),
+    ("picture: NaN distance", lambda: _picture(distance=NAN), ValueError,
+     "distance must be a finite"),
+    ("picture: infinite distance", lambda: _picture(distance=INF), ValueError,
+     "distance must be a finite"),
+    ("picture: size (8.9, 8.9)", lambda: _picture(size=(8.9, 8.9)), ValueError,
+     "size must be integers"),
+    ("picture: size ('64', '64')", lambda: _picture(size=("64", "64")), ValueError,
+     "size must be integers"),
+    ("picture: size (64,)", lambda: _picture(size=(64,)), ValueError,
+     "size must be (width, height)"),
+    ("uniforms: the pass's origin", lambda: _extract(GOOD, uniforms={"origin": 5.0}), ValueError,
+     "uniforms= cannot set 'origin': the passes set it"),
+    ("uniforms: the pass's spacing", lambda: _extract(GOOD, uniforms={"spacing": (1, 1, 1)}),
+     ValueError, "uniforms= cannot set 'spacing'"),
+    ("uniforms: noise volume and grid", lambda: _extract(GOOD, uniforms={"noiseVol0": 1,
+                                                                         "cells": 2}),
+     ValueError, "uniforms= cannot set 'cells', 'noiseVol0'"),
+    ("uniforms: a list", lambda: _extract(GOOD, uniforms=[1, 2]), TypeError,
+     "uniforms must be a dict"),
+    ("uniforms: one number for a vec3", lambda: _extract(
+        "1.0 - length(ws - c)", library="uniform vec3 c;", uniforms={"c": 5.0}), ValueError,
+     "uniform 'c' holds 3 numbers, got 1"),
+    ("uniforms: two numbers for a vec3", lambda: _extract(
+        "1.0 - length(ws - c)", library="uniform vec3 c;", uniforms={"c": (1, 2)},
+        method="compute"), ValueError, "uniform 'c' holds 3 numbers, got 2"),
+    ("uniforms: a str value", lambda: _extract(GOOD, uniforms={"k": "0.5"}), ValueError,
+     "uniform 'k' must be a finite number"),
+    ("density: NaN outside the unit ball", lambda: _extract(SPHERE_NAN), ValueError,
+     f"your density is NaN or infinite at {SPHERE_NAN_COUNT} of 125 samples (the first at "
+     "corner (0, 0, 0), ws = (-1.2, -1.2, -1.2))"),
+    ("density: NaN, compute path", lambda: _extract(SPHERE_NAN, method="compute"), ValueError,
+     f"your density is NaN or infinite at {SPHERE_NAN_COUNT} of 125 samples"),
+    ("density: infinite on a plane", lambda: _extract("1.0 / ws.x", method="compute"),
+     ValueError, "NaN or infinite at 25 of 125 samples (the first at corner (2, 0, 0), "
+     "ws = (0, -1.2, -1.2))"),
+    ("density: NaN in a picture", lambda: mc.picture(SPHERE_NAN, bounds=BOUNDS, cells=CELLS,
+                                                     size=(16, 16)), ValueError,
+     f"your density is NaN or infinite at {SPHERE_NAN_COUNT} of 125"),
+    ("density: NaN in build_density", lambda: mc.build_density(SPHERE_NAN, bounds=BOUNDS,
+                                                               cells=CELLS), ValueError,
+     f"your density is NaN or infinite at {SPHERE_NAN_COUNT} of 125"),
+    ("density: NaN in a numpy volume", lambda: _extract(NAN_VOLUME), ValueError,
+     "the density volume is NaN or infinite at 1 of 125 samples (the first at corner "
+     "(2, 2, 2), ws = (0, 0, 0))"),
+    ("parallax: size (64,)", lambda: px.render(size=(64,)), ValueError,
+     "size must be (width, height)"),
+    ("parallax: height_scale '0.1'", lambda: parallax.run_parallax_offset(
+        GOOD_OFFSET, height_scale="0.1"), ValueError, "height_scale must be a number"),
+    ("parallax: height_scale NaN", lambda: parallax.run_parallax_offset(
+        GOOD_OFFSET, height_scale=NAN), ValueError, "height_scale must be a finite number"),
+]
+
+
+@pytest.mark.parametrize("kind", ARGUMENT_KINDS, ids=[k[0] for k in ARGUMENT_KINDS])
+def test_impossible_argument(kind):
+    name, call, exception, text = kind
+    entry = "picture" if name.startswith("picture") else "extract"
+    reference = _reference(entry)
+    with pytest.raises(Exception) as info:
+        call()
+    assert type(info.value) is exception, f"{type(info.value).__name__}: {info.value}"
+    assert text in str(info.value), str(info.value)
+    call_good, keep = ENTRY_POINTS[entry]
+    assert _same(keep(call_good(GOOD, "")), reference)
+
+
+def test_a_pass_uniform_is_one_the_stage_files_declare():
+    """uniforms= refuses exactly what the density's passes set: origin and spacing of pass 1,
+    the compute path's grid, the noise volumes; a student's own name stays allowed."""
+    from tplib.marching_cubes import grid
+    taken = grid.pass_uniforms()
+    assert {"origin", "spacing", "corners", "cells", "noiseVol0", "noiseVol3"} <= taken
+    assert not {"k", "c", "w_sphere"} & taken
+    mesh = _extract("1.0 - length(ws - c)", library="uniform vec3 c;", uniforms={"c": (0.1,) * 3})
+    ws = np.stack(np.meshgrid(_AXIS, _AXIS, _AXIS, indexing="ij"), axis=-1)
+    expected = _extract((1.0 - np.linalg.norm(ws - 0.1, axis=-1)).astype(np.float32))
+    assert mesh.n_cells == expected.n_cells > 0
+    assert np.allclose(mesh.points, expected.points, atol=1e-5)
+
+
+def test_a_nan_free_density_with_the_fix_gives_a_surface():
+    """The fix the NaN message suggests works: a clamped sqrt is finite everywhere."""
+    mesh = _extract("sqrt(max(1.0 - dot(ws, ws), 0.0)) - 0.5", method="compute")
+    assert mesh.n_cells > 0
+    assert np.isfinite(np.asarray(mesh.point_data["Normals"])).all()

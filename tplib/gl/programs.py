@@ -68,6 +68,13 @@ def _warn_undeclared(program, name: str) -> None:
                   f"does nothing; its uniforms are {sorted(declared)}", UserWarning, stacklevel=3)
 
 
+def source_uniforms(*sources) -> frozenset:
+    """The uniform names that GLSL sources declare (each a :class:`Source` of
+    :func:`load_source` or a str), in any branch of their ``#if``: the names
+    :func:`set_uniforms` checks a misspelling against."""
+    return _declared(src if isinstance(src, Source) else Source(text=src) for src in sources)
+
+
 def _declared(sources) -> frozenset:
     names = set()
     for src in sources:

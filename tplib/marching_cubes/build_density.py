@@ -18,7 +18,8 @@ import numpy as np
 
 from .. import gl
 from .densities import noise as _noise
-from .grid import Density, Grid, make_density, make_grid
+from .grid import (GLSL_NON_FINITE_FIX, Density, Grid, make_density, make_grid,
+                   non_finite_error)
 
 
 def build_density(density, *, bounds, cells, instanced: bool = True, library: str = "",
@@ -99,15 +100,72 @@ def density_texture_gl(ctx, spec: Density, grid: Grid, *, instanced: bool = True
     gl.set_uniforms(program, {"origin": grid.lo, "spacing": grid.spacing})
     _noise.bind(ctx, program, spec.seed)
     set_density_uniforms(program, spec)
-    return gl.layered_pass(ctx, program, grid.corners, instanced=instanced)
+    texture = gl.layered_pass(ctx, program, grid.corners, instanced=instanced)
+    if exercise is None:  # an exercise's own pass is checked by its check, which never raises
+        try:
+            check_finite_gl(ctx, texture, grid)
+        except ValueError:
+            texture.release()
+            raise
+    return texture
+
+
+_COUNTER = gl.ContextCache("non-finite sample counter")
+_RESET = np.array([0, 0xFFFFFFFF], np.uint32).tobytes()  # (count, first flat index)
+
+
+def non_finite_counter(ctx):
+    """The two uints (bad samples, flat index of the first) that ``checks/finite.comp`` and
+    the compute path's signs pass fill, reset to (0, none)."""
+    buffer = _COUNTER.get_or_make(ctx, "counter", lambda: ctx.buffer(reserve=8))
+    buffer.write(_RESET)
+    return buffer
+
+
+def raise_if_non_finite(counter, grid: Grid) -> None:
+    """Read the counter back: the ValueError of :func:`~tplib.marching_cubes.grid.non_finite_error`
+    if a sample was NaN or infinite (one 8-byte read)."""
+    count, first = np.frombuffer(counter.read(), np.uint32).tolist()
+    if count:
+        nx, ny, _ = grid.corners
+        corner = (first % nx, first // nx % ny, first // (nx * ny))
+        raise non_finite_error("your density", count, corner, grid, GLSL_NON_FINITE_FIX)
+
+
+def check_finite_gl(ctx, texture, grid: Grid) -> None:
+    """Count pass 1's NaN or infinite samples on the GPU (one invocation per row of samples,
+    ``checks/finite.comp``) and refuse them (ValueError naming how many and the first's world
+    position), as numpy volumes are refused: one rule for both kinds of density."""
+    program = gl.compute(ctx, "marching_cubes/checks/finite.comp")
+    counter = non_finite_counter(ctx)
+    counter.bind_to_storage_buffer(0)
+    texture.bind_to_image(0, read=True, write=False)
+    program["corners"].value = grid.corners
+    rows = grid.corners[1] * grid.corners[2]
+    groups = -(-rows // 64)
+    program.run(min(groups, 65535), -(-groups // 65535), 1)
+    ctx.memory_barrier()
+    raise_if_non_finite(counter, grid)
 
 
 def set_density_uniforms(program, spec: Density) -> None:
-    """Set ``spec.uniforms`` (the weights of the terms, ...) on a program that compiled its code."""
+    """Set ``spec.uniforms`` (the weights of the terms, ...) on a program that compiled its code.
+
+    Raises
+    ------
+    ValueError
+        A value with fewer numbers than its uniform holds (``5.0`` for a ``vec3``), or a
+        count that is not whole vectors.
+    """
     for name, value in spec.uniforms:
         if name in program:
             # an array the shader indexes only up to k is trimmed to k + 1 by the compiler
             member = program[name]
-            data = np.asarray(value, np.float32).ravel()[:member.array_length * member.dimension]
-            member.write(data.tobytes())
+            data = np.asarray(value, np.float32).ravel()
+            needed = member.array_length * member.dimension
+            if data.size < needed or data.size % member.dimension:
+                what = (f"{member.dimension} numbers" if member.array_length == 1 else
+                        f"{member.array_length} × {member.dimension} numbers")
+                raise ValueError(f"uniform {name!r} holds {what}, got {data.size} ({value!r})")
+            member.write(data[:needed].tobytes())
 

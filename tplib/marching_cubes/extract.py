@@ -13,7 +13,8 @@ from ..validate import choice, picture_size
 from .build_density import texture_to_volume
 from .grid import Grid
 from .mesh import to_mesh
-from .render import TEXTURINGS, Style, draw_gl, light_direction, no_surface_picture
+from .render import (TEXTURINGS, Style, camera_numbers, draw_gl, light_direction,
+                     no_surface_picture)
 from .surface import surface_arguments, surface_gl
 from .tables import cell_cases
 
@@ -136,13 +137,21 @@ def picture(density, *, bounds, cells, size=(512, 512), yaw: float = 30.0, pitch
 
     The camera looks at the centre of ``bounds``; other parameters as in :func:`extract` and
     :func:`tplib.marching_cubes.render`.  Returns a uint8 picture (height, width, 4).
+
+    Raises
+    ------
+    ValueError
+        As :func:`tplib.marching_cubes.render` for the camera and the size (yaw and pitch
+        finite, pitch from -89 to 89 degrees, distance positive and finite, size integers
+        from 8 to 4096 each way), and as :func:`extract` for the rest.
     """
+    choice("texturing", texturing, TEXTURINGS)
+    width, height = picture_size(size)
+    yaw, pitch, distance = camera_numbers(yaw, pitch, distance)
     grid, spec, options, method = surface_arguments(density, bounds, cells, library, interpolation,
                                             normals, gradient_step, occlusion_rays, 16, None,
                                             method, seed, uniforms)
-    choice("texturing", texturing, TEXTURINGS)
-    width, height = picture_size(size)
-    mvp, eye = OrbitCamera(float(yaw), float(pitch), distance).matrices(grid.lo, grid.hi, width / height)
+    mvp, eye = OrbitCamera(yaw, pitch, distance).matrices(grid.lo, grid.hi, width / height)
     return gl.call(_picture_gl, spec, grid, options, mvp, eye, texturing, bool(occlusion),
                    bool(wireframe), (width, height), method)
 

@@ -10,8 +10,10 @@ arrays indexed ``volume[i, j, k]``, shape ``(nx + 1, ny + 1, nz + 1)``.
 """
 from __future__ import annotations
 
+import functools
 import math
 import re
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
@@ -179,8 +181,10 @@ def make_density(density, grid: Grid, library: str = "", *, seed: int = 1,
     Raises
     ------
     ValueError, TypeError
-        Empty code; array of the wrong shape, non-numeric dtype or with NaN/inf; a bad seed;
-        a uniform that is not finite numbers.
+        Empty code; array of the wrong shape, non-numeric dtype or with NaN/inf
+        (:func:`non_finite_error`: a GLSL density with NaN/inf samples is refused the same
+        way by the passes); a bad seed; a uniform that is not finite numbers or one the
+        passes set (:func:`check_uniforms`).
     """
     if not isinstance(library, str):
         raise TypeError(f"library must be GLSL source as a str, got {type(library).__name__}")
@@ -206,13 +210,43 @@ def make_density(density, grid: Grid, library: str = "", *, seed: int = 1,
                 f"shape {grid.corners}, got {density.shape}"
             )
         volume = np.ascontiguousarray(density, dtype=np.float32)
-        if not np.isfinite(volume).all():
-            bad = np.argwhere(~np.isfinite(volume))[0]
-            raise ValueError(f"the density volume has NaN or infinite samples (first at index "
-                             f"{tuple(int(i) for i in bad)}); replace them, e.g. with np.nan_to_num")
+        bad = ~np.isfinite(volume)
+        if bad.any():
+            first = tuple(int(i) for i in np.argwhere(bad.transpose(2, 1, 0))[0][::-1])
+            raise non_finite_error("the density volume", int(bad.sum()), first, grid,
+                                   "replace them, e.g. with np.nan_to_num")
         return Density(volume=volume)
     raise TypeError(f"density must be GLSL code (str) or a numpy array of corner samples, "
                     f"got {type(density).__name__}")
+
+
+_DENSITY_STAGES = ("marching_cubes/build_density.frag", "marching_cubes/compute/signs.comp",
+                   "marching_cubes/compute/vertices.comp", "marching_cubes/compute/generate.comp")
+
+
+@functools.lru_cache(maxsize=1)
+def pass_uniforms() -> frozenset:
+    """The uniforms the passes that run a density set themselves (``origin``, ``spacing``, the
+    noise volumes, the compute path's grid, ...): read from the stage files that compile the
+    density, so ``uniforms=`` cannot override them."""
+    empty = {"density": "return 0.0;", "library": ""}
+    return gl.source_uniforms(gl.read_shader(_NOISE_LIBRARY),
+                              *(gl.load_source(name, snippets=empty) for name in _DENSITY_STAGES))
+
+
+def non_finite_error(what: str, count: int, corner, grid: Grid, fix: str) -> ValueError:
+    """The one refusal of a density with NaN or infinite samples, for numpy volumes and GLSL
+    densities alike: how many samples, and the first (x fastest) as a corner and a world
+    position, so the student can evaluate their formula there."""
+    ws = ", ".join(f"{lo + i * step:.6g}" for lo, i, step in zip(grid.lo, corner, grid.spacing))
+    total = int(np.prod(grid.corners))
+    return ValueError(f"{what} is NaN or infinite at {count} of {total} samples (the first at "
+                      f"corner {tuple(corner)}, ws = ({ws})); {fix}")
+
+
+GLSL_NON_FINITE_FIX = ("keep it finite everywhere in the bounds: the argument of sqrt, log or "
+                       "pow must not be negative there, nor a divisor 0 (e.g. "
+                       "sqrt(max(1.0 - dot(ws, ws), 0.0)))")
 
 
 def check_uniforms(uniforms) -> tuple:
@@ -221,14 +255,28 @@ def check_uniforms(uniforms) -> tuple:
 
     Raises
     ------
+    TypeError
+        ``uniforms`` is not a dict.
     ValueError
-        A name that is not a str, or a value that is not finite numbers (the message names
-        the uniform).
+        A name that is not a str, one the passes set themselves (:func:`pass_uniforms`), or a
+        value that is not finite numbers (the message names the uniform).
     """
+    if uniforms is None:
+        return ()
+    if not isinstance(uniforms, Mapping):
+        raise TypeError(f"uniforms must be a dict {{name: value}}, e.g. {{'k': 0.5}}, got "
+                        f"{type(uniforms).__name__} {uniforms!r}")
+    taken = sorted(pass_uniforms() & set(uniforms))
+    if taken:
+        raise ValueError(f"uniforms= cannot set {', '.join(map(repr, taken))}: the passes set "
+                         f"{'it' if len(taken) == 1 else 'them'} for the grid themselves (their "
+                         f"uniforms: {', '.join(sorted(pass_uniforms()))}); give yours "
+                         "another name in your library")
     items = []
-    for name, value in (uniforms or {}).items():
-        try:
-            values = np.atleast_1d(np.asarray(value, dtype=np.float64))
+    for name, value in uniforms.items():
+        try:  # numbers only: '0.5' is a slip, not a number
+            values = np.atleast_1d(np.asarray(value))
+            values = values.astype(np.float64) if values.dtype.kind in "fiub" else np.array([np.nan])
         except (TypeError, ValueError):
             values = np.array([np.nan])  # not numbers: refused below
         if not isinstance(name, str) or values.ndim != 1 or not np.isfinite(values).all():

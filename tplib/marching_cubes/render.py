@@ -143,17 +143,35 @@ def view_numbers(yaw, pitch, distance, texture_scale, sharpness):
         A value that is not a finite number; pitch outside -89 to 89 degrees; distance or
         texture_scale not positive; sharpness outside 1 to 64.
     """
-    yaw = finite("yaw", yaw)
-    pitch = in_range("pitch", pitch, -89.0, 89.0, " degrees")
+    yaw, pitch, distance = camera_numbers(yaw, pitch, distance)
     texture_scale = finite("texture_scale", texture_scale)
     if texture_scale <= 0:
         raise ValueError(f"texture_scale must be positive, got {texture_scale}")
+    sharpness = in_range("sharpness", sharpness, 1.0, 64.0)
+    return yaw, pitch, distance, texture_scale, sharpness
+
+
+def camera_numbers(yaw, pitch, distance):
+    """Validate the orbit camera's numbers, as :func:`render` and
+    :func:`tplib.marching_cubes.picture` take them.
+
+    Returns
+    -------
+    (yaw, pitch, distance or None) as floats
+
+    Raises
+    ------
+    ValueError
+        A value that is not a finite number; pitch outside -89 to 89 degrees; distance not
+        positive.
+    """
+    yaw = finite("yaw", yaw)
+    pitch = in_range("pitch", pitch, -89.0, 89.0, " degrees")
     if distance is not None:
         distance = finite("distance", distance)
         if distance <= 0:
             raise ValueError(f"distance must be positive (world units), got {distance!r}")
-    sharpness = in_range("sharpness", sharpness, 1.0, 64.0)
-    return yaw, pitch, distance, texture_scale, sharpness
+    return yaw, pitch, distance
 
 
 def _as_vertices(vertices) -> np.ndarray:

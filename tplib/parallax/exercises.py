@@ -18,6 +18,7 @@ import numpy as np
 from .. import answers, gl
 from ..camera import rotation_z
 from ..checks import CheckResult
+from ..validate import finite
 from .renderer import (_defaults, _draw, _params, default_surface, read_varying, render,
                        shader_frame, shifted_text_coords)
 from .quad import tangent_frame, triangles
@@ -238,9 +239,7 @@ def run_parallax_offset(code: str, height_scale: float = 0.1) -> np.ndarray:
     """
     if not isinstance(code, str):
         raise TypeError(f"the GLSL code must be a str, got {type(code).__name__}")
-    if not np.isfinite(height_scale):
-        raise ValueError(f"height_scale must be a finite number, got {height_scale!r}")
-    return gl.call(_offset_grid, code, float(height_scale))
+    return gl.call(_offset_grid, code, finite("height_scale", height_scale))
 
 
 def _offset_grid(ctx, code, height_scale):

@@ -12,7 +12,17 @@ layout(local_size_x = LOCAL_SIZE) in;
 uniform uint invocations;  // the dispatch is rounded up to whole work groups
 
 #ifdef DENSITY_FORMULA
-float corner_value(ivec3 corner) { return corner_density(corner); }
+// The formula is evaluated here and nowhere before: count the samples that are NaN or
+// infinite and keep the flat index of the first (as checks/finite.comp does after pass 1).
+layout(std430, binding = 1) buffer NonFinite { uint bad_count; uint first_bad; };
+float corner_value(ivec3 corner) {
+    float v = corner_density(corner);
+    if (isnan(v) || isinf(v)) {
+        atomicAdd(bad_count, 1u);
+        atomicMin(first_bad, uint((corner.z * (cells.y + 1) + corner.y) * (cells.x + 1) + corner.x));
+    }
+    return v;
+}
 #else
 // the texture read as an image: on llvmpipe imageLoad takes a third of texelFetch's time here
 layout(r32f, binding = 0) readonly uniform image3D density_image;

@@ -56,7 +56,7 @@ import numpy as np
 
 from ... import gl
 from .. import tables
-from ..build_density import set_density_uniforms
+from ..build_density import non_finite_counter, raise_if_non_finite, set_density_uniforms
 from ..densities import noise as _noise
 from ..gen_vertices import (VERTEX, VertexOptions, set_grid_uniforms, set_vertex_uniforms,
                             use_density_texture, vertex_defines)
@@ -270,7 +270,12 @@ class _Extraction:
 
         _bind_density(ctx, programs["signs"], density, grid)
         self.signs.bind_to_storage_buffer(0)
+        if isinstance(density, Density):  # evaluated here first: count NaN/inf samples here
+            counter = non_finite_counter(ctx)
+            counter.bind_to_storage_buffer(1)
         _dispatch(ctx, programs["signs"], n_words, self.uniforms)
+        if isinstance(density, Density):
+            raise_if_non_finite(counter, grid)
         self.counts.bind_to_storage_buffer(1)
         self.count_table.bind_to_storage_buffer(2)
         self.vertex_counts.bind_to_storage_buffer(7)
