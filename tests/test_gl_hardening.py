@@ -258,7 +258,8 @@ def test_context_cache_releases_the_least_recently_used_and_a_contexts_entries()
 def test_context_cache_keeps_contexts_apart_and_releases_tuples_and_dicts_whole():
     released, ctx_a, ctx_b = [], object(), object()
     cache = ContextCache("test", maxsize=2)
-    pair = cache.get_or_make(ctx_a, "quad", lambda: (_Object(released, "1a"), _Object(released, "1b")))
+    pair = cache.get_or_make(ctx_a, "quad",
+                             lambda: (_Object(released, "1a"), _Object(released, "1b")))
     other = cache.get_or_make(ctx_b, "quad", lambda: {"t": _Object(released, "b")})
     assert cache.get(ctx_b, "quad") is other and cache.get(ctx_a, "quad") is pair
     cache.get_or_make(ctx_a, "more", lambda: _Object(released, "more"))  # evicts b's, the oldest

@@ -420,3 +420,47 @@ def test_the_transform_feedback_path_refuses_a_surface_over_its_budget_in_a_fres
     sphere = mc.extract("1.0 - length(ws)", bounds=SPHERE_BOUNDS, cells=24,
                         method="transform_feedback").n_cells
     assert f"sphere: {sphere}" in lines
+
+
+# -- exact zeros at grid corners (issue 14, item 9) -----------------------------------------------
+
+@pytest.mark.parametrize("method", ["transform_feedback", "compute"])
+def test_a_welded_mesh_with_zeros_at_corners_has_no_degenerate_triangle_and_survives_files(
+        method, tmp_path):
+    """At 12³ over ±1.2 the corners (±1, 0, 0), ... lie on the unit sphere: density exactly 0.
+    The welded mesh holds each position once, no zero-area triangle, is closed and oriented,
+    and STL (which merges points by position), PLY and OBJ read back the same counts."""
+    mesh = mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=12, welded=True, method=method)
+    soup = mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=12, method=method)
+    points = np.asarray(mesh.points)
+    assert len(np.unique(points, axis=0)) == len(points)
+    assert len(points) == len(np.unique(np.asarray(soup.points), axis=0))  # every position once
+    assert soup.n_cells > mesh.n_cells  # the soup keeps the collapsed triangles
+    assert (areas(mesh) > 0).all()
+    check_closed_and_oriented(mesh.faces.reshape(-1, 4)[:, 1:])
+    assert np.allclose(np.linalg.norm(mesh.point_data["Normals"], axis=1), 1, atol=1e-5)
+    for suffix in (".stl", ".ply", ".obj"):
+        mesh.save(tmp_path / f"sphere{suffix}")
+        again = pv.read(tmp_path / f"sphere{suffix}")
+        assert (again.n_points, again.n_cells) == (mesh.n_points, mesh.n_cells), suffix
+
+
+def test_both_paths_weld_to_the_same_mesh_with_zeros_at_corners():
+    tf = mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=12, welded=True,
+                    method="transform_feedback")
+    cs = mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=12, welded=True, method="compute")
+    assert (tf.n_points, tf.n_cells) == (cs.n_points, cs.n_cells)
+    key = lambda m: np.sort(np.sort(np.asarray(m.points)[m.faces.reshape(-1, 4)[:, 1:]],
+                                    axis=1).reshape(len(m.faces) // 4, -1), axis=0)
+    assert np.allclose(key(tf), key(cs), atol=1e-6)
+
+
+def test_a_surface_cut_by_the_box_has_open_edges_and_one_inside_it_has_none():
+    """What the ``welded`` docstring says: closed only where the surface lies inside the box."""
+    def boundary_edges(mesh):
+        return mesh.extract_feature_edges(boundary_edges=True, feature_edges=False,
+                                          manifold_edges=False, non_manifold_edges=False).n_cells
+    inside = mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=13, welded=True)
+    cut = mc.extract(shapes.SPHERE, bounds=((-1.2, -1.2, 0.0), (1.2, 1.2, 1.2)), cells=13,
+                     welded=True)
+    assert boundary_edges(inside) == 0 and boundary_edges(cut) > 0

@@ -97,9 +97,14 @@ def extract(density, *, bounds, cells, interpolation: str = "linear", normals: s
         faster on big grids; ``"auto"`` picks by grid size
         (:func:`tplib.marching_cubes.auto_method`).
     welded : bool
-        Share vertices between triangles (an indexed, watertight mesh).  Vertices are merged
-        by the grid edge they lie on, which is exact: neighbouring cells compute each shared
-        vertex from the same corner in the same order.
+        Share vertices between triangles (an indexed mesh, :func:`tplib.marching_cubes.mesh.weld`).
+        Vertices are merged by the grid edge they lie on, which is exact: neighbouring cells
+        compute each shared vertex from the same corner in the same order; where the density
+        is exactly 0 at a corner, the vertices there are merged too and the zero-area
+        triangles between them dropped, so STL, PLY and OBJ files read back the same points
+        and triangles.  The mesh is closed (every edge in two triangles, consistently
+        oriented) where the surface lies inside ``bounds``; where the box cuts the surface it
+        has open edges along the box's faces (as a file it is then not watertight).
     library, seed, uniforms
         GLSL helper functions for the density, the noise volumes it reads and its uniform
         values: see :func:`tplib.marching_cubes.build_density`.

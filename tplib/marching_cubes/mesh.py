@@ -23,29 +23,81 @@ def edge_ids(grid: Grid, records: np.ndarray) -> np.ndarray:
 
 def to_mesh(grid: Grid | None, records, vertices, welded: bool, triangles=None):
     """Build the pyvista mesh from gen_vertices' output (and the grid and records, to weld),
-    or from a welded mesh's shared vertices and ``triangles`` (:func:`_compute.mesh_gl`)."""
+    or from a welded mesh's shared vertices and ``triangles`` (:func:`_compute.mesh_gl`).
+
+    A welded mesh holds each position once and no zero-area triangle (:func:`weld`); a soup
+    is the passes' triangles as they are, three vertices each, zero-area ones included."""
     import pyvista as pv
 
     if len(vertices) == 0:
         return pv.PolyData()
-    n_tri = len(vertices) // 3 if triangles is None else len(triangles)
     if welded and triangles is None:
         ids = edge_ids(grid, records).ravel()
         unique, first, inverse = np.unique(ids, return_index=True, return_inverse=True)
-        points = vertices["position"][first]
+        triangles = inverse.reshape(-1, 3)
         normals = np.zeros((len(unique), 3))
         np.add.at(normals, inverse, vertices["normal"])  # face normals: averaged; gradient: equal
-        normals /= np.linalg.norm(normals, axis=1, keepdims=True)
-        occlusion = vertices["occlusion"][first]
-        connectivity = inverse.reshape(n_tri, 3)
-    else:  # already welded (triangles given), or a soup of three vertices per triangle
+        vertices = vertices[first].copy()
+        vertices["normal"] = normals / np.linalg.norm(normals, axis=1, keepdims=True)
+    if welded:
+        points, normals, occlusion, connectivity = weld(vertices, triangles)
+    else:  # a soup of three vertices per triangle
         points, normals, occlusion = vertices["position"], vertices["normal"], vertices["occlusion"]
-        connectivity = np.arange(3 * n_tri).reshape(n_tri, 3) if triangles is None else triangles
+        connectivity = np.arange(len(vertices)).reshape(-1, 3)
+    n_tri = len(connectivity)
+    if n_tri == 0:
+        return pv.PolyData()
     faces = np.hstack([np.full((n_tri, 1), 3), connectivity]).ravel()
     mesh = pv.PolyData(np.asarray(points, np.float32), faces)
     mesh.point_data["Normals"] = np.asarray(normals, np.float32)
     mesh.point_data["occlusion"] = np.asarray(occlusion, np.float32)
     return mesh
+
+
+def weld(vertices: np.ndarray, triangles: np.ndarray):
+    """Vertices shared by position, and no zero-area triangle.
+
+    Where the density is exactly 0 at a grid corner, the vertices of every cut edge at that
+    corner lie on it: distinct grid edges, one position.  They are merged here (equal
+    positions, exactly: each is the corner itself), and the triangles that two or three of
+    them made collapse to zero area and are dropped; the mesh's other triangles then share
+    the corner.  So a file format that merges points by position (STL) reads back the same
+    points and triangles.
+
+    Parameters
+    ----------
+    vertices : ndarray of VERTEX
+        Each welded vertex once (by grid edge).
+    triangles : ndarray (n, 3) of int
+        Indices into ``vertices``.
+
+    Returns
+    -------
+    points (m, 3), normals (m, 3) unit, occlusion (m,), triangles (k, 3)
+        ``k`` ≤ ``n``: the triangles whose three corners are distinct points.
+    """
+    positions = np.ascontiguousarray(vertices["position"])
+    _, first, inverse = np.unique(positions, axis=0, return_index=True, return_inverse=True)
+    inverse = inverse.ravel()
+    normals = vertices["normal"][first].astype(np.float64)
+    merged = np.bincount(inverse, minlength=len(first)) > 1
+    if merged.any():  # the merged points' normals averaged; the others kept bit for bit
+        total = np.zeros((len(first), 3))
+        np.add.at(total, inverse, vertices["normal"])
+        normals[merged] = total[merged] / np.linalg.norm(total[merged], axis=1, keepdims=True)
+    tri = inverse[np.asarray(triangles, np.int64)]
+    keep = (tri[:, 0] != tri[:, 1]) & (tri[:, 1] != tri[:, 2]) & (tri[:, 0] != tri[:, 2])
+    tri = tri[keep]
+    used = np.unique(tri)  # points only the dropped triangles had (none, when merged above)
+    remap = np.full(len(first), -1, np.int64)
+    remap[used] = np.arange(len(used))
+    # the points in their first order of appearance (grid order), not sorted by position
+    order = np.argsort(first[used], kind="stable")
+    rank = np.empty_like(order)
+    rank[order] = np.arange(len(order))
+    points_index = first[used][order]
+    return (positions[points_index], normals[used][order], vertices["occlusion"][points_index],
+            rank[remap[tri]])
 
 
 def mesh_vertices(mesh) -> np.ndarray:
