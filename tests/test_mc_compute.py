@@ -339,3 +339,26 @@ def test_a_wrong_density_still_points_at_the_students_line_on_the_compute_path()
     with pytest.raises(gl.ShaderError, match="your density, line 2"):
         mc.extract("float r = length(ws);\nreturn 1.0 - r +;", bounds=SPHERE_BOUNDS, cells=20,
                    method="compute")
+
+
+# -- the two paths compared where both ran (issue 14, item 11) ------------------------------------
+
+RUNAWAY = "float x = 0.0;\nwhile (true) { x += 1.0; }\nreturn x - 1.0;"
+
+
+def test_a_runaway_loop_warns_when_the_two_paths_disagree_on_the_triangle_count():
+    """llvmpipe cuts the loop differently in the two paths' stages (128 triangles by transform
+    feedback, 0 by compute here): the second path to run says so; a density that is the same
+    function on both paths stays quiet, and so does a path run again alone."""
+    import warnings as warnings_module
+    cells = 4
+    tf = mc.extract(RUNAWAY, bounds=SPHERE_BOUNDS, cells=cells, method="transform_feedback")
+    with pytest.warns(UserWarning, match=rf"transform-feedback path gave {tf.n_cells} triangles "
+                      r"and the compute path \d+ .*Does every loop in it end"):
+        cs = mc.extract(RUNAWAY, bounds=SPHERE_BOUNDS, cells=cells, method="compute")
+    assert tf.n_cells != cs.n_cells
+    with warnings_module.catch_warnings():
+        warnings_module.simplefilter("error")
+        for method in ("transform_feedback", "compute", "transform_feedback"):
+            mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=cells, method=method)
+        mc.extract(RUNAWAY, bounds=SPHERE_BOUNDS, cells=cells, method="compute")  # alone again

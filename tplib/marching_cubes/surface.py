@@ -6,6 +6,7 @@ pass clock.  extract, picture, the world and shading all run it.
 from __future__ import annotations
 
 import time
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -113,6 +114,34 @@ class SurfaceBuffers:
     slabs: tuple = ()
 
 
+_TRIANGLE_COUNTS = gl.ContextCache("triangle count by path", maxsize=64)
+# (GLSL density, grid) -> {method: triangles}: the count each path gave, to compare them
+
+
+def compare_paths(ctx, spec: Density, grid: Grid, method: str, triangles: int) -> None:
+    """Warn when the two paths gave different triangle counts for the same GLSL density and
+    grid (each compared with the other's last count, which costs nothing when both ran).
+
+    The paths make the same triangles from the same samples, so a difference means the
+    density is not the same function in both: a loop that never ends (llvmpipe cuts every
+    loop at 65 535 iterations and the stages differ in what that leaves; on a GPU such a
+    shader may hang the driver), or a texture lookup whose level of detail depends on the
+    stage.  Numpy volumes are the same samples on both paths and are not compared.
+    """
+    if spec.glsl is None:
+        return
+    key = (spec.glsl, spec.library, spec.seed, spec.uniforms, grid.lo, grid.hi, grid.cells)
+    counts = _TRIANGLE_COUNTS.get_or_make(ctx, key, dict)
+    counts[method] = triangles
+    if len(set(counts.values())) > 1:
+        tf, cs = counts["transform_feedback"], counts["compute"]
+        warnings.warn(f"the transform-feedback path gave {tf} triangles and the compute path "
+                      f"{cs} for the same density and grid: the density is not the same "
+                      "function on both. Does every loop in it end? (llvmpipe cuts a loop at "
+                      "65 535 iterations, silently; a GPU may hang.)", UserWarning, stacklevel=2)
+        _TRIANGLE_COUNTS.discard(ctx, key)  # once per disagreement
+
+
 def surface_gl(ctx, scope, spec: Density, grid: Grid, options: VertexOptions, *,
                method: str = "auto", output: str = "draw", skip_empty: bool = False,
                instanced: bool = True, keep_volume: bool = False,
@@ -154,8 +183,22 @@ def surface_gl(ctx, scope, spec: Density, grid: Grid, options: VertexOptions, *,
     Returns
     -------
     SurfaceBuffers
+
+    Warns
+    -----
+    UserWarning
+        When the other path gave this GLSL density and grid a different number of triangles
+        (:func:`compare_paths`).
     """
     method = resolve_method(method, grid)
+    out = _surface_gl(ctx, scope, spec, grid, options, method, output, skip_empty, instanced,
+                      keep_volume, milliseconds)
+    compare_paths(ctx, spec, grid, method, out.count // 3)
+    return out
+
+
+def _surface_gl(ctx, scope, spec, grid, options, method, output, skip_empty, instanced,
+                keep_volume, milliseconds) -> SurfaceBuffers:
     choice("output", output, OUTPUTS)
     if output == "mesh" and not (method == "compute" and options.normals == "gradient"):
         output = "records"  # no welded mesh of its own: the caller welds by the records
