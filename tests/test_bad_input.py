@@ -387,9 +387,15 @@ ARGUMENT_KINDS = [
     ("density: NaN in a picture", lambda: mc.picture(SPHERE_NAN, bounds=BOUNDS, cells=CELLS,
                                                      size=(16, 16)), ValueError,
      f"your density is NaN or infinite at {SPHERE_NAN_COUNT} of 125"),
-    ("density: NaN in build_density", lambda: mc.build_density(SPHERE_NAN, bounds=BOUNDS,
-                                                               cells=CELLS), ValueError,
+    ("density: NaN in list_triangles", lambda: mc.list_triangles(SPHERE_NAN, bounds=BOUNDS,
+                                                                 cells=CELLS), ValueError,
      f"your density is NaN or infinite at {SPHERE_NAN_COUNT} of 125"),
+    ("density: NaN in gen_vertices", lambda: mc.gen_vertices(SPHERE_NAN, bounds=BOUNDS,
+                                                             cells=CELLS), ValueError,
+     f"your density is NaN or infinite at {SPHERE_NAN_COUNT} of 125"),
+    ("density: NaN in the world", lambda: mc.build_world(SPHERE_NAN, blocks=(1, 1, 1),
+                                                         block_cells=CELLS, progress=False),
+     ValueError, "your density is NaN or infinite at"),
     ("density: NaN in a numpy volume", lambda: _extract(NAN_VOLUME), ValueError,
      "the density volume is NaN or infinite at 1 of 125 samples (the first at corner "
      "(2, 2, 2), ws = (0, 0, 0))"),
@@ -427,6 +433,15 @@ def test_a_pass_uniform_is_one_the_stage_files_declare():
     expected = _extract((1.0 - np.linalg.norm(ws - 0.1, axis=-1)).astype(np.float32))
     assert mesh.n_cells == expected.n_cells > 0
     assert np.allclose(mesh.points, expected.points, atol=1e-5)
+
+
+def test_build_density_returns_the_non_finite_samples_to_be_counted():
+    """Pass 1 alone only samples: the NaN come back where numpy says they are (notebook 05
+    counts the report's unguarded term's infinite corners this way)."""
+    volume = mc.build_density(SPHERE_NAN, bounds=BOUNDS, cells=CELLS)
+    ws = np.stack(np.meshgrid(_AXIS, _AXIS, _AXIS, indexing="ij"), axis=-1)
+    assert np.array_equal(np.isnan(volume), np.sum(ws ** 2, axis=-1) > 1)
+    assert np.count_nonzero(np.isnan(volume)) == SPHERE_NAN_COUNT
 
 
 def test_a_nan_free_density_with_the_fix_gives_a_surface():

@@ -51,6 +51,9 @@ def build_density(density, *, bounds, cells, instanced: bool = True, library: st
     -------
     ndarray, shape (nx+1, ny+1, nz+1), float32
         ``volume[i, j, k]`` is the density at corner (i, j, k), read back from the 3D texture.
+        NaN and infinite samples of a GLSL density come back as they are, to be counted and
+        found; the passes that make a surface from them refuse them (``ValueError`` naming
+        how many and where), as every pass refuses a numpy volume that holds them.
 
     Raises
     ------
@@ -65,7 +68,7 @@ def build_density(density, *, bounds, cells, instanced: bool = True, library: st
 
 
 def _build_density_readback(ctx, spec, grid, instanced):
-    volume = density_texture_gl(ctx, spec, grid, instanced=instanced)
+    volume = density_texture_gl(ctx, spec, grid, instanced=instanced, finite=False)
     try:
         return texture_to_volume(volume)
     finally:
@@ -86,11 +89,14 @@ def density_program(ctx, spec: Density, exercise: dict | None = None):
 
 
 def density_texture_gl(ctx, spec: Density, grid: Grid, *, instanced: bool = True,
-                       exercise: dict | None = None):
+                       exercise: dict | None = None, finite: bool = True):
     """Pass 1 on the GL thread: a Texture3D of size ``grid.corners`` (caller releases).
 
     The pass binds the noise volumes of ``spec.seed`` and sets ``spec.uniforms`` itself;
-    ``exercise`` as for :func:`density_program`."""
+    ``exercise`` as for :func:`density_program`.  With ``finite`` (what every pass that makes
+    a surface needs), a GLSL density with NaN or infinite samples is refused
+    (:func:`check_finite_gl`), as a numpy volume with them is; without it, the samples come
+    as they are (:func:`build_density`, which measures them)."""
     if spec.volume is not None:
         texture = ctx.texture3d(grid.corners, 1, spec.volume.transpose(2, 1, 0).tobytes(), dtype="f4")
         texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
@@ -101,7 +107,7 @@ def density_texture_gl(ctx, spec: Density, grid: Grid, *, instanced: bool = True
     _noise.bind(ctx, program, spec.seed)
     set_density_uniforms(program, spec)
     texture = gl.layered_pass(ctx, program, grid.corners, instanced=instanced)
-    if exercise is None:  # an exercise's own pass is checked by its check, which never raises
+    if finite and exercise is None:  # an exercise's pass: its check judges it, never raises
         try:
             check_finite_gl(ctx, texture, grid)
         except ValueError:
