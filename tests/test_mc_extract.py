@@ -350,3 +350,117 @@ def test_gradient_normals_are_right_in_the_outermost_cells(method, step):
     angle = np.degrees(np.arccos(np.clip(normals @ n, -1.0, 1.0)))
     assert angle[edge].max() < 1.0, angle[edge].max()
     assert angle[~edge].max() < 1.0
+
+
+# -- the transform-feedback path's memory cap (issue 14, item 4) ---------------------------------
+
+def _numpy_triangle_count(volume):
+    """Triangles of marching cubes on ``volume`` by the case table, in numpy (independent of GL)."""
+    n = tuple(s - 1 for s in volume.shape)
+    inside, case = volume >= 0, np.zeros(n, np.int64)
+    for c, (dx, dy, dz) in enumerate(tables.CORNERS):
+        case |= inside[dx:dx + n[0], dy:dy + n[1], dz:dz + n[2]].astype(np.int64) << c
+    return int(tables.triangle_counts()[case].sum())
+
+
+def test_the_default_budget_refuses_a_random_volume_at_160_cubed():
+    """What crashed (4.8 GB by transform feedback at 160³, a segfault at 200³) is over the
+    stated budget, so it is refused before any buffer is made; a 128³ sphere is far under."""
+    from tplib.marching_cubes.gen_vertices import VERTEX
+    from tplib.marching_cubes.grid import make_grid
+    from tplib.marching_cubes.list_triangles import RECORD, TRIANGLE_BYTES, max_triangles
+    assert TRIANGLE_BYTES == RECORD.itemsize + 3 * VERTEX.itemsize
+    rng = np.random.default_rng(0)
+    volume = rng.choice(np.array([-1.0, 1.0], np.float32), size=(161,) * 3)
+    grid = make_grid(SPHERE_BOUNDS, 160, texture_limit=2048)
+    assert _numpy_triangle_count(volume) > max_triangles(grid)
+    assert 4 * np.pi * 128 ** 2 < max_triangles(make_grid(SPHERE_BOUNDS, 128, texture_limit=2048))
+
+
+_OVER_BUDGET = """
+import sys, numpy as np, tplib.marching_cubes as mc
+# the module (the package's attribute of that name is the pass's function)
+sys.modules["tplib.marching_cubes.list_triangles"].TRANSFORM_FEEDBACK_BYTES = 1 << 20   # 9709 triangles: a small grid is over it
+B = ((-1.2,) * 3, (1.2,) * 3)
+volume = np.random.default_rng(0).choice(np.array([-1.0, 1.0], np.float32), size=(25,) * 3)
+for call in (lambda: mc.extract(volume, bounds=B, cells=24, method="transform_feedback"),
+             lambda: mc.picture(volume, bounds=B, cells=24, size=(16, 16),
+                                method="transform_feedback")):
+    try:
+        call()
+        print("no refusal")
+    except ValueError as error:
+        print("refused:", error)
+print("compute:", mc.extract(volume, bounds=B, cells=24, method="compute").n_cells)
+print("sphere:", mc.extract("1.0 - length(ws)", bounds=B, cells=24,
+                            method="transform_feedback").n_cells)
+"""
+
+
+def test_the_transform_feedback_path_refuses_a_surface_over_its_budget_in_a_fresh_process():
+    """With a 1 MiB budget (to keep the test cheap), a random ±1 volume at 24³ is refused with
+    a ValueError naming the limit and the fix, never a crash; the compute path makes the same
+    surface, and a sphere under the budget is unchanged."""
+    import os
+    import subprocess
+    import sys
+    volume = np.random.default_rng(0).choice(np.array([-1.0, 1.0], np.float32), size=(25,) * 3)
+    expected = _numpy_triangle_count(volume)
+    run = subprocess.run([sys.executable, "-c", _OVER_BUDGET], capture_output=True, text=True,
+                         timeout=300, env=os.environ)
+    assert run.returncode == 0, run.stderr[-2000:]
+    lines = run.stdout.splitlines()
+    refusals = [line for line in lines if line.startswith("refused:")]
+    assert len(refusals) == 2, run.stdout
+    for line in refusals:
+        assert f"the surface has {expected} triangles" in line
+        assert "at most 9709 in TRANSFORM_FEEDBACK_BYTES = 1048576 bytes" in line
+        assert "use fewer cells or method='compute'" in line
+    assert f"compute: {expected}" in lines
+    sphere = mc.extract("1.0 - length(ws)", bounds=SPHERE_BOUNDS, cells=24,
+                        method="transform_feedback").n_cells
+    assert f"sphere: {sphere}" in lines
+
+
+# -- exact zeros at grid corners (issue 14, item 9) -----------------------------------------------
+
+@pytest.mark.parametrize("method", ["transform_feedback", "compute"])
+def test_a_welded_mesh_with_zeros_at_corners_has_no_degenerate_triangle_and_survives_files(
+        method, tmp_path):
+    """At 12³ over ±1.2 the corners (±1, 0, 0), ... lie on the unit sphere: density exactly 0.
+    The welded mesh holds each position once, no zero-area triangle, is closed and oriented,
+    and STL (which merges points by position), PLY and OBJ read back the same counts."""
+    mesh = mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=12, welded=True, method=method)
+    soup = mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=12, method=method)
+    points = np.asarray(mesh.points)
+    assert len(np.unique(points, axis=0)) == len(points)
+    assert len(points) == len(np.unique(np.asarray(soup.points), axis=0))  # every position once
+    assert soup.n_cells > mesh.n_cells  # the soup keeps the collapsed triangles
+    assert (areas(mesh) > 0).all()
+    check_closed_and_oriented(mesh.faces.reshape(-1, 4)[:, 1:])
+    assert np.allclose(np.linalg.norm(mesh.point_data["Normals"], axis=1), 1, atol=1e-5)
+    for suffix in (".stl", ".ply", ".obj"):
+        mesh.save(tmp_path / f"sphere{suffix}")
+        again = pv.read(tmp_path / f"sphere{suffix}")
+        assert (again.n_points, again.n_cells) == (mesh.n_points, mesh.n_cells), suffix
+
+
+def test_both_paths_weld_to_the_same_mesh_with_zeros_at_corners():
+    tf = mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=12, welded=True,
+                    method="transform_feedback")
+    cs = mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=12, welded=True, method="compute")
+    assert (tf.n_points, tf.n_cells) == (cs.n_points, cs.n_cells)
+    key = lambda m: np.sort(np.sort(np.asarray(m.points)[m.faces.reshape(-1, 4)[:, 1:]],
+                                    axis=1).reshape(len(m.faces) // 4, -1), axis=0)
+    assert np.allclose(key(tf), key(cs), atol=1e-6)
+
+
+def test_a_surface_cut_by_the_box_has_open_edges_and_one_inside_it_has_none():
+    """What the ``welded`` docstring says: closed only where the surface lies inside the box."""
+    def boundary_edges(mesh):
+        return mesh.extract_feature_edges(boundary_edges=True, feature_edges=False,
+                                          manifold_edges=False, non_manifold_edges=False).n_cells
+    inside = mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=13, welded=True)
+    cut = mc.extract(shapes.SPHERE, bounds=((-1.2, -1.2, 0.0), (1.2, 1.2, 1.2)), cells=13,
+                     welded=True)
+    assert boundary_edges(inside) == 0 and boundary_edges(cut) > 0
