@@ -50,7 +50,7 @@ SHAPE = terms.compose({n: 1.0 for n in terms.REPORT_STEPS["falloff"]})[0]
 SPACES = {"vf_text_coords": ("object", "none"), "vf_frag_pos": ("world", "model"),
           "vf_tangent_light_pos": ("tangent", "TBN"), "vf_tangent_view_pos": ("tangent", "TBN"),
           "vf_tangent_frag_pos": ("tangent", "TBN")}
-UNITS = {"density": 0, "case_triangles": 1, "triangle_table": 2}
+UNITS = {"density": 2, "case_triangles": 0, "triangle_table": 1}  # list_triangles.py binds them
 
 # question: (check, reference answers, {wrong answer's name: (answer, words of its hint)})
 EXERCISES = {
@@ -92,8 +92,10 @@ EXERCISES = {
         "all in layer 0": ("v_slice = slice_offset;", "every quad writes layer 0"),
     }),
     "q07": (mc.check_texture_units, [UNITS], {
-        "units swapped": ({**UNITS, "case_triangles": 2, "triangle_table": 1}, "two units swapped"),
-        "a sampler left out": ({"density": 0, "case_triangles": 1}, "left out triangle_table"),
+        "units swapped": ({**UNITS, "case_triangles": 1, "triangle_table": 0}, "two units swapped"),
+        "the declaration order guessed": ({"density": 0, "case_triangles": 1, "triangle_table": 2},
+                                          "3 of 3 wrong"),
+        "a sampler left out": ({"density": 2, "case_triangles": 0}, "left out triangle_table"),
     }),
     "q08": (mc.check_integer_table, ["b"], {
         "filtering is harmless": ("a", "the measurement says otherwise"),

@@ -28,9 +28,9 @@ def test_units_listed_from_the_live_programs():
     mc.render(v, size=(32, 32), texturing="triplanar")
     rows = gpu_state.texture_units()
     found = {(r["pass"], r["sampler"]): (r["type"], r["unit"]) for r in rows}
-    assert found[("list_triangles", "density")] == ("sampler3D", 0)
-    assert found[("list_triangles", "case_triangles")] == ("isampler2D", 1)
-    assert found[("list_triangles", "triangle_table")] == ("isampler2D", 2)
+    assert found[("list_triangles", "density")] == ("sampler3D", 2)
+    assert found[("list_triangles", "case_triangles")] == ("isampler2D", 0)
+    assert found[("list_triangles", "triangle_table")] == ("isampler2D", 1)
     assert found[("gen_vertices", "density")] == ("sampler3D", 0)
     assert found[("render", "surface_texture")] == ("sampler2D", 0)
 

@@ -202,6 +202,38 @@ def test_no_answer_before_its_exercise(question):
         pytest.fail(f"{question} has no exercise cell")
 
 
+def _spaces_named_before_q03() -> list[str]:
+    """Lines before Q3's exercise that name a varying's space: a line holding the varying
+    and "<its space> space" (prose, code, printed shader text), or a comment of the printed
+    ``quad.vert`` saying into which space a matrix goes (``world -> tangent``)."""
+    from tplib.parallax.exercises import _VARYING_TRUTH
+
+    found = []
+    for number, index in EXERCISES.get("q03", []):
+        for before, cell in enumerate(NOTEBOOKS[number].cells[:index + 1]):
+            text = cell.source
+            if cell.cell_type == "code":
+                printed = printed_shader_text(cell.source)
+                text += "\n" + printed
+                if "parallax/quad.vert" in cell.source:
+                    found += [f"{number} cell {before}: {line.strip()}" for line in
+                              printed.splitlines() if "//" in line and re.search(
+                                  r"(?i)\b(object|world|tangent|camera|clip)\b\s*(space|->)",
+                                  line.split("//", 1)[1])]
+            for line in text.splitlines():
+                for varying, (space, _) in _VARYING_TRUTH.items():
+                    if varying in line and re.search(rf"(?i)\b{space}\b[ -]space", line):
+                        found.append(f"{number} cell {before}: {line.strip()}")
+    return found
+
+
+def test_no_varying_space_named_before_q03():
+    """Q3 asks in which space each varying is: nothing before its exercise says so."""
+    assert EXERCISES.get("q03"), "q03 has no exercise cell"
+    leaked = _spaces_named_before_q03()
+    assert not leaked, f"Q3's answer shown before its exercise: {leaked}"
+
+
 def test_the_search_catches_a_printed_answer():
     """Control: the offender issue 11 found in 02 (the offset lines printed by
     shader_lines) is caught, and the blanked listing is not."""

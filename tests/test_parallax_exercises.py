@@ -80,12 +80,31 @@ def test_offset_check_passes_the_lab_lines():
     ("text_coords = text_coords;", "did not change"),
     ("text_coords -= viewDir.xy * (height * height_scale);", "offset limiting"),
     ("text_coords -= viewDir.xy / viewDir.z * height_scale;", "multiply by (height"),
-    ("text_coords -= viewDir.xy * 0.5;", "is not text_coords"),
+    ("text_coords -= viewDir.xy * 0.5;", "are not the lab's"),
     ("text_coords -= viewDir.xy / viewDir.z * (height * 0.1);", "use the uniform height_scale"),
 ])
 def test_offset_check_fails_wrong_lines(code, hint):
     result = check_parallax_offset(code)
     assert not result.passed and hint in result.message, result.message
+
+
+def test_a_wrong_offset_is_not_told_the_formula():
+    # any line that compiles would otherwise get the answer from the FAIL, and copy it
+    message = check_parallax_offset("text_coords -= viewDir.xy * 0.5;").message
+    assert "viewDir.z" not in message and "height_scale" not in message, message
+
+
+def test_the_tangent_check_refuses_tplibs_own_tangent_frame():
+    # the notebook prints T and B with px.tangent_frame: wrapping it is copying, not writing
+    import tplib.parallax as px
+
+    def wrapped(e1, e2, d1, d2):
+        frame = px.tangent_frame(np.array([[np.zeros(3), e1, e2]]),
+                                 np.array([[np.zeros(2), d1, d2]]))
+        return frame.tangent[0], frame.bitangent[0]
+
+    result = check_tangent_frame(wrapped)
+    assert not result.passed and "calls px.tangent_frame" in result.message, result.message
 
 
 def test_offset_compile_error_points_at_the_students_line():

@@ -63,7 +63,8 @@ HINTS = {
     "q07": ("A sampler uniform holds a texture unit number, set with glUniform1i.",
             "Find, in the pass's code, texture.use(location=i) (glActiveTexture + "
             "glBindTexture) and the sampler set to i.",
-            "texture_units() lists what the live program holds: compare it with your answer."),
+            "The unit is the host's choice, made on each draw: the order in which the shader "
+            "declares its samplers says nothing of it."),
     "q08": ("What is the average of edge 3 and edge 11? Is it an edge of the same triangle?",
             "Look at the figure integer_vs_filtered: where do the two tables differ?",
             "texelFetch takes integer texel coordinates and never filters."),

@@ -12,9 +12,9 @@ uniform mat4 projection;
 uniform vec3 light_pos;  // world space
 uniform vec3 view_pos;   // the camera, world space
 
-out vec2 vf_text_coords;        // stays in object (texture) space
-out vec3 vf_frag_pos;           // world space, through the model matrix
-out vec3 vf_tangent_light_pos;  // tangent space, through the TBN matrix
+out vec2 vf_text_coords;        // Q3 (notebook 01's exercise): which space is each of
+out vec3 vf_frag_pos;           // these five in, and which matrix put it there?
+out vec3 vf_tangent_light_pos;
 out vec3 vf_tangent_view_pos;
 out vec3 vf_tangent_frag_pos;
 out vec3 vf_T;                  // the frame itself, world space (shown by show="tangent", ...)
@@ -29,7 +29,7 @@ void main() {
     vf_T = normalize(mat3(model) * tangent);     // T and B lie in the surface: they move with it
     vf_B = normalize(mat3(model) * bitangent);
     vf_N = normalize(normal_matrix * normal);    // N stays perpendicular to it
-    mat3 TBN = transpose(mat3(vf_T, vf_B, vf_N));  // world -> tangent space (orthonormal frame)
+    mat3 TBN = transpose(mat3(vf_T, vf_B, vf_N));  // rows T, B, N (an orthonormal frame)
 
     vf_tangent_light_pos = TBN * light_pos;
     vf_tangent_view_pos = TBN * view_pos;

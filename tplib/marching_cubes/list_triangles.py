@@ -111,12 +111,14 @@ def triangle_records_gl(ctx, volume, grid: Grid, *, capacity: int | None = None,
                              geometry="marching_cubes/list_triangles.geom", defines=defines,
                              varyings=("outtripos", "outtriedge"), snippets=exercise)
         counts, table = table_textures_gl(ctx, scope)
-        volume.use(0)
-        counts.use(1)
-        table.use(2)
-        program["density"].value = 0
-        program["case_triangles"].value = 1
-        program["triangle_table"].value = 2
+        # the units are the host's choice (Q7): the two tables on 0 and 1, the density on 2 --
+        # gen_vertices reads the same density texture on unit 0
+        counts.use(0)
+        table.use(1)
+        volume.use(2)
+        program["case_triangles"].value = 0
+        program["triangle_table"].value = 1
+        program["density"].value = 2
         program["cells"].value = (nx, ny, nz)
         if skip_empty:
             program["groups"].value = groups

@@ -12,6 +12,7 @@ lines.
 from __future__ import annotations
 
 import re
+import sys
 
 import numpy as np
 
@@ -39,7 +40,7 @@ _NORMAL_MISTAKES = {
         "vec3 n = normalize(texture(normal_tex, uv).rgb);\n"
         "colour = phong(base, n, light_dir, view_dir, 32.0);",
     "the normal map's normals are in tangent space, and so are light_dir and view_dir: light "
-    "with those, not with the world-space light_pos and vf_frag_pos":
+    "with those, not with light_pos and vf_frag_pos, which are in another space":
         "vec3 n = normalize(texture(normal_tex, uv).rgb * 2.0 - 1.0);\n"
         "colour = phong(base, n, normalize(light_pos - vf_frag_pos), view_dir, 32.0);",
     "a normal is a direction: the lighting takes it of length 1 (normalize it)":
@@ -53,8 +54,10 @@ def _normal_pictures_gl(ctx, codes):
     for view in NORMAL_VIEWS:
         params = _params(**{**_defaults(), "mode": "normal",
                                     "size": NORMAL_SIZE, **view})
-        out.append([_draw(ctx, params, "f4", None if code is None else
-                                  {"normal_lighting": code})[..., :3].astype(np.float64)
+        # clipped to 0..1, what the screen shows: a wrong answer's light can overflow far past 1
+        out.append([np.clip(_draw(ctx, params, "f4", None if code is None else
+                                          {"normal_lighting": code})[..., :3], 0.0, 1.0
+                            ).astype(np.float64)
                     for code in codes])
     return out
 
@@ -71,7 +74,8 @@ def check_normal_lighting(code) -> CheckResult:
     modes that read the normal map), where ``uv`` (the texture coordinates), ``base`` (the
     colour map's colour), ``normal_tex`` (the normal map's sampler), ``light_dir`` and
     ``view_dir`` (unit vectors towards the light and the eye, tangent space), ``light_pos`` and
-    ``vf_frag_pos`` (world space) and ``phong(base, n, l, v, shininess)`` are defined; it must
+    ``vf_frag_pos`` (world space: Q3's answer, not said on the page before it) and
+    ``phong(base, n, l, v, shininess)`` are defined; it must
     set ``vec3 colour`` (declared before it).  The quad, turned by the model matrix, is drawn
     under two lights with it and with the lab's lines.
 
@@ -117,6 +121,23 @@ def _tangent_cases():
     return positions, uvs
 
 
+def _watching_reference(student, *args):
+    """``(student(*args), True if tangent_frame ran during the call)``: the notebook prints T
+    and B with :func:`tangent_frame`, so calling it is copying the answer, not writing it."""
+    reference, seen, previous = tangent_frame.__code__, [], sys.getprofile()
+
+    def profile(frame, event, arg):
+        if event == "call" and frame.f_code is reference:
+            seen.append(True)
+
+    sys.setprofile(profile)
+    try:
+        answer = student(*args)
+    finally:
+        sys.setprofile(previous)
+    return answer, bool(seen)
+
+
 def check_tangent_frame(student) -> CheckResult:
     """Check ``student(E1, E2, dUV1, dUV2) -> (T, B)`` against Q2's formula.
 
@@ -131,7 +152,8 @@ def check_tangent_frame(student) -> CheckResult:
     -------
     CheckResult
         PASS, or FAIL with a hint naming the usual mistake (ΔU and ΔV swapped, the sign of
-        the determinant, no division by it, normalised vectors) or the exception raised.
+        the determinant, no division by it, normalised vectors), the exception raised, or
+        that the function calls :func:`tangent_frame` (the answer the notebook printed with).
     """
     if answers.untouched(student):
         return answers.waiting("q02")
@@ -144,7 +166,13 @@ def check_tangent_frame(student) -> CheckResult:
     for p, t in zip(positions, uvs):
         e1, e2, d1, d2 = p[1] - p[0], p[2] - p[0], t[1] - t[0], t[2] - t[0]
         try:
-            answer = student(e1.copy(), e2.copy(), d1.copy(), d2.copy())
+            answer, copied = _watching_reference(student, e1.copy(), e2.copy(), d1.copy(),
+                                                 d2.copy())
+            if copied:
+                return CheckResult(False, "your function calls px.tangent_frame, tplib's own "
+                                          "answer to Q2 (the notebook uses it to print T and "
+                                          "B): write T and B from the formula, with E1, E2, "
+                                          "dUV1 and dUV2.")
             if answer is None:
                 return CheckResult(False, "your function returned None: end it with "
                                           "return T, B.")
@@ -306,9 +334,10 @@ def check_parallax_offset(code: str) -> CheckResult:
     if close(uv - view[..., :2] / view[..., 2:] * scale):
         return CheckResult(False, "the offset must grow with the height read from the texture: "
                                   "multiply by (height * height_scale).")
-    return CheckResult(False, "text_coords is not text_coords − viewDir.xy / viewDir.z · "
-                              "(height · height_scale); largest difference "
-                              f"{np.nanmax(np.abs(got - (uv - p))):.3g}.")
+    return CheckResult(False, "your text_coords are not the lab's: the largest difference, "
+                              f"over the {GRID * GRID} cases, is {np.nanmax(np.abs(got - (uv - p))):.3g} "
+                              "(texture units).\nhint: run the hint cell below, one hint at a "
+                              "time.")
 
 
 # --- Q3: the space of each varying ------------------------------------------------------------

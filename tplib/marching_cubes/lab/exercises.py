@@ -291,13 +291,15 @@ def check_texture_units(answer, pass_name: str = "list_triangles") -> CheckResul
 
 
 # ------------------------------------------------------- Q8: why isampler2D and texelFetch
-INTEGER_TABLE_CHOICES = {
-    "a": "Nothing goes wrong: filtering only smooths, and whole numbers come out whole.",
-    "b": "LINEAR filtering blends neighbouring entries of the table into edge numbers that do "
-         "not exist (and blends the -1 end markers in); texelFetch on an isampler2D reads "
-         "one texel, exactly.",
-    "c": "texelFetch is only faster: the numbers read are the same either way.",
-    "d": "A float texture cannot hold -1, so the end markers would be lost.",
+INTEGER_TABLE_CHOICES = {  # about the same length each, so that the right one does not stand out
+    "a": "Nothing goes wrong: filtering only smooths between entries, and whole numbers stay "
+         "whole.",
+    "b": "Filtering blends neighbouring entries into edge numbers that do not exist; "
+         "texelFetch reads one texel, exactly.",
+    "c": "texelFetch is only faster: the filtered read returns the same numbers after more "
+         "work.",
+    "d": "A float texture cannot store negative values, so the -1 after each case's last "
+         "triangle is lost.",
 }
 """The choices of Q8's question (the notebook shows them)."""
 
