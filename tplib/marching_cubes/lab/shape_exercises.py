@@ -1,7 +1,8 @@
 """Q11: write a density for a shape, checked against a hidden target by the overlap of the
 two solids (intersection over union of the inside corners), never by the formula's text.
 
-* :func:`shape_targets`        the shapes the check can ask for (the report picture's steps).
+* :func:`shape_targets`        the shapes the check can ask for (the report picture's steps,
+  and :data:`NOTEBOOK_TARGET`, a shape no picture of the report shows).
 * :func:`target_picture`       a target drawn, without its formula.
 * :func:`check_density_shape`  the check (a :class:`tplib.checks.CheckResult`, never a raise).
 """
@@ -19,11 +20,20 @@ from ..render import render
 SHAPE_CELLS = 40  #: cells per side of the grid the shapes are compared on
 PASS_OVERLAP = 0.97  #: the intersection over union a density must reach
 
+#: the target of notebook 05's exercise: terms of the report's composite in a combination that
+#: no picture of the report shows, so no preset of the density builder's menu draws it (the
+#: student finds its terms by comparing the builder's picture with the target's)
+NOTEBOOK_TARGET = "q11"
+_NOTEBOOK_TERMS = ("pillars", "hollow_centre", "helix", "falloff")
+
 
 def shape_targets() -> dict:
-    """The shapes Q11's check can ask for: ``{name: the report picture's terms}`` (the
-    notebook shows each one drawn, not its formula)."""
-    return {name: chosen for name, chosen in terms.REPORT_STEPS.items() if "noise" not in chosen}
+    """The shapes Q11's check can ask for: ``{name: its terms, each at weight 1}`` (the
+    notebook shows each one drawn, not its formula): the report picture's steps before the
+    noise, and :data:`NOTEBOOK_TARGET`."""
+    targets = {name: chosen for name, chosen in terms.REPORT_STEPS.items() if "noise" not in chosen}
+    targets[NOTEBOOK_TARGET] = _NOTEBOOK_TERMS
+    return targets
 
 
 def target_picture(target: str = "falloff", *, size=(320, 320), yaw: float = 35.0,
@@ -74,7 +84,8 @@ def check_density_shape(code, target: str = "falloff") -> CheckResult:
     code : str
     target : str
         A key of :func:`shape_targets` (default ``"falloff"``: pillars, horizontal pillar,
-        hollow centre, helix and falloff, the report's shape before the noise).
+        hollow centre, helix and falloff, the report's shape before the noise; notebook 05
+        asks for :data:`NOTEBOOK_TARGET`).
 
     Returns
     -------
