@@ -4,7 +4,7 @@ import numpy as np
 
 from tplib.gl import programs
 from tplib.marching_cubes import terms
-from tplib.marching_cubes.lab.density_builder import DensityBuilder, check_report_step
+from tplib.marching_cubes.lab.density_builder import DensityBuilder
 
 pytestmark = pytest.mark.gl
 
@@ -76,24 +76,3 @@ def test_on_surface_is_called_when_the_surface_changes_only():
     assert len(seen) == 1 and seen[0] == len(b.vertices()) > 0
     b.sliders["helix"].value = 0.5
     assert len(seen) == 2
-
-
-def test_check_report_step():
-    b = DensityBuilder(step="pillars", cells=8, size=(32, 32))
-    result = check_report_step(b, "hollow_centre")  # a preset, nothing ticked by hand
-    assert not result and result.waiting and "hollow_centre" in result.message
-    b.checkboxes["horizontal_pillar"].value = False
-    result = check_report_step(b, "hollow_centre")
-    assert not result.waiting and "tick horizontal_pillar, hollow_centre" in result.message
-    b.checkboxes["horizontal_pillar"].value = True
-    b.checkboxes["hollow_centre"].value = True
-    assert check_report_step(b, "hollow_centre")
-    b.sliders["pillars"].value = 2.0
-    result = check_report_step(b, "hollow_centre")
-    assert not result and "pillars is at 2" in result.message
-    b.sliders["pillars"].value = 1.0
-    b.checkboxes["noise"].value = True
-    result = check_report_step(b, "hollow_centre")
-    assert not result and "untick noise" in result.message
-    b.preset.value = "noise"
-    assert check_report_step(b, "noise")

@@ -322,12 +322,9 @@ def run_cell(source: str, namespace: dict):
 
 def notebook_namespace() -> dict:
     """What the notebooks import or make before their exercise cells."""
-    from tplib.marching_cubes.lab import shading_exercises
-    from tplib.marching_cubes.lab.density_builder import DensityBuilder, check_report_step
+    from tplib.marching_cubes.lab import shading_exercises, shape_exercises
 
-    return {"np": np, "ex": shading_exercises, "check_report_step": check_report_step,
-            # notebook 05's builder as made there (step "noise"), smaller
-            "builder": DensityBuilder(step="noise", cells=8, size=(32, 32))}
+    return {"np": np, "ex": shading_exercises, "sx": shading_exercises, "shapes": shape_exercises}
 
 
 def test_every_shipped_exercise_waits_for_an_answer():
@@ -346,7 +343,7 @@ def test_every_shipped_exercise_waits_for_an_answer():
         assert result.verdict == "WAITING" and not result, (notebook, str(result))
         assert str(result).startswith("WAITING for your answer: ")
         assert COLOURS["WAITING"] in result._repr_html_()
-        assert "cell above" in result.message or "builder above" in result.message
+        assert "cell above" in result.message
 
 
 def test_verdicts_keep_their_colours():

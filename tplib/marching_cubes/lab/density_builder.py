@@ -9,13 +9,12 @@ uniform (every pass, nothing compiled), a checkbox, the number of octaves or the
 makes a new density shader (compiled once, then cached), the shading and the camera re-run the
 render alone.  The picture is replaced in place and keeps the last good one;
 :meth:`DensityBuilder.on_surface` tells other views (the notebook's 3D view) when the surface
-itself changed.  :func:`check_report_step` is the notebook's exercise.
+itself changed.  (Q11's exercise is :func:`tplib.marching_cubes.lab.shape_exercises.check_density_shape`.)
 """
 from __future__ import annotations
 
 import numpy as np
 
-from ...checks import CheckResult, waiting
 from ...validate import choice, is_integer
 from .. import shading
 from ..densities import terms
@@ -196,7 +195,7 @@ class DensityBuilder:
         done = self.view.update(draw)
         if done:
             v = drawn[-1]
-            self.info.value = (f"{len(v) // 3} triangles ({self.method} path); terms: "
+            self.info.value = (f"{len(v) // 3} triangles; terms: "
                                f"{', '.join(self.weights()) or 'none'}")
             if v is not self._shown:  # surface() gives the same array back for the same inputs
                 self._shown = v
@@ -207,43 +206,3 @@ class DensityBuilder:
 
 _NO_SURFACE = np.zeros(0, VERTEX)
 _NO_SURFACE.setflags(write=False)
-
-
-def check_report_step(builder: DensityBuilder, step: str = "hollow_centre") -> CheckResult:
-    """Check that the builder's widgets show one picture of the report (all weights 1).
-
-    Parameters
-    ----------
-    builder : DensityBuilder
-    step : str
-        A key of ``terms.REPORT_STEPS``.
-
-    Returns
-    -------
-    CheckResult
-        PASS when exactly the terms of ``step`` are ticked, each at weight 1; otherwise which
-        term is missing, extra or weighted differently.
-    """
-    choice("step", step, tuple(terms.REPORT_STEPS))
-    wanted = terms.REPORT_STEPS[step]
-    weights = builder.weights()
-    missing = [n for n in wanted if n not in weights]
-    extra = [n for n in weights if n not in wanted]
-    if (missing or extra) and any(weights == dict.fromkeys(names, 1.0)
-                                  for names in terms.REPORT_STEPS.values()):
-        # a preset of the menu, nothing ticked by hand yet: the exercise as shipped
-        return waiting(f"the builder above shows a preset of its menu: build the report's "
-                       f"'{step}' picture by hand with its checkboxes, as the exercise says, "
-                       "then run this cell again.")
-    if missing or extra:
-        parts = ([f"tick {', '.join(missing)}"] if missing else []) + (
-            [f"untick {', '.join(extra)}"] if extra else [])
-        formulas = "; ".join(f"{n} = {terms.TERMS[n].formula}" for n in missing)
-        return CheckResult(False, f"ticked {', '.join(weights) or 'nothing'}: {' and '.join(parts)}."
-                                  + (f" ({formulas})" if formulas else ""))
-    off = {n: w for n, w in weights.items() if abs(w - 1.0) > 1e-9}
-    if off:
-        return CheckResult(False, "the right terms, but the report adds each at weight 1: "
-                                  + ", ".join(f"{n} is at {w:g}" for n, w in off.items()))
-    return CheckResult(True, f"{' + '.join(wanted)}, each at weight 1: the report's "
-                             f"'{step}' picture.")

@@ -12,10 +12,6 @@ The student writes GLSL into the lab's own shaders (the ``#begin snippet`` block
 
 A warm-up in numpy mirrors one line of the lab's shaders:
 
-* Q10 :func:`check_interpolation_t`  where along an edge the density crosses 0
-  (``gen_vertices``: ``v0 + (v1 − v0) · l0 / (l0 − l1)``).
-* Q9  :func:`check_gradient_normal`  the normal from central differences of the density
-  (``gen_vertices``: ``grad.x = density(p + (d,0,0)) − density(p − (d,0,0))`` ...).
 * Q12 :func:`check_triplanar_weights`  the blend weights of the three projections
   (``render``: ``poidsx = |n.x| / (|n.x| + |n.y| + |n.z|)`` ...).
 
@@ -45,118 +41,6 @@ def _call(fn, *args):
             return np.asarray(fn(*args), dtype=np.float64), None
     except Exception as exc:  # the student's bug is reported, not raised
         return None, CheckResult(False, f"your function raised {type(exc).__name__}: {exc}")
-
-
-# ---------------------------------------------------------------- Q10: linear interpolation
-def interpolation_t(d0, d1):
-    """Reference: the fraction t of the edge from corner 0 to corner 1 where the density,
-    linear along the edge, crosses 0 (``d0`` and ``d1`` of opposite signs)."""
-    d0, d1 = np.asarray(d0, np.float64), np.asarray(d1, np.float64)
-    return d0 / (d0 - d1)
-
-
-def check_interpolation_t(fn) -> CheckResult:
-    """Check ``fn(d0, d1) -> t`` (numpy arrays of corner densities, opposite signs).
-
-    The vertex is then ``v0 + t · (v1 − v0)``.  Passes when t is within 1e-9 of the exact
-    crossing on 1000 random edges and on edges where the surface is close to one corner.
-    """
-    rng = np.random.default_rng(10)
-    d0 = rng.uniform(0.01, 2.0, 1000) * rng.choice([-1, 1], 1000)
-    d1 = -np.sign(d0) * rng.uniform(0.01, 2.0, 1000)
-    d0[:3], d1[:3] = (1e-3, -1e-3, 0.5), (-2.0, 1.5, -0.5)
-    t, error = _call(fn, d0.copy(), d1.copy())
-    if error is not None:
-        return error
-    expected = interpolation_t(d0, d1)
-    if t.shape != expected.shape:
-        return CheckResult(False, f"t must have one value per edge, shape {expected.shape}, "
-                                  f"got {t.shape}")
-    if np.allclose(t, 0.5):  # the shipped placeholder: the midpoint
-        return waiting("my_t in the cell above still returns 0.5 (the midpoint, as shipped): "
-                       "change the line marked '# <- your answer' so that it returns, for each "
-                       "edge, the fraction t from corner 0 where the density crosses 0; then "
-                       "run the cell again.")
-    if np.allclose(t, 1.0 - expected):
-        return CheckResult(False, "t is measured from the wrong corner: you get 1 − t. At t = 0 "
-                                  "the vertex is on corner 0, so t must be small when d0 is "
-                                  "close to 0.")
-    if np.any(~np.isfinite(t)) or np.any(t < -1e-9) or np.any(t > 1 + 1e-9):
-        return CheckResult(False, "some t are outside [0, 1]: the vertex left its edge. Check "
-                                  "the sign of the denominator (d0 − d1 with d0, d1 of opposite "
-                                  "signs never vanishes).")
-    worst = float(np.abs(t - expected).max())
-    if worst > 1e-9:
-        return CheckResult(False, f"t is off by up to {worst:.3g}. The density along the edge is "
-                                  "d0 + t·(d1 − d0); solve d0 + t·(d1 − d0) = 0 for t.")
-    return CheckResult(True, "t = d0 / (d0 − d1) on every edge: the vertex sits where the "
-                             "linear density crosses 0 (the smooth sphere of Q10).")
-
-
-# --------------------------------------------------------------------- Q9: gradient normal
-def _test_density(p):
-    """An ellipsoid, not a sphere: the normal is not simply p / |p|."""
-    p = np.asarray(p, np.float64)
-    return 1.0 - np.sqrt((p[..., 0] / 1.3) ** 2 + p[..., 1] ** 2 + (p[..., 2] / 0.7) ** 2)
-
-
-def _exact_normal(p):
-    p = np.asarray(p, np.float64)
-    g = np.stack([p[..., 0] / 1.3 ** 2, p[..., 1], p[..., 2] / 0.7 ** 2], axis=-1)
-    return g / np.linalg.norm(g, axis=-1, keepdims=True)
-
-
-def gradient_normal(density, p, d):
-    """Reference: the outward unit normal at points ``p`` (..., 3) from central differences
-    of ``density`` with step ``d``.  Density grows into the solid, so the outward normal is
-    the *negative* normalised gradient."""
-    p = np.asarray(p, np.float64)
-    grad = np.stack([density(p + e) - density(p - e) for e in np.eye(3) * d], axis=-1)
-    return -grad / np.linalg.norm(grad, axis=-1, keepdims=True)
-
-
-def check_gradient_normal(fn, d: float = 1.0 / 256.0) -> CheckResult:
-    """Check ``fn(density, p, d) -> normals`` on an ellipsoid (density > 0 inside).
-
-    ``density`` is a numpy function of positions (..., 3); ``p`` has shape (N, 3).  Passes when
-    every normal is a unit vector pointing outward within 0.01° of the exact normal.
-    """
-    rng = np.random.default_rng(9)
-    directions = rng.normal(size=(500, 3))
-    directions /= np.linalg.norm(directions, axis=1, keepdims=True)
-    radius = 1.0 / np.sqrt((directions[:, 0] / 1.3) ** 2 + directions[:, 1] ** 2
-                           + (directions[:, 2] / 0.7) ** 2)
-    p = directions * radius[:, None]  # on the surface
-    n, error = _call(fn, _test_density, p.copy(), d)
-    if error is not None:
-        return error
-    if n.shape != p.shape:
-        return CheckResult(False, f"give one normal per point, shape {p.shape}, got {n.shape}")
-    # the shipped starting point: the normalised one-sided difference
-    shipped = np.stack([_test_density(p + e) - _test_density(p) for e in np.eye(3) * d], axis=-1)
-    if np.allclose(n, shipped / np.linalg.norm(shipped, axis=-1, keepdims=True), atol=1e-12):
-        return waiting("my_normal in the cell above is still the shipped starting point: change "
-                       "it (the line marked '# <- fix this' and the one above) so that it "
-                       "returns the outward unit normal of the density at each point, as "
-                       "gen_vertices computes it; then run the cell again.")
-    length = np.linalg.norm(n, axis=-1)
-    if not np.allclose(length, 1.0, atol=1e-6):
-        return CheckResult(False, f"the normals have lengths from {length.min():.3g} to "
-                                  f"{length.max():.3g}: normalise the gradient (the report's "
-                                  "grad = normalize(grad)).")
-    exact = _exact_normal(p)
-    cosine = np.clip(np.sum(n * exact, axis=-1), -1.0, 1.0)
-    if np.all(cosine < -0.99):
-        return CheckResult(False, "the normals point inward. The density is positive inside "
-                                  "(1 − length(p)), so it grows toward the solid: the outward "
-                                  "normal is minus the gradient.")
-    worst = float(np.degrees(np.arccos(cosine)).max())
-    if worst > 0.01:
-        return CheckResult(False, f"the normals are up to {worst:.3f}° off. Use central "
-                                  "differences, density(p + d·e) − density(p − d·e), on each "
-                                  "axis e; a one-sided difference is only first-order accurate.")
-    return CheckResult(True, f"gradient normals within {worst:.1e}° of the exact ones on an "
-                             "ellipsoid.")
 
 
 # --------------------------------------------------------------------- Q12: triplanar weights

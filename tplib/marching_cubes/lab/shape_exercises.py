@@ -90,8 +90,8 @@ def check_density_shape(code, target: str = "falloff") -> CheckResult:
     Returns
     -------
     CheckResult
-        PASS, or FAIL with the overlap, where the solids differ and, when it matches, which
-        term is missing or has the wrong sign; a compile error on your line.
+        PASS, or FAIL with the overlap, where the solids differ and, when it matches, that a
+        term is missing, has the wrong sign or is one too many; a compile error on your line.
     """
     targets = shape_targets()
     if target not in targets:
@@ -132,6 +132,11 @@ def check_density_shape(code, target: str = "falloff") -> CheckResult:
         if _overlap(solid, total - 2 * part >= 0) >= PASS_OVERLAP:
             return CheckResult(False, f"{message}\nhint: one term has the wrong sign: the "
                                       f"solid is where the density is positive ({name}?).")
+    for name in terms.COMPOSITE:
+        if name not in parts and name != "noise" and _overlap(
+                solid, total + terms.TERMS[name].twin(ws) >= 0) >= PASS_OVERLAP:
+            return CheckResult(False, f"{message}\nhint: your shape has one term too many; "
+                                      "which part of yours is not in the target?")
     hint = ("your solid is too big: a term that takes matter away is missing"
             if extra > missing else "your solid is too small: a term that adds matter is missing")
     return CheckResult(False, f"{message}\nhint: {hint}.")
