@@ -141,8 +141,8 @@ TO_WRITE = {
     "q06": "write, in the string of the cell above, the GLSL that sets v_slice for each quad",
     "q07": "fill in the texture unit of each sampler in the dict of the cell above",
     "q08": "set answer in the cell above to the letter of the explanation you choose",
-    "q09": "write, in the string of the cell above, the GLSL that sets the normal n from the "
-           "density around ws",
+    "q09": "write, in the string of the cell above, the GLSL body of gradient_normal that "
+           "returns the unit normal from the density around ws",
     "q10": "write, in the string of the cell above, the GLSL that sets t on the edge from da "
            "and db",
     "q11": "write, in the string of the cell above, a GLSL density for the target shape",
