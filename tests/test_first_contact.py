@@ -320,11 +320,16 @@ def run_cell(source: str, namespace: dict):
     return eval(compile(ast.Expression(tree.body[-1].value), "<cell>", "eval"), namespace)
 
 
-def notebook_namespace() -> dict:
-    """What the notebooks import or make before their exercise cells."""
-    from tplib.marching_cubes.lab import shading_exercises, shape_exercises
-
-    return {"np": np, "ex": shading_exercises, "sx": shading_exercises, "shapes": shape_exercises}
+def notebook_namespace(notebook: str) -> dict:
+    """What the notebook imports before its exercise cells: every import statement of its code
+    cells, run (so each notebook's own aliases, e.g. ``ex``, mean what they mean there)."""
+    namespace = {}
+    for cell in json.loads((REPO / "notebooks" / f"{notebook}.ipynb").read_text())["cells"]:
+        if cell["cell_type"] == "code":
+            imports = [node for node in ast.parse("".join(cell["source"])).body
+                       if isinstance(node, (ast.Import, ast.ImportFrom))]
+            exec(compile(ast.Module(imports, []), "<imports>", "exec"), namespace)
+    return namespace
 
 
 def test_every_shipped_exercise_waits_for_an_answer():
@@ -336,7 +341,9 @@ def test_every_shipped_exercise_waits_for_an_answer():
     assert len(cells) >= 7
     namespaces = {}
     for notebook, source in cells:  # in notebook order, each notebook in its own namespace
-        result = run_cell(source, namespaces.setdefault(notebook, notebook_namespace()))
+        if notebook not in namespaces:
+            namespaces[notebook] = notebook_namespace(notebook)
+        result = run_cell(source, namespaces[notebook])
         if DEMONSTRATIONS.get(notebook, "\0") in source:
             assert result.verdict == "FAIL", (notebook, str(result))
             continue
