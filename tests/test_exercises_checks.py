@@ -107,11 +107,13 @@ EXERCISES = {
         "not normalised": (GRADIENT.replace("return -normalize(g);", "return -g;"), "normalise it"),
         "one-sided difference": (GRADIENT.replace("sample_density(ws - e)) / (2.0 * h[i])",
                                                   "sample_density(ws)) / h[i]"), "one side only"),
+        "the radius guessed": ("return normalize(ws);", "most in their"),
     }),
     "q10": (sh.check_edge_interpolation, [lab("q10"), "t = da / (da - db);"], {
         "midpoint": ("t = 0.5;", "midpoint"),
         "1 - t": ("t = db / (db - da);", "1 − t"),
         "t outside [0, 1]": ("t = da / (db - da);", "leaves its edge"),
+        "da + db": ("t = da / (da + db);", "leaves its edge"),
     }),
     "q11": (shape.check_density_shape, [SHAPE], {
         "a term's sign (the hollow centre's)": (
@@ -155,6 +157,24 @@ def test_a_typical_wrong_answer_fails_with_its_hint(question, wrong):
     assert not result.passed and str(result).startswith("FAIL")
     assert words in result.message, result.message
     assert "the lab's lines" not in result.message  # nothing revealed by a FAIL
+
+
+# what a FAIL must never print, whatever the wrong answer: the answer's formula (compared
+# without spaces, with − read as -), so that no wrong attempt hands the student the answer
+SPELLED = {
+    "q09": ["sample_density(ws+", "sample_density(ws-", "-normalize("],
+    "q10": ["da/(da-db)", "db/(db-da)", "-da/(db-da)"],
+}
+
+
+@pytest.mark.parametrize("question, wrong", [c for c in CASES if c[0] in SPELLED])
+def test_a_wrong_answers_fail_does_not_spell_the_answer(question, wrong):
+    check, _, cases = EXERCISES[question]
+    result = check(cases[wrong][0])
+    assert not result.passed
+    said = str(result).replace(" ", "").replace("\u2212", "-")
+    leaked = [f for f in SPELLED[question] if f in said]
+    assert not leaked, f"{question} {wrong!r}: the FAIL spells {leaked}: {result}"
 
 
 @pytest.mark.parametrize("question", GLSL)

@@ -44,8 +44,8 @@ MACHINERY = {
 APPENDIX_TERMS = ("llvmpipe", "the compute (fast) path", "subshells", "EGL")
 
 PREDICT, LOOK = "What do you expect?", "What to look for"
-CONTROLS = re.compile(r"\b(?:Int|Float)(?:Range)?Slider\(|\binteract\(|_panel\(|\bOrbitView\(|"
-                      r"\borbit_render\(")
+CONTROLS = re.compile(r"\b(?:Int|Float|FloatLog)(?:Range)?Slider\(|\binteract\(|_panel\(|\bOrbitView\(|"
+                      r"\borbit_render\(|\bCheckbox\(|^panel\(", re.MULTILINE)
 
 # GLSL words that say nothing of an answer: a line made of these (and numbers, punctuation,
 # one-letter names) is not a reference line worth searching for
@@ -276,11 +276,15 @@ def test_sliders_have_a_prediction_before_and_guidance_after(number):
 
 
 def mentions(nb) -> dict[str, list[int]]:
-    """machinery term -> the cells (markdown and code) that mention it."""
+    """machinery term -> the cells (markdown and code, and the comments of the shader text a
+    code cell prints: they are prose too) that mention it."""
     found: dict[str, list[int]] = {}
     for index, cell in enumerate(nb.cells):
+        printed = printed_shader_text(cell.source) if cell.cell_type == "code" else ""
+        comments = "\n".join(line.split("//", 1)[1] for line in printed.splitlines() if "//" in line)
+        shown = cell.source + "\n" + comments
         for pattern, term in MACHINERY.items():
-            if re.search(pattern, cell.source):
+            if re.search(pattern, shown):
                 found.setdefault(term, []).append(index)
     return found
 
@@ -317,3 +321,15 @@ def test_the_machinery_search_finds_what_it_looks_for():
     quiet = nbformat.v4.new_markdown_cell("the four passes: build_density, list_triangles, "
                                           "gen_vertices, render (a legible page)")
     assert not mentions(nbformat.v4.new_notebook(cells=[quiet]))
+
+
+def test_the_page_before_q09_does_not_name_the_gradients_method():
+    """The vertex.glsl listing of notebook 04 once said "central differences, gradient_step
+    cells either side" above the blanked Q9 block: the method of the exercise, before its
+    hints."""
+    number, index = exercise_cells()["q09"][0]
+    cells = NOTEBOOKS[number].cells[:index]
+    shown = "\n".join(c.source + "\n" + (printed_shader_text(c.source) if c.cell_type == "code" else "")
+                      for c in cells)
+    found = re.findall(r"(?i)central difference|cells either side", shown)
+    assert not found, f"notebook {number} names Q9's method before its exercise: {found}"

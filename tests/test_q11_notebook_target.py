@@ -35,12 +35,25 @@ def test_no_preset_of_the_builders_menu_passes_the_notebook_target():
         assert not result.passed and "overlap" in result.message, step
 
 
+def test_one_click_from_a_preset_of_the_menu_does_not_pass_the_notebook_target():
+    """The menu sets a report picture in one click; one more tick or untick from there must not
+    reach the target, or the exercise is "pick a preset, untick the odd term, copy body()"."""
+    for step, chosen in terms.REPORT_STEPS.items():
+        for name in terms.COMPOSITE:
+            toggled = set(chosen) ^ {name}
+            if not toggled:
+                continue
+            weights = {n: 1.0 for n in toggled}
+            assert not shapes.check_density_shape(terms.compose(weights)[0], TARGET).passed, (
+                f"the preset {step!r} with {name!r} toggled passes the notebook's target")
+
+
 def test_a_missing_or_an_extra_term_is_named():
     chosen = shapes.shape_targets()[TARGET]
-    missing = shapes.check_density_shape(body(chosen[:-1] if chosen[-1] != "falloff"
-                                              else [n for n in chosen if n != "helix"]), TARGET)
+    missing = shapes.check_density_shape(body(chosen[1:]), TARGET)
     assert not missing.passed and "everything but one term" in missing.message
-    extra = shapes.check_density_shape(body([*chosen, "horizontal_pillar"]), TARGET)
+    spare = next(n for n in terms.COMPOSITE if n not in chosen and n != "noise")
+    extra = shapes.check_density_shape(body([*chosen, spare]), TARGET)
     assert not extra.passed and "one term too many" in extra.message
 
 

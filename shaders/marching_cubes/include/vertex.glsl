@@ -1,12 +1,12 @@
-// How a vertex is placed and shaded, for both extraction paths: the lab's gen_vertices pass
-// (gen_vertices.geom) and the compute path (compute/vertices.comp, compute/generate.comp)
-// include this file, so both give the same vertex records.
+// How a vertex is placed and shaded: the lab's gen_vertices pass (gen_vertices.geom)
+// includes this file; tplib's other extraction path (notebook 07) includes it too, so both
+// give the same vertex records.
 // INTERPOLATION 0 midpoint, 1 linear (from the edge's lower sample a to the higher one b);
-// NORMALS 0 face, 1 gradient of the trilinear density (central differences, step in cells).
+// NORMALS 0 face, 1 gradient of the trilinear density (its step gradient_step, in cells).
 // OCCLUSION 0: no occlusion rays (occlusion 1), 1: occlusion_rays rays.
 // The density's samples come from the includer: corner_density(corner) and the trilinear
-// sample_density(ws), with the uniforms origin, spacing and corners (density_texture.glsl, or
-// the compute path's compute/density.glsl).
+// sample_density(ws), with the uniforms origin, spacing and corners (density_texture.glsl
+// here; notebook 07 shows the other includer, compute/density.glsl).
 uniform float gradient_step;      // in cells
 uniform int occlusion_rays;       // 0: no occlusion, occlusion = 1
 uniform int occlusion_steps;
@@ -26,9 +26,9 @@ vec3 edge_position(ivec3 a, ivec3 b) {
     return origin + (vec3(a) + t * vec3(b - a)) * spacing;
 }
 
-// Central differences of the trilinear density, gradient_step cells either side.  Next to the
-// box's faces a sample point would leave the grid (where the texture only repeats its last
-// sample): it is clamped to the grid, and the difference divided by the clamped distance.
+// The normal from the trilinear density around ws, h = gradient_step cells away.  Next to
+// the box's faces a sample point would leave the grid (where the texture only repeats its
+// last sample): the lab clamps it to the grid.
 // Q9: an exercise replaces the block (h, the step in world units, is given to it).
 vec3 gradient_normal(vec3 ws) {
     vec3 h = gradient_step * spacing;

@@ -193,8 +193,8 @@ def check_edge_interpolation(code) -> CheckResult:
                 "to 0")
     elif np.any(t < -1e-4) or np.any(t > 1 + 1e-4):
         hint = (f"t goes from {t.min():.3g} to {t.max():.3g}: the vertex leaves its edge. "
-                "With da and db of opposite signs, da − db never vanishes and da / (da − db) "
-                "is in [0, 1]")
+                "da and db have opposite signs: look at the signs in your formula, which must "
+                "give a t in [0, 1] for every such pair")
     else:
         hint = (f"t is off by up to {np.abs(t - right).max():.3g}. Along the edge the density "
                 "is da + t·(db − da): where is it 0?")
@@ -230,19 +230,24 @@ def check_gradient_glsl(code) -> CheckResult:
     with np.errstate(all="ignore"):
         cosine = np.clip(np.sum(yours * lab, axis=-1) / length, -1.0, 1.0)
     if not np.isfinite(cosine).all():
-        return CheckResult(False, "some normals are zero or not a number: every axis needs "
-                                  "its own difference, sample_density(ws + h·e) − "
-                                  "sample_density(ws − h·e).")
+        return CheckResult(False, "some normals are zero or not a number: normalising a zero "
+                                  "vector gives NaN. Does every axis of your gradient get its "
+                                  "own difference of densities?")
     if np.median(cosine) < -0.99:
         return CheckResult(False, "the normals point inward. The density is positive inside "
                                   "(1 − length(p)): it grows toward the solid, so the gradient "
                                   "points in. The outward normal is minus the gradient.")
-    worst = float(np.degrees(np.arccos(cosine)).max())
+    angles = np.degrees(np.arccos(cosine))
+    worst = float(angles.max())
     if worst > 0.5:  # the trilinear lookups' own rounding reaches a few 0.01°
-        return CheckResult(False, f"the normals are up to {worst:.2f}° from the lab's. "
-                                  "hint: a difference on both sides of ws, "
-                                  "sample_density(ws + h·e) − sample_density(ws − h·e) on each "
-                                  "axis e, is exact to second order; one side only is not.")
+        # which component of the unit normal is furthest from the lab's: the axis to look at
+        unit = yours / np.where(length > 0, length, 1.0)[:, None]
+        axis = "xyz"[int(np.argmax(np.abs(unit - lab).mean(axis=0)))]
+        return CheckResult(False, f"the normals are up to {worst:.2f}° from the lab's (mean "
+                                  f"{angles.mean():.2f}°), most in their {axis} component.\n"
+                                  "hint: on each axis, where are your samples of the density, "
+                                  "and on which sides of ws? A difference on one side only is "
+                                  "exact to first order only (see answers.hint(\"q09\", 3)).")
     if not np.allclose(length, 1.0, atol=1e-3):
         return CheckResult(False, f"the right directions, but lengths from {length.min():.3g} "
                                   f"to {length.max():.3g}: the lighting takes a unit normal, "

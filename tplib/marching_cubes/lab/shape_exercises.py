@@ -21,10 +21,11 @@ SHAPE_CELLS = 40  #: cells per side of the grid the shapes are compared on
 PASS_OVERLAP = 0.97  #: the intersection over union a density must reach
 
 #: the target of notebook 05's exercise: terms of the report's composite in a combination that
-#: no picture of the report shows, so no preset of the density builder's menu draws it (the
-#: student finds its terms by comparing the builder's picture with the target's)
+#: no picture of the report shows, and two ticks or more away from each preset of the density
+#: builder's menu (the student finds its terms by comparing the builder's picture with the
+#: target's: a bar across, an empty core, closed, and no vertical pillar)
 NOTEBOOK_TARGET = "q11"
-_NOTEBOOK_TERMS = ("pillars", "hollow_centre", "helix", "falloff")
+_NOTEBOOK_TERMS = ("horizontal_pillar", "hollow_centre", "falloff")
 
 
 def shape_targets() -> dict:
