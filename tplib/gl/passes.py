@@ -75,6 +75,7 @@ def _texture_view(texture, dtype: str) -> np.ndarray:
     """:func:`read_texture` as a read-only view of the bytes read (no copy yet)."""
     if dtype not in _DTYPES:
         raise ValueError(f"dtype must be one of {sorted(_DTYPES)}, got {dtype!r}")
+    rawgl.finish()  # the wait for the draws, without the GIL (moderngl's read keeps it)
     data = np.frombuffer(texture.read(), _DTYPES[dtype])
     shape = tuple(reversed(texture.size))
     if texture.components > 1 or isinstance(texture, moderngl.Texture):
@@ -231,6 +232,7 @@ def transform_feedback(ctx: moderngl.Context, vao: moderngl.VertexArray, *, mode
         try:
             with query:
                 vao.transform(buffer, mode=mode, vertices=vertices)
+            rawgl.finish()  # the pass runs here, GIL released, not inside query.primitives
         except BaseException:
             buffer.release()
             raise
@@ -276,4 +278,5 @@ def read_records(buffer: moderngl.Buffer, count: int, record_dtype) -> np.ndarra
     record_dtype = np.dtype(record_dtype)
     if count == 0:
         return np.zeros(0, record_dtype)
+    rawgl.finish()  # the wait for the pass that wrote it, without the GIL
     return np.frombuffer(buffer.read(size=count * record_dtype.itemsize), record_dtype).copy()

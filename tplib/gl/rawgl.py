@@ -8,6 +8,7 @@
 * ``glGetIntegerv``: limits moderngl's ``ctx.info`` leaves out.
 * ``glIs*``, ``glCreateProgram``, ``glDelete*``: counting and releasing GL objects in the
   driver, independently of moderngl (:mod:`tplib.gl.objects`).
+* ``glFinish``: waiting for the driver *without the GIL* (:func:`finish`).
 
 Only call these on the GL thread (:mod:`tplib.gl.context`).  This module imports nothing
 of tplib, so every other module of the GL layer can use it.
@@ -71,3 +72,15 @@ def attach_layered(framebuffer_glo: int, texture_glo: int, level: int = 0) -> No
 def graphics_reset_status() -> int:
     """``glGetGraphicsResetStatus``: 0 (``GL_NO_ERROR``) unless the driver reset the context."""
     return int(function("glGetGraphicsResetStatus", ctypes.c_uint)())
+
+
+def finish() -> None:
+    """``glFinish`` through ctypes, which releases the GIL while the driver works.
+
+    moderngl keeps the GIL for the whole of a call, and a read-back (``texture.read()``,
+    ``buffer.read()``, ``query.primitives``) first waits for every queued draw: on llvmpipe
+    that wait is the frame's whole render, during which no other Python thread of the kernel
+    (its widget messages, a live view's worker) runs.  Calling this just before the read-back
+    does the wait here, GIL released, and the read-back finds the work done.
+    """
+    function("glFinish", None)()
