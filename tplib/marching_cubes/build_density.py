@@ -91,15 +91,35 @@ def density_texture_gl(ctx, spec: Density, grid: Grid, *, instanced: bool = True
     The pass binds the noise volumes of ``spec.seed`` and sets ``spec.uniforms`` itself;
     ``exercise`` as for :func:`density_program`."""
     if spec.volume is not None:
-        texture = ctx.texture3d(grid.corners, 1, spec.volume.transpose(2, 1, 0).tobytes(), dtype="f4")
-        texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
-        return texture
+        return upload_volume(ctx, spec.volume)
     program = density_program(ctx, spec, exercise)
     # unused (optimised away) by a constant density
     gl.set_uniforms(program, {"origin": grid.lo, "spacing": grid.spacing})
     _noise.bind(ctx, program, spec.seed)
     set_density_uniforms(program, spec)
     return gl.layered_pass(ctx, program, grid.corners, instanced=instanced)
+
+
+def upload_volume(ctx, volume: np.ndarray):
+    """A numpy volume ``[i, j, k]`` (C order, float32) as a density texture (GL thread; the
+    caller releases it): texel (i, j, k) holds ``volume[i, j, k]``.
+
+    A 3D texture stores x fastest, numpy's C order k fastest, so the samples are transposed
+    on the way.  Done one y-slab at a time (``volume[:, j, :].T``, a 2D transpose whose rows
+    stay in cache, written with ``texture.write(viewport=...)``) rather than as one
+    ``volume.transpose(2, 1, 0).tobytes()``: at 257³ that copy of 67 MB, strided through the
+    whole array, cost more than the upload itself (``benchmarks``: ``upload`` rows).
+    """
+    nx, ny, nz = volume.shape
+    texture = ctx.texture3d((nx, ny, nz), 1, dtype="f4")
+    try:
+        for j in range(ny):
+            texture.write(np.ascontiguousarray(volume[:, j, :].T), viewport=(0, j, 0, nx, 1, nz))
+    except BaseException:
+        texture.release()
+        raise
+    texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
+    return texture
 
 
 def set_density_uniforms(program, spec: Density) -> None:
