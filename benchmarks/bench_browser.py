@@ -37,7 +37,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
 KEYS = 10
 DRAG_S = 2.0
-COLUMNS = ("notebook", "slider", "key p50 ms", "key p90 ms", "drag pictures/s",
+COLUMNS = ("notebook", "slider", "transport", "key p50 ms", "key p90 ms", "drag pictures/s",
            "release → final ms", "draft render/encode/wait/send ms", "final render/encode/wait/send ms",
            "draft KiB", "final KiB")
 
@@ -49,6 +49,17 @@ SLIDERS = [
     ("05_density_functions.ipynb", "pillars weight", "builder.view",
      "builder.checkboxes['pillars'].value = True; follow.value = False"),
     ("06_triplanar_texturing.ipynb", "yaw", "picture_view", ""),
+]
+
+# Each slider is measured as tplib is, then, in the same kernel, with what the changes of this
+# issue replaced (cumulative): "ipywidgets": the picture no longer carries the linked
+# sliders' values (``ImageView.link``), each value waits for the kernel's answer to the
+# last; "ipywidgets, GIL held": also moderngl's read-back waits for the draws, GIL held
+# (``tplib.gl.rawgl.finish`` a no-op).  A view with no linked control skips the first.
+VARIANTS = [
+    ("picture (now)", None),
+    ("ipywidgets", "{view}._linked = {{}}"),
+    ("ipywidgets, GIL held", "import tplib.gl.rawgl as _r; _r.finish = lambda: None"),
 ]
 
 KEY_CLOCK = """() => { window.__tplibKeys = [];
@@ -130,7 +141,17 @@ def run(sliders=SLIDERS):
                         out = nb.kernel_exec(setup)
                         if out:
                             raise RuntimeError(f"{notebook}: {setup!r} failed: {out}")
-                    rows.append((notebook.split("_")[0],) + measure(nb, description, view))
+                    linked = nb.kernel_exec(f"print(bool({view}._linked))").strip() == "True"
+                    for label, code in VARIANTS:
+                        if code is not None:
+                            if not linked and "_linked" in code:
+                                continue
+                            out = nb.kernel_exec(code.format(view=view))
+                            if out:
+                                raise RuntimeError(f"{notebook}: {code!r} failed: {out}")
+                        row = measure(nb, description, view)
+                        rows.append((notebook.split("_")[0], row[0], label) + row[1:])
+                        print(f"  measured {notebook} {label}", file=sys.stderr, flush=True)
                 finally:
                     nb.close()
         finally:

@@ -127,3 +127,50 @@ def test_from_code_a_request_draws_at_once():
     assert view.request(lambda: picture_of(3), done=lambda: done.append(1)) is True
     assert view.image_widget.value == widgets.to_png(picture_of(3)) and done == [1]
     assert view.image_widget.format == "png"
+
+
+def _linked_view(browser_side):
+    import ipywidgets as w
+
+    angle = w.IntSlider(value=1, min=0, max=100)
+    gain = w.FloatSlider(value=0.5, min=0.0, max=1.0)
+    drawn = []
+
+    def render(angle, gain):
+        drawn.append((angle, gain))
+        return picture_of(angle + int(10 * gain))
+
+    box, view = widgets.interact(render, {"angle": angle, "gain": gain})
+    drawn.clear()
+    return view, angle, gain, drawn, browser_side(view)
+
+
+def test_the_picture_carries_linked_values_and_the_sliders_echo_is_not_drawn_twice(browser_side):
+    view, angle, gain, drawn, _ = _linked_view(browser_side)
+    assert view.image_widget.controls == {"angle": angle.model_id, "gain": gain.model_id}
+    for v in (5, 9, 14):  # what picture.js sends while the slider is dragged
+        view._on_message(None, {"type": "values", "values": {"angle": v}}, [])
+    wait_until_at_rest(view)
+    assert drawn[-1] == (14, 0.5) and isinstance(drawn[-1][0], int)
+    assert view.image_widget.value == widgets.to_png(picture_of(14 + 5))
+    renders = len(drawn)
+    angle.value = 9  # the slider's own messages, behind: values the picture already sent
+    angle.value = 14
+    time.sleep(widgets.SETTLE_S * 2)
+    assert len(drawn) == renders, drawn
+    gain.value = 0.8  # a value the picture did not send is drawn (the other slider moved)
+    wait_until_at_rest(view)
+    assert drawn[-1] == (14, 0.8)
+    assert view.image_widget.value == widgets.to_png(picture_of(14 + 8))
+
+
+def test_a_linked_slider_set_from_code_redraws_at_once(browser_side, monkeypatch):
+    view, angle, gain, drawn, _ = _linked_view(browser_side)
+    view._on_message(None, {"type": "values", "values": {"angle": 7}}, [])
+    wait_until_at_rest(view)
+    monkeypatch.setattr(widgets, "_from_widget_message", lambda: False)
+    angle.value = 30
+    angle.value = 7  # a value the picture sent once, now from code: drawn all the same
+    assert drawn[-1] == (7, 0.5)
+    assert view.image_widget.value == widgets.to_png(picture_of(7 + 5))
+    assert view.image_widget.format == "png"

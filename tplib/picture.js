@@ -6,6 +6,38 @@
 // runs follow-up work in that message's handler, where an Output widget captures), and, when
 // `orbit` is set, sends mouse drags and wheel turns over the picture ("orbit": dx, dy, wheel
 // in CSS pixels, summed over at most one message per 15 ms).
+//
+// `controls` ({name: model id}) links the picture to controls (ipywidgets sliders): when the
+// student moves one, the picture sends {type: "values", values} at once (at most one message
+// per VALUES_MS, the latest values), where the slider itself would wait for the kernel's
+// answer to its last value. Changes the kernel made (its own updates) are not sent back.
+
+const VALUES_MS = 8;
+
+function linkControls(model) {
+  const links = [];
+  let pending = null;
+  let timer = null;
+  function flush() {
+    timer = null;
+    if (pending) model.send({ type: "values", values: pending });
+    pending = null;
+  }
+  const ids = model.get("controls") || {};
+  for (const [name, id] of Object.entries(ids)) {
+    model.widget_manager.get_model(id).then((control) => {
+      const onChange = (_m, value) => {
+        const lock = control._state_lock;  // set while the kernel's own update is applied
+        if (lock && Object.prototype.hasOwnProperty.call(lock, "value")) return;
+        pending = { ...(pending || {}), [name]: value };
+        if (timer === null) timer = setTimeout(flush, VALUES_MS);
+      };
+      control.on("change:value", onChange);
+      links.push(() => control.off("change:value", onChange));
+    }).catch(() => {});  // a control the page does not have: its own messages still work
+  }
+  return () => { links.forEach((off) => off()); if (timer !== null) clearTimeout(timer); };
+}
 
 function render({ model, el }) {
   const img = document.createElement("img");
@@ -75,8 +107,10 @@ function render({ model, el }) {
     queue();
   }, { passive: false });
   img.style.cursor = model.get("orbit") ? "grab" : "";
+  const unlink = linkControls(model);
 
   return () => {
+    unlink();
     model.off("change:value", show);
     model.off("msg:custom", onMessage);
     if (url) URL.revokeObjectURL(url);

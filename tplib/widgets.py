@@ -16,7 +16,9 @@ at once, as a PNG, before the code goes on.  The rendering itself happens on tpl
 
 The picture is a :class:`Picture`, an anywidget view (``picture.js``): it tells the kernel when
 each frame is on screen, so the worker never sends a frame the browser would have to queue, and
-it reports mouse drags and wheel turns for :mod:`tplib.orbit`.
+it reports mouse drags and wheel turns for :mod:`tplib.orbit`, and it carries the values of
+the controls linked to it as they move (:meth:`ImageView.link`): an ipywidgets slider waits
+for the kernel's answer before it sends its next value, the picture does not.
 """
 from __future__ import annotations
 
@@ -64,6 +66,7 @@ def to_png(image: np.ndarray) -> bytes:
 
 SETTLE_S = 0.08  #: seconds without a new value before the lossless picture follows
 ACK_TIMEOUT_S = 0.25  #: the longest a frame waits for the browser to show the previous one
+IN_FLIGHT = 2  #: frames sent and not yet shown, at most (one travels while one is decoded)
 JPEG_QUALITY = 85
 
 
@@ -107,13 +110,15 @@ def _picture_class():
         format = traitlets.Unicode("png").tag(sync=True)
         frame = traitlets.Int(0).tag(sync=True)
         orbit = traitlets.Bool(False).tag(sync=True)
+        controls = traitlets.Dict({}).tag(sync=True)  # {name: a linked control's model id}
 
     return Picture
 
 
 def Picture(**kwargs):
     """A new picture widget: an anywidget view of ``picture.js`` with the traits ``value``
-    (the bytes shown), ``format``, ``frame`` (a counter) and ``orbit``.  Its class is made on
+    (the bytes shown), ``format``, ``frame`` (a counter), ``orbit`` and ``controls`` (the
+    linked controls, :meth:`ImageView.link`).  Its class is made on
     first use, so that ``to_png`` (the figures command) loads neither ipywidgets nor
     anywidget (0.4 s)."""
     return _picture_class()(**kwargs)
@@ -172,6 +177,9 @@ class ImageView:
         self._sent = self._shown = 0
         self._followups = {}
         self._thread = None
+        self._linked = self._controls = {}
+        self._redraw = None
+        self._values_sent = deque(maxlen=64)  # the linked values the browser sent, latest last
         self.image_widget.on_msg(self._on_message)
         if image is not None:
             self.show(image)
@@ -315,10 +323,10 @@ class ImageView:
                     self.image_widget.layout.width = f"{self.image.shape[1]}px"
 
     def _wait_shown(self):
-        """Wait (a little) until the browser showed the last frame sent."""
+        """Wait (a little) until fewer than :data:`IN_FLIGHT` frames are on their way."""
         deadline = time.monotonic() + ACK_TIMEOUT_S
         with self._cond:
-            while self._shown < self._sent and time.monotonic() < deadline:
+            while self._sent - self._shown >= IN_FLIGHT and time.monotonic() < deadline:
                 self._cond.wait(deadline - time.monotonic())
 
     def _follow_up(self, callback):
@@ -333,6 +341,8 @@ class ImageView:
             with self._cond:
                 self._shown = max(self._shown, int(content.get("frame", 0)))
                 self._cond.notify_all()
+        elif kind == "values" and self._linked:
+            self._on_values(content.get("values") or {})
         elif kind == "pong":
             callback = self._followups.pop(content.get("id"), None)
             if callback is not None:
@@ -340,6 +350,57 @@ class ImageView:
                     callback()
                 except Exception as exc:  # shown to the student
                     self.show_error(exc)
+
+    # -- controls linked to the picture
+    def link(self, controls: dict, redraw: Callable[[dict], None]) -> None:
+        """Let the picture carry the values of ``controls`` while they move in the browser.
+
+        An ipywidgets control sends its next value only once the kernel has answered the
+        last one (one round trip per value).  ``picture.js`` listens to the linked controls'
+        models in the browser and sends their values to the kernel as they change, without
+        waiting; each goes to ``redraw(values)`` (which calls :meth:`request`: latest value
+        wins).  The controls keep their own synchronisation both ways, so ``control.value``
+        in the kernel follows the browser, and code that sets it redraws the picture.
+        A change of a control that comes from the browser and carries values the picture
+        already sent is not drawn twice.
+
+        Parameters
+        ----------
+        controls : dict
+            ``{name: ipywidgets control}``; those whose ``value`` is a number or a bool are
+            linked (a dropdown's value is not what its browser model holds).
+        redraw : callable
+            ``redraw({name: value of every control})``.
+        """
+        self._redraw = redraw
+        self._controls = dict(controls)
+        self._linked = {name: c for name, c in controls.items()
+                        if isinstance(c.value, (int, float)) and hasattr(c, "model_id")}
+        self.image_widget.controls = {name: c.model_id for name, c in self._linked.items()}
+
+        def on_change(_change):
+            now = self._values()
+            if _from_widget_message() and self._key(now) in self._values_sent:
+                return  # the control's own message, behind the picture's: already drawn
+            redraw(now)
+
+        for control in controls.values():
+            control.observe(on_change, names="value")
+
+    def _values(self) -> dict:
+        return {name: control.value for name, control in self._controls.items()}
+
+    def _key(self, values: dict):
+        return tuple(values[name] for name in self._linked)
+
+    def _on_values(self, sent: dict):
+        now = self._values()
+        for name, value in sent.items():
+            control = self._linked.get(name)
+            if control is not None:  # the type the control's own trait gives it
+                now[name] = type(control.value)(value)
+        self._values_sent.append(self._key(now))
+        self._redraw(now)
 
     def _repr_mimebundle_(self, **kwargs):
         return self.widget._repr_mimebundle_(**kwargs)
@@ -350,7 +411,8 @@ def interact(render: Callable[..., np.ndarray], controls: dict, *, width: int | 
 
     A slider moved in the browser redraws while it is dragged (unless it was made with
     ``continuous_update=False``), latest value wins: JPEG frames while it moves, the PNG of the
-    last value once it rests (:meth:`ImageView.request`).
+    last value once it rests (:meth:`ImageView.request`).  The picture carries the sliders'
+    values to the kernel as they move (:meth:`ImageView.link`).
 
     Parameters
     ----------
@@ -368,18 +430,11 @@ def interact(render: Callable[..., np.ndarray], controls: dict, *, width: int | 
     """
     import ipywidgets as w
 
-    def values():
-        return {name: control.value for name, control in controls.items()}
-
     view = ImageView(width=width)
-    view.update(lambda: render(**values()))
-
-    def on_change(_change):
-        now = values()  # the value of this request, not of whenever it is drawn
-        view.request(lambda: render(**now))
-
+    view.update(lambda: render(**{name: c.value for name, c in controls.items()}))
+    # now: the values of this request, not of whenever it is drawn
+    view.link(controls, lambda now: view.request(lambda: render(**now)))
     for control in controls.values():
-        control.observe(on_change, names="value")
         if hasattr(control.style, "description_width"):  # "camera pitch", not "camera pi…"
             control.style.description_width = "initial"
     row = w.HBox(list(controls.values()), layout=w.Layout(flex_flow="row wrap"))
