@@ -174,3 +174,16 @@ def test_a_linked_slider_set_from_code_redraws_at_once(browser_side, monkeypatch
     assert drawn[-1] == (7, 0.5)
     assert view.image_widget.value == widgets.to_png(picture_of(7 + 5))
     assert view.image_widget.format == "png"
+
+
+def test_a_key_press_that_reaches_the_kernel_twice_is_drawn_once(browser_side):
+    view, angle, gain, drawn, _ = _linked_view(browser_side)
+    angle.value = 6  # the slider's own message comes first (it was not waiting)...
+    view._on_message(None, {"type": "values", "values": {"angle": 6}}, [])  # ...then the picture's
+    wait_until_at_rest(view)
+    assert drawn.count((6, 0.5)) == 1, drawn
+    view._on_message(None, {"type": "values", "values": {"angle": 8}}, [])
+    view._on_message(None, {"type": "values", "values": {"angle": 6}}, [])  # back: drawn again
+    wait_until_at_rest(view)
+    assert drawn[-1] == (6, 0.5)
+    assert view.image_widget.value == widgets.to_png(picture_of(6 + 5))

@@ -180,6 +180,7 @@ class ImageView:
         self._linked = self._controls = {}
         self._redraw = None
         self._values_sent = deque(maxlen=64)  # the linked values the browser sent, latest last
+        self._last_key = None  # the values of the last linked redraw
         self.image_widget.on_msg(self._on_message)
         if image is not None:
             self.show(image)
@@ -382,7 +383,7 @@ class ImageView:
             now = self._values()
             if _from_widget_message() and self._key(now) in self._values_sent:
                 return  # the control's own message, behind the picture's: already drawn
-            redraw(now)
+            self._draw_linked(now, from_browser=_from_widget_message())
 
         for control in controls.values():
             control.observe(on_change, names="value")
@@ -400,7 +401,17 @@ class ImageView:
             if control is not None:  # the type the control's own trait gives it
                 now[name] = type(control.value)(value)
         self._values_sent.append(self._key(now))
-        self._redraw(now)
+        self._draw_linked(now, from_browser=True)
+
+    def _draw_linked(self, values: dict, from_browser: bool):
+        """``redraw(values)``, unless the browser asks again for the values asked last (a key
+        press reaches the kernel twice: by the slider, which is not waiting then, and by the
+        picture)."""
+        key = self._key(values) + tuple(v for n, v in values.items() if n not in self._linked)
+        if from_browser and key == self._last_key:
+            return
+        self._last_key = key
+        self._redraw(values)
 
     def _repr_mimebundle_(self, **kwargs):
         return self.widget._repr_mimebundle_(**kwargs)
