@@ -51,15 +51,17 @@ SLIDERS = [
     ("06_triplanar_texturing.ipynb", "yaw", "picture_view", ""),
 ]
 
-# Each slider is measured as tplib is, then, in the same kernel, with what the changes of this
-# issue replaced (cumulative): "ipywidgets": the picture no longer carries the linked
-# sliders' values (``ImageView.link``), each value waits for the kernel's answer to the
-# last; "ipywidgets, GIL held": also moderngl's read-back waits for the draws, GIL held
-# (``tplib.gl.rawgl.finish`` a no-op).  A view with no linked control skips the first.
+# Each slider is measured with the transport of before this issue's phase 2 first, then as
+# tplib is, then with the GIL held too, in the same kernel: "ipywidgets": the picture does not
+# carry the linked sliders' values (``ImageView.link``), each value waits for the kernel's
+# answer to the last; "picture (now)": tplib as it is; "ipywidgets, GIL held": also
+# moderngl's read-back waits for the draws, GIL held (``tplib.gl.rawgl.finish`` a no-op).
+# A view with no linked control skips the first.
+PRELUDE = "import tplib.gl.rawgl as _r; _finish = _r.finish; _links = {view}._linked"
 VARIANTS = [
-    ("picture (now)", None),
-    ("ipywidgets", "{view}._linked = {{}}"),
-    ("ipywidgets, GIL held", "import tplib.gl.rawgl as _r; _r.finish = lambda: None"),
+    ("ipywidgets", "_r.finish = _finish; {view}._linked = {{}}"),
+    ("picture (now)", "_r.finish = _finish; {view}._linked = _links"),
+    ("ipywidgets, GIL held", "_r.finish = lambda: None; {view}._linked = {{}}"),
 ]
 
 KEY_CLOCK = """() => { window.__tplibKeys = [];
@@ -142,13 +144,14 @@ def run(sliders=SLIDERS):
                         if out:
                             raise RuntimeError(f"{notebook}: {setup!r} failed: {out}")
                     linked = nb.kernel_exec(f"print(bool({view}._linked))").strip() == "True"
-                    for label, code in VARIANTS:
-                        if code is not None:
-                            if not linked and "_linked" in code:
-                                continue
-                            out = nb.kernel_exec(code.format(view=view))
-                            if out:
-                                raise RuntimeError(f"{notebook}: {code!r} failed: {out}")
+                    for label, code in [("", PRELUDE)] + VARIANTS:
+                        if not linked and label == "ipywidgets":
+                            continue
+                        out = nb.kernel_exec(code.format(view=view))
+                        if out:
+                            raise RuntimeError(f"{notebook}: {code!r} failed: {out}")
+                        if not label:
+                            continue
                         row = measure(nb, description, view)
                         rows.append((notebook.split("_")[0], row[0], label) + row[1:])
                         print(f"  measured {notebook} {label}", file=sys.stderr, flush=True)
