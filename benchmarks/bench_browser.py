@@ -13,6 +13,8 @@ that the browser ↔ kernel round trip sets):
   came to rest;
 * ``drag pictures/s``: pictures shown while the mouse drags the slider for 2 s (a move every
   16 ms), button down to button up;
+* ``values in drag /s``: the slider's distinct values on the way (distance / the step one
+  key press makes) per second of the drag, the most pictures a drag can show;
 * ``release → final``: button up → the lossless PNG on screen;
 * the Python side, medians over the frames of those moves, from the view's own clock
   (``ImageView.timings``): ``render``, ``encode`` (JPEG while moving / PNG at rest), ``wait``
@@ -38,7 +40,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 KEYS = 10
 DRAG_S = 2.0
 COLUMNS = ("notebook", "slider", "transport", "key p50 ms", "key p90 ms", "drag pictures/s",
-           "release → final ms", "draft render/encode/wait/send ms", "final render/encode/wait/send ms",
+           "values in drag /s", "release → final ms", "draft render/encode/wait/send ms", "final render/encode/wait/send ms",
            "draft KiB", "final KiB")
 
 # (notebook, slider description, the ImageView's name in the kernel, code run first)
@@ -95,7 +97,9 @@ def measure(nb, description, view):
     nb.record_frames(img)
     _python_side(nb, view)
     latencies = []
+    step = None
     for i in range(KEYS):
+        before = slider.value
         key = "ArrowRight" if i % 2 == 0 else "ArrowLeft"
         if slider.position >= 1.0:
             key = "ArrowLeft"
@@ -105,9 +109,13 @@ def measure(nb, description, view):
         if shown is not None:
             latencies.append(shown - pressed)
         nb.wait_at_rest(img)
+        step = step or abs(slider.value - before) or None
     keys = _python_side(nb, view)
     nb.record_frames(img)
+    start = slider.value
     pressed, released = slider.drag_slowly(0.9 if slider.position < 0.5 else 0.1, seconds=DRAG_S)
+    # a drag can show no more pictures than the slider has values on the way
+    values = None if step is None else abs(slider.value - start) / step / ((released - pressed) / 1e3)
     during = [t for t, _ in nb.frames(img) if pressed < t <= released]
     final = nb.wait_for_frame(img, released, fmt="png")
     nb.wait_at_rest(img)
@@ -115,7 +123,7 @@ def measure(nb, description, view):
     draft = drag.get("draft") or keys.get("draft")
     full = drag.get("final") or keys.get("final")
     return (description, _percentile(latencies, 0.5), _percentile(latencies, 0.9),
-            len(during) / ((released - pressed) / 1e3),
+            len(during) / ((released - pressed) / 1e3), values,
             None if final is None else final - released,
             draft[0] if draft else None, full[0] if full else None,
             draft[1] if draft else None, full[1] if full else None)

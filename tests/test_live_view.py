@@ -145,7 +145,8 @@ def _linked_view(browser_side):
     return view, angle, gain, drawn, browser_side(view)
 
 
-def test_the_picture_carries_linked_values_and_the_sliders_echo_is_not_drawn_twice(browser_side):
+def test_the_picture_carries_linked_values_and_the_sliders_trailing_messages_are_not_drawn(
+        browser_side):
     view, angle, gain, drawn, _ = _linked_view(browser_side)
     assert view.image_widget.controls == {"angle": angle.model_id, "gain": gain.model_id}
     for v in (5, 9, 14):  # what picture.js sends while the slider is dragged
@@ -154,13 +155,19 @@ def test_the_picture_carries_linked_values_and_the_sliders_echo_is_not_drawn_twi
     assert drawn[-1] == (14, 0.5) and isinstance(drawn[-1][0], int)
     assert view.image_widget.value == widgets.to_png(picture_of(14 + 5))
     renders = len(drawn)
-    angle.value = 9  # the slider's own messages, behind: values the picture already sent
-    angle.value = 14
+    angle.value = 9  # the slider's own message, behind the picture's: not drawn (no step back)
     time.sleep(widgets.SETTLE_S * 2)
     assert len(drawn) == renders, drawn
-    gain.value = 0.8  # a value the picture did not send is drawn (the other slider moved)
+    angle.value = 14  # its next one: the values drawn last, not drawn again
+    wait_until_at_rest(view)
+    assert drawn[-1] == (14, 0.5)
+    gain.value = 0.8  # a slider the picture did not send (a key press comes first this way)
     wait_until_at_rest(view)
     assert drawn[-1] == (14, 0.8)
+    renders = len(drawn)
+    view._on_message(None, {"type": "values", "values": {"gain": 0.8}}, [])  # the picture's, after
+    time.sleep(widgets.SETTLE_S * 2)
+    assert len(drawn) == renders, drawn
     assert view.image_widget.value == widgets.to_png(picture_of(14 + 8))
 
 
@@ -176,10 +183,10 @@ def test_a_linked_slider_set_from_code_redraws_at_once(browser_side, monkeypatch
     assert view.image_widget.format == "png"
 
 
-def test_a_key_press_that_reaches_the_kernel_twice_is_drawn_once(browser_side):
+def test_the_same_values_twice_in_a_row_are_drawn_once(browser_side):
     view, angle, gain, drawn, _ = _linked_view(browser_side)
-    angle.value = 6  # the slider's own message comes first (it was not waiting)...
-    view._on_message(None, {"type": "values", "values": {"angle": 6}}, [])  # ...then the picture's
+    view._on_message(None, {"type": "values", "values": {"angle": 6}}, [])
+    view._on_message(None, {"type": "values", "values": {"angle": 6}}, [])  # two views, one page
     wait_until_at_rest(view)
     assert drawn.count((6, 0.5)) == 1, drawn
     view._on_message(None, {"type": "values", "values": {"angle": 8}}, [])

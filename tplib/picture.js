@@ -1,6 +1,7 @@
 // The browser side of tplib.widgets.Picture (an anywidget view, no build step).
 //
-// Shows the bytes of `value` (PNG or JPEG, `format`) in an <img class="tplib-view">, tells the
+// Shows the bytes of `value` (PNG or JPEG, `format`) in an <img class="tplib-view"> (a frame
+// that comes while one is decoded waits for it; only the latest waits), tells the
 // kernel when each frame is on screen ("shown": the kernel sends the next frame only then, so
 // no frame waits in the browser behind a newer one), answers "ping" with "pong" (the kernel
 // runs follow-up work in that message's handler, where an Output widget captures), and, when
@@ -18,25 +19,30 @@ function linkControls(model) {
   const links = [];
   let pending = null;
   let timer = null;
+  let last = 0;
   function flush() {
     timer = null;
     if (pending) model.send({ type: "values", values: pending });
     pending = null;
+    last = performance.now();
   }
-  const ids = model.get("controls") || {};
-  for (const [name, id] of Object.entries(ids)) {
-    model.widget_manager.get_model(id).then((control) => {
-      const onChange = (_m, value) => {
-        const lock = control._state_lock;  // set while the kernel's own update is applied
-        if (lock && Object.prototype.hasOwnProperty.call(lock, "value")) return;
-        pending = { ...(pending || {}), [name]: value };
-        if (timer === null) timer = setTimeout(flush, VALUES_MS);
-      };
-      control.on("change:value", onChange);
-      links.push(() => control.off("change:value", onChange));
-    }).catch(() => {});  // a control the page does not have: its own messages still work
-  }
-  return () => { links.forEach((off) => off()); if (timer !== null) clearTimeout(timer); };
+  const ids = Object.entries(model.get("controls") || {});
+  if (ids.length === 0) return () => {};
+  Promise.all(ids.map(([name, id]) => model.widget_manager.get_model(id).then((control) => {
+    const onChange = (_m, value) => {
+      const lock = control._state_lock;  // set while the kernel's own update is applied
+      if (lock && Object.prototype.hasOwnProperty.call(lock, "value")) return;
+      pending = { ...(pending || {}), [name]: value };
+      // the first change goes at once (a key press), the next ones at most every VALUES_MS
+      if (timer === null) timer = setTimeout(flush, Math.max(0, last + VALUES_MS - performance.now()));
+    };
+    control.on("change:value", onChange);
+    links.push(() => control.off("change:value", onChange));
+  }))).catch(() => {});  // a control the page does not have: the sliders' own messages draw
+  return () => {
+    links.forEach((off) => off());
+    if (timer !== null) clearTimeout(timer);
+  };
 }
 
 function render({ model, el }) {
@@ -47,10 +53,14 @@ function render({ model, el }) {
   img.style.width = "100%";
   el.appendChild(img);
   let url = null;
+  let decoding = false;  // a frame is being decoded: a newer one waits, the latest only
+  let waiting = false;
 
   function show() {
     const bytes = model.get("value");
     if (!bytes || bytes.byteLength === 0) return;
+    if (decoding) { waiting = true; return; }  // never abort a decode half-way
+    decoding = true;
     const frame = model.get("frame");
     const next = URL.createObjectURL(new Blob([bytes], { type: "image/" + model.get("format") }));
     const previous = url;
@@ -61,6 +71,8 @@ function render({ model, el }) {
     img.decode().catch(() => {}).then(() => {
       if (previous) URL.revokeObjectURL(previous);
       model.send({ type: "shown", frame });
+      decoding = false;
+      if (waiting) { waiting = false; show(); }
     });
   }
   model.on("change:value", show);

@@ -179,7 +179,7 @@ class ImageView:
         self._thread = None
         self._linked = self._controls = {}
         self._redraw = None
-        self._values_sent = deque(maxlen=64)  # the linked values the browser sent, latest last
+        self._carried = set()  # linked values the picture sent since the controls' last message
         self._last_key = None  # the values of the last linked redraw
         self.image_widget.on_msg(self._on_message)
         if image is not None:
@@ -362,8 +362,10 @@ class ImageView:
         waiting; each goes to ``redraw(values)`` (which calls :meth:`request`: latest value
         wins).  The controls keep their own synchronisation both ways, so ``control.value``
         in the kernel follows the browser, and code that sets it redraws the picture.
-        A change of a control that comes from the browser and carries values the picture
-        already sent is not drawn twice.
+        A control's own message from the browser is drawn unless the picture sent its values
+        since that control's last message (the control's message trails behind the picture's:
+        drawing it would step back); the picture's message is drawn unless it asks for the
+        values drawn last (a key press: the control, not waiting then, came first).
 
         Parameters
         ----------
@@ -380,10 +382,13 @@ class ImageView:
         self.image_widget.controls = {name: c.model_id for name, c in self._linked.items()}
 
         def on_change(_change):
-            now = self._values()
-            if _from_widget_message() and self._key(now) in self._values_sent:
-                return  # the control's own message, behind the picture's: already drawn
-            self._draw_linked(now, from_browser=_from_widget_message())
+            now, from_browser = self._values(), _from_widget_message()
+            if from_browser and self._linked:
+                with self._cond:
+                    behind, self._carried = self._key(now) in self._carried, set()
+                if behind:
+                    return  # the picture sent these values already
+            self._draw_linked(now, from_browser=from_browser)
 
         for control in controls.values():
             control.observe(on_change, names="value")
@@ -400,13 +405,12 @@ class ImageView:
             control = self._linked.get(name)
             if control is not None:  # the type the control's own trait gives it
                 now[name] = type(control.value)(value)
-        self._values_sent.append(self._key(now))
+        with self._cond:
+            self._carried.add(self._key(now))
         self._draw_linked(now, from_browser=True)
 
     def _draw_linked(self, values: dict, from_browser: bool):
-        """``redraw(values)``, unless the browser asks again for the values asked last (a key
-        press reaches the kernel twice: by the slider, which is not waiting then, and by the
-        picture)."""
+        """``redraw(values)``, unless the browser asks again for the values asked last."""
         key = self._key(values) + tuple(v for n, v in values.items() if n not in self._linked)
         if from_browser and key == self._last_key:
             return
