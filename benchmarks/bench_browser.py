@@ -13,6 +13,8 @@ that the browser ↔ kernel round trip sets):
   came to rest;
 * ``drag pictures/s``: pictures shown while the mouse drags the slider for 2 s (a move every
   16 ms), button down to button up;
+* ``values in drag /s``: the slider's distinct values on the way (distance / the step one
+  key press makes) per second of the drag, the most pictures a drag can show;
 * ``release → final``: button up → the lossless PNG on screen;
 * the Python side, medians over the frames of those moves, from the view's own clock
   (``ImageView.timings``): ``render``, ``encode`` (JPEG while moving / PNG at rest), ``wait``
@@ -37,8 +39,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
 KEYS = 10
 DRAG_S = 2.0
-COLUMNS = ("notebook", "slider", "key p50 ms", "key p90 ms", "drag pictures/s",
-           "release → final ms", "draft render/encode/wait/send ms", "final render/encode/wait/send ms",
+COLUMNS = ("notebook", "slider", "transport", "key p50 ms", "key p90 ms", "drag pictures/s",
+           "values in drag /s", "release → final ms", "draft render/encode/wait/send ms", "final render/encode/wait/send ms",
            "draft KiB", "final KiB")
 
 # (notebook, slider description, the ImageView's name in the kernel, code run first)
@@ -49,6 +51,19 @@ SLIDERS = [
     ("05_density_functions.ipynb", "pillars weight", "builder.view",
      "builder.checkboxes['pillars'].value = True; follow.value = False"),
     ("06_triplanar_texturing.ipynb", "yaw", "picture_view", ""),
+]
+
+# Each slider is measured with the transport of before this issue's phase 2 first, then as
+# tplib is, then with the GIL held too, in the same kernel: "ipywidgets": the picture does not
+# carry the linked sliders' values (``ImageView.link``), each value waits for the kernel's
+# answer to the last; "picture (now)": tplib as it is; "ipywidgets, GIL held": also
+# moderngl's read-back waits for the draws, GIL held (``tplib.gl.rawgl.finish`` a no-op).
+# A view with no linked control skips the first.
+PRELUDE = "import tplib.gl.rawgl as _r; _finish = _r.finish; _links = {view}._linked"
+VARIANTS = [
+    ("ipywidgets", "_r.finish = _finish; {view}._linked = {{}}"),
+    ("picture (now)", "_r.finish = _finish; {view}._linked = _links"),
+    ("ipywidgets, GIL held", "_r.finish = lambda: None; {view}._linked = {{}}"),
 ]
 
 KEY_CLOCK = """() => { window.__tplibKeys = [];
@@ -82,7 +97,9 @@ def measure(nb, description, view):
     nb.record_frames(img)
     _python_side(nb, view)
     latencies = []
+    step = None
     for i in range(KEYS):
+        before = slider.value
         key = "ArrowRight" if i % 2 == 0 else "ArrowLeft"
         if slider.position >= 1.0:
             key = "ArrowLeft"
@@ -92,9 +109,13 @@ def measure(nb, description, view):
         if shown is not None:
             latencies.append(shown - pressed)
         nb.wait_at_rest(img)
+        step = step or abs(slider.value - before) or None
     keys = _python_side(nb, view)
     nb.record_frames(img)
+    start = slider.value
     pressed, released = slider.drag_slowly(0.9 if slider.position < 0.5 else 0.1, seconds=DRAG_S)
+    # a drag can show no more pictures than the slider has values on the way
+    values = None if step is None else abs(slider.value - start) / step / ((released - pressed) / 1e3)
     during = [t for t, _ in nb.frames(img) if pressed < t <= released]
     final = nb.wait_for_frame(img, released, fmt="png")
     nb.wait_at_rest(img)
@@ -102,7 +123,7 @@ def measure(nb, description, view):
     draft = drag.get("draft") or keys.get("draft")
     full = drag.get("final") or keys.get("final")
     return (description, _percentile(latencies, 0.5), _percentile(latencies, 0.9),
-            len(during) / ((released - pressed) / 1e3),
+            len(during) / ((released - pressed) / 1e3), values,
             None if final is None else final - released,
             draft[0] if draft else None, full[0] if full else None,
             draft[1] if draft else None, full[1] if full else None)
@@ -130,7 +151,18 @@ def run(sliders=SLIDERS):
                         out = nb.kernel_exec(setup)
                         if out:
                             raise RuntimeError(f"{notebook}: {setup!r} failed: {out}")
-                    rows.append((notebook.split("_")[0],) + measure(nb, description, view))
+                    linked = nb.kernel_exec(f"print(bool({view}._linked))").strip() == "True"
+                    for label, code in [("", PRELUDE)] + VARIANTS:
+                        if not linked and label == "ipywidgets":
+                            continue
+                        out = nb.kernel_exec(code.format(view=view))
+                        if out:
+                            raise RuntimeError(f"{notebook}: {code!r} failed: {out}")
+                        if not label:
+                            continue
+                        row = measure(nb, description, view)
+                        rows.append((notebook.split("_")[0], row[0], label) + row[1:])
+                        print(f"  measured {notebook} {label}", file=sys.stderr, flush=True)
                 finally:
                     nb.close()
         finally:

@@ -127,3 +127,70 @@ def test_from_code_a_request_draws_at_once():
     assert view.request(lambda: picture_of(3), done=lambda: done.append(1)) is True
     assert view.image_widget.value == widgets.to_png(picture_of(3)) and done == [1]
     assert view.image_widget.format == "png"
+
+
+def _linked_view(browser_side):
+    import ipywidgets as w
+
+    angle = w.IntSlider(value=1, min=0, max=100)
+    gain = w.FloatSlider(value=0.5, min=0.0, max=1.0)
+    drawn = []
+
+    def render(angle, gain):
+        drawn.append((angle, gain))
+        return picture_of(angle + int(10 * gain))
+
+    box, view = widgets.interact(render, {"angle": angle, "gain": gain})
+    drawn.clear()
+    return view, angle, gain, drawn, browser_side(view)
+
+
+def test_the_picture_carries_linked_values_and_the_sliders_trailing_messages_are_not_drawn(
+        browser_side):
+    view, angle, gain, drawn, _ = _linked_view(browser_side)
+    assert view.image_widget.controls == {"angle": angle.model_id, "gain": gain.model_id}
+    for v in (5, 9, 14):  # what picture.js sends while the slider is dragged
+        view._on_message(None, {"type": "values", "values": {"angle": v}}, [])
+    wait_until_at_rest(view)
+    assert drawn[-1] == (14, 0.5) and isinstance(drawn[-1][0], int)
+    assert view.image_widget.value == widgets.to_png(picture_of(14 + 5))
+    renders = len(drawn)
+    angle.value = 9  # the slider's own message, behind the picture's: not drawn (no step back)
+    time.sleep(widgets.SETTLE_S * 2)
+    assert len(drawn) == renders, drawn
+    angle.value = 14  # its next one: the values drawn last, not drawn again
+    wait_until_at_rest(view)
+    assert drawn[-1] == (14, 0.5)
+    gain.value = 0.8  # a slider the picture did not send (a key press comes first this way)
+    wait_until_at_rest(view)
+    assert drawn[-1] == (14, 0.8)
+    renders = len(drawn)
+    view._on_message(None, {"type": "values", "values": {"gain": 0.8}}, [])  # the picture's, after
+    time.sleep(widgets.SETTLE_S * 2)
+    assert len(drawn) == renders, drawn
+    assert view.image_widget.value == widgets.to_png(picture_of(14 + 8))
+
+
+def test_a_linked_slider_set_from_code_redraws_at_once(browser_side, monkeypatch):
+    view, angle, gain, drawn, _ = _linked_view(browser_side)
+    view._on_message(None, {"type": "values", "values": {"angle": 7}}, [])
+    wait_until_at_rest(view)
+    monkeypatch.setattr(widgets, "_from_widget_message", lambda: False)
+    angle.value = 30
+    angle.value = 7  # a value the picture sent once, now from code: drawn all the same
+    assert drawn[-1] == (7, 0.5)
+    assert view.image_widget.value == widgets.to_png(picture_of(7 + 5))
+    assert view.image_widget.format == "png"
+
+
+def test_the_same_values_twice_in_a_row_are_drawn_once(browser_side):
+    view, angle, gain, drawn, _ = _linked_view(browser_side)
+    view._on_message(None, {"type": "values", "values": {"angle": 6}}, [])
+    view._on_message(None, {"type": "values", "values": {"angle": 6}}, [])  # two views, one page
+    wait_until_at_rest(view)
+    assert drawn.count((6, 0.5)) == 1, drawn
+    view._on_message(None, {"type": "values", "values": {"angle": 8}}, [])
+    view._on_message(None, {"type": "values", "values": {"angle": 6}}, [])  # back: drawn again
+    wait_until_at_rest(view)
+    assert drawn[-1] == (6, 0.5)
+    assert view.image_widget.value == widgets.to_png(picture_of(6 + 5))
