@@ -50,7 +50,7 @@ SHAPE = terms.compose({n: 1.0 for n in terms.REPORT_STEPS["falloff"]})[0]
 SPACES = {"vf_text_coords": ("object", "none"), "vf_frag_pos": ("world", "model"),
           "vf_tangent_light_pos": ("tangent", "TBN"), "vf_tangent_view_pos": ("tangent", "TBN"),
           "vf_tangent_frag_pos": ("tangent", "TBN")}
-UNITS = {"density": 0, "case_triangles": 1, "triangle_table": 2}
+UNITS = {"density": 2, "case_triangles": 0, "triangle_table": 1}  # list_triangles.py binds them
 
 # question: (check, reference answers, {wrong answer's name: (answer, words of its hint)})
 EXERCISES = {
@@ -92,8 +92,10 @@ EXERCISES = {
         "all in layer 0": ("v_slice = slice_offset;", "every quad writes layer 0"),
     }),
     "q07": (mc.check_texture_units, [UNITS], {
-        "units swapped": ({**UNITS, "case_triangles": 2, "triangle_table": 1}, "two units swapped"),
-        "a sampler left out": ({"density": 0, "case_triangles": 1}, "left out triangle_table"),
+        "units swapped": ({**UNITS, "case_triangles": 1, "triangle_table": 0}, "two units swapped"),
+        "the declaration order guessed": ({"density": 0, "case_triangles": 1, "triangle_table": 2},
+                                          "3 of 3 wrong"),
+        "a sampler left out": ({"density": 2, "case_triangles": 0}, "left out triangle_table"),
     }),
     "q08": (mc.check_integer_table, ["b"], {
         "filtering is harmless": ("a", "the measurement says otherwise"),
@@ -105,11 +107,13 @@ EXERCISES = {
         "not normalised": (GRADIENT.replace("return -normalize(g);", "return -g;"), "normalise it"),
         "one-sided difference": (GRADIENT.replace("sample_density(ws - e)) / (2.0 * h[i])",
                                                   "sample_density(ws)) / h[i]"), "one side only"),
+        "the radius guessed": ("return normalize(ws);", "most in their"),
     }),
     "q10": (sh.check_edge_interpolation, [lab("q10"), "t = da / (da - db);"], {
         "midpoint": ("t = 0.5;", "midpoint"),
         "1 - t": ("t = db / (db - da);", "1 − t"),
         "t outside [0, 1]": ("t = da / (db - da);", "leaves its edge"),
+        "da + db": ("t = da / (da + db);", "leaves its edge"),
     }),
     "q11": (shape.check_density_shape, [SHAPE], {
         "a term's sign (the hollow centre's)": (
@@ -153,6 +157,24 @@ def test_a_typical_wrong_answer_fails_with_its_hint(question, wrong):
     assert not result.passed and str(result).startswith("FAIL")
     assert words in result.message, result.message
     assert "the lab's lines" not in result.message  # nothing revealed by a FAIL
+
+
+# what a FAIL must never print, whatever the wrong answer: the answer's formula (compared
+# without spaces, with − read as -), so that no wrong attempt hands the student the answer
+SPELLED = {
+    "q09": ["sample_density(ws+", "sample_density(ws-", "-normalize("],
+    "q10": ["da/(da-db)", "db/(db-da)", "-da/(db-da)"],
+}
+
+
+@pytest.mark.parametrize("question, wrong", [c for c in CASES if c[0] in SPELLED])
+def test_a_wrong_answers_fail_does_not_spell_the_answer(question, wrong):
+    check, _, cases = EXERCISES[question]
+    result = check(cases[wrong][0])
+    assert not result.passed
+    said = str(result).replace(" ", "").replace("\u2212", "-")
+    leaked = [f for f in SPELLED[question] if f in said]
+    assert not leaked, f"{question} {wrong!r}: the FAIL spells {leaked}: {result}"
 
 
 @pytest.mark.parametrize("question", GLSL)

@@ -320,15 +320,16 @@ def run_cell(source: str, namespace: dict):
     return eval(compile(ast.Expression(tree.body[-1].value), "<cell>", "eval"), namespace)
 
 
-def notebook_namespace() -> dict:
-    """What the notebooks import or make before their exercise cells."""
-    from tplib.marching_cubes.lab import shading_exercises
-    from tplib.marching_cubes.lab.density_builder import DensityBuilder, check_report_step
-
-    return {"np": np, "ex": shading_exercises, "sx": shading_exercises,
-            "check_report_step": check_report_step,
-            # notebook 05's builder as made there (step "noise"), smaller
-            "builder": DensityBuilder(step="noise", cells=8, size=(32, 32))}
+def notebook_namespace(notebook: str) -> dict:
+    """What the notebook imports before its exercise cells: every import statement of its code
+    cells, run (so each notebook's own aliases, e.g. ``ex``, mean what they mean there)."""
+    namespace = {}
+    for cell in json.loads((REPO / "notebooks" / f"{notebook}.ipynb").read_text())["cells"]:
+        if cell["cell_type"] == "code":
+            imports = [node for node in ast.parse("".join(cell["source"])).body
+                       if isinstance(node, (ast.Import, ast.ImportFrom))]
+            exec(compile(ast.Module(imports, []), "<imports>", "exec"), namespace)
+    return namespace
 
 
 def test_every_shipped_exercise_waits_for_an_answer():
@@ -340,14 +341,16 @@ def test_every_shipped_exercise_waits_for_an_answer():
     assert len(cells) >= 7
     namespaces = {}
     for notebook, source in cells:  # in notebook order, each notebook in its own namespace
-        result = run_cell(source, namespaces.setdefault(notebook, notebook_namespace()))
+        if notebook not in namespaces:
+            namespaces[notebook] = notebook_namespace(notebook)
+        result = run_cell(source, namespaces[notebook])
         if DEMONSTRATIONS.get(notebook, "\0") in source:
             assert result.verdict == "FAIL", (notebook, str(result))
             continue
         assert result.verdict == "WAITING" and not result, (notebook, str(result))
         assert str(result).startswith("WAITING for your answer: ")
         assert COLOURS["WAITING"] in result._repr_html_()
-        assert "cell above" in result.message or "builder above" in result.message
+        assert "cell above" in result.message
 
 
 def test_verdicts_keep_their_colours():

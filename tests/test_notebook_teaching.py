@@ -44,8 +44,8 @@ MACHINERY = {
 APPENDIX_TERMS = ("llvmpipe", "the compute (fast) path", "subshells", "EGL")
 
 PREDICT, LOOK = "What do you expect?", "What to look for"
-CONTROLS = re.compile(r"\b(?:Int|Float)(?:Range)?Slider\(|\binteract\(|_panel\(|\bOrbitView\(|"
-                      r"\borbit_render\(")
+CONTROLS = re.compile(r"\b(?:Int|Float|FloatLog)(?:Range)?Slider\(|\binteract\(|_panel\(|\bOrbitView\(|"
+                      r"\borbit_render\(|\bCheckbox\(|^panel\(", re.MULTILINE)
 
 # GLSL words that say nothing of an answer: a line made of these (and numbers, punctuation,
 # one-letter names) is not a reference line worth searching for
@@ -202,6 +202,38 @@ def test_no_answer_before_its_exercise(question):
         pytest.fail(f"{question} has no exercise cell")
 
 
+def _spaces_named_before_q03() -> list[str]:
+    """Lines before Q3's exercise that name a varying's space: a line holding the varying
+    and "<its space> space" (prose, code, printed shader text), or a comment of the printed
+    ``quad.vert`` saying into which space a matrix goes (``world -> tangent``)."""
+    from tplib.parallax.exercises import _VARYING_TRUTH
+
+    found = []
+    for number, index in EXERCISES.get("q03", []):
+        for before, cell in enumerate(NOTEBOOKS[number].cells[:index + 1]):
+            text = cell.source
+            if cell.cell_type == "code":
+                printed = printed_shader_text(cell.source)
+                text += "\n" + printed
+                if "parallax/quad.vert" in cell.source:
+                    found += [f"{number} cell {before}: {line.strip()}" for line in
+                              printed.splitlines() if "//" in line and re.search(
+                                  r"(?i)\b(object|world|tangent|camera|clip)\b\s*(space|->)",
+                                  line.split("//", 1)[1])]
+            for line in text.splitlines():
+                for varying, (space, _) in _VARYING_TRUTH.items():
+                    if varying in line and re.search(rf"(?i)\b{space}\b[ -]space", line):
+                        found.append(f"{number} cell {before}: {line.strip()}")
+    return found
+
+
+def test_no_varying_space_named_before_q03():
+    """Q3 asks in which space each varying is: nothing before its exercise says so."""
+    assert EXERCISES.get("q03"), "q03 has no exercise cell"
+    leaked = _spaces_named_before_q03()
+    assert not leaked, f"Q3's answer shown before its exercise: {leaked}"
+
+
 def test_the_search_catches_a_printed_answer():
     """Control: the offender issue 11 found in 02 (the offset lines printed by
     shader_lines) is caught, and the blanked listing is not."""
@@ -244,11 +276,15 @@ def test_sliders_have_a_prediction_before_and_guidance_after(number):
 
 
 def mentions(nb) -> dict[str, list[int]]:
-    """machinery term -> the cells (markdown and code) that mention it."""
+    """machinery term -> the cells (markdown and code, and the comments of the shader text a
+    code cell prints: they are prose too) that mention it."""
     found: dict[str, list[int]] = {}
     for index, cell in enumerate(nb.cells):
+        printed = printed_shader_text(cell.source) if cell.cell_type == "code" else ""
+        comments = "\n".join(line.split("//", 1)[1] for line in printed.splitlines() if "//" in line)
+        shown = cell.source + "\n" + comments
         for pattern, term in MACHINERY.items():
-            if re.search(pattern, cell.source):
+            if re.search(pattern, shown):
                 found.setdefault(term, []).append(index)
     return found
 
@@ -285,3 +321,15 @@ def test_the_machinery_search_finds_what_it_looks_for():
     quiet = nbformat.v4.new_markdown_cell("the four passes: build_density, list_triangles, "
                                           "gen_vertices, render (a legible page)")
     assert not mentions(nbformat.v4.new_notebook(cells=[quiet]))
+
+
+def test_the_page_before_q09_does_not_name_the_gradients_method():
+    """The vertex.glsl listing of notebook 04 once said "central differences, gradient_step
+    cells either side" above the blanked Q9 block: the method of the exercise, before its
+    hints."""
+    number, index = exercise_cells()["q09"][0]
+    cells = NOTEBOOKS[number].cells[:index]
+    shown = "\n".join(c.source + "\n" + (printed_shader_text(c.source) if c.cell_type == "code" else "")
+                      for c in cells)
+    found = re.findall(r"(?i)central difference|cells either side", shown)
+    assert not found, f"notebook {number} names Q9's method before its exercise: {found}"

@@ -63,7 +63,8 @@ HINTS = {
     "q07": ("A sampler uniform holds a texture unit number, set with glUniform1i.",
             "Find, in the pass's code, texture.use(location=i) (glActiveTexture + "
             "glBindTexture) and the sampler set to i.",
-            "texture_units() lists what the live program holds: compare it with your answer."),
+            "The unit is the host's choice, made on each draw: the order in which the shader "
+            "declares its samplers says nothing of it."),
     "q08": ("What is the average of edge 3 and edge 11? Is it an edge of the same triangle?",
             "Look at the figure integer_vs_filtered: where do the two tables differ?",
             "texelFetch takes integer texel coordinates and never filters."),
@@ -141,8 +142,8 @@ TO_WRITE = {
     "q06": "write, in the string of the cell above, the GLSL that sets v_slice for each quad",
     "q07": "fill in the texture unit of each sampler in the dict of the cell above",
     "q08": "set answer in the cell above to the letter of the explanation you choose",
-    "q09": "write, in the string of the cell above, the GLSL that sets the normal n from the "
-           "density around ws",
+    "q09": "write, in the string of the cell above, the GLSL body of gradient_normal that "
+           "returns the unit normal from the density around ws",
     "q10": "write, in the string of the cell above, the GLSL that sets t on the edge from da "
            "and db",
     "q11": "write, in the string of the cell above, a GLSL density for the target shape",
