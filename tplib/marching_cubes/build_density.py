@@ -129,6 +129,7 @@ def non_finite_counter(ctx):
 def raise_if_non_finite(counter, grid: Grid) -> None:
     """Read the counter back: the ValueError of :func:`~tplib.marching_cubes.grid.non_finite_error`
     if a sample was NaN or infinite (one 8-byte read)."""
+    gl.rawgl.finish()  # the wait for the pass that counted, GIL released
     count, first = np.frombuffer(counter.read(), np.uint32).tolist()
     if count:
         nx, ny, _ = grid.corners

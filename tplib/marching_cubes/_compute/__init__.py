@@ -106,6 +106,7 @@ def triangles_gl(ctx, density, grid: Grid, options: VertexOptions, *,
     vertices = np.empty(3 * run.total, VERTEX)
     packed = np.empty((run.total, 2), np.uint32)
     for first, n, out, records in run.chunks():
+        gl.rawgl.finish()  # the chunk's passes run here, GIL released, not inside read_into
         out.read_into(vertices[3 * first:3 * (first + n)], size=n * _TRIANGLE_BYTES)
         if with_records:
             records.read_into(packed[first:first + n], size=n * _RECORD_BYTES)
@@ -205,6 +206,7 @@ def mesh_gl(ctx, density, grid: Grid, options: VertexOptions, *,
     run = _Extraction(ctx, density, grid, options, chunk_bytes, indices=True)
     triangles = np.empty((run.total, 3), np.uint32)
     for first, n, out, _ in run.chunks():
+        gl.rawgl.finish()  # the chunk's passes run here, GIL released, not inside read_into
         out.read_into(triangles[first:first + n], size=n * _INDICES_BYTES)
     vertices = np.empty(run.vertices, VERTEX)
     if run.total:
@@ -297,6 +299,7 @@ class _Extraction:
         nz, lo, step = self.grid.cells[2], self.grid.lo[2], self.grid.spacing[2]
         cuts = sorted({round(i * nz / count) for i in range(count + 1)})
         firsts = []
+        gl.rawgl.finish()  # the wait for the passes, GIL released (moderngl's read keeps it)
         for z in cuts[:-1]:  # the exclusive prefix sum at each slab's first segment
             at = 4 * z * self.segments_per_slice
             firsts.append(int(np.frombuffer(self.counts.read(size=4, offset=at), np.uint32)[0]))
@@ -456,6 +459,7 @@ def _prefix_sum(ctx, programs, values, count: int, level: int = 0) -> int:
     sums.bind_to_storage_buffer(5)
     _dispatch(ctx, programs["scan_reduce"], runs, uniforms)
     if runs == 1:
+        gl.rawgl.finish()  # the wait for the scan, GIL released (moderngl's read keeps it)
         total = int(np.frombuffer(sums.read(size=4), np.uint32)[0])
         sums.write(bytes(4))  # the only run starts at 0
     else:
