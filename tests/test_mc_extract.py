@@ -464,3 +464,66 @@ def test_a_surface_cut_by_the_box_has_open_edges_and_one_inside_it_has_none():
     cut = mc.extract(shapes.SPHERE, bounds=((-1.2, -1.2, 0.0), (1.2, 1.2, 1.2)), cells=13,
                      welded=True)
     assert boundary_edges(inside) == 0 and boundary_edges(cut) > 0
+
+
+# -- the weld's way without duplicates (issue 13, numpy volume → mesh) ---------------------------
+
+def _weld_by_sorting(vertices, triangles):
+    """The weld as np.unique on positions does it, every time (the reference)."""
+    positions = np.ascontiguousarray(vertices["position"])
+    _, first, inverse = np.unique(positions, axis=0, return_index=True, return_inverse=True)
+    inverse = inverse.ravel()
+    normals = vertices["normal"][first].astype(np.float64)
+    merged = np.bincount(inverse, minlength=len(first)) > 1
+    if merged.any():
+        total = np.zeros((len(first), 3))
+        np.add.at(total, inverse, vertices["normal"])
+        normals[merged] = total[merged] / np.linalg.norm(total[merged], axis=1, keepdims=True)
+    tri = inverse[np.asarray(triangles, np.int64)]
+    tri = tri[(tri[:, 0] != tri[:, 1]) & (tri[:, 1] != tri[:, 2]) & (tri[:, 0] != tri[:, 2])]
+    used = np.unique(tri)
+    remap = np.full(len(first), -1, np.int64)
+    remap[used] = np.arange(len(used))
+    order = np.argsort(first[used], kind="stable")
+    rank = np.empty_like(order)
+    rank[order] = np.arange(len(order))
+    index = first[used][order]
+    return positions[index], normals[used][order], vertices["occlusion"][index], rank[remap[tri]]
+
+
+def _welded_vertices(mesh):
+    from tplib.marching_cubes.gen_vertices import VERTEX
+
+    out = np.zeros(mesh.n_points, VERTEX)
+    out["position"] = mesh.points
+    out["normal"] = mesh.point_data["Normals"]
+    out["occlusion"] = mesh.point_data["occlusion"]
+    return out, mesh.faces.reshape(-1, 4)[:, 1:].astype(np.uint32)
+
+
+@pytest.mark.parametrize("change", ["none", "a duplicate", "-0.0 and 0.0", "an unused vertex"])
+def test_weld_is_byte_identical_to_sorting_the_positions(change):
+    from tplib.marching_cubes.mesh import weld
+
+    vertices, triangles = _welded_vertices(
+        mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=24, welded=True, method="compute"))
+    if change == "a duplicate":
+        vertices["position"][7] = vertices["position"][3]
+    elif change == "-0.0 and 0.0":
+        vertices["position"][7] = vertices["position"][3] = (0.0, 0.5, 0.25)
+        vertices["position"][7, 0] = -0.0
+    elif change == "an unused vertex":
+        triangles = triangles[np.all(triangles != 11, axis=1)]
+    got, want = weld(vertices, triangles), _weld_by_sorting(vertices, triangles)
+    for a, b in zip(got, want):
+        assert a.dtype == b.dtype and a.shape == b.shape and a.tobytes() == b.tobytes()
+
+
+def test_to_mesh_cells_are_the_legacy_faces_array():
+    """from_regular_faces gives the same cells as pyvista's [3, a, b, c, ...] array."""
+    mesh = mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=24, welded=True, method="compute")
+    vertices, triangles = _welded_vertices(mesh)
+    legacy = pv.PolyData(np.asarray(mesh.points),
+                         np.hstack([np.full((len(triangles), 1), 3), triangles]).ravel())
+    assert np.array_equal(mesh.faces, legacy.faces) and mesh.faces.dtype == legacy.faces.dtype
+    assert mesh.is_all_triangles and mesh.n_cells == legacy.n_cells

@@ -47,8 +47,8 @@ def to_mesh(grid: Grid | None, records, vertices, welded: bool, triangles=None):
     n_tri = len(connectivity)
     if n_tri == 0:
         return pv.PolyData()
-    faces = np.hstack([np.full((n_tri, 1), 3), connectivity]).ravel()
-    mesh = pv.PolyData(np.asarray(points, np.float32), faces)
+    # the cells straight from (n, 3) connectivity: no legacy [3, a, b, c, ...] array to build
+    mesh = pv.PolyData.from_regular_faces(np.asarray(points, np.float32), connectivity)
     mesh.point_data["Normals"] = np.asarray(normals, np.float32)
     mesh.point_data["occlusion"] = np.asarray(occlusion, np.float32)
     return mesh
@@ -77,6 +77,12 @@ def weld(vertices: np.ndarray, triangles: np.ndarray):
         ``k`` ≤ ``n``: the triangles whose three corners are distinct points.
     """
     positions = np.ascontiguousarray(vertices["position"])
+    tri = np.asarray(triangles, np.int64)
+    if _all_distinct(positions):  # the usual case: nothing to merge, the order kept as it is
+        keep = (tri[:, 0] != tri[:, 1]) & (tri[:, 1] != tri[:, 2]) & (tri[:, 0] != tri[:, 2])
+        if keep.all() and np.bincount(tri.ravel(), minlength=len(positions)).all():
+            return (positions.copy(), vertices["normal"].astype(np.float64),
+                    vertices["occlusion"].copy(), tri)
     _, first, inverse = np.unique(positions, axis=0, return_index=True, return_inverse=True)
     inverse = inverse.ravel()
     normals = vertices["normal"][first].astype(np.float64)
@@ -85,7 +91,7 @@ def weld(vertices: np.ndarray, triangles: np.ndarray):
         total = np.zeros((len(first), 3))
         np.add.at(total, inverse, vertices["normal"])
         normals[merged] = total[merged] / np.linalg.norm(total[merged], axis=1, keepdims=True)
-    tri = inverse[np.asarray(triangles, np.int64)]
+    tri = inverse[tri]
     keep = (tri[:, 0] != tri[:, 1]) & (tri[:, 1] != tri[:, 2]) & (tri[:, 0] != tri[:, 2])
     tri = tri[keep]
     used = np.unique(tri)  # points only the dropped triangles had (none, when merged above)
@@ -98,6 +104,19 @@ def weld(vertices: np.ndarray, triangles: np.ndarray):
     points_index = first[used][order]
     return (positions[points_index], normals[used][order], vertices["occlusion"][points_index],
             rank[remap[tri]])
+
+
+def _all_distinct(positions: np.ndarray) -> bool:
+    """True if no two rows of ``positions`` (n, 3) float32 are equal: one sort of a 64-bit
+    hash of each row's three words.  Equal rows have equal hashes; an equal hash of distinct
+    rows (a collision) only answers False, and :func:`weld` then takes the exact way.
+    """
+    zeroed = positions + np.float32(0)  # -0.0 becomes 0.0, as np.unique compares them
+    words = zeroed.view(np.uint32).reshape(len(positions), 3).astype(np.uint64)
+    key = (words[:, 0] * np.uint64(0x9E3779B97F4A7C15)
+           ^ (words[:, 1] * np.uint64(0xC2B2AE3D27D4EB4F) + words[:, 2]))
+    key.sort()
+    return not (key[1:] == key[:-1]).any()
 
 
 def mesh_vertices(mesh) -> np.ndarray:
