@@ -95,8 +95,8 @@ class DensityBuilder:
         self.view = ImageView()
         self._apply_preset(step)
         self.preset.observe(lambda change: self._apply_preset(change["new"]), names="value")
-        for control in self.controls():
-            control.observe(lambda _change: self.update(), names="value")
+        # the picture carries the controls' values while they move (as interact's does)
+        self.view.link(self.named_controls(), self.update)
         rows = [w.HBox([self.checkboxes[n], self.sliders[n]]) for n in terms.COMPOSITE]
         noise = [w.HBox([self.octaves, self.quality, self.signed, self.seed])] + [
             w.HBox([f, a]) for f, a in zip(self.frequencies, self.amplitudes)]
@@ -110,9 +110,26 @@ class DensityBuilder:
 
     def controls(self) -> list:
         """Every control whose change redraws the picture."""
-        return [*self.checkboxes.values(), *self.sliders.values(), self.octaves,
-                *self.frequencies, *self.amplitudes, self.quality, self.signed, self.seed,
-                self.texturing, self.occlusion, self.yaw, self.pitch]
+        return list(self.named_controls().values())
+
+    def named_controls(self) -> dict:
+        """``{name: control}`` of :meth:`controls`: ``"<term> on"``, ``"<term> weight"``,
+        ``"octaves"``, ``"frequency <k>"``, ``"amplitude <k>"``, ``"quality"``, ``"signed"``,
+        ``"seed"``, ``"texturing"``, ``"occlusion"``, ``"yaw"``, ``"pitch"``."""
+        return {**{f"{n} on": c for n, c in self.checkboxes.items()},
+                **{f"{n} weight": c for n, c in self.sliders.items()},
+                "octaves": self.octaves,
+                **{f"frequency {k}": f for k, f in enumerate(self.frequencies)},
+                **{f"amplitude {k}": a for k, a in enumerate(self.amplitudes)},
+                "quality": self.quality, "signed": self.signed, "seed": self.seed,
+                "texturing": self.texturing, "occlusion": self.occlusion, "yaw": self.yaw,
+                "pitch": self.pitch}
+
+    def _values(self, values: dict | None) -> dict:
+        """``values`` (a redraw's, as the picture carried them), or the controls' own."""
+        if values is None:
+            return {name: c.value for name, c in self.named_controls().items()}
+        return values
 
     def _apply_preset(self, step):
         """Tick the terms of one report picture, all at weight 1 (one redraw)."""
@@ -126,23 +143,26 @@ class DensityBuilder:
         self.update()
 
     # -- what the widgets say
-    def weights(self) -> dict:
-        """``{term: weight}`` of the ticked terms."""
-        return {n: self.sliders[n].value for n in terms.COMPOSITE if self.checkboxes[n].value}
+    def weights(self, values: dict | None = None) -> dict:
+        """``{term: weight}`` of the ticked terms (of the controls, or of ``values``, as
+        :meth:`named_controls` names them)."""
+        v = self._values(values)
+        return {n: v[f"{n} weight"] for n in terms.COMPOSITE if v[f"{n} on"]}
 
-    def noise(self) -> terms.Term:
+    def noise(self, values: dict | None = None) -> terms.Term:
         """The noise term the noise controls describe (octaves read from uniforms)."""
-        octaves = self._octaves()
-        return terms.noise_term(octaves, self.quality.value, self.signed.value, self.seed.value,
+        v = self._values(values)
+        return terms.noise_term(self._octaves(v), v["quality"], v["signed"], v["seed"],
                                 uniform=True)
 
-    def _octaves(self):
-        k = self.octaves.value
-        return [(f.value, a.value) for f, a in zip(self.frequencies[:k], self.amplitudes[:k])]
+    @staticmethod
+    def _octaves(v: dict):
+        return [(v[f"frequency {k}"], v[f"amplitude {k}"]) for k in range(v["octaves"])]
 
-    def body(self) -> str:
+    def body(self, values: dict | None = None) -> str:
         """The GLSL body given to ``build_density`` (weights and octaves read from uniforms)."""
-        return terms.compose(self.weights(), noise=self.noise(), uniform=True)[0]
+        v = self._values(values)
+        return terms.compose(self.weights(v), noise=self.noise(v), uniform=True)[0]
 
     @property
     def method(self) -> str:
@@ -150,17 +170,18 @@ class DensityBuilder:
         (the same triangles either way; the compute path is faster above 16³ cells)."""
         return auto_method(self.cells)
 
-    def vertices(self, cells: int | None = None) -> np.ndarray:
+    def vertices(self, cells: int | None = None, values: dict | None = None) -> np.ndarray:
         """The surface of the current setting (:func:`shading.surface`; cached, do not modify),
         on ``cells`` cells per axis (default: the builder's)."""
-        weights = self.weights()
+        v = self._values(values)
+        weights = self.weights(v)
         if not weights:
             return _NO_SURFACE
         cells = self.cells if cells is None else cells
-        return shading.surface(self.body(), bounds=terms.SHAPE_BOUNDS, cells=cells,
-                               seed=self.seed.value, occlusion_rays=self.occlusion.value,
+        return shading.surface(self.body(v), bounds=terms.SHAPE_BOUNDS, cells=cells,
+                               seed=v["seed"], occlusion_rays=v["occlusion"],
                                uniforms={**terms.weight_uniforms(weights),
-                                         **octave_uniforms(self._octaves())},
+                                         **octave_uniforms(self._octaves(v))},
                                method=auto_method(cells))
 
     def picture(self) -> np.ndarray:
@@ -168,9 +189,10 @@ class DensityBuilder:
         up)."""
         return self._draw(self.vertices())
 
-    def _draw(self, vertices) -> np.ndarray:
-        return render(vertices, texturing=self.texturing.value, up="z", yaw=self.yaw.value,
-                      pitch=self.pitch.value, size=self.size)
+    def _draw(self, vertices, values: dict | None = None) -> np.ndarray:
+        v = self._values(values)
+        return render(vertices, texturing=v["texturing"], up="z", yaw=v["yaw"],
+                      pitch=v["pitch"], size=self.size)
 
     def mesh(self):
         """The current surface as a pyvista mesh (vertices shared: ready for STL)."""
@@ -186,21 +208,24 @@ class DensityBuilder:
             raise ValueError(f"callback must be callable, got {callback!r}")
         self._listeners.append(callback)
 
-    def update(self) -> bool | None:
+    def update(self, values: dict | None = None) -> bool | None:
         """Redraw (the picture stays as it was, with the error under it, on a failure).
 
         From code the picture is drawn now (returns whether it was replaced); a control moved
         in the browser is drawn live (:meth:`tplib.widgets.ImageView.request`, returns None):
         while it moves on a grid coarser than ``cells`` when a picture at ``cells`` would take
-        longer than :data:`FRAME_BUDGET_S`, then at ``cells``.
+        longer than :data:`FRAME_BUDGET_S`, then at ``cells``.  ``values`` (``{name: value}``
+        of :meth:`named_controls`) are those the picture carried (:meth:`ImageView.link`);
+        None: the controls' own.
         """
         if getattr(self, "_quiet", False):
             return False
+        values = self._values(values)  # now: the values of this request, not of its drawing
         drawn = []  # the surface of the picture: made once per redraw
 
         def draw(cells=self.cells):
-            drawn.append(self.vertices(cells))
-            return self._draw(drawn[-1])
+            drawn.append(self.vertices(cells, values))
+            return self._draw(drawn[-1], values)
 
         def draft():
             start = time.perf_counter()
@@ -215,7 +240,7 @@ class DensityBuilder:
         def done():
             v = drawn[-1]
             self.info.value = (f"{len(v) // 3} triangles; terms: "
-                               f"{', '.join(self.weights()) or 'none'}")
+                               f"{', '.join(self.weights(values)) or 'none'}")
             if v is not self._shown:  # surface() gives the same array back for the same inputs
                 self._shown = v
                 for callback in self._listeners:
