@@ -76,3 +76,36 @@ def test_on_surface_is_called_when_the_surface_changes_only():
     assert len(seen) == 1 and seen[0] == len(b.vertices()) > 0
     b.sliders["helix"].value = 0.5
     assert len(seen) == 2
+
+
+def test_the_picture_carries_a_dragged_weight_and_draws_it(monkeypatch):
+    """A weight the picture sends from the browser (ImageView.link) is drawn before the slider's
+    own message comes: the last picture is the PNG of a builder whose slider was set to it."""
+    import threading
+    import time
+
+    from tplib import widgets
+
+    b = DensityBuilder(step="pillars", cells=24, size=(96, 96))
+    view = b.view
+    assert "pillars weight" in view.image_widget.controls
+    monkeypatch.setattr(widgets, "_from_widget_message", lambda: True)  # as in a comm handler
+    view.image_widget.observe(lambda _c: view._on_message(
+        None, {"type": "shown", "frame": view.image_widget.frame}, []), names="value")
+    view.image_widget.send = lambda content, buffers=None: threading.Thread(
+        target=view._on_message, args=(None, {"type": "pong", "id": content["id"]}, [])).start()
+    for weight in (1.3, 1.9, 2.4):  # what picture.js sends while the slider is dragged
+        view._on_message(None, {"type": "values", "values": {"pillars weight": weight}}, [])
+    deadline = time.monotonic() + 20
+    while time.monotonic() < deadline:
+        with view._cond:
+            busy = view._job is not None or view._unsettled is not None
+        if not busy and view.timings and view.timings[-1][0] == "final":
+            break
+        time.sleep(0.02)
+    assert b.sliders["pillars"].value == 1.0  # the kernel's slider has not moved
+    expected = DensityBuilder(step="pillars", cells=24, size=(96, 96))
+    expected.sliders["pillars"].value = 2.4
+    assert view.image_widget.value == widgets.to_png(expected.picture())
+    assert view.image_widget.value != widgets.to_png(b.picture())  # not the weight at 1.0
+    assert "pillars" in b.info.value
