@@ -47,8 +47,9 @@ def to_mesh(grid: Grid | None, records, vertices, welded: bool, triangles=None):
     n_tri = len(connectivity)
     if n_tri == 0:
         return pv.PolyData()
-    # the cells straight from (n, 3) connectivity: no legacy [3, a, b, c, ...] array to build
-    mesh = pv.PolyData.from_regular_faces(np.asarray(points, np.float32), connectivity)
+    # the cells straight from (n, 3) connectivity: no legacy [3, a, b, c, ...] array to build;
+    # deep: VTK gets its own copy (a shallow one points into this function's array)
+    mesh = pv.PolyData.from_regular_faces(np.asarray(points, np.float32), connectivity, deep=True)
     mesh.point_data["Normals"] = np.asarray(normals, np.float32)
     mesh.point_data["occlusion"] = np.asarray(occlusion, np.float32)
     return mesh
