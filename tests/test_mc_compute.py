@@ -343,22 +343,35 @@ def test_a_wrong_density_still_points_at_the_students_line_on_the_compute_path()
 
 # -- the two paths compared where both ran (issue 14, item 11) ------------------------------------
 
-RUNAWAY = "float x = 0.0;\nwhile (true) { x += 1.0; }\nreturn x - 1.0;"
-
-
-def test_a_runaway_loop_warns_when_the_two_paths_disagree_on_the_triangle_count():
-    """llvmpipe cuts the loop differently in the two paths' stages (128 triangles by transform
-    feedback, 0 by compute here): the second path to run says so; a density that is the same
-    function on both paths stays quiet, and so does a path run again alone."""
+def test_two_paths_that_disagree_on_the_triangle_count_warn_once():
+    """The counts each path gave one GLSL density and grid are compared (stated counts here,
+    as a cut endless loop gives them: 128 by transform feedback, 0 by compute): the second
+    path to disagree says so, once; equal counts, and the other path run again alone, stay
+    quiet."""
     import warnings as warnings_module
-    cells = 4
-    tf = mc.extract(RUNAWAY, bounds=SPHERE_BOUNDS, cells=cells, method="transform_feedback")
-    with pytest.warns(UserWarning, match=rf"transform-feedback path gave {tf.n_cells} triangles "
-                      r"and the compute path \d+ .*Does every loop in it end"):
-        cs = mc.extract(RUNAWAY, bounds=SPHERE_BOUNDS, cells=cells, method="compute")
-    assert tf.n_cells != cs.n_cells
+    grid = make_grid(SPHERE_BOUNDS, 4, texture_limit=gl.limits().max_3d_texture_size)
+    spec = make_density("float x = 0.0;\nwhile (true) { x += 1.0; }\nreturn x - 1.0;", grid)
+
+    def report(*counts, grid=grid):
+        with warnings_module.catch_warnings(record=True) as caught:
+            warnings_module.simplefilter("always")
+            gl.call(lambda ctx: [surface_module.warn_if_paths_disagree(ctx, spec, grid, m, n)
+                                 for m, n in counts])
+        return [str(w.message) for w in caught if w.category is UserWarning]
+
+    warned = report(("transform_feedback", 128), ("compute", 0))
+    assert len(warned) == 1 and warned[0].startswith(
+        "the transform-feedback path gave 128 triangles and the compute path 0 "), warned
+    assert "Does every loop in it end?" in warned[0]
+    assert report(("compute", 0)) == []  # the disagreement was said once: alone again, quiet
+    other = make_grid(SPHERE_BOUNDS, 5, texture_limit=gl.limits().max_3d_texture_size)
+    assert report(("transform_feedback", 7), ("compute", 7), ("transform_feedback", 7),
+                  grid=other) == []
+
+
+def test_a_density_that_is_the_same_function_on_both_paths_stays_quiet():
+    import warnings as warnings_module
     with warnings_module.catch_warnings():
         warnings_module.simplefilter("error")
         for method in ("transform_feedback", "compute", "transform_feedback"):
-            mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=cells, method=method)
-        mc.extract(RUNAWAY, bounds=SPHERE_BOUNDS, cells=cells, method="compute")  # alone again
+            mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=4, method=method)

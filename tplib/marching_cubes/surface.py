@@ -118,7 +118,7 @@ _TRIANGLE_COUNTS = gl.ContextCache("triangle count by path", maxsize=64)
 # (GLSL density, grid) -> {method: triangles}: the count each path gave, to compare them
 
 
-def compare_paths(ctx, spec: Density, grid: Grid, method: str, triangles: int) -> None:
+def warn_if_paths_disagree(ctx, spec: Density, grid: Grid, method: str, triangles: int) -> None:
     """Warn when the two paths gave different triangle counts for the same GLSL density and
     grid (each compared with the other's last count, which costs nothing when both ran).
 
@@ -188,12 +188,12 @@ def surface_gl(ctx, scope, spec: Density, grid: Grid, options: VertexOptions, *,
     -----
     UserWarning
         When the other path gave this GLSL density and grid a different number of triangles
-        (:func:`compare_paths`).
+        (:func:`warn_if_paths_disagree`).
     """
     method = resolve_method(method, grid)
     out = _surface_gl(ctx, scope, spec, grid, options, method, output, skip_empty, instanced,
                       keep_volume, milliseconds)
-    compare_paths(ctx, spec, grid, method, out.count // 3)
+    warn_if_paths_disagree(ctx, spec, grid, method, out.count // 3)
     return out
 
 
