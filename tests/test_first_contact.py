@@ -1,6 +1,6 @@
 """What a new student meets first (issue 15): the README's two commands, skip reasons, notebooks
-that a save in JupyterLab leaves unchanged, the shipped JupyterLab settings, and exercises that
-wait for an answer instead of failing.
+that a save in JupyterLab leaves unchanged, the shipped JupyterLab settings, and verdicts that
+keep their colours (the shipped exercises' WAITING is test_notebook_exercises').
 
 The server tests run the README's lab command itself (in a copy of the repository, on a free
 port, with a recorder in place of the web browser) and ask the server what it serves and opens.
@@ -9,7 +9,6 @@ saying why, without Chromium.
 """
 from __future__ import annotations
 
-import ast
 import html
 import json
 import os
@@ -25,7 +24,6 @@ import urllib.request
 from pathlib import Path
 
 import nbformat
-import numpy as np
 import pytest
 
 import browser_harness as bh
@@ -294,64 +292,7 @@ def test_opening_and_saving_every_notebook_in_jupyterlab_leaves_git_clean(lab_co
     assert git_status(lab_command.root) == ""
 
 
-# -- exercises as shipped ----------------------------------------------------------------------
-
-def shipped_checks():
-    """(notebook, cell source) of every cell that ends by calling a tplib ``check_*``."""
-    for path in NOTEBOOKS:
-        for cell in json.loads(path.read_text())["cells"]:
-            source = "".join(cell["source"])
-            if cell["cell_type"] != "code":
-                continue
-            last = ast.parse(source).body[-1:]
-            if (last and isinstance(last[0], ast.Expr) and isinstance(last[0].value, ast.Call)
-                    and ast.unparse(last[0].value.func).split(".")[-1].startswith("check_")):
-                yield path.stem, source
-
-
-# A cell that shows a check on purpose with a wrong answer (not a placeholder for the student's).
-DEMONSTRATIONS = {"02_parallax_mapping": "not the answer: just a line that compiles"}
-
-
-def run_cell(source: str, namespace: dict):
-    """The value of the cell's last expression, run in ``namespace``."""
-    tree = ast.parse(source)
-    exec(compile(ast.Module(tree.body[:-1], []), "<cell>", "exec"), namespace)
-    return eval(compile(ast.Expression(tree.body[-1].value), "<cell>", "eval"), namespace)
-
-
-def notebook_namespace(notebook: str) -> dict:
-    """What the notebook imports before its exercise cells: every import statement of its code
-    cells, run (so each notebook's own aliases, e.g. ``ex``, mean what they mean there)."""
-    namespace = {}
-    for cell in json.loads((REPO / "notebooks" / f"{notebook}.ipynb").read_text())["cells"]:
-        if cell["cell_type"] == "code":
-            imports = [node for node in ast.parse("".join(cell["source"])).body
-                       if isinstance(node, (ast.Import, ast.ImportFrom))]
-            exec(compile(ast.Module(imports, []), "<imports>", "exec"), namespace)
-    return namespace
-
-
-def test_every_shipped_exercise_waits_for_an_answer():
-    """Each notebook's exercise cell, run as shipped, shows the neutral WAITING verdict (saying
-    which name to fill in), not FAIL; the demonstration of a wrong answer still fails."""
-    from tplib.checks import COLOURS
-
-    cells = list(shipped_checks())
-    assert len(cells) >= 7
-    namespaces = {}
-    for notebook, source in cells:  # in notebook order, each notebook in its own namespace
-        if notebook not in namespaces:
-            namespaces[notebook] = notebook_namespace(notebook)
-        result = run_cell(source, namespaces[notebook])
-        if DEMONSTRATIONS.get(notebook, "\0") in source:
-            assert result.verdict == "FAIL", (notebook, str(result))
-            continue
-        assert result.verdict == "WAITING" and not result, (notebook, str(result))
-        assert str(result).startswith("WAITING for your answer: ")
-        assert COLOURS["WAITING"] in result._repr_html_()
-        assert "cell above" in result.message
-
+# -- verdicts (the shipped exercises waiting: test_notebook_exercises) ----------------------
 
 def test_verdicts_keep_their_colours():
     from tplib.checks import CheckResult, waiting

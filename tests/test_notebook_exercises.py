@@ -1,6 +1,9 @@
-"""The exercises as the notebooks ship them: each tagged cell, filled in with the lab's answer,
-passes, and filled in with typical wrong answers, fails; and no cell before an exercise shows
-its answer, in its source or, run top to bottom, in its output.
+"""The exercises as the notebooks ship them, run: every cell ending in a ``check_*`` call waits
+(WAITING) as shipped; each tagged cell, filled in with the lab's answer, passes, and filled in
+with typical wrong answers, fails; and, run top to bottom, no cell before an exercise shows its
+answer, in its source or its output.  The page's structure read from the
+committed files (tags, hints, reference lines in sources, predictions, machinery) is
+test_notebook_teaching's.
 
 The answers come from the lab's own files (the ``#begin snippet`` blocks of the shaders) and
 from the live program, never from the notebook; the wrong ones are the mistakes the checks name.
@@ -8,6 +11,7 @@ One row of :data:`EXERCISES` per question of a notebook.
 """
 from __future__ import annotations
 
+import ast
 import re
 from pathlib import Path
 
@@ -73,35 +77,73 @@ def _filled(source: str, answer) -> str:
     return "\n".join(lines[:first] + [f"{name} = {answer!r}"] + lines[first + 1:])
 
 
-def _run(notebook, source):
-    """Run the notebook's first code cell (its imports), then ``source``; return the value
-    of its last line (the check's verdict)."""
-    cells = _cells(notebook)
-    imports = next(c.source for c in cells if c.cell_type == "code")
+def notebook_namespace(notebook: str) -> dict:
+    """What the notebook imports before its exercise cells: every import statement of its code
+    cells, run (so each notebook's own aliases, e.g. ``ex``, mean what they mean there)."""
     namespace: dict = {}
-    exec(compile(imports, "imports", "exec"), namespace)
-    *body, last = source.rstrip().splitlines()
-    exec(compile("\n".join(body), "exercise", "exec"), namespace)
-    return eval(compile(last, "exercise", "eval"), namespace)
+    for cell in _cells(notebook):
+        if cell.cell_type == "code":
+            imports = [node for node in ast.parse(cell.source).body
+                       if isinstance(node, (ast.Import, ast.ImportFrom))]
+            exec(compile(ast.Module(imports, []), "<imports>", "exec"), namespace)
+    return namespace
+
+
+def run_cell(source: str, namespace: dict):
+    """The value of the cell's last expression (the check's verdict), run in ``namespace``."""
+    tree = ast.parse(source)
+    exec(compile(ast.Module(tree.body[:-1], []), "<cell>", "exec"), namespace)
+    return eval(compile(ast.Expression(tree.body[-1].value), "<cell>", "eval"), namespace)
+
+
+def _run(notebook, source):
+    return run_cell(source, notebook_namespace(notebook))
+
+
+def shipped_checks():
+    """(notebook, cell source) of every cell, in every notebook, that ends by calling a tplib
+    ``check_*``."""
+    for path in sorted(NOTEBOOKS.glob("*.ipynb")):
+        for cell in _cells(path.name):
+            if cell.cell_type != "code":
+                continue
+            last = ast.parse(cell.source).body[-1:]
+            if (last and isinstance(last[0], ast.Expr) and isinstance(last[0].value, ast.Call)
+                    and ast.unparse(last[0].value.func).split(".")[-1].startswith("check_")):
+                yield path.name, cell.source
+
+
+# A cell that shows a check on purpose with a wrong answer (not a placeholder for the student's).
+DEMONSTRATIONS = {"02_parallax_mapping.ipynb": "not the answer: just a line that compiles"}
+
+
+def test_every_shipped_exercise_waits_for_an_answer():
+    """Each notebook's exercise cell, run as shipped, shows the neutral WAITING verdict (saying
+    which name to fill in), not FAIL; the demonstration of a wrong answer still fails."""
+    from tplib.checks import COLOURS
+
+    cells = list(shipped_checks())
+    assert len(cells) >= 7
+    namespaces: dict = {}
+    for notebook, source in cells:  # in notebook order, each notebook in its own namespace
+        if notebook not in namespaces:
+            namespaces[notebook] = notebook_namespace(notebook)
+        result = run_cell(source, namespaces[notebook])
+        if DEMONSTRATIONS.get(notebook, "\0") in source:
+            assert result.verdict == "FAIL", (notebook, str(result))
+            continue
+        assert result.verdict == "WAITING" and not result, (notebook, str(result))
+        assert str(result).startswith("WAITING for your answer: ")
+        assert COLOURS["WAITING"] in result._repr_html_()
+        assert "cell above" in result.message
 
 
 @pytest.mark.parametrize("question", EXERCISES)
-def test_the_exercise_cell_and_its_hint_are_tagged(question):
-    notebook = EXERCISES[question][0]
-    cells = _cells(notebook)
-    exercise, hint = _tagged(cells, "exercise", question), _tagged(cells, "hint", question)
-    assert len(exercise) == 1, f"{notebook}: {len(exercise)} cells tagged exercise + {question}"
-    assert len(hint) == 1 and hint[0] > exercise[0], f"{notebook}: no hint cell after {question}"
-    assert f'answers.hint("{question}"' in cells[hint[0]].source
-
-
-@pytest.mark.parametrize("question", EXERCISES)
-def test_the_shipped_cell_waits_the_right_answer_passes_and_wrong_ones_fail(question):
+def test_the_right_answer_passes_and_wrong_ones_fail(question):
+    """(As shipped the cell waits: :func:`test_every_shipped_exercise_waits_for_an_answer`.)"""
     notebook, right, wrong = EXERCISES[question]
     cells = _cells(notebook)
     source = cells[_tagged(cells, "exercise", question)[0]].source
-    shipped = _run(notebook, source)
-    assert shipped.waiting and not shipped.passed, shipped
     passed = _run(notebook, _filled(source, right()))
     assert passed.passed, passed
     for answer in wrong:
@@ -146,7 +188,7 @@ def _text(cell) -> str:
 
 
 @pytest.mark.parametrize("question", EXERCISES)
-def test_no_cell_before_an_exercise_shows_its_answer(question, executed):
+def test_no_cell_run_before_an_exercise_shows_its_answer(question, executed):
     notebook = EXERCISES[question][0]
     cells = executed[notebook]
     before = cells[:_tagged(cells, "exercise", question)[0]]

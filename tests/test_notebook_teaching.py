@@ -146,6 +146,8 @@ def test_the_eight_notebooks_exist():
 def test_every_question_has_a_tagged_exercise_cell(question):
     assert EXERCISES.get(question), (
         f"no cell is tagged 'exercise' and {question!r} in notebooks 00-07")
+    assert len(EXERCISES[question]) == 1, (
+        f"{question} has {len(EXERCISES[question])} exercise cells {EXERCISES[question]}: one")
     for number, index in EXERCISES[question]:
         assert NOTEBOOKS[number].cells[index].cell_type == "code", (
             f"{number}: the exercise cell {index} of {question} must be a code cell")
