@@ -1,27 +1,10 @@
-"""The one timing loop of the benchmarks: wall times after a warm-up call.
+"""The one timing loop of the benchmarks: wall times after a warm-up call, tplib's own
+(:mod:`tplib.marching_cubes.lab.pass_timings`, which notebook 03 times with), so that the
+benchmarks and the notebook measure the same way.
 
 The benchmark files import each other by plain name (``from timing import wall_times_ms``),
 as when one is run as a script; ``python -m benchmarks`` puts this folder on ``sys.path``.
 """
-from __future__ import annotations
+from tplib.marching_cubes.lab.pass_timings import median_ms, wall_times_ms
 
-import statistics
-import time
-
-
-def wall_times_ms(fn, repeats: int) -> list[float]:
-    """Wall time of each of ``repeats`` calls of ``fn()``, in ms, after one warm-up call
-    (which compiles programs and fills caches).  A GL stage must end with ``ctx.finish()``
-    inside ``fn`` so the clock stops when the GPU is done."""
-    fn()
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        fn()
-        times.append(1e3 * (time.perf_counter() - start))
-    return times
-
-
-def median_ms(fn, repeats: int) -> float:
-    """Median of :func:`wall_times_ms`."""
-    return statistics.median(wall_times_ms(fn, repeats))
+__all__ = ["median_ms", "wall_times_ms"]

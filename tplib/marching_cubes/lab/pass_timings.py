@@ -18,9 +18,11 @@ from ..render import render
 PASSES = ("build_density", "list_triangles", "gen_vertices")
 
 
-def median_ms(fn, repeats: int = 5) -> float:
-    """The median wall time of ``fn()`` in milliseconds, over ``repeats`` calls after one
-    warm-up call (programs compiled, caches filled)."""
+def wall_times_ms(fn, repeats: int = 5) -> list[float]:
+    """Wall time of each of ``repeats`` calls of ``fn()``, in milliseconds, after one warm-up
+    call (programs compiled, caches filled): the one timing loop of tplib and its benchmarks.
+    A GL stage must end with ``ctx.finish()`` inside ``fn`` so the clock stops when the GPU is
+    done."""
     if not isinstance(repeats, int) or repeats < 1:
         raise ValueError(f"repeats must be an integer of at least 1, got {repeats!r}")
     fn()
@@ -29,7 +31,12 @@ def median_ms(fn, repeats: int = 5) -> float:
         start = time.perf_counter()
         fn()
         times.append(1e3 * (time.perf_counter() - start))
-    return float(np.median(times))
+    return times
+
+
+def median_ms(fn, repeats: int = 5) -> float:
+    """The median of :func:`wall_times_ms`."""
+    return float(np.median(wall_times_ms(fn, repeats)))
 
 
 def instanced_or_loop(density, *, bounds, cells, repeats: int = 5) -> dict:
