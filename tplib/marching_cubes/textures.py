@@ -17,6 +17,11 @@ DEFAULT_SIZE = 256
 DEFAULT_SEED = 3
 
 
+def _check_size(size) -> None:
+    if not is_integer(size) or not 16 <= size <= 2048:
+        raise ValueError(f"size must be an integer from 16 to 2048, got {size!r}")
+
+
 def rock_texture(size: int = DEFAULT_SIZE, seed: int = DEFAULT_SEED) -> np.ndarray:
     """A procedural rock: layered value noise, grey-brown, with dark cracks.
 
@@ -32,8 +37,7 @@ def rock_texture(size: int = DEFAULT_SIZE, seed: int = DEFAULT_SEED) -> np.ndarr
     ndarray (size, size, 3), uint8
         Periodic: it tiles without seams.
     """
-    if not is_integer(size) or not 16 <= size <= 2048:
-        raise ValueError(f"size must be an integer from 16 to 2048, got {size!r}")
+    _check_size(size)
     return _rock(int(size), check_seed(seed)).copy()
 
 
@@ -88,8 +92,7 @@ def grid_texture(size: int = DEFAULT_SIZE, cells: int = 8) -> np.ndarray:
     ndarray (size, size, 3), uint8
         Periodic: it tiles without seams.
     """
-    if not is_integer(size) or not 16 <= size <= 2048:
-        raise ValueError(f"size must be an integer from 16 to 2048, got {size!r}")
+    _check_size(size)
     if not is_integer(cells) or not 1 <= cells <= size // 4 or size % cells:
         raise ValueError(f"cells must be an integer from 1 to {size // 4} dividing size={size}, "
                          f"got {cells!r}")
