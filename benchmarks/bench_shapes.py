@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import time
 
-from timing import median_ms
+from tplib.marching_cubes.lab.pass_timings import median_ms
 from tplib.marching_cubes import noise, render, shading, terms
 
 CELLS = 64

@@ -47,7 +47,7 @@ from pathlib import Path
 
 import numpy as np
 
-from timing import median_ms
+from tplib.marching_cubes.lab.pass_timings import median_ms
 from tplib import gl
 from tplib import marching_cubes as mc
 from tplib.camera import OrbitCamera
