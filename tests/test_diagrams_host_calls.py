@@ -32,3 +32,19 @@ def test_every_named_tplib_function_exists():
         module, name = call.where.split(":")
         assert callable(getattr(importlib.import_module(module), name)), call.where
     assert "compute_density_pass_init" in host_calls.HOST_CALLS[0].lab
+
+
+def test_the_table_headers_do_not_run_into_each_other():
+    """Each column header ends before the next column's header starts (the lab's header once ran
+    into "tplib (moderngl)")."""
+    from tplib.figures import new_figure
+
+    fig = new_figure(figsize=(15, 9.4), dpi=80, layout=None)
+    ax = fig.add_axes((0, 0, 1, 1))
+    ax.set_xlim(0, 15)
+    ax.set_ylim(-0.8, 8.6)
+    texts = host_calls._table_header(ax, 4.75)
+    renderer = fig.canvas.get_renderer()
+    boxes = [t.get_window_extent(renderer) for t in texts]
+    for left, right in zip(boxes, boxes[1:]):
+        assert left.x1 < right.x0, (left, right)

@@ -121,7 +121,10 @@ EXERCISES = {
         "the falloff missing": (terms.compose({n: 1.0 for n in terms.REPORT_STEPS["helix"]})[0],
                                 "everything but one term"),
     }),
-    "q12": (sh.check_triplanar_blend, [lab("q12"), TRIPLANAR], {
+    # the lab's lines call triplanar_weights, which the exercise asks the student to write:
+    # the reference is TRIPLANAR, and calling the lab's function is a wrong answer
+    "q12": (sh.check_triplanar_blend, [TRIPLANAR], {
+        "the lab's triplanar_weights called": (lab("q12"), "calls triplanar_weights"),
         "x weight with the xy projection": (
             TRIPLANAR.replace("p.yz", "p.QQ").replace("w.z * texture(surface_texture, p.xy)",
                                                       "w.z * texture(surface_texture, p.yz)")
@@ -129,6 +132,8 @@ EXERCISES = {
         "abs missing": (TRIPLANAR.replace("abs(n) /", "n /"), "the wall faces −x"),
         "weights not normalised": (TRIPLANAR.replace(" / (abs(n.x) + abs(n.y) + abs(n.z))", ""),
                                    "sum to 1"),
+        "the report's signed weights": (TRIPLANAR.replace("abs(n) / (abs(n.x) + abs(n.y) + abs(n.z))",
+                                                          "n / (n.x + n.y + n.z)"), "between 0 and 1"),
     }),
 }
 CASES = [(q, name) for q, (_, _, wrong) in EXERCISES.items() for name in wrong]

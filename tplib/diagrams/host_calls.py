@@ -117,6 +117,15 @@ def _size(n: int) -> str:
     return f"{n / 2**20:.2f} MiB" if n >= 2**20 else f"{n / 2**10:.1f} KiB"
 
 
+def _table_header(ax, y):
+    """The three column headers of the table under the passes, each within its column (the
+    lab's, 3.4 to 9.2, takes two lines); returns the text artists."""
+    return [ax.text(0.4, y, "step", fontsize=9, weight="bold"),
+            ax.text(3.4, y, "the lab's C++: the OpenGL calls such a pass makes\n"
+                    "(the report names compute_density_pass_init)", fontsize=9, weight="bold"),
+            ax.text(9.2, y, "tplib (moderngl)", fontsize=9, weight="bold")]
+
+
 def host_calls_figure(sizes: PassSizes) -> np.ndarray:
     """Passes (blue), the GPU memory they read and write (orange), arrows, sizes; under each
     pass, the lab's OpenGL calls and tplib's moderngl calls.
@@ -176,10 +185,7 @@ def host_calls_figure(sizes: PassSizes) -> np.ndarray:
     for call in HOST_CALLS:
         rows.setdefault(call.pass_name, []).append(call)
     y = 4.85
-    ax.text(0.4, y, "step", fontsize=9, weight="bold")
-    ax.text(3.4, y, "the lab's C++: the OpenGL calls such a pass makes (the report names "
-            "compute_density_pass_init)", fontsize=9, weight="bold")
-    ax.text(9.2, y, "tplib (moderngl)", fontsize=9, weight="bold")
+    _table_header(ax, y)
     for name in passes:
         for call in rows.get(name, []):
             y -= 0.48

@@ -18,6 +18,8 @@ A check never raises on a wrong answer (the notebook cells run under nbval): it 
 """
 from __future__ import annotations
 
+import re
+
 import numpy as np
 
 from ... import answers, gl
@@ -207,11 +209,13 @@ def check_gradient_glsl(code) -> CheckResult:
 
 
 # ------------------------------------------------------------ Q12: the triplanar blend in GLSL
-#: the faces Q12's check draws: (name, unit normal, camera yaw and pitch looking at it)
+#: the faces Q12's check draws: (name, unit normal, camera yaw and pitch looking at it).  The
+#: slope's normal has components of both signs, so the report's signed weights
+#: n / (n.x + n.y + n.z) leave [0, 1] there and fail.
 TRIPLANAR_FACES = (
     ("floor (normal +z)", (0.0, 0.0, 1.0), 0.0, 0.0),
     ("wall (normal −x)", (-1.0, 0.0, 0.0), -90.0, 0.0),
-    ("slope (normal (0.6, 0.8, 0))", (0.6, 0.8, 0.0), 90.0, 53.13),
+    ("slope (normal (−0.6, 0.8, 0))", (-0.6, 0.8, 0.0), -90.0, 53.13),
 )
 
 
@@ -260,12 +264,17 @@ def check_triplanar_blend(code) -> CheckResult:
     -------
     CheckResult
         PASS with the lab's lines, or FAIL naming the face that differs and the usual mistake
-        (a weight paired with the wrong projection, a missing ``abs``, weights not summing to
-        1), or the compile error on your line.
+        (a weight paired with the wrong projection, a missing ``abs`` or the report's signed
+        weights, weights not summing to 1), a call to the lab's ``triplanar_weights``, or the
+        compile error on your line.
     """
     early = answers.unrunnable("q12", code)
     if early is not None:
         return early
+    if re.search(r"\btriplanar_weights\s*\(", code):
+        return CheckResult(False, "your code calls triplanar_weights, the lab's own weights "
+                                  "(include/triplanar.glsl): the exercise is to work the three "
+                                  "weights out from n yourself.")
     pictures, error = answers.run_gl(_triplanar_pictures_gl, code)
     if error is not None:
         return error
@@ -282,8 +291,10 @@ def check_triplanar_blend(code) -> CheckResult:
     said = "; ".join(f"{n}: off by {m * 255:.0f}/255 on average" for n, m, _ in wrong)
     if names == [TRIPLANAR_FACES[2][0]]:
         hint = ("only the slope differs, where two weights are not 0: "
-                + ("it is brighter: do the weights sum to 1?" if wrong[0][2] > 0 else
-                   "how much of each projection does it take?"))
+                + ("it is brighter: do the weights sum to 1? Is each of them between 0 and 1, "
+                   "with a normal that points down one axis and up another?" if wrong[0][2] > 0 else
+                   "how much of each projection does it take? Is each weight between 0 and 1, "
+                   "with a normal that points down one axis and up another?"))
     elif TRIPLANAR_FACES[1][0] in names and TRIPLANAR_FACES[0][0] not in names:
         hint = ("the wall faces −x: a face looking down an axis uses that axis' projection as "
                 "much as one looking up it")
