@@ -50,6 +50,22 @@ def test_the_sliders_turn_the_camera(box):
                   - render(box, yaw=60, pitch=20, size=(96, 96)).astype(int)).max() <= 1
 
 
+def test_a_key_right_after_a_drag_is_the_students_move(box):
+    """Echoes of a drag's values are dropped, in order: once the browser has sent back the
+    last one, a key press to a value the drag passed through earlier turns the camera."""
+    view = orbit.orbit_render(box, size=(96, 96), yaw=10, pitch=20)
+    for _ in range(4):  # 10 -> 5 -> 0 -> -5 -> -10
+        view.drag(5 / orbit.DEGREES_PER_PIXEL, 0)
+    assert view.yaw.value == -10
+    view._on_control("yaw", 0.0)  # a stale echo, older than the last: still an echo
+    view._on_control("yaw", -10.0)  # the echo of the last value the drag set
+    assert view.camera["yaw"] == -10
+    view.yaw.value = -5  # the arrow key: one step back, a value the drag set before
+    assert view.camera["yaw"] == -5
+    assert np.abs(view.view.image.astype(int)
+                  - render(box, yaw=-5, pitch=20, size=(96, 96)).astype(int)).max() <= 1
+
+
 def test_the_wheel_zooms(box):
     view = orbit.orbit_render(box, size=(96, 96), yaw=10, pitch=20)
     area = covered(view.view.image)

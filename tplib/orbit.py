@@ -106,12 +106,25 @@ class OrbitView:
         if self._quiet:
             return
         if name in CAMERA:
-            recent = time.monotonic() - self._last_drag < ECHO_S
-            if recent and any(math.isclose(value, sent, rel_tol=1e-9, abs_tol=1e-9)
-                              for sent in self._echoes[name]):
+            if time.monotonic() - self._last_drag < ECHO_S and self._is_echo(name, value):
                 return
             self.camera[name] = value
         self.update()
+
+    def _is_echo(self, name, value) -> bool:
+        """Whether ``value`` is the browser sending back one of the values a drag set.
+
+        Echoes come back in the order the drag set them, so once one is seen the values set
+        before it are forgotten: a key press right after a drag (the last value ± a step, often
+        a value the drag passed through earlier) is the student's move, not an echo.
+        """
+        sent = self._echoes[name]
+        for i in range(len(sent) - 1, -1, -1):
+            if math.isclose(value, sent[i], rel_tol=1e-9, abs_tol=1e-9):
+                for _ in range(i):
+                    sent.popleft()
+                return True
+        return False
 
     def picture(self, size=None, values: dict | None = None) -> np.ndarray:
         """The full-quality picture of the current values (or of ``values``)."""
