@@ -421,7 +421,8 @@ class ImageView:
         return self.widget._repr_mimebundle_(**kwargs)
 
 
-def interact(render: Callable[..., np.ndarray], controls: dict, *, width: int | None = None):
+def interact(render: Callable[..., np.ndarray], controls: dict, *, width: int | None = None,
+             draft: Callable[..., np.ndarray] | None = None):
     """Bind widgets to a render function; the picture updates in place when one changes.
 
     A slider moved in the browser redraws while it is dragged (unless it was made with
@@ -437,6 +438,9 @@ def interact(render: Callable[..., np.ndarray], controls: dict, *, width: int | 
         ``{parameter name: ipywidgets control}``.
     width : int, optional
         Display width of the picture in CSS pixels.
+    draft : callable, optional
+        Called as ``render`` is, a cheaper picture of the same values shown while a control
+        moves (:meth:`ImageView.request`); at rest the picture is ``render``'s.
 
     Returns
     -------
@@ -448,7 +452,8 @@ def interact(render: Callable[..., np.ndarray], controls: dict, *, width: int | 
     view = ImageView(width=width)
     view.update(lambda: render(**{name: c.value for name, c in controls.items()}))
     # now: the values of this request, not of whenever it is drawn
-    view.link(controls, lambda now: view.request(lambda: render(**now)))
+    view.link(controls, lambda now: view.request(
+        lambda: render(**now), draft=None if draft is None else lambda: draft(**now)))
     for control in controls.values():
         if hasattr(control.style, "description_width"):  # "camera pitch", not "camera pi…"
             control.style.description_width = "initial"

@@ -128,31 +128,81 @@ def _mesh(vertices):
 
 
 def _plotter(vertices, size, rays: VertexRays | None = None):
-    import pyvista as pv
-
     from .. import view3d
 
     pl = view3d.plotter(size)
     pl.set_background("white")
-    pl.add_mesh(_mesh(vertices), scalars="occlusion", cmap="gray", clim=(0, 1), lighting=False,
-                show_scalar_bar=False, opacity=0.3 if rays is not None else 1.0)
+    _add_rock(pl, vertices, opacity=0.3 if rays is not None else 1.0)
     if rays is not None:
-        for d, b, h in zip(rays.directions, rays.blocked, rays.hits):
-            end = h if b else rays.position + d * rays.length
-            pl.add_mesh(pv.Line(rays.position, end), color="red" if b else "limegreen",
-                        line_width=3)
-        pl.add_mesh(pv.Sphere(radius=0.04 * rays.length, center=rays.position), color="blue")
-        pl.add_mesh(pv.Arrow(start=rays.position, direction=rays.normal,
-                             scale=0.8 * rays.length), color="blue")
-        side = np.cross(rays.normal, [0.3, 0.5, 0.8])  # look across the hemisphere
-        side /= np.linalg.norm(side)
-        pl.camera.focal_point = rays.position + 0.4 * rays.length * rays.normal
-        pl.camera.position = rays.position + 3.2 * rays.length * side
-        pl.camera.up = rays.normal
+        _add_rays(pl, rays)
+        _rays_camera(pl, rays)
     else:
         pl.view_vector((1.0, 0.8, 0.45), viewup=(0.0, 0.0, 1.0))
         pl.camera.zoom(1.25)
     return pl
+
+
+def _add_rock(pl, vertices, opacity: float, render: bool = True):
+    """The rock, grey by its occlusion (replacing the one ``pl`` holds)."""
+    pl.add_mesh(_mesh(vertices), scalars="occlusion", cmap="gray", clim=(0, 1), lighting=False,
+                show_scalar_bar=False, opacity=opacity, name="rock", render=render)
+
+
+def _add_rays(pl, rays: VertexRays, render: bool = True):
+    """The rays of one vertex, red blocked / green open, and its normal."""
+    import pyvista as pv
+
+    for i, (d, b, h) in enumerate(zip(rays.directions, rays.blocked, rays.hits)):
+        end = h if b else rays.position + d * rays.length
+        pl.add_mesh(pv.Line(rays.position, end), color="red" if b else "limegreen",
+                    line_width=3, name=f"ray{i}", render=render)
+    pl.add_mesh(pv.Sphere(radius=0.04 * rays.length, center=rays.position), color="blue",
+                name="vertex", render=render)
+    pl.add_mesh(pv.Arrow(start=rays.position, direction=rays.normal, scale=0.8 * rays.length),
+                color="blue", name="normal", render=render)
+
+
+def _rays_camera(pl, rays: VertexRays):
+    """A camera looking across the hemisphere of the vertex."""
+    side = np.cross(rays.normal, [0.3, 0.5, 0.8])  # look across the hemisphere
+    side /= np.linalg.norm(side)
+    pl.camera.focal_point = rays.position + 0.4 * rays.length * rays.normal
+    pl.camera.position = rays.position + 3.2 * rays.length * side
+    pl.camera.up = rays.normal
+
+
+class _Drafts:
+    """The panel's two pictures from plotters kept open while a slider moves: a new VTK window
+    costs most of a redraw (its first render); here the rock's mesh (the same triangles for
+    every ray count, so the grey view keeps its camera) and the rays are replaced."""
+
+    def __init__(self, size=(320, 320)):
+        self.size, self.grey, self.rays, self.mesh_of = size, None, None, None
+
+    def picture(self, vertices, rays: VertexRays) -> np.ndarray:
+        if self.grey is None or len(vertices) != self.mesh_of:
+            self.close()
+            self.grey = _plotter(vertices, self.size)
+            self.rays = _plotter(vertices, self.size, rays)
+            self.mesh_of = len(vertices)
+        _add_rock(self.grey, vertices, opacity=1.0, render=False)
+        self.rays.clear_actors()
+        _add_rock(self.rays, vertices, opacity=0.3, render=False)
+        _add_rays(self.rays, rays, render=False)
+        # as a new plotter's camera is when first used (its clipping range comes from there)
+        self.rays.renderer.camera_position = self.rays.renderer.get_default_cam_pos()
+        self.rays.reset_camera(render=False)
+        _rays_camera(self.rays, rays)
+        pictures = []
+        for pl in (self.grey, self.rays):
+            pl.render()  # a screenshot of a plotter rendered before does not render again
+            pictures.append(pl.screenshot(return_img=True))
+        return np.hstack(pictures)
+
+    def close(self):
+        for pl in (self.grey, self.rays):
+            if pl is not None:
+                pl.close()
 
 
 def grey_picture(vertices, size=(320, 320)) -> np.ndarray:
@@ -232,18 +282,27 @@ def occlusion_panel():
     from ..widgets import interact
 
     n_vertices = len(occlusion_of(1))
+    runs, drafts = {}, _Drafts()  # gen_vertices' output per (rays, length)
+
+    def state(rays, length_cells, vertex):
+        if (rays, length_cells) not in runs:
+            runs[rays, length_cells] = occlusion_of(rays, length_cells=length_cells)
+        vertices = runs[rays, length_cells]
+        chosen = chosen_vertex(vertices) if vertex < 0 else vertex
+        return vertices, vertex_rays(chosen, vertices, rays, length_cells=length_cells)
 
     def draw(rays, length_cells, vertex):
-        vertices = occlusion_of(rays, length_cells=length_cells)
-        chosen = chosen_vertex(vertices) if vertex < 0 else vertex
-        vr = vertex_rays(chosen, vertices, rays, length_cells=length_cells)
+        vertices, vr = state(rays, length_cells, vertex)
         return np.hstack([grey_picture(vertices), rays_picture(vertices, vr)])
+
+    def draft(rays, length_cells, vertex):
+        return drafts.picture(*state(rays, length_cells, vertex))
 
     controls = {"rays": w.IntSlider(value=16, min=1, max=64, description="rays"),
                 "length_cells": w.FloatSlider(value=LENGTH_CELLS, min=1.0, max=24.0, step=1.0,
                                               description="ray length (cells)"),
                 "vertex": w.IntSlider(value=-1, min=-1, max=n_vertices - 1, description="vertex")}
-    box, _ = interact(draw, controls)
+    box, _ = interact(draw, controls, draft=draft)
     return box
 
 
