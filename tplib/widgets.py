@@ -439,8 +439,8 @@ def interact(render: Callable[..., np.ndarray], controls: dict, *, width: int | 
     width : int, optional
         Display width of the picture in CSS pixels.
     draft : callable, optional
-        Called as ``render`` is, a cheaper picture of the same values shown while a control
-        moves (:meth:`ImageView.request`); at rest the picture is ``render``'s.
+        Called as ``render`` is: a cheaper picture shown while a control moves (at rest,
+        ``render``'s; :meth:`ImageView.request`).
 
     Returns
     -------
