@@ -439,8 +439,7 @@ def interact(render: Callable[..., np.ndarray], controls: dict, *, width: int | 
     width : int, optional
         Display width of the picture in CSS pixels.
     draft : callable, optional
-        Called as ``render`` is: a cheaper picture shown while a control moves (at rest,
-        ``render``'s; :meth:`ImageView.request`).
+        Called as ``render`` is: a cheaper picture shown while a control moves.
 
     Returns
     -------
