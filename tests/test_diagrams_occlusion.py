@@ -36,3 +36,21 @@ def test_occlusion_is_a_fraction_of_the_rays():
     v = occlusion.occlusion_of(8)["occlusion"]
     np.testing.assert_allclose(v * 8, np.round(v * 8), atol=1e-5)
     assert v.min() >= 0 and v.max() <= 1
+
+
+def test_sample_trilinear_is_scipys_linear_interpolation_clamped_to_the_grid():
+    """numpy's trilinear read (the pass's sample_density) against scipy's order-1
+    map_coordinates with edge values past the grid, on a random volume and points inside
+    and outside it."""
+    from scipy.ndimage import map_coordinates
+
+    from tplib.diagrams.occlusion import _grid, sample_trilinear
+
+    rng = np.random.default_rng(0)
+    volume = rng.normal(size=(9, 7, 5))
+    grid = {"bounds": ((-1.0,) * 3, (1.0,) * 3), "cells": (8, 6, 4)}
+    g = _grid(grid)
+    points = rng.uniform(-1.5, 1.5, size=(1000, 3))
+    coords = (points - np.array(g.lo)) / np.array(g.spacing)
+    expected = map_coordinates(volume, coords.T, order=1, mode="nearest")
+    np.testing.assert_allclose(sample_trilinear(volume, grid, points), expected, atol=1e-12)

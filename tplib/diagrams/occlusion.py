@@ -60,12 +60,19 @@ def occlusion_of(rays: int, *, length_cells: float = LENGTH_CELLS, steps: int = 
 def sample_trilinear(volume: np.ndarray, grid, points) -> np.ndarray:
     """The density at world ``points`` as the pass's ``sample_density`` reads it: trilinear
     between corner samples, clamped to the grid (the texture's CLAMP_TO_EDGE)."""
-    from scipy.ndimage import map_coordinates
-
     g = _grid(grid)
-    coords = (np.asarray(points, float) - np.array(g.lo)) / np.array(g.spacing)
-    return map_coordinates(volume, coords.reshape(-1, 3).T, order=1, mode="nearest").reshape(
-        np.shape(points)[:-1])
+    volume = np.asarray(volume, float)
+    top = np.array(volume.shape) - 1
+    coords = ((np.asarray(points, float) - np.array(g.lo)) / np.array(g.spacing)).reshape(-1, 3)
+    coords = np.clip(coords, 0, top)
+    low = np.minimum(np.floor(coords).astype(int), np.maximum(top - 1, 0))
+    t = coords - low
+    value = np.zeros(len(coords))
+    for corner in np.ndindex(2, 2, 2):
+        index = np.minimum(low + corner, top)
+        weight = np.prod(np.where(corner, t, 1.0 - t), axis=1)
+        value += weight * volume[index[:, 0], index[:, 1], index[:, 2]]
+    return value.reshape(np.shape(points)[:-1])
 
 
 @dataclass(frozen=True)
