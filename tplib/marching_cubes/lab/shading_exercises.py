@@ -104,6 +104,23 @@ def _edge_t(vertices, records, volume):
     return t, da, db
 
 
+def _run_on_ellipsoid(question: str, block: str, code, *, normals: str):
+    """Pass 3 on the ellipsoid with the student's ``code`` in ``block`` and with the lab's
+    lines: ``(yours, lab, records, volume)``, or the CheckResult that ends the check (the
+    untouched cell, code that does not compile, a different vertex count)."""
+    early = answers.unrunnable(question, code)
+    if early is not None:
+        return early
+    options = vertex_options(interpolation="linear", normals=normals)
+    got, error = answers.run_gl(_ellipsoid_vertices_gl, options, {block: code})
+    if error is not None:
+        return error
+    yours, lab = got[0], got[1]
+    if len(yours) != len(lab):
+        return CheckResult(False, f"{len(yours)} vertices where the lab makes {len(lab)}.")
+    return got
+
+
 def check_edge_interpolation(code) -> CheckResult:
     """Check the student's GLSL for Q10: where along an edge the vertex goes.
 
@@ -119,16 +136,10 @@ def check_edge_interpolation(code) -> CheckResult:
         PASS with the lab's line, or FAIL naming the mistake (the midpoint, ``1 − t``, t
         outside [0, 1]) or the compile error on your line.
     """
-    early = answers.unrunnable("q10", code)
-    if early is not None:
-        return early
-    options = vertex_options(interpolation="linear", normals="face")
-    got, error = answers.run_gl(_ellipsoid_vertices_gl, options, {"edge_interpolation": code})
-    if error is not None:
-        return error
+    got = _run_on_ellipsoid("q10", "edge_interpolation", code, normals="face")
+    if isinstance(got, CheckResult):
+        return got
     yours, lab, records, volume = got
-    if len(yours) != len(lab):
-        return CheckResult(False, f"{len(yours)} vertices where the lab makes {len(lab)}.")
     spacing = (ELLIPSOID_BOUNDS[1][0] - ELLIPSOID_BOUNDS[0][0]) / ELLIPSOID_CELLS
     worst = float(np.abs(yours["position"] - lab["position"]).max()) / spacing
     if worst < 1e-4:
@@ -168,16 +179,10 @@ def check_gradient_glsl(code) -> CheckResult:
         PASS with the lab's lines, or FAIL naming the mistake (pointing inward, not
         normalised, a one-sided difference) or the compile error on your line.
     """
-    early = answers.unrunnable("q09", code)
-    if early is not None:
-        return early
-    options = vertex_options(interpolation="linear", normals="gradient")
-    got, error = answers.run_gl(_ellipsoid_vertices_gl, options, {"gradient_normal": code})
-    if error is not None:
-        return error
+    got = _run_on_ellipsoid("q09", "gradient_normal", code, normals="gradient")
+    if isinstance(got, CheckResult):
+        return got
     yours, lab = got[0]["normal"].astype(np.float64), got[1]["normal"].astype(np.float64)
-    if len(yours) != len(lab):
-        return CheckResult(False, f"{len(yours)} vertices where the lab makes {len(lab)}.")
     length = np.linalg.norm(yours, axis=-1)
     with np.errstate(all="ignore"):
         cosine = np.clip(np.sum(yours * lab, axis=-1) / length, -1.0, 1.0)
