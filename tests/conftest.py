@@ -28,6 +28,8 @@ def pytest_configure(config):
                                        "(deselect with -m 'not gl')")
     config.addinivalue_line("markers", "no_leak_check: skip the automatic check that a gl test "
                                        "leaves no uncached GL object behind")
+    config.addinivalue_line("markers", "full: a whole table or a slow end-to-end test, run in CI "
+                                       "(CI=true) and with TPLIB_FULL_TESTS=1")
     reference_images.UPDATE = config.getoption("--update-references")
 
 

@@ -19,6 +19,7 @@ from . import gl
 from .checks import CheckResult
 from .checks import waiting as checks_waiting
 from .gl.shaders import read_shader, snippet_block
+from .predictions import held, predict  # noqa: F401  (notebooks: answers.predict / answers.held)
 
 #: question -> (shader file, block name) of the GLSL exercises
 BLOCKS = {

@@ -1,0 +1,45 @@
+"""The one message catalogue: every message a student reads goes through :func:`_`.
+
+Messages are looked up in the gettext domain ``tplib`` under ``tplib/locale`` (catalogues
+``tplib/locale/LANG/LC_MESSAGES/tplib.mo``).  Without a catalogue for the chosen language
+the English text is used as it is.
+
+Write messages as whole sentences with named fields, translated before they are filled::
+
+    _("{n} of {total} entries are right.").format(n=n, total=total)
+
+never ``_(f"...")`` (an f-string is filled before the catalogue can see it).
+
+The language follows Python's conventions (``LANGUAGE``, ``LC_ALL``, ``LC_MESSAGES``,
+``LANG``), or :func:`set_language`.
+"""
+from __future__ import annotations
+
+import gettext
+from pathlib import Path
+
+DOMAIN = "tplib"
+LOCALE_DIR = Path(__file__).resolve().parent / "locale"
+
+_translation: gettext.NullTranslations = gettext.translation(DOMAIN, LOCALE_DIR, fallback=True)
+
+
+def set_language(language: str | None) -> None:
+    """Read messages in ``language`` (``"fr"``, ``"en"``; ``None``: from the environment).
+
+    Raises
+    ------
+    ValueError
+        ``language`` is not a non-empty str or None.
+    """
+    global _translation
+    if language is not None and (not isinstance(language, str) or not language.strip()):
+        raise ValueError(f"language must be a language code such as 'fr' or 'en', or None, "
+                         f"got {language!r}")
+    languages = None if language is None else [language]
+    _translation = gettext.translation(DOMAIN, LOCALE_DIR, languages=languages, fallback=True)
+
+
+def _(message: str) -> str:
+    """``message`` in the chosen language (itself when the catalogue lacks it)."""
+    return _translation.gettext(message)
