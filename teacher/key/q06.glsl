@@ -1,0 +1,1 @@
+    v_slice = gl_InstanceID + slice_offset;
