@@ -50,6 +50,17 @@ def _gl_leak_check(request):
     assert after == before, f"GL objects leaked by the test: {before} -> {after}"
 
 
+@pytest.fixture(autouse=True)
+def _key_lines_in_the_blocks():
+    """Every test starts and ends with the teacher's key in the shaders' exercise blocks: a
+    check that passed in one test draws the later pictures with its answer (tplib._blocks),
+    which must not change another test's pictures."""
+    from tplib import _blocks
+    yield
+    if _blocks._passed:
+        _blocks.forget()
+
+
 @pytest.fixture(scope="session", autouse=True)
 def test_shader_dir():
     """Test-only GLSL files live in tests/glsl and are found after tplib's own."""

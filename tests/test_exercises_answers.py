@@ -1,11 +1,10 @@
-"""Exercise blocks in the lab's shaders: the reference compiled by default, a student's code in
-its place (errors on the student's line), the listing blanked and the reference revealed only
-after a pass."""
+"""Exercise blocks in the lab's shaders: blank in the files, the teacher's key compiled there by
+default, a student's code in its place (errors on the student's line), the listing blanked and
+the reference revealed only after a pass."""
 import numpy as np
 import pytest
 
-from tplib import answers, gl
-from tplib.gl.shaders import snippet_block
+from tplib import _key, answers, gl
 from tplib.marching_cubes.densities import terms
 from tplib.marching_cubes.lab.exercises import check_slice_layer
 from tplib.marching_cubes.lab.shape_exercises import check_density_shape, shape_targets
@@ -14,10 +13,12 @@ pytestmark = pytest.mark.gl
 
 
 @pytest.mark.parametrize("question", sorted(answers.BLOCKS))
-def test_every_block_exists_and_compiles_as_the_files_own_lines(question):
+def test_every_block_is_blank_in_its_file_and_compiles_the_keys_lines(question):
     name, block = answers.BLOCKS[question]
-    first, lines = snippet_block(name, block)
-    assert lines and first > 1
+    text = gl.read_shader(name)
+    inside = text.split(f"#begin snippet {block}\n", 1)[1].split("#end snippet", 1)[0]
+    assert all(line.strip().startswith("//") for line in inside.splitlines()), inside  # blank
+    assert question.upper()[0] + question[1:] in inside or question[1:].lstrip("0") in inside
     source = gl.load_source(name if name.endswith((".frag", ".geom", ".vert"))
                             else "parallax/quad.frag" if "parallax" in name
                             else "marching_cubes/gen_vertices.geom",
@@ -25,9 +26,9 @@ def test_every_block_exists_and_compiles_as_the_files_own_lines(question):
                                      "OCCLUSION": 0, "CELLS_PER_POINT": 1, "GROUPS": 0,
                                      "MAX_RECORDS": 5, "TEXTURING": 2},
                             snippets={"density": "return 0.0;", "library": ""})
-    text = source.text
-    assert all(line in text for line in lines if line.strip())  # the reference, compiled
-    assert "#begin snippet" not in text and "#end snippet" not in text
+    lines = _key.answer(question).splitlines()
+    assert lines and all(line in source.text for line in lines if line.strip())  # the key's
+    assert "#begin snippet" not in source.text and "#end snippet" not in source.text
 
 
 def test_a_students_code_replaces_the_block_and_its_errors_land_on_its_line():
@@ -50,7 +51,7 @@ def test_a_block_without_its_end_is_refused(tmp_path):
 @pytest.mark.parametrize("question", sorted(answers.BLOCKS))
 def test_the_listing_blanks_the_answer(question):
     name, block = answers.BLOCKS[question]
-    _, lines = snippet_block(name, block)
+    lines = _key.answer(question).splitlines()
     listing = answers.listing(question)
     assert f"your code: {block}" in listing
     for line in lines:
@@ -90,7 +91,7 @@ def test_hints_come_in_steps_and_the_last_is_not_the_answer(question):
     assert answers.hint(question, 1).startswith(f"hint 1 of {len(steps)}")
     last = answers.hint(question, 99)
     if question in answers.BLOCKS:
-        _, lines = snippet_block(*answers.BLOCKS[question])
+        lines = _key.answer(question).splitlines()
         code = [line.split("//")[0].strip() for line in lines]
         assert not any(len(c) > 3 and c in last for c in code), last
     for formula in ("da / (da - db)", "-normalize", "1 << c", ">= 0.0", "* 2.0 - 1.0",

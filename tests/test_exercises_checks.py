@@ -4,8 +4,7 @@ untouched cell waits (never raises)."""
 import numpy as np
 import pytest
 
-from tplib import answers
-from tplib.gl.shaders import snippet_block
+from tplib import _key, answers
 from tplib.marching_cubes.densities import terms
 from tplib.marching_cubes.lab import accuracy, exercises as mc, shading_exercises as sh
 from tplib.marching_cubes.lab import shape_exercises as shape
@@ -17,9 +16,8 @@ pytestmark = pytest.mark.gl
 
 
 def lab(question):
-    """The lab's own lines of a GLSL exercise, read from its shader file."""
-    name, block = answers.BLOCKS[question]
-    return "\n".join(snippet_block(name, block)[1])
+    """The lab's own lines of a GLSL exercise: the teacher's key."""
+    return _key.answer(question)
 
 
 def tangent_frame(e1, e2, d1, d2):
@@ -41,6 +39,10 @@ TRIPLANAR = ("vec3 w = abs(n) / (abs(n.x) + abs(n.y) + abs(n.z));\n"
              "return w.x * texture(surface_texture, p.yz).rgb\n"
              "     + w.y * texture(surface_texture, p.xz).rgb\n"
              "     + w.z * texture(surface_texture, p.xy).rgb;")
+HELPER_CALLED = ("vec3 w = triplanar_weights(n, sharpness);\n"
+                 "return w.x * texture(surface_texture, p.yz).rgb\n"
+                 "     + w.y * texture(surface_texture, p.xz).rgb\n"
+                 "     + w.z * texture(surface_texture, p.xy).rgb;")
 GRADIENT = ("vec3 g;\nfor (int i = 0; i < 3; ++i) {\n    vec3 e = vec3(0.0);\n    e[i] = h[i];\n"
             "    g[i] = (sample_density(ws + e) - sample_density(ws - e)) / (2.0 * h[i]);\n}\n"
             "return -normalize(g);")
@@ -121,10 +123,10 @@ EXERCISES = {
         "the falloff missing": (terms.compose({n: 1.0 for n in terms.REPORT_STEPS["helix"]})[0],
                                 "everything but one term"),
     }),
-    # the lab's lines call triplanar_weights, which the exercise asks the student to write:
-    # the reference is TRIPLANAR, and calling the lab's function is a wrong answer
-    "q12": (sh.check_triplanar_blend, [TRIPLANAR], {
-        "the lab's triplanar_weights called": (lab("q12"), "calls triplanar_weights"),
+    # calling the lab's helper triplanar_weights (the weights the exercise asks for) is wrong,
+    # by its name or through a macro (test_key.py)
+    "q12": (sh.check_triplanar_blend, [lab("q12"), TRIPLANAR], {
+        "the lab's triplanar_weights called": (HELPER_CALLED, "calls triplanar_weights"),
         "x weight with the xy projection": (
             TRIPLANAR.replace("p.yz", "p.QQ").replace("w.z * texture(surface_texture, p.xy)",
                                                       "w.z * texture(surface_texture, p.yz)")

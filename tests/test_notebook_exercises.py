@@ -18,8 +18,7 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from tplib import answers
-from tplib.gl.shaders import snippet_block
+from tplib import _key, answers
 
 pytestmark = pytest.mark.gl
 
@@ -27,15 +26,14 @@ NOTEBOOKS = Path(__file__).resolve().parents[1] / "notebooks"
 
 
 def _lab(question):
-    name, block = answers.BLOCKS[question]
-    return "\n".join(snippet_block(name, block)[1])
+    return _key.answer(question)
 
 
 def _units(pass_name):
     from tplib.marching_cubes.lab import exercises, gpu_state
 
     exercises._run_pass(pass_name)  # the check runs it too: its program is then live
-    return {r["sampler"]: r["unit"] for r in gpu_state.texture_units() if r["pass"] == pass_name}
+    return {r["sampler"]: r["unit"] for r in gpu_state._live_units() if r["pass"] == pass_name}
 
 
 def _swapped(units):

@@ -4,7 +4,7 @@ no GL context):
 * every question Q1-Q12 has an exercise cell (cell tags ``exercise`` and ``qNN``) and a hint
   cell after it (tags ``hint`` and ``qNN``);
 * no cell before a question's exercise, nor the exercise cell itself, holds or prints a line of
-  that question's reference answer (the ``#begin snippet`` block of :data:`tplib.answers.BLOCKS`):
+  that question's reference answer (the teacher's key, ``teacher/key/qNN.glsl``):
   neither in its source nor in the shader text it prints with ``read_shader``,
   ``shader_lines`` or ``answers.listing`` (those calls are evaluated from their literal
   arguments);
@@ -23,7 +23,7 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from tplib import answers
+from tplib import _key, answers
 from tplib.gl import shaders
 
 NOTEBOOK_DIR = Path(__file__).resolve().parents[1] / "notebooks"
@@ -80,8 +80,7 @@ def reference_lines(question: str) -> list[str]:
     """The lines of ``question``'s reference answer worth searching for: comments and spaces
     removed, a trailing ``;`` or ``{`` dropped; short lines and lines made only of keywords,
     numbers, punctuation and one-letter names left out."""
-    name, block = answers.BLOCKS[question]
-    _, lines = shaders.snippet_block(name, block)
+    lines = _key.answer(question).splitlines()
     out = []
     for line in lines:
         code = line.split("//")[0].strip()
@@ -236,10 +235,15 @@ def test_no_varying_space_named_before_q03():
     assert not leaked, f"Q3's answer shown before its exercise: {leaked}"
 
 
-def test_the_search_catches_a_printed_answer():
-    """Control: the offender issue 11 found in 02 (the offset lines printed by
-    shader_lines) is caught, and the blanked listing is not."""
-    offender = 'print(gl.shader_lines("parallax/parallax.glsl", "vec2 parallax_mapping", ' \
+def test_the_search_catches_a_printed_answer(tmp_path):
+    """Control: the offender issue 11 found in 02 (the offset lines printed by shader_lines,
+    when parallax.glsl held them; here a file of the search path that holds the key's lines)
+    is caught, and the blanked listing is not."""
+    (tmp_path / "leaky_parallax.glsl").write_text(
+        "vec2 parallax_mapping(vec2 text_coords, vec3 viewDir) {\n" + _key.answer("q04")
+        + "    return text_coords;\n}\n")
+    shaders.add_search_dir(tmp_path)
+    offender = 'print(gl.shader_lines("leaky_parallax.glsl", "vec2 parallax_mapping", ' \
                '"return text_coords;"))'
     assert any(line in squeeze(printed_shader_text(offender)) for line in reference_lines("q04"))
     blanked = 'print(answers.listing("q04", "vec2 parallax_mapping", "return text_coords;"))'

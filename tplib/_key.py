@@ -6,6 +6,9 @@ which a teacher reads and edits:
 ``qNN.glsl``  the GLSL lines of a shader exercise (what a student writes in the cell)
 ``qNN.py``    the Python a student writes (Q2)
 ``qNN.json``  a data answer: a dict, a number or a choice (Q3, Q7, Q8)
+``qNN.BLOCK.glsl``  lines of question NN's answer that the lab's shaders need beyond the
+              student's exercise (the ``#begin snippet BLOCK`` block of a shader: Q12's
+              ``triplanar_weights``, which the weights-as-colours picture draws)
 
 A wheel carries the same files packed into ``tplib/_key.bin`` (zlib-compressed JSON), so that
 opening a file of the installed package shows no answer.  This stops a browsing student, not
@@ -81,11 +84,21 @@ def answer(question: str):
         name = question + suffix
         if name in texts:
             return json.loads(texts[name]) if suffix == ".json" else texts[name]
-    have = sorted({Path(n).stem for n in texts})
+    have = sorted({n.split(".")[0] for n in texts})
     raise ValueError(f"the teacher's key has no answer for {question!r}; it has "
                      f"{', '.join(have) or 'none'} (files teacher/key/qNN.glsl, .py or .json)")
 
 
+def block(name: str) -> str | None:
+    """The lines of the key's ``qNN.NAME.glsl`` file (a shader block that belongs to question
+    NN's answer but is no exercise of its own), or None when the key has none."""
+    for file, text in files().items():
+        parts = file.split(".")
+        if len(parts) == 3 and parts[1] == name and parts[2] == "glsl":
+            return text
+    return None
+
+
 def questions() -> list[str]:
     """The questions the key answers, in order."""
-    return sorted({Path(n).stem for n in files()})
+    return sorted({n.split(".")[0] for n in files()})

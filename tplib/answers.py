@@ -1,24 +1,34 @@
-"""The exercises' answers: where each reference answer lives, a listing with it blanked, and the
-lines revealed once the student's check passed.
+"""The exercises' answers: where each GLSL exercise's blank is, a listing of its shader file,
+and the lab's answer revealed once the student's check really passed.
 
 The GLSL exercises (Q1, Q4, Q5, Q6, Q9, Q10, Q12) are ``#begin snippet NAME`` ... ``#end
-snippet`` blocks of the lab's own shader files: the file's lines between are the reference
-answer, which a student's code replaces when a check runs it (:mod:`tplib.gl.shaders`).  A
-notebook shows :func:`listing` (the file with the answer blanked) before the exercise, and the
-check's PASS carries the reference lines (:func:`passed`); :func:`reveal` shows them again
-(for every question, Q1-Q12, once its check passed).
+snippet`` blocks of the lab's own shader files, which hold only the blank (a comment saying
+whose code goes there).  The reference answers live in the teacher's key (``teacher/key/``,
+packed into the wheel: :mod:`tplib._key`); the passes compile the key's lines into the blocks,
+or the student's own once they passed (:mod:`tplib._blocks`), and a check runs the student's
+code in the block (:mod:`tplib.gl.shaders`) and compares it with the key's.
+
+No public call hands out an answer without a pass: :func:`listing` shows the file with its
+blank; a check's PASS (:func:`passed`, called by the check itself) carries the lab's lines;
+:func:`reveal` shows them again, for every question Q1-Q12, after running the question's check
+once more on the answer that passed, so calling :func:`passed` by hand unlocks nothing.
+This stops a browsing student, not one who takes tplib apart (the key ships in the wheel).
 
 Every check turns the untouched placeholder of its exercise cell into :func:`waiting` (no
 answer yet), not into a FAIL.
 """
 from __future__ import annotations
 
+import importlib
+import json
 import re
+import sys
 
-from . import gl
+from . import _blocks, _key, gl
 from .checks import CheckResult
 from .checks import waiting as checks_waiting
-from .gl.shaders import read_shader, snippet_block
+from .gl.shaders import read_shader
+from .i18n import _
 from .predictions import held, predict  # noqa: F401  (notebooks: answers.predict / answers.held)
 
 #: question -> (shader file, block name) of the GLSL exercises
@@ -105,7 +115,11 @@ _BEGIN = re.compile(r"^\s*#\s*begin\s+snippet\s+(\w+)\s*$")
 _END = re.compile(r"^\s*#\s*end\s+snippet\s*$")
 _COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/", re.DOTALL)
 
-_passed: dict[str, str] = {}  # question -> what its PASS revealed, in this session
+# question -> (module, check function name, its arguments) of the check that passed, in this
+# session: what reveal() runs again before it shows the key
+_passed: dict[str, tuple[str, str, dict]] = {}
+_REVEALING: set[str] = set()
+_shown: dict[str, str] = {}  # question -> what its last real PASS showed
 
 
 QUESTIONS = tuple(f"q{n:02d}" for n in range(1, 13))
@@ -203,9 +217,9 @@ def listing(question: str, first: str | None = None, last: str | None = None) ->
     str
         A header naming the file, then its lines numbered as in the file; each exercise block
         of the file (``#begin snippet`` ... ``#end snippet``) shows one line saying where the
-        student's code goes and how many lines the lab used.
+        student's code goes and how many lines the lab's answer has.
     """
-    name, _ = BLOCKS[_question(question)]
+    name, _block = BLOCKS[_question(question)]
     lines = read_shader(name).splitlines()
     out, number = [f"--- shaders/{name} (the exercise's lines blanked)"], 0
     while number < len(lines):
@@ -214,8 +228,9 @@ def listing(question: str, first: str | None = None, last: str | None = None) ->
         if begin:
             end = next(i for i in range(number + 1, len(lines)) if _END.match(lines[i]))
             indent = re.match(r"\s*", lines[number + 1] if end > number + 1 else "").group(0)
-            out.append(f"{number + 2:4d} | {indent}// ... your code: {begin.group(1)} "
-                       f"({end - number - 1} line{'s' if end - number - 1 > 1 else ''} in the lab) ...")
+            count = _key_line_count(begin.group(1))
+            size = f" ({count} line{'s' if count > 1 else ''} in the lab)" if count else ""
+            out.append(f"{number + 2:4d} | {indent}// ... your code: {begin.group(1)}{size} ...")
             number = end + 1
             continue
         out.append(f"{number + 1:4d} | {line}")
@@ -232,34 +247,98 @@ def listing(question: str, first: str | None = None, last: str | None = None) ->
     return "\n".join([out[0], *out[start:end + 1]])
 
 
-def reference(question: str) -> str:
-    """The reference lines of a GLSL exercise with their file and line numbers (used once
-    the check passed: see :func:`passed` and :func:`reveal`)."""
-    name, block = BLOCKS[_question(question)]
-    first, lines = snippet_block(name, block)
-    body = "\n".join(f"{first + i:4d} | {line}" for i, line in enumerate(lines))
-    return f"--- shaders/{name}, lines {first}-{first + len(lines) - 1}, the lab's lines:\n{body}"
+def _key_line_count(block: str) -> int:
+    """How many lines of code the key's answer for ``block`` has (0 for an unknown block)."""
+    try:
+        text = _blocks.key_lines(block)
+    except ValueError:
+        return 0
+    return sum(1 for line in _COMMENT.sub("", text).splitlines() if line.strip())
+
+
+def _key_text(question: str) -> str:
+    """The teacher's key's answer to ``question``, as :func:`reveal` shows it."""
+    try:
+        value = _key.answer(question)
+    except ValueError:
+        return ""
+    if question in BLOCKS:
+        name, block = BLOCKS[question]
+        parts = [f"--- the lab's lines for shaders/{name}, block {block}:\n{value.rstrip()}"]
+        prefix = question + "."
+        for file, text in sorted(_key.files().items()):
+            if file.startswith(prefix) and file.count(".") == 2:  # qNN.BLOCK.glsl
+                parts.append(f"--- and its block {file.split('.')[1]}:\n{text.rstrip()}")
+        return "\n".join(parts)
+    if isinstance(value, str):
+        return f"--- the lab's answer:\n{value.rstrip()}"
+    return f"--- the lab's answer:\n{json.dumps(value, indent=1, ensure_ascii=False)}"
+
+
+def _calling_check():
+    """``(module, function, arguments)`` of the tplib check that is calling :func:`passed`
+    (the nearest caller named ``check_...`` in a tplib module), or None."""
+    frame = sys._getframe(2)
+    while frame is not None:
+        code, module = frame.f_code, frame.f_globals.get("__name__", "")
+        if code.co_name.startswith("check_") and module.startswith("tplib."):
+            names = code.co_varnames[:code.co_argcount + code.co_kwonlyargcount]
+            return module, code.co_name, {n: frame.f_locals[n] for n in names}
+        frame = frame.f_back
+    return None
 
 
 def passed(question: str, message: str, answer: str | None = None) -> CheckResult:
-    """A PASS for ``question`` carrying the lab's answer, remembered for :func:`reveal`.
+    """A check's PASS for ``question``, carrying the lab's answer (the teacher's key).
 
-    The answer is the reference lines of the shader file for a GLSL exercise, else ``answer``
-    (e.g. the target's formula of Q11) when the check gives one.
+    Called by the question's check, once it has measured the student's answer right: the
+    check and its arguments (the student's answer) are remembered for :func:`reveal`, and a
+    GLSL answer is drawn from now on in the lesson's pictures (:mod:`tplib._blocks`).  Called
+    from anywhere else it is a PASS that carries no answer and unlocks nothing.
+
+    ``answer`` is what the PASS shows where the key has no answer to ``question`` (e.g. the
+    target's formula of Q11).
     """
     _question(question, QUESTIONS)
+    check = _calling_check()
+    if check is None:
+        return CheckResult(True, message)
+    _passed[question] = check
     if question in BLOCKS:
-        answer = reference(question)
-    if answer:
-        message = f"{message}\n\n{answer}"
-    _passed[question] = answer or message
+        code = next((v for v in check[2].values() if isinstance(v, str)), None)
+        if code is not None:
+            _blocks.use_passed(question, code)
+    shown = _key_text(question) or answer or ""
+    _shown[question] = shown or message
+    if shown:
+        message = f"{message}\n\n{shown}"
     return CheckResult(True, message)
 
 
+def _has_passed(question: str) -> bool:
+    """True once a check of ``question`` passed in this session (for what may show the
+    answer's consequences, e.g. Q7's texture units)."""
+    return question in _passed
+
+
 def reveal(question: str) -> str:
-    """The lab's answer to ``question`` (for a GLSL exercise its reference lines), once its
-    check passed in this session; before that, a line saying so."""
+    """The lab's answer to ``question`` (for a GLSL exercise the key's lines), once its check
+    passed in this session; before that, a line saying so.
+
+    The check that passed runs again on the same answer first: only a real PASS reveals.
+    """
     _question(question, QUESTIONS)
-    if question not in _passed:
-        return f"pass the check of {question} first: its PASS shows the lab's answer."
-    return _passed[question]
+    if question not in _passed or question in _REVEALING:
+        return _("pass the check of {q} first: its PASS shows the lab's answer.").format(
+            q=question)
+    module, name, arguments = _passed[question]
+    _REVEALING.add(question)
+    try:
+        result = getattr(importlib.import_module(module), name)(**arguments)
+    finally:
+        _REVEALING.discard(question)
+    if not (isinstance(result, CheckResult) and result.passed):
+        _passed.pop(question, None)
+        return _("pass the check of {q} first: its PASS shows the lab's answer.").format(
+            q=question)
+    return _shown[question]

@@ -6,9 +6,9 @@ out int v_slice;
 
 void main() {
     vec2 corner = vec2(gl_VertexID & 1, gl_VertexID >> 1);  // (0,0) (1,0) (0,1) (1,1)
-    // Q6: the slice (layer) this quad writes (an exercise replaces the block)
+    // Q6: the slice (layer) this quad writes
 #begin snippet slice_layer
-    v_slice = gl_InstanceID + slice_offset;
+    // Q6's code goes here (the exercise cell of notebook 03): it sets v_slice
 #end snippet
     gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
 }

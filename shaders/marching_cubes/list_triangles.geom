@@ -21,12 +21,9 @@ void main() {
     for (int r = 0; r < CELLS_PER_POINT; ++r) {
         ivec3 cell = v_cell[0] + ivec3(r, 0, 0);
         if (cell.x >= cells.x) break;
-        // Q5: the cell's case from its 8 corners (an exercise replaces the block)
+        // Q5: the cell's case from its 8 corners
 #begin snippet case_index
-        int cube_case = 0;
-        for (int c = 0; c < 8; ++c) {
-            if (texelFetch(density, cell + CORNER[c], 0).r >= 0.0) cube_case |= 1 << c;
-        }
+        // Q5's code goes here (the exercise cell of notebook 03): it declares and sets cube_case
 #end snippet
         int count = texelFetch(case_triangles, ivec2(cube_case, 0), 0).r;
         for (int t = 0; t < count; ++t) {

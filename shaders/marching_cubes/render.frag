@@ -18,8 +18,8 @@ uniform bool wireframe;
 uniform sampler2D surface_texture;
 out vec4 colour;
 
-// vec3 triplanar_weights(vec3 n, float k): the blend weights (in their own file, so that
-// the listing of Q12's exercise does not show them)
+// vec3 triplanar_weights(vec3 n, float k): the blend weights, for TEXTURING 3 (Q12's
+// answer: their lines are in the teacher's key, like the blend's)
 #include "marching_cubes/include/triplanar.glsl"
 
 vec3 surface_colour(vec3 n) {
@@ -27,12 +27,9 @@ vec3 surface_colour(vec3 n) {
 #if TEXTURING == 1
     return texture(surface_texture, p.xy).rgb;
 #elif TEXTURING == 2
-    // Q12: the triplanar blend (an exercise replaces the block)
+    // Q12: the triplanar blend
 #begin snippet triplanar_blend
-    vec3 w = triplanar_weights(n, sharpness);
-    return w.x * texture(surface_texture, p.yz).rgb
-         + w.y * texture(surface_texture, p.xz).rgb
-         + w.z * texture(surface_texture, p.xy).rgb;
+    // Q12's code goes here (the exercise cell of notebook 06): it returns the colour
 #end snippet
 #else
     return base_colour;

@@ -7,16 +7,26 @@ vec2 parallax_mapping(vec2 text_coords, vec3 viewDir) {
     float height = texture(height_tex, text_coords).r;
     // Q4 (the exercise runs its own lines in offset_exercise.frag)
 #begin snippet parallax_offset
-    vec2 p = viewDir.xy / viewDir.z * (height * height_scale);
-    text_coords = text_coords - p;
+    // Q4's code goes here (the exercise cell of notebook 02): it shifts text_coords
 #end snippet
     return text_coords;
 }
 
-// Offset limiting: no division by viewDir.z, so the offset stays bounded at grazing angles.
+// The offset parallax_mapping gives a point `height` deep seen along viewDir (the same block,
+// from text_coords = (0, 0)): the modes below step along it.
+vec2 parallax_step(vec3 viewDir, float height) {
+    vec2 text_coords = vec2(0.0);
+#begin snippet parallax_offset
+    // Q4's code again
+#end snippet
+    return -text_coords;
+}
+
+// Offset limiting: the same offset as if the eye looked straight down the normal, so it
+// stays bounded at grazing angles.
 vec2 offset_limited_mapping(vec2 text_coords, vec3 viewDir) {
     float height = texture(height_tex, text_coords).r;
-    vec2 p = viewDir.xy * (height * height_scale);
+    vec2 p = parallax_step(vec3(viewDir.xy, 1.0), height);
     return text_coords - p;
 }
 
@@ -26,7 +36,7 @@ vec2 offset_limited_mapping(vec2 text_coords, vec3 viewDir) {
 vec2 steep_parallax_mapping(vec2 text_coords, vec3 viewDir, bool occlusion, out float depth) {
     float layers = mix(float(max_layers), float(min_layers), abs(viewDir.z));
     float layer_depth = 1.0 / layers;
-    vec2 delta = viewDir.xy / viewDir.z * height_scale / layers;
+    vec2 delta = parallax_step(viewDir, 1.0) / layers;  // one layer of the full depth
     float ray_depth = 0.0;
     vec2 uv = text_coords;
     float surface = textureLod(height_tex, uv, 0.0).r;
@@ -50,7 +60,7 @@ float parallax_shadow(vec2 text_coords, float depth, vec3 lightDir) {
     if (lightDir.z <= 0.0) return 0.0;
     float layers = mix(float(max_layers), float(min_layers), abs(lightDir.z));
     float layer_depth = depth / layers;
-    vec2 delta = lightDir.xy / lightDir.z * depth * height_scale / layers;
+    vec2 delta = parallax_step(lightDir, depth) / layers;  // towards the light
     float ray_depth = depth - layer_depth;
     vec2 uv = text_coords + delta;
     for (int i = 0; i < max_layers && ray_depth > 0.0; ++i) {

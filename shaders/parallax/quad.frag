@@ -67,11 +67,9 @@ void main() {
     // "flat": the quad's own normal, in tangent space
     vec3 colour = phong(base, vec3(0.0, 0.0, 1.0), light_dir, view_dir, 32.0);
     if (mode >= 1) {
-        // Q1: decode the normal map and light the fragment (an exercise replaces the block)
+        // Q1: decode the normal map and light the fragment
 #begin snippet normal_lighting
-        vec3 rgb = floor(texture(normal_tex, uv).rgb * 255.0 + 0.5);  // the bytes, 0..255
-        vec3 n = normalize((rgb - 128.0) / 127.0);                      // 128 is exactly zero
-        colour = phong(base, n, light_dir, view_dir, 32.0);
+        // Q1's code goes here (the exercise cell of notebook 01): it sets colour
 #end snippet
     }
     if (self_shadow && mode >= 4) {

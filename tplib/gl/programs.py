@@ -121,14 +121,16 @@ def program(ctx: moderngl.Context, *, vertex: str, fragment: str | None = None,
         On a compile or link error, naming the original file (or "your code") and line.
     """
     _require_gl_thread("program")
-    key = ("program", vertex, fragment, geometry, _freeze(snippets), _freeze(defines),
-           tuple(varyings))
-    cached = _lookup(ctx, key)
-    if cached is not None:
-        return cached
     names = dict(zip(_STAGES, (vertex, geometry, fragment)))
     sources = {stage: load_source(file, snippets, defines) for stage, file in names.items() if file}
     _check_snippets(snippets, sources.values(), names)
+    # keyed on the final source: the lines that fill the exercise blocks change when a
+    # student's answer passes (tplib.gl.shaders.set_block_source)
+    key = ("program", vertex, fragment, geometry, _freeze(snippets), _freeze(defines),
+           tuple(varyings), tuple(src.blocks for src in sources.values()))
+    cached = _lookup(ctx, key)
+    if cached is not None:
+        return cached
     try:
         prog = release_on_failure(lambda: ctx.program(
             **{stage: src.text for stage, src in sources.items()}, varyings=tuple(varyings)))
@@ -159,12 +161,12 @@ def compute(ctx: moderngl.Context, name: str, *, snippets: dict[str, str] | None
         On a compile error, naming the original file (or "your code") and line.
     """
     _require_gl_thread("compute")
-    key = ("compute", name, _freeze(snippets), _freeze(defines))
+    source = load_source(name, snippets, defines)
+    _check_snippets(snippets, [source], {"compute_shader": name})
+    key = ("compute", name, _freeze(snippets), _freeze(defines), source.blocks)  # as program()
     cached = _lookup(ctx, key)
     if cached is not None:
         return cached
-    source = load_source(name, snippets, defines)
-    _check_snippets(snippets, [source], {"compute_shader": name})
     try:
         shader = release_on_failure(lambda: ctx.compute_shader(source.text))
     except moderngl.Error as exc:

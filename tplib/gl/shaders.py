@@ -15,9 +15,11 @@ Directives understood by tplib (not GLSL)
 ``#snippet NAME``                    replaced by the snippet ``NAME`` given by the caller
                                      (a student's code); its lines are numbered 1, 2, ...
 ``#begin snippet NAME`` ... ``#end snippet``
-                                     an exercise's hook: the lines between are the file's own
-                                     (the reference answer) unless the caller gives ``NAME``,
-                                     whose code then replaces them
+                                     an exercise's hook: the caller's code for ``NAME``
+                                     replaces the block; without it, the block source's lines
+                                     (:func:`set_block_source`: tplib's teacher's key, or the
+                                     student's own lines once they passed); without a block
+                                     source, the block's own lines (a comment: the blank)
 
 A snippet is checked before it reaches the compiler (:mod:`tplib.gl.student_code`), and the
 driver's log is mapped back to origins by :mod:`tplib.gl.diagnostics`.
@@ -52,6 +54,43 @@ def shader_root() -> Path:
 
 
 _extra_dirs: list[Path] = []
+_block_source = None  # callable(name) -> GLSL lines or None: what fills a block nobody gave
+_block_generation = 0
+
+
+def set_block_source(fn) -> None:
+    """Register ``fn(name) -> str | None``: the lines that fill a ``#begin snippet NAME``
+    block when the caller gives no code for ``NAME`` (``None``: the block's own lines).
+
+    tplib registers its teacher's key here when it is imported; the GL layer itself knows
+    no answer.
+    """
+    global _block_source
+    if fn is not None and not callable(fn):
+        raise TypeError(f"a block source must be callable(name) -> str | None, got {fn!r}")
+    _block_source = fn
+    block_source_changed()
+
+
+def block_source_changed() -> None:
+    """Say that the block source now gives other lines (a student's answer passed), so that
+    what was made with the old ones is made again (see :func:`block_generation`)."""
+    global _block_generation
+    _block_generation += 1
+
+
+def block_generation() -> int:
+    """A number that changes whenever the block source's lines may have changed: part of
+    the key of any cache of results computed by the passes."""
+    return _block_generation
+
+
+def _block_lines(name: str) -> str | None:
+    text = _block_source(name) if _block_source is not None else None
+    if text is not None and not isinstance(text, str):
+        raise TypeError(f"the block source gave {type(text).__name__} for block {name!r}, "
+                        "not a str")
+    return text
 
 
 def add_search_dir(path) -> None:
@@ -76,6 +115,8 @@ class Source:
     origins: list[Origin] = field(default_factory=list)
     snippets_used: set[str] = field(default_factory=set)
     files: list[Path] = field(default_factory=list)  # every file read: the stage, its includes
+    # (block name, lines) of each block the block source filled (set_block_source)
+    blocks: tuple = ()
     # the template line that follows each snippet -> that snippet's origin, where a syntax
     # error at the end of the student's code (a missing ';') is reported by the compiler
     after_snippet: dict[tuple[int, int], Origin] = field(default_factory=dict)
@@ -215,6 +256,7 @@ def load_source(name: str, snippets: dict[str, str] | None = None,
     out: list[str] = []
     included: set[Path] = set()
     used: set[str] = set()
+    filled_blocks: list[tuple[str, str]] = []
 
     def emit_origin(origin: Origin) -> int:
         source.origins.append(origin)
@@ -243,13 +285,21 @@ def load_source(name: str, snippets: dict[str, str] | None = None,
             inc = _INCLUDE.match(line)
             snip = _SNIPPET.match(line)
             begin = _BEGIN.match(line)
-            if begin and begin.group(1) not in snippets:
+            filled = None
+            if begin:
+                filled = snippets.get(begin.group(1))
+                if filled is None:
+                    filled = _block_lines(begin.group(1))
+            if begin and filled is None:
                 out.append("")  # the block's own lines follow, numbered as in the file
             elif begin:
                 key = begin.group(1)
                 end = _block_end(lines, number, label)
-                used.add(key)
-                s_index = expand_snippet(key, stack + (path,))
+                if key in snippets:
+                    used.add(key)
+                else:
+                    filled_blocks.append((key, filled))
+                s_index = expand_snippet(key, stack + (path,), filled)
                 out.append(f"#line {index * LINE_BLOCK + end + 1}")
                 # a missing ';' is reported at the next statement, past any '#endif'
                 after = next((n for n in range(end + 1, len(lines) + 1)
@@ -272,7 +322,7 @@ def load_source(name: str, snippets: dict[str, str] | None = None,
                 if key not in snippets:
                     raise ValueError(f"{label}, line {number}: no code given for snippet {key!r}")
                 used.add(key)
-                s_index = expand_snippet(key, stack + (path,))
+                s_index = expand_snippet(key, stack + (path,), snippets[key])
                 out.append(f"#line {index * LINE_BLOCK + number + 1}")
                 # the compiler meets the end of the student's code at the next line of code
                 code_after = strip_comments("\n".join(lines[number:])).splitlines()
@@ -282,9 +332,9 @@ def load_source(name: str, snippets: dict[str, str] | None = None,
             else:
                 out.append(line)
 
-    def expand_snippet(key: str, stack: tuple[Path, ...]) -> int:
-        """Write snippet ``key`` (numbered 1, 2, ... as the student wrote it); its index."""
-        text = snippets[key]
+    def expand_snippet(key: str, stack: tuple[Path, ...], text: str) -> int:
+        """Write ``text``, the code of snippet ``key`` (numbered 1, 2, ... as the student wrote
+        it); its index."""
         if isinstance(text, _AfterFile):  # a shader file first, numbered as that file
             prelude = _resolve(text.file)
             included.add(prelude)  # its edits invalidate cached programs too
@@ -319,6 +369,7 @@ def load_source(name: str, snippets: dict[str, str] | None = None,
     expand(top, ())
     check_defines(source.origins)
     source.snippets_used = used
+    source.blocks = tuple(filled_blocks)
     source.files = sorted(included)
     source.text = "\n".join(out) + "\n"
     return source
@@ -332,25 +383,3 @@ def _block_end(lines: list[str], begin: int, label: str) -> int:
         if _BEGIN.match(lines[number - 1]):
             break
     raise ValueError(f"{label}, line {begin}: '#begin snippet' without its '#end snippet'")
-
-
-def snippet_block(name: str, key: str) -> tuple[int, list[str]]:
-    """The lines of the ``#begin snippet KEY`` block of a shader file (an exercise's answer).
-
-    Returns
-    -------
-    (int, list of str)
-        The file's line number of the block's first line, and the block's lines.
-
-    Raises
-    ------
-    ValueError
-        No such block in the file (or no ``#end snippet`` for it).
-    """
-    lines = _resolve(name).read_text(encoding="utf-8").splitlines()
-    for number, line in enumerate(lines, start=1):
-        begin = _BEGIN.match(line)
-        if begin and begin.group(1) == key:
-            end = _block_end(lines, number, name)
-            return number + 1, lines[number:end - 1]
-    raise ValueError(f"{name} has no '#begin snippet {key}' block")

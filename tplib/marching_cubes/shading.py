@@ -68,7 +68,8 @@ def surface(density, *, bounds, cells, seed: int = 1, interpolation: str = "line
                                             normals, gradient_step, occlusion_rays,
                                             occlusion_steps, None, method, seed, uniforms)
     key = (spec.glsl, None if spec.volume is None else spec.volume.tobytes(), grid, options,
-           spec.seed, spec.uniforms, method)
+           spec.seed, spec.uniforms, method,
+           gl.shaders.block_generation())  # a passed answer now fills the exercise blocks
     if key in _surfaces:
         _surfaces.move_to_end(key)
         return _surfaces[key]

@@ -16,7 +16,7 @@ import sys
 
 import numpy as np
 
-from .. import answers, gl
+from .. import _blocks, answers, gl
 from ..camera import rotation_z
 from ..checks import CheckResult
 from ..validate import finite
@@ -89,7 +89,7 @@ def check_normal_lighting(code) -> CheckResult:
     early = answers.unrunnable("q01", code)
     if early is not None:
         return early
-    codes = [code, None, *_NORMAL_MISTAKES.values()]
+    codes = [code, _blocks.key_lines("normal_lighting"), *_NORMAL_MISTAKES.values()]
     pictures, error = answers.run_gl(_normal_pictures_gl, codes)
     if error is not None:
         return error

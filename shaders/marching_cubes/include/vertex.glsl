@@ -18,9 +18,9 @@ vec3 edge_position(ivec3 a, ivec3 b) {
 #if INTERPOLATION == 1
     float da = corner_density(a);
     float db = corner_density(b);
-    // Q10: where along the edge the density crosses 0 (an exercise replaces the block)
+    // Q10: where along the edge the density crosses 0
 #begin snippet edge_interpolation
-    t = clamp(da / (da - db), 0.0, 1.0);  // from a (lower index) to b: welding is exact
+    // Q10's code goes here (the exercise cell of notebook 04): it sets t
 #end snippet
 #endif
     return origin + (vec3(a) + t * vec3(b - a)) * spacing;
@@ -29,20 +29,11 @@ vec3 edge_position(ivec3 a, ivec3 b) {
 // The normal from the trilinear density around ws, h = gradient_step cells away.  Next to
 // the box's faces a sample point would leave the grid (where the texture only repeats its
 // last sample): the lab clamps it to the grid.
-// Q9: an exercise replaces the block (h, the step in world units, is given to it).
+// Q9 (h, the step in world units, is given to the block).
 vec3 gradient_normal(vec3 ws) {
     vec3 h = gradient_step * spacing;
 #begin snippet gradient_normal
-    vec3 lo = origin;
-    vec3 hi = origin + (corners - 1.0) * spacing;
-    vec3 g;
-    for (int i = 0; i < 3; ++i) {
-        vec3 up = ws, down = ws;
-        up[i] = min(ws[i] + h[i], hi[i]);
-        down[i] = max(ws[i] - h[i], lo[i]);
-        g[i] = (sample_density(up) - sample_density(down)) / (up[i] - down[i]);
-    }
-    return -normalize(g);  // density grows into the solid: the outward normal points down it
+    // Q9's code goes here (the exercise cell of notebook 04): it returns the unit normal
 #end snippet
 }
 

@@ -26,7 +26,7 @@ from ..gen_vertices import gen_vertices
 from ..grid import make_density, make_grid
 from ..list_triangles import RECORD, list_triangles, triangle_records_gl
 from ..render import render
-from .gpu_state import PASS_FILES, read_triangle_table, texture_units
+from .gpu_state import PASS_FILES, _live_units, read_triangle_table
 
 
 # ------------------------------------------------------------------ Q5: the case in GLSL
@@ -263,7 +263,7 @@ def check_texture_units(answer, pass_name: str = "list_triangles") -> CheckResul
         return CheckResult(False, f"answer with a dict {{sampler name: unit}}, got "
                                   f"{type(answer).__name__}.")
     _run_pass(pass_name)
-    truth = {r["sampler"]: r["unit"] for r in texture_units() if r["pass"] == pass_name}
+    truth = {r["sampler"]: r["unit"] for r in _live_units() if r["pass"] == pass_name}
     missing = sorted(set(truth) - set(answer))
     extra = sorted(set(answer) - set(truth))
     if missing or extra:

@@ -9,7 +9,7 @@ import textwrap
 import moderngl
 import numpy as np
 
-from ... import gl
+from ... import answers, gl
 from ...validate import is_integer
 from .. import tables
 from ..list_triangles import table_textures_gl
@@ -38,9 +38,17 @@ def texture_units() -> list[dict]:
     -------
     list of dict
         One row per sampler, keys ``pass`` (one of :data:`PASS_FILES`), ``sampler`` (the
-        uniform's name), ``type`` (``sampler3D``, ``isampler2D``, ...) and ``unit`` (int), in
-        pass order then unit order.
+        uniform's name), ``type`` (``sampler3D``, ``isampler2D``, ...) and ``unit`` (int; None
+        until Q7's check passed in this session: the units are Q7's answer), in pass order.
     """
+    rows = _live_units()
+    if not answers._has_passed("q07"):
+        rows = [{**row, "unit": None} for row in rows]
+    return rows
+
+
+def _live_units() -> list[dict]:
+    """:func:`texture_units` with every unit, whatever was passed (what Q7's check reads)."""
     return gl.call(_units_gl)
 
 

@@ -18,13 +18,12 @@ A check never raises on a wrong answer (the notebook cells run under nbval): it 
 """
 from __future__ import annotations
 
-import re
-
 import numpy as np
 
-from ... import answers, gl
+from ... import _blocks, answers, gl
 from ...camera import OrbitCamera
 from ...checks import CheckResult
+from ...i18n import _
 from ...validate import in_range
 from .. import tables
 from ..build_density import density_texture_gl, texture_to_volume
@@ -81,7 +80,8 @@ def _ellipsoid_vertices_gl(ctx, options, exercise):
         records, count = triangle_records_gl(ctx, volume, grid)
         scope.track(records)
         out = []
-        for code in (exercise, None):
+        # the lab's run: the teacher's key in the same block, never an earlier passed answer
+        for code in (exercise, {block: _blocks.key_lines(block) for block in exercise}):
             vbo, n = vertices_gl(ctx, volume, grid, records, count, options, exercise=code)
             scope.track(vbo)
             out.append(gl.read_records(vbo, n, VERTEX))
@@ -240,20 +240,28 @@ def _face(normal):
     return data
 
 
-def _triplanar_pictures_gl(ctx, code, size=48):
+#: two bodies of the lab's helper triplanar_weights that the check swaps in while it runs the
+#: student's blend: code that uses the helper (called, through a macro or a function of its
+#: own) draws two different pictures, code that works the weights out draws the same one
+_POISONED_WEIGHTS = ("return vec3(1.0, 0.0, 0.0);", "return vec3(0.0, 0.5, 0.5);")
+
+
+def _triplanar_pictures_gl(ctx, exercises, size=48):
+    """For each face of :data:`TRIPLANAR_FACES`, the picture drawn with each of
+    ``exercises`` (snippets of render.frag)."""
     pictures = []
-    for _, normal, yaw, pitch in TRIPLANAR_FACES:
+    for _name, normal, yaw, pitch in TRIPLANAR_FACES:
         data = _face(normal)
         lo, hi = data["position"].min(axis=0), data["position"].max(axis=0)
         mvp, eye = OrbitCamera(yaw, pitch).matrices(lo, hi, 1.0)
-        pair = []
-        for exercise in ({"triplanar_blend": code}, None):
+        row = []
+        for exercise in exercises:
             with gl.Scope() as scope:
                 vbo = scope.track(ctx.buffer(data.tobytes()))
-                pair.append(draw_gl(ctx, scope, vbo, len(data), mvp, eye, light_direction(eye),
-                                    (size, size), Style("triplanar", texture_scale=0.7),
-                                    exercise=exercise).astype(np.float64) / 255.0)
-        pictures.append(pair)
+                row.append(draw_gl(ctx, scope, vbo, len(data), mvp, eye, light_direction(eye),
+                                   (size, size), Style("triplanar", texture_scale=0.7),
+                                   exercise=exercise).astype(np.float64) / 255.0)
+        pictures.append(row)
     return pictures
 
 
@@ -276,15 +284,19 @@ def check_triplanar_blend(code) -> CheckResult:
     early = answers.unrunnable("q12", code)
     if early is not None:
         return early
-    if re.search(r"\btriplanar_weights\s*\(", code):
-        return CheckResult(False, "your code calls triplanar_weights, the lab's own weights "
-                                  "(include/triplanar.glsl): the exercise is to work the three "
-                                  "weights out from n yourself.")
-    pictures, error = answers.run_gl(_triplanar_pictures_gl, code)
+    exercises = [{"triplanar_blend": code, "triplanar_weights": body}
+                 for body in _POISONED_WEIGHTS]
+    exercises.append({"triplanar_blend": _blocks.key_lines("triplanar_blend")})  # the lab's
+    pictures, error = answers.run_gl(_triplanar_pictures_gl, exercises)
     if error is not None:
         return error
+    if any(np.any(row[0] != row[1]) for row in pictures):  # judged on what it does
+        return CheckResult(False, _("your code calls triplanar_weights (by its name, through a "
+                                    "macro or a function of yours), the lab's own weights, "
+                                    "which this check replaces: the exercise is to work the "
+                                    "three weights out from n yourself."))
     wrong = []
-    for (name, *_), (yours, lab) in zip(TRIPLANAR_FACES, pictures):
+    for (name, *_face_view), (yours, _other, lab) in zip(TRIPLANAR_FACES, pictures):
         difference = np.abs(yours[..., :3] - lab[..., :3])
         if difference.mean() > 1.0 / 255 or difference.max() > 12.0 / 255:
             brighter = (yours[..., :3] - lab[..., :3]).mean()
