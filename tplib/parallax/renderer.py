@@ -60,8 +60,8 @@ def render(mode: str = "normal", *, height_scale: float = 0.1, light=DEFAULT_LIG
     ----------
     mode : {"flat", "normal", "parallax", "offset_limited", "steep", "pom"}
         ``flat``: colour map only, lit with the quad's own normal.  ``normal``: the normal map
-        (Q1).  ``parallax``: the lab's offset ``viewDir.xy / viewDir.z * height * height_scale``
-        (Q4).  ``offset_limited``: the same without the division by ``viewDir.z``.  ``steep``:
+        (Q1).  ``parallax``: the lab's offset of the texture coordinates along the view (Q4).
+        ``offset_limited``: the same offset, bounded at grazing angles.  ``steep``:
         the view ray walked down in layers.  ``pom``: steep plus interpolation between the last
         two layers (parallax occlusion mapping).  The parallax modes discard fragments whose
         shifted texture coordinates leave [0, 1].

@@ -29,17 +29,7 @@ layout(r32f, binding = 0) readonly uniform image3D density_image;
 float corner_value(ivec3 corner) { return imageLoad(density_image, corner).r; }
 #endif
 
-// Inside or not, by Q5's rule: the case_index block of list_triangles.geom (the same lines),
-// run on a cell whose 8 corners all hold the sample's value v, so that its case is 0 or 255.
-#define texelFetch(texture, corner, lod) vec4(v)
-bool inside(float v) {
-    ivec3 cell = ivec3(0);
-#begin snippet case_index
-    // Q5's code goes here
-#end snippet
-    return (cube_case & 1) != 0;
-}
-#undef texelFetch
+#include "marching_cubes/include/inside.glsl"
 
 void main() {
     uint id = flat_index();
@@ -52,6 +42,6 @@ void main() {
     int n = min(32, cells.x + 1 - x0);
     uint bits = 0u;
     for (int i = 0; i < n; ++i)
-        if (inside(corner_value(ivec3(x0 + i, y, z)))) bits |= 1u << uint(i);
+        if (sample_inside(corner_value(ivec3(x0 + i, y, z)))) bits |= 1u << uint(i);
     signs[id] = bits;
 }

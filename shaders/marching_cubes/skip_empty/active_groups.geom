@@ -1,7 +1,7 @@
 #version 430
 // Pass 2, first step (list_triangles): keep only the groups of cells the surface crosses.
-// A group of GROUP = (gx, gy, gz) cells is active when its corners are not all inside (density
-// >= 0) nor all outside; only active groups go on to the cell step (GPU Gems 3 skips empty
+// A group of GROUP = (gx, gy, gz) cells is active when its corners are not all inside (Q5's
+// rule, include/inside.glsl) nor all outside; only active groups go on to the cell step (GPU Gems 3 skips empty
 // blocks the same way).  Captured by transform feedback: the group's index (outgroup).
 layout(points) in;
 layout(points, max_vertices = 1) out;
@@ -11,6 +11,7 @@ uniform ivec3 cells;
 uniform sampler3D density;  // corner samples, texelFetch
 flat in ivec3 v_group[];
 flat out int outgroup;
+#include "marching_cubes/include/inside.glsl"
 
 void main() {
     ivec3 first = v_group[0] * GROUP;
@@ -19,7 +20,7 @@ void main() {
     for (int k = first.z; k <= last.z; ++k)
         for (int j = first.y; j <= last.y; ++j)
             for (int i = first.x; i <= last.x; ++i) {
-                bool in_solid = texelFetch(density, ivec3(i, j, k), 0).r >= 0.0;
+                bool in_solid = sample_inside(texelFetch(density, ivec3(i, j, k), 0).r);
                 inside = inside || in_solid;
                 outside = outside || !in_solid;
             }
