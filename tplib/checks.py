@@ -4,6 +4,12 @@ A check never raises because of the student's answer (the notebook cells run und
 it returns a :class:`CheckResult`, which a notebook shows as a green PASS, a red FAIL (a wrong
 answer, with a hint) or a neutral WAITING (the exercise as shipped, nothing written yet: what to
 write and where).
+
+A PASS is only what a check measured: a ``CheckResult(True, ...)`` made by hand shows the same
+green PASS but unlocks nothing.  The check itself records its pass
+(:func:`tplib.answers.passed`), :func:`tplib.answers.reveal` runs the check again on the answer
+that passed before it shows the teacher's key, and a graded course runs its own locked check
+cells (``python -m tplib release``).
 """
 from __future__ import annotations
 
