@@ -94,3 +94,23 @@ def test_texture_units_hide_q7s_answer_until_its_check_passed():
     rows = [r for r in gpu_state.texture_units() if r["pass"] == "list_triangles"]
     assert rows and all(r["unit"] is None for r in rows)
     assert all(isinstance(r["unit"], int) for r in gpu_state._live_units())
+
+
+def test_passed_lines_that_do_not_compile_elsewhere_leave_the_keys_lines_there():
+    """Q4's check runs the offset in offset_exercise.frag, where ``uv`` is the texture
+    coordinates too: lines that read it pass, but quad.frag has no ``uv`` in parallax_mapping.
+    The picture then uses the key's lines there, with a warning, instead of failing."""
+    from tplib.parallax import exercises as px
+    from tplib.parallax import render
+
+    before = render("parallax", size=48, camera_pitch=40.0)
+    mine = "text_coords = uv - viewDir.xy / viewDir.z * (height * height_scale);"
+    try:
+        assert px.check_parallax_offset(mine).passed
+        assert _blocks.fill("parallax_offset") == mine
+        with pytest.warns(UserWarning, match="your passed lines do not compile"):
+            after = render("parallax", size=48, camera_pitch=40.0)
+    finally:
+        _blocks.forget()
+        answers._passed.pop("q04", None)
+    np.testing.assert_array_equal(after, before)

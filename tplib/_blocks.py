@@ -39,11 +39,11 @@ def key_lines(name: str) -> str:
     return text
 
 
-def fill(name: str) -> str | None:
-    """The lines for block ``name`` of a shader: the student's that passed, else the key's;
-    None for a block tplib does not know."""
+def fill(name: str, passed: bool = True) -> str | None:
+    """The lines for block ``name`` of a shader: the student's that passed (unless ``passed``
+    is False), else the key's; None for a block tplib does not know."""
     question = QUESTION_OF.get(name)
-    if question in _passed:
+    if passed and question in _passed:
         return _passed[question]
     try:
         return key_lines(name)

@@ -131,11 +131,19 @@ def program(ctx: moderngl.Context, *, vertex: str, fragment: str | None = None,
     cached = _lookup(ctx, key)
     if cached is not None:
         return cached
-    try:
-        prog = release_on_failure(lambda: ctx.program(
+    def link(sources):
+        return release_on_failure(lambda: ctx.program(
             **{stage: src.text for stage, src in sources.items()}, varyings=tuple(varyings)))
+
+    try:
+        prog = link(sources)
     except moderngl.Error as exc:
-        raise _shader_error(str(exc), sources, names) from None
+        error = _shader_error(str(exc), sources, names)
+        sources = _without_passed_blocks(sources, names, snippets, defines, error)
+        try:
+            prog = link(sources)
+        except moderngl.Error:
+            raise error from None
     return _remember(ctx, key, _tag(prog, sources.values(), names), sources.values())
 
 
@@ -170,8 +178,30 @@ def compute(ctx: moderngl.Context, name: str, *, snippets: dict[str, str] | None
     try:
         shader = release_on_failure(lambda: ctx.compute_shader(source.text))
     except moderngl.Error as exc:
-        raise _shader_error(str(exc), {"compute_shader": source}, {"compute_shader": name}) from None
+        error = _shader_error(str(exc), {"compute_shader": source}, {"compute_shader": name})
+        source = _without_passed_blocks({"compute_shader": source}, {"compute_shader": name},
+                                        snippets, defines, error)["compute_shader"]
+        try:
+            shader = release_on_failure(lambda: ctx.compute_shader(source.text))
+        except moderngl.Error:
+            raise error from None
     return _remember(ctx, key, _tag(shader, [source], {"compute_shader": name}), [source])
+
+
+def _without_passed_blocks(sources, names, snippets, defines, error):
+    """The sources again with the blocks a student's passed answers filled given the lines
+    that depend on no answer (the teacher's key), when the program did not compile with them:
+    a student's lines can pass their check in one stage and not compile in another (a name
+    that only the exercise's stage declares).  Warns, naming the first error; raises
+    ``error`` when no block changes."""
+    again = {stage: load_source(names[stage], snippets, defines, passed_blocks=False)
+             for stage in sources}
+    if all(again[stage].text == sources[stage].text for stage in sources):
+        raise error
+    warnings.warn(f"your passed lines do not compile in {', '.join(n for n in names.values() if n)} "
+                  f"({error}); this program uses the lab's lines there instead", UserWarning,
+                  stacklevel=4)
+    return again
 
 
 def _require_gl_thread(what: str) -> None:

@@ -59,15 +59,18 @@ _block_generation = 0
 
 
 def set_block_source(fn) -> None:
-    """Register ``fn(name) -> str | None``: the lines that fill a ``#begin snippet NAME``
-    block when the caller gives no code for ``NAME`` (``None``: the block's own lines).
+    """Register ``fn(name, passed) -> str | None``: the lines that fill a ``#begin snippet
+    NAME`` block when the caller gives no code for ``NAME`` (``None``: the block's own lines).
 
-    tplib registers its teacher's key here when it is imported; the GL layer itself knows
-    no answer.
+    ``passed`` is False when the loader wants lines that depend on nothing a student did (the
+    program did not compile with the others): tplib gives its teacher's key then, and with
+    ``passed=True`` the student's own lines once their answer passed.  tplib registers its
+    source when it is imported; the GL layer itself knows no answer.
     """
     global _block_source
     if fn is not None and not callable(fn):
-        raise TypeError(f"a block source must be callable(name) -> str | None, got {fn!r}")
+        raise TypeError(f"a block source must be callable(name, passed) -> str | None, "
+                        f"got {fn!r}")
     _block_source = fn
     block_source_changed()
 
@@ -85,8 +88,8 @@ def block_generation() -> int:
     return _block_generation
 
 
-def _block_lines(name: str) -> str | None:
-    text = _block_source(name) if _block_source is not None else None
+def _block_lines(name: str, passed: bool) -> str | None:
+    text = _block_source(name, passed) if _block_source is not None else None
     if text is not None and not isinstance(text, str):
         raise TypeError(f"the block source gave {type(text).__name__} for block {name!r}, "
                         "not a str")
@@ -220,7 +223,8 @@ def _label(path: Path) -> str:
 
 
 def load_source(name: str, snippets: dict[str, str] | None = None,
-                defines: dict[str, object] | None = None) -> Source:
+                defines: dict[str, object] | None = None, *,
+                passed_blocks: bool = True) -> Source:
     """Expand one stage file: resolve ``#include`` and ``#snippet``, add ``#define`` lines.
 
     Parameters
@@ -231,6 +235,10 @@ def load_source(name: str, snippets: dict[str, str] | None = None,
         ``{NAME: glsl_text}`` for each ``#snippet NAME`` line.  Text must be ``str``.
     defines : dict, optional
         ``{MACRO: value}`` written as ``#define MACRO value`` after ``#version``.
+    passed_blocks : bool
+        Fill the blocks the caller gives no code for with what the block source gives for a
+        student's passed answers (True), or with what depends on no answer (False; see
+        :func:`set_block_source`).
 
     Returns
     -------
@@ -289,7 +297,7 @@ def load_source(name: str, snippets: dict[str, str] | None = None,
             if begin:
                 filled = snippets.get(begin.group(1))
                 if filled is None:
-                    filled = _block_lines(begin.group(1))
+                    filled = _block_lines(begin.group(1), passed_blocks)
             if begin and filled is None:
                 out.append("")  # the block's own lines follow, numbered as in the file
             elif begin:
