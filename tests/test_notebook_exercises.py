@@ -195,5 +195,7 @@ def test_no_cell_run_before_an_exercise_shows_its_answer(question, executed):
         found = _found(marks, _text(cell))
         assert not found, f"{notebook} cell {number} shows {question}'s answer: {found}"
     after = "\n".join(_text(c) for c in cells[len(before):])
-    if question == "q07":  # the measurement moved after the exercise is still there
-        assert _found(marks[:1], after), "texture_units() no longer listed after Q7"
+    if question == "q07":  # the measurement moved after the exercise is still there, and
+        # with the exercise unsolved it lists the samplers without their units (Q7's answer)
+        assert "texture_units(" in after and "unit None" in after, "texture_units() not listed"
+        assert not _found(marks[:1], after), "texture_units() shows Q7's units before a pass"
