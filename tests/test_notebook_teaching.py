@@ -23,6 +23,7 @@ from pathlib import Path
 import nbformat
 import pytest
 
+from key_lines import code_lines, squeeze
 from tplib import _key, answers
 from tplib.gl import shaders
 
@@ -47,12 +48,6 @@ PREDICT, LOOK = "What do you expect?", "What to look for"
 CONTROLS = re.compile(r"\b(?:Int|Float|FloatLog)(?:Range)?Slider\(|\binteract\(|_panel\(|\bOrbitView\(|"
                       r"\borbit_render\(|\bCheckbox\(|^panel\(", re.MULTILINE)
 
-# GLSL words that say nothing of an answer: a line made of these (and numbers, punctuation,
-# one-letter names) is not a reference line worth searching for
-KEYWORDS = {"for", "if", "else", "return", "int", "float", "bool", "vec2", "vec3", "vec4",
-            "ivec2", "ivec3", "ivec4", "void", "in", "out", "const", "break", "continue"}
-MIN_LENGTH = 12  # shorter reference lines (without spaces) are ignored
-
 
 def notebook_paths() -> dict[str, Path]:
     found = {}
@@ -71,26 +66,11 @@ def tags(cell) -> set[str]:
     return set(cell.get("metadata", {}).get("tags", []))
 
 
-def squeeze(text: str) -> str:
-    """``text`` without any whitespace (so that spacing and line wrapping do not matter)."""
-    return re.sub(r"\s+", "", text)
-
-
 def reference_lines(question: str) -> list[str]:
-    """The lines of ``question``'s reference answer worth searching for: comments and spaces
-    removed, a trailing ``;`` or ``{`` dropped; short lines and lines made only of keywords,
-    numbers, punctuation and one-letter names left out."""
-    lines = _key.answer(question).splitlines()
-    out = []
-    for line in lines:
-        code = line.split("//")[0].strip()
-        words = re.findall(r"[A-Za-z_]\w*", code)
-        if all(word in KEYWORDS or len(word) == 1 for word in words):
-            continue
-        code = squeeze(code).rstrip(";{")
-        if len(code) >= MIN_LENGTH:
-            out.append(code)
-    return out
+    """The lines of ``question``'s reference answer (the teacher's key) worth searching for:
+    comments and spaces removed; short lines and lines made only of keywords, numbers,
+    punctuation and one-letter names left out (:func:`key_lines.code_lines`)."""
+    return code_lines(_key.answer(question))
 
 
 def printed_shader_text(source: str) -> str:
