@@ -5,7 +5,9 @@ student who edits a snippet many times must not pile up programs: the cache keep
 recently used :data:`CACHE_SIZE` programs and releases the others.  A student who edits a
 shader file (``shaders/`` of an editable install, or a folder of their own) gets it
 recompiled at the next render: each entry remembers the files it was built from and their
-modification times.
+modification times.  The key of an entry holds the lines that filled the exercise blocks
+(:func:`tplib.gl.shaders.set_block_source`), so a student's answer that passed gets its own
+program, and going back to the teacher's key finds the key's again.
 """
 from __future__ import annotations
 
