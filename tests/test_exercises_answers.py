@@ -4,6 +4,7 @@ the reference revealed only after a pass."""
 import numpy as np
 import pytest
 
+from key_lines import leaks
 from tplib import _key, answers, gl
 from tplib.marching_cubes.densities import terms
 from tplib.marching_cubes.lab.exercises import check_slice_layer
@@ -19,13 +20,14 @@ def test_every_block_is_blank_in_its_file_and_compiles_the_keys_lines(question):
     inside = text.split(f"#begin snippet {block}\n", 1)[1].split("#end snippet", 1)[0]
     assert all(line.strip().startswith("//") for line in inside.splitlines()), inside  # blank
     assert question.upper()[0] + question[1:] in inside or question[1:].lstrip("0") in inside
-    source = gl.load_source(name if name.endswith((".frag", ".geom", ".vert"))
-                            else "parallax/quad.frag" if "parallax" in name
-                            else "marching_cubes/gen_vertices.geom",
-                            defines={"INTERPOLATION": 1, "NORMALS": 1, "MAX_RAYS": 1,
-                                     "OCCLUSION": 0, "CELLS_PER_POINT": 1, "GROUPS": 0,
-                                     "MAX_RECORDS": 5, "TEXTURING": 2},
-                            snippets={"density": "return 0.0;", "library": ""})
+    stage = (name if name.endswith((".frag", ".geom", ".vert")) else "parallax/quad.frag"
+             if "parallax" in name else "marching_cubes/gen_vertices.geom")
+    options = dict(defines={"INTERPOLATION": 1, "NORMALS": 1, "MAX_RAYS": 1, "OCCLUSION": 0,
+                            "CELLS_PER_POINT": 1, "GROUPS": 0, "MAX_RECORDS": 5,
+                            "TEXTURING": 2},
+                   snippets={"density": "return 0.0;", "library": ""})
+    assert not leaks(gl.load_source(stage, **options).text)  # what a student can print: blank
+    source = gl.shaders._compiled_source(stage, **options)  # what the program compiles
     lines = _key.answer(question).splitlines()
     assert lines and all(line in source.text for line in lines if line.strip())  # the key's
     assert "#begin snippet" not in source.text and "#end snippet" not in source.text

@@ -61,9 +61,22 @@ def test_the_listing_and_read_shader_show_the_blank():
             assert not leaks(text), (question, leaks(text))
 
 
+def test_load_source_hands_out_the_blank_not_the_key():
+    defines = {"INTERPOLATION": 1, "NORMALS": 1, "MAX_RAYS": 1, "OCCLUSION": 0,
+               "LOCAL_SIZE": 64, "MAX_RECORDS": 5, "CELLS_PER_POINT": 1, "TEXTURING": 2}
+    empty = {"density": "return 0.0;", "library": ""}
+    for name in ("parallax/quad.frag", "marching_cubes/list_triangles.geom",
+                 "common/slice.vert", "marching_cubes/render.frag",
+                 "marching_cubes/compute/vertices.comp", "marching_cubes/compute/signs.comp"):
+        snippets = empty if "compute" in name else None
+        assert not leaks(gl.load_source(name, snippets, defines).text), name
+        compiled = gl.shaders._compiled_source(name, snippets, defines).text
+        assert leaks(compiled), name  # what the program compiles holds the key (control)
+
+
 def test_the_provider_is_registered_by_importing_the_passes_alone():
     code = ("import tplib.marching_cubes\nfrom tplib.gl import shaders\n"
-            "text = shaders.load_source('marching_cubes/list_triangles.geom', "
+            "text = shaders._compiled_source('marching_cubes/list_triangles.geom', "
             "defines={'MAX_RECORDS': 5, 'CELLS_PER_POINT': 1}).text\n"
             "assert 'cube_case |= 1 << c' in text, text\n")
     subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT,
@@ -75,7 +88,7 @@ def test_a_passed_answer_fills_the_block_and_the_key_comes_back():
     mine = "t = da / (da - db);  // mine"
     try:
         _blocks.use_passed("q10", mine)
-        assert mine in gl.load_source("marching_cubes/compute/vertices.comp",
+        assert mine in gl.shaders._compiled_source("marching_cubes/compute/vertices.comp",
                                       defines={"INTERPOLATION": 1, "NORMALS": 1, "MAX_RAYS": 1,
                                                "OCCLUSION": 0, "LOCAL_SIZE": 64},
                                       snippets={"density": "return 0.0;", "library": ""}).text

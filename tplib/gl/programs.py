@@ -21,7 +21,7 @@ from .cache import ContextCache
 from .context import on_gl_thread
 from .objects import release_on_failure
 from .diagnostics import ShaderError, diagnose, strip_comments
-from .shaders import Source, load_source
+from .shaders import Source, _compiled_source
 
 CACHE_SIZE = 64
 _STAGES = ("vertex_shader", "geometry_shader", "fragment_shader")
@@ -124,7 +124,8 @@ def program(ctx: moderngl.Context, *, vertex: str, fragment: str | None = None,
     """
     _require_gl_thread("program")
     names = dict(zip(_STAGES, (vertex, geometry, fragment)))
-    sources = {stage: load_source(file, snippets, defines) for stage, file in names.items() if file}
+    sources = {stage: _compiled_source(file, snippets, defines)
+               for stage, file in names.items() if file}
     _check_snippets(snippets, sources.values(), names)
     # keyed on the final source: the lines that fill the exercise blocks change when a
     # student's answer passes (tplib.gl.shaders.set_block_source)
@@ -171,7 +172,7 @@ def compute(ctx: moderngl.Context, name: str, *, snippets: dict[str, str] | None
         On a compile error, naming the original file (or "your code") and line.
     """
     _require_gl_thread("compute")
-    source = load_source(name, snippets, defines)
+    source = _compiled_source(name, snippets, defines)
     _check_snippets(snippets, [source], {"compute_shader": name})
     key = ("compute", name, _freeze(snippets), _freeze(defines), source.blocks)  # as program()
     cached = _lookup(ctx, key)
@@ -196,7 +197,7 @@ def _without_passed_blocks(sources, names, snippets, defines, error):
     a student's lines can pass their check in one stage and not compile in another (a name
     that only the exercise's stage declares).  Warns, naming the first error; raises
     ``error`` when no block changes."""
-    again = {stage: load_source(names[stage], snippets, defines, passed_blocks=False)
+    again = {stage: _compiled_source(names[stage], snippets, defines, blocks="key")
              for stage in sources}
     if all(again[stage].text == sources[stage].text for stage in sources):
         raise error

@@ -223,22 +223,21 @@ def _label(path: Path) -> str:
 
 
 def load_source(name: str, snippets: dict[str, str] | None = None,
-                defines: dict[str, object] | None = None, *,
-                passed_blocks: bool = True) -> Source:
+                defines: dict[str, object] | None = None) -> Source:
     """Expand one stage file: resolve ``#include`` and ``#snippet``, add ``#define`` lines.
+
+    An exercise block (``#begin snippet NAME``) the caller gives no code for keeps its own
+    lines, the blank: what :func:`tplib.gl.program` compiles there instead (the teacher's key,
+    or a student's passed answer) is never handed out.
 
     Parameters
     ----------
     name : str
         Path under the shader root, e.g. ``"marching_cubes/build_density.frag"``.
     snippets : dict, optional
-        ``{NAME: glsl_text}`` for each ``#snippet NAME`` line.  Text must be ``str``.
+        ``{NAME: glsl_text}`` for each ``#snippet NAME`` line or block.  Text must be ``str``.
     defines : dict, optional
         ``{MACRO: value}`` written as ``#define MACRO value`` after ``#version``.
-    passed_blocks : bool
-        Fill the blocks the caller gives no code for with what the block source gives for a
-        student's passed answers (True), or with what depends on no answer (False; see
-        :func:`set_block_source`).
 
     Returns
     -------
@@ -254,6 +253,16 @@ def load_source(name: str, snippets: dict[str, str] | None = None,
     ValueError
         No ``#version`` first line, an ``#include`` cycle, or a ``#snippet`` with no code.
     """
+    return _compiled_source(name, snippets, defines, blocks=None)
+
+
+def _compiled_source(name: str, snippets: dict[str, str] | None = None,
+                     defines: dict[str, object] | None = None, *,
+                     blocks: str | None = "passed") -> Source:
+    """:func:`load_source` as the programs compile it: ``blocks`` says what fills a block the
+    caller gives no code for: the block source's lines for a student's passed answers
+    (``"passed"``), its lines that depend on no answer (``"key"``, see
+    :func:`set_block_source`), or the block's own (None)."""
     snippets = dict(snippets or {})
     for key, text in snippets.items():
         if not isinstance(text, str):
@@ -297,7 +306,8 @@ def load_source(name: str, snippets: dict[str, str] | None = None,
             if begin:
                 filled = snippets.get(begin.group(1))
                 if filled is None:
-                    filled = _block_lines(begin.group(1), passed_blocks)
+                    filled = (None if blocks is None else
+                              _block_lines(begin.group(1), blocks == "passed"))
             if begin and filled is None:
                 out.append("")  # the block's own lines follow, numbered as in the file
             elif begin:
