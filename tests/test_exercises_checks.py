@@ -11,6 +11,7 @@ from tplib.marching_cubes.lab import accuracy, exercises as mc, shading_exercise
 from tplib.marching_cubes.lab import shape_exercises as shape
 from tplib.marching_cubes.render import BACKGROUND
 from tplib.parallax import exercises as px
+from tplib.parallax import measurements as pxm
 from tplib.parallax.renderer import read_varying, shader_frame
 
 pytestmark = pytest.mark.gl
@@ -47,7 +48,7 @@ GRADIENT = ("vec3 g;\nfor (int i = 0; i < 3; ++i) {\n    vec3 e = vec3(0.0);\n  
 NORMAL = ("vec3 n = normalize(texture(normal_tex, uv).rgb * 2.0 - 1.0);\n"
           "colour = phong(base, n, light_dir, view_dir, 32.0);")
 SHAPE = terms.compose({n: 1.0 for n in terms.REPORT_STEPS["falloff"]})[0]
-SPACES = {"vf_text_coords": ("object", "none"), "vf_frag_pos": ("world", "model"),
+SPACES = {"vf_text_coords": ("texture", "none"), "vf_frag_pos": ("world", "model"),
           "vf_tangent_light_pos": ("tangent", "TBN"), "vf_tangent_view_pos": ("tangent", "TBN"),
           "vf_tangent_frag_pos": ("tangent", "TBN")}
 UNITS = {"density": 2, "case_triangles": 0, "triangle_table": 1}  # list_triangles.py binds them
@@ -70,10 +71,12 @@ EXERCISES = {
     }),
     "q03": (px.check_varying_spaces, [SPACES], {
         "the report's object space for vf_frag_pos": ({**SPACES, "vf_frag_pos": ("object", "model")},
-                                                      "vf_frag_pos is not in object space"),
+                                                      "4 of 5 varyings right"),
         "object space for the tangent vectors": (
-            {**SPACES, "vf_tangent_light_pos": ("object", "TBN")}, "rows of TBN"),
-        "fragment position by TBN": ({**SPACES, "vf_frag_pos": ("world", "TBN")}, "not because of TBN"),
+            {**SPACES, "vf_tangent_light_pos": ("object", "TBN")}, "4 of 5 varyings right"),
+        "fragment position by TBN": ({**SPACES, "vf_frag_pos": ("world", "TBN")}, "4 of 5 varyings right"),
+        "the report's object space for the texture coordinates": (
+            {**SPACES, "vf_text_coords": ("object", "none")}, "4 of 5 varyings right"),
     }),
     "q04": (px.check_parallax_offset, [lab("q04")], {
         "offset added": (lab("q04").replace("- p", "+ p"), "you added the offset"),
@@ -229,8 +232,13 @@ def test_q03s_truth_is_what_the_gpu_computes():
     frame = shader_frame(rotation)
     tbn = np.stack([frame["tangent"][0], frame["bitangent"][0], frame["normal"][0]])
     assert np.allclose(tangent_frag[drawn], frag[drawn] @ tbn.T, atol=2e-3)  # TBN · world
-    assert px._VARYING_TRUTH["vf_frag_pos"] == ("world", "model")
-    assert px._VARYING_TRUTH["vf_tangent_frag_pos"] == ("tangent", "TBN")
+    # the key says what the GPU does: text_coords unchanged by the model matrix (the p_object
+    # made from them is turned into frag_pos above), frag_pos by model, the rest by TBN
+    from tplib import _key
+
+    key = {v: tuple(pair) for v, pair in _key.answer("q03").items()}
+    assert key == {"vf_text_coords": ("texture", "none"), "vf_frag_pos": ("world", "model"),
+                   **{f"vf_tangent_{n}_pos": ("tangent", "TBN") for n in ("light", "view", "frag")}}
 
 
 def test_q08s_right_letter_follows_the_measurement():
@@ -248,14 +256,15 @@ def test_q11_passes_another_formula_for_the_same_solid_and_fails_a_near_miss():
 
 # ---- the measurements behind the notebooks' «Le rapport dit … / En réalité …» boxes
 def test_q1_the_relief_is_shading_not_a_cast_shadow():
-    m = px.shading_not_shadow()
+    m = pxm.shading_not_shadow()
     assert m["flat_pixels"] > 1000 and m["bevel_pixels"] > 1000
     assert m["flat_difference"] < 1.5 / 255    # flat texels: as without the normal map
     assert m["bevel_difference"] > 20 / 255    # the bevels alone are shaded differently
+    assert m["away_darkening"] > 10 / 255      # the ombre propre: bevels turned away are darker
 
 
 def test_q3_frag_pos_is_world_space_and_tangent_values_tangent_space():
-    m = px.varying_space_errors(rotation=50.0)
+    m = pxm.varying_space_errors(rotation=50.0)
     assert m["frag_pos_vs_world"] < 1e-4 < 0.3 < m["frag_pos_vs_object"]
     assert m["tangent_frag_pos_vs_tbn"] < 1e-4
 

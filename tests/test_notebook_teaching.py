@@ -9,8 +9,9 @@ no GL context):
   ``shader_lines`` or ``answers.listing`` (those calls are evaluated from their literal
   arguments);
 * the answer is revealed (``answers.reveal``) only after its exercise;
-* a cell that builds sliders comes after a "What do you expect?" cell and is followed by a
-  "What to look for" cell;
+* a cell that builds sliders comes after a prediction cell (a code cell tagged ``prediction``;
+  a "What do you expect?" cell in a notebook not reshaped yet) and is followed by a "What to
+  look for" cell;
 * the lesson (01-06) says nothing of how tplib makes the passes fast; the appendix
   ``07_under_the_hood`` does.
 """
@@ -43,7 +44,7 @@ MACHINERY = {
 #: what the appendix must explain, at least
 APPENDIX_TERMS = ("llvmpipe", "the compute (fast) path", "subshells", "EGL")
 
-PREDICT, LOOK = "What do you expect?", "What to look for"
+PREDICTION, LOOK = "prediction", "What to look for"
 CONTROLS = re.compile(r"\b(?:Int|Float|FloatLog)(?:Range)?Slider\(|\binteract\(|_panel\(|\bOrbitView\(|"
                       r"\borbit_render\(|\bCheckbox\(|^panel\(", re.MULTILINE)
 
@@ -208,8 +209,9 @@ def _spaces_named_before_q03() -> list[str]:
     """Lines before Q3's exercise that name a varying's space: a line holding the varying
     and "<its space> space" (prose, code, printed shader text), or a comment of the printed
     ``quad.vert`` saying into which space a matrix goes (``world -> tangent``)."""
-    from tplib.parallax.exercises import _VARYING_TRUTH
+    from tplib import _key
 
+    truth = _key.answer("q03")
     found = []
     for number, index in EXERCISES.get("q03", []):
         for before, cell in enumerate(NOTEBOOKS[number].cells[:index + 1]):
@@ -223,8 +225,9 @@ def _spaces_named_before_q03() -> list[str]:
                                   r"(?i)\b(object|world|tangent|camera|clip)\b\s*(space|->)",
                                   line.split("//", 1)[1])]
             for line in text.splitlines():
-                for varying, (space, _) in _VARYING_TRUTH.items():
-                    if varying in line and re.search(rf"(?i)\b{space}\b[ -]space", line):
+                for varying, (space, _) in truth.items():
+                    named = "(?:texture|UV)" if space == "texture" else space  # UV: texture space
+                    if varying in line and re.search(rf"(?i)\b{named}\b[ -]space", line):
                         found.append(f"{number} cell {before}: {line.strip()}")
     return found
 
@@ -266,12 +269,17 @@ def test_sliders_have_a_prediction_before_and_guidance_after(number):
     controls = [i for i, cell in enumerate(nb.cells)
                 if cell.cell_type == "code" and CONTROLS.search(cell.source)]
     markdown = {i: cell.source for i, cell in enumerate(nb.cells) if cell.cell_type == "markdown"}
+    from test_notebook_api import PENDING  # not reshaped yet (issue 19): may still ask in prose
+
+    predictions = [i for i, cell in enumerate(nb.cells)
+                   if (cell.cell_type == "code" and PREDICTION in tags(cell))
+                   or (number in PENDING and "What do you expect?" in markdown.get(i, ""))]
     for k, index in enumerate(controls):
         previous = controls[k - 1] if k else -1
         following = controls[k + 1] if k + 1 < len(controls) else len(nb.cells)
-        assert any(PREDICT in text for i, text in markdown.items() if previous < i < index), (
-            f"{number} cell {index} builds controls with no '{PREDICT}' cell before it "
-            f"(after cell {previous})")
+        assert any(previous < i < index for i in predictions), (
+            f"{number} cell {index} builds controls with no code cell tagged '{PREDICTION}' "
+            f"before it (after cell {previous})")
         assert any(LOOK in text for i, text in markdown.items() if index < i < following), (
             f"{number} cell {index} builds controls with no '{LOOK}' cell after it "
             f"(before cell {following})")

@@ -120,3 +120,114 @@ def test_offset_compile_error_points_at_the_students_line():
 def test_offset_check_of_a_non_string_fails_without_raising():
     result = check_parallax_offset(3)
     assert not result.passed and "str" in result.message
+
+
+# --- Q2's reference is the teacher's key; its PASS, not the page, shows the formula -----------
+
+def test_the_keys_q02_is_the_numpy_formula_on_random_triangles():
+    from tplib.parallax.exercises import _reference_function
+    from tplib.parallax.quad import tangent_frame
+
+    key = _reference_function()
+    rng = np.random.default_rng(7)
+    for _ in range(20):
+        p, t = rng.normal(size=(3, 3)), rng.uniform(0, 1, size=(3, 2))
+        frame = tangent_frame(p, t)
+        got = key(p[1] - p[0], p[2] - p[0], t[1] - t[0], t[2] - t[0])
+        assert np.allclose(got[0], frame.tangent) and np.allclose(got[1], frame.bitangent)
+        # and the equations of the page hold: E1 = ΔU1·T + ΔV1·B, E2 = ΔU2·T + ΔV2·B
+        d1, d2 = t[1] - t[0], t[2] - t[0]
+        assert np.allclose(d1[0] * got[0] + d1[1] * got[1], p[1] - p[0])
+        assert np.allclose(d2[0] * got[0] + d2[1] * got[1], p[2] - p[0])
+
+
+def test_q02s_pass_shows_the_formula_and_reveal_keeps_it():
+    from tplib import answers
+
+    result = check_tangent_frame(reference)
+    assert result.passed and "[[ΔV2, −ΔV1], [−ΔU2, ΔU1]]" in result.message
+    assert "[[ΔV2, −ΔV1], [−ΔU2, ΔU1]]" in answers.reveal("q02")
+
+
+def test_no_fail_of_q02_gives_the_formula():
+    for answer in (swapped_uv, no_determinant, wrong_sign, normalised,
+                   lambda e1, e2, d1, d2: (e1, e2)):
+        message = check_tangent_frame(answer).message
+        assert "ΔV2, −ΔV1" not in message and "dUV2[1] * E1" not in message, message
+
+
+# --- Q3: texture (UV) space; a FAIL says how many, not which; a tenth try in a minute waits ---
+
+from tplib import _key, tries  # noqa: E402
+from tplib.parallax.exercises import SPACES, VARYINGS, check_varying_spaces  # noqa: E402
+
+RIGHT = {v: tuple(pair) for v, pair in _key.answer("q03").items()}
+
+
+class FakeClock:
+    """Seconds that move only when told (far from any real monotonic time)."""
+
+    def __init__(self, start=1e12):
+        self.now = start
+
+    def __call__(self):
+        return self.now
+
+
+@pytest.fixture
+def clock():
+    tries.LIMIT.forget()
+    yield FakeClock()
+    tries.LIMIT.forget()
+
+
+def test_texture_coordinates_are_in_texture_space(clock):
+    assert "texture" in SPACES
+    assert RIGHT["vf_text_coords"] == ("texture", "none")
+    assert check_varying_spaces(RIGHT, clock=clock).passed
+    # the report's (and the old check's) object space for them is now caught
+    result = check_varying_spaces({**RIGHT, "vf_text_coords": ("object", "none")}, clock=clock)
+    assert not result.passed and "4 of 5" in result.message
+
+
+@pytest.mark.parametrize("wrong", [
+    {"vf_frag_pos": ("object", "model")},             # the report's
+    {"vf_tangent_light_pos": ("object", "TBN")},      # the report's, for the tangent vectors
+    {"vf_frag_pos": ("world", "TBN")},                # the right space by the wrong matrix
+    {"vf_text_coords": ("object", "none")},
+    {"vf_frag_pos": ("object", "none"), "vf_tangent_frag_pos": ("world", "model")},
+])
+def test_a_q03_fail_says_how_many_are_right_not_which(wrong, clock):
+    result = check_varying_spaces({**RIGHT, **wrong}, clock=clock)
+    right = len(VARYINGS) - len(wrong)
+    assert not result.passed and not result.waiting
+    assert f"{right} of {len(VARYINGS)} varyings right" in result.message, result.message
+    for varying in VARYINGS:
+        assert varying not in result.message, result.message
+
+
+def test_a_tenth_q03_try_within_a_minute_is_refused(clock):
+    wrong = {**RIGHT, "vf_frag_pos": ("object", "model")}
+    for k in range(tries.MOST):
+        clock.now += 5
+        assert "varyings right" in check_varying_spaces(wrong, clock=clock).message
+    clock.now += 5
+    refused = check_varying_spaces(RIGHT, clock=clock)  # even the right answer waits
+    assert not refused.passed and "think" in refused.message and "varyings right" not in refused.message
+    # malformed or untouched answers are not tries, and say what they said before
+    assert check_varying_spaces({**RIGHT, "vf_frag_pos": ("nowhere", "model")},
+                                clock=clock).message.startswith("vf_frag_pos:")
+    assert check_varying_spaces({v: (..., ...) for v in VARYINGS}, clock=clock).waiting
+    clock.now += 16  # the first try is now more than a minute old
+    assert check_varying_spaces(RIGHT, clock=clock).passed
+
+
+def test_a_loop_over_one_varying_is_slowed_down(clock):
+    """The brute force of issue 18: changing one entry at a time, 30 pairs each; with the
+    limit a loop gets 9 answers a minute."""
+    judged = 0
+    for space in SPACES:
+        for matrix in ("none", "model", "TBN", "view", "projection"):
+            result = check_varying_spaces({**RIGHT, "vf_frag_pos": (space, matrix)}, clock=clock)
+            judged += "right" in result.message or result.passed
+    assert judged == tries.MOST

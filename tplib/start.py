@@ -1,5 +1,5 @@
-"""The first picture of ``00_start_here.ipynb``: a Phong-lit sphere drawn offscreen, the
-measurement of its highlight and the page's small exercise."""
+"""What ``00_start_here.ipynb`` shows: the setup's report, a Phong-lit sphere drawn offscreen,
+a first 3D view, the measurement of the highlight and the page's small exercise."""
 from __future__ import annotations
 
 import math
@@ -8,7 +8,49 @@ import numpy as np
 
 from . import gl
 from .checks import CheckResult, waiting
+from .i18n import _
 from .validate import finite, is_integer, picture_size
+
+
+def setup_report() -> str:
+    """The OpenGL context's renderer, version and the limits the lab depends on, as lines to
+    print (creating the kernel's one offscreen context the first time).
+
+    Raises
+    ------
+    RuntimeError
+        No OpenGL 4.3 context could be made; the message says what to install
+        (:func:`tplib.gl.limits`).
+    """
+    lim = gl.limits()
+    return _("renderer      : {renderer}\n"
+             "OpenGL version: {version}\n"
+             "max 3D texture: {texture}^3 texels   (marching cubes, Q5)\n"
+             "geometry shader output vertices: {geometry}   (list_triangles, Q5)\n"
+             "transform feedback components  : {feedback}   (gen_vertices, Q5)").format(
+        renderer=lim.renderer, version=lim.version, texture=lim.max_3d_texture_size,
+        geometry=lim.max_geometry_output_vertices,
+        feedback=lim.max_transform_feedback_interleaved_components)
+
+
+#: the shader files of the first picture
+SHADERS = ("start/first_picture.frag", "common/phong.glsl")
+
+
+def shader_text() -> str:
+    """The first picture's fragment shader and the Phong lighting it includes, as on disk."""
+    return "\n".join(gl.read_shader(name) for name in SHADERS)
+
+
+def sphere_3d():
+    """A sphere in the 3D view Part 2 uses for its meshes (pyvista): interactive in a live
+    JupyterLab, a still picture elsewhere."""
+    import pyvista as pv
+
+    from . import view3d
+
+    return view3d.show(pv.Sphere(radius=1.0, theta_resolution=48, phi_resolution=48),
+                       color="#d9733a", smooth_shading=True, window_size=(360, 280))
 
 
 def first_picture(light_angle: float = 45.0, size: int = 256) -> np.ndarray:
@@ -57,6 +99,18 @@ def highlight_angle(image: np.ndarray) -> float:
     row, col = np.unravel_index(np.argmax(brightness), brightness.shape)
     h, w = brightness.shape
     return float(np.degrees(np.arctan2((h - 1) / 2 - row, col - (w - 1) / 2)) % 360)
+
+
+def highlight_side(image: np.ndarray) -> str:
+    """``"right"``, ``"top"``, ``"left"`` or ``"bottom"``: the side of the sphere where the
+    highlight of ``image`` is (:func:`highlight_angle`, to the nearest quarter turn)."""
+    return ("right", "top", "left", "bottom")[int(((highlight_angle(image) + 45) % 360) // 90)]
+
+
+def highlight_table(angles=(0, 45, 90, 180, 270)) -> str:
+    """The highlight's direction measured on :func:`first_picture` for each light angle."""
+    return "\n".join(_("light at {light:3d} deg -> highlight at {spot:6.1f} deg").format(
+        light=a, spot=highlight_angle(first_picture(a, 256))) for a in angles)
 
 
 #: where 00's exercise wants the highlight: the bottom-left of the sphere, and how close

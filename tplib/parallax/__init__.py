@@ -1,16 +1,39 @@
-"""Part 1 of the lab (Q1–Q4): normal mapping and parallax mapping on a textured quad.
+"""Part 1 of the lab (Q1–Q4): normal mapping and parallax mapping on a textured quad, the one
+module notebooks 01 and 02 import (``from tplib import parallax as p1``).
 
-* :func:`tangent_frame` — Q2's formula for T and B, in numpy.
 * :func:`render` — the quad drawn by the lab's shaders (``shaders/parallax/``), in every mode.
 * :func:`tiles`, :class:`Surface` — the colour, normal and depth maps (made here, or yours).
+* the exercises' checks (:mod:`.exercises`), the measurements under the pictures
+  (:mod:`.measurements`), the lesson's tables and panels (:mod:`.lesson`) and those of the
+  going-further notebook 10 (:mod:`.further`).
 """
+from .exercises import (check_normal_lighting, check_parallax_offset, check_tangent_frame,
+                        check_varying_spaces)
+from .figures import modes_image, panels, tbn_image
+from .further import (least_accurate_mode, mode_error_table, mode_errors, most_accurate_mode,
+                      steep_against_pom)
+from .lesson import (TURNED, VIEW_01, VIEW_02, brightness_table, cast_shadow_seen,
+                     flat_colour_count, glsl_function, offset_growth, offset_table,
+                     parts_that_move, shading_report, symmetry_report, tangent_near_a_line,
+                     triangle_uv_panel, turned_varyings, varying_lines, varying_pictures,
+                     varyings_table, when_turned, where_the_relief_shows)
+from .measurements import (normal_map_effect_table, shader_frame_difference, shading_not_shadow,
+                           varying_space_errors)
 from .quad import TangentFrame, tangent_frame, triangles
 from .renderer import (MODES, SHOW, TEXTURE_UNITS, default_surface, matrices, read_varying, render,
-                     shader_frame, shifted_text_coords, texels_shown)
+                       shader_frame, shifted_text_coords, texels_shown)
 from .textures import Surface, decode_normals, encode_normals, normal_map, tiles
 
 __all__ = [
-    "MODES", "SHOW", "Surface", "TEXTURE_UNITS", "TangentFrame", "decode_normals",
-    "default_surface", "encode_normals", "matrices", "normal_map", "read_varying", "render",
-    "shader_frame", "shifted_text_coords", "tangent_frame", "texels_shown", "tiles", "triangles",
+    "MODES", "SHOW", "Surface", "TEXTURE_UNITS", "TURNED", "TangentFrame", "VIEW_01", "VIEW_02",
+    "brightness_table", "cast_shadow_seen", "check_normal_lighting", "check_parallax_offset",
+    "check_tangent_frame", "check_varying_spaces", "decode_normals", "default_surface",
+    "encode_normals", "flat_colour_count", "glsl_function", "least_accurate_mode", "matrices",
+    "mode_error_table", "mode_errors", "modes_image", "most_accurate_mode", "normal_map",
+    "normal_map_effect_table", "offset_growth", "offset_table", "panels", "parts_that_move",
+    "read_varying", "render", "shader_frame", "shader_frame_difference", "shading_not_shadow",
+    "shading_report", "shifted_text_coords", "steep_against_pom", "symmetry_report",
+    "tangent_frame", "tangent_near_a_line", "tbn_image", "texels_shown", "tiles",
+    "triangle_uv_panel", "triangles", "turned_varyings", "varying_lines", "varying_pictures",
+    "varying_space_errors", "varyings_table", "when_turned", "where_the_relief_shows",
 ]

@@ -11,18 +11,17 @@ lines.
 """
 from __future__ import annotations
 
-import re
 import sys
+import textwrap
 
 import numpy as np
 
-from .. import answers, gl
-from ..camera import rotation_z
+from .. import _key, answers, gl, tries
 from ..checks import CheckResult
+from ..i18n import _
 from ..validate import finite
-from .renderer import (_defaults, _draw, _params, default_surface, read_varying, render,
-                       shader_frame, shifted_text_coords)
 from .quad import tangent_frame, triangles
+from .renderer import _defaults, _draw, _params
 
 
 # --- Q1: the normal map, decoded and lit, in GLSL --------------------------------------------
@@ -107,7 +106,6 @@ def check_normal_lighting(code) -> CheckResult:
                               "with phong in tangent space.")
 
 
-
 OFFSET_TEMPLATE = "parallax/offset_exercise.frag"
 GRID = 16  # test cases per side of the offset grid
 
@@ -123,8 +121,8 @@ def _tangent_cases():
 
 
 def _watching_reference(student, *args):
-    """``(student(*args), True if tangent_frame ran during the call)``: the notebook prints T
-    and B with :func:`tangent_frame`, so calling it is copying the answer, not writing it."""
+    """``(student(*args), True if tangent_frame ran during the call)``: tplib's own numpy
+    twin of Q2 is the answer, so calling it is copying, not writing."""
     reference, seen, previous = tangent_frame.__code__, [], sys.getprofile()
 
     def profile(frame, event, arg):
@@ -139,30 +137,31 @@ def _watching_reference(student, *args):
     return answer, bool(seen)
 
 
-def check_tangent_frame(student) -> CheckResult:
-    """Check ``student(E1, E2, dUV1, dUV2) -> (T, B)`` against Q2's formula.
+#: Q2's formula, shown with the PASS (never on the page before it)
+FORMULA = ("E1 = ΔU1·T + ΔV1·B and E2 = ΔU2·T + ΔV2·B, solved:\n"
+           "    [T; B] = 1 / (ΔU1·ΔV2 − ΔU2·ΔV1) · [[ΔV2, −ΔV1], [−ΔU2, ΔU1]] · [E1; E2]")
 
-    Parameters
-    ----------
-    student : callable
-        Called with ``E1``, ``E2``, the edge vectors (3,), and ``dUV1``, ``dUV2``, the UV
-        deltas (ΔU, ΔV) of those edges (2,); returns T and B, as the formula gives them (not
-        normalised).  Tried on the lab's two triangles and on 8 random ones.
 
-    Returns
-    -------
-    CheckResult
-        PASS, or FAIL with a hint naming the usual mistake (ΔU and ΔV swapped, the sign of
-        the determinant, no division by it, normalised vectors), the exception raised, or
-        that the function calls :func:`tangent_frame` (the answer the notebook printed with).
-    """
-    if answers.untouched(student):
-        return answers.waiting("q02")
-    if not callable(student):
-        return CheckResult(False, f"your answer must be a function (E1, E2, dUV1, dUV2) -> "
-                                  f"(T, B), got {type(student).__name__}.")
-    positions, uvs = _tangent_cases()
-    expected = tangent_frame(positions, uvs)
+def _reference_function():
+    """The key's body of ``tangent_bitangent`` (teacher/key/q02.py), as a function."""
+    source = ("def tangent_bitangent(E1, E2, dUV1, dUV2):\n"
+              + textwrap.indent(_key.answer("q02"), "    "))
+    namespace = {"np": np}
+    exec(compile(source, "teacher/key/q02.py", "exec"), namespace)
+    return namespace["tangent_bitangent"]
+
+
+def _reference_frames(positions, uvs):
+    """T and B of each case by the key's function: two arrays (n, 3)."""
+    reference = _reference_function()
+    pairs = [reference(p[1] - p[0], p[2] - p[0], t[1] - t[0], t[2] - t[0])
+             for p, t in zip(positions, uvs)]
+    return (np.array([np.asarray(pair[k], dtype=np.float64) for pair in pairs]) for k in (0, 1))
+
+
+def _student_frames(student, positions, uvs):
+    """``(T, B, None)`` of the student's function on each case, or ``(None, None, verdict)``
+    when it cannot be judged (not written, raised, copied tplib's own, wrong shape)."""
     got_t, got_b = [], []
     for p, t in zip(positions, uvs):
         e1, e2, d1, d2 = p[1] - p[0], p[2] - p[0], t[1] - t[0], t[2] - t[0]
@@ -170,57 +169,88 @@ def check_tangent_frame(student) -> CheckResult:
             answer, copied = _watching_reference(student, e1.copy(), e2.copy(), d1.copy(),
                                                  d2.copy())
             if copied:
-                return CheckResult(False, "your function calls px.tangent_frame, tplib's own "
-                                          "answer to Q2 (the notebook uses it to print T and "
-                                          "B): write T and B from the formula, with E1, E2, "
-                                          "dUV1 and dUV2.")
+                return None, None, CheckResult(False, _(
+                    "your function calls px.tangent_frame, tplib's own answer to Q2: write T "
+                    "and B from the equations, with E1, E2, dUV1 and dUV2."))
             if answer is None:
-                return CheckResult(False, "your function returned None: end it with "
-                                          "return T, B.")
+                return None, None, CheckResult(False, _("your function returned None: end it "
+                                                        "with return T, B."))
             tan, bit = (np.asarray(v, dtype=np.float64) for v in answer)
         except NotImplementedError:  # the shipped stub
-            return answers.waiting("q02")
+            return None, None, answers.waiting("q02")
         except Exception as exc:  # the student's bug, reported as a hint
-            return CheckResult(False, f"your function raised {type(exc).__name__}: {exc}. "
-                                      "It must return two vectors (T, B).")
+            return None, None, CheckResult(False, _(
+                "your function raised {kind}: {error}. It must return two vectors (T, B)."
+            ).format(kind=type(exc).__name__, error=exc))
         if tan.shape != (3,) or bit.shape != (3,):
-            return CheckResult(False, f"T and B must be 3-vectors; got shapes {tan.shape}, "
-                                      f"{bit.shape}")
+            return None, None, CheckResult(False, _(
+                "T and B must be 3-vectors; got shapes {t}, {b}").format(t=tan.shape,
+                                                                         b=bit.shape))
         got_t.append(tan)
         got_b.append(bit)
-    tan, bit = np.array(got_t), np.array(got_b)
-    ref_t, ref_b = expected.tangent, expected.bitangent
+    return np.array(got_t), np.array(got_b), None
+
+
+def check_tangent_frame(student) -> CheckResult:
+    """Check ``student(E1, E2, dUV1, dUV2) -> (T, B)`` against Q2's answer (the teacher's key).
+
+    Parameters
+    ----------
+    student : callable
+        Called with ``E1``, ``E2``, the edge vectors (3,), and ``dUV1``, ``dUV2``, the UV
+        deltas (ΔU, ΔV) of those edges (2,); returns T and B, as the equations give them (not
+        normalised).  Tried on the lab's two triangles and on 8 random ones.
+
+    Returns
+    -------
+    CheckResult
+        PASS with the formula, or FAIL with a hint naming the usual mistake (ΔU and ΔV
+        swapped, the sign of the determinant, no division by it, normalised vectors), the
+        exception raised, or that the function calls :func:`tangent_frame`.
+    """
+    if answers.untouched(student):
+        return answers.waiting("q02")
+    if not callable(student):
+        return CheckResult(False, _("your answer must be a function (E1, E2, dUV1, dUV2) -> "
+                                    "(T, B), got {kind}.").format(kind=type(student).__name__))
+    positions, uvs = _tangent_cases()
+    tan, bit, verdict = _student_frames(student, positions, uvs)
+    if verdict is not None:
+        return verdict
+    ref_t, ref_b = _reference_frames(positions, uvs)
 
     def close(a, b):
         return np.allclose(a, b, rtol=1e-6, atol=1e-6)
 
     if close(tan, ref_t) and close(bit, ref_b):
-        return answers.passed("q02", "T and B solve E1 = ΔU1·T + ΔV1·B, E2 = ΔU2·T + ΔV2·B on the "
-                                 "lab's quad and on 8 random triangles.")
+        return answers.passed("q02", _("T and B solve E1 = ΔU1·T + ΔV1·B, E2 = ΔU2·T + ΔV2·B on "
+                                       "the lab's quad and on 8 random triangles."),
+                              answer=_("The formula: {formula}").format(formula=FORMULA))
     if (close(tan, ref_b) or close(tan, -ref_b)) and (close(bit, ref_t) or close(bit, -ref_t)):
-        return CheckResult(False, "your T is the bitangent and your B the tangent: ΔU and ΔV "
-                                  "are swapped (ΔU goes with T, ΔV with B).")
+        return CheckResult(False, _("your T is the bitangent and your B the tangent: ΔU and ΔV "
+                                    "are swapped (ΔU goes with T, ΔV with B)."))
     if close(tan, -ref_t) and close(bit, -ref_b):
-        return CheckResult(False, "right direction, wrong sign: the determinant is "
-                                  "ΔU1·ΔV2 − ΔU2·ΔV1 (in this order).")
+        return CheckResult(False, _("right direction, wrong sign: the determinant is "
+                                    "ΔU1·ΔV2 − ΔU2·ΔV1 (in this order)."))
     unit_t = ref_t / np.linalg.norm(ref_t, axis=1, keepdims=True)
     unit_b = ref_b / np.linalg.norm(ref_b, axis=1, keepdims=True)
     if close(tan, unit_t) and close(bit, unit_b):
-        return CheckResult(False, "right directions, but you normalised T and B: return them as "
-                                  "the formula gives them (on the lab's first triangle T = (2, 0, "
-                                  "0)); the vertex shader normalises them after the model matrix.")
+        return CheckResult(False, _(
+            "right directions, but you normalised T and B: return them as the equations give "
+            "them (on the lab's first triangle T = (2, 0, 0)); the vertex shader normalises "
+            "them after the model matrix."))
     det = np.array([(t[1] - t[0])[0] * (t[2] - t[0])[1] - (t[2] - t[0])[0] * (t[1] - t[0])[1]
                     for t in uvs])
     if close(tan, ref_t * det[:, None]) and close(bit, ref_b * det[:, None]):
-        return CheckResult(False, "you forgot to divide by the determinant "
-                                  "ΔU1·ΔV2 − ΔU2·ΔV1 (on the lab's quad it is 1, so test "
-                                  "other triangles too).")
+        return CheckResult(False, _("you forgot to divide by the determinant of the 2 × 2 "
+                                    "system (on the lab's quad it is 1, so test other "
+                                    "triangles too)."))
     wrong = "T and B" if not (close(tan, ref_t) or close(bit, ref_b)) else (
         "T" if not close(tan, ref_t) else "B")
-    return CheckResult(False, f"{wrong} wrong. Check that your T and B solve E1 = ΔU1·T + ΔV1·B "
-                              "and E2 = ΔU2·T + ΔV2·B: on the lab's first triangle T should be "
-                              "(2, 0, 0) and B (0, 2, 0); write the 2 × 2 system as a matrix "
-                              "and invert it.")
+    return CheckResult(False, _(
+        "{wrong} wrong. Check that your T and B solve E1 = ΔU1·T + ΔV1·B and E2 = ΔU2·T + "
+        "ΔV2·B: on the lab's first triangle T should be (2, 0, 0) and B (0, 2, 0); write the "
+        "2 × 2 system as a matrix and invert it.").format(wrong=wrong))
 
 
 # --- Q4: the parallax offset line in GLSL ----------------------------------------------------
@@ -344,23 +374,53 @@ def check_parallax_offset(code: str) -> CheckResult:
 #: the varyings of ``quad.vert`` Q3 asks about
 VARYINGS = ("vf_text_coords", "vf_frag_pos", "vf_tangent_light_pos", "vf_tangent_view_pos",
             "vf_tangent_frag_pos")
-#: the spaces a varying can be in, and the matrices that can have put it there
-SPACES = ("object", "world", "tangent", "camera", "clip")
+#: the spaces a varying can be in ("texture": UV space), and the matrices that can have put
+#: it there
+SPACES = ("texture", "object", "world", "tangent", "camera", "clip")
 MATRICES = ("none", "model", "TBN", "view", "projection")
 
-# what quad.vert does (tests/test_parallax_exercises.py measures it on the GPU)
-_VARYING_TRUTH = {
-    "vf_text_coords": ("object", "none"),
-    "vf_frag_pos": ("world", "model"),
-    "vf_tangent_light_pos": ("tangent", "TBN"),
-    "vf_tangent_view_pos": ("tangent", "TBN"),
-    "vf_tangent_frag_pos": ("tangent", "TBN"),
-}
+
+def _varying_truth() -> dict[str, tuple[str, str]]:
+    """What ``quad.vert`` does, from the teacher's key (tests/test_exercises_checks.py measures
+    it on the GPU)."""
+    return {v: tuple(pair) for v, pair in _key.answer("q03").items()}
 
 
-def check_varying_spaces(answer) -> CheckResult:
+def _unanswered(answer) -> bool:
+    return answers.untouched(answer) or (isinstance(answer, dict) and all(
+        answers.untouched(v) or (isinstance(v, tuple) and all(map(answers.untouched, v)))
+        for v in answer.values()))
+
+
+def _malformed(answer) -> CheckResult | None:
+    """A FAIL saying what shape the answer must have, else None."""
+    if not isinstance(answer, dict):
+        return CheckResult(False, _("answer with a dict {{varying: (space, matrix)}}, got "
+                                    "{kind}.").format(kind=type(answer).__name__))
+    missing = [v for v in VARYINGS if v not in answer]
+    if missing:
+        return CheckResult(False, _("give (space, matrix) for {names} too.").format(
+            names=", ".join(missing)))
+    for varying in VARYINGS:
+        pair = answer[varying]
+        if not (isinstance(pair, (tuple, list)) and len(pair) == 2):
+            return CheckResult(False, _("{varying}: give a pair (space, matrix), got "
+                                        "{pair!r}.").format(varying=varying, pair=pair))
+        if pair[0] not in SPACES or pair[1] not in MATRICES:
+            return CheckResult(False, _(
+                "{varying}: the space is one of {spaces} and the matrix one of {matrices}; got "
+                "{pair!r}.").format(varying=varying, spaces=", ".join(SPACES),
+                                    matrices=", ".join(MATRICES), pair=pair))
+    return None
+
+
+def check_varying_spaces(answer, *, clock=tries.clock) -> CheckResult:
     """Check the student's answer to Q3: which space each varying of ``quad.vert`` is in, and
     which matrix put it there.
+
+    A FAIL says how many varyings are right, not which (naming them would turn a loop of
+    guesses into a lookup), and a tenth try within a minute is refused
+    (:data:`tplib.tries.LIMIT`).
 
     Parameters
     ----------
@@ -368,118 +428,33 @@ def check_varying_spaces(answer) -> CheckResult:
         ``{varying: (space, matrix)}`` for each of :data:`VARYINGS`, the space one of
         :data:`SPACES`, the matrix one of :data:`MATRICES` (``"none"``: the attribute is
         passed on as it is).
+    clock : callable, optional
+        Seconds, for the limit on tries (tests pass a fake one).
 
     Returns
     -------
     CheckResult
-        PASS, or FAIL naming the first varying that is wrong (the report's «vf_frag_pos passe
-        dans le repère objet» among them) with a hint on what to measure.
+        PASS; FAIL with the number of varyings right (space and matrix both); FAIL saying what
+        shape the answer must have; WAITING as shipped.
     """
-    if answers.untouched(answer) or (isinstance(answer, dict) and all(
-            answers.untouched(v) or (isinstance(v, tuple) and all(map(answers.untouched, v)))
-            for v in answer.values())):
+    if _unanswered(answer):
         return answers.waiting("q03")
-    if not isinstance(answer, dict):
-        return CheckResult(False, f"answer with a dict {{varying: (space, matrix)}}, got "
-                                  f"{type(answer).__name__}.")
-    missing = [v for v in VARYINGS if v not in answer]
-    if missing:
-        return CheckResult(False, f"give (space, matrix) for {', '.join(missing)} too.")
-    for varying in VARYINGS:
-        pair = answer[varying]
-        if not (isinstance(pair, (tuple, list)) and len(pair) == 2):
-            return CheckResult(False, f"{varying}: give a pair (space, matrix), got {pair!r}.")
-        space, matrix = pair
-        if space not in SPACES or matrix not in MATRICES:
-            return CheckResult(False, f"{varying}: the space is one of {', '.join(SPACES)} and "
-                                      f"the matrix one of {', '.join(MATRICES)}; got {pair!r}.")
-    for varying in VARYINGS:
-        space, matrix = answer[varying]
-        right_space, right_matrix = _VARYING_TRUTH[varying]
-        if space != right_space:
-            hint = {
-                "vf_frag_pos": "turn the quad with the rotation slider: does vf_frag_pos change "
-                               "for the same texel? Which matrix does quad.vert multiply "
-                               "position by?",
-                "vf_text_coords": "does quad.vert multiply text_coords by any matrix?",
-            }.get(varying, "these vectors are multiplied by TBN: the rows of TBN are T, B and "
-                           "N, so TBN · v gives v's components along T, B and N")
-            return CheckResult(False, f"{varying} is not in {space} space.\nhint: {hint}.")
-        if matrix != right_matrix:
-            return CheckResult(False, f"{varying} is in {space} space, but not because of "
-                                      f"{'no matrix' if matrix == 'none' else matrix}.\nhint: "
-                                      "read the line of quad.vert that sets it.")
-    return answers.passed("q03", "texture coordinates stay as the mesh gives them (object "
-                                 "space), the fragment position goes to world space by the "
-                                 "model matrix, the light, eye and fragment positions into "
-                                 "tangent space by TBN, where the normal map's normals are: "
-                                 "the lighting compares vectors in one space.")
-
-
-# --- the report corrected (the measurements of the notebooks' «Le rapport dit» boxes) -------
-
-def shading_not_shadow(light=(1.5, 0.3, 0.6), size: int = 160) -> dict:
-    """Q1's correction: the relief is shading, no shadow is cast (the report: «une ombre se
-    crée»).
-
-    The quad is drawn with the normal map and without it (``"flat"``) under the same light.
-    On the pixels that read flat texels of the normal map (tile faces and grout bottoms, at
-    least 6 texels from a bevel), a cast shadow would darken those lying behind a bevel; the
-    two pictures are the same there, and differ on the bevels only.
-
-    Returns
-    -------
-    dict
-        ``flat_pixels`` and ``bevel_pixels`` (counts), ``flat_difference`` (the largest
-        colour difference on flat pixels, 0..1) and ``bevel_difference`` (the mean on bevel
-        pixels).
-    """
-    normal = render("normal", light=light, size=size)[..., :3].astype(np.float64) / 255
-    flat = render("flat", light=light, size=size)[..., :3].astype(np.float64) / 255
-    uv = shifted_text_coords("normal", light=light, size=size)
-    texels = default_surface().normal
-    is_flat = np.all(texels == (128, 128, 255), axis=-1)
-    r = 6
-    padded = np.pad(is_flat, r, mode="edge")
-    window = np.lib.stride_tricks.sliding_window_view(padded, (2 * r + 1, 2 * r + 1))
-    far_from_bevels = window.all(axis=(-1, -2))
-    h, w = is_flat.shape
-    drawn = np.isfinite(uv[..., 0])
-    col = np.clip(np.where(drawn, uv[..., 0] * w, 0).astype(int), 0, w - 1)
-    row = np.clip(np.where(drawn, (1 - uv[..., 1]) * h, 0).astype(int), 0, h - 1)  # rows top down
-    on_flat = drawn & far_from_bevels[row, col]
-    on_bevel = drawn & ~is_flat[row, col]
-    difference = np.abs(normal - flat).max(axis=-1)
-    return {"flat_pixels": int(on_flat.sum()), "bevel_pixels": int(on_bevel.sum()),
-            "flat_difference": float(difference[on_flat].max()),
-            "bevel_difference": float(difference[on_bevel].mean())}
-
-
-def varying_space_errors(rotation: float = 50.0, size: int = 48) -> dict:
-    """Q3's correction, measured: ``vf_frag_pos`` is in world space (the report: «passe dans
-    le repère objet»), the ``vf_tangent_*`` values in tangent space.
-
-    The quad is turned by ``rotation`` degrees (the model matrix); at every pixel the object
-    position is ``(2u − 1, 2v − 1, 0)`` from its texture coordinates.
-
-    Returns
-    -------
-    dict
-        Largest differences, at all pixels: ``frag_pos_vs_world`` (vf_frag_pos against
-        model · object position: 0), ``frag_pos_vs_object`` (against the object position:
-        large once the quad is turned), ``tangent_frag_pos_vs_tbn`` (vf_tangent_frag_pos
-        against TBN · vf_frag_pos, TBN's rows the T, B, N the shader computed: 0).
-    """
-    kw = dict(rotation=rotation, size=size)
-    uv = read_varying("text_coords", **kw)[..., :2]
-    frag = read_varying("frag_pos", **kw)
-    tangent_frag = read_varying("tangent_frag_pos", **kw)
-    drawn = np.isfinite(frag[..., 0])
-    p_object = np.concatenate([2 * uv - 1, np.zeros(uv.shape[:-1] + (1,))], axis=-1)[drawn]
-    world = p_object @ rotation_z(rotation)[:3, :3].T
-    frame = shader_frame(rotation)
-    tbn = np.stack([frame["tangent"][0], frame["bitangent"][0], frame["normal"][0]])
-    return {"frag_pos_vs_world": float(np.abs(frag[drawn] - world).max()),
-            "frag_pos_vs_object": float(np.abs(frag[drawn] - p_object).max()),
-            "tangent_frag_pos_vs_tbn": float(np.abs(tangent_frag[drawn]
-                                                    - frag[drawn] @ tbn.T).max())}
+    malformed = _malformed(answer)
+    if malformed is not None:
+        return malformed
+    refused = tries.LIMIT.refuse("q03", clock())
+    if refused is not None:
+        return refused
+    truth = _varying_truth()
+    right = sum(tuple(answer[v]) == truth[v] for v in VARYINGS)
+    if right < len(VARYINGS):
+        return CheckResult(False, _(
+            "{right} of {total} varyings right (space and matrix both).\nhint: for each one, "
+            "read the line of quad.vert that sets it, and look at the table above: which "
+            "values change at a texel when the model matrix turns the quad?").format(
+            right=right, total=len(VARYINGS)))
+    return answers.passed("q03", _(
+        "texture coordinates stay as the mesh gives them (UV space, no matrix), the fragment "
+        "position goes to world space by the model matrix, the light, eye and fragment "
+        "positions into tangent space by TBN, where the normal map's normals are: the "
+        "lighting compares vectors in one space."))

@@ -9,7 +9,8 @@ import numpy as np
 
 from ..camera import rotation_z
 from .quad import tangent_frame, triangles
-from .renderer import SHOW, default_surface, read_varying, render, shader_frame, texels_shown
+from .renderer import (SHOW, default_surface, read_varying, render, shader_frame,
+                       shifted_text_coords, texels_shown)
 from .textures import decode_normals
 
 FLAT_TEXEL = (128, 128, 255)  # the normal map's byte for n = (0, 0, 1)
@@ -121,3 +122,79 @@ def varyings_at_texel(rotations=(0.0, 45.0, 90.0), u: float = 0.75, v: float = 0
         for name in SHOW:
             out[name].append(read_varying(name, **kw)[r, c])
     return out
+
+
+# --- the report corrected (the measurements of the notebooks' «Le rapport dit» boxes) -------
+
+def shading_not_shadow(light=(1.5, 0.3, 0.6), size: int = 160) -> dict:
+    """Q1's correction: the report's «ombre» is the bevels' own shading (*ombre propre*); no
+    shadow is cast (*ombre portée*).
+
+    The quad is drawn with the normal map and without it (``"flat"``) under the same light.
+    On the pixels that read flat texels of the normal map (tile faces and grout bottoms, at
+    least 6 texels from a bevel), a cast shadow would darken those lying behind a bevel; the
+    two pictures are the same there, and differ on the bevels only.  The bevels turned away
+    from the light (their normal's x of the other sign than the light's) are darker than the
+    flat texels: that is the *ombre propre*.
+
+    Returns
+    -------
+    dict
+        ``flat_pixels`` and ``bevel_pixels`` (counts), ``flat_difference`` (the largest
+        colour difference on flat pixels, 0..1), ``bevel_difference`` (the mean on bevel
+        pixels) and ``away_darkening`` (mean brightness of the flat pixels minus that of the
+        bevels turned away from the light, 0..1).
+    """
+    normal = render("normal", light=light, size=size)[..., :3].astype(np.float64) / 255
+    flat = render("flat", light=light, size=size)[..., :3].astype(np.float64) / 255
+    uv = shifted_text_coords("normal", light=light, size=size)
+    texels = default_surface().normal
+    is_flat = np.all(texels == (128, 128, 255), axis=-1)
+    r = 6
+    padded = np.pad(is_flat, r, mode="edge")
+    window = np.lib.stride_tricks.sliding_window_view(padded, (2 * r + 1, 2 * r + 1))
+    far_from_bevels = window.all(axis=(-1, -2))
+    h, w = is_flat.shape
+    drawn = np.isfinite(uv[..., 0])
+    col = np.clip(np.where(drawn, uv[..., 0] * w, 0).astype(int), 0, w - 1)
+    row = np.clip(np.where(drawn, (1 - uv[..., 1]) * h, 0).astype(int), 0, h - 1)  # rows top down
+    on_flat = drawn & far_from_bevels[row, col]
+    on_bevel = drawn & ~is_flat[row, col]
+    difference = np.abs(normal - flat).max(axis=-1)
+    nx = decode_normals(texels)[..., 0][row, col]
+    away = on_bevel & (np.sign(nx) == -np.sign(light[0])) & (np.abs(nx) > 0.5)
+    brightness = normal.mean(axis=-1)
+    return {"flat_pixels": int(on_flat.sum()), "bevel_pixels": int(on_bevel.sum()),
+            "flat_difference": float(difference[on_flat].max()),
+            "bevel_difference": float(difference[on_bevel].mean()),
+            "away_darkening": float(brightness[on_flat].mean() - brightness[away].mean())}
+
+
+def varying_space_errors(rotation: float = 50.0, size: int = 48) -> dict:
+    """Q3's correction, measured: ``vf_frag_pos`` is in world space (the report: «passe dans
+    le repère objet»), the ``vf_tangent_*`` values in tangent space.
+
+    The quad is turned by ``rotation`` degrees (the model matrix); at every pixel the object
+    position is ``(2u − 1, 2v − 1, 0)`` from its texture coordinates.
+
+    Returns
+    -------
+    dict
+        Largest differences, at all pixels: ``frag_pos_vs_world`` (vf_frag_pos against
+        model · object position: 0), ``frag_pos_vs_object`` (against the object position:
+        large once the quad is turned), ``tangent_frag_pos_vs_tbn`` (vf_tangent_frag_pos
+        against TBN · vf_frag_pos, TBN's rows the T, B, N the shader computed: 0).
+    """
+    kw = dict(rotation=rotation, size=size)
+    uv = read_varying("text_coords", **kw)[..., :2]
+    frag = read_varying("frag_pos", **kw)
+    tangent_frag = read_varying("tangent_frag_pos", **kw)
+    drawn = np.isfinite(frag[..., 0])
+    p_object = np.concatenate([2 * uv - 1, np.zeros(uv.shape[:-1] + (1,))], axis=-1)[drawn]
+    world = p_object @ rotation_z(rotation)[:3, :3].T
+    frame = shader_frame(rotation)
+    tbn = np.stack([frame["tangent"][0], frame["bitangent"][0], frame["normal"][0]])
+    return {"frag_pos_vs_world": float(np.abs(frag[drawn] - world).max()),
+            "frag_pos_vs_object": float(np.abs(frag[drawn] - p_object).max()),
+            "tangent_frag_pos_vs_tbn": float(np.abs(tangent_frag[drawn]
+                                                    - frag[drawn] @ tbn.T).max())}
