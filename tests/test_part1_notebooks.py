@@ -1,0 +1,197 @@
+"""Part 1's notebooks (00-02, and 10 going further) as issue 19 wants them, read from the
+committed files (no kernel): within their word budget, every prediction a cell checked against
+a measured value, Q2's formula and Q4's neighbours off the page before their exercises, the
+content errors of Q1 and Q3 fixed, no code shown through ``inspect``.
+"""
+from __future__ import annotations
+
+import ast
+import re
+from pathlib import Path
+
+import nbformat
+import pytest
+
+from notebook_words import markdown_words
+from tplib import _key
+
+NOTEBOOKS = Path(__file__).resolve().parents[1] / "notebooks"
+PART1 = {"00": "00_start_here.ipynb", "01": "01_normal_mapping.ipynb",
+         "02": "02_parallax_mapping.ipynb", "10": "10_parallax_further.ipynb"}
+#: issue 19: at most 7,500 words of markdown in 00-06, of which 00-02 take at most 3,000
+WORD_BUDGET = 3000
+#: the modules whose named functions measure what a prediction is compared with
+MEASURING = {"p1", "start"}
+
+
+def _cells(number):
+    return nbformat.read(NOTEBOOKS / PART1[number], as_version=4).cells
+
+
+def _tags(cell):
+    return set(cell.metadata.get("tags", []))
+
+
+def _exercise(cells, question):
+    return next(i for i, c in enumerate(cells) if {"exercise", question} <= _tags(c))
+
+
+def test_the_word_counter_counts_markdown_only():
+    nb = nbformat.v4.new_notebook(cells=[
+        nbformat.v4.new_markdown_cell("# A title\n\nfive words, one `code`"),
+        nbformat.v4.new_code_cell("print('these words are code, not lesson text')")])
+    assert markdown_words(nb) == 7
+
+
+def test_00_to_02_stay_within_their_word_budget():
+    words = {n: markdown_words(NOTEBOOKS / PART1[n]) for n in ("00", "01", "02")}
+    assert sum(words.values()) <= WORD_BUDGET, words
+
+
+# --- predictions -------------------------------------------------------------------------------
+
+def _calls(source, name):
+    for node in ast.walk(ast.parse(source)):
+        if (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)
+                and node.func.attr == name and getattr(node.func.value, "id", "") == "answers"):
+            yield node
+
+
+def _measured_by(cells, name):
+    """The value last assigned to ``name`` in the notebook's code cells (None if never)."""
+    value = None
+    for cell in cells:
+        if cell.cell_type == "code":
+            for node in ast.walk(ast.parse(cell.source)):
+                if isinstance(node, ast.Assign) and any(
+                        getattr(t, "id", None) == name for t in node.targets):
+                    value = node.value
+    return value
+
+
+@pytest.mark.parametrize("number", sorted(PART1))
+def test_each_prediction_is_held_against_a_measured_value(number):
+    cells = _cells(number)
+    predictions = [(i, c) for i, c in enumerate(cells) if "prediction" in _tags(c)]
+    assert len(predictions) >= (1 if number == "00" else 2), f"{number}: {len(predictions)}"
+    for index, cell in predictions:
+        (call,) = list(_calls(cell.source, "predict"))
+        pid = call.args[0].value
+        assert pid in _tags(cell) and pid.startswith(f"p{number}_"), (number, pid, _tags(cell))
+        assert isinstance(call.args[1], ast.Constant) and call.args[1].value is Ellipsis, (
+            f"{number} {pid}: as shipped the prediction waits (...)")
+        held = [h for c in cells[index + 1:] if c.cell_type == "code"
+                for h in _calls(c.source, "held") if h.args[0].value == pid]
+        assert len(held) == 1, f"{number}: {pid} is held {len(held)} times after its cell"
+        measured = held[0].args[1]
+        while isinstance(measured, ast.Attribute) and isinstance(measured.value, ast.Name):
+            measured = _measured_by(cells, measured.value.id)  # table.shrink: table = p1.f()
+        assert isinstance(measured, ast.Call), f"{number} {pid}: a literal typed in the notebook"
+        func = measured.func
+        assert isinstance(func, ast.Attribute) and getattr(func.value, "id", "") in MEASURING, (
+            f"{number} {pid}: measured by {ast.unparse(measured)}, not a function of "
+            f"tplib.parallax or tplib.start")
+        assert any(k.arg == "look" for k in held[0].keywords)
+
+
+def test_the_going_further_notebook_is_linked_where_it_branches_off():
+    for number in ("01", "02"):
+        text = "\n".join(c.source for c in _cells(number) if c.cell_type == "markdown")
+        assert f"({PART1['10']})" in text, f"{number} does not link to {PART1['10']}"
+
+
+# --- Q1: the report's « ombre » is the ombre propre; no ombre portée can appear ---------------
+
+def test_q1s_box_says_ombre_propre_not_ombre_portee_and_measures_both():
+    cells = _cells("01")
+    q2 = next(i for i, c in enumerate(cells) if c.source.startswith("## Q2"))
+    boxes = [i for i, c in enumerate(cells[:q2]) if "Le rapport dit" in c.source]
+    assert len(boxes) == 1
+    box = cells[boxes[0]].source
+    assert re.search(r"ombre propre\*?,\s+pas\s+(?:une\s+|d')\*?ombre portée", box), box
+    assert "aucune ombre" not in box  # the report's « ombre » is not wrong: it is shading
+    following = next(c for c in cells[boxes[0] + 1:] if c.cell_type == "code")
+    assert "shading_report" in following.source
+
+
+def test_the_shading_report_measures_ombre_propre_and_no_ombre_portee():
+    pytest.importorskip("moderngl")
+    from tplib.parallax import shading_report, shading_not_shadow
+
+    m = shading_not_shadow()
+    assert m["away_darkening"] > 10 / 255 and m["flat_difference"] < 1.5 / 255
+    text = shading_report()
+    assert f"{m['away_darkening'] * 255:.0f}/255 darker" in text and "ombre portée" in text
+
+
+# --- Q2: the formula is not on the page before the exercise ----------------------------------
+
+FORMULA = [re.compile(p) for p in (
+    r"\\Delta U_1\s*\\Delta V_2\s*-\s*\\Delta U_2\s*\\Delta V_1",   # the determinant, LaTeX
+    r"ΔU1\s*·?\s*ΔV2\s*[−-]\s*ΔU2\s*·?\s*ΔV1",                     # ... and in plain text
+    r"\\begin\{bmatrix\}\s*\\Delta V_2",                            # the inverse matrix
+    r"(?<!check_)tangent_frame\(", r"triangle_uv_panel\(", r"\.tangent\b",  # tplib's twin
+)]
+
+
+def _squeezed(text):
+    return re.sub(r"\s+", "", text)
+
+
+def test_q2s_formula_is_not_on_the_page_before_its_exercise():
+    cells = _cells("01")
+    key_lines = [_squeezed(line) for line in _key.answer("q02").splitlines()
+                 if len(_squeezed(line)) > 12]
+    assert key_lines
+    for index, cell in enumerate(cells[:_exercise(cells, "q02") + 1]):
+        shown = [p.pattern for p in FORMULA if p.search(cell.source)]
+        shown += [line for line in key_lines if line in _squeezed(cell.source)]
+        assert not shown, f"01 cell {index} shows Q2's answer before its exercise: {shown}"
+
+
+def test_the_formula_pattern_finds_the_old_page():
+    """Control: the cell main had above Q2's exercise is caught."""
+    old = (r"$$\begin{bmatrix} T \\ B \end{bmatrix} = \frac{1}{\Delta U_1 \Delta V_2 - "
+           r"\Delta U_2 \Delta V_1}\begin{bmatrix} \Delta V_2 & -\Delta V_1 \\ \end{bmatrix}$$")
+    assert any(p.search(old) for p in FORMULA)
+    assert any(p.search("frame = px.tangent_frame(positions, uvs)") for p in FORMULA)
+
+
+# --- Q3: texture coordinates are in texture (UV) space ---------------------------------------
+
+def test_q3_offers_texture_space_and_01_calls_it_uv_space():
+    cells = _cells("01")
+    prose = cells[_exercise(cells, "q03") - 1].source
+    assert '`"texture"` (UV space)' in prose, prose
+    for index, cell in enumerate(cells):
+        assert not re.search(r"(?i)\btexture[ -]space", cell.source), (
+            f"01 cell {index} says 'texture space': 01 calls it UV space")
+
+
+# --- Q4: the listing shows only what the exercise needs -------------------------------------
+
+BEYOND_Q4 = ("offset_limited", "steep", "viewDir.xy * (height", "/ layers", "parallax_shadow")
+
+
+def test_q4s_listing_is_the_function_only_and_nothing_beyond_the_lab_shows_before():
+    from test_notebook_teaching import printed_shader_text
+
+    cells = _cells("02")
+    before = cells[:_exercise(cells, "q04") + 1]
+    printed = [printed_shader_text(c.source) for c in before if c.cell_type == "code"]
+    listing = [p for p in printed if "parallax.glsl" in p]
+    assert len(listing) == 1 and len(listing[0].splitlines()) <= 10, listing
+    for index, cell in enumerate(before):
+        text = cell.source + "\n" + (printed_shader_text(cell.source) if cell.cell_type == "code"
+                                     else "")
+        found = [term for term in BEYOND_Q4 if term in text]
+        assert not found, f"02 cell {index} shows {found} before Q4's exercise"
+
+
+# --- a small API: no code shown through inspect ----------------------------------------------
+
+@pytest.mark.parametrize("number", ["00", "01", "02"])
+def test_no_code_is_shown_through_inspect(number):
+    for index, cell in enumerate(_cells(number)):
+        if cell.cell_type == "code":
+            assert "inspect" not in cell.source, f"{number} cell {index} uses inspect"
