@@ -95,9 +95,13 @@ def test_each_prediction_is_held_against_a_measured_value(number):
 
 
 def test_the_going_further_notebook_is_linked_where_it_branches_off():
-    for number in ("01", "02"):
-        text = "\n".join(c.source for c in _cells(number) if c.cell_type == "markdown")
-        assert f"({PART1['10']})" in text, f"{number} does not link to {PART1['10']}"
+    """From 02, after Q4's exercise (10 shows offset limiting, the answer but for one division),
+    and from no cell before it."""
+    cells = _cells("02")
+    links = [i for i, c in enumerate(cells) if f"({PART1['10']})" in c.source]
+    assert links and min(links) > _exercise(cells, "q04"), links
+    for index, cell in enumerate(_cells("01")):
+        assert PART1["10"] not in cell.source, f"01 cell {index} links to {PART1['10']}"
 
 
 # --- Q1: the report's « ombre » is the ombre propre; no ombre portée can appear ---------------

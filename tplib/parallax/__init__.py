@@ -15,7 +15,7 @@ from .further import (least_accurate_mode, mode_error_table, mode_errors, most_a
 from .lesson import (TURNED, VIEW_01, VIEW_02, brightness_table, cast_shadow_seen,
                      flat_colour_count, glsl_function, offset_growth, offset_table,
                      parts_that_move, shading_report, symmetry_report, tangent_near_a_line,
-                     triangle_uv_panel, turned_varyings, varying_lines, varying_pictures,
+                     turned_varyings, varying_lines, varying_pictures,
                      varyings_table, when_turned, where_the_relief_shows)
 from .measurements import (normal_map_effect_table, shader_frame_difference, shading_not_shadow,
                            varying_space_errors)
@@ -34,6 +34,6 @@ __all__ = [
     "read_varying", "render", "shader_frame", "shader_frame_difference", "shading_not_shadow",
     "shading_report", "shifted_text_coords", "steep_against_pom", "symmetry_report",
     "tangent_frame", "tangent_near_a_line", "tbn_image", "texels_shown", "tiles",
-    "triangle_uv_panel", "triangles", "turned_varyings", "varying_lines", "varying_pictures",
+    "triangles", "turned_varyings", "varying_lines", "varying_pictures",
     "varying_space_errors", "varyings_table", "when_turned", "where_the_relief_shows",
 ]

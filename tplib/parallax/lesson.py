@@ -91,14 +91,6 @@ def symmetry_report() -> str:
         size=edges.size)
 
 
-def triangle_uv_panel():
-    """Sliders moving the UV of P3 of the first triangle, its T and B drawn
-    (:func:`tplib.diagrams.triangle_uv.triangle_uv_panel`)."""
-    from ..diagrams.triangle_uv import triangle_uv_panel as panel
-
-    return panel(vertex=2)
-
-
 # --- Q3 -------------------------------------------------------------------------------------
 
 def varying_lines() -> str:
