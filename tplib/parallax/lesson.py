@@ -161,8 +161,9 @@ def _shift_in_texels(height_scale: float, **view) -> np.ndarray:
 
 
 def parts_that_move(height_scale: float = 0.08, view=VIEW_02) -> str:
-    """``"tile faces"``, ``"grout and bevels"`` or ``"everything"``: where parallax moves the
-    texture coordinates by more than half a texel, from the depth each pixel shows."""
+    """``"tile faces"``, ``"grout and bevels"``, ``"everything"`` or ``"nothing"``: where
+    parallax moves the texture coordinates by more than half a texel (the median pixel), from
+    the depth each pixel shows."""
     shift = _shift_in_texels(height_scale, **view)
     rows, cols = texels_shown(**view)
     drawn = np.isfinite(shift) & (rows >= 0)
@@ -171,7 +172,9 @@ def parts_that_move(height_scale: float = 0.08, view=VIEW_02) -> str:
     deep_moves = np.median(shift[drawn & deep]) > 0.5
     if faces_move and deep_moves:
         return "everything"
-    return "tile faces" if faces_move else "grout and bevels"
+    if faces_move or deep_moves:
+        return "tile faces" if faces_move else "grout and bevels"
+    return "nothing"
 
 
 def offset_table(scales=(0.02, 0.05, 0.1), angles=(0, 30, 60, 80)) -> str:
