@@ -10,11 +10,8 @@ deltas (ΔU1, ΔV1), (ΔU2, ΔV2),
     E1 = ΔU1 · T + ΔV1 · B
     E2 = ΔU2 · T + ΔV2 · B
 
-which gives the lab's formula::
-
-    [T]         1          [ ΔV2  −ΔV1] [E1]
-    [B] = ─────────────── ·[−ΔU2   ΔU1]·[E2]
-          ΔU1ΔV2 − ΔU2ΔV1
+for T and B (Q2's exercise: the solution is the student's to write, and the check's PASS shows
+it; this numpy twin serves the figures and the measurements after the exercise).
 """
 from __future__ import annotations
 
