@@ -199,3 +199,41 @@ def test_no_code_is_shown_through_inspect(number):
     for index, cell in enumerate(_cells(number)):
         if cell.cell_type == "code":
             assert "inspect" not in cell.source, f"{number} cell {index} uses inspect"
+
+
+def _predictions_with_their_held(number):
+    """(predict call, held call) source pairs of notebook ``number``."""
+    cells = _cells(number)
+    for index, cell in enumerate(cells):
+        if "prediction" in _tags(cell):
+            (call,) = list(_calls(cell.source, "predict"))
+            pid = call.args[0].value
+            held = next(h for c in cells[index + 1:] if c.cell_type == "code"
+                        for h in _calls(c.source, "held") if h.args[0].value == pid)
+            yield call, held
+
+
+@pytest.mark.gl
+@pytest.mark.parametrize("number", sorted(PART1))
+def test_the_measured_value_is_one_a_student_can_guess(number):
+    """Run each held cell's measurement (as the notebook does) after a guess: the verdict is
+    HELD or MISSED, and for a choice the measured value is one of the choices offered."""
+    import tplib.parallax as p1
+    from tplib import answers, start
+
+    namespace = {"p1": p1, "start": start, "answers": answers}
+    for predict, held in _predictions_with_their_held(number):
+        pid = predict.args[0].value
+        choices = next((ast.literal_eval(k.value) for k in predict.keywords if k.arg == "choices"),
+                       None)
+        measured = held.args[1]
+        if not isinstance(measured, ast.Call):
+            continue  # a value computed by an earlier cell (checked by the test above)
+        value = eval(compile(ast.Expression(measured), pid, "eval"), namespace)
+        if choices is not None:
+            assert value in choices, f"{number} {pid}: measured {value!r}, choices {choices}"
+            answers.predict(pid, choices[0], choices=choices)
+        else:
+            assert isinstance(value, (int, float)), (pid, value)
+            answers.predict(pid, 0)
+        assert answers.held(pid, value, look="").kind in ("HELD", "MISSED")
