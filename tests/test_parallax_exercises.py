@@ -231,3 +231,44 @@ def test_a_loop_over_one_varying_is_slowed_down(clock):
             result = check_varying_spaces({**RIGHT, "vf_frag_pos": (space, matrix)}, clock=clock)
             judged += "right" in result.message or result.passed
     assert judged == tries.MOST
+
+
+def test_the_keys_q03_is_what_quad_vert_does_on_the_gpu():
+    """Each varying read back from the GPU, quad turned by 50° (object ≠ world), classified by
+    what it equals, and the classification compared with the key (teacher/key/q03.json)."""
+    from tplib.parallax import matrices, read_varying, shader_frame
+    from tplib.parallax.renderer import DEFAULT_LIGHT
+
+    kw = dict(rotation=50.0, camera_pitch=30.0, size=40)
+    uv = read_varying("text_coords", **kw)[..., :2]
+    drawn = np.isfinite(uv[..., 0])
+    uv = uv[drawn]
+    m = matrices(rotation=50.0, camera_pitch=30.0)
+    model = m["model"][:3, :3]
+    frame = shader_frame(50.0)
+    tbn = np.stack([frame["tangent"][0], frame["bitangent"][0], frame["normal"][0]])
+    p_object = np.concatenate([2 * uv - 1, np.zeros((len(uv), 1))], axis=1)
+    world = p_object @ model.T
+
+    def unit(v):
+        return v / np.linalg.norm(v, axis=-1, keepdims=True)
+
+    measured = {}
+    frag = read_varying("frag_pos", **kw)[drawn]
+    # texture coordinates: the quad's uv attribute as the mesh gives it, no matrix: the object
+    # point under each pixel (frag_pos turned back) is at 2·uv − 1, though the quad is turned
+    back = frag @ model  # model is a rotation: its inverse is its transpose
+    measured["vf_text_coords"] = ("texture", "none") if np.allclose(
+        uv, (back[:, :2] + 1) / 2, atol=2e-3) and np.ptp(uv, axis=0).min() > 0.5 else None
+    measured["vf_frag_pos"] = ("world", "model") if np.allclose(frag, world, atol=2e-3) and \
+        not np.allclose(frag, p_object, atol=0.1) else None
+    tangent_frag = read_varying("tangent_frag_pos", **kw)[drawn]
+    measured["vf_tangent_frag_pos"] = ("tangent", "TBN") if np.allclose(
+        tangent_frag, frag @ tbn.T, atol=2e-3) else None
+    # the light and eye positions: the fragment shader's directions are made from them
+    for name, point, shown in (("vf_tangent_light_pos", DEFAULT_LIGHT, "tangent_light_dir"),
+                               ("vf_tangent_view_pos", m["eye"], "tangent_view_dir")):
+        expected = unit((np.asarray(point) - world) @ tbn.T)
+        got = read_varying(shown, **kw)[drawn]
+        measured[name] = ("tangent", "TBN") if np.allclose(got, expected, atol=5e-3) else None
+    assert measured == RIGHT
