@@ -296,8 +296,8 @@ def passed(question: str, message: str, answer: str | None = None) -> CheckResul
     GLSL answer is drawn from now on in the lesson's pictures (:mod:`tplib._blocks`).  Called
     from anywhere else it is a PASS that carries no answer and unlocks nothing.
 
-    ``answer`` is what the PASS shows where the key has no answer to ``question`` (e.g. the
-    target's formula of Q11).
+    ``answer`` is what the PASS shows before the key's answer (e.g. Q2's formula as a matrix),
+    or alone where the key has no text for ``question``.
     """
     _question(question, QUESTIONS)
     check = _calling_check()
@@ -308,7 +308,7 @@ def passed(question: str, message: str, answer: str | None = None) -> CheckResul
         code = next((v for v in check[2].values() if isinstance(v, str)), None)
         if code is not None:
             _blocks.use_passed(question, code)
-    shown = _key_text(question) or answer or ""
+    shown = "\n\n".join(text for text in (answer, _key_text(question)) if text)
     _shown[question] = shown or message
     if shown:
         message = f"{message}\n\n{shown}"
