@@ -1,9 +1,12 @@
 """Notebook 05's Q11 target: a shape no picture of the report shows, so that neither the density
 builder's menu nor the body it prints passes the check; the check still passes the target's
-own density and names a missing or an extra term."""
+own density and names a missing or an extra term.  The target's density is the teacher's key's
+(``teacher/key/q11.glsl``): the check and the picture read it there, and no public call hands it
+out."""
 import numpy as np
 import pytest
 
+from tplib import _key
 from tplib.marching_cubes.densities import terms
 from tplib.marching_cubes.lab import shape_exercises as shapes
 from tplib.marching_cubes.lab.density_builder import DensityBuilder
@@ -17,10 +20,26 @@ def body(names):
     return terms.compose({n: 1.0 for n in names})[0]
 
 
+KEY_TERMS = ("horizontal_pillar", "hollow_centre", "falloff")  # what teacher/key/q11.glsl adds up
+
+
 def test_the_notebook_target_is_no_picture_of_the_report():
-    chosen = set(shapes.shape_targets()[TARGET])
-    assert all(chosen != set(step) for step in terms.REPORT_STEPS.values())
-    assert shapes.check_density_shape(body(chosen), TARGET).passed
+    assert all(set(KEY_TERMS) != set(step) for step in terms.REPORT_STEPS.values())
+    assert shapes.check_density_shape(_key.answer("q11"), TARGET).passed
+    # the key and the same terms composed by tplib are one solid (the key is what it says)
+    assert shapes.check_density_shape(body(KEY_TERMS), TARGET).passed
+
+
+def test_the_target_comes_from_the_key_and_nothing_public_hands_it_out(monkeypatch):
+    assert TARGET not in shapes.shape_targets()
+    assert not any(hasattr(shapes, name) for name in ("_NOTEBOOK_TERMS", "NOTEBOOK_TERMS"))
+    sphere = "return 2.0 - length(ws);"
+    before = shapes.target_picture(TARGET, size=(48, 48))
+    monkeypatch.setattr(_key, "answer", lambda q: sphere if q == "q11" else None)
+    assert shapes.check_density_shape(sphere, TARGET).passed      # the check reads the key
+    assert not shapes.check_density_shape(body(KEY_TERMS), TARGET).passed
+    after = shapes.target_picture(TARGET, size=(48, 48))          # and so does the picture
+    assert np.abs(after.astype(float) - before).mean() > 5
 
 
 def test_no_preset_of_the_builders_menu_passes_the_notebook_target():
@@ -49,7 +68,7 @@ def test_one_click_from_a_preset_of_the_menu_does_not_pass_the_notebook_target()
 
 
 def test_a_missing_or_an_extra_term_is_named():
-    chosen = shapes.shape_targets()[TARGET]
+    chosen = KEY_TERMS
     missing = shapes.check_density_shape(body(chosen[1:]), TARGET)
     assert not missing.passed and "everything but one term" in missing.message
     spare = next(n for n in terms.COMPOSITE if n not in chosen and n != "noise")

@@ -32,3 +32,21 @@ def test_triplanar_weights_sum_to_one_and_follow_the_normal():
 def test_triplanar_weights_refuse_bad_input(normals, sharpness, message):
     with pytest.raises(ValueError, match=message):
         ex.triplanar_weights(normals, sharpness)
+
+
+@pytest.mark.gl
+def test_q9_passes_the_exact_normal_and_fails_a_one_sided_difference():
+    """Issue 19: the check once failed the exact analytic normal of its own ellipsoid (0.79°
+    from the lab's central differences, against a 0.5° tolerance).  Measured on the 20³
+    ellipsoid: exact 0.79°, one-sided difference 13.2° (at any step), the tolerance 2°."""
+    # the density 1 − |ws / a| has the gradient −ws / (a² |ws / a|): outward, ws / a²
+    exact = "return normalize(ws / vec3(1.69, 1.0, 0.49));"
+    assert ex.check_gradient_glsl(exact).passed
+    for step in ("h[i]", "0.25 * h[i]"):
+        one_sided = ("vec3 g;\nfor (int i = 0; i < 3; ++i) {\n    vec3 up = ws;\n"
+                     f"    up[i] += {step};\n"
+                     "    g[i] = sample_density(up) - sample_density(ws);\n}\n"
+                     "return -normalize(g);")
+        result = ex.check_gradient_glsl(one_sided)
+        assert not result.passed and "one side only" in result.message, step
+    assert 0.79 < ex.NORMAL_TOLERANCE_DEG < 13.2

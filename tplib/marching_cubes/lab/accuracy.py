@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from ... import gl
+from ...i18n import _
 from .. import tables
 from ..build_density import build_density
 from ..gen_vertices import gen_vertices
@@ -113,3 +114,100 @@ def interpolation_weights(cells: int = 16) -> dict:
     return {"with_densities": float(np.abs(t - l0 / (l0 - l1)).max()),
             "with_distances": float(np.nanmax(np.abs(t - by_distance))),
             "distances_outside": float(np.mean(~((by_distance >= 0) & (by_distance <= 1))))}
+
+
+# ------------------------------------------- what the predictions of 04 and 06 are checked against
+SPHERE = "1.0 - length(ws)"
+SPHERE_BOUNDS = ((-1.25,) * 3, (1.25,) * 3)
+#: the four settings of notebook 04: (interpolation, normals)
+COMBINATIONS = (("midpoint", "face"), ("midpoint", "gradient"), ("linear", "gradient"),
+                ("linear", "face"))
+
+
+def sphere_mode_errors(cells: int = 12) -> dict:
+    """:func:`sphere_errors` of the unit sphere made by the lab's passes in each of the four
+    :data:`COMBINATIONS`: ``{(interpolation, normals): errors}``."""
+    from ..shading import surface
+    return {(i, n): sphere_errors(surface(SPHERE, bounds=SPHERE_BOUNDS, cells=cells,
+                                          interpolation=i, normals=n)) for i, n in COMBINATIONS}
+
+
+def what_rounds_the_outline(cells: int = 12) -> str:
+    """Which change of pass 3 brings the vertices of the sphere onto it (a round outline):
+    ``"normals"`` (Q9), ``"vertices"`` (Q10), ``"both"`` or ``"neither"``, measured as the
+    largest distance of the vertices to the sphere falling by half or more from the midpoint +
+    face normals sphere of notebook 03."""
+    e = sphere_mode_errors(cells)
+    start = e["midpoint", "face"]["max_distance"]
+    by_normals = e["midpoint", "gradient"]["max_distance"] <= 0.5 * start
+    by_vertices = e["linear", "face"]["max_distance"] <= 0.5 * start
+    return {(True, True): "both", (True, False): "normals", (False, True): "vertices",
+            (False, False): "neither"}[by_normals, by_vertices]
+
+
+def distance_ratio(interpolation: str = "linear", cells: int = 16) -> float:
+    """By how many times the mean distance of the sphere's vertices to the exact sphere falls
+    when the cells double from ``cells`` to ``2 · cells`` (gradient normals)."""
+    from ..shading import surface
+    coarse, fine = (sphere_errors(surface(SPHERE, bounds=SPHERE_BOUNDS, cells=c,
+                                          interpolation=interpolation))["mean_distance"]
+                    for c in (cells, 2 * cells))
+    return coarse / fine
+
+
+def distance_falls(interpolation: str = "linear", cells: int = 16) -> str:
+    """:func:`distance_ratio` said as notebook 04's prediction asks it: ``"twice"`` (an error
+    proportional to the cell size) or ``"four times"`` (to its square), whichever the measured
+    ratio is nearer to (on a log scale: above √8 is nearer 4)."""
+    return "four times" if distance_ratio(interpolation, cells) > 8 ** 0.5 else "twice"
+
+
+def sphere_error_table(resolutions=(8, 16, 32, 64)) -> str:
+    """The table of notebook 04: for each resolution and each of :data:`COMBINATIONS`, the
+    mean and largest normal angle (degrees) and vertex distance to the sphere."""
+    head = _("cells  vertices   normals | mean angle°  max angle° | mean dist   max dist")
+    rows = [head]
+    for cells in resolutions:
+        for (i, n), e in sphere_mode_errors(cells).items():
+            rows.append(f"{cells:5d} {i:>9s} {n:>9s} | {e['mean_angle']:11.4f} "
+                        f"{e['max_angle']:10.4f} | {e['mean_distance']:10.6f} "
+                        f"{e['max_distance']:10.6f}")
+    return "\n".join(rows)
+
+
+def signed_weights(normals) -> np.ndarray:
+    """The report's prose weights of Q12, ``n / (n.x + n.y + n.z)`` with the signed
+    components (the code of the report takes ``abs``): they sum to 1 but leave [0, 1] as soon
+    as the components have mixed signs, e.g. (−0.6, 0.8, 0) gives (−3, 4, 0); a normal along
+    one axis only, (−1, 0, 0), still gives (1, 0, 0).
+
+    Raises
+    ------
+    ValueError
+        The components sum to 0: the report's weights are then not defined.
+    """
+    n = np.asarray(normals, np.float64)
+    if n.shape[-1:] != (3,):
+        raise ValueError(f"normals must have shape (..., 3), got {n.shape}")
+    total = n.sum(axis=-1, keepdims=True)
+    if np.any(total == 0.0):
+        raise ValueError("n.x + n.y + n.z is 0 for a normal: the report's signed weights "
+                         "divide by it and are not defined there")
+    return n / total
+
+
+def naive_stretch_share(vertices, factor: float = 2.0) -> float:
+    """The share of the vertices where the naive projection along z, ``texture(x, y)``,
+    stretches the texture more than ``factor`` times along the slope (``1 / |n.z| >
+    factor``)."""
+    n = np.asarray(vertices["normal"], np.float64)
+    nz = np.abs(n[:, 2]) / np.linalg.norm(n, axis=1)
+    return float(np.mean(nz < 1.0 / factor))
+
+
+def brightness_ratio(without, with_) -> float:
+    """The mean brightness of the surface's pixels in picture ``with_`` over that in
+    ``without`` (the same view; the background is the colour of the corner pixel)."""
+    without, with_ = np.asarray(without, np.float64), np.asarray(with_, np.float64)
+    surface = np.any(without != without[0, 0], axis=-1)
+    return float(with_[surface][:, :3].mean() / without[surface][:, :3].mean())

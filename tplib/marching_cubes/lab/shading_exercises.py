@@ -69,6 +69,11 @@ def triplanar_weights(normals, sharpness: float = 1.0) -> np.ndarray:
 ELLIPSOID = "1.0 - length(ws / vec3(1.3, 1.0, 0.7))"
 ELLIPSOID_BOUNDS = ((-1.6, -1.6, -1.6), (1.6, 1.6, 1.6))
 ELLIPSOID_CELLS = 20
+#: Q9 passes when every normal is within this angle of the lab's.  Measured on the 20³
+#: ellipsoid: the lab's own gradient normals are up to 0.79° from the exact analytic normal
+#: (a right answer must not fail for being better than the lab), while a one-sided
+#: difference is 13.2° off (whatever its step), and normalize(ws) 20° and more.
+NORMAL_TOLERANCE_DEG = 2.0
 
 
 def _ellipsoid_vertices_gl(ctx, options, exercise):
@@ -196,7 +201,7 @@ def check_gradient_glsl(code) -> CheckResult:
                                   "points in. The outward normal is minus the gradient.")
     angles = np.degrees(np.arccos(cosine))
     worst = float(angles.max())
-    if worst > 0.5:  # the trilinear lookups' own rounding reaches a few 0.01°
+    if worst > NORMAL_TOLERANCE_DEG:
         # which component of the unit normal is furthest from the lab's: the axis to look at
         unit = yours / np.where(length > 0, length, 1.0)[:, None]
         axis = "xyz"[int(np.argmax(np.abs(unit - lab).mean(axis=0)))]

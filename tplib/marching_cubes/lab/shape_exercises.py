@@ -1,16 +1,20 @@
 """Q11: write a density for a shape, checked against a hidden target by the overlap of the
 two solids (intersection over union of the inside corners), never by the formula's text.
 
-* :func:`shape_targets`        the shapes the check can ask for (the report picture's steps,
-  and :data:`NOTEBOOK_TARGET`, a shape no picture of the report shows).
+* :func:`shape_targets`        the report picture's steps the check can ask for; and
+  :data:`NOTEBOOK_TARGET`, notebook 05's shape, which no picture of the report shows: its
+  density is in the teacher's key only (``teacher/key/q11.glsl``), never handed out here.
 * :func:`target_picture`       a target drawn, without its formula.
 * :func:`check_density_shape`  the check (a :class:`tplib.checks.CheckResult`, never a raise).
 """
 from __future__ import annotations
 
+import re
+
 import numpy as np
 
-from ... import answers, gl
+from ... import _key, answers, gl
+from ...i18n import _
 from ...checks import CheckResult
 from .. import shading
 from ..build_density import build_density
@@ -23,18 +27,50 @@ PASS_OVERLAP = 0.97  #: the intersection over union a density must reach
 #: the target of notebook 05's exercise: terms of the report's composite in a combination that
 #: no picture of the report shows, and two ticks or more away from each preset of the density
 #: builder's menu (the student finds its terms by comparing the builder's picture with the
-#: target's: a bar across, an empty core, closed, and no vertical pillar)
+#: target's).  Its density is the teacher's key's ``q11``, one ``f += term;`` line per term.
 NOTEBOOK_TARGET = "q11"
-_NOTEBOOK_TERMS = ("horizontal_pillar", "hollow_centre", "falloff")
+_KEY_TERM = re.compile(r"^\s*f\s*([+-])=\s*(.+?);\s*(?://\s*(.*))?$")
 
 
 def shape_targets() -> dict:
-    """The shapes Q11's check can ask for: ``{name: its terms, each at weight 1}`` (the
-    notebook shows each one drawn, not its formula): the report picture's steps before the
-    noise, and :data:`NOTEBOOK_TARGET`."""
-    targets = {name: chosen for name, chosen in terms.REPORT_STEPS.items() if "noise" not in chosen}
-    targets[NOTEBOOK_TARGET] = _NOTEBOOK_TERMS
-    return targets
+    """The report picture's steps Q11's check can ask for, before the noise: ``{name: its
+    terms, each at weight 1}``.  The check also takes :data:`NOTEBOOK_TARGET`, whose terms
+    are the teacher's key's and are not listed here."""
+    return {name: chosen for name, chosen in terms.REPORT_STEPS.items() if "noise" not in chosen}
+
+
+def _check_target(target: str) -> None:
+    names = [*shape_targets(), NOTEBOOK_TARGET]
+    if target not in names:
+        raise ValueError(f"target must be one of {', '.join(names)}, got {target!r}")
+
+
+def _target_body(target: str) -> str:
+    """The GLSL density of ``target`` (read from the teacher's key for
+    :data:`NOTEBOOK_TARGET`)."""
+    _check_target(target)
+    if target == NOTEBOOK_TARGET:
+        return _key.answer(NOTEBOOK_TARGET)
+    return terms.compose({name: 1.0 for name in shape_targets()[target]})[0]
+
+
+def _target_parts(target: str, ws: np.ndarray) -> dict:
+    """``{label: the term's density at the corners ws}``, one per term of ``target`` (for the
+    key's target: one per ``f += …;`` or ``f -= …;`` line, run by pass 1)."""
+    if target != NOTEBOOK_TARGET:
+        return {name: terms.TERMS[name].twin(ws) for name in shape_targets()[target]}
+    parts = {}
+    for line in _target_body(target).splitlines():
+        found = _KEY_TERM.match(line)
+        if found:
+            sign, expression, label = found.groups()
+            code = f"return {sign}({expression});"
+            parts[label or expression] = build_density(code, bounds=terms.SHAPE_BOUNDS,
+                                                       cells=SHAPE_CELLS).astype(np.float64)
+    if not parts:  # a key written otherwise: one part, the whole density
+        parts[target] = build_density(_target_body(target), bounds=terms.SHAPE_BOUNDS,
+                                      cells=SHAPE_CELLS).astype(np.float64)
+    return parts
 
 
 def target_picture(target: str = "falloff", *, size=(320, 320), yaw: float = 35.0,
@@ -45,7 +81,7 @@ def target_picture(target: str = "falloff", *, size=(320, 320), yaw: float = 35.
     Parameters
     ----------
     target : str
-        A key of :func:`shape_targets`.
+        A key of :func:`shape_targets`, or :data:`NOTEBOOK_TARGET`.
     size, yaw, pitch
         As in :func:`tplib.marching_cubes.render`.
 
@@ -53,11 +89,7 @@ def target_picture(target: str = "falloff", *, size=(320, 320), yaw: float = 35.
     -------
     ndarray (height, width, 4) uint8
     """
-    targets = shape_targets()
-    if target not in targets:
-        raise ValueError(f"target must be one of {', '.join(targets)}, got {target!r}")
-    body = terms.compose({name: 1.0 for name in targets[target]})[0]
-    vertices = shading.surface(body, bounds=terms.SHAPE_BOUNDS, cells=64)
+    vertices = shading.surface(_target_body(target), bounds=terms.SHAPE_BOUNDS, cells=64)
     return render(vertices, size=size, yaw=yaw, pitch=pitch, up="z")
 
 
@@ -85,8 +117,8 @@ def check_density_shape(code, target: str = "falloff") -> CheckResult:
     code : str
     target : str
         A key of :func:`shape_targets` (default ``"falloff"``: pillars, horizontal pillar,
-        hollow centre, helix and falloff, the report's shape before the noise; notebook 05
-        asks for :data:`NOTEBOOK_TARGET`).
+        hollow centre, helix and falloff, the report's shape before the noise), or
+        :data:`NOTEBOOK_TARGET` (notebook 05's, from the teacher's key).
 
     Returns
     -------
@@ -94,9 +126,7 @@ def check_density_shape(code, target: str = "falloff") -> CheckResult:
         PASS, or FAIL with the overlap, where the solids differ and, when it matches, that a
         term is missing, has the wrong sign or is one too many; a compile error on your line.
     """
-    targets = shape_targets()
-    if target not in targets:
-        raise ValueError(f"target must be one of {', '.join(targets)}, got {target!r}")
+    _check_target(target)
     early = answers.unrunnable("q11", code)
     if early is not None:
         return early
@@ -111,15 +141,15 @@ def check_density_shape(code, target: str = "falloff") -> CheckResult:
                                   f"{np.count_nonzero(~np.isfinite(volume))} corners: guard "
                                   "each 1/length with max(length, 0.001).")
     ws = _corner_positions()
-    parts = {name: terms.TERMS[name].twin(ws) for name in targets[target]}
+    parts = _target_parts(target, ws)
     wanted = sum(parts.values()) >= 0
     solid = volume >= 0
     overlap = _overlap(solid, wanted)
     if overlap >= PASS_OVERLAP:
-        formula = terms.compose({name: 1.0 for name in targets[target]})[0]
-        return answers.passed("q11", f"your solid and the target's overlap at {overlap:.1%} "
-                                     f"(intersection over union of the {SHAPE_CELLS + 1}³ "
-                                     "corners).", f"the target's density:\n{formula}")
+        return answers.passed("q11", _(
+            "your solid and the target's overlap at {overlap:.1%} (intersection over union of "
+            "the {corners}³ corners).").format(overlap=overlap, corners=SHAPE_CELLS + 1),
+            _("the target's density:\n{formula}").format(formula=_target_body(target)))
     extra = np.count_nonzero(solid & ~wanted)
     missing = np.count_nonzero(wanted & ~solid)
     message = (f"your solid and the target's overlap at {overlap:.1%} (PASS from "
@@ -134,10 +164,16 @@ def check_density_shape(code, target: str = "falloff") -> CheckResult:
             return CheckResult(False, f"{message}\nhint: one term has the wrong sign: the "
                                       f"solid is where the density is positive ({name}?).")
     for name in terms.COMPOSITE:
-        if name not in parts and name != "noise" and _overlap(
-                solid, total + terms.TERMS[name].twin(ws) >= 0) >= PASS_OVERLAP:
+        spare = terms.TERMS[name].twin(ws)
+        if name != "noise" and not _is_a_part(spare, parts) and _overlap(
+                solid, total + spare >= 0) >= PASS_OVERLAP:
             return CheckResult(False, f"{message}\nhint: your shape has one term too many; "
                                       "which part of yours is not in the target?")
     hint = ("your solid is too big: a term that takes matter away is missing"
             if extra > missing else "your solid is too small: a term that adds matter is missing")
     return CheckResult(False, f"{message}\nhint: {hint}.")
+
+
+def _is_a_part(values: np.ndarray, parts: dict) -> bool:
+    """Whether ``values`` (a term's twin at the corners) is one of the target's ``parts``."""
+    return any(np.allclose(values, part, rtol=1e-3, atol=1e-3) for part in parts.values())
