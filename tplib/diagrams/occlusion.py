@@ -325,6 +325,6 @@ def rays_view(rays: int = 32, vertex: int | None = None, *, length_cells: float 
 
 
 @figure("q12_occlusion", "Q12: the occlusion term alone as the rays grow (4 → 32, against 64), "
-        "one vertex's rays red blocked / green open (06_triplanar_texturing)")
+        "one vertex's rays red blocked / green open (13_texturing_further)")
 def _q12_occlusion():
     return occlusion_figure()

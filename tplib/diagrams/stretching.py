@@ -180,6 +180,6 @@ def stretching_panel():
 
 @figure("q12_naive_vs_triplanar", "Q12: a grid texture shows the stretching: naive vs triplanar "
         "on the rock and on a steep wall, texels per pixel along the screen's axes "
-        "(06_triplanar_texturing)")
+        "(13_texturing_further)")
 def _q12_naive_vs_triplanar():
     return stretching_figure()

@@ -43,7 +43,8 @@ __all__ = ["COMPUTE_ABOVE_CELLS", "Grid", "METHODS", "Passes", "RECORD", "VERTEX
 from .densities.terms import SHAPE_BOUNDS  # noqa: E402
 from .lab.accuracy import (brightness_ratio, distance_falls, gradient_direction_on_sphere,  # noqa: E402
                            interpolation_weights, naive_stretch_share, signed_weights,
-                           sphere_error_table, what_rounds_the_outline)
+                           sphere_error_table, weights_outside_share,
+                           what_rounds_the_outline)
 from .lab.density_builder import DensityBuilder  # noqa: E402
 from .lab.density_study import (basic_shapes, cone_solid_side, falloff_weight_effect,  # noqa: E402
                                 noise_in_colour_or_density,
@@ -51,7 +52,7 @@ from .lab.density_study import (basic_shapes, cone_solid_side, falloff_weight_ef
                                 terms_table)
 from .lab.lesson_panels import rock_panel, sphere_panel  # noqa: E402
 from .lab.shading_exercises import (check_edge_interpolation, check_gradient_glsl,  # noqa: E402
-                                    check_triplanar_blend, triplanar_weights)
+                                    check_triplanar_blend)
 from .lab.shape_exercises import check_density_shape, target_picture  # noqa: E402
 from .lab.shape_figures import composite_body  # noqa: E402
 from .shading import picture as shading_picture  # noqa: E402
@@ -66,5 +67,5 @@ __all__ += ["SHAPE_BOUNDS", "DensityBuilder", "basic_shapes", "brightness_ratio"
             "noise_in_colour_or_density", "noise_only_adds", "pillars_without_horizontal",
             "report_steps", "rock_panel", "rock_texture", "shading_picture", "shading_surface",
             "signed_weights", "sphere_error_table", "sphere_panel", "target_picture",
-            "terms_table", "triplanar_weights", "what_rounds_the_outline"]
+            "terms_table", "weights_outside_share", "what_rounds_the_outline"]
 # ---- end of notebooks 04-06's block -----------------------------------------------------------

@@ -193,7 +193,7 @@ def signed_weights(normals) -> np.ndarray:
     if np.any(total == 0.0):
         raise ValueError("n.x + n.y + n.z is 0 for a normal: the report's signed weights "
                          "divide by it and are not defined there")
-    return n / total
+    return n / total + 0.0  # + 0.0: no −0 printed for a zero weight
 
 
 def naive_stretch_share(vertices, factor: float = 2.0) -> float:
@@ -211,3 +211,14 @@ def brightness_ratio(without, with_) -> float:
     without, with_ = np.asarray(without, np.float64), np.asarray(with_, np.float64)
     surface = np.any(without != without[0, 0], axis=-1)
     return float(with_[surface][:, :3].mean() / without[surface][:, :3].mean())
+
+
+def weights_outside_share(normals) -> dict:
+    """The share of ``normals`` whose blend weights leave [0, 1]: ``"signed"`` with the
+    report's prose weights (:func:`signed_weights`), ``"abs"`` with the lab's code's
+    (:func:`tplib.marching_cubes.lab.shading_exercises.triplanar_weights`)."""
+    from .shading_exercises import triplanar_weights
+
+    def outside(w):
+        return float(np.mean(((w < 0) | (w > 1)).any(axis=-1)))
+    return {"signed": outside(signed_weights(normals)), "abs": outside(triplanar_weights(normals))}
