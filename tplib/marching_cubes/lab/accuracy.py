@@ -1,6 +1,7 @@
 """How far a marching-cubes sphere is from the exact one (Q9, Q10): normals and positions;
-and the measurements that correct the report there (:func:`gradient_direction_on_sphere`,
-:func:`interpolation_weights`)."""
+the measurements behind notebook 04's boxes on the report (:func:`gradient_direction_on_sphere`,
+:func:`interpolation_weights`); and what the predictions of notebooks 04 and 06 are checked
+against."""
 from __future__ import annotations
 
 import numpy as np
@@ -49,17 +50,18 @@ def sphere_errors(vertices, radius: float = 1.0, centre=(0.0, 0.0, 0.0)) -> dict
 
 # ------------------------------------------- the report corrected (the notebooks' boxes' numbers)
 def gradient_direction_on_sphere(cells: int = 24) -> dict:
-    """Q9's correction: for the sphere ``1 − length(ws)`` the report's ``grad =
-    normalize(grad)`` points inward; the outward normal is minus it.
+    """The measurement of notebook 04's box on Q9, shown after its check: which way the
+    report's ``grad = normalize(grad)`` points on the sphere ``1 − length(ws)``.
 
-    The sphere's vertices are made by the lab's passes; at each, the density's gradient by
-    central differences (numpy, step 1/256) is compared with the outward radius ``p / |p|``.
+    The sphere's vertices are made by the lab's passes; at each, the report's lines (in numpy,
+    ``d = 1/256``) are compared with the outward radius ``p / |p|``.  (This docstring leaves
+    the correction to the box: it is part of Q9's answer.)
 
     Returns
     -------
     dict
         ``report_cosine``: mean cosine between the report's normalize(grad) and the outward
-        radius (−1: inward); ``lab_cosine``: the same for the lab's normals (``outnorm``, +1).
+        radius; ``lab_cosine``: the same for the lab's normals (``outnorm``).
     """
     vertices = gen_vertices("1.0 - length(ws)", bounds=((-1.3,) * 3, (1.3,) * 3), cells=cells)
     p = vertices["position"].astype(np.float64)
@@ -77,21 +79,21 @@ def gradient_direction_on_sphere(cells: int = 24) -> dict:
 
 
 def interpolation_weights(cells: int = 16) -> dict:
-    """Q10's correction: in ``v0 + (v1 − v0) · l0 / (l0 − l1)`` the l are the densities at the
-    corners, not distances (the report: «l_0 et l_1, la distance respective entre notre point
-    et les angles v_0 et v_1»).
+    """The measurement of notebook 04's box on Q10, shown after its check: the report's
+    interpolation formula fed two readings of its ``l_0`` and ``l_1`` (the report: «la
+    distance respective entre notre point et les angles v_0 et v_1»).
 
     The sphere ``1 − length(ws)`` is extracted by the lab's passes; for each vertex, where it
     lies along its edge (t) is compared with the formula fed the corner densities, and fed
-    the distances from the vertex to the two corners.
+    the distances from the vertex to the two corners.  (This docstring leaves the verdict to
+    the box: it is Q10's answer.)
 
     Returns
     -------
     dict
-        ``with_densities``: largest |t − l0 / (l0 − l1)| with l the densities (≈ 0);
-        ``with_distances``: the same with l the distances (large: the distances are both
-        positive, so l0 / (l0 − l1) leaves [0, 1]); ``distances_outside``: the fraction of
-        vertices for which it does.
+        ``with_densities``, ``with_distances``: the largest difference between t and the
+        formula, for each reading; ``distances_outside``: the fraction of vertices for which
+        the formula fed the distances leaves [0, 1].
     """
     kw = dict(bounds=((-1.3,) * 3, (1.3,) * 3), cells=cells)
     grid = make_grid(**kw, texture_limit=gl.limits().max_3d_texture_size)
@@ -176,10 +178,10 @@ def sphere_error_table(resolutions=(8, 16, 32, 64)) -> str:
 
 
 def signed_weights(normals) -> np.ndarray:
-    """The report's prose weights of Q12, ``n / (n.x + n.y + n.z)`` with the signed
-    components (the code of the report takes ``abs``): they sum to 1 but leave [0, 1] as soon
-    as the components have mixed signs, e.g. (−0.6, 0.8, 0) gives (−3, 4, 0); a normal along
-    one axis only, (−1, 0, 0), still gives (1, 0, 0).
+    """The report's prose weights of Q12 taken literally, ``n / (n.x + n.y + n.z)`` with the
+    signed components (notebook 06's box, after Q12's check): they sum to 1 but leave [0, 1]
+    as soon as the components have mixed signs, e.g. (−0.6, 0.8, 0) gives (−3, 4, 0); a
+    normal along one axis only, (−1, 0, 0), still gives (1, 0, 0).
 
     Raises
     ------
