@@ -101,3 +101,11 @@ def test_a_passed_answer_fills_the_block_and_the_key_comes_back():
 def test_the_q12_helper_comes_from_the_key():
     assert _blocks.fill("triplanar_weights") == _key.block("triplanar_weights")
     assert "pow(" not in gl.read_shader("marching_cubes/include/triplanar.glsl")
+
+
+def test_an_error_never_quotes_the_lines_the_key_filled_in():
+    source = gl.shaders._compiled_source("common/slice.vert")
+    (origin,) = [o for o in source.origins if o.owner == "slice_layer"]
+    assert origin.label == "the lines of block slice_layer"
+    assert not "".join(origin.lines).strip()  # compiled, but not quoted in a diagnostic
+    assert _key.answer("q06").strip() in source.text

@@ -317,7 +317,8 @@ def _compiled_source(name: str, snippets: dict[str, str] | None = None,
                     used.add(key)
                 else:
                     filled_blocks.append((key, filled))
-                s_index = expand_snippet(key, stack + (path,), filled)
+                s_index = expand_snippet(key, stack + (path,), filled,
+                                         from_source=key not in snippets)
                 out.append(f"#line {index * LINE_BLOCK + end + 1}")
                 # a missing ';' is reported at the next statement, past any '#endif'
                 after = next((n for n in range(end + 1, len(lines) + 1)
@@ -350,9 +351,11 @@ def _compiled_source(name: str, snippets: dict[str, str] | None = None,
             else:
                 out.append(line)
 
-    def expand_snippet(key: str, stack: tuple[Path, ...], text: str) -> int:
+    def expand_snippet(key: str, stack: tuple[Path, ...], text: str,
+                       from_source: bool = False) -> int:
         """Write ``text``, the code of snippet ``key`` (numbered 1, 2, ... as the student wrote
-        it); its index."""
+        it); its index.  Lines ``from_source`` (the block source's) are compiled but never
+        quoted in an error: their origin keeps blank lines."""
         if isinstance(text, _AfterFile):  # a shader file first, numbered as that file
             prelude = _resolve(text.file)
             included.add(prelude)  # its edits invalidate cached programs too
@@ -362,8 +365,10 @@ def _compiled_source(name: str, snippets: dict[str, str] | None = None,
             text = "\n".join(text.split("\n")[text.file_lines:])
         lines = text.splitlines() or [""]
         shown = getattr(text, "shown", None) or lines  # an expression_body: the student's text
-        origin = Origin(SNIPPET_LABELS.get(key, SNIPPET_LABEL), shown, is_snippet=True,
-                        owner=key)
+        label = SNIPPET_LABELS.get(key, SNIPPET_LABEL)
+        if from_source:
+            label, shown = f"the lines of block {key}", [""] * len(lines)
+        origin = Origin(label, shown, is_snippet=True, owner=key)
         index = emit_origin(origin)
         check_snippet(origin)
         out.append(f"#line {index * LINE_BLOCK + 1}")
