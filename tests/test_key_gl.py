@@ -114,3 +114,20 @@ def test_passed_lines_that_do_not_compile_elsewhere_leave_the_keys_lines_there()
         _blocks.forget()
         answers._passed.pop("q04", None)
     np.testing.assert_array_equal(after, before)
+
+
+def test_the_program_cache_follows_the_lines_in_the_blocks():
+    """A passed answer draws the next picture with its own lines, and going back to the key
+    draws the key's picture again (the programs are keyed on the lines that filled them)."""
+    from tplib.parallax import render
+
+    key = render("normal", size=48, camera_pitch=30.0)
+    mine = ("vec3 n = normalize(texture(normal_tex, uv).rgb * 2.0 - 1.0);\n"
+            "colour = phong(base, n, light_dir, view_dir, 32.0) * 0.5;")  # a visibly other one
+    try:
+        _blocks.use_passed("q01", mine)
+        other = render("normal", size=48, camera_pitch=30.0)
+    finally:
+        _blocks.forget("q01")
+    assert np.abs(other.astype(int) - key.astype(int)).max() > 20
+    np.testing.assert_array_equal(render("normal", size=48, camera_pitch=30.0), key)
