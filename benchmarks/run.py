@@ -278,9 +278,10 @@ def peak_rss_table(n: int) -> list[dict]:
     return rows
 
 
-def other_modules(quick: bool) -> dict[str, list]:
+def other_modules(quick: bool, summaries: dict | None = None) -> dict[str, list]:
     """Rows of every ``benchmarks/bench_*.py`` ``run()``; with ``quick``, fewer repeats and
-    sizes where the function takes them."""
+    sizes where the function takes them.  A module's ``summary(rows)``, if any, goes into
+    ``summaries`` under the module's name."""
     results = {}
     for path in sorted(Path(__file__).parent.glob("bench_*.py")):
         spec = importlib.util.spec_from_file_location(f"benchmarks_{path.stem}", path)
@@ -297,6 +298,8 @@ def other_modules(quick: bool) -> dict[str, list]:
                 kwargs["sizes"] = (32, 64)
         print(f"  running {path.name}", file=sys.stderr, flush=True)
         columns = getattr(module, "COLUMNS", None)  # names of the fields of tuple rows
+        if summaries is not None and callable(getattr(module, "summary", None)):
+            summaries[path.stem] = module.summary
         results[path.stem] = [r if isinstance(r, dict) else dict(zip(columns, r))
                               for r in module.run(**kwargs)]
     return results
@@ -343,10 +346,13 @@ def main(argv=None) -> None:
     memory = peak_rss_table(max(sizes))
     print(f"\n## Peak memory, formula → mesh as numpy at {max(sizes)}³, each way alone\n")
     print(format_rows(memory))
-    others = {} if args.only_marching_cubes else other_modules(args.quick)
+    summaries = {}
+    others = {} if args.only_marching_cubes else other_modules(args.quick, summaries)
     for name, module_rows in others.items():
         print(f"\n## {name}\n")
         print(format_rows(module_rows))
+        if name in summaries:  # a module's own words under its table (bench_class: the sizing)
+            print("\n" + summaries[name](module_rows))
     if args.json:
         Path(args.json).write_text(json.dumps(
             {"renderer": limits.renderer, "repeats": repeats, "marching_cubes": rows,
