@@ -10,3 +10,7 @@ import os as _os
 _os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 
 __version__ = "0.1.0"
+
+from ._memory import after_each_cell as _after_each_cell
+
+_after_each_cell()  # in a kernel: freed memory goes back to the system after each cell

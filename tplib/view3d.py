@@ -21,6 +21,7 @@ import importlib.util
 import os
 
 import tplib  # noqa: F401  (sets VTK's offscreen window before pyvista loads)
+from tplib._memory import give_back
 
 BACKENDS = ("html", "static", "trame")
 
@@ -78,8 +79,10 @@ def show(mesh, *, window_size=(640, 420), title: str | None = None, **add_mesh_k
 
     Returns
     -------
-    None
-        pyvista displays the view itself, with the :func:`backend` in use.
+    None or widget
+        What pyvista's ``show`` returns for the :func:`backend` in use (it displays the view).
+        Except with ``trame`` (a live view), the plotter is closed once shown, a prepared one
+        too.
     """
     import pyvista as pv
 
@@ -94,7 +97,13 @@ def show(mesh, *, window_size=(640, 420), title: str | None = None, **add_mesh_k
             pl.add_mesh(mesh, **add_mesh_kwargs)
     if title:
         pl.add_text(title, font_size=10)
-    return pl.show(jupyter_backend=chosen)
+    shown = pl.show(jupyter_backend=chosen)
+    if chosen != "trame":
+        # the page holds the scene (html) or the picture (static) now: close the plotter, or
+        # its render window and the scene's copies stay in the kernel (about 30 MiB a view)
+        pl.close()
+        give_back()
+    return shown
 
 
 def _without_vtk_wasm() -> None:
