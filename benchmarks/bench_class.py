@@ -7,8 +7,10 @@ gives for stated assumptions (issue 23).
     python -m benchmarks                                  # with every other table
 
 Each notebook runs in a new ipykernel (jupyter_client), from ``notebooks/``, with this checkout's
-tplib first on ``PYTHONPATH`` and ``LP_NUM_THREADS`` set as ``hub/`` sets it for a student
-(:data:`LP_NUM_THREADS`).  Every code cell runs in order, as nbval runs it; a cell that fails is
+tplib first on ``PYTHONPATH`` and the environment ``hub/`` gives a student (:data:`RECIPE_ENV`:
+``LP_NUM_THREADS``, the allocator's settings).  ``--baseline CHECKOUT`` adds, for each notebook,
+a run with another checkout's tplib and without the allocator's settings, and one with this
+tplib without them: what each cut saved, in the same run (:func:`run`).  Every code cell runs in order, as nbval runs it; a cell that fails is
 counted, not hidden.  Mesa's shader cache is the user's own (warm after the first run, as on a
 hub where the image's build warmed it).
 
@@ -30,9 +32,10 @@ RSS once it has served one kernel start through its REST API: the server without
 
 The sizing (``--node-cores``, ``--node-gib``, ``--reserve-gib``, ``--kernels``, ``--active``)
 gives the students one node serves at once: memory per student = the server + the heaviest
-notebook at its peak + ``kernels - 1`` other kernels at the heaviest final RSS; CPU per student =
-``active`` (the share of the time a student's kernel computes: a drag, a cell) × the busiest
-notebook's CPU s / wall s.  Nothing here is asserted in tests: these machines are shared.
+notebook at its peak + ``kernels - 1`` other kernels at the heaviest final RSS (and the same
+with the libraries' shared pages counted once per node); CPU per student = ``active`` (the
+share of the time a student's kernel computes: a drag, a cell) × ``LP_NUM_THREADS`` cores.
+Nothing here is asserted in tests: these machines are shared.
 """
 from __future__ import annotations
 
@@ -48,9 +51,15 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = ROOT / "notebooks"
-# llvmpipe starts one render thread per core unless told: hub/ sets this for every student
-# (tests/test_hub.py checks that hub/jupyterhub_config.py and hub/values.yaml say the same)
+# What hub/ sets for every student's server and kernels (tests/test_hub_recipe.py checks that
+# hub/jupyterhub_config.py and hub/values.yaml say the same): llvmpipe's render threads (one
+# per core of the node otherwise), VTK offscreen, and glibc's allocator told to hand big freed
+# blocks back (a fixed mmap threshold) with few arenas for the GL, llvmpipe and trame threads.
 LP_NUM_THREADS = 2
+RECIPE_ENV = {"LP_NUM_THREADS": str(LP_NUM_THREADS), "MALLOC_ARENA_MAX": "2",
+              "MALLOC_MMAP_THRESHOLD_": "262144", "VTK_DEFAULT_OPENGL_WINDOW": "vtkEGLRenderWindow",
+              "PYVISTA_OFF_SCREEN": "true"}
+ALLOCATOR = ("MALLOC_ARENA_MAX", "MALLOC_MMAP_THRESHOLD_")
 CELL_TIMEOUT = 600
 SAMPLE_S = 0.02
 MIB = 1024 * 1024
@@ -129,11 +138,13 @@ class _Sampler(threading.Thread):
 
 # ---- one notebook in a fresh kernel ----------------------------------------------------------
 
-def kernel_env(lp_threads: int = LP_NUM_THREADS) -> dict:
-    """The environment of a student's kernel: this checkout's tplib, llvmpipe's threads."""
-    env = dict(os.environ, LP_NUM_THREADS=str(lp_threads), PYVISTA_OFF_SCREEN="true",
-               VTK_DEFAULT_OPENGL_WINDOW="vtkEGLRenderWindow")
-    env["PYTHONPATH"] = os.pathsep.join([str(ROOT), *filter(None, [env.get("PYTHONPATH")])])
+def kernel_env(lp_threads: int = LP_NUM_THREADS, root: Path = ROOT, allocator: bool = True) -> dict:
+    """The environment of a student's kernel: ``root``'s tplib first, :data:`RECIPE_ENV`
+    (without its allocator settings if not ``allocator``)."""
+    env = {k: v for k, v in os.environ.items() if k not in ALLOCATOR}
+    env.update({k: v for k, v in RECIPE_ENV.items() if allocator or k not in ALLOCATOR},
+               LP_NUM_THREADS=str(lp_threads))
+    env["PYTHONPATH"] = os.pathsep.join([str(root), *filter(None, [os.environ.get("PYTHONPATH")])])
     return env
 
 
@@ -145,7 +156,8 @@ def notebook_path(key: str) -> Path:
     return found[0]
 
 
-def run_notebook(path: Path, lp_threads: int = LP_NUM_THREADS, trace: bool = False) -> dict:
+def run_notebook(path: Path, lp_threads: int = LP_NUM_THREADS, trace: bool = False,
+                 env: dict | None = None) -> dict:
     """One row of the table (and, with ``trace``, the tree's RSS after each cell)."""
     import nbformat
     from jupyter_client import KernelManager
@@ -153,7 +165,7 @@ def run_notebook(path: Path, lp_threads: int = LP_NUM_THREADS, trace: bool = Fal
     cells = [c.source for c in nbformat.read(path, as_version=4).cells if c.cell_type == "code"]
     km = KernelManager(kernel_name="python3")
     start = time.perf_counter()
-    km.start_kernel(env=kernel_env(lp_threads), cwd=str(path.parent))
+    km.start_kernel(env=env or kernel_env(lp_threads), cwd=str(path.parent))
     pid = km.provisioner.process.pid
     sampler = _Sampler(pid)
     sampler.start()
@@ -234,45 +246,77 @@ def server_rss_mib(timeout: float = 90.0) -> dict:
 
 # ---- the class size --------------------------------------------------------------------------
 
-def class_size(rows: list[dict], server_mib: float, *, node_cores: int = 32, node_gib: float = 128,
-               reserve_gib: float = 8, kernels: int = 2, active: float = 0.25) -> dict:
-    """Students one node serves at once, by memory and by CPU (see the module's docstring)."""
+def class_size(rows: list[dict], server: dict, *, node_cores: int = 32, node_gib: float = 128,
+               reserve_gib: float = 8, kernels: int = 2, active: float = 0.1) -> dict:
+    """Students one node serves at once, by memory and by CPU (see the module's docstring).
+
+    ``by memory`` counts whole RSS (the safe side); ``by private memory`` counts the libraries'
+    pages (RSS less ``RssAnon``: the same files for every kernel of the node) once per node."""
     peak = max(r["peak MiB"] for r in rows)
     final = max(r["final MiB"] for r in rows)
-    per_student_mib = server_mib + peak + (kernels - 1) * final
-    busy_cores = max(r["CPU s"] / r["wall s"] for r in rows)
-    by_memory = int((node_gib - reserve_gib) * 1024 // per_student_mib)
+    per_student_mib = server["final MiB"] + peak + (kernels - 1) * final
+    shared = max(r["final MiB"] - r["final anon MiB"] for r in rows)
+    private = (server["final anon MiB"] + max(r["peak MiB"] - (r["final MiB"] - r["final anon MiB"])
+                                              for r in rows)
+               + (kernels - 1) * max(r["final anon MiB"] for r in rows))
+    measured = max(r["CPU s"] / r["wall s"] for r in rows)
+    busy_cores = float(LP_NUM_THREADS)  # a drag: llvmpipe's threads busy (the recipe's CPU limit)
+    room = (node_gib - reserve_gib) * 1024
+    by_memory = int(room // per_student_mib)
+    by_private = int((room - shared - server["final MiB"]) // private)
     by_cpu = int(node_cores / (active * busy_cores))
     return {"per student MiB": per_student_mib, "by memory": by_memory,
-            "busy kernel cores": busy_cores, "by CPU": by_cpu, "students": min(by_memory, by_cpu)}
+            "private MiB": private, "shared MiB": shared, "by private memory": by_private,
+            "busy kernel cores": busy_cores, "measured cores": measured, "by CPU": by_cpu,
+            "students": min(by_memory, by_cpu), "students private": min(by_private, by_cpu)}
 
 
 def summary(rows: list[dict], **assumptions) -> str:
     """The sizing paragraph under the table."""
-    notebooks = [r for r in rows if r["notebook"] != "server"]
-    server = next((r["final MiB"] for r in rows if r["notebook"] == "server"), 0.0)
-    a = {"node_cores": 32, "node_gib": 128, "reserve_gib": 8, "kernels": 2, "active": 0.25,
+    notebooks = [r for r in rows if r["notebook"] != "server"
+                 and not r["notebook"].endswith((" before", " tplib"))]
+    server = next((r for r in rows if r["notebook"] == "server"),
+                  {"final MiB": 0.0, "final anon MiB": 0.0})
+    a = {"node_cores": 32, "node_gib": 128, "reserve_gib": 8, "kernels": 2, "active": 0.1,
          **assumptions}
     s = class_size(notebooks, server, **a)
     return (f"Class size on a node of {a['node_cores']} cores and {a['node_gib']:g} GiB "
             f"({a['reserve_gib']:g} GiB kept for the system and the hub), {a['kernels']} live "
             f"kernels per student (the culler stops the rest), kernels busy "
             f"{a['active']:.0%} of the time:\n"
-            f"  memory: server {server:.0f} + heaviest peak + {a['kernels'] - 1} × heaviest final = "
-            f"{s['per student MiB']:.0f} MiB a student → {s['by memory']} students\n"
-            f"  CPU: a busy kernel uses {s['busy kernel cores']:.2f} cores "
-            f"(LP_NUM_THREADS={LP_NUM_THREADS}) → {s['by CPU']} students\n"
-            f"  → {s['students']} students at once on one node")
+            f"  memory, whole RSS: server {server['final MiB']:.0f} + heaviest peak + "
+            f"{a['kernels'] - 1} × heaviest final = {s['per student MiB']:.0f} MiB a student → "
+            f"{s['by memory']} students\n"
+            f"  memory, libraries' pages ({s['shared MiB']:.0f} MiB) once per node: "
+            f"{s['private MiB']:.0f} MiB a student → {s['by private memory']} students\n"
+            f"  CPU: a kernel computing takes up to {s['busy kernel cores']:.0f} cores "
+            f"(LP_NUM_THREADS={LP_NUM_THREADS}; a whole notebook run averaged "
+            f"{s['measured cores']:.2f} here) → {s['by CPU']} students\n"
+            f"  → {s['students']} students at once on one node (whole RSS), "
+            f"{s['students private']} counting shared pages once")
 
 
-def run(notebooks=None, lp_threads: int = LP_NUM_THREADS) -> list[dict]:
-    """Rows ``{notebook, cells, failed, wall s, CPU s, peak MiB, final MiB}``, then the server."""
+def run(notebooks=None, lp_threads: int = LP_NUM_THREADS, baseline: str | None = None) -> list[dict]:
+    """Rows ``{notebook, cells, failed, wall s, CPU s, peak MiB, final MiB, final anon MiB}``,
+    then the server.
+
+    With ``baseline`` (another checkout, e.g. ``git worktree add /tmp/before COMMIT``), each
+    notebook of this checkout also runs, just before, with that checkout's tplib and without
+    the allocator settings (row ``… before``), then with this tplib and without them (row
+    ``… tplib``): what each cut saved, measured in the same run."""
     paths = ([notebook_path(k) for k in notebooks] if notebooks
              else sorted(NOTEBOOKS.glob("[0-9][0-9]_*.ipynb")))
+    variants = [("", {})]
+    if baseline:
+        variants = [(" before", dict(root=Path(baseline).resolve(), allocator=False)),
+                    (" tplib", dict(allocator=False)), ("", {})]
     rows = []
     for path in paths:
         print(f"  running {path.name}", file=sys.stderr, flush=True)
-        rows.append(run_notebook(path, lp_threads))
+        for label, how in variants:
+            row = run_notebook(path, lp_threads, env=kernel_env(lp_threads, **how))
+            rows.append({**row, "notebook": row["notebook"] + label})
+            print("  " + format_table(rows[-1:]).splitlines()[-1], file=sys.stderr, flush=True)
     rows.append({"notebook": "server", "cells": 0, "failed": 0, "wall s": float("nan"),
                  "CPU s": float("nan"), "peak MiB": float("nan"), **server_rss_mib()})
     return rows
@@ -293,11 +337,13 @@ def main(argv=None) -> None:
     parser.add_argument("--notebooks", help="comma-separated prefixes, e.g. 00,03 (default: all)")
     parser.add_argument("--lp-threads", type=int, default=LP_NUM_THREADS)
     parser.add_argument("--trace", help="one notebook: print the tree's RSS after each cell")
+    parser.add_argument("--baseline", metavar="CHECKOUT",
+                        help="also run each notebook with that checkout's tplib (see run())")
     parser.add_argument("--node-cores", type=int, default=32)
     parser.add_argument("--node-gib", type=float, default=128)
     parser.add_argument("--reserve-gib", type=float, default=8)
     parser.add_argument("--kernels", type=int, default=2, help="live kernels per student")
-    parser.add_argument("--active", type=float, default=0.25,
+    parser.add_argument("--active", type=float, default=0.1,
                         help="share of the time a student's kernel computes")
     args = parser.parse_args(argv)
     if args.trace:
@@ -306,7 +352,8 @@ def main(argv=None) -> None:
             print(f"{k:3d} {rss:7.0f} MiB  {first}")
         print(format_table([row]))
         return
-    rows = run(args.notebooks.split(",") if args.notebooks else None, args.lp_threads)
+    rows = run(args.notebooks.split(",") if args.notebooks else None, args.lp_threads,
+               args.baseline)
     print(f"## bench_class: each notebook in a fresh kernel, LP_NUM_THREADS={args.lp_threads}\n")
     print(format_table(rows))
     print()

@@ -11,7 +11,7 @@ TPLIB_HUB_SPAWNER      ``systemd`` (default: one systemd unit per student, memor
                        the kernel's cgroup) or ``local`` (LocalProcessSpawner: nothing bounds a
                        student's memory but the culling below; for a small class on a machine
                        without systemd)
-TPLIB_HUB_MEM_LIMIT    a student's memory limit (default 1G, bench_class: a server, one notebook at
+TPLIB_HUB_MEM_LIMIT    a student's memory limit (default 1.5G, bench_class: a server, one notebook at
                        its peak and one left open)
 TPLIB_HUB_CPU_LIMIT    a student's cores (default 2, as many as llvmpipe's render threads)
 TPLIB_HUB_CULL_TIMEOUT seconds of inactivity after which a student's server is stopped (3600)
@@ -31,7 +31,7 @@ LAB_DIR = env("TPLIB_LAB_DIR", "tp-shaders")
 # llvmpipe starts one render thread per core of the machine unless told: 32 on a 32-core node,
 # for every kernel.  Two threads per student (bench_class measures with the same value).
 LP_NUM_THREADS = "2"
-MEM_LIMIT = env("TPLIB_HUB_MEM_LIMIT", "1G")
+MEM_LIMIT = env("TPLIB_HUB_MEM_LIMIT", "1.5G")
 CPU_LIMIT = float(env("TPLIB_HUB_CPU_LIMIT", "2"))
 CULL_TIMEOUT = int(env("TPLIB_HUB_CULL_TIMEOUT", "3600"))
 CULL_EVERY = int(env("TPLIB_HUB_CULL_EVERY", "300"))
@@ -64,6 +64,10 @@ c.Spawner.notebook_dir = "~"
 c.Spawner.default_url = f"/lab/tree/{LAB_DIR}/notebooks/00_start_here.ipynb"
 c.Spawner.environment = {
     "LP_NUM_THREADS": LP_NUM_THREADS,
+    # glibc's allocator: big freed blocks go back to the system (a fixed mmap threshold), and
+    # few arenas for the kernel's GL, llvmpipe and 3D-view threads (bench_class: what it saves)
+    "MALLOC_ARENA_MAX": "2",
+    "MALLOC_MMAP_THRESHOLD_": "262144",
     # VTK's offscreen window over EGL, as binder/start sets it (no display on a hub either)
     "VTK_DEFAULT_OPENGL_WINDOW": "vtkEGLRenderWindow",
     "PYVISTA_OFF_SCREEN": "true",
