@@ -16,5 +16,5 @@ c = get_config()  # noqa: F821  (nbgrader's config loader defines it)
 
 c.CourseDirectory.course_id = "tp-shaders"
 c.Exchange.root = "/srv/nbgrader/exchange"
-# students are identified by their hub name (JUPYTERHUB_USER), as nbgrader does on a hub
+# each course its own folder in the exchange, should the server host another course too
 c.Exchange.path_includes_course = True
