@@ -16,3 +16,7 @@ __version__ = "0.1.0"
 from . import _blocks as _blocks  # noqa: E402
 
 _blocks.register()
+
+from ._memory import after_each_cell as _after_each_cell  # noqa: E402
+
+_after_each_cell()  # in a kernel: freed memory goes back to the system after each cell
