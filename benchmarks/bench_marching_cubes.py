@@ -18,11 +18,11 @@ from tplib import gl
 from tplib import marching_cubes as mc
 from tplib.camera import OrbitCamera
 from tplib.marching_cubes import shapes
-from tplib.marching_cubes.build_density import density_texture_gl
-from tplib.marching_cubes.gen_vertices import vertex_options, vertices_gl
+from tplib.marching_cubes.passes.build_density import density_texture_gl
+from tplib.marching_cubes.passes.gen_vertices import vertex_options, vertices_gl
 from tplib.marching_cubes.grid import make_density, make_grid
-from tplib.marching_cubes.list_triangles import CELLS_PER_POINT, triangle_records_gl
-from tplib.marching_cubes.render import Style, draw_gl, light_direction
+from tplib.marching_cubes.passes.list_triangles import CELLS_PER_POINT, triangle_records_gl
+from tplib.marching_cubes.passes.render import Style, draw_gl, light_direction
 from tplib.marching_cubes.world import build_world
 
 REPEATS = 7

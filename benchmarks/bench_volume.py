@@ -6,7 +6,7 @@
 For the sphere's corner samples at n³ cells (float32, C order, indexed ``[i, j, k]``):
 
 * ``upload``: the volume into a density texture on the GL thread (``ctx.finish()`` inside
-  the clock), ``after`` = :func:`tplib.marching_cubes.build_density.upload_volume` (one
+  the clock), ``after`` = :func:`tplib.marching_cubes.passes.build_density.upload_volume` (one
   y-slab at a time), ``before`` = the one-copy ``volume.transpose(2, 1, 0).tobytes()`` then
   ``ctx.texture3d`` it replaced;
 * ``extract``: ``mc.extract(volume, method="compute", welded=True)``, numpy in, pyvista mesh
@@ -30,7 +30,7 @@ from tplib import marching_cubes as mc
 from tplib.marching_cubes.grid import make_grid
 
 # the module (the package exports its function of the same name)
-build_density = sys.modules["tplib.marching_cubes.build_density"]
+build_density = sys.modules["tplib.marching_cubes.passes.build_density"]
 
 SIZES = (256,)
 REPEATS = 5

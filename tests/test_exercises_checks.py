@@ -9,11 +9,18 @@ from tplib.gl.shaders import snippet_block
 from tplib.marching_cubes.densities import terms
 from tplib.marching_cubes.lab import accuracy, exercises as mc, shading_exercises as sh
 from tplib.marching_cubes.lab import shape_exercises as shape
-from tplib.marching_cubes.render import BACKGROUND
+from tplib.marching_cubes.passes.render import BACKGROUND
 from tplib.parallax import exercises as px
 from tplib.parallax.renderer import read_varying, shader_frame
 
 pytestmark = pytest.mark.gl
+
+
+@pytest.fixture(autouse=True)
+def fresh_tries(monkeypatch):
+    """Each test starts with no try of Q7 and Q8 counted (the limit is per session)."""
+    for question in mc.TRIES:
+        monkeypatch.setitem(mc.TRIES, question, mc.Tries())
 
 
 def lab(question):
@@ -50,7 +57,7 @@ SHAPE = terms.compose({n: 1.0 for n in terms.REPORT_STEPS["falloff"]})[0]
 SPACES = {"vf_text_coords": ("object", "none"), "vf_frag_pos": ("world", "model"),
           "vf_tangent_light_pos": ("tangent", "TBN"), "vf_tangent_view_pos": ("tangent", "TBN"),
           "vf_tangent_frag_pos": ("tangent", "TBN")}
-UNITS = {"density": 2, "case_triangles": 0, "triangle_table": 1}  # list_triangles.py binds them
+UNITS = {"density": 2, "case_triangles": 0, "triangle_table": 1}  # the key's (test_q07s_key_...)
 
 # question: (check, reference answers, {wrong answer's name: (answer, words of its hint)})
 EXERCISES = {
@@ -94,12 +101,13 @@ EXERCISES = {
     "q07": (mc.check_texture_units, [UNITS], {
         "units swapped": ({**UNITS, "case_triangles": 1, "triangle_table": 0}, "two units swapped"),
         "the declaration order guessed": ({"density": 0, "case_triangles": 1, "triangle_table": 2},
-                                          "3 of 3 wrong"),
+                                          "0 of 3 samplers right"),
         "a sampler left out": ({"density": 2, "case_triangles": 0}, "left out triangle_table"),
     }),
-    "q08": (mc.check_integer_table, ["b"], {
-        "filtering is harmless": ("a", "the measurement says otherwise"),
-        "texelFetch only faster": ("c", "entries wrong"),
+    "q08": (mc.check_integer_table, [3030], {  # the key's count (test_q08s_key_...)
+        "filtering is harmless": (0, "the measurement says otherwise"),
+        "texelFetch only faster": (0, "not only faster"),
+        "every entry counted": (4096, "not every entry"),
     }),
     "q09": (sh.check_gradient_glsl, [lab("q09"), GRADIENT], {
         "pointing inward (the report's normalize(grad))": (GRADIENT.replace("-normalize(g)", "normalize(g)"),
@@ -233,9 +241,92 @@ def test_q03s_truth_is_what_the_gpu_computes():
     assert px._VARYING_TRUTH["vf_tangent_frag_pos"] == ("tangent", "TBN")
 
 
-def test_q08s_right_letter_follows_the_measurement():
+def test_q08s_key_is_the_live_measurement():
+    from tplib import _key
+
     m = mc.integer_table_measurement()
-    assert m["exact"] and m["wrong"] > 0 and m["not_whole"] > 0
+    assert m["exact"] and m["wrong"] > m["not_whole"] > 0 and m["wrong_at_centres"] == 0
+    assert _key.answer("q08") == m["wrong"] == EXERCISES["q08"][1][0]
+
+
+def test_q08_counting_the_fractions_only_gets_its_hint():
+    m = mc.integer_table_measurement()
+    result = mc.check_integer_table(m["not_whole"], tries=mc.Tries())
+    assert not result.passed and "fractions only" in result.message
+
+
+def test_q07s_key_is_the_live_program():
+    from tplib import _key
+    from tplib.marching_cubes.lab import gpu_state
+
+    mc._run_pass("list_triangles")
+    assert _key.answer("q07") == gpu_state.live_units("list_triangles") == UNITS
+
+
+def test_q07s_probe_shows_what_the_host_bound_on_each_unit():
+    """textureSize on each unit, right after pass 2's draw: the tables (256 × 1, 16 × 256) and
+    the density (9³ corners of an 8³ grid) on the units the live program's samplers hold."""
+    from tplib.marching_cubes.lab import gpu_state
+
+    rows = {r["unit"]: r for r in gpu_state.bound_textures()}
+    sizes = {"case_triangles": (256, 1), "triangle_table": (16, 256), "density": (9, 9, 9)}
+    for sampler, unit in UNITS.items():
+        got = rows[unit]["texture_3d" if sampler == "density" else "texture_2d"]
+        assert got == sizes[sampler], (sampler, unit, rows[unit])
+    assert rows[3]["texture_3d"] is None and rows[3]["texture_2d"] is None  # unused unit
+
+
+def test_q07s_fail_says_how_many_not_which():
+    wrong = {"density": 2, "case_triangles": 1, "triangle_table": 0}
+    message = mc.check_texture_units(wrong, tries=mc.Tries()).message
+    assert "1 of 3 samplers right" in message
+    assert not any(name in message.split("hint")[0] for name in UNITS)
+
+
+def test_units_stay_hidden_until_q07_passes(monkeypatch):
+    from tplib import answers
+    from tplib.marching_cubes.lab import gpu_state
+
+    monkeypatch.setattr(answers, "_passed", {})
+    mc._run_pass("list_triangles")
+    hidden = [r for r in gpu_state.texture_units() if r["pass"] == "list_triangles"]
+    assert hidden and all(r["unit"] is None for r in hidden)
+    assert mc.check_texture_units(UNITS, tries=mc.Tries()).passed
+    shown = {r["sampler"]: r["unit"] for r in gpu_state.texture_units() if r["pass"] == "list_triangles"}
+    assert shown == UNITS
+
+
+class FakeClock:
+    def __init__(self):
+        self.now = 1000.0
+
+    def __call__(self):
+        return self.now
+
+
+@pytest.mark.parametrize("question", ["q07", "q08"])
+def test_a_tenth_try_within_a_minute_is_refused(question):
+    clock = FakeClock()
+    tries = mc.Tries(clock=clock)
+    check, wrong = {"q07": (mc.check_texture_units, {"density": 0, "case_triangles": 1,
+                                                     "triangle_table": 2}),
+                    "q08": (mc.check_integer_table, 0)}[question]
+    right = EXERCISES[question][1][0]
+    for _ in range(9):
+        clock.now += 1.0
+        result = check(wrong, tries=tries)
+        assert not result.passed and "tries in the last minute" not in result.message
+    clock.now += 1.0
+    refused = check(right, tries=tries)   # even the right answer: the tenth try waits
+    assert not refused.passed and "tries in the last minute" in refused.message
+    assert "think instead of trying" in refused.message
+    clock.now += 60.0                      # a minute after the first of the nine
+    assert check(right, tries=tries).passed
+
+
+def test_tries_reject_a_bad_limit():
+    with pytest.raises(ValueError, match="limit"):
+        mc.Tries(limit=0)
 
 
 def test_q11_passes_another_formula_for_the_same_solid_and_fails_a_near_miss():

@@ -51,7 +51,7 @@ GRAPH = {name: imports(name) for name in MODULES}
 
 
 def test_the_resolver_sees_relative_and_function_level_imports():
-    assert "tplib.gl" in GRAPH["tplib.marching_cubes.build_density"]          # from .. import gl
+    assert "tplib.gl" in GRAPH["tplib.marching_cubes.passes.build_density"]   # from ... import gl
     assert "tplib.marching_cubes.mesh" in GRAPH["tplib.marching_cubes.world"]  # inside a method
     assert "tplib.marching_cubes.densities.terms" in GRAPH["tplib.marching_cubes.densities.shapes"]
 
@@ -100,5 +100,5 @@ def test_the_gl_layer_imports_nothing_of_tplib_outside_gl(name):
 
 
 def test_the_lab_passes_are_one_file_each():
-    names = {p.name for p in (ROOT / "marching_cubes").iterdir()}
+    names = {p.name for p in (ROOT / "marching_cubes" / "passes").iterdir()}
     assert {"build_density.py", "list_triangles.py", "gen_vertices.py", "render.py"} <= names

@@ -11,9 +11,9 @@ from tplib.camera import OrbitCamera
 from tplib.marching_cubes import _compute as compute
 from tplib.marching_cubes import shapes
 from tplib.marching_cubes import surface as surface_module
-from tplib.marching_cubes.gen_vertices import VERTEX, vertex_options
+from tplib.marching_cubes.passes.gen_vertices import VERTEX, vertex_options
 from tplib.marching_cubes.grid import make_density, make_grid
-from tplib.marching_cubes.render import Style, _render_gl, draw_gl, light_direction
+from tplib.marching_cubes.passes.render import Style, _render_gl, draw_gl, light_direction
 from tplib.marching_cubes.surface import auto_method, surface_gl
 
 pytestmark = pytest.mark.gl

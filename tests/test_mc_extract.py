@@ -10,7 +10,7 @@ import tplib.gl as gl
 from tplib import marching_cubes as mc
 from tplib.marching_cubes import shapes, tables
 from tplib.marching_cubes.mesh import edge_ids
-from tplib.marching_cubes.render import TEXTURINGS
+from tplib.marching_cubes.passes.render import TEXTURINGS
 
 pytestmark = pytest.mark.gl
 
@@ -62,9 +62,9 @@ def test_records_are_the_tables_applied_to_each_cell():
 
 
 def test_overflowing_record_buffer_grows_and_loses_nothing():
-    from tplib.marching_cubes.build_density import density_texture_gl
+    from tplib.marching_cubes.passes.build_density import density_texture_gl
     from tplib.marching_cubes.grid import make_density, make_grid
-    from tplib.marching_cubes.list_triangles import RECORD, triangle_records_gl
+    from tplib.marching_cubes.passes.list_triangles import RECORD, triangle_records_gl
     grid = make_grid(SPHERE_BOUNDS, (21, 18, 13), texture_limit=gl.limits().max_3d_texture_size)  # partial groups and runs at the far ends
     spec = make_density(shapes.SPHERE, grid)
 
@@ -366,9 +366,9 @@ def _numpy_triangle_count(volume):
 def test_the_default_budget_refuses_a_random_volume_at_160_cubed():
     """What crashed (4.8 GB by transform feedback at 160³, a segfault at 200³) is over the
     stated budget, so it is refused before any buffer is made; a 128³ sphere is far under."""
-    from tplib.marching_cubes.gen_vertices import VERTEX
+    from tplib.marching_cubes.passes.gen_vertices import VERTEX
     from tplib.marching_cubes.grid import make_grid
-    from tplib.marching_cubes.list_triangles import RECORD, TRIANGLE_BYTES, max_triangles
+    from tplib.marching_cubes.passes.list_triangles import RECORD, TRIANGLE_BYTES, max_triangles
     assert TRIANGLE_BYTES == RECORD.itemsize + 3 * VERTEX.itemsize
     rng = np.random.default_rng(0)
     volume = rng.choice(np.array([-1.0, 1.0], np.float32), size=(161,) * 3)
@@ -380,7 +380,7 @@ def test_the_default_budget_refuses_a_random_volume_at_160_cubed():
 _OVER_BUDGET = """
 import sys, numpy as np, tplib.marching_cubes as mc
 # the module (the package's attribute of that name is the pass's function)
-sys.modules["tplib.marching_cubes.list_triangles"].TRANSFORM_FEEDBACK_BYTES = 1 << 20   # 9709 triangles: a small grid is over it
+sys.modules["tplib.marching_cubes.passes.list_triangles"].TRANSFORM_FEEDBACK_BYTES = 1 << 20   # 9709 triangles: a small grid is over it
 B = ((-1.2,) * 3, (1.2,) * 3)
 volume = np.random.default_rng(0).choice(np.array([-1.0, 1.0], np.float32), size=(25,) * 3)
 for call in (lambda: mc.extract(volume, bounds=B, cells=24, method="transform_feedback"),
@@ -492,7 +492,7 @@ def _weld_by_sorting(vertices, triangles):
 
 
 def _welded_vertices(mesh):
-    from tplib.marching_cubes.gen_vertices import VERTEX
+    from tplib.marching_cubes.passes.gen_vertices import VERTEX
 
     out = np.zeros(mesh.n_points, VERTEX)
     out["position"] = mesh.points

@@ -23,14 +23,20 @@ def test_integer_table_reads_back_exactly_and_filtered_float_does_not():
         gpu_state.read_triangle_table(half_texel=True)
 
 
-def test_units_listed_from_the_live_programs():
+def test_units_listed_from_the_live_programs(monkeypatch):
+    from tplib import answers
+
+    monkeypatch.setattr(answers, "_passed", {})  # Q7 not passed in this session
     v = mc.gen_vertices("1.0 - length(ws)", bounds=((-1.2,) * 3, (1.2,) * 3), cells=8)
     mc.render(v, size=(32, 32), texturing="triplanar")
     rows = gpu_state.texture_units()
     found = {(r["pass"], r["sampler"]): (r["type"], r["unit"]) for r in rows}
-    assert found[("list_triangles", "density")] == ("sampler3D", 2)
-    assert found[("list_triangles", "case_triangles")] == ("isampler2D", 0)
-    assert found[("list_triangles", "triangle_table")] == ("isampler2D", 1)
+    # list_triangles' units are Q7's answer: hidden (None) until Q7 passed, live for its check
+    for sampler, kind in (("density", "sampler3D"), ("case_triangles", "isampler2D"),
+                          ("triangle_table", "isampler2D")):
+        assert found[("list_triangles", sampler)] == (kind, None)
+    assert gpu_state.live_units("list_triangles") == {"density": 2, "case_triangles": 0,
+                                                      "triangle_table": 1}
     assert found[("gen_vertices", "density")] == ("sampler3D", 0)
     assert found[("render", "surface_texture")] == ("sampler2D", 0)
 

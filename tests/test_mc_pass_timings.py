@@ -51,3 +51,15 @@ def test_the_table_has_a_row_per_grid():
 def test_bad_repeats_are_refused(repeats):
     with pytest.raises(ValueError, match="repeats must be an integer"):
         pass_timings.median_ms(lambda: None, repeats)
+
+
+def test_host_calls_count_one_draw_against_one_per_slice():
+    """Q6's measurement: one glDrawArraysInstanced, or one glDrawArrays and one slice_offset
+    set per corner layer (nz + 1 of them)."""
+    m = pass_timings.host_calls(SPHERE, bounds=BOUNDS, cells=(6, 5, 7))
+    assert m["slices"] == 8
+    assert m["instanced"]["draws"] == 1 and m["loop"]["draws"] == 8
+    assert m["loop"]["uniform_sets"] - m["instanced"]["uniform_sets"] == 8 - 1
+    # the counting is undone: a later pass counts nothing and still draws
+    import moderngl
+    assert moderngl.VertexArray.render.__name__ == "render"

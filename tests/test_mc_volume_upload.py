@@ -5,8 +5,8 @@ import pytest
 
 import tplib.gl as gl
 from tplib.marching_cubes import _compute as compute
-from tplib.marching_cubes.build_density import texture_to_volume, upload_volume
-from tplib.marching_cubes.gen_vertices import vertex_options
+from tplib.marching_cubes.passes.build_density import texture_to_volume, upload_volume
+from tplib.marching_cubes.passes.gen_vertices import vertex_options
 from tplib.marching_cubes.grid import make_grid
 
 pytestmark = pytest.mark.gl

@@ -18,7 +18,7 @@ import pytest
 
 NOTEBOOK_DIR = Path(__file__).resolve().parents[1] / "notebooks"
 PATH = [f"{n:02d}" for n in range(7)]  # 00-06: the lab's path
-PENDING = {"00", "01", "02", "03", "04", "05", "06"}
+PENDING = {"00", "01", "02", "04", "05", "06"}
 MAX_MODULES, MAX_LINES, MIN_PREDICTIONS = 3, 12, 2
 PROSE_PREDICTION = re.compile(r"(?i)type your guess|what do you expect\?")
 

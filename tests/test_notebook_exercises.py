@@ -23,6 +23,15 @@ from tplib.gl.shaders import snippet_block
 
 pytestmark = pytest.mark.gl
 
+
+@pytest.fixture(autouse=True)
+def fresh_tries(monkeypatch):
+    """Each test starts with no try of Q7 and Q8 counted (the limit is per session)."""
+    from tplib.marching_cubes.lab import exercises
+
+    for question in exercises.TRIES:
+        monkeypatch.setitem(exercises.TRIES, question, exercises.Tries())
+
 NOTEBOOKS = Path(__file__).resolve().parents[1] / "notebooks"
 
 
@@ -32,10 +41,16 @@ def _lab(question):
 
 
 def _units(pass_name):
-    from tplib.marching_cubes.lab import exercises, gpu_state
+    from tplib import _key
 
-    exercises._run_pass(pass_name)  # the check runs it too: its program is then live
-    return {r["sampler"]: r["unit"] for r in gpu_state.texture_units() if r["pass"] == pass_name}
+    assert pass_name == "list_triangles"  # Q7's pass: the key holds its units
+    return _key.answer("q07")
+
+
+def _key_answer(question):
+    from tplib import _key
+
+    return _key.answer(question)
 
 
 def _swapped(units):
@@ -55,7 +70,7 @@ EXERCISES = {
     "q07": ("03_marching_cubes_passes.ipynb", lambda: _units("list_triangles"),
             [lambda: _swapped(_units("list_triangles")),
              lambda: dict(list(_units("list_triangles").items())[:-1])]),
-    "q08": ("03_marching_cubes_passes.ipynb", lambda: "b", [lambda: "a", lambda: "c"]),
+    "q08": ("03_marching_cubes_passes.ipynb", lambda: _key_answer("q08"), [lambda: 0, lambda: 4096]),
 }
 
 
@@ -157,6 +172,8 @@ def _answer_marks(question):
         return [line.strip() for line in _lab(question).splitlines() if len(line.strip()) > 3]
     if question == "q07":  # the live units, as texture_units() lists them
         return [re.compile(r"case_triangles\s+unit\s+\d"), "texture_units("]
+    if question == "q08":  # the count, as the check's PASS and the measurement say it
+        return [re.compile(rf"\b{_key_answer('q08')} of 4096")]
     return []
 
 
@@ -197,5 +214,6 @@ def test_no_cell_run_before_an_exercise_shows_its_answer(question, executed):
         found = _found(marks, _text(cell))
         assert not found, f"{notebook} cell {number} shows {question}'s answer: {found}"
     after = "\n".join(_text(c) for c in cells[len(before):])
-    if question == "q07":  # the measurement moved after the exercise is still there
-        assert _found(marks[:1], after), "texture_units() no longer listed after Q7"
+    if question == "q07":  # the units listed after the exercise, hidden until it passes
+        assert "texture_units(" in after and re.search(r"case_triangles\s+unit\s+\?", after), (
+            "texture_units() no longer listed after Q7, or its units shown before the pass")

@@ -9,8 +9,8 @@ no GL context):
   ``shader_lines`` or ``answers.listing`` (those calls are evaluated from their literal
   arguments);
 * the answer is revealed (``answers.reveal``) only after its exercise;
-* a cell that builds sliders comes after a "What do you expect?" cell and is followed by a
-  "What to look for" cell;
+* a cell that builds sliders comes after a "What do you expect?" cell or a prediction cell
+  (tag ``prediction``) and is followed by a "What to look for" cell;
 * the lesson (01-06) says nothing of how tplib makes the passes fast; the appendix
   ``07_under_the_hood`` does.
 """
@@ -269,9 +269,11 @@ def test_sliders_have_a_prediction_before_and_guidance_after(number):
     for k, index in enumerate(controls):
         previous = controls[k - 1] if k else -1
         following = controls[k + 1] if k + 1 < len(controls) else len(nb.cells)
-        assert any(PREDICT in text for i, text in markdown.items() if previous < i < index), (
-            f"{number} cell {index} builds controls with no '{PREDICT}' cell before it "
-            f"(after cell {previous})")
+        predicted = {i for i, cell in enumerate(nb.cells) if "prediction" in tags(cell)}
+        assert any(PREDICT in text for i, text in markdown.items() if previous < i < index) or \
+            any(previous < i < index for i in predicted), (
+            f"{number} cell {index} builds controls with no '{PREDICT}' cell nor prediction "
+            f"cell before it (after cell {previous})")
         assert any(LOOK in text for i, text in markdown.items() if index < i < following), (
             f"{number} cell {index} builds controls with no '{LOOK}' cell after it "
             f"(before cell {following})")

@@ -2,7 +2,7 @@
 shading's textures and framebuffers (the noise volumes are made once per seed, then kept)."""
 import pytest
 from tplib.marching_cubes import render, shading, terms
-from tplib.marching_cubes.render import TEXTURINGS
+from tplib.marching_cubes.passes.render import TEXTURINGS
 
 pytestmark = pytest.mark.gl
 

@@ -61,14 +61,16 @@ HINTS = {
             "The loop of glDrawArrays draws one instance each time, so gl_InstanceID is always "
             "0 there.",
             "The loop tells each draw its slice in the uniform slice_offset."),
-    "q07": ("A sampler uniform holds a texture unit number, set with glUniform1i.",
-            "Find, in the pass's code, texture.use(location=i) (glActiveTexture + "
-            "glBindTexture) and the sampler set to i.",
-            "The unit is the host's choice, made on each draw: the order in which the shader "
-            "declares its samplers says nothing of it."),
+    "q07": ("A sampler uniform holds a texture unit number, set with glUniform1i; the host "
+            "binds a texture on that unit (glActiveTexture + glBindTexture).",
+            "bound_textures() tells what lies on each unit during the draw: a 3D texture, or "
+            "a 2D integer texture of some size.",
+            "The declarations say what each sampler means: its type, and the size of its "
+            "table in the comment beside it."),
     "q08": ("What is the average of edge 3 and edge 11? Is it an edge of the same triangle?",
-            "Look at the figure integer_vs_filtered: where do the two tables differ?",
-            "texelFetch takes integer texel coordinates and never filters."),
+            "exact and filtered are numpy arrays of shape (256, 16): compare them entry by "
+            "entry.",
+            "A comparison of two arrays gives an array of booleans; numpy can count the True."),
     "q09": ("The gradient of the density points toward where it grows.",
             "Inside the solid the density is positive: it grows inward.",
             "A difference on both sides of ws along each axis is exact to second order."),
@@ -142,7 +144,7 @@ TO_WRITE = {
            "corner densities",
     "q06": "write, in the string of the cell above, the GLSL that sets v_slice for each quad",
     "q07": "fill in the texture unit of each sampler in the dict of the cell above",
-    "q08": "set answer in the cell above to the letter of the explanation you choose",
+    "q08": "set wrong in the cell above to the number of entries you counted",
     "q09": "write, in the string of the cell above, the GLSL body of gradient_normal that "
            "returns the unit normal from the density around ws",
     "q10": "write, in the string of the cell above, the GLSL that sets t on the edge from da "
@@ -263,3 +265,8 @@ def reveal(question: str) -> str:
     if question not in _passed:
         return f"pass the check of {question} first: its PASS shows the lab's answer."
     return _passed[question]
+
+
+def has_passed(question: str) -> bool:
+    """True once ``question``'s check has passed in this session (what a page may show after)."""
+    return _question(question, QUESTIONS) in _passed

@@ -52,7 +52,7 @@ HOST_CALLS = (
     HostCall("list_triangles", "tables as integer textures",
              "glActiveTexture + glBindTexture of GL_R32I textures, isampler2D, texelFetch",
              "ctx.texture((16, 256), 1, dtype='i4'), filter NEAREST; texture.use(location=i)",
-             "tplib.marching_cubes.list_triangles:table_textures_gl"),
+             "tplib.marching_cubes.passes.list_triangles:table_textures_gl"),
     HostCall("list_triangles", "transform feedback with its varyings",
              "glTransformFeedbackVaryings(prog, 2, {\"outtripos\", \"outtriedge\"}, "
              "GL_INTERLEAVED_ATTRIBS); glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, buf); "
@@ -80,11 +80,11 @@ HOST_CALLS = (
              "glTransformFeedbackVaryings({\"outvert\", \"outnorm\"}); glDrawArrays(GL_POINTS)",
              "ctx.vertex_array(prog, [(records, '3i 3i', 'in_tripos', 'in_triedge')]); "
              "vao.transform(vertices, mode=POINTS)",
-             "tplib.marching_cubes.gen_vertices:vertices_gl"),
+             "tplib.marching_cubes.passes.gen_vertices:vertices_gl"),
     HostCall("render", "draw the triangles",
              "glBindBuffer(GL_ARRAY_BUFFER, vertices); glDrawArrays(GL_TRIANGLES, 0, n)",
              "ctx.vertex_array(prog, [(vbo, '3f 3f 1f', ...)]); vao.render(TRIANGLES)",
-             "tplib.marching_cubes.render:draw_gl"),
+             "tplib.marching_cubes.passes.render:draw_gl"),
 )
 
 

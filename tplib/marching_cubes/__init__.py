@@ -1,15 +1,22 @@
 """Part 2 of the lab (Q5-Q12): marching cubes on the GPU in four passes.
 
-* :func:`build_density`, :func:`list_triangles`, :func:`gen_vertices`, :func:`render` — the
-  lab's passes, one module each, each on its own (numpy in and out).
-* :func:`extract` — the passes chained on the GPU, a pyvista mesh; :func:`extract_passes`
-  keeps every pass's output for inspection; :func:`picture` draws them straight away.
-* :func:`build_world` — the lab's 3 × 3 × 8 blocks of 32³ cells.
-* ``method="auto"`` (the default) takes the lab's passes on small grids and the compute path
-  above :data:`COMPUTE_ABOVE_CELLS` (:func:`auto_method`).
+``import tplib.marching_cubes as mc``: the names of :data:`__all__` are what the notebooks
+call, in sections (each section's names are added to ``__all__`` where it is imported):
 
-Subpackages: :mod:`.densities` (terms, noise, shapes), :mod:`.lab` (what the notebooks read:
-exercises, figures, the density builder, the GPU state); ``_compute`` is private machinery.
+* the lab's passes — :func:`build_density`, :func:`list_triangles`, :func:`gen_vertices`,
+  :func:`render`, each on its own (numpy in and out), one module each under :mod:`.passes`;
+* the passes chained — :func:`extract` (a pyvista mesh), :func:`extract_passes` (every
+  pass's output kept for inspection), :func:`picture`, :func:`build_world` (the lab's
+  3 × 3 × 8 blocks of 32³ cells);
+* the lab's shapes — :data:`SPHERE`, :data:`COMPOSITE` and their boxes;
+* notebook 03 (Q5-Q8) — the listings, the checks, and what the page measures of each pass;
+* notebooks 04-06 (Q9-Q12).
+
+No name of ``__all__`` is a module, and no function carries the name of a module of this
+package: the pass modules live under :mod:`.passes` (``tplib.marching_cubes.passes.render``
+is the module, ``mc.render`` the pass).  The modules below (``shading``, ``tables``, ...) stay
+importable by their full path for the library and the tests; the appendix ``07`` reads
+:mod:`.lab.appendix`.
 
 >>> mesh = extract("1.0 - length(ws)", bounds=((-1.2,) * 3, (1.2,) * 3), cells=64)  # doctest: +SKIP
 
@@ -20,21 +27,55 @@ References
 .. [2] W. E. Lorensen and H. E. Cline, "Marching cubes: A high resolution 3D surface
    construction algorithm", SIGGRAPH Computer Graphics 21(4), 163-169, 1987.
 """
-from . import shading, tables, textures
-from .build_density import build_density
-from .densities import noise, shapes, terms
-from .extract import Passes, extract, extract_passes, picture
-from .gen_vertices import VERTEX, gen_vertices, ray_directions
+from . import shading, tables, textures  # noqa: F401  (modules: by full path, not in __all__)
+from .densities import noise, shapes, terms  # noqa: F401
+
+__all__: list[str] = []
+
+# ---- the lab's passes
 from .grid import Grid
-from .lab.gpu_state import read_triangle_table, texture_units
-from .list_triangles import RECORD, list_triangles
-from .render import render
+from .passes.build_density import build_density
+from .passes.gen_vertices import VERTEX, gen_vertices, ray_directions
+from .passes.list_triangles import RECORD, list_triangles
+from .passes.render import render
+
+__all__ += ["Grid", "RECORD", "VERTEX", "build_density", "gen_vertices", "list_triangles",
+            "ray_directions", "render"]
+
+# ---- the passes chained
+from .extraction import Passes, extract, extract_passes, picture
 from .surface import COMPUTE_ABOVE_CELLS, METHODS, auto_method
 from .tables import cell_cases
 from .world import World, build_world
 
-__all__ = ["COMPUTE_ABOVE_CELLS", "Grid", "METHODS", "Passes", "RECORD", "VERTEX", "World",
-           "auto_method", "build_density", "build_world", "cell_cases", "extract",
-           "extract_passes", "gen_vertices", "list_triangles", "noise", "picture",
-           "ray_directions", "read_triangle_table", "render", "shading", "shapes", "tables", "terms",
-           "texture_units", "textures"]
+__all__ += ["COMPUTE_ABOVE_CELLS", "METHODS", "Passes", "World", "auto_method", "build_world",
+            "cell_cases", "extract", "extract_passes", "picture"]
+
+# ---- the lab's shapes
+from .densities.shapes import COMPOSITE, COMPOSITE_BOUNDS, SPHERE
+from .lab.figures import SPHERE_BOUNDS
+
+__all__ += ["COMPOSITE", "COMPOSITE_BOUNDS", "SPHERE", "SPHERE_BOUNDS"]
+
+# ---- notebook 03 (Q5-Q8): listings, checks, what the page measures
+from ..gl.shaders import read_shader, shader_lines
+from .lab.exercises import (check_case_index, check_integer_table, check_slice_layer,
+                            check_texture_units)
+from .lab.figures import density_slices_figure, integer_vs_filtered
+from .lab.gpu_state import (bound_textures, bound_textures_text, layered_draw_source,
+                            read_triangle_table, table_html, texture_units)
+from .lab.pass_outputs import (FILTERED_READS, PILLAR_SLICES, cases_figure, composite_error,
+                               cut_cell_percent, filtered_read_gives, pillar_slices,
+                               records_count_text, show_vertex_mesh, units_in_use,
+                               vertex_mesh)
+from .lab.pass_timings import host_calls
+
+__all__ += ["FILTERED_READS", "PILLAR_SLICES", "bound_textures", "bound_textures_text",
+            "cases_figure", "check_case_index", "check_integer_table", "check_slice_layer",
+            "check_texture_units", "composite_error", "cut_cell_percent",
+            "density_slices_figure", "filtered_read_gives", "host_calls", "integer_vs_filtered",
+            "layered_draw_source", "pillar_slices", "read_shader", "read_triangle_table",
+            "records_count_text", "shader_lines", "show_vertex_mesh", "table_html", "texture_units",
+            "units_in_use", "vertex_mesh"]
+
+# ---- notebooks 04-06 (Q9-Q12)

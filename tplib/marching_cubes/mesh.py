@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import tables
-from .gen_vertices import VERTEX
+from .passes.gen_vertices import VERTEX
 from .grid import Grid
 
 

@@ -15,10 +15,10 @@ from collections import OrderedDict
 import numpy as np
 
 from .. import gl
-from .build_density import build_density
+from .passes.build_density import build_density
 from .densities import noise as _noise
 from .densities import terms
-from .render import render
+from .passes.render import render
 from .surface import surface_arguments, surface_gl
 
 CACHE_SIZE = 16

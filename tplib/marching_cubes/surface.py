@@ -14,10 +14,10 @@ import numpy as np
 from .. import gl
 from ..validate import choice
 from . import _compute
-from .build_density import density_texture_gl
-from .gen_vertices import VERTEX, VertexOptions, vertex_options, vertices_gl
+from .passes.build_density import density_texture_gl
+from .passes.gen_vertices import VERTEX, VertexOptions, vertex_options, vertices_gl
 from .grid import Density, Grid, make_density, make_grid
-from .list_triangles import RECORD, triangle_records_gl
+from .passes.list_triangles import RECORD, triangle_records_gl
 
 METHODS = ("auto", "transform_feedback", "compute")
 """How passes 2 and 3 run: ``"transform_feedback"``, the lab's geometry shaders; ``"compute"``,
@@ -169,7 +169,7 @@ def surface_gl(ctx, scope, spec: Density, grid: Grid, options: VertexOptions, *,
         normals reads back its own welded mesh (``triangles``, :func:`_compute.mesh_gl`, each
         vertex once); otherwise the vertices and records, to weld by grid edge.
     skip_empty : bool
-        As in :func:`tplib.marching_cubes.list_triangles.triangle_records_gl` (transform
+        As in :func:`tplib.marching_cubes.passes.list_triangles.triangle_records_gl` (transform
         feedback; the compute path always skips empty space).
     instanced : bool
         As in :func:`tplib.marching_cubes.build_density`.

@@ -10,9 +10,9 @@ import numpy as np
 from .. import gl
 from ..validate import is_integer
 from .densities.shapes import COMPOSITE
-from .gen_vertices import VERTEX, vertex_options
+from .passes.gen_vertices import VERTEX, vertex_options
 from .grid import make_density, make_grid, vector3
-from .render import render
+from .passes.render import render
 from .surface import resolve_method, surface_gl
 
 BLOCKS = (3, 3, 8)

@@ -56,12 +56,12 @@ import numpy as np
 
 from ... import gl
 from .. import tables
-from ..build_density import non_finite_counter, raise_if_non_finite, set_density_uniforms
+from ..passes.build_density import non_finite_counter, raise_if_non_finite, set_density_uniforms
 from ..densities import noise as _noise
-from ..gen_vertices import (VERTEX, VertexOptions, set_grid_uniforms, set_vertex_uniforms,
+from ..passes.gen_vertices import (VERTEX, VertexOptions, set_grid_uniforms, set_vertex_uniforms,
                             use_density_texture, vertex_defines)
 from ..grid import Density, Grid
-from ..list_triangles import RECORD
+from ..passes.list_triangles import RECORD
 
 _LOCAL = 64          # invocations per work group of the passes over a flat index
 _SCAN_RUN = 64       # values one invocation of the prefix sum adds up

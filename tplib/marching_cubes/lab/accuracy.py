@@ -7,10 +7,10 @@ import numpy as np
 
 from ... import gl
 from .. import tables
-from ..build_density import build_density
-from ..gen_vertices import gen_vertices
+from ..passes.build_density import build_density
+from ..passes.gen_vertices import gen_vertices
 from ..grid import make_grid
-from ..list_triangles import list_triangles
+from ..passes.list_triangles import list_triangles
 
 
 def sphere_errors(vertices, radius: float = 1.0, centre=(0.0, 0.0, 0.0)) -> dict:

@@ -21,9 +21,9 @@ from ...validate import choice, is_integer
 from .. import shading
 from ..densities import terms
 from ..densities.noise import QUALITIES, octave_uniforms
-from ..gen_vertices import VERTEX
+from ..passes.gen_vertices import VERTEX
 from ..mesh import to_mesh
-from ..render import TEXTURINGS, render
+from ..passes.render import TEXTURINGS, render
 from ..surface import auto_method
 
 OCTAVES = 4  #: noise octaves offered (octave k reads noiseVol{k})

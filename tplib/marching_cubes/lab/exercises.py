@@ -4,9 +4,13 @@
 * Q6 :func:`check_slice_layer`  GLSL: the slice each instanced quad writes, run inside
   ``common/slice.vert`` by ``build_density``, one instanced draw and the loop of draws.
 * Q7 :func:`check_texture_units`  which unit each sampler of a pass reads, against the live
-  program (:func:`tplib.marching_cubes.lab.gpu_state.texture_units`).
-* Q8 :func:`check_integer_table`  why the tables are ``isampler2D`` read with ``texelFetch``:
-  a choice checked against the table read back both ways.
+  program; the student finds them with :func:`~.gpu_state.bound_textures`, not in a file.
+* Q8 :func:`check_integer_table`  how many of the 4096 entries of the triangle table a
+  filtered float read gets wrong: a number the student measures, checked against the table
+  read back both ways.
+
+Q7 and Q8 can be tried by brute force, so their FAIL says how many are right, not which, and
+a tenth try within a minute is refused (:class:`Tries`).
 
 Each check runs the student's answer on test cases and returns a
 :class:`tplib.checks.CheckResult` (shown as PASS or FAIL plus a hint).  A check never raises
@@ -16,17 +20,20 @@ cell gets :func:`tplib.answers.waiting`.  A GLSL exercise's PASS shows the lab's
 """
 from __future__ import annotations
 
+import time
+
 import numpy as np
 
 from ... import answers, gl
 from ...checks import CheckResult
+from ...i18n import _
 from .. import tables
-from ..build_density import build_density, density_texture_gl, texture_to_volume
-from ..gen_vertices import gen_vertices
+from ..passes.build_density import build_density, density_texture_gl, texture_to_volume
+from ..passes.gen_vertices import gen_vertices
 from ..grid import make_density, make_grid
-from ..list_triangles import RECORD, list_triangles, triangle_records_gl
-from ..render import render
-from .gpu_state import PASS_FILES, read_triangle_table, texture_units
+from ..passes.list_triangles import RECORD, list_triangles, triangle_records_gl
+from ..passes.render import render
+from .gpu_state import PASS_FILES, live_units, read_triangle_table
 
 
 # ------------------------------------------------------------------ Q5: the case in GLSL
@@ -223,10 +230,62 @@ def check_slice_layer(code) -> CheckResult:
                                  "instanced draw and for the loop of draws.")
 
 
+# ------------------------------------------------------------- tries of a brute-forceable check
+class Tries:
+    """At most ``limit`` tries of one check within ``window_s`` seconds, per session.
+
+    Parameters
+    ----------
+    limit : int
+        Tries allowed in any window of ``window_s`` seconds (a tenth try within a minute is
+        refused with the default 9 and 60).
+    window_s : float
+        The window's length in seconds.
+    clock : callable
+        Seconds, monotonic (injectable for the tests).
+    """
+
+    def __init__(self, limit: int = 9, window_s: float = 60.0, clock=time.monotonic):
+        if not isinstance(limit, int) or limit < 1 or not window_s > 0:
+            raise ValueError(f"limit must be an int >= 1 and window_s > 0, got {limit!r}, "
+                             f"{window_s!r}")
+        self.limit, self.window_s, self.clock = limit, float(window_s), clock
+        self._times: list[float] = []
+
+    def allow(self) -> bool:
+        """Count one try now; False (and not counted) when ``limit`` tries are already in
+        the window."""
+        now = self.clock()
+        self._times = [t for t in self._times if now - t < self.window_s]
+        if len(self._times) >= self.limit:
+            return False
+        self._times.append(now)
+        return True
+
+    def refusal(self, question: str) -> CheckResult:
+        """The FAIL of a refused try: wait, and think instead of trying."""
+        wait = self.window_s - (self.clock() - self._times[0]) if self._times else 0.0
+        return CheckResult(False, _(
+            "{question}: {limit} tries in the last minute. The check will take your answer again "
+            "in {wait:.0f} s; until then, think instead of trying: {idea}").format(
+            question=question, limit=self.limit, wait=max(wait, 1.0), idea=_THINK[question]))
+
+
+_THINK = {
+    "q07": _("each sampler holds the unit where the host bound the texture it means; "
+             "bound_textures() shows what is on each unit, the sampler declarations say which "
+             "texture each sampler means."),
+    "q08": _("compare, entry by entry, the filtered read with the table read by texelFetch, "
+             "and count the entries that differ."),
+}
+TRIES = {"q07": Tries(), "q08": Tries()}
+"""This session's tries of Q7 and Q8."""
+
+
 # ------------------------------------------------------------ Q7: the units of the samplers
 def _run_pass(pass_name):
     """Run ``pass_name`` (and those before it) once on a small sphere, so that its program is
-    live for :func:`tplib.marching_cubes.lab.gpu_state.texture_units`."""
+    live for :func:`tplib.marching_cubes.lab.gpu_state.live_units`."""
     kw = dict(bounds=((-1.2,) * 3, (1.2,) * 3), cells=8)
     if pass_name == "build_density":
         build_density("1.0 - length(ws)", **kw)
@@ -238,7 +297,8 @@ def _run_pass(pass_name):
             render(vertices, size=(16, 16), texturing="triplanar")
 
 
-def check_texture_units(answer, pass_name: str = "list_triangles") -> CheckResult:
+def check_texture_units(answer, pass_name: str = "list_triangles", *,
+                        tries: Tries | None = None) -> CheckResult:
     """Check the student's answer to Q7: which texture unit each sampler of a pass reads.
 
     Parameters
@@ -248,62 +308,57 @@ def check_texture_units(answer, pass_name: str = "list_triangles") -> CheckResul
         ``list_triangles`` its ``density``, ``case_triangles`` and ``triangle_table``.
     pass_name : str
         A key of :data:`tplib.marching_cubes.lab.gpu_state.PASS_FILES`.
+    tries : Tries, optional
+        The tries counted (default: this session's, ``TRIES["q07"]``).
 
     Returns
     -------
     CheckResult
         PASS when the answer is what the live program reports (the pass is run once first);
-        FAIL naming the sampler that is missing, extra or on another unit.
+        FAIL naming a sampler missing or extra, else saying how many samplers are right (not
+        which); a tenth try within a minute is refused.
     """
     if pass_name not in PASS_FILES:
         raise ValueError(f"pass_name must be one of {', '.join(PASS_FILES)}, got {pass_name!r}")
     if answers.untouched(answer):
         return answers.waiting("q07")
     if not isinstance(answer, dict):
-        return CheckResult(False, f"answer with a dict {{sampler name: unit}}, got "
-                                  f"{type(answer).__name__}.")
+        return CheckResult(False, _("answer with a dict {{sampler name: unit}}, got {kind}.")
+                           .format(kind=type(answer).__name__))
     _run_pass(pass_name)
-    truth = {r["sampler"]: r["unit"] for r in texture_units() if r["pass"] == pass_name}
+    truth = live_units(pass_name)
     missing = sorted(set(truth) - set(answer))
     extra = sorted(set(answer) - set(truth))
     if missing or extra:
-        return CheckResult(False, (f"{pass_name}'s samplers are {', '.join(sorted(truth))}"
-                                   + (f"; you left out {', '.join(missing)}" if missing else "")
-                                   + (f"; it has no sampler {', '.join(extra)}" if extra else "")
-                                   + ". Read the uniform declarations of "
-                                   f"shaders/{PASS_FILES[pass_name]}."))
+        return CheckResult(False, _("{pass_name}'s samplers are {names}{missing}{extra}. Read "
+                                    "the uniform declarations of the pass's listing.").format(
+            pass_name=pass_name, names=", ".join(sorted(truth)),
+            missing=_("; you left out {names}").format(names=", ".join(missing)) if missing else "",
+            extra=_("; it has no sampler {names}").format(names=", ".join(extra)) if extra else ""))
     for name, unit in answer.items():
         if not isinstance(unit, (int, np.integer)) or isinstance(unit, bool):
-            return CheckResult(False, f"{name}: a texture unit is an int (0, 1, ...), got "
-                                      f"{unit!r}.")
-    wrong = {n: u for n, u in answer.items() if u != truth[n]}
-    if wrong:
-        swapped = len(wrong) == 2 and sorted(wrong.values()) == sorted(truth[n] for n in wrong)
-        return CheckResult(False, f"{len(wrong)} of {len(truth)} wrong: "
-                                  + ", ".join(f"{n} is not on unit {u}" for n, u in wrong.items())
-                                  + (" (two units swapped)" if swapped else "")
-                                  + ".\nhint: find where the pass calls texture.use(unit) "
-                                  "(glActiveTexture + glBindTexture) and sets the sampler "
-                                  "uniform to that unit (glUniform1i).")
-    return answers.passed("q07", f"{pass_name}: " + ", ".join(
-        f"{n} reads unit {u}" for n, u in sorted(truth.items(), key=lambda x: x[1]))
-        + " — what the live program reports.")
+            return CheckResult(False, _("{name}: a texture unit is an int (0, 1, ...), got "
+                                        "{unit!r}.").format(name=name, unit=unit))
+    tries = TRIES["q07"] if tries is None else tries
+    if not tries.allow():
+        return tries.refusal("q07")
+    right = sum(answer[n] == u for n, u in truth.items())
+    if right < len(truth):
+        swapped = sorted(answer.values()) == sorted(truth.values())
+        return CheckResult(False, _("{right} of {total} samplers right{swapped}.\nhint: run "
+                                    "bound_textures() and match each unit's texture with the "
+                                    "sampler that means it (its type, and the size its "
+                                    "comment gives).").format(
+            right=right, total=len(truth),
+            swapped=_(": the units are the pass's, two units swapped") if swapped and
+            right == len(truth) - 2 else ""))
+    return answers.passed("q07", _("{pass_name}: {units} — what the live program reports.")
+                          .format(pass_name=pass_name, units=", ".join(
+                              _("{name} reads unit {unit}").format(name=n, unit=u)
+                              for n, u in sorted(truth.items(), key=lambda x: x[1]))))
 
 
-# ------------------------------------------------------- Q8: why isampler2D and texelFetch
-INTEGER_TABLE_CHOICES = {  # about the same length each, so that the right one does not stand out
-    "a": "Nothing goes wrong: filtering only smooths between entries, and whole numbers stay "
-         "whole.",
-    "b": "Filtering blends neighbouring entries into edge numbers that do not exist; "
-         "texelFetch reads one texel, exactly.",
-    "c": "texelFetch is only faster: the filtered read returns the same numbers after more "
-         "work.",
-    "d": "A float texture cannot store negative values, so the -1 after each case's last "
-         "triangle is lost.",
-}
-"""The choices of Q8's question (the notebook shows them)."""
-
-
+# ---------------------------------------------- Q8: what a filtered read does to an integer table
 def integer_table_measurement() -> dict:
     """The triangle table read back through the GPU both ways (what Q8's check rests on).
 
@@ -313,48 +368,69 @@ def integer_table_measurement() -> dict:
         ``exact``: texelFetch on the isampler2D equals :func:`tables.triangle_table`;
         ``wrong``: entries (of 4096) the filtered float read gets wrong; ``not_whole``: of
         those, entries that are not whole numbers; ``minus_one_kept``: the filtered read
-        still holds -1 where the table has it and its neighbours do.
+        still holds -1 where the table has it and its neighbours do; ``wrong_at_centres``:
+        entries the filtered read gets wrong with the half texel added.
     """
     table = tables.triangle_table()
     exact = read_triangle_table()
     blurred = read_triangle_table(filtered=True)
+    centred = read_triangle_table(filtered=True, half_texel=True)
     wrong = ~np.isclose(blurred, table, atol=1e-4)
     return {"exact": bool(np.array_equal(exact, table)), "wrong": int(wrong.sum()),
             "not_whole": int((np.abs(blurred - np.round(blurred)) > 1e-4).sum()),
-            "minus_one_kept": bool(np.any(np.isclose(blurred, -1.0)))}
+            "minus_one_kept": bool(np.any(np.isclose(blurred, -1.0))),
+            "wrong_at_centres": int((~np.isclose(centred, table, atol=1e-4)).sum())}
 
 
-def check_integer_table(choice) -> CheckResult:
-    """Check the student's answer to Q8: one letter of :data:`INTEGER_TABLE_CHOICES`.
+def check_integer_table(count, *, tries: Tries | None = None) -> CheckResult:
+    """Check the student's answer to Q8: how many of the 4096 entries of the triangle table
+    the filtered float read (``read_triangle_table(filtered=True)``) gets wrong.
 
-    The right letter is not stored: each choice is judged by the measurement of
-    :func:`integer_table_measurement` (a choice is right when the table read back both ways
-    agrees with what it claims).
+    The truth is measured live (:func:`integer_table_measurement`): the table read through
+    ``texelFetch`` on the ``isampler2D``, against the same numbers read with ``texture()`` and
+    LINEAR filtering.
+
+    Parameters
+    ----------
+    count : int
+        The student's count.
+    tries : Tries, optional
+        The tries counted (default: this session's, ``TRIES["q08"]``).
 
     Returns
     -------
     CheckResult
-        PASS with the measured numbers, or FAIL with the number that contradicts the choice.
+        PASS with the measured numbers; FAIL with a hint for the typical miscounts
+        ("filtering is harmless": 0; only the fractions counted; every entry); a tenth try
+        within a minute is refused.
     """
-    if answers.untouched(choice):
+    if answers.untouched(count):
         return answers.waiting("q08")
-    if not isinstance(choice, str) or choice.strip().lower() not in INTEGER_TABLE_CHOICES:
-        return CheckResult(False, f"answer with one letter of {', '.join(INTEGER_TABLE_CHOICES)}, "
-                                  f"got {choice!r}.")
-    choice = choice.strip().lower()
+    if isinstance(count, bool) or not isinstance(count, (int, np.integer)):
+        return CheckResult(False, _("answer with a whole number of entries (0 to 4096), got "
+                                    "{count!r}.").format(count=count))
+    tries = TRIES["q08"] if tries is None else tries
+    if not tries.allow():
+        return tries.refusal("q08")
     m = integer_table_measurement()
-    facts = (f"read back through the GPU, texelFetch on the isampler2D gives the table "
-             f"{'exactly' if m['exact'] else 'with errors'}; the filtered float read gets "
-             f"{m['wrong']} of 4096 entries wrong, {m['not_whole']} of them not whole numbers")
-    claims = {  # what each choice says about the measurement
-        "a": m["wrong"] == 0, "c": m["wrong"] == 0,
-        "b": m["exact"] and m["not_whole"] > 0,
-        "d": not m["minus_one_kept"],
-    }
-    if claims[choice] and not any(claims[c] for c in claims if c != choice):
-        return answers.passed("q08", f"{facts}. Every entry is an edge number (0-11) or -1: an "
-                                     "average of two of them names another edge, so the table "
-                                     "must be read one texel at a time, as integers.")
-    return CheckResult(False, f"the measurement says otherwise: {facts}"
-                              + (", and -1 survives the float texture" if choice == "d" else "")
-                              + ". Look at the figure integer_vs_filtered.")
+    if int(count) == m["wrong"]:
+        return answers.passed("q08", _(
+            "{wrong} of 4096 entries are wrong, {not_whole} of them not whole numbers; "
+            "texelFetch on the isampler2D gives the table exactly. Every entry is an edge "
+            "number (0-11) or -1: an average of two of them names another edge, so the table "
+            "must be read one texel at a time, as integers. With the half texel added, the "
+            "filtered read lands on texel centres: {wrong_at_centres} entries wrong.").format(**m))
+    if int(count) == 0:
+        hint = _("the measurement says otherwise: filtering is not harmless, and texelFetch is "
+                 "not only faster. Compare the two tables of the figure entry by entry.")
+    elif int(count) == m["not_whole"]:
+        hint = _("you counted the fractions only: a whole number can be wrong too (the "
+                 "average of 3 and 11 is 7, an edge of neither).")
+    elif int(count) >= 4096:
+        hint = _("not every entry is wrong: where the neighbours the filter blends are equal, "
+                 "their average is the entry itself.")
+    else:
+        hint = _("compare each entry of the filtered read with the table read by texelFetch, "
+                 "and count those that differ.")
+    return CheckResult(False, _("{count} is not the count measured.\nhint: {hint}").format(
+        count=int(count), hint=hint))

@@ -54,14 +54,14 @@ def density_slices_figure(volume, bounds, slices, *, title=""):
 
 @figure("q05_faceted_sphere", "The lab's starting picture: midpoint vertices and face normals, 16³ cells")
 def faceted_sphere():
-    from ..extract import picture
+    from ..extraction import picture
     return picture(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=16, interpolation="midpoint",
                    normals="face", size=(384, 384))
 
 
 @figure("q05_density_slices", "Pass 1: slices of the density texture of the composite (red solid, blue empty)")
 def density_slices():
-    from ..build_density import build_density
+    from ..passes.build_density import build_density
     bounds = shapes.COMPOSITE_BOUNDS
     volume = build_density(shapes.COMPOSITE, bounds=bounds, cells=(64, 64, 40))
     return density_slices_figure(np.clip(volume, -4, 4), bounds, [5, 20, 35],
@@ -77,7 +77,7 @@ def world_picture():
 
 @figure("q06_instanced_vs_loop", "Q6: one instanced draw or a loop of draws fill the same 3D texture")
 def instanced_vs_loop():
-    from ..build_density import build_density
+    from ..passes.build_density import build_density
 
     bounds = SPHERE_BOUNDS
     a = build_density(shapes.SPHERE, bounds=bounds, cells=32, instanced=True)

@@ -1,5 +1,6 @@
-"""Looking inside the passes: texture units of the live programs (Q7) and the triangle table
-read back through the GPU, as integers and, wrongly, as a filtered float texture (Q8)."""
+"""Looking inside the passes: what the host bound on each texture unit for pass 2 and the units
+the live programs' samplers read (Q7), and the triangle table read back through the GPU, as
+integers and, wrongly, as a filtered float texture (Q8)."""
 from __future__ import annotations
 
 import ast
@@ -9,10 +10,13 @@ import textwrap
 import moderngl
 import numpy as np
 
-from ... import gl
+from ... import answers, gl
+from ...i18n import _
 from ...validate import is_integer
 from .. import tables
-from ..list_triangles import table_textures_gl
+from ..grid import make_density, make_grid
+from ..passes.build_density import density_texture_gl
+from ..passes.list_triangles import table_textures_gl, triangle_records_gl
 
 _GLSL_TYPES = {0x8B5E: "sampler2D", 0x8B5F: "sampler3D", 0x8DCA: "isampler2D",
                0x8DCB: "isampler3D", 0x8DD2: "usampler2D"}
@@ -25,6 +29,10 @@ PASS_FILES = {
 }
 
 
+QUIZ_PASS = "list_triangles"
+"""The pass whose units Q7 asks: :func:`texture_units` hides them until Q7's check passed."""
+
+
 def texture_units() -> list[dict]:
     """The sampler uniforms of the marching-cubes programs compiled so far, and the texture
     unit each one reads (Q7).
@@ -32,16 +40,99 @@ def texture_units() -> list[dict]:
     The unit is the uniform's value in the live program, set by the pass with
     ``texture.use(unit)`` (``glActiveTexture`` + ``glBindTexture``) and ``prog[name] = unit``
     (``glUniform1i``).  Call it after running the passes: a program not compiled yet is not
-    listed.
+    listed.  The units of :data:`QUIZ_PASS` are Q7's answer: they read ``None`` until Q7's
+    check has passed in this session.
 
     Returns
     -------
     list of dict
         One row per sampler, keys ``pass`` (one of :data:`PASS_FILES`), ``sampler`` (the
-        uniform's name), ``type`` (``sampler3D``, ``isampler2D``, ...) and ``unit`` (int), in
-        pass order then unit order.
+        uniform's name), ``type`` (``sampler3D``, ``isampler2D``, ...) and ``unit`` (int, or
+        None while hidden), in pass order then sampler order.
     """
-    return gl.call(_units_gl)
+    shown = answers.has_passed("q07")
+    rows = [dict(r, unit=r["unit"] if shown or r["pass"] != QUIZ_PASS else None)
+            for r in gl.call(_units_gl)]
+    order = list(PASS_FILES)
+    return sorted(rows, key=lambda r: (order.index(r["pass"]), r["sampler"]))
+
+
+def live_units(pass_name: str) -> dict[str, int]:
+    """``{sampler: unit}`` of one pass's live program: what Q7's check compares with (private
+    to the check and the tests; a notebook shows :func:`texture_units`)."""
+    return {r["sampler"]: r["unit"] for r in gl.call(_units_gl) if r["pass"] == pass_name}
+
+
+PROBE_UNITS = 4  #: the texture units :func:`bound_textures` asks about (0-3)
+
+
+def bound_textures() -> list[dict]:
+    """Run pass 2 (``list_triangles``) on an 8³-cell sphere and ask GL, unit by unit, what the
+    host bound there for the pass's draw (Q7).
+
+    Right after the draw, while the pass's textures are still bound, a probe shader reads
+    ``textureSize`` on each of units 0-3, once through a ``sampler3D`` (the unit's 3D target)
+    and once through an ``isampler2D`` (its 2D target).  Before the pass every unit is given a
+    1-texel placeholder on both targets, so a size of 1 means "nothing of the pass's".
+
+    Returns
+    -------
+    list of dict
+        One row per unit, keys ``unit`` (int), ``texture_3d`` and ``texture_2d`` (the size of
+        the texture bound on that target, a tuple, or None for the placeholder).
+    """
+    return gl.call(_bound_textures_gl)
+
+
+def _bound_textures_gl(ctx):
+    grid = make_grid(((-1.2,) * 3, (1.2,) * 3), 8, texture_limit=gl.limits().max_3d_texture_size)
+    spec = make_density("1.0 - length(ws)", grid)
+    found = {}
+    with gl.Scope() as scope:
+        volume = scope.track(density_texture_gl(ctx, spec, grid))
+        flat = scope.track(ctx.texture3d((1, 1, 1), 1, dtype="f4"))
+        flat_2d = scope.track(ctx.texture((1, 1), 1, dtype="i4"))
+        for unit in range(PROBE_UNITS):
+            flat.use(unit)
+            flat_2d.use(unit)
+        buffer, _count = triangle_records_gl(ctx, volume, grid,
+                                             after_draw=lambda c: found.update(_probe_gl(c)))
+        scope.track(buffer)
+    return [{"unit": u, "texture_3d": found[u, True], "texture_2d": found[u, False]}
+            for u in range(PROBE_UNITS)]
+
+
+def _probe_gl(ctx):
+    out = {}
+    size = np.dtype([("size", "<i4", 3)])
+    for three_d in (True, False):
+        prog = gl.program(ctx, vertex="marching_cubes/tools/unit_probe.vert",
+                          defines={"THREE_D": int(three_d)}, varyings=("size",))
+        with gl.Scope() as scope:
+            vao = scope.track(ctx.vertex_array(prog, []))
+            for unit in range(PROBE_UNITS):
+                prog["probe"].value = unit
+                buffer, count = gl.transform_feedback(ctx, vao, mode=moderngl.POINTS, vertices=1,
+                                                      record_dtype=size, capacity=1)
+                scope.track(buffer)
+                got = tuple(int(v) for v in gl.read_records(buffer, count, size)["size"][0])
+                got = got if three_d else got[:2]
+                out[unit, three_d] = None if all(v == 1 for v in got) else got
+    return out
+
+
+def bound_textures_text(rows=None) -> str:
+    """:func:`bound_textures` as lines of text, one per unit (what notebook 03 prints)."""
+    rows = bound_textures() if rows is None else rows
+    lines = []
+    for row in rows:
+        seen = [_("3D texture {size}").format(size=" × ".join(map(str, row["texture_3d"])))
+                if row["texture_3d"] else "",
+                _("2D integer texture {size}").format(size=" × ".join(map(str, row["texture_2d"])))
+                if row["texture_2d"] else ""]
+        seen = [s for s in seen if s] or [_("nothing of the pass's")]
+        lines.append(_("unit {unit}: {what}").format(unit=row["unit"], what=", ".join(seen)))
+    return "\n".join(lines)
 
 
 def _units_gl(ctx):
@@ -59,8 +150,7 @@ def _units_gl(ctx):
                        "unit": member.value}
                 if row not in rows:
                     rows.append(row)
-    order = list(PASS_FILES)
-    return sorted(rows, key=lambda r: (order.index(r["pass"]), r["unit"]))
+    return rows
 
 
 def read_triangle_table(filtered: bool = False, *, half_texel: bool = False) -> np.ndarray:

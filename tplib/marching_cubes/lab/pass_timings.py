@@ -1,5 +1,6 @@
-"""What the lab's passes cost, as notebook 03 measures it: Q6's one instanced draw against a
-loop of draws, and each pass timed on grids of growing size.
+"""What the lab's passes cost: Q6's one instanced draw against a loop of draws, counted in host
+calls (:func:`host_calls`, notebook 03) and timed (:func:`instanced_or_loop`, the appendix 07),
+and each pass timed on grids of growing size (notebook 11).
 
 These are the measurements of a teaching page (medians of a few runs, on whatever GL the
 notebook runs on); ``benchmarks/bench_marching_cubes.py`` is the benchmark.  Nothing here
@@ -7,13 +8,17 @@ asserts a time.
 """
 from __future__ import annotations
 
+import contextlib
 import time
 
+import moderngl
 import numpy as np
 
-from ..build_density import build_density
-from ..extract import extract_passes
-from ..render import render
+from ... import gl
+
+from ..passes.build_density import build_density
+from ..extraction import extract_passes
+from ..passes.render import render
 
 PASSES = ("build_density", "list_triangles", "gen_vertices")
 
@@ -66,6 +71,61 @@ def instanced_or_loop(density, *, bounds, cells, repeats: int = 5) -> dict:
     return {"slices": slices, "identical": one.tobytes() == loop.tobytes(),
             "instanced_ms": t_one, "loop_ms": t_loop,
             "per_draw_us": 1e3 * (t_loop - t_one) / max(slices - 1, 1)}
+
+
+def host_calls(density, *, bounds, cells) -> dict:
+    """Q6: the calls the host makes to OpenGL to draw ``build_density``'s slices, by one
+    ``glDrawArraysInstanced`` and by a loop of ``glDrawArrays``, counted as the pass runs.
+
+    Every draw (``VertexArray.render``: one ``glDrawArrays*`` call) and every uniform set
+    (``Uniform.value = ...``: one ``glUniform*`` call) made while ``build_density`` runs is
+    counted, on the GL thread, for each way.
+
+    Parameters
+    ----------
+    density, bounds, cells
+        As in :func:`tplib.marching_cubes.build_density`.
+
+    Returns
+    -------
+    dict
+        ``slices`` (z layers of corners), and for ``"instanced"`` and ``"loop"`` a dict of
+        ``draws`` and ``uniform_sets``.
+    """
+    return gl.call(_host_calls_gl, density, bounds, cells)
+
+
+def _host_calls_gl(ctx, density, bounds, cells):
+    out = {}
+    for way, instanced in (("instanced", True), ("loop", False)):
+        with _counting() as counts:
+            volume = build_density(density, bounds=bounds, cells=cells, instanced=instanced)
+        out[way] = dict(counts)
+    out["slices"] = volume.shape[2]
+    return out
+
+
+@contextlib.contextmanager
+def _counting():
+    """Count moderngl's draw calls and uniform sets while the block runs (on the GL thread,
+    where every GL call of tplib runs: nothing else draws meanwhile)."""
+    counts = {"draws": 0, "uniform_sets": 0}
+    render, value = moderngl.VertexArray.render, moderngl.Uniform.value
+
+    def counted_render(self, *args, **kwargs):
+        counts["draws"] += 1
+        return render(self, *args, **kwargs)
+
+    def counted_set(self, v):
+        counts["uniform_sets"] += 1
+        value.fset(self, v)
+
+    moderngl.VertexArray.render = counted_render
+    moderngl.Uniform.value = property(value.fget, counted_set)
+    try:
+        yield counts
+    finally:
+        moderngl.VertexArray.render, moderngl.Uniform.value = render, value
 
 
 def pass_milliseconds(density, *, bounds, cells, repeats: int = 3,

@@ -11,10 +11,10 @@ from __future__ import annotations
 import numpy as np
 
 from ... import gl
-from ..build_density import density_texture_gl
-from ..extract import extract_passes
+from ..passes.build_density import density_texture_gl
+from ..extraction import extract_passes
 from ..grid import make_density, make_grid
-from ..list_triangles import CELLS_PER_POINT, RECORD, triangle_records_gl
+from ..passes.list_triangles import CELLS_PER_POINT, RECORD, triangle_records_gl
 from ..tables import cell_cases, triangle_counts
 
 
@@ -61,7 +61,7 @@ def compare_paths(density, *, bounds, cells, library: str = "", **options) -> di
 
 def compare_cells_per_point(density, *, bounds, cells, library: str = "") -> dict:
     """``list_triangles`` with the lab's one cell per geometry-shader invocation and with
-    runs of :data:`~tplib.marching_cubes.list_triangles.CELLS_PER_POINT` cells, compared.
+    runs of :data:`~tplib.marching_cubes.passes.list_triangles.CELLS_PER_POINT` cells, compared.
 
     Returns
     -------

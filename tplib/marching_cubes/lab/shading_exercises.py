@@ -27,11 +27,11 @@ from ...camera import OrbitCamera
 from ...checks import CheckResult
 from ...validate import in_range
 from .. import tables
-from ..build_density import density_texture_gl, texture_to_volume
-from ..gen_vertices import VERTEX, vertex_options, vertices_gl
+from ..passes.build_density import density_texture_gl, texture_to_volume
+from ..passes.gen_vertices import VERTEX, vertex_options, vertices_gl
 from ..grid import make_density, make_grid
-from ..list_triangles import RECORD, triangle_records_gl
-from ..render import Style, draw_gl, light_direction
+from ..passes.list_triangles import RECORD, triangle_records_gl
+from ..passes.render import Style, draw_gl, light_direction
 
 
 # --------------------------------------------------------------------- Q12: triplanar weights

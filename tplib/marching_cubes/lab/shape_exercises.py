@@ -13,9 +13,9 @@ import numpy as np
 from ... import answers, gl
 from ...checks import CheckResult
 from .. import shading
-from ..build_density import build_density
+from ..passes.build_density import build_density
 from ..densities import terms
-from ..render import render
+from ..passes.render import render
 
 SHAPE_CELLS = 40  #: cells per side of the grid the shapes are compared on
 PASS_OVERLAP = 0.97  #: the intersection over union a density must reach

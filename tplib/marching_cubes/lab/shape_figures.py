@@ -4,7 +4,7 @@ from __future__ import annotations
 from ...figures import figure
 from .. import shading
 from ..densities import terms
-from ..render import render
+from ..passes.render import render
 
 SIZE = (320, 320)
 SPHERE = dict(bounds=((-1.25,) * 3, (1.25,) * 3), cells=12)   # coarse: the faults show

@@ -10,10 +10,10 @@ import numpy as np
 from .. import gl
 from ..camera import OrbitCamera
 from ..validate import choice, picture_size
-from .build_density import texture_to_volume
+from .passes.build_density import texture_to_volume
 from .grid import Grid
 from .mesh import to_mesh
-from .render import (TEXTURINGS, Style, camera_numbers, draw_gl, light_direction,
+from .passes.render import (TEXTURINGS, Style, camera_numbers, draw_gl, light_direction,
                      no_surface_picture)
 from .surface import surface_arguments, surface_gl
 from .tables import cell_cases

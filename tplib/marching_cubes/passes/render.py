@@ -16,13 +16,13 @@ from dataclasses import dataclass
 import moderngl
 import numpy as np
 
-from .. import gl
-from ..camera import UPS, OrbitCamera, up_turn
-from ..validate import choice, finite, in_range, picture_size
+from ... import gl
+from ...camera import UPS, OrbitCamera, up_turn
+from ...validate import choice, finite, in_range, picture_size
 from .gen_vertices import VERTEX
-from .grid import vector3
-from .mesh import mesh_vertices
-from .textures import default_texture
+from ..grid import vector3
+from ..mesh import mesh_vertices
+from ..textures import default_texture
 
 TEXTURINGS = ("none", "naive", "triplanar", "weights")
 COLOUR = (0.3, 0.27, 0.24)

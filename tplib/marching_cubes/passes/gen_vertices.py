@@ -16,11 +16,11 @@ from dataclasses import dataclass
 import moderngl
 import numpy as np
 
-from .. import gl
-from ..validate import choice, finite, is_integer
-from . import tables
+from ... import gl
+from ...validate import choice, finite, is_integer
+from .. import tables
 from .build_density import density_texture_gl
-from .grid import Grid, make_density, make_grid
+from ..grid import Grid, make_density, make_grid
 from .list_triangles import RECORD, triangle_records_gl
 
 VERTEX = np.dtype([("position", "<f4", 3), ("normal", "<f4", 3), ("occlusion", "<f4")])

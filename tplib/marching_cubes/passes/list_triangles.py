@@ -14,10 +14,10 @@ from __future__ import annotations
 import moderngl
 import numpy as np
 
-from .. import gl
-from . import tables
+from ... import gl
+from .. import tables
 from .build_density import density_texture_gl
-from .grid import Grid, make_density, make_grid
+from ..grid import Grid, make_density, make_grid
 
 RECORD = np.dtype([("cell", "<i4", 3), ("edges", "<i4", 3)])
 """One record of :func:`list_triangles`: the cell (i, j, k) and the edges of one triangle."""
@@ -97,7 +97,7 @@ def max_triangles(grid: Grid) -> int:
 
 def triangle_records_gl(ctx, volume, grid: Grid, *, capacity: int | None = None,
                         cells_per_point: int = CELLS_PER_POINT, skip_empty: bool = False,
-                        exercise: dict | None = None):
+                        exercise: dict | None = None, after_draw=None):
     """Pass 2 on the GL thread: (buffer of :data:`RECORD`, count); the caller releases it.
 
     By default the records come in grid order (cells x fastest, a cell's triangles in table
@@ -107,7 +107,8 @@ def triangle_records_gl(ctx, volume, grid: Grid, *, capacity: int | None = None,
     records, in group order, sooner (``benchmarks/README.md``); the world uses
     it, where the order of the records does not matter.  It needs ``cells_per_point`` equal
     to ``GROUP[0]``.  ``exercise`` is a student's code for the geometry shader's
-    ``case_index`` block (Q5).
+    ``case_index`` block (Q5).  ``after_draw(ctx)``, when given, runs after the draw while
+    the pass's textures are still bound (Q7's probe of the units).
     """
     nx, ny, nz = grid.cells
     with gl.Scope() as scope:
@@ -146,15 +147,18 @@ def triangle_records_gl(ctx, volume, grid: Grid, *, capacity: int | None = None,
             capacity = 4 * (nx * ny + ny * nz + nx * nz)
         limit = max_triangles(grid)
         try:
-            return gl.transform_feedback(ctx, vao, mode=moderngl.POINTS, vertices=points,
-                                         record_dtype=RECORD, capacity=capacity,
-                                         max_records=limit)
+            captured = gl.transform_feedback(ctx, vao, mode=moderngl.POINTS, vertices=points,
+                                             record_dtype=RECORD, capacity=capacity,
+                                             max_records=limit)
         except MemoryError as error:
             raise ValueError(
                 f"the surface has {error.records} triangles, more than the transform-feedback "
                 f"path holds: at most {limit} in TRANSFORM_FEEDBACK_BYTES = "
                 f"{TRANSFORM_FEEDBACK_BYTES} bytes ({TRIANGLE_BYTES} bytes each); use fewer "
                 "cells or method='compute', which makes them in chunks") from None
+        if after_draw is not None:
+            after_draw(ctx)
+        return captured
 
 
 def _active_groups_gl(ctx, volume, grid, groups, group_define):

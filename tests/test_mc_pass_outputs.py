@@ -1,0 +1,64 @@
+"""What notebook 03 measures of each pass (tplib.marching_cubes.lab.pass_outputs), against numpy
+or hand-made inputs whose answer is known."""
+import numpy as np
+import pytest
+
+import tplib.marching_cubes as mc
+from tplib.marching_cubes import tables
+from tplib.marching_cubes.lab import pass_outputs
+
+BOUNDS = ((-2.0, -2.0, -1.0), (2.0, 2.0, 1.0))
+
+
+def _pillars_volume(solid_slices):
+    """A 9 × 9 × 5 corner volume over BOUNDS, solid at the four pillars on ``solid_slices``."""
+    volume = -np.ones((9, 9, 5), np.float32)
+    for px, py in pass_outputs.PILLARS:
+        i, j = int(round((px + 2) * 2)), int(round((py + 2) * 2))
+        volume[i, j, solid_slices] = 1.0
+    return volume
+
+
+@pytest.mark.parametrize("slices, expected", [(slice(None), "every slice"),
+                                              ([1, 2], "some slices"), ([], "no slice")])
+def test_pillar_slices_reads_the_corners_on_the_pillars_axes(slices, expected):
+    assert pass_outputs.pillar_slices(_pillars_volume(slices), BOUNDS) == expected
+
+
+@pytest.mark.gl
+def test_cut_cell_percent_is_numpys_share_of_cut_cases():
+    bounds = ((-1.2,) * 3, (1.2,) * 3)
+    passes = mc.extract_passes(mc.SPHERE, bounds=bounds, cells=16, method="transform_feedback")
+    x, y, z = mc.Grid(*bounds, (16,) * 3).points().transpose(3, 0, 1, 2)
+    cases = tables.cell_cases(1.0 - np.sqrt(x * x + y * y + z * z))
+    share = 100.0 * np.mean((cases != 0) & (cases != 255))
+    assert pass_outputs.cut_cell_percent(passes) == pytest.approx(share, abs=1e-9)
+    assert 0 < share < 50
+
+
+@pytest.mark.gl
+def test_composite_error_is_float32_rounding():
+    cells = (12, 12, 8)
+    volume = mc.build_density(mc.COMPOSITE, bounds=mc.COMPOSITE_BOUNDS, cells=cells)
+    error, largest = pass_outputs.composite_error(volume, mc.COMPOSITE_BOUNDS, cells)
+    assert 0 <= error < 1e-4 * largest
+    error, _ = pass_outputs.composite_error(volume + 0.5, mc.COMPOSITE_BOUNDS, cells)
+    assert error == pytest.approx(0.5, rel=1e-3)
+
+
+def test_units_in_use_counts_units_holding_a_texture():
+    rows = [{"unit": 0, "texture_3d": None, "texture_2d": (256, 1)},
+            {"unit": 1, "texture_3d": (9, 9, 9), "texture_2d": (16, 256)},
+            {"unit": 2, "texture_3d": None, "texture_2d": None}]
+    assert pass_outputs.units_in_use(rows) == 2
+
+
+@pytest.mark.gl
+def test_the_filtered_read_gives_numbers_between_entries():
+    assert pass_outputs.filtered_read_gives() == "a number between them"
+
+
+def test_empty_blocks_counts_blocks_without_triangles():
+    class World:
+        triangles_per_block = np.array([[[0, 3], [5, 0]]])
+    assert pass_outputs.empty_blocks(World()) == 2
