@@ -14,7 +14,7 @@ from __future__ import annotations
 import moderngl
 import numpy as np
 
-from ... import gl
+from ... import _key, gl
 from .. import tables
 from .build_density import density_texture_gl
 from ..grid import Grid, make_density, make_grid
@@ -131,14 +131,12 @@ def triangle_records_gl(ctx, volume, grid: Grid, *, capacity: int | None = None,
                              geometry="marching_cubes/list_triangles.geom", defines=defines,
                              varyings=("outtripos", "outtriedge"), snippets=exercise)
         counts, table = table_textures_gl(ctx, scope)
-        # the units are the host's choice (Q7): the two tables on 0 and 1, the density on 2 --
-        # gen_vertices reads the same density texture on unit 0
-        counts.use(0)
-        table.use(1)
-        volume.use(2)
-        program["case_triangles"].value = 0
-        program["triangle_table"].value = 1
-        program["density"].value = 2
+        # the units are the host's choice, and Q7's answer: the teacher's key holds them
+        units = _key.answer("q07")
+        for sampler, texture in (("case_triangles", counts), ("triangle_table", table),
+                                 ("density", volume)):
+            texture.use(units[sampler])
+            program[sampler].value = units[sampler]
         program["cells"].value = (nx, ny, nz)
         if skip_empty:
             program["groups"].value = groups
