@@ -75,7 +75,7 @@ def triangles_gl(ctx, density, grid: Grid, options: VertexOptions, *,
     """Passes 2 and 3 of the lab by the compute path, on the GL thread, read back as numpy.
 
     The counterpart of ``triangle_records_gl`` followed by ``vertices_gl``
-    (:mod:`tplib.marching_cubes.list_triangles`, :mod:`~tplib.marching_cubes.gen_vertices`): the same triangles in the same order, the same
+    (:mod:`tplib.marching_cubes.passes.list_triangles`, :mod:`~tplib.marching_cubes.passes.gen_vertices`): the same triangles in the same order, the same
     vertex records.
 
     Parameters
