@@ -56,12 +56,12 @@ import numpy as np
 
 from ... import gl
 from .. import tables
-from ..build_density import non_finite_counter, raise_if_non_finite, set_density_uniforms
+from ..passes.build_density import non_finite_counter, raise_if_non_finite, set_density_uniforms
 from ..densities import noise as _noise
-from ..gen_vertices import (VERTEX, VertexOptions, set_grid_uniforms, set_vertex_uniforms,
+from ..passes.gen_vertices import (VERTEX, VertexOptions, set_grid_uniforms, set_vertex_uniforms,
                             use_density_texture, vertex_defines)
 from ..grid import Density, Grid
-from ..list_triangles import RECORD
+from ..passes.list_triangles import RECORD
 
 _LOCAL = 64          # invocations per work group of the passes over a flat index
 _SCAN_RUN = 64       # values one invocation of the prefix sum adds up
@@ -75,7 +75,7 @@ def triangles_gl(ctx, density, grid: Grid, options: VertexOptions, *,
     """Passes 2 and 3 of the lab by the compute path, on the GL thread, read back as numpy.
 
     The counterpart of ``triangle_records_gl`` followed by ``vertices_gl``
-    (:mod:`tplib.marching_cubes.list_triangles`, :mod:`~tplib.marching_cubes.gen_vertices`): the same triangles in the same order, the same
+    (:mod:`tplib.marching_cubes.passes.list_triangles`, :mod:`~tplib.marching_cubes.passes.gen_vertices`): the same triangles in the same order, the same
     vertex records.
 
     Parameters

@@ -12,7 +12,7 @@ from ...i18n import _
 from .. import shading
 from ..densities import noise as _noise
 from ..densities import terms
-from ..render import render
+from ..passes.render import render
 
 CELLS = 48  #: cells per side of the grids measured here (the shapes' box, 6 world units)
 VIEW = dict(up="z", yaw=35.0, pitch=20.0)  # the pillars stand along z

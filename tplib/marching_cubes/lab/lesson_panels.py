@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from ...i18n import _
 from .. import shading
-from ..render import render
+from ..passes.render import render
 from .accuracy import SPHERE, SPHERE_BOUNDS, sphere_errors
 
 
