@@ -220,8 +220,7 @@ def orbit_render(vertices, *, size=(384, 384), yaw: float = 30.0, pitch: float =
     OrbitView
     """
     from .camera import OrbitCamera
-    from .marching_cubes import render
-    from .marching_cubes.passes.render import _as_vertices
+    from .marching_cubes.passes.render import _as_vertices, render
 
     data = _as_vertices(vertices)
     if "distance" in render_options:
