@@ -81,10 +81,11 @@ EXERCISES = {
             {**SPACES, "vf_text_coords": ("object", "none")}, "4 of 5 varyings right"),
     }),
     "q04": (px.check_parallax_offset, [lab("q04")], {
-        "offset added": (lab("q04").replace("- p", "+ p"), "you added the offset"),
+        "offset added": (lab("q04").replace("- p", "+ p"), "the wrong way"),
         "no division by viewDir.z": ("text_coords -= viewDir.xy * (height * height_scale);",
-                                     "offset limiting"),
-        "height missing": ("text_coords -= viewDir.xy / viewDir.z * height_scale;", "multiply by (height"),
+                                     "does not grow enough at a grazing"),
+        "height missing": ("text_coords -= viewDir.xy / viewDir.z * height_scale;",
+                           "the same on the tile faces"),
     }),
     "q05": (mc.check_case_index, [lab("q05")], {
         "> for >=": (lab("q05").replace(">=", ">"), ">= 0.0, not > 0.0"),

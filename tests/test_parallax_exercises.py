@@ -76,10 +76,10 @@ def test_offset_check_passes_the_lab_lines():
 
 
 @pytest.mark.parametrize("code, hint", [
-    (LAB_LINES.replace("- p", "+ p"), "you added the offset"),
+    (LAB_LINES.replace("- p", "+ p"), "the wrong way"),
     ("text_coords = text_coords;", "did not change"),
-    ("text_coords -= viewDir.xy * (height * height_scale);", "offset limiting"),
-    ("text_coords -= viewDir.xy / viewDir.z * height_scale;", "multiply by (height"),
+    ("text_coords -= viewDir.xy * (height * height_scale);", "does not grow enough at a grazing"),
+    ("text_coords -= viewDir.xy / viewDir.z * height_scale;", "the same on the tile faces"),
     ("text_coords -= viewDir.xy * 0.5;", "are not the lab's"),
     ("text_coords -= viewDir.xy / viewDir.z * (height * 0.1);", "use the uniform height_scale"),
 ])
@@ -88,10 +88,20 @@ def test_offset_check_fails_wrong_lines(code, hint):
     assert not result.passed and hint in result.message, result.message
 
 
-def test_a_wrong_offset_is_not_told_the_formula():
+@pytest.mark.parametrize("code", [
+    "text_coords -= viewDir.xy * 0.5;",
+    "text_coords = text_coords;",
+    LAB_LINES.replace("- p", "+ p"),
+    # the copying student's first try, from hints 1 and 2: its FAIL once said "divide by
+    # viewDir.z", the one step left to the answer
+    "text_coords -= viewDir.xy * height * height_scale;",
+    "text_coords -= viewDir.xy / viewDir.z * height_scale;",
+])
+def test_a_wrong_offset_is_not_told_the_fix(code):
     # any line that compiles would otherwise get the answer from the FAIL, and copy it
-    message = check_parallax_offset("text_coords -= viewDir.xy * 0.5;").message
-    assert "viewDir.z" not in message and "height_scale" not in message, message
+    message = check_parallax_offset(code).message
+    for fix in ("/ viewDir.z", "by viewDir.z", "- p", "text_coords - ", "multiply by", "subtract"):
+        assert fix not in message, (code, fix, message)
 
 
 def test_the_tangent_check_refuses_tplibs_own_tangent_frame():

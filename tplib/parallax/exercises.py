@@ -350,19 +350,25 @@ def check_parallax_offset(code: str) -> CheckResult:
         return answers.passed("q04", "text_coords − viewDir.xy / viewDir.z · height · "
                                      f"height_scale, on {GRID * GRID} view directions and "
                                      "heights, for two values of height_scale.")
+    # each FAIL says what the offset does wrong, in the lesson's terms, never the fix
     if close(uv + p):
-        return CheckResult(False, "you added the offset: the lab subtracts it (text_coords = "
-                                  "text_coords - p), because the height texture holds depth "
-                                  "and the eye looks into the surface.")
+        return CheckResult(False, _(
+            "your offset moves the point the pixel reads the wrong way. The eye's ray goes down "
+            "into the surface, away from the eye: which way along the surface does it travel, "
+            "compared with viewDir.xy, which points towards the eye?"))
     if close(uv):
-        return CheckResult(False, "text_coords did not change: compute p, then assign "
-                                  "text_coords = text_coords - p.")
+        return CheckResult(False, _(
+            "text_coords did not change: your lines must move text_coords by the offset."))
     if close(uv - view[..., :2] * (h * scale)):
-        return CheckResult(False, "that is offset limiting (no division by viewDir.z); "
-                                  "the lab's formula divides viewDir.xy by viewDir.z.")
+        return CheckResult(False, _(
+            "your offset points the right way but does not grow enough at a grazing view. Draw "
+            "the ray in the plane of the normal and viewDir: going down to the depth "
+            "height * height_scale, how far does it travel sideways when it is nearly parallel "
+            "to the surface?"))
     if close(uv - view[..., :2] / view[..., 2:] * scale):
-        return CheckResult(False, "the offset must grow with the height read from the texture: "
-                                  "multiply by (height * height_scale).")
+        return CheckResult(False, _(
+            "your offset is the same on the tile faces (depth 0) as in the grout (depth 1): how "
+            "deep does the ray go before the pixel reads the texture?"))
     return CheckResult(False, "your text_coords are not the lab's: the largest difference, "
                               f"over the {GRID * GRID} cases, is {np.nanmax(np.abs(got - (uv - p))):.3g} "
                               "(texture units).\nhint: run the hint cell below, one hint at a "
