@@ -61,6 +61,14 @@ def test_the_start_exercise_waits_passes_and_fails():
     assert check_highlight(...).verdict == "WAITING"
     assert check_highlight(225).verdict == "PASS"
     assert check_highlight(45).verdict == "FAIL"
+
+
+@pytest.mark.parametrize("angle", [0, 45, 200, 250])
+def test_00s_fail_does_not_name_the_angle_it_wants(angle):
+    # "the highlight is at 199°, 26° away from the bottom-left (225°…)" gave the answer after
+    # any first try
+    message = check_highlight(angle).message
+    assert "225" not in message and "away" not in message, message
     assert check_highlight("225").verdict == "FAIL"
 
 

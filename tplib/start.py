@@ -141,8 +141,11 @@ def check_highlight(angle) -> CheckResult:
     measured = highlight_angle(first_picture(angle, 256))
     off = abs((measured - TARGET_HIGHLIGHT + 180) % 360 - 180)
     if off < TOLERANCE:
-        return CheckResult(True, f"the highlight is at {measured:.0f}°, bottom-left of the sphere.")
-    return CheckResult(False, f"the highlight is at {measured:.0f}°, {off:.0f}° away from the "
-                              f"bottom-left ({TARGET_HIGHLIGHT:.0f}°: 0° is right, 90° top). "
-                              "Look back at the measurement above: how does the highlight's "
-                              "direction follow the light's?")
+        return CheckResult(True, _("the highlight is at {measured:.0f}°, bottom-left of the "
+                                   "sphere.").format(measured=measured))
+    # the measured angle and the convention, not the target: "N° away from 225°" was the
+    # answer in one try
+    return CheckResult(False, _(
+        "the highlight is at {measured:.0f}°, not at the bottom-left (0° is right, 90° top). "
+        "Look back at the measurement above: how does the highlight's direction follow the "
+        "light's?").format(measured=measured))
