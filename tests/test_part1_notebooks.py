@@ -237,3 +237,65 @@ def test_the_measured_value_is_one_a_student_can_guess(number):
             assert isinstance(value, (int, float)), (pid, value)
             answers.predict(pid, 0)
         assert answers.held(pid, value, look="").kind in ("HELD", "MISSED")
+
+
+# --- Q3: the spaces are on no cell of 01, not even the box under the exercise ---------------
+
+#: how 01's prose could state a varying's space (English and French)
+SPACE_WORDS = {"world": ("world", "monde"), "tangent": ("tangent space", "repère tangent",
+                                                         "repère **tangent**"),
+               "texture": ("texture (uv)", "espace de texture", "uv space")}
+
+
+def test_q3s_spaces_are_stated_in_no_cell_of_01():
+    """The « En réalité » box once said each varying's space under the exercise: Q3's answer
+    one scroll away. The correction is printed by p1.space_correction, after the PASS."""
+    for index, cell in enumerate(_cells("01")):
+        text = cell.source.lower()
+        for varying, (space, _matrix) in _key.answer("q03").items():
+            if varying.lower() in text or (varying.startswith("vf_tangent")
+                                           and "vf_tangent_" in text):
+                said = [w for w in SPACE_WORDS[space] if w in text]
+                assert not said, f"01 cell {index} says {varying} is in {space} space: {said}"
+
+
+def test_the_q3_correction_follows_the_box_and_waits_for_the_pass():
+    cells = _cells("01")
+    box = next(i for i, c in enumerate(cells) if "Le rapport dit" in c.source
+               and "vf_frag_pos" in c.source)
+    assert box > _exercise(cells, "q03")
+    assert "p1.space_correction(" in cells[box + 1].source
+
+
+@pytest.mark.gl
+def test_space_correction_is_q3s_answer_only_after_its_pass():
+    import tplib.parallax as p1
+    from tplib import answers
+
+    answers._passed.pop("q03", None)
+    assert answers.passed("q03", "by hand").passed  # a hand-made PASS unlocks nothing
+    before = p1.space_correction()
+    assert "world" not in before and "first" in before, before
+    spaces = {v: tuple(s) for v, s in _key.answer("q03").items()}
+    assert p1.check_varying_spaces(spaces).passed
+    after = p1.space_correction()
+    assert "vf_frag_pos: world space" in after and "e-0" in after, after
+
+
+# --- predictions come before what measures them -------------------------------------------------
+
+def test_p02_grazing_is_asked_before_the_table_that_answers_it():
+    cells = _cells("02")
+    asked = next(i for i, c in enumerate(cells) if "p02_grazing" in _tags(c))
+    table = next(i for i, c in enumerate(cells) if "offset_table()" in c.source)
+    assert asked < table
+
+
+def test_the_page_around_q4_does_not_spell_the_offset():
+    """A student who scrolls past Q4's exercise (or runs its hints) reads no formula: the
+    offset's length as tan θ · height · height_scale, or the division by viewDir.z."""
+    from tplib import answers
+
+    text = "\n".join(c.source for c in _cells("02")) + "\n".join(answers.HINTS["q04"])
+    for term in ("tan θ · height", "divides by viewDir.z", "/ viewDir.z", "viewDir.z is small"):
+        assert term not in text, term

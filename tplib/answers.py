@@ -57,11 +57,13 @@ HINTS = {
             "Turn the quad with the rotation slider: which varyings change for the same texel?",
             "The rows of TBN are T, B and N: TBN · v gives v's components along the surface's "
             "own axes."),
-    "q04": ("The offset moves the texture coordinates along the view direction projected on "
-            "the surface (viewDir.xy).",
-            "Deeper points (larger height) must move further; height_scale scales the relief.",
-            "At a grazing view viewDir.z is small and the offset must grow; the height texture "
-            "holds depth, and the eye looks into the surface."),
+    "q04": ("Draw the eye's ray in the plane that holds the normal and viewDir: from the "
+            "fragment it goes down into the surface, away from the eye.",
+            "Follow it down to the depth the pixel assumes, height · height_scale: the right "
+            "triangle it makes with the normal, at the angle θ between them, gives how far "
+            "it has travelled along the surface.",
+            "viewDir has length 1: its component along the normal is cos θ, its part along "
+            "the surface has length sin θ and points towards the eye."),
     "q05": ("A cell has 8 corners; the case has one bit per corner.",
             "Corner c of the cell is at cell + CORNER[c]; texelFetch reads its density exactly.",
             "A corner is inside when its density is positive or exactly 0; corner 0 is the "

@@ -18,7 +18,7 @@ from .lesson import (TURNED, VIEW_01, VIEW_02, brightness_table, cast_shadow_see
                      turned_varyings, varying_lines, varying_pictures,
                      varyings_table, when_turned, where_the_relief_shows)
 from .measurements import (normal_map_effect_table, shader_frame_difference, shading_not_shadow,
-                           varying_space_errors)
+                           space_correction, varying_space_errors)
 from .quad import TangentFrame, tangent_frame, triangles
 from .renderer import (MODES, SHOW, TEXTURE_UNITS, default_surface, matrices, read_varying, render,
                        shader_frame, shifted_text_coords, texels_shown)
@@ -32,7 +32,7 @@ __all__ = [
     "mode_error_table", "mode_errors", "modes_image", "most_accurate_mode", "normal_map",
     "normal_map_effect_table", "offset_growth", "offset_table", "panels", "parts_that_move",
     "read_varying", "render", "shader_frame", "shader_frame_difference", "shading_not_shadow",
-    "shading_report", "shifted_text_coords", "steep_against_pom", "symmetry_report",
+    "shading_report", "shifted_text_coords", "space_correction", "steep_against_pom", "symmetry_report",
     "tangent_frame", "tangent_near_a_line", "tbn_image", "texels_shown", "tiles",
     "triangles", "turned_varyings", "varying_lines", "varying_pictures",
     "varying_space_errors", "varyings_table", "when_turned", "where_the_relief_shows",

@@ -7,7 +7,9 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .. import answers
 from ..camera import rotation_z
+from ..i18n import _
 from .quad import tangent_frame, triangles
 from .renderer import (SHOW, default_surface, read_varying, render, shader_frame,
                        shifted_text_coords, texels_shown)
@@ -198,3 +200,25 @@ def varying_space_errors(rotation: float = 50.0, size: int = 48) -> dict:
             "frag_pos_vs_object": float(np.abs(frag[drawn] - p_object).max()),
             "tangent_frag_pos_vs_tbn": float(np.abs(tangent_frag[drawn]
                                                     - frag[drawn] @ tbn.T).max())}
+
+
+def space_correction(rotation: float = 50.0) -> str:
+    """Q3's « En réalité », measured (:func:`varying_space_errors`), once Q3's check passed.
+
+    The correction names each varying's space and matrix: printed before the PASS it would be
+    Q3's answer, on the page right under the exercise.  Before, a line saying so.
+    """
+    if not answers._has_passed("q03"):
+        return _("pass Q3's check first: this correction, measured, is its answer.")
+    m = varying_space_errors(rotation)
+    return _(
+        "vf_text_coords: texture (UV) space; no matrix touches it.\n"
+        "vf_frag_pos: world space, by the model matrix. Measured on the quad turned by "
+        "{rotation:g}°, at every pixel: vf_frag_pos − model·p = {world:.1e}, vf_frag_pos − p "
+        "(the object position) = {object:.2f}.\n"
+        "vf_tangent_*: tangent space (T, B, N), by TBN, where the normal map's normals are: "
+        "vf_tangent_frag_pos − TBN·vf_frag_pos = {tbn:.1e}.\n"
+        "On this flat quad T, B, N are the object's axes, hence the report's confusion; on a "
+        "curved mesh they part.").format(rotation=rotation, world=m["frag_pos_vs_world"],
+                                         object=m["frag_pos_vs_object"],
+                                         tbn=m["tangent_frag_pos_vs_tbn"])
