@@ -268,7 +268,7 @@ def test_q1_the_relief_is_shading_not_a_cast_shadow():
 
 def test_q3_frag_pos_is_world_space_and_tangent_values_tangent_space():
     m = pxm.varying_space_errors(rotation=50.0)
-    assert m["frag_pos_vs_world"] < 1e-4 < 0.3 < m["frag_pos_vs_object"]
+    assert m["frag_pos_vs_model_p"] < 1e-4 < 0.3 < m["frag_pos_vs_p"]
     assert m["tangent_frag_pos_vs_tbn"] < 1e-4
 
 

@@ -299,3 +299,26 @@ def test_the_page_around_q4_does_not_spell_the_offset():
     text = "\n".join(c.source for c in _cells("02")) + "\n".join(answers.HINTS["q04"])
     for term in ("tan θ · height", "divides by viewDir.z", "/ viewDir.z", "viewDir.z is small"):
         assert term not in text, term
+
+
+# --- help() on tplib.parallax tells no answer ---------------------------------------------------
+
+#: what a docstring of tplib.parallax once said of Q1's decode, Q3's spaces and Q4's offset
+ANSWER_PHRASES = ("(rgb − 128) / 127", "· 2 − 1", "normalises after decoding", "world space: Q3",
+                  "vf_frag_pos is in world space", "tangent space (T, B, N)", "tan θ · height",
+                  "divides by viewDir.z", "frag_pos_vs_world")
+
+
+def test_help_on_tplib_parallax_tells_no_answer():
+    """The copying student runs help() on every function the page calls (and on p1 itself)."""
+    import pydoc
+
+    import tplib.parallax as p1
+
+    for name in ["tplib.parallax", *p1.__all__]:
+        obj = p1 if name == "tplib.parallax" else getattr(p1, name)
+        if not callable(obj) and obj is not p1:
+            continue
+        text = pydoc.render_doc(obj, renderer=pydoc.plaintext)
+        found = [phrase for phrase in ANSWER_PHRASES if phrase in text]
+        assert not found, f"help(p1.{name}) says {found}"

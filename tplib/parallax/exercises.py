@@ -74,7 +74,7 @@ def check_normal_lighting(code) -> CheckResult:
     modes that read the normal map), where ``uv`` (the texture coordinates), ``base`` (the
     colour map's colour), ``normal_tex`` (the normal map's sampler), ``light_dir`` and
     ``view_dir`` (unit vectors towards the light and the eye, tangent space), ``light_pos`` and
-    ``vf_frag_pos`` (world space: Q3's answer, not said on the page before it) and
+    ``vf_frag_pos`` (in another space, Q3's question) and
     ``phong(base, n, l, v, shininess)`` are defined; it must
     set ``vec3 colour`` (declared before it).  The quad, turned by the model matrix, is drawn
     under two lights with it and with the lab's lines.
@@ -82,8 +82,9 @@ def check_normal_lighting(code) -> CheckResult:
     Returns
     -------
     CheckResult
-        PASS with the lab's lines, or FAIL naming the mistake (no ``· 2 − 1`` decode, the
-        light in world space, the normal not normalised) or the compile error on your line.
+        PASS with the lab's lines, or FAIL naming the mistake (the colour not decoded, the
+        light in the wrong space, the normal not of length 1) or the compile error on your
+        line.
     """
     early = answers.unrunnable("q01", code)
     if early is not None:

@@ -178,8 +178,9 @@ def parts_that_move(height_scale: float = 0.08, view=VIEW_02) -> str:
 
 
 def offset_table(scales=(0.02, 0.05, 0.1), angles=(0, 30, 60, 80)) -> str:
-    """The lab's offset for the deepest texel (height 1), ``tan θ · height_scale`` in texels of
-    the 512² map, θ the view's angle from the normal: its growth at grazing angles."""
+    """The lab's offset for the deepest texel (height 1), in texels of the 512² map, for each
+    ``height_scale`` and view angle θ from the normal: its growth at grazing angles (its
+    formula is Q4's answer)."""
     size = default_surface().size[0]
     lines = [_("height_scale   {angles}   (offset in texels at height 1)").format(
         angles="  ".join(f"θ={a:>2d}°" for a in angles))]

@@ -173,19 +173,18 @@ def shading_not_shadow(light=(1.5, 0.3, 0.6), size: int = 160) -> dict:
 
 
 def varying_space_errors(rotation: float = 50.0, size: int = 48) -> dict:
-    """Q3's correction, measured: ``vf_frag_pos`` is in world space (the report: «passe dans
-    le repère objet»), the ``vf_tangent_*`` values in tangent space.
+    """Q3's correction, measured (shown by :func:`space_correction` once Q3 passed): each
+    varying read back from the GPU against what a matrix makes of the quad's position.
 
     The quad is turned by ``rotation`` degrees (the model matrix); at every pixel the object
-    position is ``(2u − 1, 2v − 1, 0)`` from its texture coordinates.
+    position p is ``(2u − 1, 2v − 1, 0)`` from its texture coordinates.
 
     Returns
     -------
     dict
-        Largest differences, at all pixels: ``frag_pos_vs_world`` (vf_frag_pos against
-        model · object position: 0), ``frag_pos_vs_object`` (against the object position:
-        large once the quad is turned), ``tangent_frag_pos_vs_tbn`` (vf_tangent_frag_pos
-        against TBN · vf_frag_pos, TBN's rows the T, B, N the shader computed: 0).
+        Largest differences, at all pixels: ``frag_pos_vs_model_p`` (vf_frag_pos against
+        model · p), ``frag_pos_vs_p`` (against p), ``tangent_frag_pos_vs_tbn`` (vf_tangent_frag_pos
+        against TBN · vf_frag_pos, TBN's rows the T, B, N the shader computed).
     """
     kw = dict(rotation=rotation, size=size)
     uv = read_varying("text_coords", **kw)[..., :2]
@@ -196,8 +195,8 @@ def varying_space_errors(rotation: float = 50.0, size: int = 48) -> dict:
     world = p_object @ rotation_z(rotation)[:3, :3].T
     frame = shader_frame(rotation)
     tbn = np.stack([frame["tangent"][0], frame["bitangent"][0], frame["normal"][0]])
-    return {"frag_pos_vs_world": float(np.abs(frag[drawn] - world).max()),
-            "frag_pos_vs_object": float(np.abs(frag[drawn] - p_object).max()),
+    return {"frag_pos_vs_model_p": float(np.abs(frag[drawn] - world).max()),
+            "frag_pos_vs_p": float(np.abs(frag[drawn] - p_object).max()),
             "tangent_frag_pos_vs_tbn": float(np.abs(tangent_frag[drawn]
                                                     - frag[drawn] @ tbn.T).max())}
 
@@ -219,6 +218,6 @@ def space_correction(rotation: float = 50.0) -> str:
         "vf_tangent_*: tangent space (T, B, N), by TBN, where the normal map's normals are: "
         "vf_tangent_frag_pos − TBN·vf_frag_pos = {tbn:.1e}.\n"
         "On this flat quad T, B, N are the object's axes, hence the report's confusion; on a "
-        "curved mesh they part.").format(rotation=rotation, world=m["frag_pos_vs_world"],
-                                         object=m["frag_pos_vs_object"],
+        "curved mesh they part.").format(rotation=rotation, world=m["frag_pos_vs_model_p"],
+                                         object=m["frag_pos_vs_p"],
                                          tbn=m["tangent_frag_pos_vs_tbn"])

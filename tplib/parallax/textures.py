@@ -199,7 +199,7 @@ def encode_normals(n: np.ndarray) -> np.ndarray:
 
 
 def decode_normals(rgb: np.ndarray) -> np.ndarray:
-    """RGB bytes → vectors, (rgb − 128) / 127, as the fragment shader decodes them.
+    """RGB bytes → vectors, as the fragment shader decodes them (how: Q1's exercise).
 
     Parameters
     ----------
@@ -209,7 +209,7 @@ def decode_normals(rgb: np.ndarray) -> np.ndarray:
     Returns
     -------
     ndarray (..., 3) float64
-        Not renormalised (the shader normalises after decoding).
+        Not renormalised.
     """
     return (np.asarray(rgb, dtype=np.float64) - 128.0) / 127.0
 
