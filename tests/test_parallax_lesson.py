@@ -97,3 +97,23 @@ def test_pom_lands_closest_plain_parallax_farthest_and_steep_shrinks_slowly():
     table = p1.steep_against_pom(view, layers=(8, 64))
     assert 1 < table.shrink < 8 and "layers" in str(table)
 
+
+
+def test_the_rotation_sliders_picture_is_the_four_passes_under_their_names():
+    """01's rotation slider redraws while dragged: its picture is the four renders laid side by
+    side in numpy under a title row drawn once (matplotlib per frame took 0.5 s of 0.7)."""
+    import tplib.parallax as p1
+    from tplib.parallax.lesson import TURNED, TURNED_GAP, TURNED_SIZE, _turned_titles
+
+    picture = p1.turned_varyings(35.0)
+    titles = _turned_titles()
+    assert picture.shape == (titles.shape[0] + TURNED_SIZE, titles.shape[1], 3)
+    assert (titles < 128).any()  # the names are drawn
+    for k, name in enumerate(TURNED):
+        im = p1.render(show=name, rotation=35.0, camera_pitch=30.0, size=TURNED_SIZE)
+        x = k * (TURNED_SIZE + TURNED_GAP)
+        panel = picture[titles.shape[0]:, x:x + TURNED_SIZE]
+        drawn = im[..., 3] > 0
+        assert drawn.mean() > 0.3
+        assert np.array_equal(panel[drawn], im[..., :3][drawn]), name
+        assert (panel[~drawn] == 255).all(), name

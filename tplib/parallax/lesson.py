@@ -4,10 +4,12 @@ and the panels with sliders.
 """
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
+from ..figures import figure_pixels, new_figure
 from ..i18n import _
-from .figures import panels
 from .measurements import brightness_by_facing, normal_map_effect, shading_not_shadow, \
     varyings_at_texel
 from .quad import tangent_frame, triangles
@@ -123,11 +125,31 @@ def flat_colour_count(size: int = 96) -> int:
 TURNED = ("text_coords", "frag_pos", "tangent_light_dir", "tangent_frag_pos")
 
 
-def turned_varyings(rotation: float):
-    """The four varyings of :data:`TURNED` with the quad turned by ``rotation`` degrees, as
-    one picture (the rotation slider's)."""
-    images = [render(show=name, rotation=rotation, camera_pitch=30.0, size=180) for name in TURNED]
-    return panels(images, TURNED, width=2.4)
+#: the pixels of each of the rotation slider's pictures, and between two of them
+TURNED_SIZE, TURNED_GAP = 180, 12
+
+
+@functools.lru_cache(maxsize=1)
+def _turned_titles() -> np.ndarray:
+    """The title row over :func:`turned_varyings`' pictures, RGB (drawn once: matplotlib takes
+    longer than the four passes, and the picture must follow the slider)."""
+    width = len(TURNED) * (TURNED_SIZE + TURNED_GAP) - TURNED_GAP
+    fig = new_figure(figsize=(width / 100, 0.24), dpi=100, layout="none")
+    for k, name in enumerate(TURNED):
+        fig.text((k * (TURNED_SIZE + TURNED_GAP) + TURNED_SIZE / 2) / width, 0.5, name,
+                 ha="center", va="center", fontsize=10)
+    return figure_pixels(fig)
+
+
+def turned_varyings(rotation: float) -> np.ndarray:
+    """The four varyings of :data:`TURNED` with the quad turned by ``rotation`` degrees, side
+    by side under their names, as one RGB picture (the rotation slider's)."""
+    images = [render(show=name, rotation=rotation, camera_pitch=30.0, size=TURNED_SIZE)
+              for name in TURNED]
+    gap = np.full((TURNED_SIZE, TURNED_GAP, 3), 255, np.uint8)
+    row = [gap] * (2 * len(images) - 1)
+    row[::2] = [np.where(im[..., 3:] > 0, im[..., :3], 255).astype(np.uint8) for im in images]
+    return np.concatenate([_turned_titles(), np.concatenate(row, axis=1)], axis=0)
 
 
 def when_turned(name: str, rotations=(0.0, 45.0, 90.0)) -> str:
