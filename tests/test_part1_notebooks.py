@@ -322,3 +322,32 @@ def test_help_on_tplib_parallax_tells_no_answer():
         text = pydoc.render_doc(obj, renderer=pydoc.plaintext)
         found = [phrase for phrase in ANSWER_PHRASES if phrase in text]
         assert not found, f"help(p1.{name}) says {found}"
+
+
+# --- 10: its predictions are questions, not read off the page above them ------------------------
+
+def test_10s_intro_does_not_answer_which_mode_holds_the_relief_best():
+    cells = _cells("10")
+    asked = next(i for i, c in enumerate(cells) if "p10_best" in _tags(c))
+    above = "\n".join(c.source for c in cells[:asked] if c.cell_type == "markdown")
+    for verdict in ("layers disappear", "relief flattens", "visible **layering**",
+                    "cannot explode"):
+        assert verdict not in above, verdict
+
+
+@pytest.mark.gl
+def test_p10_layers_does_not_hold_a_guess_of_no_shrink():
+    """Its tolerance once held 1 ('it does not shrink') against a measured 1.8."""
+    import tplib.parallax as p1
+    from tplib import answers
+
+    cells = _cells("10")
+    (call,) = [c for cell in cells if "p10_layers" in _tags(cell)
+               for c in _calls(cell.source, "predict")]
+    tolerance = next(ast.literal_eval(k.value) for k in call.keywords if k.arg == "tolerance")
+    close = dict(camera_pitch=70.0, camera_yaw=20.0, camera_distance=2.2, height_scale=0.08,
+                 size=512)
+    shrink = p1.steep_against_pom(close, layers=(8, 16, 32, 64)).shrink
+    for guess, kind in ((1, "MISSED"), (round(shrink), "HELD"), (8, "MISSED")):
+        answers.predict("p10_layers", guess, tolerance=tolerance)
+        assert answers.held("p10_layers", shrink, look="").kind == kind, (guess, shrink)
