@@ -88,10 +88,11 @@ EXERCISES = {
             {**SPACES, "vf_text_coords": ("object", "none")}, "4 of 5 varyings right"),
     }),
     "q04": (px.check_parallax_offset, [lab("q04")], {
-        "offset added": (lab("q04").replace("- p", "+ p"), "you added the offset"),
+        "offset added": (lab("q04").replace("- p", "+ p"), "the wrong way"),
         "no division by viewDir.z": ("text_coords -= viewDir.xy * (height * height_scale);",
-                                     "offset limiting"),
-        "height missing": ("text_coords -= viewDir.xy / viewDir.z * height_scale;", "multiply by (height"),
+                                     "does not grow enough at a grazing"),
+        "height missing": ("text_coords -= viewDir.xy / viewDir.z * height_scale;",
+                           "the same on the tile faces"),
     }),
     "q05": (mc.check_case_index, [lab("q05")], {
         "> for >=": (lab("q05").replace(">=", ">"), ">= 0.0, not > 0.0"),
@@ -358,7 +359,7 @@ def test_q1_the_relief_is_shading_not_a_cast_shadow():
 
 def test_q3_frag_pos_is_world_space_and_tangent_values_tangent_space():
     m = pxm.varying_space_errors(rotation=50.0)
-    assert m["frag_pos_vs_world"] < 1e-4 < 0.3 < m["frag_pos_vs_object"]
+    assert m["frag_pos_vs_model_p"] < 1e-4 < 0.3 < m["frag_pos_vs_p"]
     assert m["tangent_frag_pos_vs_tbn"] < 1e-4
 
 
