@@ -276,9 +276,10 @@ def test_q9_the_reports_normalised_gradient_points_inward():
     assert m["report_cosine"] < -0.999 and m["lab_cosine"] > 0.999
 
 
-def test_q10_the_weights_are_densities_not_distances():
+def test_q10_the_reports_formula_fed_distances_leaves_the_edge():
+    # (fed the densities it is Q10's answer: the check's PASS says so, test_exercises_gaming_04_06)
     m = accuracy.interpolation_weights()
-    assert m["with_densities"] < 1e-4
+    assert set(m) == {"with_distances", "distances_outside"}
     assert m["with_distances"] > 0.5 and m["distances_outside"] > 0.9
 
 

@@ -81,9 +81,9 @@ def render(vertices, *, size=(512, 512), yaw: float = 30.0, pitch: float = 25.0,
         The world axis drawn upward (the composite's pillars stand along z).
     texturing : {"none", "naive", "triplanar", "weights"}
         Plain ``colour``; the texture at ``(x, y)`` (the naive projection along z: it stretches
-        on steep faces); the three projections ``yz``, ``xz``, ``xy`` blended by the triplanar
-        weights ``|n|^k / Σ|n|^k`` (Q12); or those weights shown as RGB (red: the yz
-        projection, green: xz, blue: xy; unlit).
+        on steep faces); the three planar projections blended by the triplanar weights (Q12's
+        exercise: its PASS shows the lab's lines); or those weights shown as RGB (red: the
+        weight of x, green: y, blue: z; unlit).
     occlusion : bool
         Multiply by occ² (the vertices' ambient occlusion; 1 where it was not computed).
     wireframe : bool
@@ -94,7 +94,7 @@ def render(vertices, *, size=(512, 512), yaw: float = 30.0, pitch: float = 25.0,
     texture_scale : float
         World units per texture tile (positive).
     sharpness : float
-        Exponent k of the triplanar weights, 1 (the lab's ``|n| / Σ|n|``) to 64; larger values
+        An exponent k on the triplanar weights, 1 (the lab's weights) to 64; larger values
         narrow the blend zones.
     colour, background : 3 floats in 0..1
         The surface's colour without texture, and the background's.

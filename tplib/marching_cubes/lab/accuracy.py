@@ -9,7 +9,6 @@ import numpy as np
 from ... import gl
 from ...i18n import _
 from .. import tables
-from ..build_density import build_density
 from ..gen_vertices import gen_vertices
 from ..grid import make_grid
 from ..list_triangles import list_triangles
@@ -79,27 +78,25 @@ def gradient_direction_on_sphere(cells: int = 24) -> dict:
 
 
 def interpolation_weights(cells: int = 16) -> dict:
-    """The measurement of notebook 04's box on Q10, shown after its check: the report's
-    interpolation formula fed two readings of its ``l_0`` and ``l_1`` (the report: «la
-    distance respective entre notre point et les angles v_0 et v_1»).
+    """The measurement of notebook 04's box on Q10: the report's interpolation formula fed
+    its ``l_0`` and ``l_1`` as the report defines them («la distance respective entre notre
+    point et les angles v_0 et v_1»).
 
     The sphere ``1 − length(ws)`` is extracted by the lab's passes; for each vertex, where it
-    lies along its edge (t) is compared with the formula fed the corner densities, and fed
-    the distances from the vertex to the two corners.  (This docstring leaves the verdict to
-    the box: it is Q10's answer.)
+    lies along its edge (t) is compared with the formula fed the distances from the vertex to
+    the two corners.  (The formula and its right reading are Q10's answer: its PASS shows
+    them.)
 
     Returns
     -------
     dict
-        ``with_densities``, ``with_distances``: the largest difference between t and the
-        formula, for each reading; ``distances_outside``: the fraction of vertices for which
-        the formula fed the distances leaves [0, 1].
+        ``with_distances``: the largest difference between t and the formula;
+        ``distances_outside``: the fraction of vertices for which the formula leaves [0, 1].
     """
     kw = dict(bounds=((-1.3,) * 3, (1.3,) * 3), cells=cells)
     grid = make_grid(**kw, texture_limit=gl.limits().max_3d_texture_size)
     records = list_triangles("1.0 - length(ws)", **kw)
     vertices = gen_vertices("1.0 - length(ws)", records, normals="face", **kw)
-    volume = build_density("1.0 - length(ws)", **kw)
     corner, edges = np.array(tables.CORNERS), np.array(tables.EDGE_CORNERS)
     cell = np.repeat(records["cell"], 3, axis=0)
     edge = records["edges"].reshape(-1)
@@ -107,14 +104,12 @@ def interpolation_weights(cells: int = 16) -> dict:
     spacing, lo = np.array(grid.spacing), np.array(grid.lo)
     local = (vertices["position"] - lo) / spacing
     t = np.sum((local - a) * (b - a), axis=-1)
-    l0, l1 = volume[tuple(a.T)].astype(np.float64), volume[tuple(b.T)].astype(np.float64)
     v0, v1 = lo + a * spacing, lo + b * spacing
     r0 = np.linalg.norm(vertices["position"] - v0, axis=-1)
     r1 = np.linalg.norm(vertices["position"] - v1, axis=-1)
     with np.errstate(all="ignore"):
         by_distance = r0 / (r0 - r1)
-    return {"with_densities": float(np.abs(t - l0 / (l0 - l1)).max()),
-            "with_distances": float(np.nanmax(np.abs(t - by_distance))),
+    return {"with_distances": float(np.nanmax(np.abs(t - by_distance))),
             "distances_outside": float(np.mean(~((by_distance >= 0) & (by_distance <= 1))))}
 
 
@@ -179,9 +174,7 @@ def sphere_error_table(resolutions=(8, 16, 32, 64)) -> str:
 
 def signed_weights(normals) -> np.ndarray:
     """The report's prose weights of Q12 taken literally, ``n / (n.x + n.y + n.z)`` with the
-    signed components (notebook 06's box, after Q12's check): they sum to 1 but leave [0, 1]
-    as soon as the components have mixed signs, e.g. (−0.6, 0.8, 0) gives (−3, 4, 0); a
-    normal along one axis only, (−1, 0, 0), still gives (1, 0, 0).
+    signed components (notebook 06's box; what they give is its prediction and measurement).
 
     Raises
     ------
@@ -217,8 +210,8 @@ def brightness_ratio(without, with_) -> float:
 
 def weights_outside_share(normals) -> dict:
     """The share of ``normals`` whose blend weights leave [0, 1]: ``"signed"`` with the
-    report's prose weights (:func:`signed_weights`), ``"abs"`` with the lab's code's
-    (:func:`tplib.marching_cubes.lab.shading_exercises.triplanar_weights`)."""
+    report's prose weights (:func:`signed_weights`), ``"abs"`` with the lab's (Q12's answer,
+    named by its key in this dict only)."""
     from .shading_exercises import triplanar_weights
 
     def outside(w):

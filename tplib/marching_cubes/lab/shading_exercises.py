@@ -68,6 +68,10 @@ def triplanar_weights(normals, sharpness: float = 1.0) -> np.ndarray:
 ELLIPSOID = "1.0 - length(ws / vec3(1.3, 1.0, 0.7))"
 ELLIPSOID_BOUNDS = ((-1.6, -1.6, -1.6), (1.6, 1.6, 1.6))
 ELLIPSOID_CELLS = 20
+#: the second surface Q9's check runs on (never shown to the student): normals that do not
+#: come from the density (e.g. an analytic normal written for the ellipsoid) differ there
+_LUMPY = ("1.0 - length(ws / vec3(0.8, 1.25, 1.1)) "
+          "+ 0.12 * sin(4.0 * ws.x) * cos(3.0 * ws.y)")
 #: Q9 passes when every normal is within this angle of the lab's.  Measured on the 20³
 #: ellipsoid: the lab's own gradient normals are up to 0.79° from the exact analytic normal
 #: (a right answer must not fail for being better than the lab), while a one-sided
@@ -75,11 +79,11 @@ ELLIPSOID_CELLS = 20
 NORMAL_TOLERANCE_DEG = 2.0
 
 
-def _ellipsoid_vertices_gl(ctx, options, exercise):
+def _ellipsoid_vertices_gl(ctx, options, exercise, density=ELLIPSOID):
     """(vertices with ``exercise``, the lab's vertices, records, corner volume) on the
-    ellipsoid: the same records go through gen_vertices twice."""
+    ellipsoid (or ``density``): the same records go through gen_vertices twice."""
     grid = make_grid(ELLIPSOID_BOUNDS, ELLIPSOID_CELLS, texture_limit=gl.limits().max_3d_texture_size)
-    spec = make_density(ELLIPSOID, grid)
+    spec = make_density(density, grid)
     with gl.Scope() as scope:
         volume = scope.track(density_texture_gl(ctx, spec, grid))
         records, count = triangle_records_gl(ctx, volume, grid)
@@ -109,21 +113,33 @@ def _edge_t(vertices, records, volume):
     return t, da, db
 
 
-def _run_on_ellipsoid(question: str, block: str, code, *, normals: str):
-    """Pass 3 on the ellipsoid with the student's ``code`` in ``block`` and with the lab's
-    lines: ``(yours, lab, records, volume)``, or the CheckResult that ends the check (the
-    untouched cell, code that does not compile, a different vertex count)."""
+def _run_on_ellipsoid(question: str, block: str, code, *, normals: str, density=ELLIPSOID):
+    """Pass 3 on the ellipsoid (or ``density``) with the student's ``code`` in ``block`` and
+    with the lab's lines: ``(yours, lab, records, volume)``, or the CheckResult that ends the
+    check (the untouched cell, code that does not compile, a different vertex count)."""
     early = answers.unrunnable(question, code)
     if early is not None:
         return early
     options = vertex_options(interpolation="linear", normals=normals)
-    got, error = answers.run_gl(_ellipsoid_vertices_gl, options, {block: code})
+    got, error = answers.run_gl(_ellipsoid_vertices_gl, options, {block: code}, density)
     if error is not None:
         return error
     yours, lab = got[0], got[1]
     if len(yours) != len(lab):
-        return CheckResult(False, f"{len(yours)} vertices where the lab makes {len(lab)}.")
+        return CheckResult(False, _("{n} vertices where the lab makes {lab}.").format(
+            n=len(yours), lab=len(lab)))
     return got
+
+
+def _q10_report() -> str:
+    """What Q10's PASS adds to the lab's line: the report's formula, quoted, and corrected
+    (notebook 04's box keeps only the report's words that are not the answer)."""
+    return _(
+        "Le rapport dit : « Interpolation = v_0 + (v_1 − v_0) · l_0 / (l_0 − l_1) […] Avec l_0 et "
+        "l_1, la distance respective entre notre point et les angles v_0 et v_1. »\n"
+        "En réalité : l_0 et l_1 sont les densités aux deux sommets, de signes opposés : c'est "
+        "votre t. Avec des distances, toutes deux positives, l_0 / (l_0 − l_1) sort de [0, 1] (la "
+        "mesure du notebook) : le point quitterait l'arête.")
 
 
 def check_edge_interpolation(code) -> CheckResult:
@@ -132,14 +148,14 @@ def check_edge_interpolation(code) -> CheckResult:
     The code replaces the ``edge_interpolation`` block of ``include/vertex.glsl`` (pass 3,
     gen_vertices), where ``da`` and ``db`` (floats, the densities at the edge's two corners
     ``a`` and ``b``, of opposite signs) and ``float t`` (0.5 before it) are defined; it must set
-    ``t``, the fraction of the edge from ``a``.  Run on an ellipsoid (20³ cells), the vertices
+    ``t``, the fraction of the edge from ``a``.  Run on a surface of 20³ cells, the vertices
     are compared with the lab's.
 
     Returns
     -------
     CheckResult
-        PASS with the lab's line, or FAIL naming the mistake (the midpoint, ``1 − t``, t
-        outside [0, 1]) or the compile error on your line.
+        PASS with the lab's line, or FAIL saying how far the vertices are and what is wrong
+        with them, or the compile error on your line.
     """
     got = _run_on_ellipsoid("q10", "edge_interpolation", code, normals="face")
     if isinstance(got, CheckResult):
@@ -148,25 +164,51 @@ def check_edge_interpolation(code) -> CheckResult:
     spacing = (ELLIPSOID_BOUNDS[1][0] - ELLIPSOID_BOUNDS[0][0]) / ELLIPSOID_CELLS
     worst = float(np.abs(yours["position"] - lab["position"]).max()) / spacing
     if worst < 1e-4:
-        return answers.passed("q10", f"all {len(lab)} vertices of the ellipsoid where the lab "
-                                     "puts them: where the density, linear along the edge, "
-                                     "crosses 0.")
+        return answers.passed(
+            "q10", _("all {n} vertices of the ellipsoid where the lab puts them: where the "
+                     "density, linear along the edge, crosses 0.").format(n=len(lab)),
+            answer=_q10_report())
     t, da, db = _edge_t(yours, records, volume)
     right = da / (da - db)
     if np.allclose(t, 0.5, atol=1e-4):
-        hint = ("t is 0.5 on every edge: the midpoint, the jagged sphere of Q10. Use the two "
-                "densities")
+        hint = _("t is 0.5 on every edge: the midpoint, the jagged sphere of Q10. Use the two "
+                 "densities")
     elif np.allclose(t, 1.0 - right, atol=1e-4):
-        hint = ("you get 1 − t: t is measured from corner a, so it is small when da is close "
-                "to 0")
+        hint = _("you get 1 − t: t is measured from corner a, so it is small when da is close "
+                 "to 0")
     elif np.any(t < -1e-4) or np.any(t > 1 + 1e-4):
-        hint = (f"t goes from {t.min():.3g} to {t.max():.3g}: the vertex leaves its edge. "
-                "da and db have opposite signs: look at the signs in your formula, which must "
-                "give a t in [0, 1] for every such pair")
+        hint = _("t goes from {lo:.3g} to {hi:.3g}: the vertex leaves its edge. da and db have "
+                 "opposite signs: look at the signs in your formula, which must give a t in "
+                 "[0, 1] for every such pair").format(lo=t.min(), hi=t.max())
     else:
-        hint = (f"t is off by up to {np.abs(t - right).max():.3g}. Along the edge the density "
-                "is da + t·(db − da): where is it 0?")
-    return CheckResult(False, f"vertices up to {worst:.3g} cells from the lab's.\nhint: {hint}.")
+        hint = _("t is off by up to {off:.3g}. Along the edge the density is da + t·(db − da): "
+                 "where is it 0?").format(off=np.abs(t - right).max())
+    return CheckResult(False, _("vertices up to {worst:.3g} cells from the lab's.\nhint: "
+                                "{hint}.").format(worst=worst, hint=hint))
+
+
+def _q9_report() -> str:
+    """What Q9's PASS adds to the lab's lines: the « En réalité » of notebook 04's box on the
+    report's last line (the page quotes the line; its correction is the sign of the answer)."""
+    return _(
+        "En réalité : pour la densité 1 − length(ws), positive à l'intérieur, la densité croît vers "
+        "le centre : le gradient pointe vers l'intérieur et normalize(grad) est la normale "
+        "rentrante (la mesure du notebook : cosinus −1 avec le rayon). La normale sortante est "
+        "−normalize(grad).")
+
+
+def _normal_angles(got):
+    """``(angles in degrees, lengths)`` of the student's normals against the lab's, or the
+    FAIL of normals that are zero or not a number."""
+    yours, lab = got[0]["normal"].astype(np.float64), got[1]["normal"].astype(np.float64)
+    length = np.linalg.norm(yours, axis=-1)
+    with np.errstate(all="ignore"):
+        cosine = np.clip(np.sum(yours * lab, axis=-1) / length, -1.0, 1.0)
+    if not np.isfinite(cosine).all():
+        return CheckResult(False, _("some normals are zero or not a number: normalising a zero "
+                                    "vector gives NaN. Does every axis of your gradient get "
+                                    "its own difference of densities?"))
+    return np.degrees(np.arccos(cosine)), length, yours, lab
 
 
 def check_gradient_glsl(code) -> CheckResult:
@@ -175,47 +217,57 @@ def check_gradient_glsl(code) -> CheckResult:
     The code is the body of ``vec3 gradient_normal(vec3 ws)`` in ``include/vertex.glsl`` (pass 3),
     after ``vec3 h = gradient_step * spacing;`` (the step, world units per axis); it can call
     ``float sample_density(vec3 p)`` (the density texture, trilinear) and must ``return`` the
-    unit outward normal.  Run on an ellipsoid (density 1 − length(ws / (1.3, 1, 0.7)), positive
-    inside), the normals are compared with the lab's.
+    unit outward normal.  Run on two surfaces (an ellipsoid, positive inside, and another),
+    the normals are compared with the lab's.
 
     Returns
     -------
     CheckResult
-        PASS with the lab's lines, or FAIL naming the mistake (pointing inward, not
-        normalised, a one-sided difference) or the compile error on your line.
+        PASS with the lab's lines, or FAIL saying how far the normals are and where, or the
+        compile error on your line.
     """
     got = _run_on_ellipsoid("q09", "gradient_normal", code, normals="gradient")
     if isinstance(got, CheckResult):
         return got
-    yours, lab = got[0]["normal"].astype(np.float64), got[1]["normal"].astype(np.float64)
-    length = np.linalg.norm(yours, axis=-1)
-    with np.errstate(all="ignore"):
-        cosine = np.clip(np.sum(yours * lab, axis=-1) / length, -1.0, 1.0)
-    if not np.isfinite(cosine).all():
-        return CheckResult(False, "some normals are zero or not a number: normalising a zero "
-                                  "vector gives NaN. Does every axis of your gradient get its "
-                                  "own difference of densities?")
-    if np.median(cosine) < -0.99:
-        return CheckResult(False, "the normals point inward. The density is positive inside "
-                                  "(1 − length(p)): it grows toward the solid, so the gradient "
-                                  "points in. The outward normal is minus the gradient.")
-    angles = np.degrees(np.arccos(cosine))
+    measured = _normal_angles(got)
+    if isinstance(measured, CheckResult):
+        return measured
+    angles, length, yours, lab = measured
+    if np.median(angles) > 171.9:  # cos < −0.99
+        return CheckResult(False, _("the normals point inward. The density is positive inside "
+                                    "(1 − length(p)): it grows toward the solid, so the "
+                                    "gradient points in. The outward normal is minus the "
+                                    "gradient."))
     worst = float(angles.max())
     if worst > NORMAL_TOLERANCE_DEG:
         # which component of the unit normal is furthest from the lab's: the axis to look at
         unit = yours / np.where(length > 0, length, 1.0)[:, None]
         axis = "xyz"[int(np.argmax(np.abs(unit - lab).mean(axis=0)))]
-        return CheckResult(False, f"the normals are up to {worst:.2f}° from the lab's (mean "
-                                  f"{angles.mean():.2f}°), most in their {axis} component.\n"
-                                  "hint: on each axis, where are your samples of the density, "
-                                  "and on which sides of ws? A difference on one side only is "
-                                  "exact to first order only (see answers.hint(\"q09\", 3)).")
+        return CheckResult(False, _(
+            "the normals are up to {worst:.2f}° from the lab's (mean {mean:.2f}°), most in "
+            "their {axis} component.\nhint: on each axis, where are your samples of the "
+            "density, and on which sides of ws? A difference on one side only is exact to "
+            "first order only (see answers.hint(\"q09\", 3)).").format(
+                worst=worst, mean=angles.mean(), axis=axis))
     if not np.allclose(length, 1.0, atol=1e-3):
-        return CheckResult(False, f"the right directions, but lengths from {length.min():.3g} "
-                                  f"to {length.max():.3g}: the lighting takes a unit normal, "
-                                  "normalise it.")
-    return answers.passed("q09", f"{len(lab)} normals of the ellipsoid within {worst:.1e}° of "
-                                 "the lab's, unit length, outward.")
+        return CheckResult(False, _("the right directions, but lengths from {lo:.3g} to "
+                                    "{hi:.3g}: the lighting takes a unit normal, normalise "
+                                    "it.").format(lo=length.min(), hi=length.max()))
+    # the same code on a second surface: normals that do not come from the density differ
+    other = _run_on_ellipsoid("q09", "gradient_normal", code, normals="gradient", density=_LUMPY)
+    measured = other if isinstance(other, CheckResult) else _normal_angles(other)
+    if isinstance(measured, CheckResult):
+        return measured
+    if float(measured[0].max()) > NORMAL_TOLERANCE_DEG:
+        return CheckResult(False, _(
+            "right on the ellipsoid, but up to {worst:.1f}° from the lab's on another surface "
+            "the check also draws: your normals do not follow the density. Your code must "
+            "work for every density, through sample_density.").format(
+                worst=float(measured[0].max())))
+    return answers.passed("q09", _("{n} normals of the ellipsoid within {worst:.1e}° of the "
+                                   "lab's, unit length, outward, and right on a second "
+                                   "surface too.").format(n=len(lab), worst=worst),
+                          answer=_q9_report())
 
 
 # ------------------------------------------------------------ Q12: the triplanar blend in GLSL
@@ -281,10 +333,8 @@ def check_triplanar_blend(code) -> CheckResult:
     Returns
     -------
     CheckResult
-        PASS with the lab's lines, or FAIL naming the face that differs and the usual mistake
-        (a weight paired with the wrong projection, a missing ``abs`` or the report's signed
-        weights, weights not summing to 1), a call to the lab's ``triplanar_weights``, or the
-        compile error on your line.
+        PASS with the lab's lines, or FAIL naming the faces that differ and what to look at
+        there, a call to the lab's ``triplanar_weights``, or the compile error on your line.
     """
     early = answers.unrunnable("q12", code)
     if early is not None:
@@ -307,20 +357,35 @@ def check_triplanar_blend(code) -> CheckResult:
             brighter = (yours[..., :3] - lab[..., :3]).mean()
             wrong.append((name, difference.mean(), brighter))
     if not wrong:
-        return answers.passed("q12", "the floor, the wall facing −x and the slope look as the "
-                                     "lab draws them.")
+        return answers.passed("q12", _("the floor, the wall facing −x and the slope look as "
+                                       "the lab draws them."), answer=_q12_report())
     names = [w[0] for w in wrong]
-    said = "; ".join(f"{n}: off by {m * 255:.0f}/255 on average" for n, m, _ in wrong)
+    said = "; ".join(_("{face}: off by {off:.0f}/255 on average").format(face=n, off=m * 255)
+                     for n, m, _b in wrong)
     if names == [TRIPLANAR_FACES[2][0]]:
-        hint = ("only the slope differs, where two weights are not 0: "
-                + ("it is brighter: do the weights sum to 1? Is each of them between 0 and 1, "
-                   "with a normal that points down one axis and up another?" if wrong[0][2] > 0 else
-                   "how much of each projection does it take? Is each weight between 0 and 1, "
-                   "with a normal that points down one axis and up another?"))
+        hint = (_("only the slope differs, where two weights are not 0: it is brighter: do the "
+                  "weights sum to 1? Is each of them between 0 and 1, with a normal that "
+                  "points down one axis and up another?") if wrong[0][2] > 0 else
+                _("only the slope differs, where two weights are not 0: how much of each "
+                  "projection does it take? Is each weight between 0 and 1, with a normal "
+                  "that points down one axis and up another?"))
     elif TRIPLANAR_FACES[1][0] in names and TRIPLANAR_FACES[0][0] not in names:
-        hint = ("the wall faces −x: a face looking down an axis uses that axis' projection as "
-                "much as one looking up it")
+        hint = _("the wall faces −x: a face looking down an axis uses that axis' projection "
+                 "as much as one looking up it")
     else:
-        hint = ("on a face looking along one axis only that axis' weight is 1: which "
-                "projection must it then show (the two other coordinates)?")
-    return CheckResult(False, f"{said}.\nhint: {hint}.")
+        hint = _("on a face looking along one axis only that axis' weight is 1: which "
+                 "projection must it then show (the two other coordinates)?")
+    return CheckResult(False, _("{said}.\nhint: {hint}.").format(said=said, hint=hint))
+
+
+def _q12_report() -> str:
+    """What Q12's PASS adds to the lab's lines: the « En réalité » of notebook 06's box on
+    the report's prose weights (the page quotes the prose and measures the signed weights;
+    the correction is the answer)."""
+    return _(
+        "En réalité : avec les composantes signées, une face tournée vers −x seule reçoit encore "
+        "(1, 0, 0) : −1 / −1 = 1. Les poids sortent de [0, 1] dès que les signes se mélangent : "
+        "n = (−0.6, 0.8, 0) donne (−3, 4, 0), et quand n.x + n.y + n.z passe près de 0 ils "
+        "explosent. Il faut diviser les valeurs absolues, |n.x| / (|n.x| + |n.y| + |n.z|), "
+        "comme le fait le code du rapport (abs) ; le check de Q12 rejette les poids signés sur la "
+        "pente.")
