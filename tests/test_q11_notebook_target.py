@@ -35,7 +35,8 @@ def test_the_target_comes_from_the_key_and_nothing_public_hands_it_out(monkeypat
     assert not any(hasattr(shapes, name) for name in ("_NOTEBOOK_TERMS", "NOTEBOOK_TERMS"))
     sphere = "return 2.0 - length(ws);"
     before = shapes.target_picture(TARGET, size=(48, 48))
-    monkeypatch.setattr(_key, "answer", lambda q: sphere if q == "q11" else None)
+    key = _key.answer  # the passes read the other questions' lines (Q6's slices) from the key
+    monkeypatch.setattr(_key, "answer", lambda q: sphere if q == "q11" else key(q))
     assert shapes.check_density_shape(sphere, TARGET).passed      # the check reads the key
     assert not shapes.check_density_shape(body(KEY_TERMS), TARGET).passed
     after = shapes.target_picture(TARGET, size=(48, 48))          # and so does the picture

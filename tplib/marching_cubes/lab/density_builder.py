@@ -17,6 +17,7 @@ import time
 
 import numpy as np
 
+from ...i18n import _
 from ...validate import choice, is_integer
 from .. import shading
 from ..densities import terms
@@ -68,29 +69,29 @@ class DensityBuilder:
                                             layout=w.Layout(width="150px"))
                            for name in terms.COMPOSITE}
         self.sliders = {name: w.FloatSlider(value=1.0, min=0.0, max=3.0, step=0.05,
-                                            description=f"{name} weight",
+                                            description=_("{name} weight").format(name=name),
                                             style={"description_width": "175px"},  # whole names
                                             layout=w.Layout(width="400px"))
                         for name in terms.COMPOSITE}
         (frequency, amplitude), = terms.REPORT_NOISE["octaves"]
-        self.octaves = w.IntSlider(value=1, min=1, max=OCTAVES, description="octaves")
+        self.octaves = w.IntSlider(value=1, min=1, max=OCTAVES, description=_("octaves"))
         self.frequencies = [w.FloatLogSlider(value=frequency * 2 ** k, base=2, min=-4, max=3,
-                                             step=0.25, description=f"frequency {k}")
+                                             step=0.25, description=_("frequency {k}").format(k=k))
                             for k in range(OCTAVES)]
         self.amplitudes = [w.FloatSlider(value=amplitude / 2 ** k, min=0.0, max=3.0, step=0.05,
-                                         description=f"amplitude {k}")
+                                         description=_("amplitude {k}").format(k=k))
                            for k in range(OCTAVES)]
         self.quality = w.Dropdown(options=QUALITIES, value=terms.REPORT_NOISE["quality"],
-                                  description="lookup")
-        self.signed = w.Checkbox(value=terms.REPORT_NOISE["signed"], description="signed noise")
-        self.seed = w.BoundedIntText(value=1, min=0, max=2**31, description="seed")
-        self.texturing = w.Dropdown(options=TEXTURINGS, value="none", description="texturing")
-        self.occlusion = w.IntSlider(value=0, min=0, max=32, step=4, description="occlusion rays",
+                                  description=_("lookup"))
+        self.signed = w.Checkbox(value=terms.REPORT_NOISE["signed"], description=_("signed noise"))
+        self.seed = w.BoundedIntText(value=1, min=0, max=2**31, description=_("seed"))
+        self.texturing = w.Dropdown(options=TEXTURINGS, value="none", description=_("texturing"))
+        self.occlusion = w.IntSlider(value=0, min=0, max=32, step=4, description=_("occlusion rays"),
                                      style={"description_width": "110px"})
-        self.yaw = w.FloatSlider(value=35.0, min=-180, max=180, step=5, description="yaw")
-        self.pitch = w.FloatSlider(value=20.0, min=-60, max=85, step=5, description="pitch")
+        self.yaw = w.FloatSlider(value=35.0, min=-180, max=180, step=5, description=_("yaw"))
+        self.pitch = w.FloatSlider(value=20.0, min=-60, max=85, step=5, description=_("pitch"))
         self.preset = w.Dropdown(options=list(terms.REPORT_STEPS), value=step,
-                                 description="report picture", style={"description_width": "initial"})
+                                 description=_("report picture"), style={"description_width": "initial"})
         self.info = w.HTML()
         self.view = ImageView()
         self._apply_preset(step)
@@ -239,8 +240,8 @@ class DensityBuilder:
 
         def done():
             v = drawn[-1]
-            self.info.value = (f"{len(v) // 3} triangles; terms: "
-                               f"{', '.join(self.weights(values)) or 'none'}")
+            self.info.value = _("{n} triangles; terms: {terms}").format(
+                n=len(v) // 3, terms=", ".join(self.weights(values)) or _("none"))
             if v is not self._shown:  # surface() gives the same array back for the same inputs
                 self._shown = v
                 for callback in self._listeners:

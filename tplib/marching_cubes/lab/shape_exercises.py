@@ -135,11 +135,12 @@ def check_density_shape(code, target: str = "falloff") -> CheckResult:
     except gl.ShaderError as exc:
         return CheckResult(False, str(exc))
     except Exception as exc:  # the student's answer broke the pass: a FAIL, never a raise
-        return CheckResult(False, f"the density could not run: {type(exc).__name__}: {exc}")
+        return CheckResult(False, _("the density could not run: {kind}: {error}").format(
+            kind=type(exc).__name__, error=exc))
     if not np.isfinite(volume).all():
-        return CheckResult(False, "your density is not a number (NaN or infinite) at "
-                                  f"{np.count_nonzero(~np.isfinite(volume))} corners: guard "
-                                  "each 1/length with max(length, 0.001).")
+        return CheckResult(False, _("your density is not a number (NaN or infinite) at {n} "
+                                    "corners: guard each 1/length with max(length, "
+                                    "0.001).").format(n=np.count_nonzero(~np.isfinite(volume))))
     ws = _corner_positions()
     parts = _target_parts(target, ws)
     wanted = sum(parts.values()) >= 0
@@ -152,26 +153,30 @@ def check_density_shape(code, target: str = "falloff") -> CheckResult:
             _("the target's density:\n{formula}").format(formula=_target_body(target)))
     extra = np.count_nonzero(solid & ~wanted)
     missing = np.count_nonzero(wanted & ~solid)
-    message = (f"your solid and the target's overlap at {overlap:.1%} (PASS from "
-               f"{PASS_OVERLAP:.0%}): {extra} corners solid in yours only, {missing} in the "
-               "target's only.")
+    message = _("your solid and the target's overlap at {overlap:.1%} (PASS from {least:.0%}): "
+                "{extra} corners solid in yours only, {missing} in the target's "
+                "only.").format(overlap=overlap, least=PASS_OVERLAP, extra=extra, missing=missing)
     total = sum(parts.values())
     for name, part in parts.items():
         if _overlap(solid, total - part >= 0) >= PASS_OVERLAP:
-            return CheckResult(False, f"{message}\nhint: your shape has everything but one "
-                                      f"term; which part of the target is not in yours?")
+            return CheckResult(False, _("{message}\nhint: your shape has everything but one "
+                                        "term; which part of the target is not in "
+                                        "yours?").format(message=message))
         if _overlap(solid, total - 2 * part >= 0) >= PASS_OVERLAP:
-            return CheckResult(False, f"{message}\nhint: one term has the wrong sign: the "
-                                      f"solid is where the density is positive ({name}?).")
+            return CheckResult(False, _("{message}\nhint: one term has the wrong sign: the "
+                                        "solid is where the density is positive "
+                                        "({name}?).").format(message=message, name=name))
     for name in terms.COMPOSITE:
         spare = terms.TERMS[name].twin(ws)
         if name != "noise" and not _is_a_part(spare, parts) and _overlap(
                 solid, total + spare >= 0) >= PASS_OVERLAP:
-            return CheckResult(False, f"{message}\nhint: your shape has one term too many; "
-                                      "which part of yours is not in the target?")
-    hint = ("your solid is too big: a term that takes matter away is missing"
-            if extra > missing else "your solid is too small: a term that adds matter is missing")
-    return CheckResult(False, f"{message}\nhint: {hint}.")
+            return CheckResult(False, _("{message}\nhint: your shape has one term too many; "
+                                        "which part of yours is not in the "
+                                        "target?").format(message=message))
+    hint = (_("your solid is too big: a term that takes matter away is missing")
+            if extra > missing else
+            _("your solid is too small: a term that adds matter is missing"))
+    return CheckResult(False, _("{message}\nhint: {hint}.").format(message=message, hint=hint))
 
 
 def _is_a_part(values: np.ndarray, parts: dict) -> bool:
