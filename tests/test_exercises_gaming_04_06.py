@@ -82,7 +82,8 @@ def test_help_on_what_the_page_calls_gives_no_answer(name):
 
 
 @pytest.mark.parametrize("question", sorted(CORRECTIONS))
-def test_a_hand_made_pass_reveals_nothing(question):
+def test_a_hand_made_pass_reveals_nothing(question, monkeypatch):
+    monkeypatch.setattr(answers, "_passed", {})  # no real pass earlier in this session
     answers.passed(question, "")
     assert "first" in answers.reveal(question)
 
