@@ -1,4 +1,5 @@
-"""Command line: ``python -m tplib doctor`` and ``python -m tplib figures --out DIR``."""
+"""Command line: ``python -m tplib doctor``, ``python -m tplib figures --out DIR``, and the
+teacher's ``python -m tplib release DIR`` and ``python -m tplib key --out DIR``."""
 from __future__ import annotations
 
 import argparse
@@ -12,7 +13,10 @@ def main(argv: list[str] | None = None) -> int:
     figures = sub.add_parser("figures", help="write every figure of the lab as PNG + index.html")
     figures.add_argument("--out", default="figures", help="output folder (default: ./figures)")
     figures.add_argument("--only", default=None, help="only figures whose name contains this")
+    _add_teacher_commands(sub)
     args = parser.parse_args(argv)
+    if args.command in ("release", "key"):
+        return _run_teacher_command(args)
     if args.command == "doctor":
         from .doctor import doctor
 
@@ -29,6 +33,48 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     print(f"{len(paths)} figures written to {args.out}/ (open {args.out}/index.html)")
+    return 0
+
+
+# ---- the teacher's commands (tplib.course; the teacher extra: nbgrader)
+def _add_teacher_commands(sub) -> None:
+    release = sub.add_parser("release", help="make DIR an nbgrader course of the lab "
+                                             "(teacher extra)")
+    release.add_argument("dir", help="the course directory (new or empty)")
+    release.add_argument("--lang", default="en", help="the notebooks' language (en)")
+    release.add_argument("--force", action="store_true",
+                         help="rewrite the release's files in a non-empty DIR (the gradebook "
+                              "and the students' folders stay)")
+    release.add_argument("--notebooks", default=None,
+                         help="the lab's notebooks folder (default: the checkout's notebooks/)")
+    key = sub.add_parser("key", help="write the teacher's answer document (teacher extra)")
+    key.add_argument("--out", required=True, help="output folder")
+
+
+def _run_teacher_command(args) -> int:
+    try:
+        from . import course
+    except ImportError as exc:  # nbgrader's dependencies are the teacher's extra
+        print(f"error: {exc}; install the teacher's tools: pip install \"tplib[teacher]\"",
+              file=sys.stderr)
+        return 1
+    try:
+        if args.command == "release":
+            written = course.release(args.dir, lang=args.lang, force=args.force,
+                                     notebooks=args.notebooks)
+            print(f"{len(written)} notebooks written to {args.dir}/source/tp_shaders/; next, in "
+                  f"{args.dir}: nbgrader generate_assignment tp_shaders (see its README.md)")
+            return 0
+        paths = course.write_answer_document(args.out)
+    except (ValueError, FileExistsError, FileNotFoundError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    from .course.answer_key import missing
+
+    if missing():
+        print(f"warning: the key has no answer for {', '.join(missing())} "
+              "(teacher/key/qNN.glsl, .py or .json)", file=sys.stderr)
+    print(f"the answer document: {', '.join(str(p) for p in paths)}")
     return 0
 
 

@@ -1,0 +1,12 @@
+"""The teacher's side of tplib: an nbgrader course of the lab and the answer document.
+
+* :func:`release`               ``python -m tplib release DIR``: the nbgrader course directory.
+* :func:`write_answer_document` ``python -m tplib key --out DIR``: the corrigé.
+* :mod:`tplib.course.grading`   what the released notebooks' test cells run.
+
+Needs the ``teacher`` extra (``pip install "tplib[teacher]"``: nbgrader).
+"""
+from .answer_key import write_answer_document
+from .release import release
+
+__all__ = ["release", "write_answer_document"]
