@@ -4,7 +4,8 @@
 * :func:`write_answer_document` ``python -m tplib key --out DIR``: the corrigé.
 * :mod:`tplib.course.grading`   what the released notebooks' test cells run.
 
-Needs the ``teacher`` extra (``pip install "tplib[teacher]"``: nbgrader).
+The commands need the ``teacher`` extra (``pip install "tplib[teacher]"``: nbgrader); the
+test cells need only tplib and nbformat (there wherever Jupyter runs a notebook).
 """
 from .answer_key import write_answer_document
 from .release import release
