@@ -32,7 +32,8 @@ class Score:
 
     def _repr_html_(self) -> str:
         colour = COLOURS.get(self.verdict, COLOURS["FAIL"])
-        label = _("{question}: {earned:g} of {points:g} points").format(
+        label = (_("{question}: {earned:g} of {points:g} point") if self.points == 1 else
+                 _("{question}: {earned:g} of {points:g} points")).format(
             question=f"Q{int(self.question[1:])}", earned=self.earned, points=self.points)
         return (f"<pre style='color:{colour};white-space:pre-wrap'><b>{html.escape(label)}"
                 f"</b> ({html.escape(self.verdict)})\n{html.escape(self.message)}</pre>")

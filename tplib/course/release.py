@@ -40,7 +40,8 @@ README = '''\
 Made by `python -m tplib release`. `source/tp_shaders/` holds the lab's notebooks with
 nbgrader's metadata: each exercise Q1-Q12 is an answer cell (`qNN_answer`) followed by a locked
 test cell (`qNN_check`, {points}) that imports the check again from tplib and scores it;
-the rest of the lesson is read-only. Going-further notebooks carry no points.
+the rest of the lesson is read-only (a student who wants to change one copies it into a new
+cell; hint cells stay editable). Going-further notebooks carry no points.
 Every machine that runs the notebooks (the students' servers, the grader's) needs tplib
 installed; nothing else is copied here, and no answer is.
 
