@@ -89,3 +89,22 @@ def gradebook_scores(course: Path, student: str) -> dict:
 def first_wrong_answers(exercises) -> dict:
     """``{question: the first wrong answer of its note, as typed}``."""
     return {q: wrong_code(ex, notes.wrong_answers(q)[0]) for q, ex in exercises.items()}
+
+
+def autograded_verdicts(course: Path, student: str) -> tuple[dict, list]:
+    """``({question: verdict shown by its test cell}, [errors and stderr output of any cell])``
+    of ``student``'s autograded notebooks."""
+    import re
+
+    verdicts, errors = {}, []
+    for path in sorted((course / "autograded" / student / "tp_shaders").glob("*.ipynb")):
+        for cell in nbformat.read(path, as_version=4).cells:
+            for output in cell.get("outputs", []):
+                if output.output_type == "error" or output.get("name") == "stderr":
+                    errors.append((path.name, output.get("ename"), output.get("text")))
+            grade_id = cell.metadata.get("nbgrader", {}).get("grade_id", "")
+            if grade_id.endswith("_check"):
+                shown = cell.outputs[-1]["data"]["text/html"] if cell.outputs else ""
+                found = re.search(r"</b> \((\w+)\)", shown)
+                verdicts[grade_id[:3]] = found.group(1) if found else None
+    return verdicts, errors

@@ -9,7 +9,7 @@ import sys
 import nbformat
 import pytest
 
-from course_helpers import (first_wrong_answers, gradebook_scores, key_code, lab_exercises,
+from course_helpers import (autograded_verdicts, first_wrong_answers, gradebook_scores, key_code, lab_exercises,
                             run_check, submit, wrong_code)
 from tplib import _key
 from tplib.__main__ import main
@@ -254,6 +254,11 @@ def test_nbgrader_grades_one_notebook_and_a_forged_pass_scores_nothing(tmp_path)
                     "edited_test_cell": 0.0}
     for student in ("wrong", "untouched", "redefined_check", "edited_test_cell"):
         assert scores[student] == {f"{q}_check": 0.0}, (student, scores[student])
+    verdicts = {s: autograded_verdicts(course, s) for s in scores}
+    assert verdicts["reference"] == ({q: "PASS"}, [])
+    assert verdicts["wrong"] == ({q: "FAIL"}, [])
+    for student in ("untouched", "redefined_check", "edited_test_cell"):
+        assert verdicts[student] == ({q: "WAITING"}, []), (student, verdicts[student])
 
 
 @pytest.mark.full
@@ -270,6 +275,12 @@ def test_nbgrader_grades_the_whole_lab(tmp_path):
         assert set(scores[student]) == check_ids(POINTS), student
     assert all(s == 0 for s in scores["untouched"].values()), scores["untouched"]
     assert all(s == 0 for s in scores["wrong"].values()), scores["wrong"]
+    # the zeros are the checks' verdicts, not notebooks that broke
+    for student, verdict in (("untouched", "WAITING"), ("wrong", "FAIL")):
+        verdicts, errors = autograded_verdicts(course, student)
+        assert verdicts == {q: verdict for q in POINTS} and not errors, (student, verdicts, errors)
+    verdicts, errors = autograded_verdicts(course, "reference")
+    assert not errors and all(verdicts[q] == "PASS" for q in PRESENT if q != "q12"), verdicts
     low = {g: s for g, s in scores["reference"].items()
            if g[:3] in PRESENT and s != POINTS[g[:3]]}
     if low == {"q12_check": 0.0} and _known_stale("q12"):

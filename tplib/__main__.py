@@ -54,11 +54,7 @@ def _add_teacher_commands(sub) -> None:
 def _run_teacher_command(args) -> int:
     try:
         from . import course
-    except ImportError as exc:  # nbgrader's dependencies are the teacher's extra
-        print(f"error: {exc}; install the teacher's tools: pip install \"tplib[teacher]\"",
-              file=sys.stderr)
-        return 1
-    try:
+
         if args.command == "release":
             written = course.release(args.dir, lang=args.lang, force=args.force,
                                      notebooks=args.notebooks)
@@ -66,6 +62,10 @@ def _run_teacher_command(args) -> int:
                   f"{args.dir}: nbgrader generate_assignment tp_shaders (see its README.md)")
             return 0
         paths = course.write_answer_document(args.out)
+    except ImportError as exc:  # nbformat, mistune: the teacher's extra
+        print(f"error: {exc}; install the teacher's tools: pip install \"tplib[teacher]\"",
+              file=sys.stderr)
+        return 1
     except (ValueError, FileExistsError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
