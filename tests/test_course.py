@@ -20,9 +20,6 @@ from tplib.course.release import ASSIGNMENT, checkout_notebooks, lab_notebooks
 
 EXERCISES = lab_exercises()
 PRESENT = [q for q in sorted(EXERCISES) if key_language(q) is not None]
-# the key files the exercise redesigns of issue 19 add in their own branches (q02.py, q03.json,
-# q07.json, q08.json, q11.glsl): until they are merged, their absence is expected, not a pass
-PROMISED = {"q02", "q03", "q07", "q08", "q11"}
 
 
 def meta(cell):
@@ -148,8 +145,6 @@ def test_every_exercise_cell_has_a_key_answer_and_a_note():
     for q in EXERCISES:
         assert notes.wrong_answers(q), q
     no_key = sorted(q for q in EXERCISES if key_language(q) is None)
-    if no_key and set(no_key) <= PROMISED:
-        pytest.xfail(f"the key's {', '.join(no_key)} are written in issue 19's branches")
     assert not no_key, (f"exercise cells with no answer in the teacher's key: {no_key} "
                         "(write teacher/key/qNN.glsl, .py or .json)")
 
@@ -174,12 +169,6 @@ def test_the_answer_document_gives_each_answer_why_and_the_wrong_ones(tmp_path, 
 
 
 # ---- the key's answers and the notes' wrong answers, through the checks (GL)
-def _known_stale(q):
-    # the key's Q12 calls the lab's own triplanar_weights, which the check rejects: issue 18
-    # part 1 rewrites teacher/key/q12.glsl (this branch tests against the key it has)
-    return q == "q12" and "triplanar_weights(" in str(_key.answer(q))
-
-
 def _keyed(q):
     return pytest.param(q, marks=[] if q == "q06" else [pytest.mark.full])
 
@@ -188,8 +177,6 @@ def _keyed(q):
 @pytest.mark.parametrize("question", [_keyed(q) for q in PRESENT])
 def test_the_keys_answer_passes_its_check(question):
     result = run_check(EXERCISES[question], key_code(EXERCISES[question]))
-    if _known_stale(question) and not result.passed:
-        pytest.xfail("teacher/key/q12.glsl still holds the lab's call of triplanar_weights")
     assert result.passed, f"the key's answer to {question} fails its check: {result}"
 
 
@@ -280,9 +267,6 @@ def test_nbgrader_grades_the_whole_lab(tmp_path):
         verdicts, errors = autograded_verdicts(course, student)
         assert verdicts == {q: verdict for q in POINTS} and not errors, (student, verdicts, errors)
     verdicts, errors = autograded_verdicts(course, "reference")
-    assert not errors and all(verdicts[q] == "PASS" for q in PRESENT if q != "q12"), verdicts
-    low = {g: s for g, s in scores["reference"].items()
-           if g[:3] in PRESENT and s != POINTS[g[:3]]}
-    if low == {"q12_check": 0.0} and _known_stale("q12"):
-        pytest.xfail("teacher/key/q12.glsl still holds the lab's call of triplanar_weights")
+    assert not errors and all(verdicts[q] == "PASS" for q in POINTS), verdicts
+    low = {g: s for g, s in scores["reference"].items() if s != POINTS[g[:3]]}
     assert not low, f"the key's answers short of full marks: {low}"

@@ -12,7 +12,6 @@ lines.
 from __future__ import annotations
 
 import sys
-import textwrap
 
 import numpy as np
 
@@ -144,11 +143,9 @@ FORMULA = ("E1 = ΔU1·T + ΔV1·B and E2 = ΔU2·T + ΔV2·B, solved:\n"
 
 
 def _reference_function():
-    """The key's body of ``tangent_bitangent`` (teacher/key/q02.py), as a function."""
-    source = ("def tangent_bitangent(E1, E2, dUV1, dUV2):\n"
-              + textwrap.indent(_key.answer("q02"), "    "))
+    """The key's ``tangent_bitangent`` (teacher/key/q02.py, as a student writes it in the cell)."""
     namespace = {"np": np}
-    exec(compile(source, "teacher/key/q02.py", "exec"), namespace)
+    exec(compile(_key.answer("q02"), "teacher/key/q02.py", "exec"), namespace)
     return namespace["tangent_bitangent"]
 
 
