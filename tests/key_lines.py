@@ -21,11 +21,13 @@ def squeeze(text: str) -> str:
 
 def code_lines(text: str, comment: str = "//") -> list[str]:
     """The lines of ``text`` worth searching for: comments and spaces removed, a trailing
-    ``;``, ``{`` or ``:`` dropped; short lines and lines made only of keywords, numbers,
+    ``;``, ``{`` or ``:`` dropped; a Python ``def`` line (the exercise cell's own), short lines and lines made only of keywords, numbers,
     punctuation and one-letter names left out."""
     out = []
     for line in text.splitlines():
         code = line.split(comment)[0].strip()
+        if code.startswith("def "):  # a function's signature is the cell's scaffold (Q2)
+            continue
         words = re.findall(r"[A-Za-z_]\w*", code)
         if all(word in KEYWORDS or len(word) == 1 for word in words):
             continue

@@ -11,6 +11,7 @@ import pytest
 
 from course_helpers import (autograded_verdicts, first_wrong_answers, gradebook_scores, key_code, lab_exercises,
                             run_check, submit, wrong_code)
+from key_lines import key_lines, leaks
 from tplib import _key
 from tplib.__main__ import main
 from tplib.course import cells, notes, release
@@ -105,19 +106,6 @@ def test_release_refuses_a_non_empty_folder_and_french_for_now(tmp_path, capsys)
         "README.md", "gradebook.db", "nbgrader_config.py", "source"]
 
 
-def key_lines():
-    """Every line of the key long enough to mean something, without spaces or comments."""
-    found = []
-    for q in _key.questions():
-        answer = _key.answer(q)
-        text = answer if isinstance(answer, str) else repr(answer)
-        for line in text.splitlines():
-            code = re.sub(r"\s+", "", re.split(r"//|#", line)[0])
-            if len(code) >= 12:
-                found.append((q, code))
-    return found
-
-
 def folder_text(folder):
     parts = []
     for path in sorted(folder.rglob("*")):
@@ -129,13 +117,12 @@ def folder_text(folder):
 
 
 def assert_no_key_line(folder):
-    text = folder_text(folder)
-    leaked = [(q, line) for q, line in key_lines() if line in text]
+    leaked = leaks(folder_text(folder))
     assert not leaked, f"lines of the teacher's key in {folder}: {leaked}"
 
 
 def test_no_line_of_the_key_is_in_the_release(tmp_path):
-    assert key_lines()  # the test compares something
+    assert any(key_lines().values())  # the test compares something
     release(tmp_path / "course")
     assert_no_key_line(tmp_path / "course")
 
