@@ -6,7 +6,11 @@
   samplers); ``@pytest.mark.no_leak_check`` opts a test out.  ``assert_no_gl_leak`` checks
   every kind over repeated rounds, after a warm-up that fills the caches.
 * ``--update-references`` rewrites ``tests/reference/*.png`` from this run's pictures.
+* ``@pytest.mark.full``: a whole parametrised table or a slow end-to-end test.  The default run
+  (the README's ``pytest``) skips it, saying why; CI (``CI=true``) and ``TPLIB_FULL_TESTS=1``
+  run it.  A table keeps a representative sample in the default run (:mod:`full_tables`).
 """
+import os
 from pathlib import Path
 
 import pytest
@@ -31,6 +35,25 @@ def pytest_configure(config):
     config.addinivalue_line("markers", "full: a whole table or a slow end-to-end test, run in CI "
                                        "(CI=true) and with TPLIB_FULL_TESTS=1")
     reference_images.UPDATE = config.getoption("--update-references")
+
+
+def run_full_tests() -> bool:
+    """True in CI (``CI=true``) or with ``TPLIB_FULL_TESTS=1``: the ``full`` tests run too."""
+    return (os.environ.get("CI", "").strip().lower() == "true"
+            or os.environ.get("TPLIB_FULL_TESTS", "").strip() == "1")
+
+
+FULL_SKIP_REASON = ("a full-table or slow end-to-end test: run with TPLIB_FULL_TESTS=1 "
+                    "(CI=true runs it)")
+
+
+def pytest_collection_modifyitems(config, items):
+    if run_full_tests():
+        return
+    skip = pytest.mark.skip(reason=FULL_SKIP_REASON)
+    for item in items:
+        if item.get_closest_marker("full") is not None:
+            item.add_marker(skip)
 
 
 UNCACHED_KINDS = ("VertexArray", "Sampler")
