@@ -158,18 +158,36 @@ def test_read_shader_refuses_a_link_that_leads_out(tmp_path):
 
 # -- 12: Mesa's shader cache ----------------------------------------------------------------
 
-def test_mesa_writes_no_shader_cache(tmp_path):
-    env = {k: v for k, v in os.environ.items() if not k.startswith("MESA_")}
-    env.update(HOME=str(tmp_path), XDG_CACHE_HOME=str(tmp_path / "cache"))
+def test_mesa_writes_no_shader_cache_outside_a_private_one_removed_at_exit(tmp_path):
+    env = {k: v for k, v in os.environ.items()
+           if not k.startswith("MESA_") and k != "TPLIB_PRIVATE_SHADER_CACHE"}
+    (tmp_path / "tmp").mkdir()
+    env.update(HOME=str(tmp_path), XDG_CACHE_HOME=str(tmp_path / "cache"),
+               TMPDIR=str(tmp_path / "tmp"))
     code = ("import os, tplib.marching_cubes as mc\n"
             "mc.build_density('1.0 - length(ws) + 0.25', bounds=((-1,)*3, (1,)*3), cells=2)\n"
-            "print(os.environ['MESA_SHADER_CACHE_DISABLE'])")
+            "d = os.environ['MESA_SHADER_CACHE_DIR']\n"
+            "print(os.environ['MESA_SHADER_CACHE_DISABLE'], d, sum(len(f) for _, _, f in os.walk(d)))")
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env,
                           timeout=600)
     assert proc.returncode == 0, proc.stderr[-2000:]
-    assert proc.stdout.strip() == "true"
+    disable, private, files = proc.stdout.split()
+    assert disable == "false" and Path(private).parent == tmp_path / "tmp"
+    assert int(files) > 1  # the cache was used (its index and at least one program)
     written = [p for p in tmp_path.rglob("*") if p.is_file()]
-    assert written == [], written
+    assert written == [], written  # the private cache is gone with the process
+
+
+def test_a_cache_choice_of_the_environment_stands(tmp_path):
+    env = {k: v for k, v in os.environ.items()
+           if not k.startswith("MESA_") and k != "TPLIB_PRIVATE_SHADER_CACHE"}
+    env.update(MESA_SHADER_CACHE_DISABLE="true")
+    code = ("import os, tplib.gl as gl\n"
+            "print(os.environ['MESA_SHADER_CACHE_DISABLE'], gl.rawgl.shader_cache_dir)")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env,
+                          timeout=600)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert proc.stdout.split() == ["true", "None"]
 
 
 # -- 11: a lost context is made again -------------------------------------------------------

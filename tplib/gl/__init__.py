@@ -4,7 +4,7 @@ Everything that touches moderngl lives here or is called through :func:`call`, w
 on the GL thread.  See :mod:`tplib.gl.context` for why.
 """
 from .cache import ContextCache
-from .context import (GLContextLostError, GLUnavailableError, Limits, backend_name, call, limits,
+from .context import (GLContextLostError, GLForkedError, GLUnavailableError, Limits, backend_name, call, limits,
                       on_gl_thread)
 from .programs import (compute, declared_uniforms, live_programs, program, set_uniforms,
                        source_uniforms)
@@ -16,7 +16,7 @@ from .passes import (Scope, fullscreen_pass, layered_pass, read_records, read_te
 from .objects import live_objects
 
 __all__ = [
-    "ContextCache", "GLContextLostError", "GLUnavailableError", "Limits", "Scope",
+    "ContextCache", "GLContextLostError", "GLForkedError", "GLUnavailableError", "Limits", "Scope",
     "ShaderDiagnostic", "ShaderError", "backend_name", "call", "compute", "declared_uniforms",
     "expression_body",
     "fullscreen_pass", "layered_pass", "limits", "live_objects", "live_programs", "load_source",

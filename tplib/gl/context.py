@@ -26,11 +26,29 @@ Mesa's shader cache
 -------------------
 Mesa keeps compiled shaders on disk (``~/.cache/mesa_shader_cache``) and, with a warm cache,
 has been seen to accept a shader that a cold one refuses (``#version 450`` in a snippet).
-So that a result never depends on what an earlier run left there, tplib turns the on-disk
-cache off for its process (``MESA_SHADER_CACHE_DISABLE=true``, set when ``tplib.gl`` is
-imported, before any EGL display is opened, unless the environment already says otherwise).
-tplib keeps its own in-process program cache, so only a process's first compile of each
-program pays; on llvmpipe Mesa's warm cache did not make that first compile faster (issue 14).
+So that a result never depends on what an earlier run left there, tplib gives its process a
+cache of its own: an empty temporary directory (``MESA_SHADER_CACHE_DIR``, set when
+``tplib.gl`` is imported, before any EGL display is opened), removed when the process exits.
+Unless the environment sets ``MESA_SHADER_CACHE_DISABLE`` itself, then its choice stands.
+tplib keeps its own in-process program cache as well; the private Mesa cache is what lets a
+program compile without the GIL (:func:`tplib.gl.rawgl.precompile`: compiled once through
+ctypes, then moderngl's compile of the same source is a cache hit).
+
+Interrupts
+----------
+The long work of a job (compiling, drawing, dispatching, waiting) runs in ctypes calls, which
+release the GIL, so the caller's wait is interrupted by Ctrl-C at once and the other threads
+run meanwhile.  The interrupted job is abandoned: it stops at its next long call
+(:data:`tplib.gl.rawgl.checkpoint`) and releases what it made; the driver call in progress
+cannot be cut, so the next job starts when that one returns.
+
+Fork
+----
+The GL thread does not exist in a child made by ``fork`` (the default of ``multiprocessing``
+on Linux), and a context inherited from the parent cannot be used there.  In such a child
+every tplib GL call raises :class:`GLForkedError` at once, naming the ``spawn`` start method,
+instead of waiting forever for a thread that is not there.  A child forked before the parent's
+first GL call makes its own context as usual.
 
 Runaway loops and lost contexts
 -------------------------------
@@ -51,8 +69,11 @@ as its platform default, not by name (``backend="x11"`` is "Cannot find supporte
 """
 from __future__ import annotations
 
+import atexit
 import os
 import queue
+import shutil
+import tempfile
 import threading
 from concurrent.futures import Future
 from dataclasses import dataclass
@@ -60,9 +81,27 @@ from dataclasses import dataclass
 from . import rawgl
 from .cache import clear_all
 
-# Mesa reads this when an EGL display is first opened, perhaps by VTK before tplib's first
-# call: so at import (see "Mesa's shader cache" above)
-os.environ.setdefault("MESA_SHADER_CACHE_DISABLE", "true")
+_PRIVATE_CACHE = "TPLIB_PRIVATE_SHADER_CACHE"  # the cache directory tplib made for this process
+
+
+def _private_shader_cache() -> str | None:
+    """Make this process's own Mesa shader cache (see "Mesa's shader cache" above); None when
+    the environment chose itself.  A child process inherits the parent's variables: it is
+    told apart by ``TPLIB_PRIVATE_SHADER_CACHE`` and makes its own."""
+    inherited = os.environ.get(_PRIVATE_CACHE)
+    if "MESA_SHADER_CACHE_DISABLE" in os.environ and (
+            inherited is None or os.environ.get("MESA_SHADER_CACHE_DIR") != inherited):
+        return None
+    path = tempfile.mkdtemp(prefix="tplib-shader-cache-")
+    atexit.register(shutil.rmtree, path, True)
+    os.environ.update(MESA_SHADER_CACHE_DISABLE="false", MESA_SHADER_CACHE_DIR=path,
+                      **{_PRIVATE_CACHE: path})
+    return path
+
+
+# Mesa reads these when an EGL display is first opened, perhaps by VTK before tplib's first
+# call: so at import
+rawgl.shader_cache_dir = _private_shader_cache()
 
 BACKENDS = ("egl", "x11")
 REQUIRED_GL_VERSION = 430  # compute shaders and SSBOs; 3D textures, GS and TF come with it
@@ -81,6 +120,14 @@ Then check with:  python -m tplib doctor"""
 
 class GLUnavailableError(RuntimeError):
     """No OpenGL context with what the lab needs could be created."""
+
+
+class GLForkedError(RuntimeError):
+    """A GL call in a process forked after the parent's GL context was made (see "Fork")."""
+
+
+class _Abandoned(BaseException):
+    """Raised on the GL thread at a checkpoint of a job whose caller was interrupted."""
 
 
 class GLContextLostError(RuntimeError):
@@ -137,6 +184,8 @@ class _GLThread:
         # contexts lost to a reset, kept referenced so that no new context gets their id():
         # caches keyed by id(ctx) outside ContextCache must never hand their objects on
         self._lost: list = []
+        self._current: threading.Event | None = None  # set when the running job's caller left
+        self.forked = False
 
     # -- the thread -------------------------------------------------------------------------
     def _start(self) -> None:
@@ -158,9 +207,10 @@ class _GLThread:
             self._startup_error = exc
         ready.set()
         while True:
-            fn, args, kwargs, future = self._jobs.get()
-            if not future.set_running_or_notify_cancel():
+            fn, args, kwargs, future, abandoned = self._jobs.get()
+            if abandoned.is_set() or not future.set_running_or_notify_cancel():
                 continue
+            self._current = abandoned
             try:
                 if self._startup_error is not None:
                     raise self._startup_error
@@ -173,6 +223,13 @@ class _GLThread:
                 except GLContextLostError as lost:
                     exc = lost
                 future.set_exception(exc)
+            finally:
+                self._current = None
+
+    def checkpoint(self) -> None:
+        """On the GL thread: stop the running job if its caller was interrupted."""
+        if self._current is not None and self._current.is_set():
+            raise _Abandoned("the caller of this job was interrupted")
 
     def _check_reset(self) -> None:
         """Make the context again if the driver reports that it was reset."""
@@ -195,15 +252,40 @@ class _GLThread:
     def call(self, fn, *args, **kwargs):
         if threading.current_thread() is self._thread:
             return fn(*args, **kwargs)  # already on the GL thread (a pass calling a pass)
+        if self.forked:
+            raise GLForkedError(FORK_ADVICE)
         with self._lock:
             if self._thread is None:
                 self._start()
         future: Future = Future()
-        self._jobs.put((fn, args, kwargs, future))
-        return future.result()
+        abandoned = threading.Event()
+        self._jobs.put((fn, args, kwargs, future, abandoned))
+        try:
+            return future.result()
+        except BaseException:
+            abandoned.set()  # Ctrl-C (or any exception) while waiting: the job stops early
+            raise
+
+    def after_fork_in_child(self) -> None:
+        """The child of a fork has no GL thread: refuse GL calls if the parent had one."""
+        if self._thread is not None:
+            self.forked = True
+        self._lock = threading.Lock()  # perhaps held by another thread of the parent
+
+
+FORK_ADVICE = (
+    "this process was forked from one that had already used tplib's OpenGL context (the "
+    "'fork' start method, multiprocessing's default on Linux), and that context cannot be "
+    "used in the child. Start worker processes with the 'spawn' start method instead: "
+    "multiprocessing.get_context('spawn').Pool(...), or "
+    "concurrent.futures.ProcessPoolExecutor(mp_context=multiprocessing.get_context('spawn')); "
+    "or make the first GL call only after forking.")
 
 
 _GL = _GLThread()
+rawgl.checkpoint = _GL.checkpoint
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_GL.after_fork_in_child)
 
 
 def call(fn, *args, **kwargs):

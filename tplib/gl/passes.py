@@ -130,7 +130,7 @@ def fullscreen_pass(ctx: moderngl.Context, program, size: tuple[int, int], **opt
     every pixel runs the fragment shader once."""
     with Scope() as scope:
         vao = scope.track(ctx.vertex_array(program, []))
-        return render_pass(ctx, lambda: vao.render(vertices=3), size, **options)
+        return render_pass(ctx, lambda: rawgl.draw(vao, moderngl.TRIANGLES, 3), size, **options)
 
 
 def layered_pass(ctx: moderngl.Context, program, size: tuple[int, int, int], *,
@@ -178,11 +178,11 @@ def layered_pass(ctx: moderngl.Context, program, size: tuple[int, int, int], *,
         if instanced:
             if offset is not None:
                 offset.value = 0
-            vao.render(moderngl.TRIANGLE_STRIP, vertices=4, instances=nz)
+            rawgl.draw(vao, moderngl.TRIANGLE_STRIP, 4, instances=nz)  # GIL released
         else:
             for z in range(nz):
                 offset.value = z
-                vao.render(moderngl.TRIANGLE_STRIP, vertices=4, instances=1)
+                rawgl.draw(vao, moderngl.TRIANGLE_STRIP, 4)
         return scope.keep(volume)  # released with the rest if anything above raised
 
 
@@ -234,7 +234,7 @@ def transform_feedback(ctx: moderngl.Context, vao: moderngl.VertexArray, *, mode
         buffer = ctx.buffer(reserve=capacity * record_dtype.itemsize)
         try:
             with query:
-                vao.transform(buffer, mode=mode, vertices=vertices)
+                rawgl.transform(vao, buffer, mode, vertices)  # GIL released
             rawgl.finish()  # the pass runs here, GIL released, not inside query.primitives
         except BaseException:
             buffer.release()

@@ -15,6 +15,7 @@ import warnings
 
 import moderngl
 
+from . import rawgl
 from .cache import ContextCache
 from .context import on_gl_thread
 from .objects import release_on_failure
@@ -129,9 +130,12 @@ def program(ctx: moderngl.Context, *, vertex: str, fragment: str | None = None,
     names = dict(zip(_STAGES, (vertex, geometry, fragment)))
     sources = {stage: load_source(file, snippets, defines) for stage, file in names.items() if file}
     _check_snippets(snippets, sources.values(), names)
+    texts = {stage: src.text for stage, src in sources.items()}
+    failed = rawgl.precompile(texts, tuple(varyings))  # the long part, GIL released
+    if failed is not None:
+        raise _shader_error(failed, sources, names)
     try:
-        prog = release_on_failure(lambda: ctx.program(
-            **{stage: src.text for stage, src in sources.items()}, varyings=tuple(varyings)))
+        prog = release_on_failure(lambda: ctx.program(**texts, varyings=tuple(varyings)))
     except moderngl.Error as exc:
         raise _shader_error(str(exc), sources, names) from None
     return _remember(ctx, key, _tag(prog, sources.values(), names), sources.values())
@@ -165,6 +169,9 @@ def compute(ctx: moderngl.Context, name: str, *, snippets: dict[str, str] | None
         return cached
     source = load_source(name, snippets, defines)
     _check_snippets(snippets, [source], {"compute_shader": name})
+    failed = rawgl.precompile({"compute_shader": source.text})  # GIL released
+    if failed is not None:
+        raise _shader_error(failed, {"compute_shader": source}, {"compute_shader": name})
     try:
         shader = release_on_failure(lambda: ctx.compute_shader(source.text))
     except moderngl.Error as exc:

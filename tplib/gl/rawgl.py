@@ -9,6 +9,15 @@
 * ``glIs*``, ``glCreateProgram``, ``glDelete*``: counting and releasing GL objects in the
   driver, independently of moderngl (:mod:`tplib.gl.objects`).
 * ``glFinish``: waiting for the driver *without the GIL* (:func:`finish`).
+* ``glDrawArraysInstanced``, ``glDispatchCompute``, transform feedback and the compile and link
+  of a program: the long work of a pass, *without the GIL* (:func:`draw`, :func:`dispatch`,
+  :func:`transform`, :func:`precompile`).
+
+Why the GIL matters: moderngl keeps it for the whole of each call.  On llvmpipe a draw or a
+dispatch compiles its shaders to machine code first (LLVM), and a long density takes tens of
+seconds there and in the GLSL compiler: for all that time no other Python thread ran (the
+widget threads froze) and Ctrl-C waited, since Python runs a signal handler only when the main
+thread gets the GIL back.  A ctypes call releases the GIL for as long as the driver works.
 
 Only call these on the GL thread (:mod:`tplib.gl.context`).  This module imports nothing
 of tplib, so every other module of the GL layer can use it.
@@ -17,6 +26,8 @@ from __future__ import annotations
 
 import ctypes
 import ctypes.util
+import os
+import time
 from functools import lru_cache
 
 GL_COLOR_ATTACHMENT0 = 0x8CE0
@@ -84,3 +95,155 @@ def finish() -> None:
     does the wait here, GIL released, and the read-back finds the work done.
     """
     function("glFinish", None)()
+
+
+checkpoint = lambda: None  # noqa: E731 - tplib.gl.context sets it: raises if the job is abandoned
+"""Called before each long call below; the GL thread's job stops there once its caller has
+been interrupted (Ctrl-C), instead of running its remaining passes."""
+
+_uint, _int = ctypes.c_uint, ctypes.c_int
+_GEOMETRY_CAPTURE = {0x0000: 0x0000, 0x0001: 0x0001, 0x0003: 0x0001, 0x0004: 0x0004, 0x0005: 0x0004}
+# (a geometry shader's output, points, lines or triangles, strips captured as lists)
+_INPUT_CAPTURE = {0x0000: 0x0000, 0x0001: 0x0001, 0x0002: 0x0001, 0x0003: 0x0001,
+                  0x0004: 0x0004, 0x0005: 0x0004, 0x0006: 0x0004}
+# a geometry shader's input primitive: the draw modes that feed it
+_GEOMETRY_INPUT = {0x0000: ("POINTS", {0x0000}), 0x0001: ("LINES", {0x0001, 0x0002, 0x0003, 0x000A}),
+                   0x000A: ("LINES_ADJACENCY", {0x000A, 0x000B}),
+                   0x0004: ("TRIANGLES", {0x0004, 0x0005, 0x0006}),
+                   0x000C: ("TRIANGLES_ADJACENCY", {0x000C, 0x000D})}
+GL_TRANSFORM_FEEDBACK_BUFFER = 0x8C8E
+GL_RASTERIZER_DISCARD = 0x8C89
+
+
+def draw(vao, mode: int, vertices: int, *, first: int = 0, instances: int = 1) -> None:
+    """``vao.render(mode, vertices, first, instances)`` with the GIL released.
+
+    Only for vertex arrays without an index buffer (what every pass of tplib draws)."""
+    if vao.index_buffer is not None:
+        raise ValueError("rawgl.draw draws vertex arrays without an index buffer")
+    checkpoint()
+    function("glUseProgram", None, _uint)(vao.program.glo)
+    function("glBindVertexArray", None, _uint)(vao.glo)
+    function("glDrawArraysInstanced", None, _uint, _int, _int, _int)(
+        int(mode), int(first), int(vertices), int(instances))
+
+
+def dispatch(shader, x: int, y: int = 1, z: int = 1) -> None:
+    """``compute_shader.run(x, y, z)`` with the GIL released."""
+    checkpoint()
+    function("glUseProgram", None, _uint)(shader.glo)
+    function("glDispatchCompute", None, _uint, _uint, _uint)(int(x), int(y), int(z))
+
+
+def transform(vao, buffer, mode: int, vertices: int) -> None:
+    """``vao.transform(buffer, mode=mode, vertices=vertices)`` with the GIL released: the
+    program's varyings captured into ``buffer`` (interleaved, from offset 0)."""
+    accepted = _GEOMETRY_INPUT.get(vao.program.geometry_input)
+    if accepted is not None and int(mode) not in accepted[1]:
+        import moderngl  # the error moderngl's own transform raises
+        raise moderngl.Error(f"Geometry shader expects {accepted[0]} as input. Change the "
+                             "transform mode.")
+    geometry = vao.program.geometry_output
+    capture = (_GEOMETRY_CAPTURE.get(geometry) if geometry not in (None, -1)
+               else _INPUT_CAPTURE.get(int(mode)))
+    if capture is None:
+        raise ValueError(f"no transform feedback primitive for mode {mode} / output {geometry}")
+    checkpoint()
+    function("glUseProgram", None, _uint)(vao.program.glo)
+    function("glBindVertexArray", None, _uint)(vao.glo)
+    function("glBindBufferRange", None, _uint, _uint, _uint, ctypes.c_ssize_t, ctypes.c_ssize_t)(
+        GL_TRANSFORM_FEEDBACK_BUFFER, 0, buffer.glo, 0, buffer.size)
+    function("glEnable", None, _uint)(GL_RASTERIZER_DISCARD)
+    function("glBeginTransformFeedback", None, _uint)(capture)
+    function("glDrawArraysInstanced", None, _uint, _int, _int, _int)(int(mode), 0, int(vertices), 1)
+    function("glEndTransformFeedback", None)()
+    function("glDisable", None, _uint)(GL_RASTERIZER_DISCARD)
+    function("glFlush", None)()
+
+
+# -- compiling without the GIL ------------------------------------------------------------------
+STAGE_TYPES = {"vertex_shader": 0x8B31, "fragment_shader": 0x8B30, "geometry_shader": 0x8DD9,
+               "compute_shader": 0x91B9}
+_UNDERLINE = {name: "=" * len(name) for name in (*STAGE_TYPES, "Program")}
+GL_COMPILE_STATUS, GL_LINK_STATUS, GL_INFO_LOG_LENGTH = 0x8B81, 0x8B82, 0x8B84
+GL_INTERLEAVED_ATTRIBS = 0x8C8C
+
+shader_cache_dir: str | None = None
+"""The directory of Mesa's shader cache for this process, when tplib made one of its own
+(:mod:`tplib.gl.context`); :func:`precompile` does nothing without it."""
+
+
+def _log(kind: str, obj: int) -> str:
+    get_iv = function(f"glGet{kind}iv", None, _uint, _uint, ctypes.POINTER(_int))
+    length = _int(0)
+    get_iv(obj, GL_INFO_LOG_LENGTH, ctypes.byref(length))
+    text = ctypes.create_string_buffer(max(length.value, 1))
+    function(f"glGet{kind}InfoLog", None, _uint, _int, ctypes.POINTER(_int), ctypes.c_char_p)(
+        obj, len(text), None, text)
+    return text.value.decode(errors="replace")
+
+
+def _status(kind: str, obj: int, which: int) -> bool:
+    value = _int(0)
+    function(f"glGet{kind}iv", None, _uint, _uint, ctypes.POINTER(_int))(obj, which, ctypes.byref(value))
+    return bool(value.value)
+
+
+def _cache_entries() -> int:
+    """How many finished entries Mesa's cache directory holds (``*.tmp`` are being written)."""
+    count = 0
+    for _, _, files in os.walk(shader_cache_dir):
+        count += sum(1 for name in files if not name.endswith(".tmp") and name != "index")
+    return count
+
+
+def precompile(stages: dict[str, str], varyings: tuple[str, ...] = ()) -> str | None:
+    """Compile and link ``stages`` (moderngl's stage names to GLSL) as moderngl would, with the
+    GIL released, so that moderngl's own compile of the same program, next, is a hit in Mesa's
+    shader cache and takes milliseconds with the GIL held instead of seconds.
+
+    Returns
+    -------
+    str or None
+        ``None`` when the program linked (or nothing was done: no private cache); otherwise
+        the failure as moderngl words it (its ``moderngl.Error`` text), for the caller to
+        report without compiling again.
+    """
+    if shader_cache_dir is None:
+        return None
+    checkpoint()
+    before = _cache_entries()
+    start = time.perf_counter()
+    program = function("glCreateProgram", _uint)()
+    shaders = []
+    try:
+        for stage, text in stages.items():
+            shader = function("glCreateShader", _uint, _uint)(STAGE_TYPES[stage])
+            shaders.append(shader)
+            source = (ctypes.c_char_p * 1)(text.encode())
+            function("glShaderSource", None, _uint, _int, ctypes.POINTER(ctypes.c_char_p),
+                     ctypes.c_void_p)(shader, 1, source, None)
+            function("glCompileShader", None, _uint)(shader)
+            if not _status("Shader", shader, GL_COMPILE_STATUS):
+                return (f"GLSL Compiler failed\n\n{stage}\n{_UNDERLINE[stage]}\n"
+                        f"{_log('Shader', shader)}\n")
+            function("glAttachShader", None, _uint, _uint)(program, shader)
+        if varyings:
+            names = (ctypes.c_char_p * len(varyings))(*(v.encode() for v in varyings))
+            function("glTransformFeedbackVaryings", None, _uint, _int,
+                     ctypes.POINTER(ctypes.c_char_p), _uint)(program, len(varyings), names,
+                                                              GL_INTERLEAVED_ATTRIBS)
+        function("glLinkProgram", None, _uint)(program)
+        if not _status("Program", program, GL_LINK_STATUS):
+            return f"GLSL Linker failed\n\nProgram\n=======\n{_log('Program', program)}\n"
+    finally:
+        for shader in shaders:
+            function("glDeleteShader", None, _uint)(shader)
+        function("glDeleteProgram", None, _uint)(program)
+    # Mesa writes the linked program into its cache on a thread of its own: wait for the entry
+    # (a link that was itself a hit writes none, so the wait is bounded by the link's time)
+    linked = time.perf_counter() - start
+    deadline = time.perf_counter() + max(0.05, 2.0 * linked)
+    while _cache_entries() <= before and time.perf_counter() < deadline:
+        time.sleep(0.002)
+    return None

@@ -148,7 +148,7 @@ def check_finite_gl(ctx, texture, grid: Grid) -> None:
     program["corners"].value = grid.corners
     rows = grid.corners[1] * grid.corners[2]
     groups = -(-rows // 64)
-    program.run(min(groups, 65535), -(-groups // 65535), 1)
+    gl.rawgl.dispatch(program, min(groups, 65535), -(-groups // 65535), 1)
     ctx.memory_barrier()
     raise_if_non_finite(counter, grid)
 

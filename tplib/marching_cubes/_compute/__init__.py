@@ -430,7 +430,7 @@ def _over_rows(ctx, program, size: tuple[int, int, int], uniforms: dict) -> None
     """One invocation per (word or segment, y, z) of ``size``, in work groups of 16 (y) x 4 (z),
     then make the pass's storage writes visible to the next pass."""
     gl.set_uniforms(program, uniforms)
-    program.run(-(-size[1] // 16), -(-size[2] // 4), size[0])
+    gl.rawgl.dispatch(program, -(-size[1] // 16), -(-size[2] // 4), size[0])  # GIL released
     ctx.memory_barrier()
 
 
@@ -442,7 +442,7 @@ def _dispatch(ctx, program, invocations: int, uniforms: dict) -> None:
     gl.set_uniforms(program, uniforms)
     groups = max(1, -(-invocations // _LOCAL))
     gx = min(groups, _MAX_GROUPS)
-    program.run(gx, -(-groups // gx), 1)
+    gl.rawgl.dispatch(program, gx, -(-groups // gx), 1)  # GIL released
     ctx.memory_barrier()
 
 
