@@ -316,6 +316,8 @@ def test_llvmpipe_cuts_a_loop_at_65535_iterations():
         pytest.skip("the loop limit is llvmpipe's; a GPU driver runs the loop (or hangs)")
     import tplib.marching_cubes as mc
 
-    body = "float x = 0.0;\nfor (int i = 0; i < 100000; i++) { x += 1.0; }\nreturn x;"
-    volume = mc.build_density(body, bounds=((-1,) * 3, (1,) * 3), cells=1)
-    assert np.all(volume == 65535.0)  # not 100000: cut silently
+    # a loop tplib cannot count (a counted one above the limit is refused: test_gl_loops)
+    body = "float x = 0.0;\nint i = 0;\nwhile (i < 100000) { i++; x += 1.0; }\nreturn x;"
+    with pytest.warns(UserWarning, match="65 535 iterations"):
+        volume = mc.build_density(body, bounds=((-1,) * 3, (1,) * 3), cells=1)
+    assert np.all(volume == 65535.0)  # not 100000: cut by the driver, silently

@@ -10,6 +10,7 @@ from .programs import (compute, declared_uniforms, live_programs, program, set_u
                        source_uniforms)
 from .diagnostics import ShaderDiagnostic, ShaderError, strip_comments
 from .shaders import load_source, read_shader, shader_lines, shader_root, snippet_after
+from . import loops
 from .student_code import expression_body
 from .passes import (Scope, fullscreen_pass, layered_pass, read_records, read_texture,
                      render_pass, transform_feedback)

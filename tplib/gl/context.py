@@ -318,6 +318,11 @@ def limits() -> Limits:
     return call(lambda ctx: _GL.limits)
 
 
+def known_limits() -> Limits | None:
+    """The limits of the live context, or None before it is made (starts nothing)."""
+    return _GL.limits
+
+
 def on_gl_thread() -> bool:
     """True when the calling code runs on the GL thread."""
     return threading.current_thread() is _GL._thread

@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import re
 
+from . import loops as _loops
+from .context import known_limits
 from .diagnostics import LINE_BLOCK, Origin, ShaderDiagnostic, ShaderError, strip_comments
 
 SNIPPET_LABEL = "your code"
@@ -75,6 +77,7 @@ def check_snippet(origin: Origin) -> None:
         line = code.count("\n", 0, unclosed) + 1
         raise refused(origin, line, None, "this '/*' comment is never closed: add '*/'")
     _check_balance(origin, code)
+    check_loops(origin, code)
     for number, line in enumerate(code.splitlines(), start=1):
         directive = _DIRECTIVE.match(line)
         if directive:
@@ -86,6 +89,32 @@ def check_snippet(origin: Origin) -> None:
                 raise refused(origin, number, column,
                                f"column {column}: the character {char!r} is not ASCII; GLSL "
                                "code is ASCII only (write it in a // comment if you need it)")
+
+
+def check_loops(origin: Origin, code: str) -> None:
+    """A loop that never ends is refused on its line; so is, on llvmpipe, code whose loops
+    provably run more than :data:`tplib.gl.loops.LOOP_LIMIT` iterations in all (llvmpipe
+    would stop them silently: :mod:`tplib.gl.loops`)."""
+    found = _loops.loops_in(code)
+    for loop in _loops.walk(found):
+        if loop.endless:
+            raise refused(origin, loop.line, None,
+                          f"this '{loop.kind}' loop never ends: {loop.endless}")
+    lim = known_limits()
+    total = _loops.total_iterations(found)
+    if lim is not None and lim.software and total is not None and total > _loops.LOOP_LIMIT:
+        first = found[0]
+        raise refused(origin, first.line, None,
+                      f"the loops of {origin.label} run {total} iterations in all, and "
+                      f"llvmpipe (this machine's OpenGL) stops a shader's loops after "
+                      f"{_loops.LOOP_LIMIT}, silently, which would give a wrong surface: run "
+                      "fewer iterations (a coarser step, or fewer terms)")
+
+
+def unknown_loops(code: str) -> list[int]:
+    """The lines of the loops of ``code`` whose iteration count its text does not give."""
+    return [loop.line for loop in _loops.walk(_loops.loops_in(strip_comments(code)))
+            if loop.count is None and loop.endless is None]
 
 
 _PAIRS = {")": "(", "}": "{"}

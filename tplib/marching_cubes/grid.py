@@ -10,6 +10,8 @@ arrays indexed ``volume[i, j, k]``, shape ``(nx + 1, ny + 1, nz + 1)``.
 """
 from __future__ import annotations
 
+import warnings
+
 import functools
 import math
 import re
@@ -19,6 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import gl
+from ..i18n import _
 from ..validate import is_integer
 from .densities import noise as _noise
 
@@ -199,6 +202,7 @@ def make_density(density, grid: Grid, library: str = "", *, seed: int = 1,
             code = gl.expression_body(code)  # 'return ...;', errors quoted as the student wrote
         if _NOISE.search(code + library):
             library = gl.snippet_after(_NOISE_LIBRARY, library)  # its lines stay the student's
+        warn_unknown_loops(code, library)
         return Density(glsl=code, library=library, seed=seed, uniforms=uniforms)
     if isinstance(density, np.ndarray):
         if density.dtype.kind not in "fiub":
@@ -303,3 +307,18 @@ def vector3(name: str, value, low: float = -math.inf, high: float = math.inf):
         what = "finite numbers" if math.isinf(low) else f"numbers from {low:g} to {high:g}"
         raise ValueError(f"{name} must be three {what}, got {value!r}")
     return v
+
+
+def warn_unknown_loops(code: str, library: str) -> None:
+    """On llvmpipe, warn about a density whose loops tplib cannot count: llvmpipe stops a
+    shader's loops after 65 535 iterations in all, silently (:mod:`tplib.gl.loops`; loops
+    with literal bounds are counted and refused above the limit when the code compiles)."""
+    lines = gl.student_code.unknown_loops(library + "\n" + code)
+    if lines and gl.limits().software:
+        warnings.warn(_("your density has a loop whose number of iterations tplib cannot read "
+                        "from the code; llvmpipe (this machine's OpenGL) stops a shader's loops "
+                        "after 65 535 iterations in all, silently, which would give a wrong "
+                        "surface: keep its iterations below that, or write its bounds as numbers "
+                        "(for (int i = 0; i < 100; i++)) so that tplib can check them"),
+                      UserWarning, stacklevel=3)
+

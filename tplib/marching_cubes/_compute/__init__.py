@@ -359,9 +359,14 @@ def evaluates_in_place(spec: Density) -> bool:
     in build_density's fragment shader the mip level comes from the screen derivatives
     between neighbouring corners, in a compute shader it is level 0, so the values differ;
     tplib's noise uses ``textureLod``), nor when its code failed to compile among the compute
-    passes' own names before (:func:`refuse_in_place`).
+    passes' own names before (:func:`refuse_in_place`), nor when it holds a loop: llvmpipe
+    stops an invocation's loops after 65 535 iterations *in all*, and a compute invocation
+    evaluates the density at many corners, so a loop of 4 000 iterations was cut there (a wrong
+    surface, silently) where build_density's one evaluation per sample runs it whole.
     """
     if spec.glsl is None:
+        return False
+    if gl.loops.loops_in(gl.strip_comments(spec.library + "\n" + spec.glsl)):
         return False
     key = (spec.glsl, spec.library)
     if key in _NOT_IN_PLACE:
