@@ -306,6 +306,9 @@ CHECK_KINDS = [
     ("extra brace", lambda right: right + "\n}", 1),
     ("#include of a missing file", lambda right: right + '\n#include "nope.glsl"', 1),
     ("undeclared name", lambda right: right + "\nfloat broken = undefined_name;", 1),
+    # issue 22: was a link error about 'outtripos' (Q5, Q9), "never reads 'in_tripos'" (Q10)
+    ("for loop missing its increment",
+     lambda right: right + "\nfor (int k = 0; k < 3; ) { float unused = 1.0; }", 1),
 ]
 
 

@@ -6,7 +6,7 @@ on the GL thread.  See :mod:`tplib.gl.context` for why.
 from .cache import ContextCache
 from .context import (GLContextLostError, GLForkedError, GLUnavailableError, Limits, backend_name, call, limits,
                       on_gl_thread)
-from .programs import (compute, declared_uniforms, live_programs, program, set_uniforms,
+from .programs import (UniformError, compute, declared_uniforms, live_programs, program, set_uniforms,
                        source_uniforms)
 from .diagnostics import ShaderDiagnostic, ShaderError, strip_comments
 from .shaders import load_source, read_shader, shader_lines, shader_root, snippet_after
@@ -24,5 +24,5 @@ __all__ = [
     "on_gl_thread", "program", "read_records", "read_shader", "read_texture", "render_pass",
     "set_uniforms", "shader_lines", "shader_root", "snippet_after", "source_uniforms",
     "strip_comments",
-    "transform_feedback",
+    "transform_feedback", "UniformError",
 ]

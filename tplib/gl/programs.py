@@ -88,10 +88,58 @@ def _declared(sources) -> frozenset:
     return frozenset(names)
 
 
+class UniformError(KeyError):
+    """``program[name]`` for a uniform the program does not have: its message names the
+    uniform, the shader files and why (dropped by the compiler, or never declared)."""
+
+    def __str__(self) -> str:  # KeyError would show the message in quotes
+        return str(self.args[0])
+
+
+def _missing_uniform(obj, name) -> UniformError:
+    extra = obj.extra if isinstance(obj.extra, dict) else {}
+    files = extra.get("files", "the shader")
+    declared = extra.get("declared") or frozenset()
+    if str(name).split("[")[0] in declared:
+        why = (f"{files} declares uniform {name!r} but never uses it, so the compiler dropped "
+               f"it. If you edited {files}, use {name!r} again where the original does, or "
+               "restore the file (git checkout -- shaders/)")
+    else:
+        why = (f"{files} has no uniform {name!r}; its uniforms are {sorted(declared)}. If you "
+               f"edited {files}, restore the declaration (git checkout -- shaders/)")
+    return UniformError(why)
+
+
+class _Lookups:
+    """``program[name]`` raising :class:`UniformError` instead of a bare ``KeyError``."""
+
+    def __getitem__(self, name):
+        try:
+            return super().__getitem__(name)
+        except KeyError:
+            raise _missing_uniform(self, name) from None
+
+    def __setitem__(self, name, value):
+        self[name].value = value
+
+
+class _Program(_Lookups, moderngl.Program):
+    pass
+
+
+class _ComputeShader(_Lookups, moderngl.ComputeShader):
+    pass
+
+
 def _tag(obj, sources, names):
-    """Record what :func:`set_uniforms` needs to tell a misspelt uniform from a dropped one."""
+    """Record what :func:`set_uniforms` needs to tell a misspelt uniform from a dropped one,
+    and make ``obj[name]`` say which file lacks ``name`` (:class:`UniformError`)."""
     obj.extra = {"declared": _declared(sources),
                  "files": " + ".join(f for f in names.values() if f), "warned": set()}
+    if type(obj) is moderngl.Program:
+        obj.__class__ = _Program
+    elif type(obj) is moderngl.ComputeShader:
+        obj.__class__ = _ComputeShader
     return obj
 
 
