@@ -158,7 +158,8 @@ def test_read_shader_refuses_a_link_that_leads_out(tmp_path):
 
 # -- 12: Mesa's shader cache ----------------------------------------------------------------
 
-def test_mesa_writes_no_shader_cache_outside_a_private_one_removed_at_exit(tmp_path):
+def test_mesa_writes_no_shader_cache_outside_a_private_one_removed_once_its_process_ended(
+        tmp_path):
     env = {k: v for k, v in os.environ.items()
            if not k.startswith("MESA_") and k != "TPLIB_PRIVATE_SHADER_CACHE"}
     (tmp_path / "tmp").mkdir()
@@ -168,14 +169,19 @@ def test_mesa_writes_no_shader_cache_outside_a_private_one_removed_at_exit(tmp_p
             "mc.build_density('1.0 - length(ws) + 0.25', bounds=((-1,)*3, (1,)*3), cells=2)\n"
             "d = os.environ['MESA_SHADER_CACHE_DIR']\n"
             "print(os.environ['MESA_SHADER_CACHE_DISABLE'], d, sum(len(f) for _, _, f in os.walk(d)))")
-    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env,
-                          timeout=600)
-    assert proc.returncode == 0, proc.stderr[-2000:]
-    disable, private, files = proc.stdout.split()
-    assert disable == "false" and Path(private).parent == tmp_path / "tmp"
+    runs = []
+    for _ in range(2):
+        proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                              env=env, timeout=600)
+        assert proc.returncode == 0, proc.stderr[-2000:]
+        assert "shader cache" not in proc.stderr, proc.stderr  # Mesa never lost its folder
+        runs.append(proc.stdout.split())
+    (disable, first, files), (_, second, _) = runs
+    assert disable == "false" and Path(first).parent == tmp_path / "tmp"
     assert int(files) > 1  # the cache was used (its index and at least one program)
     written = [p for p in tmp_path.rglob("*") if p.is_file()]
-    assert written == [], written  # the private cache is gone with the process
+    # only the second process's cache is left: the first's went when the second started
+    assert written and all(Path(second) in p.parents for p in written), written
 
 
 def test_a_cache_choice_of_the_environment_stands(tmp_path):

@@ -20,9 +20,10 @@ def is_integer(value) -> bool:
 def finite(name: str, value) -> float:
     """``value`` as a float; a ValueError naming ``name`` if it is not a finite number.
 
-    A bool or a str is refused too: ``True`` or ``"0.5"`` is a slip, not a number.
+    A bool or a str is refused too: ``True`` or ``"0.5"`` is a slip, not a number.  numpy
+    scalars (``np.int64(3)``, ``np.float32(0.5)``) are numbers.
     """
-    if isinstance(value, (bool, str, bytes)):
+    if isinstance(value, (bool, np.bool_, str, bytes)):
         raise ValueError(f"{name} must be a number, got {value!r}")
     try:
         value = float(value)
@@ -77,3 +78,12 @@ def choice(name: str, value, allowed) -> str:
     if not isinstance(value, str) or value not in allowed:
         raise ValueError(f"{name} must be one of {', '.join(map(repr, allowed))}, got {value!r}")
     return value
+
+
+def is_number(value) -> bool:
+    """A real number: int, float or a numpy scalar of either, not a bool nor a str.
+
+    >>> [is_number(v) for v in (3, 2.5, np.int64(225), np.float32(1.0), True, "3", None)]
+    [True, True, True, True, False, False, False]
+    """
+    return isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_))

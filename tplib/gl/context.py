@@ -28,7 +28,8 @@ Mesa keeps compiled shaders on disk (``~/.cache/mesa_shader_cache``) and, with a
 has been seen to accept a shader that a cold one refuses (``#version 450`` in a snippet).
 So that a result never depends on what an earlier run left there, tplib gives its process a
 cache of its own: an empty temporary directory (``MESA_SHADER_CACHE_DIR``, set when
-``tplib.gl`` is imported, before any EGL display is opened), removed when the process exits.
+``tplib.gl`` is imported, before any EGL display is opened), removed by the next tplib process
+once this one has ended (not at exit: Mesa may still be writing into it then).
 Unless the environment sets ``MESA_SHADER_CACHE_DISABLE`` itself, then its choice stands.
 tplib keeps its own in-process program cache as well; the private Mesa cache is what lets a
 program compile without the GIL (:func:`tplib.gl.rawgl.precompile`: compiled once through
@@ -69,7 +70,6 @@ as its platform default, not by name (``backend="x11"`` is "Cannot find supporte
 """
 from __future__ import annotations
 
-import atexit
 import os
 import queue
 import shutil
@@ -82,6 +82,26 @@ from . import rawgl
 from .cache import clear_all
 
 _PRIVATE_CACHE = "TPLIB_PRIVATE_SHADER_CACHE"  # the cache directory tplib made for this process
+_CACHE_PREFIX = "tplib-shader-cache-"  # + the pid of the process it belongs to + "-"
+
+
+def _remove_stale_caches(folder: str) -> None:
+    """Remove the private caches of processes that have ended.
+
+    Not at exit: Mesa writes its cache on a thread of its own, which may still be writing as
+    the process exits, and complains on stderr when the folder has gone."""
+    for name in os.listdir(folder):
+        if not name.startswith(_CACHE_PREFIX):
+            continue
+        pid = name[len(_CACHE_PREFIX):].split("-", 1)[0]
+        if not pid.isdigit() or int(pid) == os.getpid():
+            continue
+        try:
+            os.kill(int(pid), 0)
+        except ProcessLookupError:
+            shutil.rmtree(os.path.join(folder, name), ignore_errors=True)
+        except OSError:  # alive, another user's
+            pass
 
 
 def _private_shader_cache() -> str | None:
@@ -92,8 +112,8 @@ def _private_shader_cache() -> str | None:
     if "MESA_SHADER_CACHE_DISABLE" in os.environ and (
             inherited is None or os.environ.get("MESA_SHADER_CACHE_DIR") != inherited):
         return None
-    path = tempfile.mkdtemp(prefix="tplib-shader-cache-")
-    atexit.register(shutil.rmtree, path, True)
+    path = tempfile.mkdtemp(prefix=f"{_CACHE_PREFIX}{os.getpid()}-")
+    _remove_stale_caches(os.path.dirname(path))
     os.environ.update(MESA_SHADER_CACHE_DISABLE="false", MESA_SHADER_CACHE_DIR=path,
                       **{_PRIVATE_CACHE: path})
     return path

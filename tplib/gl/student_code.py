@@ -77,6 +77,7 @@ def check_snippet(origin: Origin) -> None:
         line = code.count("\n", 0, unclosed) + 1
         raise refused(origin, line, None, "this '/*' comment is never closed: add '*/'")
     _check_balance(origin, code)
+    check_macro_growth(origin, code)
     check_loops(origin, code)
     for number, line in enumerate(code.splitlines(), start=1):
         directive = _DIRECTIVE.match(line)
@@ -109,6 +110,40 @@ def check_loops(origin: Origin, code: str) -> None:
                       f"llvmpipe (this machine's OpenGL) stops a shader's loops after "
                       f"{_loops.LOOP_LIMIT}, silently, which would give a wrong surface: run "
                       "fewer iterations (a coarser step, or fewer terms)")
+
+
+_DEFINITION = re.compile(r"^\s*#\s*define\s+(\w+)(\([^)]*\))?(.*)$")
+_WORD = re.compile(r"\b\w+\b")
+
+
+def check_macro_growth(origin: Origin, code: str, limit: int | None = None) -> None:
+    """Refuse ``#define`` lines whose expansion grows past ``limit`` characters (default
+    :data:`MAX_SNIPPET_CHARS`), before the preprocessor expands them: each macro using the
+    previous one twice doubles the text, and 21 such lines took 97 s and 5.7 GB to compile.
+    The expanded size of each macro is counted (a function-like macro's body as written,
+    each use of a known macro counted at that macro's size), and so is the code's."""
+    limit = MAX_SNIPPET_CHARS if limit is None else limit
+    sizes: dict[str, int] = {}
+
+    def expanded(text: str) -> int:
+        return len(text) + sum(sizes[w] - len(w) for w in _WORD.findall(text) if w in sizes)
+
+    total = 0
+    for number, line in enumerate(code.splitlines(), start=1):
+        definition = _DEFINITION.match(line)
+        size = expanded(definition.group(3) if definition else line)
+        if definition:
+            sizes[definition.group(1)] = size
+        else:
+            total += size
+        if size > limit or total > limit:
+            what = (f"'#define {definition.group(1)}' expands to" if definition
+                    else f"{origin.label} expands, up to this line, to")
+            raise refused(origin, number, None,
+                          f"{what} about {max(size, total):,} characters once its macros are "
+                          f"replaced, more than the {limit:,} tplib compiles (each macro that "
+                          "uses another twice doubles the text): write a function or a loop "
+                          "instead")
 
 
 def unknown_loops(code: str) -> list[int]:

@@ -14,6 +14,7 @@ import warnings
 
 import functools
 import math
+import numbers
 import re
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -89,19 +90,7 @@ def make_grid(bounds, cells, *, texture_limit: int) -> Grid:
         Bounds not two finite 3-vectors with min < max; cells not positive integers; more
         corners than the GL 3D-texture limit.
     """
-    try:
-        lo, hi = (tuple(float(v) for v in corner) for corner in bounds)
-        if len(lo) != 3 or len(hi) != 3:
-            raise TypeError
-    except (TypeError, ValueError):
-        raise ValueError(
-            f"bounds must be ((xmin, ymin, zmin), (xmax, ymax, zmax)), got {bounds!r}"
-        ) from None
-    if not all(map(math.isfinite, lo + hi)):
-        raise ValueError(f"bounds must be finite numbers, got {bounds!r}")
-    for axis, l, h in zip("xyz", lo, hi):
-        if not l < h:
-            raise ValueError(f"bounds: {axis}min must be below {axis}max, got {l} >= {h}")
+    lo, hi = _bounds(bounds)
     if is_integer(cells):
         cells = (cells,) * 3
     try:
@@ -125,7 +114,61 @@ def make_grid(bounds, cells, *, texture_limit: int) -> Grid:
             f"density texture); at most {MAX_CORNERS:,} (e.g. 511³ cells): use fewer cells or "
             "split the volume into blocks (tplib.marching_cubes.build_world)"
         )
+    _check_resolution(lo, hi, cells)
     return Grid(lo, hi, cells)
+
+
+FLOAT32_MAX = float(np.finfo(np.float32).max)
+
+
+def _bounds(bounds) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    """``bounds`` as two float 3-tuples: numbers (not str, not bool), finite, min < max, within
+    what the GPU's float32 holds (extent included)."""
+    shape = "((xmin, ymin, zmin), (xmax, ymax, zmax))"
+    try:
+        lo, hi = bounds
+        corners = [tuple(lo), tuple(hi)]
+    except (TypeError, ValueError):
+        raise ValueError(_("bounds must be {shape}, got {got!r}").format(shape=shape, got=bounds)) from None
+    if any(len(c) != 3 for c in corners):
+        raise ValueError(_("bounds must be {shape}, got {got!r}").format(shape=shape, got=bounds))
+    values = []
+    for corner, which in zip(corners, ("min", "max")):
+        for axis, v in zip("xyz", corner):
+            name = f"bounds {axis}{which}"
+            if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real):
+                raise ValueError(_("{name} must be a number, got {got!r} (bounds are {shape})")
+                                 .format(name=name, got=v, shape=shape))
+            v = float(v)
+            if not math.isfinite(v):
+                raise ValueError(_("bounds must be finite numbers, got {got!r}").format(got=bounds))
+            values.append(v)
+    lo, hi = tuple(values[:3]), tuple(values[3:])
+    for axis, l, h in zip("xyz", lo, hi):
+        if not l < h:
+            raise ValueError(_("bounds: {axis}min must be below {axis}max, got {l} >= {h}")
+                             .format(axis=axis, l=l, h=h))
+        if max(abs(l), abs(h), h - l) > FLOAT32_MAX:
+            raise ValueError(_(
+                "bounds along {axis} ({l:g} to {h:g}) do not fit the GPU's 32-bit floats, whose "
+                "largest value is {top:.3g} (the box's width included): use a smaller box, in "
+                "units where it is a few units wide").format(axis=axis, l=l, h=h, top=FLOAT32_MAX))
+    return lo, hi
+
+
+def _check_resolution(lo, hi, cells) -> None:
+    """Refuse a box whose corners float32 cannot tell apart: they would coincide on the GPU
+    and the surface would be empty, silently."""
+    for axis, l, h, n in zip("xyz", lo, hi, cells):
+        step = (h - l) / n
+        ulp = float(np.spacing(np.float32(max(abs(l), abs(h)))))
+        if step < 4 * ulp:
+            raise ValueError(_(
+                "bounds along {axis} ({l!r} to {h!r}) split into {n} cells make cells "
+                "{step:.3g} wide, finer than the GPU's 32-bit floats tell apart there (their "
+                "resolution at {m:.3g} is {ulp:.3g}): use a wider box, fewer cells, or "
+                "coordinates nearer 0").format(axis=axis, l=l, h=h, n=n, step=step,
+                                              m=max(abs(l), abs(h)), ulp=ulp))
 
 
 @dataclass(frozen=True)

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import gl
+from ..i18n import _
 from ..validate import is_integer
 from .densities.shapes import COMPOSITE
 from .gen_vertices import VERTEX, vertex_options
@@ -53,6 +54,27 @@ class World:
         return render(self.vertices, **kwargs)
 
 
+MAX_WORLD_BLOCKS = 4096
+"""Most blocks one world may have (the lab's has 72)."""
+MAX_WORLD_CELLS = 512 ** 3
+"""Most cells all the blocks of a world may have together (the lab's has 2 359 296)."""
+
+
+def _check_world_size(blocks, block_cells) -> None:
+    """Refuse, before any block is made, a world whose work has no bound in practice."""
+    if not (is_integer(block_cells) and block_cells >= 1):
+        raise ValueError(_("block_cells must be a positive int, got {got!r}").format(got=block_cells))
+    count = blocks[0] * blocks[1] * blocks[2]
+    cells = count * int(block_cells) ** 3
+    if count > MAX_WORLD_BLOCKS or cells > MAX_WORLD_CELLS:
+        raise ValueError(_(
+            "blocks={blocks} with block_cells={n} is {count:,} blocks and {cells:,} cells; a "
+            "world has at most {max_blocks:,} blocks and {max_cells:,} cells in all (the lab's: "
+            "3 × 3 × 8 blocks of 32³ cells, 2,359,296 cells): use fewer blocks or smaller "
+            "ones").format(blocks=blocks, n=block_cells, count=count, cells=cells,
+                           max_blocks=MAX_WORLD_BLOCKS, max_cells=MAX_WORLD_CELLS))
+
+
 def build_world(density: str = COMPOSITE, *, blocks=BLOCKS, block_cells: int = BLOCK_CELLS,
                 block_size=BLOCK_SIZE, origin=WORLD_ORIGIN, progress: bool = True,
                 library: str = "", method: str = "auto", seed: int = 1,
@@ -92,6 +114,7 @@ def build_world(density: str = COMPOSITE, *, blocks=BLOCKS, block_cells: int = B
             and all(is_integer(b) and b >= 1 for b in blocks)):
         raise ValueError(f"blocks must be three positive ints, got {blocks!r}")
     blocks = tuple(int(b) for b in blocks)
+    _check_world_size(blocks, block_cells)
     size = np.array(vector3("block_size", block_size))
     if not (size > 0).all():
         raise ValueError(f"block_size must be three positive numbers, got {block_size!r}")
