@@ -19,6 +19,7 @@ from . import gl
 from .checks import CheckResult
 from .checks import waiting as checks_waiting
 from .gl.shaders import read_shader, snippet_block
+from .validate import is_integer
 from .predictions import held, predict  # noqa: F401  (notebooks: answers.predict / answers.held)
 
 #: question -> (shader file, block name) of the GLSL exercises
@@ -92,9 +93,9 @@ def hint(question: str, step: int = 1) -> str:
     if question not in HINTS:
         raise ValueError(f"question must be one of {', '.join(HINTS)}, got {question!r}")
     steps = HINTS[question]
-    if not isinstance(step, int) or step < 1:
+    if not is_integer(step) or step < 1:  # not True (a bool), and numpy integers count
         raise ValueError(f"step must be an integer from 1 to {len(steps)}, got {step!r}")
-    step = min(step, len(steps))
+    step = min(int(step), len(steps))
     return f"hint {step} of {len(steps)} ({question}): {steps[step - 1]}"
 
 

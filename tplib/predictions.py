@@ -17,6 +17,7 @@ import math
 from dataclasses import dataclass
 
 from .i18n import _
+from .validate import is_number
 
 # prediction id -> (the student's guess, the choices or None for a number, its tolerance)
 _guesses: dict[str, tuple[object, tuple | None, float | None]] = {}
@@ -86,7 +87,7 @@ def predict(pid: str, guess, *, choices=None, tolerance: float | None = None) ->
                 guess=guess, choices=", ".join(repr(c) for c in choices)))
         guess = guess.strip().lower()
     else:
-        if isinstance(guess, bool) or not isinstance(guess, (int, float)) or not math.isfinite(guess):
+        if not is_number(guess) or not math.isfinite(guess):  # numpy scalars are numbers
             return Verdict("WAITING", _("write a number in the cell, got {guess!r}.").format(
                 guess=guess))
         guess = float(guess)

@@ -8,7 +8,7 @@ import numpy as np
 
 from . import gl
 from .checks import CheckResult, waiting
-from .validate import finite, is_integer, picture_size
+from .validate import finite, is_integer, is_number, picture_size
 
 
 def first_picture(light_angle: float = 45.0, size: int = 256) -> np.ndarray:
@@ -82,7 +82,7 @@ def check_highlight(angle) -> CheckResult:
     if angle is None or angle is Ellipsis:
         return waiting("set my_angle in the cell above to a light angle in degrees, then run "
                        "the cell again.")
-    if isinstance(angle, bool) or not isinstance(angle, (int, float)) or not math.isfinite(angle):
+    if not is_number(angle) or not math.isfinite(angle):  # numpy scalars are numbers
         return CheckResult(False, f"my_angle must be a number of degrees, got {angle!r}.")
     measured = highlight_angle(first_picture(angle, 256))
     off = abs((measured - TARGET_HIGHLIGHT + 180) % 360 - 180)
