@@ -365,3 +365,17 @@ def warn_unknown_loops(code: str, library: str) -> None:
                         "(for (int i = 0; i < 100; i++)) so that tplib can check them"),
                       UserWarning, stacklevel=3)
 
+
+def too_big_advice(grid: Grid, triangles: int, limit: int, other: str | None) -> str:
+    """What to do about a surface of ``triangles`` that a path holds only ``limit`` of: the
+    other path by name only when it holds this surface (``other``; None: it does not either,
+    so the advice never sends the student back and forth), and a number of cells that would
+    fit (a surface's triangles grow as the square of the cells per axis)."""
+    scale = math.sqrt(limit / max(triangles, 1)) * 0.9
+    fewer = tuple(max(1, int(n * scale)) for n in grid.cells)
+    advice = _("use fewer cells (about cells={fewer} would fit)").format(fewer=fewer)
+    if other is not None:
+        advice = _("use method='{other}', which holds this surface, or {advice}").format(
+            other=other, advice=advice)
+    return advice
+

@@ -17,7 +17,7 @@ import numpy as np
 from .. import gl
 from . import tables
 from .build_density import density_texture_gl
-from .grid import Grid, make_density, make_grid
+from .grid import Grid, make_density, make_grid, too_big_advice
 
 RECORD = np.dtype([("cell", "<i4", 3), ("edges", "<i4", 3)])
 """One record of :func:`list_triangles`: the cell (i, j, k) and the edges of one triangle."""
@@ -150,11 +150,13 @@ def triangle_records_gl(ctx, volume, grid: Grid, *, capacity: int | None = None,
                                          record_dtype=RECORD, capacity=capacity,
                                          max_records=limit)
         except MemoryError as error:
+            from ._compute import compute_holds  # imports this module
+            other = "compute" if compute_holds(grid, error.records) else None
             raise ValueError(
                 f"the surface has {error.records} triangles, more than the transform-feedback "
                 f"path holds: at most {limit} in TRANSFORM_FEEDBACK_BYTES = "
-                f"{TRANSFORM_FEEDBACK_BYTES} bytes ({TRIANGLE_BYTES} bytes each); use fewer "
-                "cells or method='compute', which makes them in chunks") from None
+                f"{TRANSFORM_FEEDBACK_BYTES} bytes ({TRIANGLE_BYTES} bytes each); "
+                + too_big_advice(grid, error.records, limit, other)) from None
 
 
 def _active_groups_gl(ctx, volume, grid, groups, group_define):

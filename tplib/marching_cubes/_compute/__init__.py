@@ -60,8 +60,8 @@ from ..build_density import non_finite_counter, raise_if_non_finite, set_density
 from ..densities import noise as _noise
 from ..gen_vertices import (VERTEX, VertexOptions, set_grid_uniforms, set_vertex_uniforms,
                             use_density_texture, vertex_defines)
-from ..grid import Density, Grid
-from ..list_triangles import RECORD
+from ..grid import Density, Grid, too_big_advice
+from ..list_triangles import RECORD, max_triangles
 
 _LOCAL = 64          # invocations per work group of the passes over a flat index
 _SCAN_RUN = 64       # values one invocation of the prefix sum adds up
@@ -287,9 +287,11 @@ class _Extraction:
         self.per_chunk = max(1, min(self.total, self.chunk_triangles))
         self.segments_per_slice = segments * cells[1]
         if self.vertices * VERTEX.itemsize > block_limit:
+            other = "transform_feedback" if self.total <= max_triangles(grid) else None
+            held = block_limit // VERTEX.itemsize
             raise ValueError(f"the surface has {self.vertices} vertices, more than one storage "
-                             f"block of {block_limit} bytes holds; use fewer cells or "
-                             "method='transform_feedback'")
+                             f"block of {block_limit} bytes holds ({held}); "
+                             + too_big_advice(grid, self.vertices, held, other))
 
     def slabs(self) -> tuple:
         """Split the triangles into :data:`DRAW_SLABS` slabs of cell slices along z (read
@@ -349,6 +351,16 @@ _NO_FORMULA = {"density": "return 0.0;  // not called: the samples come from the
 
 _IMPLICIT_LOD = re.compile(r"\btexture(?:Proj)?(?:Offset)?\s*\(")
 _NOT_IN_PLACE: dict = {}  # (code, library) -> why, for densities refused in place (LRU)
+
+
+def compute_holds(grid: Grid, triangles: int) -> bool:
+    """Whether the compute path holds a surface of ``triangles`` on ``grid`` for certain: its
+    bookkeeping fits a storage block, and so would every vertex unwelded (three a triangle)."""
+    block_limit = gl.limits().max_shader_storage_block_size
+    words = (grid.corners[0] + 31) // 32 * grid.corners[1] * grid.corners[2]
+    segments = (grid.cells[0] + 31) // 32 * grid.cells[1] * grid.cells[2]
+    return (4 * max(words, segments) <= block_limit
+            and 3 * triangles * VERTEX.itemsize <= block_limit)
 
 
 def evaluates_in_place(spec: Density) -> bool:
