@@ -348,26 +348,53 @@ def on_gl_thread() -> bool:
     return threading.current_thread() is _GL._thread
 
 
+def failure_advice(backend: str) -> str:
+    """What to do when no context could be made, for what this environment chose: the EGL
+    install hint only when nothing else explains the failure.
+
+    * ``MESA_GL_VERSION_OVERRIDE`` set: Mesa offers the version it names (below 4.3, no
+      context tplib can use; above what the driver has, none at all), whatever is installed;
+    * ``TPLIB_GL_BACKEND=x11``: GLX needs a display, and installing EGL changes nothing.
+    """
+    override = os.environ.get("MESA_GL_VERSION_OVERRIDE")
+    if override is not None:
+        return (f"MESA_GL_VERSION_OVERRIDE={override} is set in this environment: Mesa then "
+                f"offers OpenGL {override} instead of what the driver has, and tplib needs a "
+                f"{REQUIRED_GL_VERSION // 100}.{REQUIRED_GL_VERSION % 100 // 10} core context. "
+                "Unset it (unset MESA_GL_VERSION_OVERRIDE, or remove it from the kernel's "
+                "environment) and restart the kernel.\nThen check with:  python -m tplib doctor")
+    if backend == "x11":
+        display = os.environ.get("DISPLAY")
+        where = (f"DISPLAY={display} could not be used" if display
+                 else "DISPLAY is not set (no X server)")
+        return (f"TPLIB_GL_BACKEND=x11 asks for GLX, which needs an X display, and {where}. "
+                "Unset TPLIB_GL_BACKEND to render offscreen through EGL, which needs no display "
+                "(the default), or start tplib where an X server runs.\n"
+                "Then check with:  python -m tplib doctor")
+    return INSTALL_HINT
+
+
 def _create_context(backend: str):
     """Make the context on the calling (GL) thread, read its limits, check what the lab needs."""
     try:
         import moderngl
     except ImportError as exc:  # pragma: no cover - moderngl is a hard dependency
         raise GLUnavailableError(f"moderngl is not importable ({exc}).\n{INSTALL_HINT}") from exc
+    advice = failure_advice(backend)
     try:
         settings = {"backend": backend} if backend != "x11" else {}  # x11: glcontext's default
         ctx = moderngl.create_standalone_context(require=REQUIRED_GL_VERSION, **settings)
     except Exception as exc:
         raise GLUnavailableError(
             f"Could not create an OpenGL {REQUIRED_GL_VERSION // 100}.{REQUIRED_GL_VERSION % 100 // 10} "
-            f"context with backend {backend!r}: {exc}\n{INSTALL_HINT}"
+            f"context with backend {backend!r}: {exc}\n{advice}"
         ) from exc
     try:
         lim = _read_limits(ctx)
     except Exception as exc:  # e.g. no glGetIntegerv entry point: not a usable context
         ctx.release()
         raise GLUnavailableError(
-            f"The OpenGL context was made but its limits could not be read: {exc}\n{INSTALL_HINT}"
+            f"The OpenGL context was made but its limits could not be read: {exc}\n{advice}"
         ) from exc
     missing = [
         what
@@ -384,7 +411,7 @@ def _create_context(backend: str):
         ctx.release()
         raise GLUnavailableError(
             f"The OpenGL context ({lim.renderer}, {lim.version}) lacks: {', '.join(missing)}.\n"
-            f"{INSTALL_HINT}"
+            f"{advice}"
         )
     return ctx, lim
 
