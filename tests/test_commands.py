@@ -13,8 +13,11 @@ from tplib.figures import write_figures
 
 pytestmark = pytest.mark.gl
 
-# A backend that cannot make a context here: x11 with no X server
-NO_CONTEXT = {**os.environ, "TPLIB_GL_BACKEND": "x11", "DISPLAY": ":99"}
+# EGL with no driver to load (glvnd finds no vendor): what a machine without Mesa's EGL
+# meets, the case the install hint is for (an x11 backend without a display gets advice of
+# its own: test_gl_advice)
+NO_CONTEXT = {**{k: v for k, v in os.environ.items() if k != "TPLIB_GL_BACKEND"},
+              "__EGL_VENDOR_LIBRARY_FILENAMES": "/nonexistent/egl_vendor.json"}
 
 
 def test_doctor_names_the_renderer_and_passes():
@@ -30,8 +33,16 @@ def test_doctor_fails_with_the_install_hint_when_no_context():
                           text=True, env=NO_CONTEXT)
     assert proc.returncode == 1
     assert "apt-get install libegl1" in proc.stdout
+
+
+def test_doctor_asks_glx_for_a_context_with_the_x11_backend():
+    env = {**os.environ, "TPLIB_GL_BACKEND": "x11", "DISPLAY": ":99"}
+    proc = subprocess.run([sys.executable, "-m", "tplib", "doctor"], capture_output=True,
+                          text=True, env=env)
+    assert proc.returncode == 1
     # x11 really asks GLX for a context (glcontext has no backend *named* x11)
     assert "XOpenDisplay" in proc.stdout and "Cannot find supported backend" not in proc.stdout
+    assert "DISPLAY=:99 could not be used" in proc.stdout
 
 
 def test_doctor_fails_with_the_install_hint_when_the_limits_cannot_be_read():
