@@ -47,13 +47,27 @@ FULL_SKIP_REASON = ("a full-table or slow end-to-end test: run with TPLIB_FULL_T
                     "(CI=true runs it)")
 
 
+FULL_NOTEBOOKS = ("03_marching_cubes_passes.ipynb", "05_density_functions.ipynb",
+                  "06_triplanar_texturing.ipynb", "07_under_the_hood.ipynb")
+"""Notebooks the README's run leaves to CI (the four longest: 260 of the notebooks' 350 s,
+measured with --durations on a loaded machine); their code's unit tests still run.  A
+notebook named on the command line (``pytest notebooks/03_...``) always runs."""
+
+NOTEBOOK_SKIP_REASON = ("a long notebook, run in CI (CI=true) and with TPLIB_FULL_TESTS=1; "
+                        "or name it: pytest notebooks/NAME.ipynb")
+
+
 def pytest_collection_modifyitems(config, items):
     if run_full_tests():
         return
     skip = pytest.mark.skip(reason=FULL_SKIP_REASON)
+    named = {Path(arg.split("::")[0]).name for arg in config.args}
+    notebook_skip = pytest.mark.skip(reason=NOTEBOOK_SKIP_REASON)
     for item in items:
         if item.get_closest_marker("full") is not None:
             item.add_marker(skip)
+        elif item.path.name in FULL_NOTEBOOKS and item.path.name not in named:
+            item.add_marker(notebook_skip)
 
 
 UNCACHED_KINDS = ("VertexArray", "Sampler")

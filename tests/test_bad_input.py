@@ -10,6 +10,8 @@ result of that entry point (computed once per entry point and compared exactly).
 import numpy as np
 import pytest
 
+from full_tables import sampled  # the whole tables in CI (conftest: 'full')
+
 import tplib.gl as gl
 import tplib.marching_cubes as mc
 import tplib.parallax as px
@@ -218,7 +220,7 @@ def _assert_refused(exc_info, exception, owner, line, text):
 
 
 @pytest.mark.parametrize("entry", list(ENTRY_POINTS))
-@pytest.mark.parametrize("kind", DENSITY_KINDS, ids=[k[0] for k in DENSITY_KINDS])
+@pytest.mark.parametrize("kind", sampled(DENSITY_KINDS, 3, ids=[k[0] for k in DENSITY_KINDS]))
 def test_bad_density(kind, entry):
     _, density, exception, owner, line = kind
     call, keep = ENTRY_POINTS[entry]
@@ -230,7 +232,7 @@ def test_bad_density(kind, entry):
 
 
 @pytest.mark.parametrize("entry", list(ENTRY_POINTS))
-@pytest.mark.parametrize("kind", LIBRARY_KINDS, ids=[k[0] for k in LIBRARY_KINDS])
+@pytest.mark.parametrize("kind", sampled(LIBRARY_KINDS, 3, ids=[k[0] for k in LIBRARY_KINDS]))
 def test_bad_library(kind, entry):
     _, library, exception, owner, line = kind
     call, keep = ENTRY_POINTS[entry]
@@ -313,7 +315,7 @@ CHECK_KINDS = [
 
 
 @pytest.mark.parametrize("question", sorted(_glsl_checks()))
-@pytest.mark.parametrize("kind", CHECK_KINDS, ids=[k[0] for k in CHECK_KINDS])
+@pytest.mark.parametrize("kind", sampled(CHECK_KINDS, 2, ids=[k[0] for k in CHECK_KINDS]))
 def test_bad_glsl_in_an_exercise_check_fails_on_the_students_line(kind, question):
     check, rights, _ = _glsl_checks()[question]
     _, make, after = kind

@@ -19,6 +19,7 @@ def pictures():
     return {name: np.asarray(figures[name].make()) for name in NAMES}
 
 
+@pytest.mark.full  # ~26 s: every diagram drawn (each diagram's own tests run by default)
 def test_each_diagram_is_a_picture_of_something(pictures):
     for name, image in pictures.items():
         assert image.dtype == np.uint8 and image.ndim == 3, name

@@ -80,6 +80,7 @@ def test_doctor_lives_outside_gl():
 
 # -- 1: the GL thread's stack, and the size limit ------------------------------------------
 
+@pytest.mark.full  # ~11 s: a 120 kB density compiled in a fresh process
 def test_a_density_that_overflowed_the_old_stack_compiles_in_a_fresh_process():
     """20 000 terms (120 kB) killed the process with SIGSEGV on an 8 MiB thread stack."""
     code = ("import tplib.marching_cubes as mc\n"

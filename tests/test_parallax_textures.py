@@ -40,7 +40,7 @@ def test_tile_faces_are_high_grout_is_deep():
     assert s.depth[32, 32] == 0 and s.depth[0, 32] == 255  # face centre, grout at the border
 
 
-@pytest.mark.parametrize("size", [16, 1024])
+@pytest.mark.parametrize("size", [16, pytest.param(1024, marks=pytest.mark.full)])  # 1024: ~8 s
 def test_sizes(size):
     s = tiles(size, pattern="bricks")
     assert s.colour.shape == (size, size, 3) and s.depth.shape == (size, size)

@@ -35,6 +35,7 @@ def test_no_preset_of_the_builders_menu_passes_the_notebook_target():
         assert not result.passed and "overlap" in result.message, step
 
 
+@pytest.mark.full  # ~25 s: every preset of the menu, one click each
 def test_one_click_from_a_preset_of_the_menu_does_not_pass_the_notebook_target():
     """The menu sets a report picture in one click; one more tick or untick from there must not
     reach the target, or the exercise is "pick a preset, untick the odd term, copy body()"."""

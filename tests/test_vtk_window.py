@@ -20,6 +20,7 @@ def _run(prelude: str) -> subprocess.CompletedProcess:
                           env=env, timeout=120)
 
 
+@pytest.mark.full  # ~17 s: a fresh process importing VTK
 def test_importing_tplib_first_silences_vtks_x_warning():
     pytest.importorskip("pyvista")
     control = _run("")

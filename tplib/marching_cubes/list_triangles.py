@@ -87,6 +87,12 @@ storage block."""
 TRIANGLE_BYTES = RECORD.itemsize + 3 * 28  # a record and three VERTEX records of 28 bytes
 
 
+compute_path_holds = None
+"""``compute_path_holds(grid, triangles)``: whether the compute path holds that surface, so
+that this path's refusal names it only then; set by :mod:`tplib.marching_cubes._compute` when
+it is imported (it imports this module, so this one cannot import it)."""
+
+
 def max_triangles(grid: Grid) -> int:
     """The most triangles the transform-feedback path captures for ``grid``: what
     :data:`TRANSFORM_FEEDBACK_BYTES` holds, and never more than the grid can have
@@ -150,8 +156,8 @@ def triangle_records_gl(ctx, volume, grid: Grid, *, capacity: int | None = None,
                                          record_dtype=RECORD, capacity=capacity,
                                          max_records=limit)
         except MemoryError as error:
-            from ._compute import compute_holds  # imports this module
-            other = "compute" if compute_holds(grid, error.records) else None
+            holds = compute_path_holds
+            other = "compute" if holds is not None and holds(grid, error.records) else None
             raise ValueError(
                 f"the surface has {error.records} triangles, more than the transform-feedback "
                 f"path holds: at most {limit} in TRANSFORM_FEEDBACK_BYTES = "

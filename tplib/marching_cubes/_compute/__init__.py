@@ -61,6 +61,7 @@ from ..densities import noise as _noise
 from ..gen_vertices import (VERTEX, VertexOptions, set_grid_uniforms, set_vertex_uniforms,
                             use_density_texture, vertex_defines)
 from ..grid import Density, Grid, too_big_advice
+from .. import list_triangles as _list_triangles
 from ..list_triangles import RECORD, max_triangles
 
 _LOCAL = 64          # invocations per work group of the passes over a flat index
@@ -361,6 +362,9 @@ def compute_holds(grid: Grid, triangles: int) -> bool:
     segments = (grid.cells[0] + 31) // 32 * grid.cells[1] * grid.cells[2]
     return (4 * max(words, segments) <= block_limit
             and 3 * triangles * VERTEX.itemsize <= block_limit)
+
+
+_list_triangles.compute_path_holds = compute_holds
 
 
 def evaluates_in_place(spec: Density) -> bool:
