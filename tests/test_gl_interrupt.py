@@ -58,8 +58,9 @@ def test_other_threads_run_while_a_long_density_compiles_and_runs():
 
 
 def test_precompile_makes_modernglls_compile_a_cache_hit():
-    if rawgl.shader_cache_dir is None:
-        pytest.skip("the environment set MESA_SHADER_CACHE_DISABLE: no private cache")
+    gl.limits()
+    if rawgl.shader_cache_dir is None or not rawgl.mesa_driver:
+        pytest.skip("no private Mesa shader cache (MESA_SHADER_CACHE_DISABLE set, or no Mesa)")
     source = textwrap.dedent(f"""\
         #version 430
         layout(local_size_x = 1) in;
@@ -92,7 +93,7 @@ def test_precompile_reports_a_compile_error_as_moderngl_words_it():
         return ours, None
 
     ours, theirs = gl.call(both)
-    if rawgl.shader_cache_dir is None:
+    if rawgl.shader_cache_dir is None or not rawgl.mesa_driver:
         assert ours is None
     else:
         assert ours.strip() == theirs.strip()

@@ -413,6 +413,7 @@ def _create_context(backend: str):
             f"The OpenGL context ({lim.renderer}, {lim.version}) lacks: {', '.join(missing)}.\n"
             f"{advice}"
         )
+    rawgl.mesa_driver = "mesa" in lim.version.lower()  # Mesa's cache makes precompile pay
     return ctx, lim
 
 

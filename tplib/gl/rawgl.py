@@ -171,6 +171,9 @@ GL_INTERLEAVED_ATTRIBS = 0x8C8C
 shader_cache_dir: str | None = None
 """The directory of Mesa's shader cache for this process, when tplib made one of its own
 (:mod:`tplib.gl.context`); :func:`precompile` does nothing without it."""
+mesa_driver = False
+"""Whether the live context is Mesa's (set by :mod:`tplib.gl.context` from ``GL_VERSION``):
+another vendor's driver keeps no Mesa cache, and :func:`precompile` would only compile twice."""
 
 
 def _log(kind: str, obj: int) -> str:
@@ -209,7 +212,7 @@ def precompile(stages: dict[str, str], varyings: tuple[str, ...] = ()) -> str | 
         the failure as moderngl words it (its ``moderngl.Error`` text), for the caller to
         report without compiling again.
     """
-    if shader_cache_dir is None:
+    if shader_cache_dir is None or not mesa_driver:
         return None
     checkpoint()
     before = _cache_entries()
