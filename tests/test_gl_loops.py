@@ -97,3 +97,13 @@ def test_a_loop_tplib_cannot_count_warns_on_llvmpipe():
     with pytest.warns(UserWarning, match="65 535"):
         mesh = mc.extract(body, bounds=B, cells=8)
     assert len(mesh.points) > 0
+
+
+def test_long_densities_and_loops_take_the_texture_on_the_compute_path():
+    from tplib.marching_cubes._compute import IN_PLACE_MAX_CHARS, evaluates_in_place
+    from tplib.marching_cubes.grid import Density
+
+    assert evaluates_in_place(Density(glsl="return 1.0 - length(ws);"))
+    assert not evaluates_in_place(Density(glsl=LOOP.format(n=10)))
+    long = "return 1.0 - length(ws)" + " + 0.0" * (IN_PLACE_MAX_CHARS // 6) + ";"
+    assert not evaluates_in_place(Density(glsl=long))

@@ -354,6 +354,11 @@ _IMPLICIT_LOD = re.compile(r"\btexture(?:Proj)?(?:Offset)?\s*\(")
 _NOT_IN_PLACE: dict = {}  # (code, library) -> why, for densities refused in place (LRU)
 
 
+IN_PLACE_MAX_CHARS = 4000
+"""Longer densities take pass 1's texture on the compute path: in place, 15 kB compiled in 26 s
+against 2.7 s for pass 1 (benchmarks/bench_limits.py); the lab's longest density is 1.2 kB."""
+
+
 def compute_holds(grid: Grid, triangles: int) -> bool:
     """Whether the compute path holds a surface of ``triangles`` on ``grid`` for certain: its
     bookkeeping fits a storage block, and so would every vertex unwelded (three a triangle)."""
@@ -375,12 +380,15 @@ def evaluates_in_place(spec: Density) -> bool:
     in build_density's fragment shader the mip level comes from the screen derivatives
     between neighbouring corners, in a compute shader it is level 0, so the values differ;
     tplib's noise uses ``textureLod``), nor when its code failed to compile among the compute
-    passes' own names before (:func:`refuse_in_place`), nor when it holds a loop: llvmpipe
+    passes' own names before (:func:`refuse_in_place`), nor when it is longer than
+    :data:`IN_PLACE_MAX_CHARS` (it would compile several times over), nor when it holds a loop: llvmpipe
     stops an invocation's loops after 65 535 iterations *in all*, and a compute invocation
     evaluates the density at many corners, so a loop of 4 000 iterations was cut there (a wrong
     surface, silently) where build_density's one evaluation per sample runs it whole.
     """
     if spec.glsl is None:
+        return False
+    if len(spec.glsl) + len(spec.library) > IN_PLACE_MAX_CHARS:
         return False
     if gl.loops.loops_in(gl.strip_comments(spec.library + "\n" + spec.glsl)):
         return False
