@@ -1,5 +1,6 @@
 """The ``full`` marker: the default run skips it, saying why; CI=true and TPLIB_FULL_TESTS=1
 run it (tests/conftest.py), and full_tables.sampled keeps one case in ``keep`` by default."""
+import importlib.util
 import os
 import subprocess
 import sys
@@ -7,10 +8,17 @@ from pathlib import Path
 
 import pytest
 
-import conftest
 from full_tables import sampled
 
 TESTS = Path(__file__).resolve().parent
+
+
+def _tests_conftest():
+    """tests/conftest.py as a module of its own (the name 'conftest' is the root one's too)."""
+    spec = importlib.util.spec_from_file_location("tests_conftest", TESTS / "conftest.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 PROBE = """import pytest
 from full_tables import sampled
@@ -51,7 +59,7 @@ def test_full_tests_run_in_ci_or_when_asked(monkeypatch, env, full):
     monkeypatch.delenv("TPLIB_FULL_TESTS", raising=False)
     for name, value in env.items():
         monkeypatch.setenv(name, value)
-    assert conftest.run_full_tests() is full
+    assert _tests_conftest().run_full_tests() is full
 
 
 def test_sampled_keeps_every_keep_th_case():
