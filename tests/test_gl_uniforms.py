@@ -7,7 +7,7 @@ import pytest
 
 import tplib.gl as gl
 import tplib.parallax as px
-from tplib.gl import shaders
+from tplib.gl import programs, shaders
 
 pytestmark = pytest.mark.gl
 
@@ -17,8 +17,11 @@ def edited_shaders(tmp_path, monkeypatch):
     """A copy of shaders/ standing for the student's edited checkout."""
     root = tmp_path / "shaders"
     shutil.copytree(shaders.shader_root(), root)
+    forget = lambda: gl.call(lambda ctx: programs._cache.clear(ctx))  # noqa: E731
+    forget()  # a program compiled from the original files earlier in the run
     monkeypatch.setattr(shaders, "shader_root", lambda: root)
-    return root
+    yield root
+    forget()  # none compiled from the copy outlives it
 
 
 def test_a_uniform_left_unused_by_an_edited_shader_is_named_with_its_file(edited_shaders):

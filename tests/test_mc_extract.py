@@ -415,7 +415,8 @@ def test_the_transform_feedback_path_refuses_a_surface_over_its_budget_in_a_fres
     for line in refusals:
         assert f"the surface has {expected} triangles" in line
         assert "at most 9709 in TRANSFORM_FEEDBACK_BYTES = 1048576 bytes" in line
-        assert "use fewer cells or method='compute'" in line
+        # the compute path holds it, so it is named (issue 22: only then)
+        assert "use method='compute', which holds this surface" in line and "fewer cells" in line
     assert f"compute: {expected}" in lines
     sphere = mc.extract("1.0 - length(ws)", bounds=SPHERE_BOUNDS, cells=24,
                         method="transform_feedback").n_cells
