@@ -80,6 +80,7 @@ def test_doctor_lives_outside_gl():
 
 # -- 1: the GL thread's stack, and the size limit ------------------------------------------
 
+@pytest.mark.full  # ~11 s: a 120 kB density compiled in a fresh process
 def test_a_density_that_overflowed_the_old_stack_compiles_in_a_fresh_process():
     """20 000 terms (120 kB) killed the process with SIGSEGV on an 8 MiB thread stack."""
     code = ("import tplib.marching_cubes as mc\n"
@@ -158,18 +159,42 @@ def test_read_shader_refuses_a_link_that_leads_out(tmp_path):
 
 # -- 12: Mesa's shader cache ----------------------------------------------------------------
 
-def test_mesa_writes_no_shader_cache(tmp_path):
-    env = {k: v for k, v in os.environ.items() if not k.startswith("MESA_")}
-    env.update(HOME=str(tmp_path), XDG_CACHE_HOME=str(tmp_path / "cache"))
+def test_mesa_writes_no_shader_cache_outside_a_private_one_removed_once_its_process_ended(
+        tmp_path):
+    env = {k: v for k, v in os.environ.items()
+           if not k.startswith("MESA_") and k != "TPLIB_PRIVATE_SHADER_CACHE"}
+    (tmp_path / "tmp").mkdir()
+    env.update(HOME=str(tmp_path), XDG_CACHE_HOME=str(tmp_path / "cache"),
+               TMPDIR=str(tmp_path / "tmp"))
     code = ("import os, tplib.marching_cubes as mc\n"
             "mc.build_density('1.0 - length(ws) + 0.25', bounds=((-1,)*3, (1,)*3), cells=2)\n"
-            "print(os.environ['MESA_SHADER_CACHE_DISABLE'])")
+            "d = os.environ['MESA_SHADER_CACHE_DIR']\n"
+            "print(os.environ['MESA_SHADER_CACHE_DISABLE'], d, sum(len(f) for _, _, f in os.walk(d)))")
+    runs = []
+    for _ in range(2):
+        proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                              env=env, timeout=600)
+        assert proc.returncode == 0, proc.stderr[-2000:]
+        assert "shader cache" not in proc.stderr, proc.stderr  # Mesa never lost its folder
+        runs.append(proc.stdout.split())
+    (disable, first, files), (_, second, _) = runs
+    assert disable == "false" and Path(first).parent == tmp_path / "tmp"
+    assert int(files) > 1  # the cache was used (its index and at least one program)
+    written = [p for p in tmp_path.rglob("*") if p.is_file()]
+    # only the second process's cache is left: the first's went when the second started
+    assert written and all(Path(second) in p.parents for p in written), written
+
+
+def test_a_cache_choice_of_the_environment_stands(tmp_path):
+    env = {k: v for k, v in os.environ.items()
+           if not k.startswith("MESA_") and k != "TPLIB_PRIVATE_SHADER_CACHE"}
+    env.update(MESA_SHADER_CACHE_DISABLE="true")
+    code = ("import os, tplib.gl as gl\n"
+            "print(os.environ['MESA_SHADER_CACHE_DISABLE'], gl.rawgl.shader_cache_dir)")
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env,
                           timeout=600)
     assert proc.returncode == 0, proc.stderr[-2000:]
-    assert proc.stdout.strip() == "true"
-    written = [p for p in tmp_path.rglob("*") if p.is_file()]
-    assert written == [], written
+    assert proc.stdout.split() == ["true", "None"]
 
 
 # -- 11: a lost context is made again -------------------------------------------------------
@@ -298,6 +323,8 @@ def test_llvmpipe_cuts_a_loop_at_65535_iterations():
         pytest.skip("the loop limit is llvmpipe's; a GPU driver runs the loop (or hangs)")
     import tplib.marching_cubes as mc
 
-    body = "float x = 0.0;\nfor (int i = 0; i < 100000; i++) { x += 1.0; }\nreturn x;"
-    volume = mc.build_density(body, bounds=((-1,) * 3, (1,) * 3), cells=1)
-    assert np.all(volume == 65535.0)  # not 100000: cut silently
+    # a loop tplib cannot count (a counted one above the limit is refused: test_gl_loops)
+    body = "float x = 0.0;\nint i = 0;\nwhile (i < 100000) { i++; x += 1.0; }\nreturn x;"
+    with pytest.warns(UserWarning, match="65 535 iterations"):
+        volume = mc.build_density(body, bounds=((-1,) * 3, (1,) * 3), cells=1)
+    assert np.all(volume == 65535.0)  # not 100000: cut by the driver, silently

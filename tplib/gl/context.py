@@ -26,11 +26,30 @@ Mesa's shader cache
 -------------------
 Mesa keeps compiled shaders on disk (``~/.cache/mesa_shader_cache``) and, with a warm cache,
 has been seen to accept a shader that a cold one refuses (``#version 450`` in a snippet).
-So that a result never depends on what an earlier run left there, tplib turns the on-disk
-cache off for its process (``MESA_SHADER_CACHE_DISABLE=true``, set when ``tplib.gl`` is
-imported, before any EGL display is opened, unless the environment already says otherwise).
-tplib keeps its own in-process program cache, so only a process's first compile of each
-program pays; on llvmpipe Mesa's warm cache did not make that first compile faster (issue 14).
+So that a result never depends on what an earlier run left there, tplib gives its process a
+cache of its own: an empty temporary directory (``MESA_SHADER_CACHE_DIR``, set when
+``tplib.gl`` is imported, before any EGL display is opened), removed by the next tplib process
+once this one has ended (not at exit: Mesa may still be writing into it then).
+Unless the environment sets ``MESA_SHADER_CACHE_DISABLE`` itself, then its choice stands.
+tplib keeps its own in-process program cache as well; the private Mesa cache is what lets a
+program compile without the GIL (:func:`tplib.gl.rawgl.precompile`: compiled once through
+ctypes, then moderngl's compile of the same source is a cache hit).
+
+Interrupts
+----------
+The long work of a job (compiling, drawing, dispatching, waiting) runs in ctypes calls, which
+release the GIL, so the caller's wait is interrupted by Ctrl-C at once and the other threads
+run meanwhile.  The interrupted job is abandoned: it stops at its next long call
+(:data:`tplib.gl.rawgl.checkpoint`) and releases what it made; the driver call in progress
+cannot be cut, so the next job starts when that one returns.
+
+Fork
+----
+The GL thread does not exist in a child made by ``fork`` (the default of ``multiprocessing``
+on Linux), and a context inherited from the parent cannot be used there.  In such a child
+every tplib GL call raises :class:`GLForkedError` at once, naming the ``spawn`` start method,
+instead of waiting forever for a thread that is not there.  A child forked before the parent's
+first GL call makes its own context as usual.
 
 Runaway loops and lost contexts
 -------------------------------
@@ -53,6 +72,8 @@ from __future__ import annotations
 
 import os
 import queue
+import shutil
+import tempfile
 import threading
 from concurrent.futures import Future
 from dataclasses import dataclass
@@ -60,9 +81,47 @@ from dataclasses import dataclass
 from . import rawgl
 from .cache import clear_all
 
-# Mesa reads this when an EGL display is first opened, perhaps by VTK before tplib's first
-# call: so at import (see "Mesa's shader cache" above)
-os.environ.setdefault("MESA_SHADER_CACHE_DISABLE", "true")
+_PRIVATE_CACHE = "TPLIB_PRIVATE_SHADER_CACHE"  # the cache directory tplib made for this process
+_CACHE_PREFIX = "tplib-shader-cache-"  # + the pid of the process it belongs to + "-"
+
+
+def _remove_stale_caches(folder: str) -> None:
+    """Remove the private caches of processes that have ended.
+
+    Not at exit: Mesa writes its cache on a thread of its own, which may still be writing as
+    the process exits, and complains on stderr when the folder has gone."""
+    for name in os.listdir(folder):
+        if not name.startswith(_CACHE_PREFIX):
+            continue
+        pid = name[len(_CACHE_PREFIX):].split("-", 1)[0]
+        if not pid.isdigit() or int(pid) == os.getpid():
+            continue
+        try:
+            os.kill(int(pid), 0)
+        except ProcessLookupError:
+            shutil.rmtree(os.path.join(folder, name), ignore_errors=True)
+        except OSError:  # alive, another user's
+            pass
+
+
+def _private_shader_cache() -> str | None:
+    """Make this process's own Mesa shader cache (see "Mesa's shader cache" above); None when
+    the environment chose itself.  A child process inherits the parent's variables: it is
+    told apart by ``TPLIB_PRIVATE_SHADER_CACHE`` and makes its own."""
+    inherited = os.environ.get(_PRIVATE_CACHE)
+    if "MESA_SHADER_CACHE_DISABLE" in os.environ and (
+            inherited is None or os.environ.get("MESA_SHADER_CACHE_DIR") != inherited):
+        return None
+    path = tempfile.mkdtemp(prefix=f"{_CACHE_PREFIX}{os.getpid()}-")
+    _remove_stale_caches(os.path.dirname(path))
+    os.environ.update(MESA_SHADER_CACHE_DISABLE="false", MESA_SHADER_CACHE_DIR=path,
+                      **{_PRIVATE_CACHE: path})
+    return path
+
+
+# Mesa reads these when an EGL display is first opened, perhaps by VTK before tplib's first
+# call: so at import
+rawgl.shader_cache_dir = _private_shader_cache()
 
 BACKENDS = ("egl", "x11")
 REQUIRED_GL_VERSION = 430  # compute shaders and SSBOs; 3D textures, GS and TF come with it
@@ -81,6 +140,14 @@ Then check with:  python -m tplib doctor"""
 
 class GLUnavailableError(RuntimeError):
     """No OpenGL context with what the lab needs could be created."""
+
+
+class GLForkedError(RuntimeError):
+    """A GL call in a process forked after the parent's GL context was made (see "Fork")."""
+
+
+class _Abandoned(BaseException):
+    """Raised on the GL thread at a checkpoint of a job whose caller was interrupted."""
 
 
 class GLContextLostError(RuntimeError):
@@ -137,6 +204,8 @@ class _GLThread:
         # contexts lost to a reset, kept referenced so that no new context gets their id():
         # caches keyed by id(ctx) outside ContextCache must never hand their objects on
         self._lost: list = []
+        self._current: threading.Event | None = None  # set when the running job's caller left
+        self.forked = False
 
     # -- the thread -------------------------------------------------------------------------
     def _start(self) -> None:
@@ -158,9 +227,10 @@ class _GLThread:
             self._startup_error = exc
         ready.set()
         while True:
-            fn, args, kwargs, future = self._jobs.get()
-            if not future.set_running_or_notify_cancel():
+            fn, args, kwargs, future, abandoned = self._jobs.get()
+            if abandoned.is_set() or not future.set_running_or_notify_cancel():
                 continue
+            self._current = abandoned
             try:
                 if self._startup_error is not None:
                     raise self._startup_error
@@ -173,6 +243,13 @@ class _GLThread:
                 except GLContextLostError as lost:
                     exc = lost
                 future.set_exception(exc)
+            finally:
+                self._current = None
+
+    def checkpoint(self) -> None:
+        """On the GL thread: stop the running job if its caller was interrupted."""
+        if self._current is not None and self._current.is_set():
+            raise _Abandoned("the caller of this job was interrupted")
 
     def _check_reset(self) -> None:
         """Make the context again if the driver reports that it was reset."""
@@ -195,15 +272,40 @@ class _GLThread:
     def call(self, fn, *args, **kwargs):
         if threading.current_thread() is self._thread:
             return fn(*args, **kwargs)  # already on the GL thread (a pass calling a pass)
+        if self.forked:
+            raise GLForkedError(FORK_ADVICE)
         with self._lock:
             if self._thread is None:
                 self._start()
         future: Future = Future()
-        self._jobs.put((fn, args, kwargs, future))
-        return future.result()
+        abandoned = threading.Event()
+        self._jobs.put((fn, args, kwargs, future, abandoned))
+        try:
+            return future.result()
+        except BaseException:
+            abandoned.set()  # Ctrl-C (or any exception) while waiting: the job stops early
+            raise
+
+    def after_fork_in_child(self) -> None:
+        """The child of a fork has no GL thread: refuse GL calls if the parent had one."""
+        if self._thread is not None:
+            self.forked = True
+        self._lock = threading.Lock()  # perhaps held by another thread of the parent
+
+
+FORK_ADVICE = (
+    "this process was forked from one that had already used tplib's OpenGL context (the "
+    "'fork' start method, multiprocessing's default on Linux), and that context cannot be "
+    "used in the child. Start worker processes with the 'spawn' start method instead: "
+    "multiprocessing.get_context('spawn').Pool(...), or "
+    "concurrent.futures.ProcessPoolExecutor(mp_context=multiprocessing.get_context('spawn')); "
+    "or make the first GL call only after forking.")
 
 
 _GL = _GLThread()
+rawgl.checkpoint = _GL.checkpoint
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_GL.after_fork_in_child)
 
 
 def call(fn, *args, **kwargs):
@@ -236,9 +338,40 @@ def limits() -> Limits:
     return call(lambda ctx: _GL.limits)
 
 
+def known_limits() -> Limits | None:
+    """The limits of the live context, or None before it is made (starts nothing)."""
+    return _GL.limits
+
+
 def on_gl_thread() -> bool:
     """True when the calling code runs on the GL thread."""
     return threading.current_thread() is _GL._thread
+
+
+def failure_advice(backend: str) -> str:
+    """What to do when no context could be made, for what this environment chose: the EGL
+    install hint only when nothing else explains the failure.
+
+    * ``MESA_GL_VERSION_OVERRIDE`` set: Mesa offers the version it names (below 4.3, no
+      context tplib can use; above what the driver has, none at all), whatever is installed;
+    * ``TPLIB_GL_BACKEND=x11``: GLX needs a display, and installing EGL changes nothing.
+    """
+    override = os.environ.get("MESA_GL_VERSION_OVERRIDE")
+    if override is not None:
+        return (f"MESA_GL_VERSION_OVERRIDE={override} is set in this environment: Mesa then "
+                f"offers OpenGL {override} instead of what the driver has, and tplib needs a "
+                f"{REQUIRED_GL_VERSION // 100}.{REQUIRED_GL_VERSION % 100 // 10} core context. "
+                "Unset it (unset MESA_GL_VERSION_OVERRIDE, or remove it from the kernel's "
+                "environment) and restart the kernel.\nThen check with:  python -m tplib doctor")
+    if backend == "x11":
+        display = os.environ.get("DISPLAY")
+        where = (f"DISPLAY={display} could not be used" if display
+                 else "DISPLAY is not set (no X server)")
+        return (f"TPLIB_GL_BACKEND=x11 asks for GLX, which needs an X display, and {where}. "
+                "Unset TPLIB_GL_BACKEND to render offscreen through EGL, which needs no display "
+                "(the default), or start tplib where an X server runs.\n"
+                "Then check with:  python -m tplib doctor")
+    return INSTALL_HINT
 
 
 def _create_context(backend: str):
@@ -247,20 +380,21 @@ def _create_context(backend: str):
         import moderngl
     except ImportError as exc:  # pragma: no cover - moderngl is a hard dependency
         raise GLUnavailableError(f"moderngl is not importable ({exc}).\n{INSTALL_HINT}") from exc
+    advice = failure_advice(backend)
     try:
         settings = {"backend": backend} if backend != "x11" else {}  # x11: glcontext's default
         ctx = moderngl.create_standalone_context(require=REQUIRED_GL_VERSION, **settings)
     except Exception as exc:
         raise GLUnavailableError(
             f"Could not create an OpenGL {REQUIRED_GL_VERSION // 100}.{REQUIRED_GL_VERSION % 100 // 10} "
-            f"context with backend {backend!r}: {exc}\n{INSTALL_HINT}"
+            f"context with backend {backend!r}: {exc}\n{advice}"
         ) from exc
     try:
         lim = _read_limits(ctx)
     except Exception as exc:  # e.g. no glGetIntegerv entry point: not a usable context
         ctx.release()
         raise GLUnavailableError(
-            f"The OpenGL context was made but its limits could not be read: {exc}\n{INSTALL_HINT}"
+            f"The OpenGL context was made but its limits could not be read: {exc}\n{advice}"
         ) from exc
     missing = [
         what
@@ -277,8 +411,9 @@ def _create_context(backend: str):
         ctx.release()
         raise GLUnavailableError(
             f"The OpenGL context ({lim.renderer}, {lim.version}) lacks: {', '.join(missing)}.\n"
-            f"{INSTALL_HINT}"
+            f"{advice}"
         )
+    rawgl.mesa_driver = "mesa" in lim.version.lower()  # Mesa's cache makes precompile pay
     return ctx, lim
 
 

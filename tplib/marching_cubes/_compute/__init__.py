@@ -60,8 +60,9 @@ from ..passes.build_density import non_finite_counter, raise_if_non_finite, set_
 from ..densities import noise as _noise
 from ..passes.gen_vertices import (VERTEX, VertexOptions, set_grid_uniforms, set_vertex_uniforms,
                             use_density_texture, vertex_defines)
-from ..grid import Density, Grid
-from ..passes.list_triangles import RECORD
+from ..grid import Density, Grid, too_big_advice
+from ..passes import list_triangles as _list_triangles
+from ..passes.list_triangles import RECORD, max_triangles
 
 _LOCAL = 64          # invocations per work group of the passes over a flat index
 _SCAN_RUN = 64       # values one invocation of the prefix sum adds up
@@ -287,9 +288,11 @@ class _Extraction:
         self.per_chunk = max(1, min(self.total, self.chunk_triangles))
         self.segments_per_slice = segments * cells[1]
         if self.vertices * VERTEX.itemsize > block_limit:
+            other = "transform_feedback" if self.total <= max_triangles(grid) else None
+            held = block_limit // VERTEX.itemsize
             raise ValueError(f"the surface has {self.vertices} vertices, more than one storage "
-                             f"block of {block_limit} bytes holds; use fewer cells or "
-                             "method='transform_feedback'")
+                             f"block of {block_limit} bytes holds ({held}); "
+                             + too_big_advice(grid, self.vertices, held, other))
 
     def slabs(self) -> tuple:
         """Split the triangles into :data:`DRAW_SLABS` slabs of cell slices along z (read
@@ -351,6 +354,24 @@ _IMPLICIT_LOD = re.compile(r"\btexture(?:Proj)?(?:Offset)?\s*\(")
 _NOT_IN_PLACE: dict = {}  # (code, library) -> why, for densities refused in place (LRU)
 
 
+IN_PLACE_MAX_CHARS = 4000
+"""Longer densities take pass 1's texture on the compute path: in place, 15 kB compiled in 26 s
+against 2.7 s for pass 1 (benchmarks/bench_limits.py); the lab's longest density is 1.2 kB."""
+
+
+def compute_holds(grid: Grid, triangles: int) -> bool:
+    """Whether the compute path holds a surface of ``triangles`` on ``grid`` for certain: its
+    bookkeeping fits a storage block, and so would every vertex unwelded (three a triangle)."""
+    block_limit = gl.limits().max_shader_storage_block_size
+    words = (grid.corners[0] + 31) // 32 * grid.corners[1] * grid.corners[2]
+    segments = (grid.cells[0] + 31) // 32 * grid.cells[1] * grid.cells[2]
+    return (4 * max(words, segments) <= block_limit
+            and 3 * triangles * VERTEX.itemsize <= block_limit)
+
+
+_list_triangles.compute_path_holds = compute_holds
+
+
 def evaluates_in_place(spec: Density) -> bool:
     """Whether the compute passes can evaluate this GLSL density themselves, with the values
     build_density would write.
@@ -359,9 +380,17 @@ def evaluates_in_place(spec: Density) -> bool:
     in build_density's fragment shader the mip level comes from the screen derivatives
     between neighbouring corners, in a compute shader it is level 0, so the values differ;
     tplib's noise uses ``textureLod``), nor when its code failed to compile among the compute
-    passes' own names before (:func:`refuse_in_place`).
+    passes' own names before (:func:`refuse_in_place`), nor when it is longer than
+    :data:`IN_PLACE_MAX_CHARS` (it would compile several times over), nor when it holds a loop: llvmpipe
+    stops an invocation's loops after 65 535 iterations *in all*, and a compute invocation
+    evaluates the density at many corners, so a loop of 4 000 iterations was cut there (a wrong
+    surface, silently) where build_density's one evaluation per sample runs it whole.
     """
     if spec.glsl is None:
+        return False
+    if len(spec.glsl) + len(spec.library) > IN_PLACE_MAX_CHARS:
+        return False
+    if gl.loops.loops_in(gl.strip_comments(spec.library + "\n" + spec.glsl)):
         return False
     key = (spec.glsl, spec.library)
     if key in _NOT_IN_PLACE:
@@ -430,7 +459,7 @@ def _over_rows(ctx, program, size: tuple[int, int, int], uniforms: dict) -> None
     """One invocation per (word or segment, y, z) of ``size``, in work groups of 16 (y) x 4 (z),
     then make the pass's storage writes visible to the next pass."""
     gl.set_uniforms(program, uniforms)
-    program.run(-(-size[1] // 16), -(-size[2] // 4), size[0])
+    gl.rawgl.dispatch(program, -(-size[1] // 16), -(-size[2] // 4), size[0])  # GIL released
     ctx.memory_barrier()
 
 
@@ -442,7 +471,7 @@ def _dispatch(ctx, program, invocations: int, uniforms: dict) -> None:
     gl.set_uniforms(program, uniforms)
     groups = max(1, -(-invocations // _LOCAL))
     gx = min(groups, _MAX_GROUPS)
-    program.run(gx, -(-groups // gx), 1)
+    gl.rawgl.dispatch(program, gx, -(-groups // gx), 1)  # GIL released
     ctx.memory_barrier()
 
 

@@ -17,7 +17,7 @@ import numpy as np
 from ... import _key, gl
 from .. import tables
 from .build_density import density_texture_gl
-from ..grid import Grid, make_density, make_grid
+from ..grid import Grid, make_density, make_grid, too_big_advice
 
 RECORD = np.dtype([("cell", "<i4", 3), ("edges", "<i4", 3)])
 """One record of :func:`list_triangles`: the cell (i, j, k) and the edges of one triangle."""
@@ -87,6 +87,12 @@ storage block."""
 TRIANGLE_BYTES = RECORD.itemsize + 3 * 28  # a record and three VERTEX records of 28 bytes
 
 
+compute_path_holds = None
+"""``compute_path_holds(grid, triangles)``: whether the compute path holds that surface, so
+that this path's refusal names it only then; set by :mod:`tplib.marching_cubes._compute` when
+it is imported (it imports this module, so this one cannot import it)."""
+
+
 def max_triangles(grid: Grid) -> int:
     """The most triangles the transform-feedback path captures for ``grid``: what
     :data:`TRANSFORM_FEEDBACK_BYTES` holds, and never more than the grid can have
@@ -149,11 +155,13 @@ def triangle_records_gl(ctx, volume, grid: Grid, *, capacity: int | None = None,
                                              record_dtype=RECORD, capacity=capacity,
                                              max_records=limit)
         except MemoryError as error:
+            holds = compute_path_holds
+            other = "compute" if holds is not None and holds(grid, error.records) else None
             raise ValueError(
                 f"the surface has {error.records} triangles, more than the transform-feedback "
                 f"path holds: at most {limit} in TRANSFORM_FEEDBACK_BYTES = "
-                f"{TRANSFORM_FEEDBACK_BYTES} bytes ({TRIANGLE_BYTES} bytes each); use fewer "
-                "cells or method='compute', which makes them in chunks") from None
+                f"{TRANSFORM_FEEDBACK_BYTES} bytes ({TRIANGLE_BYTES} bytes each); "
+                + too_big_advice(grid, error.records, limit, other)) from None
         if after_draw is not None:
             after_draw(ctx)
         return captured
