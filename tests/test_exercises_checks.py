@@ -4,7 +4,7 @@ untouched cell waits (never raises)."""
 import numpy as np
 import pytest
 
-from tplib import _key, answers
+from tplib import _key, answers, tries
 from tplib.marching_cubes.densities import terms
 from tplib.marching_cubes.lab import accuracy, exercises as mc, shading_exercises as sh
 from tplib.marching_cubes.lab import shape_exercises as shape
@@ -17,10 +17,11 @@ pytestmark = pytest.mark.gl
 
 
 @pytest.fixture(autouse=True)
-def fresh_tries(monkeypatch):
-    """Each test starts with no try of Q7 and Q8 counted (the limit is per session)."""
-    for question in mc.TRIES:
-        monkeypatch.setitem(mc.TRIES, question, mc.Tries())
+def fresh_tries():
+    """Each test starts with no try counted (the limit is per session)."""
+    tries.LIMIT.forget()
+    yield
+    tries.LIMIT.forget()
 
 
 def lab(question):
@@ -261,7 +262,7 @@ def test_q08s_key_is_the_live_measurement():
 
 def test_q08_counting_the_fractions_only_gets_its_hint():
     m = mc.integer_table_measurement()
-    result = mc.check_integer_table(m["not_whole"], tries=mc.Tries())
+    result = mc.check_integer_table(m["not_whole"])
     assert not result.passed and "fractions only" in result.message
 
 
@@ -288,7 +289,7 @@ def test_q07s_probe_shows_what_the_host_bound_on_each_unit():
 
 def test_q07s_fail_says_how_many_not_which():
     wrong = {"density": 2, "case_triangles": 1, "triangle_table": 0}
-    message = mc.check_texture_units(wrong, tries=mc.Tries()).message
+    message = mc.check_texture_units(wrong).message
     assert "1 of 3 samplers right" in message
     assert not any(name in message.split("hint")[0] for name in UNITS)
 
@@ -301,7 +302,7 @@ def test_units_stay_hidden_until_q07_passes(monkeypatch):
     mc._run_pass("list_triangles")
     hidden = [r for r in gpu_state.texture_units() if r["pass"] == "list_triangles"]
     assert hidden and all(r["unit"] is None for r in hidden)
-    assert mc.check_texture_units(UNITS, tries=mc.Tries()).passed
+    assert mc.check_texture_units(UNITS).passed
     shown = {r["sampler"]: r["unit"] for r in gpu_state.texture_units() if r["pass"] == "list_triangles"}
     assert shown == UNITS
 
@@ -317,26 +318,20 @@ class FakeClock:
 @pytest.mark.parametrize("question", ["q07", "q08"])
 def test_a_tenth_try_within_a_minute_is_refused(question):
     clock = FakeClock()
-    tries = mc.Tries(clock=clock)
     check, wrong = {"q07": (mc.check_texture_units, {"density": 0, "case_triangles": 1,
                                                      "triangle_table": 2}),
                     "q08": (mc.check_integer_table, 0)}[question]
     right = EXERCISES[question][1][0]
     for _ in range(9):
         clock.now += 1.0
-        result = check(wrong, tries=tries)
+        result = check(wrong, clock=clock)
         assert not result.passed and "tries in the last minute" not in result.message
     clock.now += 1.0
-    refused = check(right, tries=tries)   # even the right answer: the tenth try waits
+    refused = check(right, clock=clock)   # even the right answer: the tenth try waits
     assert not refused.passed and "tries in the last minute" in refused.message
     assert "think instead of trying" in refused.message
     clock.now += 60.0                      # a minute after the first of the nine
-    assert check(right, tries=tries).passed
-
-
-def test_tries_reject_a_bad_limit():
-    with pytest.raises(ValueError, match="limit"):
-        mc.Tries(limit=0)
+    assert check(right, clock=clock).passed
 
 
 def test_q11_passes_another_formula_for_the_same_solid_and_fails_a_near_miss():

@@ -24,12 +24,13 @@ pytestmark = pytest.mark.gl
 
 
 @pytest.fixture(autouse=True)
-def fresh_tries(monkeypatch):
-    """Each test starts with no try of Q7 and Q8 counted (the limit is per session)."""
-    from tplib.marching_cubes.lab import exercises
+def fresh_tries():
+    """Each test starts with no try counted (the limit is per session)."""
+    from tplib import tries
 
-    for question in exercises.TRIES:
-        monkeypatch.setitem(exercises.TRIES, question, exercises.Tries())
+    tries.LIMIT.forget()
+    yield
+    tries.LIMIT.forget()
 
 NOTEBOOKS = Path(__file__).resolve().parents[1] / "notebooks"
 

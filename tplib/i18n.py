@@ -10,6 +10,11 @@ Write messages as whole sentences with named fields, translated before they are 
 
 never ``_(f"...")`` (an f-string is filled before the catalogue can see it).
 
+A message defined before it is shown (a table of hints) is marked where it is written with
+:func:`N_`, which returns it unchanged, and looked up with :func:`_` where it is shown, so
+that it follows :func:`set_language`; extraction (``pybabel extract``, whose default keywords
+include both) sees it.
+
 The language follows Python's conventions (``LANGUAGE``, ``LC_ALL``, ``LC_MESSAGES``,
 ``LANG``), or :func:`set_language`.
 """
@@ -43,3 +48,9 @@ def set_language(language: str | None) -> None:
 def _(message: str) -> str:
     """``message`` in the chosen language (itself when the catalogue lacks it)."""
     return _translation.gettext(message)
+
+
+def N_(message: str) -> str:
+    """``message`` itself: marks a message for the catalogue where it is defined; look it up
+    with :func:`_` where it is shown."""
+    return message

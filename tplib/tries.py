@@ -1,5 +1,6 @@
 """How fast a check may be tried again: a check whose FAIL says how many entries are right
-(Q3) could be brute-forced by a loop; it refuses the tenth try within a minute.
+(Q3, Q7, Q8) could be brute-forced by a loop; it refuses the tenth try within a minute, and
+says what to think about instead.
 
 The state is kept per kernel session (this module's :data:`LIMIT`); the clock is passed in, so
 tests run with a fake one instead of sleeping.
@@ -9,10 +10,13 @@ from __future__ import annotations
 import time
 
 from .checks import CheckResult
-from .i18n import _
+from .i18n import N_, _
 
 #: tries judged within :data:`WINDOW` seconds before the next one is refused
 MOST, WINDOW = 9, 60.0
+
+#: what a refusal tells the student to do instead, unless the check names its own idea
+THINK = N_("run the hint cell, look again at the pictures and the measurement above.")
 
 
 class TryLimit:
@@ -21,28 +25,40 @@ class TryLimit:
     Parameters
     ----------
     most : int
-        Tries allowed in the window; the next one is refused.
+        Tries allowed in the window (>= 1); the next one is refused.
     window : float
-        Seconds.
+        Seconds (> 0).
+
+    Raises
+    ------
+    ValueError
+        ``most`` is not an int >= 1 or ``window`` is not > 0.
     """
 
     def __init__(self, most: int = MOST, window: float = WINDOW):
-        self.most, self.window = int(most), float(window)
+        if isinstance(most, bool) or not isinstance(most, int) or most < 1 or not window > 0:
+            raise ValueError(f"a try limit needs most, an int >= 1, and window > 0 seconds; "
+                             f"got most={most!r}, window={window!r}")
+        self.most, self.window = most, float(window)
         self._times: dict[str, list[float]] = {}
 
-    def refuse(self, question: str, now: float) -> CheckResult | None:
+    def refuse(self, question: str, now: float, think: str = THINK) -> CheckResult | None:
         """A FAIL refusing this try of ``question`` at time ``now``, else None (the try is
-        counted).  A refused try is not counted; a time before the last one recorded (another
-        clock) starts afresh."""
+        counted).
+
+        A refused try is not counted; a time before the last one recorded (another clock)
+        starts afresh.  ``think`` (an English message, looked up in the catalogue here) is
+        what the refusal asks the student to think about instead of trying again.
+        """
         times = [t for t in self._times.get(question, []) if 0.0 <= now - t < self.window]
         if len(times) >= self.most:
             wait = self.window - (now - times[0])
             self._times[question] = times
             return CheckResult(False, _(
-                "{n} tries of {question} in the last minute: this one is not judged. A loop "
-                "of guesses teaches nothing; think instead: run the hint cell, look again at "
-                "the pictures and the measurement above, then try once more in {wait:.0f} s."
-            ).format(n=len(times), question=question, wait=max(wait, 1.0)))
+                "{question}: {n} tries in the last minute, so this one is not judged. A loop of "
+                "guesses teaches nothing; think instead of trying: {think} Then try once more "
+                "in {wait:.0f} s."
+            ).format(question=question, n=len(times), think=_(think), wait=max(wait, 1.0)))
         self._times[question] = [*times, now]
         return None
 

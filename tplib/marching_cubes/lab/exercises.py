@@ -10,7 +10,7 @@
   read back both ways.
 
 Q7 and Q8 can be tried by brute force, so their FAIL says how many are right, not which, and
-a tenth try within a minute is refused (:class:`Tries`).
+a tenth try within a minute is refused (:data:`tplib.tries.LIMIT`).
 
 Each check runs the student's answer on test cases and returns a
 :class:`tplib.checks.CheckResult` (shown as PASS or FAIL plus a hint).  A check never raises
@@ -20,13 +20,11 @@ cell gets :func:`tplib.answers.waiting`.  A GLSL exercise's PASS shows the lab's
 """
 from __future__ import annotations
 
-import time
-
 import numpy as np
 
-from ... import answers, gl
+from ... import answers, gl, tries
 from ...checks import CheckResult
-from ...i18n import _
+from ...i18n import N_, _
 from .. import tables
 from ..passes.build_density import build_density, density_texture_gl, texture_to_volume
 from ..passes.gen_vertices import gen_vertices
@@ -230,56 +228,14 @@ def check_slice_layer(code) -> CheckResult:
                                  "instanced draw and for the loop of draws.")
 
 
-# ------------------------------------------------------------- tries of a brute-forceable check
-class Tries:
-    """At most ``limit`` tries of one check within ``window_s`` seconds, per session.
-
-    Parameters
-    ----------
-    limit : int
-        Tries allowed in any window of ``window_s`` seconds (a tenth try within a minute is
-        refused with the default 9 and 60).
-    window_s : float
-        The window's length in seconds.
-    clock : callable
-        Seconds, monotonic (injectable for the tests).
-    """
-
-    def __init__(self, limit: int = 9, window_s: float = 60.0, clock=time.monotonic):
-        if not isinstance(limit, int) or limit < 1 or not window_s > 0:
-            raise ValueError(f"limit must be an int >= 1 and window_s > 0, got {limit!r}, "
-                             f"{window_s!r}")
-        self.limit, self.window_s, self.clock = limit, float(window_s), clock
-        self._times: list[float] = []
-
-    def allow(self) -> bool:
-        """Count one try now; False (and not counted) when ``limit`` tries are already in
-        the window."""
-        now = self.clock()
-        self._times = [t for t in self._times if now - t < self.window_s]
-        if len(self._times) >= self.limit:
-            return False
-        self._times.append(now)
-        return True
-
-    def refusal(self, question: str) -> CheckResult:
-        """The FAIL of a refused try: wait, and think instead of trying."""
-        wait = self.window_s - (self.clock() - self._times[0]) if self._times else 0.0
-        return CheckResult(False, _(
-            "{question}: {limit} tries in the last minute. The check will take your answer again "
-            "in {wait:.0f} s; until then, think instead of trying: {idea}").format(
-            question=question, limit=self.limit, wait=max(wait, 1.0), idea=_THINK[question]))
-
-
+# ------------------------------------------------- what a refused try of Q7 or Q8 asks instead
 _THINK = {
-    "q07": _("each sampler holds the unit where the host bound the texture it means; "
-             "bound_textures() shows what is on each unit, the sampler declarations say which "
-             "texture each sampler means."),
-    "q08": _("compare, entry by entry, the filtered read with the table read by texelFetch, "
-             "and count the entries that differ."),
+    "q07": N_("each sampler holds the unit where the host bound the texture it means; "
+              "bound_textures() shows what is on each unit, the sampler declarations say which "
+              "texture each sampler means."),
+    "q08": N_("compare, entry by entry, the filtered read with the table read by texelFetch, "
+              "and count the entries that differ."),
 }
-TRIES = {"q07": Tries(), "q08": Tries()}
-"""This session's tries of Q7 and Q8."""
 
 
 # ------------------------------------------------------------ Q7: the units of the samplers
@@ -298,7 +254,7 @@ def _run_pass(pass_name):
 
 
 def check_texture_units(answer, pass_name: str = "list_triangles", *,
-                        tries: Tries | None = None) -> CheckResult:
+                        clock=tries.clock) -> CheckResult:
     """Check the student's answer to Q7: which texture unit each sampler of a pass reads.
 
     Parameters
@@ -308,8 +264,8 @@ def check_texture_units(answer, pass_name: str = "list_triangles", *,
         ``list_triangles`` its ``density``, ``case_triangles`` and ``triangle_table``.
     pass_name : str
         A key of :data:`tplib.marching_cubes.lab.gpu_state.PASS_FILES`.
-    tries : Tries, optional
-        The tries counted (default: this session's, ``TRIES["q07"]``).
+    clock : callable, optional
+        Seconds, for the limit on tries (:data:`tplib.tries.LIMIT`; tests pass a fake one).
 
     Returns
     -------
@@ -339,9 +295,9 @@ def check_texture_units(answer, pass_name: str = "list_triangles", *,
         if not isinstance(unit, (int, np.integer)) or isinstance(unit, bool):
             return CheckResult(False, _("{name}: a texture unit is an int (0, 1, ...), got "
                                         "{unit!r}.").format(name=name, unit=unit))
-    tries = TRIES["q07"] if tries is None else tries
-    if not tries.allow():
-        return tries.refusal("q07")
+    refused = tries.LIMIT.refuse("q07", clock(), _THINK["q07"])
+    if refused is not None:
+        return refused
     right = sum(answer[n] == u for n, u in truth.items())
     if right < len(truth):
         swapped = sorted(answer.values()) == sorted(truth.values())
@@ -382,7 +338,7 @@ def integer_table_measurement() -> dict:
             "wrong_at_centres": int((~np.isclose(centred, table, atol=1e-4)).sum())}
 
 
-def check_integer_table(count, *, tries: Tries | None = None) -> CheckResult:
+def check_integer_table(count, *, clock=tries.clock) -> CheckResult:
     """Check the student's answer to Q8: how many of the 4096 entries of the triangle table
     the filtered float read (``read_triangle_table(filtered=True)``) gets wrong.
 
@@ -394,8 +350,8 @@ def check_integer_table(count, *, tries: Tries | None = None) -> CheckResult:
     ----------
     count : int
         The student's count.
-    tries : Tries, optional
-        The tries counted (default: this session's, ``TRIES["q08"]``).
+    clock : callable, optional
+        Seconds, for the limit on tries (:data:`tplib.tries.LIMIT`; tests pass a fake one).
 
     Returns
     -------
@@ -409,9 +365,9 @@ def check_integer_table(count, *, tries: Tries | None = None) -> CheckResult:
     if isinstance(count, bool) or not isinstance(count, (int, np.integer)):
         return CheckResult(False, _("answer with a whole number of entries (0 to 4096), got "
                                     "{count!r}.").format(count=count))
-    tries = TRIES["q08"] if tries is None else tries
-    if not tries.allow():
-        return tries.refusal("q08")
+    refused = tries.LIMIT.refuse("q08", clock(), _THINK["q08"])
+    if refused is not None:
+        return refused
     m = integer_table_measurement()
     if int(count) == m["wrong"]:
         return answers.passed("q08", _(
