@@ -4,7 +4,8 @@ untouched cell waits (never raises)."""
 import numpy as np
 import pytest
 
-from tplib import _key, answers, tries
+from fake_clock import clock  # noqa: F401  (the fixture: no try counted around each test)
+from tplib import _key, answers
 from tplib.marching_cubes.densities import terms
 from tplib.marching_cubes.lab import accuracy, exercises as mc, shading_exercises as sh
 from tplib.marching_cubes.lab import shape_exercises as shape
@@ -13,15 +14,7 @@ from tplib.parallax import exercises as px
 from tplib.parallax import measurements as pxm
 from tplib.parallax.renderer import read_varying, shader_frame
 
-pytestmark = pytest.mark.gl
-
-
-@pytest.fixture(autouse=True)
-def fresh_tries():
-    """Each test starts with no try counted (the limit is per session)."""
-    tries.LIMIT.forget()
-    yield
-    tries.LIMIT.forget()
+pytestmark = [pytest.mark.gl, pytest.mark.usefixtures("clock")]
 
 
 def lab(question):
@@ -307,17 +300,8 @@ def test_units_stay_hidden_until_q07_passes(monkeypatch):
     assert shown == UNITS
 
 
-class FakeClock:
-    def __init__(self):
-        self.now = 1000.0
-
-    def __call__(self):
-        return self.now
-
-
 @pytest.mark.parametrize("question", ["q07", "q08"])
-def test_a_tenth_try_within_a_minute_is_refused(question):
-    clock = FakeClock()
+def test_a_tenth_try_within_a_minute_is_refused(question, clock):
     check, wrong = {"q07": (mc.check_texture_units, {"density": 0, "case_triangles": 1,
                                                      "triangle_table": 2}),
                     "q08": (mc.check_integer_table, 0)}[question]

@@ -18,19 +18,10 @@ from pathlib import Path
 import nbformat
 import pytest
 
+from fake_clock import clock  # noqa: F401  (the fixture: no try counted around each test)
 from tplib import _key, answers
 
-pytestmark = pytest.mark.gl
-
-
-@pytest.fixture(autouse=True)
-def fresh_tries():
-    """Each test starts with no try counted (the limit is per session)."""
-    from tplib import tries
-
-    tries.LIMIT.forget()
-    yield
-    tries.LIMIT.forget()
+pytestmark = [pytest.mark.gl, pytest.mark.usefixtures("clock")]
 
 NOTEBOOKS = Path(__file__).resolve().parents[1] / "notebooks"
 

@@ -158,27 +158,11 @@ def test_no_fail_of_q02_gives_the_formula():
 
 # --- Q3: texture (UV) space; a FAIL says how many, not which; a tenth try in a minute waits ---
 
+from fake_clock import clock  # noqa: E402,F401  (the fixture: a fake clock, no try counted)
 from tplib import _key, tries  # noqa: E402
 from tplib.parallax.exercises import SPACES, VARYINGS, check_varying_spaces  # noqa: E402
 
 RIGHT = {v: tuple(pair) for v, pair in _key.answer("q03").items()}
-
-
-class FakeClock:
-    """Seconds that move only when told (far from any real monotonic time)."""
-
-    def __init__(self, start=1e12):
-        self.now = start
-
-    def __call__(self):
-        return self.now
-
-
-@pytest.fixture
-def clock():
-    tries.LIMIT.forget()
-    yield FakeClock()
-    tries.LIMIT.forget()
 
 
 def test_texture_coordinates_are_in_texture_space(clock):

@@ -2,17 +2,8 @@
 that use it (Q3, Q7, Q8) are held in test_parallax_exercises and test_exercises_checks."""
 import pytest
 
+from fake_clock import FakeClock
 from tplib import i18n, tries
-
-
-class FakeClock:
-    """Seconds that move only when told."""
-
-    def __init__(self, start=1000.0):
-        self.now = start
-
-    def __call__(self):
-        return self.now
 
 
 def test_the_tenth_try_in_the_window_is_refused_and_not_counted():
@@ -24,9 +15,9 @@ def test_the_tenth_try_in_the_window_is_refused_and_not_counted():
         refused = limit.refuse("q07", clock())
         assert refused is not None and not refused.passed and not refused.waiting
     assert "q07: 3 tries in the last minute" in refused.message
-    assert "in 8 s" in refused.message  # the first try (at 1001) leaves the window at 1011
-    clock.now = 1011.0
-    assert limit.refuse("q07", clock()) is None  # 1001 is out; 1002, 1003 and this one count
+    assert "in 8 s" in refused.message  # the first try (at start + 1) leaves it at start + 11
+    clock.now += 8.0
+    assert limit.refuse("q07", clock()) is None  # the first is out; the two others and this count
     assert limit.refuse("q07", clock()) is not None
 
 
