@@ -20,8 +20,31 @@ from dataclasses import dataclass
 COLOURS = {"PASS": "#1b7f3b", "FAIL": "#b00020", "WAITING": "#555555"}
 
 
-@dataclass(frozen=True)
-class CheckResult:
+class Shown:
+    """A verdict as a notebook shows it: its label, then its message, as text and as a
+    coloured block.  A subclass has a ``message`` and gives ``_label()`` and ``_colour()``
+    (this result and :class:`tplib.predictions.Verdict`)."""
+
+    message: str
+
+    def _label(self) -> str:
+        raise NotImplementedError
+
+    def _colour(self) -> str:
+        raise NotImplementedError
+
+    def __str__(self) -> str:
+        return f"{self._label()}: {self.message}"
+
+    __repr__ = __str__
+
+    def _repr_html_(self) -> str:
+        return (f"<pre style='color:{self._colour()};white-space:pre-wrap'><b>"
+                f"{html.escape(self._label())}</b>: {html.escape(self.message)}</pre>")
+
+
+@dataclass(frozen=True, repr=False)
+class CheckResult(Shown):
     """The verdict of a check.
 
     Attributes
@@ -54,14 +77,8 @@ class CheckResult:
     def _label(self) -> str:
         return "WAITING for your answer" if self.waiting else self.verdict
 
-    def __str__(self) -> str:
-        return f"{self._label()}: {self.message}"
-
-    __repr__ = __str__
-
-    def _repr_html_(self) -> str:
-        return (f"<pre style='color:{COLOURS[self.verdict]};white-space:pre-wrap'><b>"
-                f"{self._label()}</b>: {html.escape(self.message)}</pre>")
+    def _colour(self) -> str:
+        return COLOURS[self.verdict]
 
 
 def waiting(message: str) -> CheckResult:

@@ -12,10 +12,10 @@ Example
 """
 from __future__ import annotations
 
-import html
 import math
 from dataclasses import dataclass
 
+from .checks import Shown
 from .i18n import _
 
 # prediction id -> (the student's guess, the choices or None for a number, its tolerance)
@@ -24,8 +24,8 @@ _guesses: dict[str, tuple[object, tuple | None, float | None]] = {}
 COLOURS = {"HELD": "#1b7f3b", "MISSED": "#8a5a00", "WAITING": "#555555", "NOTED": "#555555"}
 
 
-@dataclass(frozen=True)
-class Verdict:
+@dataclass(frozen=True, repr=False)
+class Verdict(Shown):
     """What the page says of a prediction: ``kind`` is WAITING, NOTED, HELD or MISSED."""
 
     kind: str
@@ -38,14 +38,8 @@ class Verdict:
         return {"WAITING": _("WAITING for your guess"), "NOTED": _("GUESS NOTED"),
                 "HELD": _("YOUR GUESS HELD"), "MISSED": _("NOT WHAT HAPPENED")}[self.kind]
 
-    def __str__(self) -> str:
-        return f"{self._label()}: {self.message}"
-
-    __repr__ = __str__
-
-    def _repr_html_(self) -> str:
-        return (f"<pre style='color:{COLOURS[self.kind]};white-space:pre-wrap'><b>"
-                f"{html.escape(self._label())}</b>: {html.escape(self.message)}</pre>")
+    def _colour(self) -> str:
+        return COLOURS[self.kind]
 
 
 def _check_id(pid) -> str:
