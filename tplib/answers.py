@@ -28,7 +28,7 @@ from . import _blocks, _key, gl
 from .checks import CheckResult
 from .checks import waiting as checks_waiting
 from .gl.shaders import read_shader
-from .i18n import _
+from .i18n import N_, _
 from .predictions import held, predict  # noqa: F401  (notebooks: answers.predict / answers.held)
 
 #: question -> (shader file, block name) of the GLSL exercises
@@ -43,59 +43,62 @@ BLOCKS = {
 }
 
 #: the hints of each exercise, in the order a notebook shows them (one more each time the
-#: student asks); the last one points at the idea, never at the code
+#: student asks); the last one points at the idea, never at the code.  Marked for the
+#: catalogue here (:func:`~tplib.i18n.N_`), looked up when shown (:func:`hint`)
 HINTS = {
-    "q01": ("The normal map stores a unit vector per texel as a colour: each channel in 0..1.",
-            "A colour c in 0..1 came from a component n in −1..1 by c = 0.5·n + 0.5.",
-            "light_dir and view_dir are in tangent space, like the normal map's normals; "
-            "phong(base, n, l, v, shininess) wants all three there and of length 1."),
-    "q02": ("Write E1 = ΔU1·T + ΔV1·B and E2 = ΔU2·T + ΔV2·B as one matrix equation.",
-            "The 2 × 2 matrix is [[ΔU1, ΔV1], [ΔU2, ΔV2]]: what is its inverse?",
-            "Its determinant is ΔU1·ΔV2 − ΔU2·ΔV1; check your T on the lab's first triangle, "
-            "where it is (2, 0, 0)."),
-    "q03": ("Read quad.vert: which matrix multiplies each value before it is written?",
-            "Turn the quad with the rotation slider: which varyings change for the same texel?",
-            "The rows of TBN are T, B and N: TBN · v gives v's components along the surface's "
-            "own axes."),
-    "q04": ("The offset moves the texture coordinates along the view direction projected on "
-            "the surface (viewDir.xy).",
-            "Deeper points (larger height) must move further; height_scale scales the relief.",
-            "At a grazing view viewDir.z is small and the offset must grow; the height texture "
-            "holds depth, and the eye looks into the surface."),
-    "q05": ("A cell has 8 corners; the case has one bit per corner.",
-            "Corner c of the cell is at cell + CORNER[c]; texelFetch reads its density exactly.",
-            "A corner is inside when its density is positive or exactly 0; corner 0 is the "
-            "lowest bit."),
-    "q06": ("One instanced draw runs the 4 vertices of the quad once per slice: "
-            "gl_InstanceID = 0, 1, 2, ...",
-            "The loop of glDrawArrays draws one instance each time, so gl_InstanceID is always "
-            "0 there.",
-            "The loop tells each draw its slice in the uniform slice_offset."),
-    "q07": ("A sampler uniform holds a texture unit number, set with glUniform1i; the host "
-            "binds a texture on that unit (glActiveTexture + glBindTexture).",
-            "bound_textures() tells what lies on each unit during the draw: a 3D texture, or "
-            "a 2D integer texture of some size.",
-            "The declarations say what each sampler means: its type, and the size of its "
-            "table in the comment beside it."),
-    "q08": ("What is the average of edge 3 and edge 11? Is it an edge of the same triangle?",
-            "exact and filtered are numpy arrays of shape (256, 16): compare them entry by "
-            "entry.",
-            "A comparison of two arrays gives an array of booleans; numpy can count the True."),
-    "q09": ("The gradient of the density points toward where it grows.",
-            "Inside the solid the density is positive: it grows inward.",
-            "A difference on both sides of ws along each axis is exact to second order."),
-    "q10": ("Along the edge the density goes linearly from da (at t = 0) to db (at t = 1).",
-            "Write the density at t and solve for the t where it is 0.",
-            "da and db have opposite signs: your t must stay in [0, 1], and be small when da "
-            "is close to 0."),
-    "q11": ("Build the target term by term: add one, look at the picture, compare.",
-            "The solid is where the sum is positive: a term with a minus sign takes matter away.",
-            "The overlap counts the corners inside both solids over those inside either."),
-    "q12": ("A face looking along x sees the texture well in the plane of y and z.",
-            "Each weight says how squarely the face looks along its axis; a face looking down "
-            "an axis counts as much as one looking up.",
-            "Three weights mix three colours: they must add up to 1, or the texture "
-            "brightens."),
+    "q01": (N_("The normal map stores a unit vector per texel as a colour: each channel in 0..1."),
+            N_("A colour c in 0..1 came from a component n in −1..1 by c = 0.5·n + 0.5."),
+            N_("light_dir and view_dir are in tangent space, like the normal map's normals; "
+               "phong(base, n, l, v, shininess) wants all three there and of length 1.")),
+    "q02": (N_("Write E1 = ΔU1·T + ΔV1·B and E2 = ΔU2·T + ΔV2·B as one matrix equation."),
+            N_("The 2 × 2 matrix is [[ΔU1, ΔV1], [ΔU2, ΔV2]]: what is its inverse?"),
+            N_("Its determinant is ΔU1·ΔV2 − ΔU2·ΔV1; check your T on the lab's first "
+               "triangle, where it is (2, 0, 0).")),
+    "q03": (N_("Read quad.vert: which matrix multiplies each value before it is written?"),
+            N_("Turn the quad with the rotation slider: which varyings change for the same texel?"),
+            N_("The rows of TBN are T, B and N: TBN · v gives v's components along the surface's "
+               "own axes.")),
+    "q04": (N_("The offset moves the texture coordinates along the view direction projected on "
+               "the surface (viewDir.xy)."),
+            N_("Deeper points (larger height) must move further; height_scale scales the relief."),
+            N_("At a grazing view viewDir.z is small and the offset must grow; the height texture "
+               "holds depth, and the eye looks into the surface.")),
+    "q05": (N_("A cell has 8 corners; the case has one bit per corner."),
+            N_("Corner c of the cell is at cell + CORNER[c]; texelFetch reads its density "
+               "exactly."),
+            N_("A corner is inside when its density is positive or exactly 0; corner 0 is the "
+               "lowest bit.")),
+    "q06": (N_("One instanced draw runs the 4 vertices of the quad once per slice: "
+               "gl_InstanceID = 0, 1, 2, ..."),
+            N_("The loop of glDrawArrays draws one instance each time, so gl_InstanceID is always "
+               "0 there."),
+            N_("The loop tells each draw its slice in the uniform slice_offset.")),
+    "q07": (N_("A sampler uniform holds a texture unit number, set with glUniform1i; the host "
+               "binds a texture on that unit (glActiveTexture + glBindTexture)."),
+            N_("bound_textures() tells what lies on each unit during the draw: a 3D texture, or "
+               "a 2D integer texture of some size."),
+            N_("The declarations say what each sampler means: its type, and the size of its "
+               "table in the comment beside it.")),
+    "q08": (N_("What is the average of edge 3 and edge 11? Is it an edge of the same triangle?"),
+            N_("exact and filtered are numpy arrays of shape (256, 16): compare them entry by "
+               "entry."),
+            N_("A comparison of two arrays gives an array of booleans; numpy can count the True.")),
+    "q09": (N_("The gradient of the density points toward where it grows."),
+            N_("Inside the solid the density is positive: it grows inward."),
+            N_("A difference on both sides of ws along each axis is exact to second order.")),
+    "q10": (N_("Along the edge the density goes linearly from da (at t = 0) to db (at t = 1)."),
+            N_("Write the density at t and solve for the t where it is 0."),
+            N_("da and db have opposite signs: your t must stay in [0, 1], and be small when da "
+               "is close to 0.")),
+    "q11": (N_("Build the target term by term: add one, look at the picture, compare."),
+            N_("The solid is where the sum is positive: a term with a minus sign takes matter "
+               "away."),
+            N_("The overlap counts the corners inside both solids over those inside either.")),
+    "q12": (N_("A face looking along x sees the texture well in the plane of y and z."),
+            N_("Each weight says how squarely the face looks along its axis; a face looking down "
+               "an axis counts as much as one looking up."),
+            N_("Three weights mix three colours: they must add up to 1, or the texture "
+               "brightens.")),
 }
 
 
@@ -107,7 +110,8 @@ def hint(question: str, step: int = 1) -> str:
     if not isinstance(step, int) or step < 1:
         raise ValueError(f"step must be an integer from 1 to {len(steps)}, got {step!r}")
     step = min(step, len(steps))
-    return f"hint {step} of {len(steps)} ({question}): {steps[step - 1]}"
+    return _("hint {step} of {total} ({question}): {text}").format(
+        step=step, total=len(steps), question=question, text=_(steps[step - 1]))
 
 
 #: what an exercise cell holds before the student writes anything
@@ -145,35 +149,38 @@ def untouched(answer) -> bool:
     return False
 
 
-#: what each exercise cell asks the student to fill in, and where (never the answer)
+#: what each exercise cell asks the student to fill in, and where (never the answer); looked
+#: up in the catalogue when shown (:func:`waiting`)
 TO_WRITE = {
-    "q01": "write, in the string of the cell above, the GLSL that reads the normal map at uv "
-           "and sets colour with phong(...)",
-    "q02": "replace the raise line of tangent_bitangent in the cell above with Q2's formula, "
-           "ending with return T, B",
-    "q03": "fill in the space and the matrix of each varying in the dict of the cell above",
-    "q04": "write, in the string of the cell above, the GLSL that shifts text_coords by the "
-           "parallax offset",
-    "q05": "write, in the string of the cell above, the GLSL that sets cube_case from the 8 "
-           "corner densities",
-    "q06": "write, in the string of the cell above, the GLSL that sets v_slice for each quad",
-    "q07": "fill in the texture unit of each sampler in the dict of the cell above",
-    "q08": "set wrong in the cell above to the number of entries you counted",
-    "q09": "write, in the string of the cell above, the GLSL body of gradient_normal that "
-           "returns the unit normal from the density around ws",
-    "q10": "write, in the string of the cell above, the GLSL that sets t on the edge from da "
-           "and db",
-    "q11": "write, in the string of the cell above, a GLSL density for the target shape",
-    "q12": "write, in the string of the cell above, the GLSL that sets the three blend "
-           "weights and the colour",
+    "q01": N_("write, in the string of the cell above, the GLSL that reads the normal map at uv "
+              "and sets colour with phong(...)"),
+    "q02": N_("replace the raise line of tangent_bitangent in the cell above with Q2's formula, "
+              "ending with return T, B"),
+    "q03": N_("fill in the space and the matrix of each varying in the dict of the cell above"),
+    "q04": N_("write, in the string of the cell above, the GLSL that shifts text_coords by the "
+              "parallax offset"),
+    "q05": N_("write, in the string of the cell above, the GLSL that sets cube_case from the 8 "
+              "corner densities"),
+    "q06": N_("write, in the string of the cell above, the GLSL that sets v_slice for each quad"),
+    "q07": N_("fill in the texture unit of each sampler in the dict of the cell above"),
+    "q08": N_("set wrong in the cell above to the number of entries you counted"),
+    "q09": N_("write, in the string of the cell above, the GLSL body of gradient_normal that "
+              "returns the unit normal from the density around ws"),
+    "q10": N_("write, in the string of the cell above, the GLSL that sets t on the edge from da "
+              "and db"),
+    "q11": N_("write, in the string of the cell above, a GLSL density for the target shape"),
+    "q12": N_("write, in the string of the cell above, the GLSL that sets the three blend "
+              "weights and the colour"),
 }
+_ANY_ANSWER = N_("write your answer in the cell above")
 
 
 def waiting(question: str) -> CheckResult:
     """The neutral verdict on an untouched exercise (:func:`tplib.checks.waiting`): no answer
     yet, with what to write and where."""
-    what = TO_WRITE.get(question, "write your answer in the cell above")
-    return checks_waiting(f"{question}: {what}, then run the cell again.")
+    what = TO_WRITE.get(question, _ANY_ANSWER)
+    return checks_waiting(_("{question}: {what}, then run the cell again.").format(
+        question=question, what=_(what)))
 
 
 def unrunnable(question: str, code) -> CheckResult | None:
@@ -182,8 +189,8 @@ def unrunnable(question: str, code) -> CheckResult | None:
     if untouched(code):
         return waiting(question)
     if not isinstance(code, str):
-        return CheckResult(False, f"your answer must be GLSL in a str (between ''' and "
-                                  f"'''), got {type(code).__name__}.")
+        return CheckResult(False, _("your answer must be GLSL in a str (between ''' and "
+                                    "'''), got {kind}.").format(kind=type(code).__name__))
     return None
 
 
@@ -196,11 +203,11 @@ def run_gl(fn, *args):
     except gl.ShaderError as exc:
         return None, CheckResult(False, str(exc))
     except KeyError as exc:  # the pass sets a uniform the compiler dropped with the code
-        return None, CheckResult(False, f"your code never reads {exc}, so the compiler "
-                                        "dropped it; the lab's lines read it.")
+        return None, CheckResult(False, _("your code never reads {name}, so the compiler "
+                                          "dropped it; the lab's lines read it.").format(name=exc))
     except Exception as exc:  # the student's code broke the pass: a FAIL, never a raise
-        return None, CheckResult(False, f"the pass could not run your code: "
-                                        f"{type(exc).__name__}: {exc}")
+        return None, CheckResult(False, _("the pass could not run your code: {kind}: "
+                                          "{error}").format(kind=type(exc).__name__, error=exc))
 
 
 def listing(question: str, first: str | None = None, last: str | None = None) -> str:
@@ -223,7 +230,7 @@ def listing(question: str, first: str | None = None, last: str | None = None) ->
     """
     name, _block = BLOCKS[_question(question)]
     lines = read_shader(name).splitlines()
-    out, number = [f"--- shaders/{name} (the exercise's lines blanked)"], 0
+    out, number = [_("--- shaders/{name} (the exercise's lines blanked)").format(name=name)], 0
     while number < len(lines):
         line = lines[number]
         begin = _BEGIN.match(line)
@@ -266,15 +273,16 @@ def _key_text(question: str) -> str:
         return ""
     if question in BLOCKS:
         name, block = BLOCKS[question]
-        parts = [f"--- the lab's lines for shaders/{name}, block {block}:\n{value.rstrip()}"]
+        parts = [_("--- the lab's lines for shaders/{name}, block {block}:").format(
+            name=name, block=block) + "\n" + value.rstrip()]
         prefix = question + "."
         for file, text in sorted(_key.files().items()):
             if file.startswith(prefix) and file.count(".") == 2:  # qNN.BLOCK.glsl
-                parts.append(f"--- and its block {file.split('.')[1]}:\n{text.rstrip()}")
+                parts.append(_("--- and its block {block}:").format(block=file.split(".")[1])
+                             + "\n" + text.rstrip())
         return "\n".join(parts)
-    if isinstance(value, str):
-        return f"--- the lab's answer:\n{value.rstrip()}"
-    return f"--- the lab's answer:\n{json.dumps(value, indent=1, ensure_ascii=False)}"
+    text = value if isinstance(value, str) else json.dumps(value, indent=1, ensure_ascii=False)
+    return _("--- the lab's answer:") + "\n" + text.rstrip()
 
 
 def _calling_check():

@@ -16,8 +16,13 @@ from __future__ import annotations
 import html
 from dataclasses import dataclass
 
+from .i18n import N_, _
+
 # verdict → colour of its block in the notebook (WAITING: neutral grey, not an error)
 COLOURS = {"PASS": "#1b7f3b", "FAIL": "#b00020", "WAITING": "#555555"}
+
+# verdict → the word a student reads before the message (looked up when shown)
+LABELS = {"PASS": N_("PASS"), "FAIL": N_("FAIL"), "WAITING": N_("WAITING for your answer")}
 
 
 class Shown:
@@ -71,11 +76,12 @@ class CheckResult(Shown):
 
     @property
     def verdict(self) -> str:
-        """``"PASS"``, ``"FAIL"`` or ``"WAITING"``."""
+        """``"PASS"``, ``"FAIL"`` or ``"WAITING"`` (the same in every language; what a student
+        reads is :data:`LABELS`' word, from the catalogue)."""
         return "PASS" if self.passed else "WAITING" if self.waiting else "FAIL"
 
     def _label(self) -> str:
-        return "WAITING for your answer" if self.waiting else self.verdict
+        return _(LABELS[self.verdict])
 
     def _colour(self) -> str:
         return COLOURS[self.verdict]
