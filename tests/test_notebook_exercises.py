@@ -18,18 +18,10 @@ from pathlib import Path
 import nbformat
 import pytest
 
+from fake_clock import clock  # noqa: F401  (the fixture: no try counted around each test)
 from tplib import _key, answers
 
-pytestmark = pytest.mark.gl
-
-
-@pytest.fixture(autouse=True)
-def fresh_tries(monkeypatch):
-    """Each test starts with no try of Q7 and Q8 counted (the limit is per session)."""
-    from tplib.marching_cubes.lab import exercises
-
-    for question in exercises.TRIES:
-        monkeypatch.setitem(exercises.TRIES, question, exercises.Tries())
+pytestmark = [pytest.mark.gl, pytest.mark.usefixtures("clock")]
 
 NOTEBOOKS = Path(__file__).resolve().parents[1] / "notebooks"
 

@@ -16,12 +16,40 @@ from __future__ import annotations
 import html
 from dataclasses import dataclass
 
+from .i18n import N_, _
+
 # verdict → colour of its block in the notebook (WAITING: neutral grey, not an error)
 COLOURS = {"PASS": "#1b7f3b", "FAIL": "#b00020", "WAITING": "#555555"}
 
+# verdict → the word a student reads before the message (looked up when shown)
+LABELS = {"PASS": N_("PASS"), "FAIL": N_("FAIL"), "WAITING": N_("WAITING for your answer")}
 
-@dataclass(frozen=True)
-class CheckResult:
+
+class Shown:
+    """A verdict as a notebook shows it: its label, then its message, as text and as a
+    coloured block.  A subclass has a ``message`` and gives ``_label()`` and ``_colour()``
+    (this result and :class:`tplib.predictions.Verdict`)."""
+
+    message: str
+
+    def _label(self) -> str:
+        raise NotImplementedError
+
+    def _colour(self) -> str:
+        raise NotImplementedError
+
+    def __str__(self) -> str:
+        return f"{self._label()}: {self.message}"
+
+    __repr__ = __str__
+
+    def _repr_html_(self) -> str:
+        return (f"<pre style='color:{self._colour()};white-space:pre-wrap'><b>"
+                f"{html.escape(self._label())}</b>: {html.escape(self.message)}</pre>")
+
+
+@dataclass(frozen=True, repr=False)
+class CheckResult(Shown):
     """The verdict of a check.
 
     Attributes
@@ -48,20 +76,15 @@ class CheckResult:
 
     @property
     def verdict(self) -> str:
-        """``"PASS"``, ``"FAIL"`` or ``"WAITING"``."""
+        """``"PASS"``, ``"FAIL"`` or ``"WAITING"`` (the same in every language; what a student
+        reads is :data:`LABELS`' word, from the catalogue)."""
         return "PASS" if self.passed else "WAITING" if self.waiting else "FAIL"
 
     def _label(self) -> str:
-        return "WAITING for your answer" if self.waiting else self.verdict
+        return _(LABELS[self.verdict])
 
-    def __str__(self) -> str:
-        return f"{self._label()}: {self.message}"
-
-    __repr__ = __str__
-
-    def _repr_html_(self) -> str:
-        return (f"<pre style='color:{COLOURS[self.verdict]};white-space:pre-wrap'><b>"
-                f"{self._label()}</b>: {html.escape(self.message)}</pre>")
+    def _colour(self) -> str:
+        return COLOURS[self.verdict]
 
 
 def waiting(message: str) -> CheckResult:
