@@ -8,7 +8,7 @@ import tplib.gl as gl
 import tplib.marching_cubes as mc
 import importlib
 
-list_triangles = importlib.import_module("tplib.marching_cubes.list_triangles")
+list_triangles = importlib.import_module("tplib.marching_cubes.passes.list_triangles")
 
 pytestmark = pytest.mark.gl
 
