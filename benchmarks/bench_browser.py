@@ -1,73 +1,76 @@
-"""How fast pictures follow the hand in a real browser (issue 13), as a student gets them.
+"""How fast pictures follow the hand in a real browser (issues 13 and 21), as a student gets them.
 
-    python benchmarks/bench_browser.py          # this table alone (about 3 minutes)
-    python -m benchmarks                        # with every other table
+    python benchmarks/bench_browser.py                      # this tree alone (about 3 minutes)
+    python benchmarks/bench_browser.py --against 672be45    # and another commit, same run
+    python benchmarks/bench_browser.py --only 02 --trace    # 02 only, where the page's time goes
+    python -m benchmarks                                    # with every other table
 
 Drives JupyterLab + headless Chromium through the browser test harness
 (``tests/browser_harness.py``: the notebooks as they are, comms over subshells on) and measures,
 for each slider below (00's ``light_angle``, a 256² picture of about 2 ms, gives the floor
 that the browser ↔ kernel round trip sets):
 
-* ``key p50 / p90``: a key press (ArrowRight / ArrowLeft, alternately) → the next picture on
-  screen (the ``<img>``'s load event), page clock, ``KEYS`` presses, each after the picture
-  came to rest;
+* ``key p50 / p90 ms``: a key press (ArrowRight / ArrowLeft, alternately) → the next picture on
+  screen (the ``<img>``'s load event, or a frame of the WebGL2 preview), page clock, ``KEYS``
+  presses, each after the picture came to rest;
 * ``drag pictures/s``: pictures shown while the mouse drags the slider for 2 s (a move every
-  16 ms), button down to button up;
-* ``values in drag /s``: the slider's distinct values on the way (distance / the step one
-  key press makes) per second of the drag, the most pictures a drag can show;
-* ``release → final``: button up → the lossless PNG on screen;
-* the Python side, medians over the frames of those moves, from the view's own clock
-  (``ImageView.timings``): ``render``, ``encode`` (JPEG while moving / PNG at rest), ``wait``
-  (for the browser to say the frame before is on screen) and ``send`` (the widget message
-  handed to the kernel's socket), in ms.
+  16 ms), button down to button up; ``of them preview``: how many the browser drew itself;
+* ``release → exact ms``: button up → the lossless PNG (the offscreen picture) on screen;
+* ``kernel CPU s``: the kernel's CPU seconds (all its threads) from the button down to the
+  picture at rest after that 2 s drag;
+* ``150-step drag ms`` and ``× plain``: Playwright's ``mouse.move(steps=150)`` over the slider
+  (it waits for the page to take each move: a busy page makes it longer), and that time over
+  the same drag of a plain slider with no picture, in a notebook of its own in the same
+  JupyterLab (the page keeping up with the hand: 1.0 is a page that is never busy).
+
+``--against REV`` (repeatable) checks REV out in a temporary git worktree and measures the same
+sliders there, in the same run with the same browser: a column per tree.  ``--trace`` records a
+Chrome performance trace (CDP ``Tracing``) of the 150-step drag in this tree and prints where the
+page's main thread went (top-level tasks by kind, script time by source).
 
 05's "3D view follows the widgets" is unticked first: its pyvista view, redrawn after each
 new surface on the widgets' thread, costs about a second and holds back the next slider
-message.
-
-A slider made with ``continuous_update=False`` sends its value on release only: its drag
-shows 0 pictures (what the notebook does today, not a limit of the view).  Nothing here is
-asserted; the machine is shared, so compare rows of one run only.
+message.  Nothing here is asserted; the machine is shared, so compare columns of one run only.
 """
 from __future__ import annotations
 
+import argparse
+import collections
+import json
+import shutil
 import statistics
+import subprocess
 import sys
+import tempfile
+import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
+REPO = Path(__file__).resolve().parents[1]
 KEYS = 10
 DRAG_S = 2.0
-COLUMNS = ("notebook", "slider", "transport", "key p50 ms", "key p90 ms", "drag pictures/s",
-           "values in drag /s", "release → final ms", "draft render/encode/wait/send ms", "final render/encode/wait/send ms",
-           "draft KiB", "final KiB")
+STEPS = 150
+TRACE_FILE = None  # --trace-file: where the last trace is written (open it in chrome://tracing)
 
-# (notebook, slider description, the ImageView's name in the kernel, code run first)
+# (notebook, slider description, code run first)
 SLIDERS = [
     # 00's picture costs ~2 ms: its row is the floor the browser ↔ kernel round trip sets
-    ("00_start_here.ipynb", "light_angle", "view", ""),
-    ("02_parallax_mapping.ipynb", "height_scale", "parallax_view", ""),
-    ("05_density_functions.ipynb", "pillars weight", "builder.view",
+    ("00_start_here.ipynb", "light_angle", ""),
+    ("02_parallax_mapping.ipynb", "height_scale", ""),
+    ("02_parallax_mapping.ipynb", "camera yaw", ""),
+    ("05_density_functions.ipynb", "pillars weight",
      "builder.checkboxes['pillars'].value = True; follow.value = False"),
-    ("06_triplanar_texturing.ipynb", "yaw", "rock_view.view", ""),
+    ("06_triplanar_texturing.ipynb", "yaw", ""),
 ]
-
-# Each slider is measured with the transport of before this issue's phase 2 first, then as
-# tplib is, then with the GIL held too, in the same kernel: "ipywidgets": the picture does not
-# carry the linked sliders' values (``ImageView.link``), each value waits for the kernel's
-# answer to the last; "picture (now)": tplib as it is; "ipywidgets, GIL held": also
-# moderngl's read-back waits for the draws, GIL held (``tplib.gl.rawgl.finish`` a no-op).
-# A view with no linked control skips the first.
-PRELUDE = "import tplib.gl.rawgl as _r; _finish = _r.finish; _links = {view}._linked"
-VARIANTS = [
-    ("ipywidgets", "_r.finish = _finish; {view}._linked = {{}}"),
-    ("picture (now)", "_r.finish = _finish; {view}._linked = _links"),
-    ("ipywidgets, GIL held", "_r.finish = lambda: None; {view}._linked = {{}}"),
-]
+MEASURES = ("key p50 ms", "key p90 ms", "drag pictures/s", "of them preview", "release → exact ms",
+            "kernel CPU s", "150-step drag ms", "× plain")
 
 KEY_CLOCK = """() => { window.__tplibKeys = [];
     document.addEventListener('keydown', () => window.__tplibKeys.push(performance.now()), true); }"""
+CPU = "import time as _t; print(_t.process_time())"
+PLAIN = ("import ipywidgets as w\n"
+         "w.FloatSlider(value=0.5, min=0, max=1, step=0.001, description='plain')")
 
 
 def _percentile(values, q):
@@ -77,29 +80,14 @@ def _percentile(values, q):
     return values[min(len(values) - 1, int(round(q * (len(values) - 1))))]
 
 
-def _python_side(nb, view):
-    """Medians (render, encode, send in ms; bytes) of the draft and final frames recorded by
-    the view since the last call, then clear its record."""
-    timings = eval(nb.kernel_exec(f"print([tuple(t) for t in {view}.timings]); {view}.timings.clear()"))
-    out = {}
-    for kind in ("draft", "final"):
-        rows = [t[1:] for t in timings if t[0] == kind]
-        if rows:
-            med = [statistics.median(r[i] for r in rows) for i in range(5)]
-            out[kind] = ("/".join(f"{1e3 * m:.1f}" for m in med[:4]), med[4] / 1024)
-    return out
-
-
-def measure(nb, description, view):
+def measure(nb, description) -> dict:
+    """The measures of one slider (see the module's docstring)."""
     slider = nb.slider(description)
     img = slider.picture_locator()
     nb.page.evaluate(KEY_CLOCK)
     nb.record_frames(img)
-    _python_side(nb, view)
     latencies = []
-    step = None
     for i in range(KEYS):
-        before = slider.value
         key = "ArrowRight" if i % 2 == 0 else "ArrowLeft"
         if slider.position >= 1.0:
             key = "ArrowLeft"
@@ -109,78 +97,200 @@ def measure(nb, description, view):
         if shown is not None:
             latencies.append(shown - pressed)
         nb.wait_at_rest(img)
-        step = step or abs(slider.value - before) or None
-    keys = _python_side(nb, view)
     nb.record_frames(img)
-    start = slider.value
+    cpu = float(nb.kernel_exec(CPU))
     pressed, released = slider.drag_slowly(0.9 if slider.position < 0.5 else 0.1, seconds=DRAG_S)
-    # a drag can show no more pictures than the slider has values on the way
-    values = None if step is None else abs(slider.value - start) / step / ((released - pressed) / 1e3)
-    during = [t for t, _ in nb.frames(img) if pressed < t <= released]
+    during = [fmt for t, fmt in nb.frames(img) if pressed < t <= released]
     final = nb.wait_for_frame(img, released, fmt="png")
     nb.wait_at_rest(img)
-    drag = _python_side(nb, view)
-    draft = drag.get("draft") or keys.get("draft")
-    full = drag.get("final") or keys.get("final")
-    return (description, _percentile(latencies, 0.5), _percentile(latencies, 0.9),
-            len(during) / ((released - pressed) / 1e3), values,
-            None if final is None else final - released,
-            draft[0] if draft else None, full[0] if full else None,
-            draft[1] if draft else None, full[1] if full else None)
+    cpu = float(nb.kernel_exec(CPU)) - cpu
+    steps = slider.drag_steps(0.9 if slider.position < 0.5 else 0.1, STEPS)
+    nb.wait_at_rest(img)
+    return {"key p50 ms": _percentile(latencies, 0.5), "key p90 ms": _percentile(latencies, 0.9),
+            "drag pictures/s": len(during) / ((released - pressed) / 1e3),
+            "of them preview": sum(fmt == "preview" for fmt in during),
+            "release → exact ms": None if final is None else final - released,
+            "kernel CPU s": cpu, "150-step drag ms": steps}
 
 
-def run(sliders=SLIDERS):
-    """One row per slider (see the module's docstring); no row when the browser tests cannot
-    run here (the reason goes to stderr)."""
+def plain_drag_ms(lab, browser) -> float:
+    """The 150-step drag of a plain slider (no observer, no picture), median of three."""
+    import browser_harness as bh
+
+    lab.write_notebook("plain_slider.ipynb", [PLAIN])
+    nb = bh.Notebook(lab, browser, "plain_slider.ipynb")
+    try:
+        nb.run_all()
+        slider = nb.slider("plain")
+        return statistics.median(slider.drag_steps(0.9 if i % 2 == 0 else 0.1, STEPS)
+                                 for i in range(3))
+    finally:
+        nb.close()
+
+
+def trace_drag(nb, description) -> str:
+    """Where the page's main thread goes during a 150-step drag of ``description``: a Chrome
+    trace (CDP Tracing) summed by top-level task and by script."""
+    slider = nb.slider(description)
+    cdp = nb.page.context.new_cdp_session(nb.page)
+    events, done = [], []
+    cdp.on("Tracing.dataCollected", lambda e: events.extend(e["value"]))
+    cdp.on("Tracing.tracingComplete", lambda e: done.append(True))
+    cdp.send("Tracing.start", {"traceConfig": {"includedCategories": [
+        "devtools.timeline", "disabled-by-default-devtools.timeline", "v8.execute", "blink",
+        "toplevel"]}, "transferMode": "ReportEvents"})
+    took = slider.drag_steps(0.9 if slider.position < 0.5 else 0.1, STEPS)
+    time.sleep(0.5)
+    cdp.send("Tracing.end")
+    while not done:
+        nb.page.wait_for_timeout(50)
+    if TRACE_FILE:
+        Path(TRACE_FILE).write_text(json.dumps({"traceEvents": events}))
+    return summarise_trace(events, took)
+
+
+def summarise_trace(events, took_ms) -> str:
+    """The main thread's time by event name (self time: an event's duration less its
+    children's), and script time by source, from a Chrome trace's events."""
+    main = {e["tid"] for e in events if e.get("name") == "thread_name"
+            and e.get("args", {}).get("name") == "CrRendererMain"}
+    work = sorted((e for e in events if e.get("tid") in main and e.get("ph") == "X"
+                   and "dur" in e), key=lambda e: (e["ts"], -e["dur"]))
+    own, scripts, stack, busy, tasks = collections.Counter(), collections.Counter(), [], 0.0, 0
+    for e in work:
+        while stack and e["ts"] >= stack[-1]["ts"] + stack[-1]["dur"]:
+            stack.pop()
+        if stack:
+            own[stack[-1]["name"]] -= e["dur"] / 1e3
+        else:
+            busy, tasks = busy + e["dur"] / 1e3, tasks + 1
+        own[e["name"]] += e["dur"] / 1e3
+        if e["name"] == "FunctionCall":
+            data = e.get("args", {}).get("data", {})
+            url = (data.get("url") or "?").rsplit("/", 1)[-1].split("?")[0][:40]
+            scripts[f"{url} {data.get('functionName') or ''}"] += e["dur"] / 1e3
+        stack.append(e)
+    lines = [f"trace of a {STEPS}-step drag ({took_ms:.0f} ms, the trace slows it): main thread "
+             f"busy {busy:.0f} ms in {tasks} tasks; self time by event:"]
+    lines += [f"  {name:40s} {ms:8.1f} ms" for name, ms in own.most_common(14)]
+    lines.append("  scripts (FunctionCall, inclusive):")
+    lines += [f"    {name:50s} {ms:8.1f} ms" for name, ms in scripts.most_common(8)]
+    return "\n".join(lines)
+
+
+def measure_tree(repo, sliders, browser, trace=False) -> dict:
+    """{(notebook, slider): measures} in a JupyterLab whose kernels import ``repo``'s tplib."""
+    import browser_harness as bh
+
+    results, traces = {}, []
+    lab = bh.JupyterLab(repo=repo)
+    try:
+        plain = plain_drag_ms(lab, browser)
+        for notebook in dict.fromkeys(n for n, _, _ in sliders):
+            if not (lab.root / notebook).is_file():
+                continue
+            nb = bh.Notebook(lab, browser, notebook)
+            try:
+                nb.run_all()
+                for name, description, setup in sliders:
+                    if name != notebook:
+                        continue
+                    try:
+                        if setup:
+                            out = nb.kernel_exec(setup)
+                            if out:
+                                raise RuntimeError(f"{setup!r} failed: {out}")
+                        row = measure(nb, description)
+                        row["× plain"] = row["150-step drag ms"] / plain
+                        results[(notebook, description)] = row
+                        if trace:
+                            traces.append(f"{notebook} {description}\n" + trace_drag(nb, description))
+                    except Exception as exc:  # an older tree without this slider: a blank cell
+                        print(f"  {repo.name}: {notebook} {description}: {exc}"[:400],
+                              file=sys.stderr)
+                    print(f"  measured {repo.name} {notebook} {description}", file=sys.stderr,
+                          flush=True)
+            finally:
+                nb.close()
+    finally:
+        lab.close()
+    for text in traces:
+        print(text, file=sys.stderr)
+    return {"plain": plain, "rows": results}
+
+
+def run(sliders=SLIDERS, against=(), trace=False):
+    """One row (a dict) per (slider, measure), a column per tree (this one, then each of ``against``);
+    no row when the browser tests cannot run here (the reason goes to stderr)."""
     import browser_harness as bh
 
     reason = bh.skip_reason()
     if reason:
         print(f"bench_browser skipped: {reason}", file=sys.stderr)
         return []
-    rows = []
-    lab = bh.JupyterLab()
+    trees, made = [("this tree", REPO)], []
     try:
+        for rev in against:
+            path = Path(tempfile.mkdtemp(prefix="tplib-against-")) / rev.replace("/", "_")
+            subprocess.run(["git", "-C", str(REPO), "worktree", "add", "--detach", str(path), rev],
+                           check=True, capture_output=True)
+            made.append(path)
+            trees.append((rev, path))
         browser = bh.Browser()
         try:
-            for notebook, description, view, setup in sliders:
-                nb = bh.Notebook(lab, browser, notebook)
-                try:
-                    nb.run_all()
-                    if setup:
-                        out = nb.kernel_exec(setup)
-                        if out:
-                            raise RuntimeError(f"{notebook}: {setup!r} failed: {out}")
-                    linked = nb.kernel_exec(f"print(bool({view}._linked))").strip() == "True"
-                    for label, code in [("", PRELUDE)] + VARIANTS:
-                        if not linked and label == "ipywidgets":
-                            continue
-                        out = nb.kernel_exec(code.format(view=view))
-                        if out:
-                            raise RuntimeError(f"{notebook}: {code!r} failed: {out}")
-                        if not label:
-                            continue
-                        row = measure(nb, description, view)
-                        rows.append((notebook.split("_")[0], row[0], label) + row[1:])
-                        print(f"  measured {notebook} {label}", file=sys.stderr, flush=True)
-                finally:
-                    nb.close()
+            columns = [measure_tree(path, sliders, browser, trace and i == 0)
+                       for i, (_, path) in enumerate(trees)]
         finally:
             browser.close()
     finally:
-        lab.close()
+        for path in made:
+            subprocess.run(["git", "-C", str(REPO), "worktree", "remove", "--force", str(path)],
+                           capture_output=True)
+            shutil.rmtree(path.parent, ignore_errors=True)
+    labels = [label for label, _ in trees]
+    rows = []
+    for notebook, description, _ in sliders:
+        for name in MEASURES:
+            rows.append({"notebook": notebook.split("_")[0], "slider": description,
+                         "measure": name,
+                         **{label: c["rows"].get((notebook, description), {}).get(name)
+                            for label, c in zip(labels, columns)}})
+    rows.append({"notebook": "–", "slider": "plain slider", "measure": "150-step drag ms",
+                 **{label: c["plain"] for label, c in zip(labels, columns)}})
     return rows
 
 
 def _cell(value):
     if value is None:
         return "–"
-    return f"{value:.1f}" if isinstance(value, float) else str(value)
+    return f"{value:.2f}" if isinstance(value, float) else str(value)
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--against", action="append", default=[], metavar="REV",
+                        help="also measure this commit (a git worktree), same run")
+    parser.add_argument("--only", action="append", default=[], metavar="PREFIX",
+                        help="only the notebooks whose name starts so (e.g. 02)")
+    parser.add_argument("--trace", action="store_true",
+                        help="print where the page's main thread goes during a drag")
+    parser.add_argument("--trace-file", help="write the trace there too (Perfetto, chrome://tracing)")
+    parser.add_argument("--json", help="also write the rows to this file")
+    args = parser.parse_args(argv)
+    global TRACE_FILE
+    TRACE_FILE = args.trace_file
+    args.trace = args.trace or bool(args.trace_file)
+    sliders = [s for s in SLIDERS if not args.only or s[0].startswith(tuple(args.only))]
+    rows = run(sliders, args.against, args.trace)
+    if not rows:
+        return
+    print("| " + " | ".join(rows[0]) + " |")
+    print("|" + "---|" * len(rows[0]))
+    for row in rows:
+        print("| " + " | ".join(_cell(v) for v in row.values()) + " |")
+    if args.json:
+        Path(args.json).write_text(json.dumps(rows, indent=1))
 
 
 if __name__ == "__main__":
-    rows = run()
-    print("| " + " | ".join(COLUMNS) + " |")
-    print("|" + "---|" * len(COLUMNS))
-    for row in rows:
-        print("| " + " | ".join(_cell(v) for v in row) + " |")
+    main()

@@ -51,8 +51,12 @@ NOTEBOOKS = REPO / "notebooks"
 # Debian's package (what .ci/run installs); TPLIB_CHROMIUM names another binary.
 CHROMIUM = (os.environ.get("TPLIB_CHROMIUM") or shutil.which("chromium")
             or shutil.which("chromium-browser") or "/usr/bin/chromium")
+# WebGL2 (tplib's live preview) through ANGLE on SwiftShader, the CPU Vulkan that Chromium ships:
+# what a machine without a GPU gets (Chromium 150 picks it with --disable-gpu too; newer ones ask
+# for --enable-unsafe-swiftshader before they use it for WebGL).
 CHROMIUM_FLAGS = [
-    "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+    "--headless", "--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
+    "--disable-quic", "--no-first-run",
     "--disable-background-networking", "--disable-component-update", "--disable-sync",
 ]
 # A cell of the lab may render 256³ volumes on a software rasteriser: be generous per cell.
@@ -109,11 +113,17 @@ class JupyterLab:
 
     Parameters
     ----------
-    notebooks : path
-        Folder whose files are copied into the server's temporary root.
+    notebooks : path, optional
+        Folder whose files are copied into the server's temporary root (default: the
+        ``notebooks/`` of ``repo``).
+    repo : path
+        The checkout the kernels import tplib from (first on their ``PYTHONPATH``): this
+        one, or a worktree of another commit (``benchmarks/bench_browser.py --against``).
     """
 
-    def __init__(self, notebooks: Path = NOTEBOOKS):
+    def __init__(self, notebooks: Path | None = None, repo: Path = REPO):
+        self.repo = Path(repo)
+        notebooks = self.repo / "notebooks" if notebooks is None else notebooks
         self.tmp = Path(tempfile.mkdtemp(prefix="tplib-lab-"))
         self.root = self.tmp / "root"
         shutil.copytree(notebooks, self.root)
@@ -160,7 +170,7 @@ class JupyterLab:
         env["JUPYTER_CONFIG_PATH"] = str(JUPYTER_CONFIG)
         env["JUPYTER_RUNTIME_DIR"] = str(self.tmp / "jupyter-runtime")
         env["IPYTHONDIR"] = str(self.tmp / "ipython")
-        env["PYTHONPATH"] = os.pathsep.join([str(REPO), env.get("PYTHONPATH", "")]).rstrip(os.pathsep)
+        env["PYTHONPATH"] = os.pathsep.join([str(self.repo), env.get("PYTHONPATH", "")]).rstrip(os.pathsep)
         env["PYVISTA_OFF_SCREEN"] = "true"
         # the 3D views as a student gets them (view3d's html backend), not the static pictures
         # the root conftest.py asks for under nbval
@@ -392,10 +402,14 @@ class Notebook:
                           img.__tplibRecording = true;
                           img.addEventListener('load', () => img.__tplibFrames.push(
                             [performance.now(), img.dataset.format || '']));
+                          // a frame the live preview drew (WebGL2, picture.js) over the <img>
+                          img.addEventListener('tplib-frame', (e) => img.__tplibFrames.push(
+                            [e.detail.time, e.detail.format]));
                         } }""")
 
     def frames(self, which=0) -> list[tuple[float, str]]:
-        """The pictures shown since :meth:`record_frames`: (page time in ms, format)."""
+        """The pictures shown since :meth:`record_frames`: (page time in ms, format: "jpeg",
+        "png", or "preview" for a frame the browser drew itself)."""
         return [tuple(f) for f in self.picture_locator(which).evaluate("img => img.__tplibFrames")]
 
     def wait_for_frame(self, which=0, after_ms: float = 0.0, fmt: str | None = None,
@@ -590,6 +604,23 @@ class Slider(_Control):
             return pressed, None
         page.mouse.up()
         return pressed, self.notebook.now_ms()
+
+    def drag_steps(self, fraction: float, steps: int = 150) -> float:
+        """Drag the handle to ``fraction`` (0..1) of the track in ``steps`` mouse moves sent
+        as fast as the page takes them (Playwright waits for the page to handle each); return
+        how long the moves took in ms (the page keeping up with the hand, or not)."""
+        page = self.notebook.page
+        self.handle.scroll_into_view_if_needed()
+        track = self.root.locator(".noUi-base").first.bounding_box()
+        box = self.handle.bounding_box()
+        x0, y0 = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+        page.mouse.move(x0, y0)
+        page.mouse.down()
+        start = time.perf_counter()
+        page.mouse.move(track["x"] + fraction * track["width"], y0, steps=steps)
+        took = time.perf_counter() - start
+        page.mouse.up()
+        return 1e3 * took
 
     def click_at(self, fraction: float) -> float:
         """Click the track at ``fraction`` (0..1) of its width; return the new value shown."""

@@ -89,11 +89,17 @@ class OrbitView:
         self._drag_lock = threading.Lock()
         self.view = ImageView(width=self.size[0])
         self.view.image_widget.orbit = True
+        # the browser's preview turns the camera as _move does, while the kernel waits
+        self.view.preview.controls = self.controls
+        self.view.preview.extra = {"orbit": {
+            "degrees_per_pixel": DEGREES_PER_PIXEL, "wheel_per_doubling": WHEEL_PER_DOUBLING,
+            "pitch_limit": PITCH_LIMIT, "zoom_range": list(ZOOM_RANGE)}}
         self.view.image_widget.on_msg(self._on_message)
         for name, control in self.controls.items():
             control.observe(lambda change, name=name: self._on_control(name, change["new"]),
                             names="value")
-        self.view.update(lambda: self.picture())
+        first = self.values()
+        self.view.update(lambda: self.picture(values=first), values=first)
         self.widget = w.VBox([w.HBox(list(self.controls.values()),
                                      layout=w.Layout(flex_flow="row wrap")), self.view.widget])
 
@@ -148,7 +154,7 @@ class OrbitView:
                 self._scale = scale * 2
             return image
 
-        return self.view.request(lambda: self.picture(values=now), draft=draft)
+        return self.view.request(lambda: self.picture(values=now), draft=draft, values=now)
 
     def drag(self, dx: float, dy: float, wheel: float = 0.0) -> None:
         """Move the camera as a mouse drag of ``dx``, ``dy`` CSS pixels over the picture and a

@@ -12,10 +12,29 @@
 // student moves one, the picture sends {type: "values", values} at once (at most one message
 // per VALUES_MS, the latest values), where the slider itself would wait for the kernel's
 // answer to its last value. Changes the kernel made (its own updates) are not sent back.
+//
+// `scene` (tplib.preview) is what the browser may draw itself: while a control it follows
+// moves (or the picture is dragged, for an orbit), a <canvas> over the <img> shows the scene
+// drawn by WebGL2 (preview.js) at the display's rate; the kernel sends only the exact picture
+// once the control rests, and it replaces the canvas when its `scene_values` are the values
+// drawn. Blobs (textures, vertex records) are asked for once ("need") and kept for the page.
+// The preview tells the kernel whether it drew ("preview", ok): if not, nothing changes.
 
 const VALUES_MS = 8;
+const PREVIEW_ORBIT_MS = 100;  // orbit messages while the preview draws: the kernel needs the last
+const LOCAL_MS = 250;  // a kernel frame older than the hand's last move does not hide the preview
+const BLOBS = new Map();  // digest -> bytes, for every view of the page
+const BLOB_WAITERS = new Set();
 
-function linkControls(model) {
+function sameValues(a, b) {
+  return Object.keys(a).every((k) => {
+    const x = a[k], y = b[k];
+    if (typeof x === "number" && typeof y === "number") return Math.abs(x - y) <= 1e-6 * Math.max(1, Math.abs(x));
+    return JSON.stringify(x) === JSON.stringify(y);
+  });
+}
+
+function linkControls(model, skip = () => false) {
   const links = [];
   let pending = null;
   let timer = null;
@@ -32,6 +51,7 @@ function linkControls(model) {
     const onChange = (_m, value) => {
       const lock = control._state_lock;  // set while the kernel's own update is applied
       if (lock && Object.prototype.hasOwnProperty.call(lock, "value")) return;
+      if (skip(name)) return;  // the preview draws it; the slider's own message tells the kernel
       pending = { ...(pending || {}), [name]: value };
       // the first change goes at once (a key press), the next ones at most every VALUES_MS
       if (timer === null) timer = setTimeout(flush, Math.max(0, last + VALUES_MS - performance.now()));
@@ -45,13 +65,115 @@ function linkControls(model) {
   };
 }
 
+// The preview of one view: a canvas over the picture, drawn from `scene` by preview.js.
+function previewer(model, img, box) {
+  const canvas = document.createElement("canvas");
+  canvas.className = "tplib-preview";
+  Object.assign(canvas.style, { position: "absolute", left: "0", top: "0", width: "100%",
+    height: "100%", display: "none", pointerEvents: "none" });
+  box.appendChild(canvas);
+  let drawer = null, scene = null, values = {}, lastLocal = -Infinity, frame = null;
+  let unlisten = [];
+  const state = { ready: false };
+
+  function hide() {
+    canvas.style.display = "none";
+    delete img.dataset.preview;
+  }
+  function draw() {
+    frame = null;
+    if (!drawer) return;
+    drawer.draw({ ...scene.base, ...values });
+    canvas.style.display = "block";
+    img.dataset.preview = "1";
+    img.dispatchEvent(new CustomEvent("tplib-frame", { detail: { time: performance.now(), format: "preview" } }));
+  }
+  function moved(name, value) {  // the hand moved a followed value
+    values[name] = value;
+    lastLocal = performance.now();
+    if (frame === null) frame = requestAnimationFrame(draw);
+  }
+  function teardown() {
+    unlisten.forEach((off) => off());
+    unlisten = [];
+    if (drawer) drawer.dispose();
+    drawer = null;
+    state.ready = false;
+    hide();
+  }
+  function setup() {
+    teardown();
+    const next = model.get("scene");
+    if (!next || !next.pass) return;
+    const keys = [next.vertices.key, ...Object.values(next.textures).map((t) => t.key)];
+    const missing = keys.filter((k) => !BLOBS.has(k));
+    if (missing.length) {
+      BLOB_WAITERS.add(setup);
+      model.send({ type: "need", keys: missing });
+      return;
+    }
+    BLOB_WAITERS.delete(setup);
+    scene = { ...next, base: model.get("scene_values") };
+    values = {};
+    try {
+      drawer = createPreview(canvas, { ...scene, values: scene.base }, BLOBS);
+    } catch (error) {  // no WebGL2, or the shaders do not compile here: the kernel draws
+      drawer = null;
+      model.send({ type: "preview", ok: false, id: next.id, error: String(error) });
+      return;
+    }
+    state.ready = true;
+    model.send({ type: "preview", ok: true, id: next.id });
+    for (const [name, id] of Object.entries(next.controls || {})) {
+      model.widget_manager.get_model(id).then((control) => {
+        const onChange = (_m, value) => {
+          const lock = control._state_lock;  // the kernel's own update: its picture follows
+          if (lock && Object.prototype.hasOwnProperty.call(lock, "value")) return;
+          moved(name, value);
+        };
+        control.on("change:value", onChange);
+        unlisten.push(() => control.off("change:value", onChange));
+      }).catch(() => {});
+    }
+  }
+  function exact(format) {  // the kernel's picture is on screen
+    if (!drawer) return;
+    const shown = model.get("scene_values") || {};
+    const current = { ...scene.base, ...values };
+    if ((format === "png" && sameValues(current, shown)) || performance.now() - lastLocal > LOCAL_MS) {
+      if (format === "png") { scene.base = shown; values = {}; }
+      hide();
+    }
+  }
+  function orbit(dx, dy, wheel) {  // tplib.orbit.OrbitView._move, in the browser
+    const rules = scene && scene.orbit;
+    if (!drawer || !rules) return;
+    const v = { ...scene.base, ...values };
+    moved("yaw", ((v.yaw - dx * rules.degrees_per_pixel + 180) % 360 + 360) % 360 - 180);
+    moved("pitch", Math.min(rules.pitch_limit, Math.max(-rules.pitch_limit, v.pitch + dy * rules.degrees_per_pixel)));
+    if (wheel) moved("zoom", Math.min(rules.zoom_range[1], Math.max(rules.zoom_range[0],
+      v.zoom * Math.pow(2, -wheel / rules.wheel_per_doubling))));
+  }
+  model.on("change:scene", setup);
+  setup();
+  return {
+    state, exact, orbit,
+    follows: (name) => state.ready && scene && (scene.follows || []).includes(name),
+    dispose() { teardown(); model.off("change:scene", setup); BLOB_WAITERS.delete(setup); },
+  };
+}
+
 function render({ model, el }) {
+  const box = document.createElement("div");
+  box.style.position = "relative";
+  el.appendChild(box);
   const img = document.createElement("img");
   img.className = "tplib-view";
   img.draggable = false;
   img.style.display = "block";
   img.style.width = "100%";
-  el.appendChild(img);
+  box.appendChild(img);
+  const live = previewer(model, img, box);
   let url = null;
   let decoding = false;  // a frame is being decoded: a newer one waits, the latest only
   let waiting = false;
@@ -71,6 +193,7 @@ function render({ model, el }) {
     img.decode().catch(() => {}).then(() => {
       if (previous) URL.revokeObjectURL(previous);
       model.send({ type: "shown", frame });
+      live.exact(img.dataset.format);
       decoding = false;
       if (waiting) { waiting = false; show(); }
     });
@@ -78,8 +201,13 @@ function render({ model, el }) {
   model.on("change:value", show);
   show();
 
-  function onMessage(msg) {
+  function onMessage(msg, buffers) {
     if (msg && msg.type === "ping") model.send({ type: "pong", id: msg.id });
+    if (msg && msg.type === "blob" && buffers && buffers.length) {
+      const b = buffers[0];
+      BLOBS.set(msg.key, new Uint8Array(b.buffer, b.byteOffset, b.byteLength).slice());
+      [...BLOB_WAITERS].forEach((again) => again());
+    }
   }
   model.on("msg:custom", onMessage);
 
@@ -94,7 +222,7 @@ function render({ model, el }) {
     }
   }
   function queue() {
-    if (timer === null) timer = setTimeout(flush, 15);
+    if (timer === null) timer = setTimeout(flush, live.state.ready ? PREVIEW_ORBIT_MS : 15);
   }
   img.addEventListener("pointerdown", (e) => {
     if (!model.get("orbit")) return;
@@ -106,23 +234,29 @@ function render({ model, el }) {
     if (last === null) return;
     pending.dx += e.clientX - last.x;
     pending.dy += e.clientY - last.y;
+    live.orbit(e.clientX - last.x, e.clientY - last.y, 0);
     last = { x: e.clientX, y: e.clientY };
     queue();
   });
-  const release = () => { last = null; };
+  const release = () => {
+    last = null;
+    if (timer !== null) { clearTimeout(timer); flush(); }  // the kernel's exact picture, now
+  };
   img.addEventListener("pointerup", release);
   img.addEventListener("pointercancel", release);
   img.addEventListener("wheel", (e) => {
     if (!model.get("orbit")) return;
     e.preventDefault();
     pending.wheel += e.deltaY;
+    live.orbit(0, 0, e.deltaY);
     queue();
   }, { passive: false });
   img.style.cursor = model.get("orbit") ? "grab" : "";
-  const unlink = linkControls(model);
+  const unlink = linkControls(model, (name) => live.follows(name));
 
   return () => {
     unlink();
+    live.dispose();
     model.off("change:value", show);
     model.off("msg:custom", onMessage);
     if (url) URL.revokeObjectURL(url);

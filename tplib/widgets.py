@@ -19,68 +19,30 @@ each frame is on screen, so the worker never sends a frame the browser would hav
 it reports mouse drags and wheel turns for :mod:`tplib.orbit`, and it carries the values of
 the controls linked to it as they move (:meth:`ImageView.link`): an ipywidgets slider waits
 for the kernel's answer before it sends its next value, the picture does not.
+
+Where the browser can draw the picture itself (:mod:`tplib.preview`: the lab's quad and pass 4
+drawn by WebGL2 with the lab's shaders), a control it follows gets no JPEG drafts from the
+kernel: the browser draws while it moves, and the exact PNG follows once it rests.
 """
 from __future__ import annotations
 
-import functools
 import html
-import io
 import secrets
 import threading
 import time
 from collections import deque
-from pathlib import Path
 from typing import Callable
 
 import numpy as np
 
-
-def _checked(image) -> np.ndarray:
-    """``image`` as an array, refused unless it is an (H, W), (H, W, 1), (H, W, 3) or
-    (H, W, 4) uint8 image (the message says which are allowed)."""
-    image = np.asarray(image)
-    if image.dtype != np.uint8:
-        raise ValueError(f"expected a uint8 image, got dtype {image.dtype}; scale and cast it first")
-    if image.ndim not in (2, 3) or (image.ndim == 3 and image.shape[2] not in (1, 3, 4)):
-        raise ValueError(f"expected shape (H, W), (H, W, 3) or (H, W, 4), got {image.shape}")
-    return image
-
-
-def to_png(image: np.ndarray) -> bytes:
-    """Encode an (H, W), (H, W, 1), (H, W, 3) or (H, W, 4) uint8 image as PNG bytes.
-
-    Raises
-    ------
-    ValueError
-        Another dtype or shape (the message says which are allowed).
-    """
-    from PIL import Image
-
-    image = _checked(image)
-    if image.ndim == 3 and image.shape[2] == 1:
-        image = image[..., 0]
-    buffer = io.BytesIO()
-    Image.fromarray(image).save(buffer, format="PNG", compress_level=1)
-    return buffer.getvalue()
+from . import preview, preview_scene
+from .images import JPEG_QUALITY, _checked, to_jpeg, to_png  # noqa: F401  (widgets.to_png)
+from .picture import Picture
 
 
 SETTLE_S = 0.08  #: seconds without a new value before the lossless picture follows
 ACK_TIMEOUT_S = 0.25  #: the longest a frame waits for the browser to show the previous one
 IN_FLIGHT = 2  #: frames sent and not yet shown, at most (one travels while one is decoded)
-JPEG_QUALITY = 85
-
-
-def to_jpeg(image: np.ndarray, quality: int = JPEG_QUALITY) -> bytes:
-    """Encode a uint8 image as JPEG bytes (the frames shown while a control moves; alpha is
-    dropped)."""
-    from PIL import Image
-
-    image = _checked(image)
-    if image.ndim == 3 and image.shape[2] in (1, 4):  # grey as (H, W); RGBA as RGB
-        image = image[..., 0] if image.shape[2] == 1 else image[..., :3]
-    buffer = io.BytesIO()
-    Image.fromarray(image).save(buffer, format="JPEG", quality=quality)
-    return buffer.getvalue()
 
 
 def _from_widget_message() -> bool:
@@ -96,40 +58,13 @@ def _from_widget_message() -> bool:
     return bool(parent) and parent.get("header", {}).get("msg_type") == "comm_msg"
 
 
-@functools.cache
-def _picture_class():
-    import anywidget
-    import traitlets
-
-    class Picture(anywidget.AnyWidget):
-        """An ``<img>`` whose bytes are replaced in place (``format``: "png" or "jpeg"), which
-        acknowledges each frame shown and, with ``orbit``, reports drags and wheel turns."""
-
-        _esm = Path(__file__).with_name("picture.js").read_text()
-        value = traitlets.Bytes(b"").tag(sync=True)
-        format = traitlets.Unicode("png").tag(sync=True)
-        frame = traitlets.Int(0).tag(sync=True)
-        orbit = traitlets.Bool(False).tag(sync=True)
-        controls = traitlets.Dict({}).tag(sync=True)  # {name: a linked control's model id}
-
-    return Picture
-
-
-def Picture(**kwargs):
-    """A new picture widget: an anywidget view of ``picture.js`` with the traits ``value``
-    (the bytes shown), ``format``, ``frame`` (a counter), ``orbit`` and ``controls`` (the
-    linked controls, :meth:`ImageView.link`).  Its class is made on
-    first use, so that ``to_png`` (the figures command) loads neither ipywidgets nor
-    anywidget (0.4 s)."""
-    return _picture_class()(**kwargs)
-
-
 class _Job:
     """One value to draw: ``render`` (full quality), ``draft`` (the cheap frame, or None for
-    ``render`` itself) and ``done`` (run after the lossless picture is shown)."""
+    ``render`` itself), ``done`` (run after the lossless picture is shown) and ``values``
+    (the controls' values drawn, for the preview's scene)."""
 
-    def __init__(self, render, draft, done):
-        self.render, self.draft, self.done = render, draft, done
+    def __init__(self, render, draft, done, values=None):
+        self.render, self.draft, self.done, self.values = render, draft, done, values
         self.image = None  # the full-quality picture, when the draft already made it
 
 
@@ -154,7 +89,11 @@ class ImageView:
     timings : collections.deque
         The last frames sent by the live loop: ``(kind, render_s, encode_s, wait_s, send_s,
         bytes)``, kind "draft" or "final", ``wait_s`` the time spent waiting for the browser to
-        show the frame before (what the browser benchmark reads).
+        show the frame before.
+    preview : tplib.preview_scene.Link
+        The browser's preview of the picture: while it draws the scene of the last exact
+        picture, a change of the controls it follows gets no draft from the kernel, only the
+        exact picture once the controls rest (:meth:`request` with ``values``).
     """
 
     def __init__(self, image: np.ndarray | None = None, width: int | None = None):
@@ -181,15 +120,17 @@ class ImageView:
         self._redraw = None
         self._carried = set()  # linked values the picture sent since the controls' last message
         self._last_key = None  # the values of the last linked redraw
+        self.preview = preview_scene.Link(self.image_widget)
+        self._requested = None  # the values of the last request
         self.image_widget.on_msg(self._on_message)
         if image is not None:
             self.show(image)
 
     # -- drawing now (from code)
-    def show(self, image: np.ndarray) -> None:
+    def show(self, image: np.ndarray, scene_values: dict | None = None) -> None:
         """Replace the picture (lossless) and clear any error message."""
         image = _checked(image)
-        self._send(to_png(image), "png", image)
+        self._send(to_png(image), "png", image, scene_values)
         self.error.value = ""
 
     def show_error(self, exc: BaseException) -> None:
@@ -200,23 +141,33 @@ class ImageView:
             "(the picture above is the last one that worked)</pre>"
         )
 
-    def update(self, render: Callable[[], np.ndarray]) -> bool:
+    def update(self, render: Callable[[], np.ndarray], values: dict | None = None) -> bool:
         """Show ``render()`` now; on an exception keep the old picture and show the error.
 
         Returns True when the picture was replaced.  A picture that cannot be shown (not a
         uint8 image) is an error too: from a slider callback it would otherwise go to the
-        kernel's log, where nobody sees it.
+        kernel's log, where nobody sees it.  ``values``: the controls' values drawn (the
+        preview's scene follows those it can).
         """
+        if values is not None:
+            self._requested = values
         try:
-            self.show(render())
+            self.show(*self._exact(render, values))
         except Exception as exc:  # shown to the student, not swallowed
             self.show_error(exc)
             return False
         return True
 
+    def _exact(self, render, values):
+        """``render()`` and the scene values of the preview (None when it has none)."""
+        with preview.recording() as calls:
+            image = _checked(render())
+        return image, self.preview.drawn(calls, values)
+
     # -- drawing live (from the browser)
     def request(self, render: Callable[[], np.ndarray], *, draft: Callable | None = None,
-                done: Callable[[], None] | None = None) -> bool | None:
+                done: Callable[[], None] | None = None,
+                values: dict | None = None) -> bool | None:
         """Draw ``render()``, live when the request comes from the browser.
 
         From a widget message (a control moved in the browser) the view's worker draws it,
@@ -237,6 +188,10 @@ class ImageView:
             in a widget message's handler (where an ``Output`` widget captures what it
             displays), or at once from code; not called when the render failed or a newer
             request replaced this one.
+        values : dict, optional
+            The controls' values drawn: when the browser's preview follows every control that
+            changed since the last request, no draft is made, only the exact picture once
+            the values rest (:attr:`preview`).
 
         Returns
         -------
@@ -244,13 +199,18 @@ class ImageView:
             From code, whether the picture was replaced (as :meth:`update`); None when the
             worker will draw it.
         """
+        before, self._requested = self._requested, values
         if not _from_widget_message():
-            shown = self.update(render)
+            shown = self.update(render, values)
             if shown and done is not None:
                 done()
             return shown
+        job = _Job(render, draft, done, values)
         with self._cond:
-            self._job = _Job(render, draft, done)
+            if values is not None and self.preview.previews(before, values):
+                self._job, self._unsettled = None, job  # the browser draws it meanwhile
+            else:
+                self._job = job
             self._last_request = time.monotonic()
             if self._thread is None:
                 self._thread = threading.Thread(target=self._loop, name="tplib-live", daemon=True)
@@ -295,7 +255,10 @@ class ImageView:
 
     def _final(self, job: _Job):
         t0 = time.perf_counter()
-        image = job.image if job.image is not None else _checked(job.render())
+        if job.image is not None:
+            image, scene_values = job.image, None
+        else:
+            image, scene_values = self._exact(job.render, job.values)
         t1 = time.perf_counter()
         data = to_png(image)
         t2 = time.perf_counter()
@@ -304,17 +267,20 @@ class ImageView:
                 return
         self._wait_shown()
         t3 = time.perf_counter()
-        self._send(data, "png", image)
+        self._send(data, "png", image, scene_values)
         self.error.value = ""
         self.timings.append(("final", t1 - t0, t2 - t1, t3 - t2, time.perf_counter() - t3,
                              len(data)))
         if job.done is not None:
             self._follow_up(job.done)
 
-    def _send(self, data: bytes, kind: str, image: np.ndarray | None = None):
+    def _send(self, data: bytes, kind: str, image: np.ndarray | None = None,
+              scene_values: dict | None = None):
         with self._send_lock:
             self._sent += 1
             with self.image_widget.hold_sync():
+                if scene_values is not None:
+                    self.image_widget.scene_values = scene_values
                 self.image_widget.format = kind
                 self.image_widget.frame = self._sent
                 self.image_widget.value = data
@@ -338,7 +304,9 @@ class ImageView:
 
     def _on_message(self, _widget, content, _buffers):
         kind = content.get("type") if isinstance(content, dict) else None
-        if kind == "shown":
+        if kind in ("need", "preview"):
+            self.preview.on_message(content)
+        elif kind == "shown":
             with self._cond:
                 self._shown = max(self._shown, int(content.get("frame", 0)))
                 self._cond.notify_all()
@@ -449,10 +417,13 @@ def interact(render: Callable[..., np.ndarray], controls: dict, *, width: int | 
     import ipywidgets as w
 
     view = ImageView(width=width)
-    view.update(lambda: render(**{name: c.value for name, c in controls.items()}))
+    view.preview.controls = controls
+    first = {name: c.value for name, c in controls.items()}
+    view.update(lambda: render(**first), values=first)
     # now: the values of this request, not of whenever it is drawn
     view.link(controls, lambda now: view.request(
-        lambda: render(**now), draft=None if draft is None else lambda: draft(**now)))
+        lambda: render(**now), draft=None if draft is None else lambda: draft(**now),
+        values=now))
     for control in controls.values():
         if hasattr(control.style, "description_width"):  # "camera pitch", not "camera pi…"
             control.style.description_width = "initial"

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import moderngl
 import numpy as np
 
-from .. import gl
+from .. import gl, preview
 from ..camera import UPS, OrbitCamera, up_turn
 from ..validate import choice, finite, in_range, picture_size
 from .gen_vertices import VERTEX
@@ -124,6 +124,8 @@ def render(vertices, *, size=(512, 512), yaw: float = 30.0, pitch: float = 25.0,
                   vector3("colour", colour, 0.0, 1.0), vector3("background", background, 0.0, 1.0))
     if len(data) == 0:
         return no_surface_picture(width, height)
+    preview.record("surface", vertices=data, style=style, size=(width, height), yaw=yaw,
+                   pitch=pitch, distance=distance, target=target, up=up)  # a view's preview
     lo, hi = data["position"].min(axis=0), data["position"].max(axis=0)
     mvp, eye = OrbitCamera(yaw, pitch, distance, target, up=up).matrices(lo, hi, width / height)
     return gl.call(_render_gl, np.ascontiguousarray(data), mvp, eye, light_direction(eye, up),

@@ -23,7 +23,7 @@ from functools import lru_cache
 import numpy as np
 import moderngl
 
-from .. import gl
+from .. import gl, preview
 from ..camera import look_at, orbit_eye, perspective, rotation_z
 from ..validate import choice, finite, in_range, is_integer, picture_size
 from .quad import VERTEX_DTYPE, vertices
@@ -95,6 +95,11 @@ def render(mode: str = "normal", *, height_scale: float = 0.1, light=DEFAULT_LIG
     """
     params = _params(mode, height_scale, light, camera_yaw, camera_pitch, camera_distance,
                      rotation, size, self_shadow, layers, show, surface)
+    preview.record("quad", mode=mode, height_scale=params["height_scale"], light=light,
+                   camera_yaw=camera_yaw, camera_pitch=camera_pitch,
+                   camera_distance=camera_distance, rotation=rotation, size=params["size"],
+                   self_shadow=params["self_shadow"], layers=params["max_layers"], show=show,
+                   surface=params["surface"])  # what a view's browser preview draws
     return gl.call(_draw, params, "f1")
 
 

@@ -1,0 +1,210 @@
+"""The scenes of the live preview (:mod:`tplib.preview`): what the browser needs to draw the
+lab's quad (Part 1) or pass 4 of an extracted surface (Part 2) itself, and :class:`Link`, a
+view's side of it (the scene sent, the blobs the browser asks for, whether it drew)."""
+from __future__ import annotations
+
+import numpy as np
+
+from .preview import digest, es300
+
+
+def _blob(blobs: dict, array: np.ndarray) -> str:
+    array = np.ascontiguousarray(array)
+    key = digest(array)
+    blobs[key] = array
+    return key
+
+
+def _texture(blobs: dict, image: np.ndarray, mipmaps: bool, flip: bool = True) -> dict:
+    """A texture as the pass uploads it: ``flip``, rows bottom to top (GL's row 0 is v = 0)."""
+    rows = np.ascontiguousarray(image[::-1] if flip else image)
+    components = 1 if rows.ndim == 2 else rows.shape[2]
+    return {"key": _blob(blobs, rows), "width": int(rows.shape[1]),
+            "height": int(rows.shape[0]), "components": int(components),
+            "mipmaps": bool(mipmaps)}
+
+
+def _sources(vertex: str, fragment: str, snippets=None, defines=None) -> dict:
+    from . import gl
+
+    return {"vertex": es300(gl.load_source(vertex, snippets, defines).text),
+            "fragment": es300(gl.load_source(fragment, snippets, defines).text)}
+
+
+def quad_scene(params: dict) -> tuple[dict, dict]:
+    """The scene of one :func:`tplib.parallax.render` call (its recorded parameters): JSON
+    for ``preview.js`` and the binary blobs it names."""
+    from .parallax import renderer as px
+    from .parallax.quad import VERTEX_DTYPE, vertices
+
+    surface, blobs = params["surface"], {}
+    quad = vertices()
+    offsets = {name: VERTEX_DTYPE.fields[name][1] for name in VERTEX_DTYPE.names}
+    scene = {
+        "pass": "quad",
+        "sources": _sources(px.VERTEX, px.FRAGMENT, params.get("exercise")),
+        "size": list(params["size"]),
+        "vertices": {"key": _blob(blobs, quad.view(np.uint8)), "count": len(quad),
+                     "stride": VERTEX_DTYPE.itemsize,
+                     "attributes": {name: [VERTEX_DTYPE[name].shape[0], offsets[name]]
+                                    for name in VERTEX_DTYPE.names}},
+        "textures": dict(zip(px.TEXTURE_UNITS, (
+            _texture(blobs, surface.colour, True), _texture(blobs, surface.normal, True),
+            _texture(blobs, surface.depth, False)))),
+        "modes": list(px.MODES), "shows": list(px.SHOW),
+        "camera": {"fov": px.FOV_DEGREES, "near": px.NEAR, "far": px.FAR},
+        "values": {k: _plain(params[k]) for k in (
+            "mode", "height_scale", "light", "camera_yaw", "camera_pitch", "camera_distance",
+            "rotation", "self_shadow", "layers", "show")},
+    }
+    return scene, blobs
+
+
+def surface_scene(params: dict) -> tuple[dict, dict]:
+    """The scene of one :func:`tplib.marching_cubes.render` call (pass 4 of an extracted
+    surface): JSON for ``preview.js`` and the blobs it names (the vertex records, the tile)."""
+    from .marching_cubes.render import TEXTURINGS
+    from .marching_cubes.gen_vertices import VERTEX
+    from .marching_cubes.textures import default_texture
+
+    data, style, blobs = params["vertices"], params["style"], {}
+    texture = None
+    if style.texturing in ("naive", "triplanar"):
+        tile = default_texture() if style.texture is None else style.texture
+        texture = _texture(blobs, np.ascontiguousarray(tile[..., :3]), True, flip=False)
+    lo, hi = data["position"].min(axis=0), data["position"].max(axis=0)
+    scene = {
+        "pass": "surface",
+        "sources": _sources("marching_cubes/render.vert", "marching_cubes/render.frag",
+                            params.get("exercise"),
+                            {"TEXTURING": TEXTURINGS.index(style.texturing)}),
+        "size": list(params["size"]),
+        "vertices": {"key": _blob(blobs, np.ascontiguousarray(data).view(np.uint8)),
+                     "count": len(data), "stride": VERTEX.itemsize,
+                     "attributes": {"in_vert": [3, 0], "in_norm": [3, 12], "in_occ": [1, 24]}},
+        "textures": {} if texture is None else {"surface_texture": texture},
+        "box": [lo.tolist(), hi.tolist()],
+        "camera": {"fov": 40.0, "up": params["up"],
+                   "target": None if params["target"] is None else list(params["target"])},
+        "values": {"yaw": params["yaw"], "pitch": params["pitch"], "distance": params["distance"],
+                   "occlusion": style.occlusion, "wireframe": style.wireframe,
+                   "texture_scale": style.texture_scale, "sharpness": style.sharpness,
+                   "colour": list(style.colour), "background": list(style.background)},
+    }
+    return scene, blobs
+
+
+SCENES = {"quad": quad_scene, "surface": surface_scene}
+
+
+def _plain(value):
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, (np.floating, np.integer, np.bool_)):
+        return value.item()
+    return value
+
+
+def scene_of(calls, values: dict):
+    """The scene a render call drew, and the names of ``values`` (the controls) the browser can
+    follow, or None when the call drew no previewed pass or more than one.
+
+    A control is followed when its name is a value of the scene and its value the one drawn;
+    an orbit's ``zoom`` (the inverse of the distance, :mod:`tplib.orbit`) is followed too.
+
+    Parameters
+    ----------
+    calls : list
+        What :func:`recording` collected during the call.
+    values : dict
+        ``{control name: value}`` the call drew.
+
+    Returns
+    -------
+    (dict, dict, list) or None
+        The scene (JSON), its blobs ``{key: array}``, the followed control names.
+    """
+    if len(calls) != 1:
+        return None
+    kind, params = calls[0]
+    scene, blobs = SCENES[kind](params)
+    drawn, names = scene["values"], []
+    if kind == "surface" and "zoom" in values and drawn["distance"] is not None:
+        drawn["zoom"] = float(values["zoom"])
+        scene["orbit_base"] = drawn["distance"] * drawn["zoom"]
+    for name, value in values.items():
+        if (isinstance(value, (bool, int, float, np.number)) and name in drawn
+                and np.isclose(float(drawn[name]), float(value), rtol=1e-9, atol=1e-9)):
+            names.append(name)
+    scene["follows"] = names
+    return scene, blobs, names
+
+
+class Link:
+    """The kernel's side of one view's preview: the scene it sends, the blobs the browser
+    asks for, and whether the browser drew the scene (``ready``).
+
+    Parameters
+    ----------
+    picture : tplib.widgets.Picture
+        The view's picture widget (traits ``scene`` and ``scene_values``).
+    extra : dict, optional
+        Merged into every scene (the orbit's drag rules).
+    """
+
+    def __init__(self, picture, extra: dict | None = None):
+        self.picture, self.extra = picture, dict(extra or {})
+        self.ready = False
+        self.controls: dict = {}  # {name: ipywidgets control}, set by the view
+        self.follows: list = []
+        self.blobs: dict = {}
+        self._static = None
+
+    def drawn(self, calls, values: dict | None):
+        """After an exact picture was drawn: its scene sent to the browser when it changed.
+
+        Returns
+        -------
+        dict or None
+            The scene's values (what the exact picture shows), or None with no scene.
+        """
+        made = scene_of(calls, values or {}) if values is not None else None
+        if made is None:
+            if self._static is not None:
+                self.picture.scene, self._static, self.follows, self.ready = {}, None, [], False
+            return None
+        scene, blobs, _ = made
+        scene.update(self.extra)
+        scene["controls"] = {name: self.controls[name].model_id for name in scene["follows"]
+                             if hasattr(self.controls.get(name), "model_id")}
+        values = scene.pop("values")
+        static = digest(np.frombuffer(repr(sorted(scene.items())).encode(), np.uint8))
+        self.blobs = blobs
+        if static != self._static:
+            self._static, self.ready = static, False
+            self.follows = scene["follows"]
+            self.picture.scene = {**scene, "id": static}
+        return values
+
+    def previews(self, before: dict | None, after: dict) -> bool:
+        """Whether the browser draws the change from ``before`` to ``after`` (control values)
+        itself: it drew the scene and follows every control that changed."""
+        if not self.ready or before is None:
+            return False
+        changed = {name for name, value in after.items() if before.get(name, value) != value}
+        return bool(changed) and changed <= set(self.follows)
+
+    def on_message(self, content: dict) -> bool:
+        """Handle the browser's ``need`` (send these blobs) and ``preview`` (drawn, or why
+        not) messages; False for any other message."""
+        kind = content.get("type")
+        if kind == "need":
+            for key in content.get("keys") or []:
+                if key in self.blobs:
+                    self.picture.send({"type": "blob", "key": key},
+                                      buffers=[self.blobs[key].tobytes()])
+        elif kind == "preview":
+            self.ready = bool(content.get("ok")) and content.get("id") == self._static
+        else:
+            return False
+        return True
