@@ -363,7 +363,8 @@ class Notebook:
 
     def picture_bytes(self, which=0) -> bytes:
         """The PNG (or other) bytes the ``<img>`` shows, fetched from its blob/data URL; for a
-        live view, the picture at rest (it waits while a JPEG draft is shown)."""
+        live view, the picture at rest (it waits while a JPEG draft or the browser's preview
+        is shown)."""
         img = self.picture_locator(which)
         img.wait_for(state="attached")
         # A live view shows JPEG frames while a control moves and the PNG once it rests: read
@@ -371,7 +372,8 @@ class Notebook:
         # blob URL once the next one is on screen: a fetch that lost that race reads the frame
         # shown now instead.
         data = img.evaluate(
-            """async img => { for (let waited = 0; img.dataset.format === 'jpeg' && waited < 10000; waited += 20)
+            """async img => { for (let waited = 0; (img.dataset.format === 'jpeg' || img.dataset.preview)
+                                                   && waited < 10000; waited += 20)
                                 await new Promise(r => setTimeout(r, 20));
                               for (let tries = 0; ; tries++) {
                                 try { const r = await fetch(img.src);

@@ -217,6 +217,44 @@ def test_parallax_height_scale(open_notebook):
     nb.wait_for_picture(expected, slider, tolerance=1)
 
 
+def test_the_preview_draws_while_dragging_and_the_exact_picture_follows(open_notebook):
+    """02's height_scale dragged (button down): the browser draws the preview (WebGL2, the
+    lab's shaders) and the kernel makes no draft; after the release the picture is, byte for
+    byte, the PNG of tplib's render of the values shown, and the preview is hidden."""
+    import tplib.parallax as px
+    from tplib.widgets import to_png
+
+    nb = open_notebook("02_parallax_mapping.ipynb")
+    nb.run_all()
+    slider = nb.slider("height_scale")
+    img = slider.picture_locator()
+    ready = "print(parallax_view.preview.ready)"
+    for _ in range(100):
+        if nb.kernel_exec(ready).strip() == "True":
+            break
+        nb.page.wait_for_timeout(100)
+    assert nb.kernel_exec(ready).strip() == "True", (
+        "the browser did not draw 02's scene:\n" + "\n".join(nb.console[-10:]))
+    nb.kernel_exec("parallax_view.timings.clear()")
+    nb.record_frames(img)
+    pressed, _ = slider.drag_slowly(0.9 if slider.position < 0.5 else 0.1, seconds=1.5,
+                                    release=False)
+    during = [fmt for t, fmt in nb.frames(img) if t > pressed]
+    nb.page.mouse.up()
+    assert during.count("preview") > 5 and "jpeg" not in during, during
+    value = slider.value
+    expected = px.render(mode=nb.dropdown("mode").value, height_scale=value,
+                         camera_pitch=nb.slider("camera pitch").value,
+                         camera_yaw=nb.slider("camera yaw").value,
+                         layers=int(nb.slider("layers").value),
+                         self_shadow=nb.checkbox("self_shadow").checked, size=400)
+    nb.wait_for_picture(expected, img, tolerance=0)
+    assert nb.picture_bytes(img) == to_png(expected)
+    assert img.evaluate("img => img.dataset.preview === undefined")  # the exact picture shows
+    kinds = eval(nb.kernel_exec("print([t[0] for t in parallax_view.timings])"))
+    assert "draft" not in kinds and "final" in kinds, kinds
+
+
 def test_marching_cubes_density_slice(open_notebook):
     nb = open_notebook("03_marching_cubes_passes.ipynb")
     nb.run_all()

@@ -194,3 +194,35 @@ def test_the_same_values_twice_in_a_row_are_drawn_once(browser_side):
     wait_until_at_rest(view)
     assert drawn[-1] == (6, 0.5)
     assert view.image_widget.value == widgets.to_png(picture_of(6 + 5))
+
+
+def live_widgets() -> int:
+    from ipywidgets.widgets.widget import _instances
+
+    return len(_instances)
+
+
+def test_closing_views_returns_the_live_widget_count_to_where_it_was():
+    """ImageView.close() and an interact's view.close() close every widget they made or hold
+    (layouts and styles too): the kernel's live widget count comes back (before close(),
+    each ImageView left about 8 widgets alive)."""
+    import ipywidgets as w
+
+    before = live_widgets()
+    views = [widgets.ImageView(picture_of(i)) for i in range(20)]
+    views += [widgets.interact(lambda a: picture_of(a), {"a": w.IntSlider(value=i, max=9)})[1]
+              for i in range(5)]
+    assert live_widgets() - before >= 20 * 5, "the views made fewer widgets than expected"
+    for view in views:
+        view.close()
+    assert live_widgets() == before
+
+
+def test_closing_an_orbit_view_closes_its_sliders_too():
+    from tplib import orbit
+
+    before = live_widgets()
+    view = orbit.OrbitView(lambda yaw, pitch, zoom, size: picture_of(int(yaw)), size=(16, 16))
+    assert live_widgets() > before
+    view.close()
+    assert live_widgets() == before

@@ -100,8 +100,9 @@ class OrbitView:
                             names="value")
         first = self.values()
         self.view.update(lambda: self.picture(values=first), values=first)
-        self.widget = w.VBox([w.HBox(list(self.controls.values()),
-                                     layout=w.Layout(flex_flow="row wrap")), self.view.widget])
+        row = w.HBox(list(self.controls.values()), layout=w.Layout(flex_flow="row wrap"))
+        self.widget = w.VBox([row, self.view.widget])
+        self.view.owned = [self.widget, row, *self.controls.values()]
 
     def values(self) -> dict:
         """``{keyword: value}`` of the camera and of every other control."""
@@ -189,6 +190,10 @@ class OrbitView:
                 self.drag(content.get("dx", 0), content.get("dy", 0), content.get("wheel", 0))
             except ValueError as exc:  # a malformed message: say so under the picture
                 self.view.show_error(exc)
+
+    def close(self) -> None:
+        """Close the picture, the sliders and the boxes (:meth:`ImageView.close`)."""
+        self.view.close()
 
     def _repr_mimebundle_(self, **kwargs):
         return self.widget._repr_mimebundle_(**kwargs)

@@ -36,6 +36,7 @@ from typing import Callable
 import numpy as np
 
 from . import preview, preview_scene
+from .i18n import _
 from .images import JPEG_QUALITY, _checked, to_jpeg, to_png  # noqa: F401  (widgets.to_png)
 from .picture import Picture
 
@@ -117,6 +118,8 @@ class ImageView:
         self._followups = {}
         self._thread = None
         self._linked = self._controls = {}
+        self._closed = False
+        self.owned = []  # more widgets closed with the view (close())
         self._redraw = None
         self._carried = set()  # linked values the picture sent since the controls' last message
         self._last_key = None  # the values of the last linked redraw
@@ -138,7 +141,7 @@ class ImageView:
         self.error.value = (
             "<pre style='color:#b00020;white-space:pre-wrap'>"
             f"{html.escape(type(exc).__name__)}: {html.escape(str(exc))}\n"
-            "(the picture above is the last one that worked)</pre>"
+            + html.escape(_("(the picture above is the last one that worked)")) + "</pre>"
         )
 
     def update(self, render: Callable[[], np.ndarray], values: dict | None = None) -> bool:
@@ -221,6 +224,8 @@ class ImageView:
         while True:
             with self._cond:
                 while True:
+                    if self._closed:
+                        return
                     if self._job is not None:
                         job, self._job, final = self._job, None, False
                         break
@@ -385,8 +390,27 @@ class ImageView:
         self._last_key = key
         self._redraw(values)
 
+    def close(self) -> None:
+        """Close the picture's widgets and those it was given to own (an :func:`interact`'s
+        controls and boxes), with their layouts and styles, and stop the live worker: the
+        browser forgets them and the kernel holds no widget of this view any more."""
+        with self._cond:
+            self._closed, self._job, self._unsettled = True, None, None
+            self._cond.notify_all()
+        close_widgets(self.widget, self.image_widget, self.error, *self.owned)
+        self.owned = []
+
     def _repr_mimebundle_(self, **kwargs):
         return self.widget._repr_mimebundle_(**kwargs)
+
+
+def close_widgets(*widgets) -> None:
+    """Close ``widgets`` and their ``layout`` and ``style`` (ipywidgets closes neither with the
+    widget, nor a box's children with the box)."""
+    for widget in widgets:
+        for part in (getattr(widget, "layout", None), getattr(widget, "style", None), widget):
+            if part is not None and getattr(part, "comm", None) is not None:
+                part.close()
 
 
 def interact(render: Callable[..., np.ndarray], controls: dict, *, width: int | None = None,
@@ -412,7 +436,8 @@ def interact(render: Callable[..., np.ndarray], controls: dict, *, width: int | 
     Returns
     -------
     (ipywidgets.VBox, ImageView)
-        The box to display (controls above the picture) and the view.
+        The box to display (controls above the picture) and the view; ``view.close()``
+        closes the box, the controls and the picture.
     """
     import ipywidgets as w
 
@@ -429,6 +454,7 @@ def interact(render: Callable[..., np.ndarray], controls: dict, *, width: int | 
             control.style.description_width = "initial"
     row = w.HBox(list(controls.values()), layout=w.Layout(flex_flow="row wrap"))
     box = w.VBox([row, view.widget])
+    view.owned = [box, row, *controls.values()]  # view.close() closes them too
     return box, view
 
 
