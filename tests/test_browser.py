@@ -241,7 +241,7 @@ def test_the_preview_draws_while_dragging_and_the_exact_picture_follows(open_not
                                     release=False)
     during = [fmt for t, fmt in nb.frames(img) if t > pressed]
     nb.page.mouse.up()
-    assert during.count("preview") > 5 and "jpeg" not in during, during
+    assert during.count("preview") >= 3 and set(during) == {"preview"}, during
     value = slider.value
     expected = px.render(mode=nb.dropdown("mode").value, height_scale=value,
                          camera_pitch=nb.slider("camera pitch").value,

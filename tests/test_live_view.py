@@ -226,3 +226,23 @@ def test_closing_an_orbit_view_closes_its_sliders_too():
     assert live_widgets() > before
     view.close()
     assert live_widgets() == before
+
+
+def test_a_value_the_browser_previews_is_drawn_exactly_once_the_hand_rests(browser_side):
+    """While the browser's preview follows a control, the kernel makes no frame for its moves
+    (no JPEG, no PNG even after SETTLE_S); the browser's "rest" brings the last values and
+    their exact PNG follows at once."""
+    view, angle, gain, drawn, formats = _linked_view(browser_side)
+    view.preview.ready, view.preview.follows = True, ["angle"]
+    for v in (5, 6, 7):
+        view._on_message(None, {"type": "values", "values": {"angle": v}}, [])
+    time.sleep(widgets.SETTLE_S * 4)
+    assert drawn == [] and formats == [], (drawn, formats)
+    view._on_message(None, {"type": "rest", "values": {"angle": 9}}, [])
+    wait_until_at_rest(view)
+    assert drawn == [(9, 0.5)] and formats == ["png"], (drawn, formats)
+    assert view.image_widget.value == widgets.to_png(picture_of(9 + 5))
+    angle.value = 9  # the slider's own message, trailing: drawn already
+    gain.value = 0.8  # a control the preview does not follow: drawn as before
+    wait_until_at_rest(view)
+    assert drawn[-1] == (9, 0.8) and formats[-2:] == ["jpeg", "png"], formats

@@ -100,6 +100,7 @@ class OrbitView:
                             names="value")
         first = self.values()
         self.view.update(lambda: self.picture(values=first), values=first)
+        self.view.on_rest = self._on_rest
         row = w.HBox(list(self.controls.values()), layout=w.Layout(flex_flow="row wrap"))
         self.widget = w.VBox([row, self.view.widget])
         self.view.owned = [self.widget, row, *self.controls.values()]
@@ -117,6 +118,14 @@ class OrbitView:
                 return
             self.camera[name] = value
         self.update()
+
+    def _on_rest(self, values: dict) -> None:
+        """The browser's preview rests on ``values`` of the sliders (the last ones the hand
+        set, which the sliders' own messages may not have brought yet)."""
+        for name, value in values.items():
+            control = self.controls.get(name)
+            if control is not None and control.value != value:
+                control.value = type(control.value)(value)
 
     def _is_echo(self, name, value) -> bool:
         """Whether ``value`` is the browser sending back one of the values a drag set.

@@ -22,7 +22,8 @@
 
 const VALUES_MS = 8;
 const PREVIEW_ORBIT_MS = 100;  // orbit messages while the preview draws: the kernel needs the last
-const LOCAL_MS = 250;  // a kernel frame older than the hand's last move does not hide the preview
+const LOCAL_MS = 250;
+const REST_MS = 60;  // the hand rests when no followed value changed for this long (or on release)  // a kernel frame older than the hand's last move does not hide the preview
 const BLOBS = new Map();  // digest -> bytes, for every view of the page
 const BLOB_WAITERS = new Set();
 
@@ -73,6 +74,7 @@ function previewer(model, img, box) {
     height: "100%", display: "none", pointerEvents: "none" });
   box.appendChild(canvas);
   let drawer = null, scene = null, values = {}, lastLocal = -Infinity, frame = null;
+  let restTimer = null, moving = false, controlValues = {};
   let unlisten = [];
   const state = { ready: false };
 
@@ -88,11 +90,27 @@ function previewer(model, img, box) {
     img.dataset.preview = "1";
     img.dispatchEvent(new CustomEvent("tplib-frame", { detail: { time: performance.now(), format: "preview" } }));
   }
-  function moved(name, value) {  // the hand moved a followed value
+  function rest() {  // tell the kernel: the exact picture of these values, now
+    if (restTimer !== null) clearTimeout(restTimer);
+    restTimer = null;
+    if (!moving) return;
+    moving = false;
+    model.send({ type: "rest", values: controlValues });
+    controlValues = {};
+  }
+  function moved(name, value, fromControl) {  // the hand moved a followed value
     values[name] = value;
+    if (fromControl) controlValues[name] = value;
     lastLocal = performance.now();
+    moving = true;
+    if (restTimer !== null) clearTimeout(restTimer);
+    restTimer = setTimeout(rest, REST_MS);
     if (frame === null) frame = requestAnimationFrame(draw);
   }
+  // after the picture's own release handler (it sends the orbit's last move first)
+  const onRelease = () => setTimeout(() => { if (moving) rest(); }, 0);
+  document.addEventListener("pointerup", onRelease, true);
+  document.addEventListener("keyup", onRelease, true);
   function teardown() {
     unlisten.forEach((off) => off());
     unlisten = [];
@@ -129,7 +147,7 @@ function previewer(model, img, box) {
         const onChange = (_m, value) => {
           const lock = control._state_lock;  // the kernel's own update: its picture follows
           if (lock && Object.prototype.hasOwnProperty.call(lock, "value")) return;
-          moved(name, value);
+          moved(name, value, true);
         };
         control.on("change:value", onChange);
         unlisten.push(() => control.off("change:value", onChange));
@@ -159,7 +177,15 @@ function previewer(model, img, box) {
   return {
     state, exact, orbit,
     follows: (name) => state.ready && scene && (scene.follows || []).includes(name),
-    dispose() { teardown(); model.off("change:scene", setup); BLOB_WAITERS.delete(setup); },
+    rest,
+    dispose() {
+      teardown();
+      if (restTimer !== null) clearTimeout(restTimer);
+      document.removeEventListener("pointerup", onRelease, true);
+      document.removeEventListener("keyup", onRelease, true);
+      model.off("change:scene", setup);
+      BLOB_WAITERS.delete(setup);
+    },
   };
 }
 
@@ -240,7 +266,8 @@ function render({ model, el }) {
   });
   const release = () => {
     last = null;
-    if (timer !== null) { clearTimeout(timer); flush(); }  // the kernel's exact picture, now
+    if (timer !== null) { clearTimeout(timer); flush(); }  // the last move, then
+    live.rest();  // the kernel's exact picture, now
   };
   img.addEventListener("pointerup", release);
   img.addEventListener("pointercancel", release);

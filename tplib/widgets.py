@@ -1,28 +1,21 @@
 """Notebook display helpers: a picture updated in place, captioned panels, sliders bound to a
 render function.
 
-Sliders update *one* picture in place (no new output per move, no flicker).  When a render fails
-(a student's GLSL does not compile, a parameter is out of range) the last good picture stays and
-the error is shown under it.
+Sliders update *one* picture in place.  When a render fails (a student's GLSL does not
+compile, a parameter is out of range) the last good picture stays and the error is shown under
+it.  A change from the browser (a slider dragged) is drawn by the view's own worker thread,
+latest value wins (stale values are dropped, never queued): JPEG frames while the values keep
+coming, then, :data:`SETTLE_S` after the last, the lossless PNG of the last value, byte for
+byte ``to_png(render())``.  A change made by code (a cell, nbval) is drawn at once, as a PNG.
+Rendering happens on tplib's GL thread (:func:`tplib.gl.call`), whichever thread asks.
 
-Pictures follow the hand.  A change that comes from the browser (a slider being dragged) is
-drawn by the view's own worker thread, latest value wins: a value that arrives while a picture
-is being made replaces the one waiting, stale values are dropped, never queued.  While the
-values keep coming each picture goes out as a JPEG (a few ms to encode, against 10-30 ms for a
-PNG); after :data:`SETTLE_S` without a new value the lossless PNG of the last value follows,
-byte for byte what ``to_png(render())`` gives.  A change made by code (a cell, nbval) is drawn
-at once, as a PNG, before the code goes on.  The rendering itself happens on tplib's GL thread
-(:func:`tplib.gl.call`), whichever thread asks.
-
-The picture is a :class:`Picture`, an anywidget view (``picture.js``): it tells the kernel when
-each frame is on screen, so the worker never sends a frame the browser would have to queue, and
-it reports mouse drags and wheel turns for :mod:`tplib.orbit`, and it carries the values of
-the controls linked to it as they move (:meth:`ImageView.link`): an ipywidgets slider waits
-for the kernel's answer before it sends its next value, the picture does not.
-
-Where the browser can draw the picture itself (:mod:`tplib.preview`: the lab's quad and pass 4
-drawn by WebGL2 with the lab's shaders), a control it follows gets no JPEG drafts from the
-kernel: the browser draws while it moves, and the exact PNG follows once it rests.
+The picture is a :class:`Picture` (``picture.js``): it acknowledges each frame shown (no
+frame waits in the browser behind a newer one), reports drags and wheel turns for
+:mod:`tplib.orbit`, and carries the values of its linked controls as they move
+(:meth:`ImageView.link`), where an ipywidgets slider waits for the kernel's answer.  Where the
+browser draws the picture itself (:mod:`tplib.preview`: the lab's quad and pass 4 drawn by
+WebGL2 with the lab's shaders), a control it follows gets no frames from the kernel while it
+moves: the exact PNG comes when the browser says the hand rests.
 """
 from __future__ import annotations
 
@@ -42,6 +35,7 @@ from .picture import Picture
 
 
 SETTLE_S = 0.08  #: seconds without a new value before the lossless picture follows
+REST_TIMEOUT_S = 1.0  #: the longest a previewed value waits for the browser's "rest"
 ACK_TIMEOUT_S = 0.25  #: the longest a frame waits for the browser to show the previous one
 IN_FLIGHT = 2  #: frames sent and not yet shown, at most (one travels while one is decoded)
 
@@ -119,6 +113,8 @@ class ImageView:
         self._thread = None
         self._linked = self._controls = {}
         self._closed = False
+        self._resting = True  # False while the browser's preview draws and the hand moves
+        self.on_rest = None  # rest_values -> None: the values the browser drew last
         self.owned = []  # more widgets closed with the view (close())
         self._redraw = None
         self._carried = set()  # linked values the picture sent since the controls' last message
@@ -141,8 +137,7 @@ class ImageView:
         self.error.value = (
             "<pre style='color:#b00020;white-space:pre-wrap'>"
             f"{html.escape(type(exc).__name__)}: {html.escape(str(exc))}\n"
-            + html.escape(_("(the picture above is the last one that worked)")) + "</pre>"
-        )
+            + html.escape(_("(the picture above is the last one that worked)")) + "</pre>")
 
     def update(self, render: Callable[[], np.ndarray], values: dict | None = None) -> bool:
         """Show ``render()`` now; on an exception keep the old picture and show the error.
@@ -192,9 +187,8 @@ class ImageView:
             displays), or at once from code; not called when the render failed or a newer
             request replaced this one.
         values : dict, optional
-            The controls' values drawn: when the browser's preview follows every control that
-            changed since the last request, no draft is made, only the exact picture once
-            the values rest (:attr:`preview`).
+            The controls' values drawn: when the browser's preview follows all those that
+            changed, no draft, only the exact picture once the browser says they rest.
 
         Returns
         -------
@@ -210,10 +204,12 @@ class ImageView:
             return shown
         job = _Job(render, draft, done, values)
         with self._cond:
-            if values is not None and self.preview.previews(before, values):
-                self._job, self._unsettled = None, job  # the browser draws it meanwhile
-            else:
+            # the browser draws it meanwhile, and says when the hand rests ("rest")
+            self._resting = not (values is not None and self.preview.previews(before, values))
+            if self._resting:
                 self._job = job
+            else:
+                self._job, self._unsettled = None, job
             self._last_request = time.monotonic()
             if self._thread is None:
                 self._thread = threading.Thread(target=self._loop, name="tplib-live", daemon=True)
@@ -230,7 +226,8 @@ class ImageView:
                         job, self._job, final = self._job, None, False
                         break
                     if self._unsettled is not None:
-                        wait = self._last_request + SETTLE_S - time.monotonic()
+                        wait = (SETTLE_S if self._resting else REST_TIMEOUT_S)
+                        wait += self._last_request - time.monotonic()
                         if wait <= 0:
                             job, self._unsettled, final = self._unsettled, None, True
                             break
@@ -311,6 +308,16 @@ class ImageView:
         kind = content.get("type") if isinstance(content, dict) else None
         if kind in ("need", "preview"):
             self.preview.on_message(content)
+        elif kind == "rest":  # the hand rests: the exact picture of the values drawn, now
+            values = content.get("values") or {}
+            if values and self.on_rest is not None:
+                self.on_rest(values)
+            elif values and self._linked:
+                self._on_values(values)
+            with self._cond:
+                self._resting = True
+                self._last_request = time.monotonic() - SETTLE_S
+                self._cond.notify_all()
         elif kind == "shown":
             with self._cond:
                 self._shown = max(self._shown, int(content.get("frame", 0)))
@@ -329,16 +336,12 @@ class ImageView:
     def link(self, controls: dict, redraw: Callable[[dict], None]) -> None:
         """Let the picture carry the values of ``controls`` while they move in the browser.
 
-        An ipywidgets control sends its next value only once the kernel has answered the
-        last one (one round trip per value).  ``picture.js`` listens to the linked controls'
-        models in the browser and sends their values to the kernel as they change, without
-        waiting; each goes to ``redraw(values)`` (which calls :meth:`request`: latest value
-        wins).  The controls keep their own synchronisation both ways, so ``control.value``
-        in the kernel follows the browser, and code that sets it redraws the picture.
-        A control's own message from the browser is drawn unless the picture sent its values
-        since that control's last message (the control's message trails behind the picture's:
-        drawing it would step back); the picture's message is drawn unless it asks for the
-        values drawn last (a key press: the control, not waiting then, came first).
+        An ipywidgets control sends its next value only once the kernel answered the last;
+        ``picture.js`` sends the linked controls' values as they change, without waiting, to
+        ``redraw(values)`` (which calls :meth:`request`).  The controls keep their own sync
+        both ways.  A control's own message is not drawn when the picture sent its values
+        since that control's last message (it trails: drawing it would step back); the
+        picture's is not drawn when it asks for the values drawn last (a key press).
 
         Parameters
         ----------
