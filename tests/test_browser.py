@@ -219,7 +219,7 @@ def test_parallax_height_scale(open_notebook):
 
 def test_the_preview_draws_while_dragging_and_the_exact_picture_follows(open_notebook):
     """02's height_scale dragged (button down): the browser draws the preview (WebGL2, the
-    lab's shaders) and the kernel makes no draft; after the release the picture is, byte for
+    lab's shaders) and the kernel makes no JPEG draft; after the release the picture is, byte for
     byte, the PNG of tplib's render of the values shown, and the preview is hidden."""
     import tplib.parallax as px
     from tplib.widgets import to_png
@@ -241,7 +241,9 @@ def test_the_preview_draws_while_dragging_and_the_exact_picture_follows(open_not
                                     release=False)
     during = [fmt for t, fmt in nb.frames(img) if t > pressed]
     nb.page.mouse.up()
-    assert during.count("preview") >= 3 and set(during) == {"preview"}, during
+    # (exact pictures may come during the drag: when the page takes a move more than
+    # HELD_REST_MS late, the browser says the hand rests)
+    assert during.count("preview") >= 2 and "jpeg" not in during, during
     value = slider.value
     expected = px.render(mode=nb.dropdown("mode").value, height_scale=value,
                          camera_pitch=nb.slider("camera pitch").value,

@@ -197,3 +197,13 @@ def test_link_previews_only_what_the_browser_drew_and_follows():
     assert not link.previews(before, {"height_scale": 0.07, "mode": "pom"})  # mode: not followed
     link.on_message({"type": "preview", "ok": False, "id": picture.scene["id"]})  # no WebGL2
     assert not link.previews(before, after)
+
+
+def test_a_picture_that_is_not_the_pass_own_gets_no_scene():
+    """A figure that draws the quad among other things (02's cross-section) is not the quad."""
+    import tplib.parallax as px
+
+    with preview.recording() as calls:
+        quad = px.render(size=16)
+    assert preview_scene.scene_of(calls, {}, quad) is not None
+    assert preview_scene.scene_of(calls, {}, quad.copy()) is None

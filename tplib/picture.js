@@ -23,7 +23,10 @@
 const VALUES_MS = 8;
 const PREVIEW_ORBIT_MS = 100;  // orbit messages while the preview draws: the kernel needs the last
 const LOCAL_MS = 250;
-const REST_MS = 60;  // the hand rests when no followed value changed for this long (or on release)  // a kernel frame older than the hand's last move does not hide the preview
+// the hand rests on a release, or when no followed value changed for REST_MS (HELD_REST_MS
+// while a button is held: a drag the page takes slowly is not a rest)
+const REST_MS = 60;
+const HELD_REST_MS = 400;  // a kernel frame older than the hand's last move does not hide the preview
 const BLOBS = new Map();  // digest -> bytes, for every view of the page
 const BLOB_WAITERS = new Set();
 
@@ -74,7 +77,7 @@ function previewer(model, img, box) {
     height: "100%", display: "none", pointerEvents: "none" });
   box.appendChild(canvas);
   let drawer = null, scene = null, values = {}, lastLocal = -Infinity, frame = null;
-  let restTimer = null, moving = false, controlValues = {};
+  let restTimer = null, moving = false, controlValues = {}, held = false;
   let unlisten = [];
   const state = { ready: false };
 
@@ -104,11 +107,13 @@ function previewer(model, img, box) {
     lastLocal = performance.now();
     moving = true;
     if (restTimer !== null) clearTimeout(restTimer);
-    restTimer = setTimeout(rest, REST_MS);
+    restTimer = setTimeout(rest, held ? HELD_REST_MS : REST_MS);
     if (frame === null) frame = requestAnimationFrame(draw);
   }
   // after the picture's own release handler (it sends the orbit's last move first)
-  const onRelease = () => setTimeout(() => { if (moving) rest(); }, 0);
+  const onRelease = () => { held = false; setTimeout(() => { if (moving) rest(); }, 0); };
+  const onPress = () => { held = true; };
+  document.addEventListener("pointerdown", onPress, true);
   document.addEventListener("pointerup", onRelease, true);
   document.addEventListener("keyup", onRelease, true);
   function teardown() {
@@ -181,6 +186,7 @@ function previewer(model, img, box) {
     dispose() {
       teardown();
       if (restTimer !== null) clearTimeout(restTimer);
+      document.removeEventListener("pointerdown", onPress, true);
       document.removeEventListener("pointerup", onRelease, true);
       document.removeEventListener("keyup", onRelease, true);
       model.off("change:scene", setup);

@@ -148,7 +148,7 @@ export function createPreview(canvas, scene, blobs) {
   canvas.width = width;
   canvas.height = height;
   const gl = canvas.getContext("webgl2", {
-    antialias: false, alpha: true, premultipliedAlpha: false, preserveDrawingBuffer: true,
+    antialias: false, alpha: true, premultipliedAlpha: false, preserveDrawingBuffer: false,
     depth: true,
   });
   if (!gl) throw new Error("no WebGL2 in this browser");
@@ -198,7 +198,7 @@ export function createPreview(canvas, scene, blobs) {
     gl.drawArrays(gl.TRIANGLES, 0, scene.vertices.count);
   }
 
-  function read() {  // the picture drawn, rows top to bottom (as tplib's pictures)
+  function read() {  // the picture drawn, rows top to bottom (as tplib's); in the task that drew it
     const pixels = new Uint8Array(width * height * 4);
     gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
     const out = new Uint8Array(pixels.length), row = width * 4;

@@ -64,12 +64,13 @@ def recording():
         _local.calls = previous
 
 
-def record(kind: str, **params) -> None:
-    """Called by a pass that has a preview (``"quad"`` or ``"surface"``) with its validated
-    parameters, while a view records (:func:`recording`); nothing otherwise."""
+def record(kind: str, picture, **params) -> None:
+    """Called by a pass that has a preview (``"quad"`` or ``"surface"``) with the picture it
+    returns and its validated parameters, while a view records (:func:`recording`); nothing
+    otherwise."""
     calls = getattr(_local, "calls", None)
     if calls is not None:
-        calls.append((kind, params))
+        calls.append((kind, picture, params))
 
 
 def digest(*arrays) -> str:

@@ -105,7 +105,7 @@ def _plain(value):
     return value
 
 
-def scene_of(calls, values: dict):
+def scene_of(calls, values: dict, picture=None):
     """The scene a render call drew, and the names of ``values`` (the controls) the browser can
     follow, or None when the call drew no previewed pass or more than one.
 
@@ -118,15 +118,18 @@ def scene_of(calls, values: dict):
         What :func:`recording` collected during the call.
     values : dict
         ``{control name: value}`` the call drew.
+    picture : ndarray, optional
+        What the call returned: no scene unless it is the pass's own picture (a figure that
+        draws the quad among other things is not the quad).
 
     Returns
     -------
     (dict, dict, list) or None
         The scene (JSON), its blobs ``{key: array}``, the followed control names.
     """
-    if len(calls) != 1:
+    if len(calls) != 1 or (picture is not None and calls[0][1] is not picture):
         return None
-    kind, params = calls[0]
+    kind, _, params = calls[0]
     scene, blobs = SCENES[kind](params)
     drawn, names = scene["values"], []
     if kind == "surface" and "zoom" in values and drawn["distance"] is not None:
@@ -160,7 +163,7 @@ class Link:
         self.blobs: dict = {}
         self._static = None
 
-    def drawn(self, calls, values: dict | None):
+    def drawn(self, calls, values: dict | None, picture=None):
         """After an exact picture was drawn: its scene sent to the browser when it changed.
 
         Returns
@@ -168,7 +171,7 @@ class Link:
         dict or None
             The scene's values (what the exact picture shows), or None with no scene.
         """
-        made = scene_of(calls, values or {}) if values is not None else None
+        made = scene_of(calls, values, picture) if values is not None else None
         if made is None:
             if self._static is not None:
                 self.picture.scene, self._static, self.follows, self.ready = {}, None, [], False

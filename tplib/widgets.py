@@ -159,8 +159,8 @@ class ImageView:
     def _exact(self, render, values):
         """``render()`` and the scene values of the preview (None when it has none)."""
         with preview.recording() as calls:
-            image = _checked(render())
-        return image, self.preview.drawn(calls, values)
+            picture = render()
+        return _checked(picture), self.preview.drawn(calls, values, picture)
 
     # -- drawing live (from the browser)
     def request(self, render: Callable[[], np.ndarray], *, draft: Callable | None = None,

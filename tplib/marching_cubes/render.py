@@ -124,12 +124,13 @@ def render(vertices, *, size=(512, 512), yaw: float = 30.0, pitch: float = 25.0,
                   vector3("colour", colour, 0.0, 1.0), vector3("background", background, 0.0, 1.0))
     if len(data) == 0:
         return no_surface_picture(width, height)
-    preview.record("surface", vertices=data, style=style, size=(width, height), yaw=yaw,
-                   pitch=pitch, distance=distance, target=target, up=up)  # a view's preview
     lo, hi = data["position"].min(axis=0), data["position"].max(axis=0)
     mvp, eye = OrbitCamera(yaw, pitch, distance, target, up=up).matrices(lo, hi, width / height)
-    return gl.call(_render_gl, np.ascontiguousarray(data), mvp, eye, light_direction(eye, up),
-                   (width, height), style)
+    picture = gl.call(_render_gl, np.ascontiguousarray(data), mvp, eye, light_direction(eye, up),
+                      (width, height), style)
+    preview.record("surface", picture, vertices=data, style=style, size=(width, height),
+                   yaw=yaw, pitch=pitch, distance=distance, target=target, up=up)  # a view's
+    return picture
 
 
 def view_numbers(yaw, pitch, distance, texture_scale, sharpness):

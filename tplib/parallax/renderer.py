@@ -95,12 +95,13 @@ def render(mode: str = "normal", *, height_scale: float = 0.1, light=DEFAULT_LIG
     """
     params = _params(mode, height_scale, light, camera_yaw, camera_pitch, camera_distance,
                      rotation, size, self_shadow, layers, show, surface)
-    preview.record("quad", mode=mode, height_scale=params["height_scale"], light=light,
+    picture = gl.call(_draw, params, "f1")
+    preview.record("quad", picture, mode=mode, height_scale=params["height_scale"], light=light,
                    camera_yaw=camera_yaw, camera_pitch=camera_pitch,
                    camera_distance=camera_distance, rotation=rotation, size=params["size"],
                    self_shadow=params["self_shadow"], layers=params["max_layers"], show=show,
                    surface=params["surface"])  # what a view's browser preview draws
-    return gl.call(_draw, params, "f1")
+    return picture
 
 
 def read_varying(name: str, **kwargs) -> np.ndarray:
