@@ -186,6 +186,7 @@ def measure_tree(repo, sliders, browser, trace=False) -> dict:
     lab = bh.JupyterLab(repo=repo)
     try:
         plain = plain_drag_ms(lab, browser)
+        print(f"  {repo.name} plain slider: {plain:.0f} ms", file=sys.stderr, flush=True)
         for notebook in dict.fromkeys(n for n, _, _ in sliders):
             if not (lab.root / notebook).is_file():
                 continue
@@ -203,6 +204,8 @@ def measure_tree(repo, sliders, browser, trace=False) -> dict:
                         row = measure(nb, description)
                         row["× plain"] = row["150-step drag ms"] / plain
                         results[(notebook, description)] = row
+                        print(f"  {repo.name} {notebook} {description}: {json.dumps(row)}",
+                              file=sys.stderr, flush=True)  # kept if the run is cut short
                         if trace:
                             traces.append(f"{notebook} {description}\n" + trace_drag(nb, description))
                     except Exception as exc:  # an older tree without this slider: a blank cell

@@ -573,6 +573,14 @@ class Slider(_Control):
     def drag_to(self, fraction: float) -> float:
         """Drag the handle with the mouse to ``fraction`` (0..1) of the track; return the
         new value shown."""
+        page, x0, y0, x1 = self._grab(fraction)
+        page.mouse.move(x1, y0, steps=8)
+        page.mouse.up()
+        return self.value
+
+    def _grab(self, fraction: float):
+        """Press the mouse on the handle; the page, the press point and the x of
+        ``fraction`` (0..1) of the track."""
         page = self.notebook.page
         self.handle.scroll_into_view_if_needed()
         track = self.root.locator(".noUi-base").first.bounding_box()
@@ -580,22 +588,13 @@ class Slider(_Control):
         x0, y0 = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
         page.mouse.move(x0, y0)
         page.mouse.down()
-        page.mouse.move(track["x"] + fraction * track["width"], y0, steps=8)
-        page.mouse.up()
-        return self.value
+        return page, x0, y0, track["x"] + fraction * track["width"]
 
     def drag_slowly(self, fraction: float, seconds: float = 2.0, release: bool = True) -> tuple:
         """Drag the handle to ``fraction`` (0..1) of the track over ``seconds``, a mouse move
         about every 16 ms as a hand would; return the page times (ms) of the press and of the
         release (None with ``release=False``: the button stays down)."""
-        page = self.notebook.page
-        self.handle.scroll_into_view_if_needed()
-        track = self.root.locator(".noUi-base").first.bounding_box()
-        box = self.handle.bounding_box()
-        x0, y0 = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
-        x1 = track["x"] + fraction * track["width"]
-        page.mouse.move(x0, y0)
-        page.mouse.down()
+        page, x0, y0, x1 = self._grab(fraction)
         pressed = self.notebook.now_ms()
         start = time.monotonic()
         while (elapsed := time.monotonic() - start) < seconds:
@@ -611,15 +610,9 @@ class Slider(_Control):
         """Drag the handle to ``fraction`` (0..1) of the track in ``steps`` mouse moves sent
         as fast as the page takes them (Playwright waits for the page to handle each); return
         how long the moves took in ms (the page keeping up with the hand, or not)."""
-        page = self.notebook.page
-        self.handle.scroll_into_view_if_needed()
-        track = self.root.locator(".noUi-base").first.bounding_box()
-        box = self.handle.bounding_box()
-        x0, y0 = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
-        page.mouse.move(x0, y0)
-        page.mouse.down()
+        page, _, y0, x1 = self._grab(fraction)
         start = time.perf_counter()
-        page.mouse.move(track["x"] + fraction * track["width"], y0, steps=steps)
+        page.mouse.move(x1, y0, steps=steps)
         took = time.perf_counter() - start
         page.mouse.up()
         return 1e3 * took

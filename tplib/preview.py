@@ -20,6 +20,16 @@ once (a binary message per digest, kept by the browser).  The exact picture is s
 offscreen moderngl one, sent once the control rests; nbval, the checks and every stored
 figure use only those.  Where WebGL2 is missing or a shader does not compile in the browser,
 the browser says so and the view draws every picture on the kernel, as before.
+
+Why WebGL2 by hand, not pythreejs or a vendored three.js: the preview must draw *the lab's*
+passes, compiled from the sources the offscreen pictures use, to within 2/255 of them
+(``tests/test_preview.py``).  three.js draws its own materials; its ``RawShaderMaterial``
+would take our GLSL, but then all it adds is a scene graph and a camera whose maths would
+have to equal :mod:`tplib.camera` anyway, for some 600 KB of JavaScript shipped in the wheel
+and sent to every page (about 220 lines do the work here: one program, one vertex buffer, the
+pass's textures, one draw call).  pythreejs adds a JupyterLab extension of its own to install
+and keep in step with JupyterLab and ipywidgets, for the same materials.  ``preview.js`` is
+loaded by the picture widget itself (anywidget, no build step).
 """
 from __future__ import annotations
 
