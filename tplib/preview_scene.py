@@ -8,16 +8,33 @@ import numpy as np
 from .preview import digest, es300
 
 
+_KNOWN: dict = {}  # id(array) -> (array, its digest): the arrays a view sends again and again
+
+
 def _blob(blobs: dict, array: np.ndarray) -> str:
-    array = np.ascontiguousarray(array)
-    key = digest(array)
-    blobs[key] = array
-    return key
+    """Put ``array`` (contiguous) in ``blobs`` under its digest; the digest."""
+    known = _KNOWN.get(id(array))
+    if known is None or known[0] is not array:
+        if len(_KNOWN) > 16:
+            _KNOWN.clear()
+        known = _KNOWN[id(array)] = (array, digest(np.ascontiguousarray(array)))
+    blobs[known[1]] = np.ascontiguousarray(array)
+    return known[1]
+
+
+_FLIPPED: dict = {}  # id(image) -> (image, its rows bottom to top)
 
 
 def _texture(blobs: dict, image: np.ndarray, mipmaps: bool, flip: bool = True) -> dict:
     """A texture as the pass uploads it: ``flip``, rows bottom to top (GL's row 0 is v = 0)."""
-    rows = np.ascontiguousarray(image[::-1] if flip else image)
+    rows = image
+    if flip:
+        known = _FLIPPED.get(id(image))
+        if known is None or known[0] is not image:
+            if len(_FLIPPED) > 16:
+                _FLIPPED.clear()
+            known = _FLIPPED[id(image)] = (image, np.ascontiguousarray(image[::-1]))
+        rows = known[1]
     components = 1 if rows.ndim == 2 else rows.shape[2]
     return {"key": _blob(blobs, rows), "width": int(rows.shape[1]),
             "height": int(rows.shape[0]), "components": int(components),
@@ -71,7 +88,7 @@ def surface_scene(params: dict) -> tuple[dict, dict]:
     texture = None
     if style.texturing in ("naive", "triplanar"):
         tile = default_texture() if style.texture is None else style.texture
-        texture = _texture(blobs, np.ascontiguousarray(tile[..., :3]), True, flip=False)
+        texture = _texture(blobs, tile if tile.shape[2] == 3 else tile[..., :3], True, flip=False)
     lo, hi = data["position"].min(axis=0), data["position"].max(axis=0)
     scene = {
         "pass": "surface",
