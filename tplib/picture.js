@@ -9,9 +9,9 @@
 // in CSS pixels, summed over at most one message per 15 ms).
 //
 // `controls` ({name: model id}) links the picture to controls (ipywidgets sliders): when the
-// student moves one, the picture sends {type: "values", values} at once (at most one message
-// per VALUES_MS, the latest values), where the slider itself would wait for the kernel's
-// answer to its last value. Changes the kernel made (its own updates) are not sent back.
+// student moves one while its own last message still waits for the kernel's answer, the
+// picture sends {type: "values", values} at once (at most one message per VALUES_MS, the
+// latest values), where the slider would wait. Changes the kernel made are not sent back.
 //
 // `scene` (tplib.preview) is what the browser may draw itself: while a control it follows
 // moves (or the picture is dragged, for an orbit), a <canvas> over the <img> shows the scene
@@ -56,6 +56,9 @@ function linkControls(model, skip = () => false) {
       const lock = control._state_lock;  // set while the kernel's own update is applied
       if (lock && Object.prototype.hasOwnProperty.call(lock, "value")) return;
       if (skip(name)) return;  // the preview draws it; the slider's own message tells the kernel
+      // ipywidgets sends this value itself, now, when none of the control's messages waits
+      // for the kernel (its throttle): carrying it too would be a second kernel message
+      if (control._pending_msgs === 0) return;
       pending = { ...(pending || {}), [name]: value };
       // the first change goes at once (a key press), the next ones at most every VALUES_MS
       if (timer === null) timer = setTimeout(flush, Math.max(0, last + VALUES_MS - performance.now()));
