@@ -194,3 +194,55 @@ def test_the_same_values_twice_in_a_row_are_drawn_once(browser_side):
     wait_until_at_rest(view)
     assert drawn[-1] == (6, 0.5)
     assert view.image_widget.value == widgets.to_png(picture_of(6 + 5))
+
+
+def live_widgets() -> int:
+    from ipywidgets.widgets.widget import _instances
+
+    return len(_instances)
+
+
+def test_closing_views_returns_the_live_widget_count_to_where_it_was():
+    """ImageView.close() and an interact's view.close() close every widget they made or hold
+    (layouts and styles too): the kernel's live widget count comes back (before close(),
+    each ImageView left about 8 widgets alive)."""
+    import ipywidgets as w
+
+    before = live_widgets()
+    views = [widgets.ImageView(picture_of(i)) for i in range(20)]
+    views += [widgets.interact(lambda a: picture_of(a), {"a": w.IntSlider(value=i, max=9)})[1]
+              for i in range(5)]
+    assert live_widgets() - before >= 20 * 5, "the views made fewer widgets than expected"
+    for view in views:
+        view.close()
+    assert live_widgets() == before
+
+
+def test_closing_an_orbit_view_closes_its_sliders_too():
+    from tplib import orbit
+
+    before = live_widgets()
+    view = orbit.OrbitView(lambda yaw, pitch, zoom, size: picture_of(int(yaw)), size=(16, 16))
+    assert live_widgets() > before
+    view.close()
+    assert live_widgets() == before
+
+
+def test_a_value_the_browser_previews_is_drawn_exactly_once_the_hand_rests(browser_side):
+    """While the browser's preview follows a control, the kernel makes no frame for its moves
+    (no JPEG, no PNG even after SETTLE_S); the browser's "rest" brings the last values and
+    their exact PNG follows at once."""
+    view, angle, gain, drawn, formats = _linked_view(browser_side)
+    view.preview.ready, view.preview.follows = True, ["angle"]
+    for v in (5, 6, 7):
+        view._on_message(None, {"type": "values", "values": {"angle": v}}, [])
+    time.sleep(widgets.SETTLE_S * 4)
+    assert drawn == [] and formats == [], (drawn, formats)
+    view._on_message(None, {"type": "rest", "values": {"angle": 9}}, [])
+    wait_until_at_rest(view)
+    assert drawn == [(9, 0.5)] and formats == ["png"], (drawn, formats)
+    assert view.image_widget.value == widgets.to_png(picture_of(9 + 5))
+    angle.value = 9  # the slider's own message, trailing: drawn already
+    gain.value = 0.8  # a control the preview does not follow: drawn as before
+    wait_until_at_rest(view)
+    assert drawn[-1] == (9, 0.8) and formats[-2:] == ["jpeg", "png"], formats

@@ -89,13 +89,21 @@ class OrbitView:
         self._drag_lock = threading.Lock()
         self.view = ImageView(width=self.size[0])
         self.view.image_widget.orbit = True
+        # the browser's preview turns the camera as _move does, while the kernel waits
+        self.view.preview.controls = self.controls
+        self.view.preview.extra = {"orbit": {
+            "degrees_per_pixel": DEGREES_PER_PIXEL, "wheel_per_doubling": WHEEL_PER_DOUBLING,
+            "pitch_limit": PITCH_LIMIT, "zoom_range": list(ZOOM_RANGE)}}
         self.view.image_widget.on_msg(self._on_message)
         for name, control in self.controls.items():
             control.observe(lambda change, name=name: self._on_control(name, change["new"]),
                             names="value")
-        self.view.update(lambda: self.picture())
-        self.widget = w.VBox([w.HBox(list(self.controls.values()),
-                                     layout=w.Layout(flex_flow="row wrap")), self.view.widget])
+        first = self.values()
+        self.view.update(lambda: self.picture(values=first), values=first)
+        self.view.on_rest = self._on_rest
+        row = w.HBox(list(self.controls.values()), layout=w.Layout(flex_flow="row wrap"))
+        self.widget = w.VBox([row, self.view.widget])
+        self.view.owned = [self.widget, row, *self.controls.values()]
 
     def values(self) -> dict:
         """``{keyword: value}`` of the camera and of every other control."""
@@ -110,6 +118,14 @@ class OrbitView:
                 return
             self.camera[name] = value
         self.update()
+
+    def _on_rest(self, values: dict) -> None:
+        """The browser's preview rests on ``values`` of the sliders (the last ones the hand
+        set, which the sliders' own messages may not have brought yet)."""
+        for name, value in values.items():
+            control = self.controls.get(name)
+            if control is not None and control.value != value:
+                control.value = type(control.value)(value)
 
     def _is_echo(self, name, value) -> bool:
         """Whether ``value`` is the browser sending back one of the values a drag set.
@@ -148,7 +164,7 @@ class OrbitView:
                 self._scale = scale * 2
             return image
 
-        return self.view.request(lambda: self.picture(values=now), draft=draft)
+        return self.view.request(lambda: self.picture(values=now), draft=draft, values=now)
 
     def drag(self, dx: float, dy: float, wheel: float = 0.0) -> None:
         """Move the camera as a mouse drag of ``dx``, ``dy`` CSS pixels over the picture and a
@@ -183,6 +199,10 @@ class OrbitView:
                 self.drag(content.get("dx", 0), content.get("dy", 0), content.get("wheel", 0))
             except ValueError as exc:  # a malformed message: say so under the picture
                 self.view.show_error(exc)
+
+    def close(self) -> None:
+        """Close the picture, the sliders and the boxes (:meth:`ImageView.close`)."""
+        self.view.close()
 
     def _repr_mimebundle_(self, **kwargs):
         return self.widget._repr_mimebundle_(**kwargs)
