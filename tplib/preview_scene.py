@@ -80,8 +80,8 @@ def quad_scene(params: dict) -> tuple[dict, dict]:
 def surface_scene(params: dict) -> tuple[dict, dict]:
     """The scene of one :func:`tplib.marching_cubes.render` call (pass 4 of an extracted
     surface): JSON for ``preview.js`` and the blobs it names (the vertex records, the tile)."""
-    from .marching_cubes.render import TEXTURINGS
-    from .marching_cubes.gen_vertices import VERTEX
+    from .marching_cubes.passes.render import TEXTURINGS
+    from .marching_cubes.passes.gen_vertices import VERTEX
     from .marching_cubes.textures import default_texture
 
     data, style, blobs = params["vertices"], params["style"], {}
