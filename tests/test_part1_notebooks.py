@@ -12,6 +12,7 @@ from pathlib import Path
 import nbformat
 import pytest
 
+from key_lines import code_lines
 from notebook_words import markdown_words
 from tplib import _key
 
@@ -144,8 +145,7 @@ def _squeezed(text):
 
 def test_q2s_formula_is_not_on_the_page_before_its_exercise():
     cells = _cells("01")
-    key_lines = [_squeezed(line) for line in _key.answer("q02").splitlines()
-                 if len(_squeezed(line)) > 12]
+    key_lines = code_lines(_key.answer("q02"), "#")  # the def line is the cell's own
     assert key_lines
     for index, cell in enumerate(cells[:_exercise(cells, "q02") + 1]):
         shown = [p.pattern for p in FORMULA if p.search(cell.source)]

@@ -207,7 +207,7 @@ def space_correction(rotation: float = 50.0) -> str:
     The correction names each varying's space and matrix: printed before the PASS it would be
     Q3's answer, on the page right under the exercise.  Before, a line saying so.
     """
-    if not answers._has_passed("q03"):
+    if not answers.has_passed("q03"):
         return _("pass Q3's check first: this correction, measured, is its answer.")
     m = varying_space_errors(rotation)
     return _(

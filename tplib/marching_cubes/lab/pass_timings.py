@@ -107,14 +107,19 @@ def _host_calls_gl(ctx, density, bounds, cells):
 
 @contextlib.contextmanager
 def _counting():
-    """Count moderngl's draw calls and uniform sets while the block runs (on the GL thread,
-    where every GL call of tplib runs: nothing else draws meanwhile)."""
+    """Count the draw calls (moderngl's and :func:`tplib.gl.rawgl.draw`) and uniform sets
+    while the block runs (on the GL thread, where every GL call of tplib runs: nothing else
+    draws meanwhile)."""
     counts = {"draws": 0, "uniform_sets": 0}
-    render, value = moderngl.VertexArray.render, moderngl.Uniform.value
+    render, value, draw = moderngl.VertexArray.render, moderngl.Uniform.value, gl.rawgl.draw
 
     def counted_render(self, *args, **kwargs):
         counts["draws"] += 1
         return render(self, *args, **kwargs)
+
+    def counted_draw(*args, **kwargs):  # the passes' own glDrawArrays* (GIL released)
+        counts["draws"] += 1
+        return draw(*args, **kwargs)
 
     def counted_set(self, v):
         counts["uniform_sets"] += 1
@@ -122,10 +127,11 @@ def _counting():
 
     moderngl.VertexArray.render = counted_render
     moderngl.Uniform.value = property(value.fget, counted_set)
+    gl.rawgl.draw = counted_draw
     try:
         yield counts
     finally:
-        moderngl.VertexArray.render, moderngl.Uniform.value = render, value
+        moderngl.VertexArray.render, moderngl.Uniform.value, gl.rawgl.draw = render, value, draw
 
 
 def pass_milliseconds(density, *, bounds, cells, repeats: int = 3,
