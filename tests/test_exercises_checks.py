@@ -95,7 +95,7 @@ EXERCISES = {
                            "the same on the tile faces"),
     }),
     "q05": (mc.check_case_index, [lab("q05")], {
-        "> for >=": (lab("q05").replace(">=", ">"), ">= 0.0, not > 0.0"),
+        "> for >=": (lab("q05").replace(">=", ">"), "exactly at density 0"),
         "reversed bit order": (lab("q05").replace("1 << c", "1 << (7 - c)"), "bit order is reversed"),
         "inverted bits": (lab("q05").replace(">=", "<"), "inverted"),
     }),
@@ -181,6 +181,8 @@ def test_a_typical_wrong_answer_fails_with_its_hint(question, wrong):
 # what a FAIL must never print, whatever the wrong answer: the answer's formula (compared
 # without spaces, with − read as -), so that no wrong attempt hands the student the answer
 SPELLED = {
+    "q05": [">=0", "1<<c", "(1<<"],
+    "q06": ["gl_InstanceID+slice_offset", "slice_offset+gl_InstanceID"],
     "q09": ["sample_density(ws+", "sample_density(ws-", "-normalize("],
     "q10": ["da/(da-db)", "db/(db-da)", "-da/(db-da)"],
 }
@@ -194,6 +196,20 @@ def test_a_wrong_answers_fail_does_not_spell_the_answer(question, wrong):
     said = str(result).replace(" ", "").replace("\u2212", "-")
     leaked = [f for f in SPELLED[question] if f in said]
     assert not leaked, f"{question} {wrong!r}: the FAIL spells {leaked}: {result}"
+
+
+# what the last hint must not spell: the step that is the answer (Q5's inside rule, Q8's count)
+LAST_HINT_SPELLS = {
+    "q05": [">=", "positive or exactly 0", "1 <<"],
+    "q08": ["count the true", "sum(", "count_nonzero", "!="],
+}
+
+
+@pytest.mark.parametrize("question", sorted(LAST_HINT_SPELLS))
+def test_the_last_hint_leaves_the_last_step_to_the_student(question):
+    last = answers.hint(question, 3).lower()
+    leaked = [w for w in LAST_HINT_SPELLS[question] if w in last]
+    assert not leaked, f"{question}'s hint 3 spells {leaked}: {last}"
 
 
 @pytest.mark.parametrize("question", GLSL)

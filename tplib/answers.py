@@ -66,8 +66,8 @@ HINTS = {
             "the surface has length sin θ and points towards the eye."),
     "q05": ("A cell has 8 corners; the case has one bit per corner.",
             "Corner c of the cell is at cell + CORNER[c]; texelFetch reads its density exactly.",
-            "A corner is inside when its density is positive or exactly 0; corner 0 is the "
-            "lowest bit."),
+            "Corner 0 is the lowest bit. The check's volume puts some corners exactly on the "
+            "surface: is a point of the surface solid or empty in the lab's convention?"),
     "q06": ("One instanced draw runs the 4 vertices of the quad once per slice: "
             "gl_InstanceID = 0, 1, 2, ...",
             "The loop of glDrawArrays draws one instance each time, so gl_InstanceID is always "
@@ -82,7 +82,9 @@ HINTS = {
     "q08": ("What is the average of edge 3 and edge 11? Is it an edge of the same triangle?",
             "exact and filtered are numpy arrays of shape (256, 16): compare them entry by "
             "entry.",
-            "A comparison of two arrays gives an array of booleans; numpy can count the True."),
+            "Wrong means not the table's number: a fraction is wrong, and so is a whole "
+            "number naming another edge; where the blended neighbours are equal, the entry "
+            "survives."),
     "q09": ("The gradient of the density points toward where it grows.",
             "Inside the solid the density is positive: it grows inward.",
             "A difference on both sides of ws along each axis is exact to second order."),

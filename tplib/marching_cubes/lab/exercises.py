@@ -123,26 +123,30 @@ def check_case_index(code) -> CheckResult:
         return error
     right = _records(_cases(volume))
     if len(got) == len(right) and (got == right).all():
-        return answers.passed("q05", f"the records of all {CASE_CELLS ** 3} cells (every one "
-                                     "of the 256 cases, corners exactly at 0 among them) are "
-                                     "the lab's.")
+        return answers.passed("q05", _("the records of all {n} cells (every one of the 256 "
+                                       "cases, corners exactly at 0 among them) are the lab's.")
+                              .format(n=CASE_CELLS ** 3))
+    # each typical mistake says what the student's code does wrong, not the line that fixes it
     wrong = {
-        "a corner exactly at density 0 is inside: compare with >= 0.0, not > 0.0":
-            _cases(volume, np.greater),
-        "the bits are inverted: bit c is set when corner c is INSIDE (density >= 0)":
+        _("the cells with a corner exactly at density 0 got the wrong case: your code puts "
+          "those corners, which lie on the surface, outside the solid; the lab's table puts "
+          "them inside"): _cases(volume, np.greater),
+        _("the bits are inverted: your code sets the bits of the corners outside the solid"):
             _cases(volume, np.less),
-        "the bit order is reversed: corner c sets bit c (1 << c), corner 0 is bit 0":
-            _cases(volume, bit=lambda c: 7 - c),
+        _("the bit order is reversed: your corner 0 lands on the highest bit of cube_case, "
+          "corner 7 on the lowest"): _cases(volume, bit=lambda c: 7 - c),
     }
     for hint, case in wrong.items():
         records = _records(case)
         if len(got) == len(records) and (got == records).all():
-            return CheckResult(False, f"your records are not the lab's ({len(got)} triangles, "
-                                      f"the lab's {len(right)}).\nhint: {hint}.")
-    return CheckResult(False, f"{len(got)} triangles listed where the lab lists {len(right)}; "
-                              f"{_first_wrong_cell(got, right, volume)}\nhint: one bit per "
-                              "corner: corner c (CORNER[c]) sets bit c of cube_case when its "
-                              "density, read with texelFetch, is inside.")
+            return CheckResult(False, _("your records are not the lab's ({got} triangles, the "
+                                        "lab's {right}).\nhint: {hint}.").format(
+                got=len(got), right=len(right), hint=hint))
+    return CheckResult(False, _("{got} triangles listed where the lab lists {right}; {where}\n"
+                                "hint: one bit per corner: corner c (CORNER[c]) sets bit c of "
+                                "cube_case when its density, read with texelFetch, is "
+                                "inside.").format(got=len(got), right=len(right),
+                                                  where=_first_wrong_cell(got, right, volume)))
 
 
 def _first_wrong_cell(got, right, volume) -> str:
@@ -158,10 +162,11 @@ def _first_wrong_cell(got, right, volume) -> str:
             i, j, k = cell
             corners = [float(volume[i + dx, j + dy, k + dz]) for dx, dy, dz in tables.CORNERS]
             case = tables.cube_case(corners)
-            return (f"first wrong cell {cell}, corners {np.round(corners, 2).tolist()}: case "
-                    f"{case}, {len(r.get(cell, []))} triangles; yours gave "
-                    f"{len(g.get(cell, []))}.")
-    return "the records are in another order."
+            return _("first wrong cell {cell}, corners {corners}: case {case}, {right} "
+                     "triangles; yours gave {got}.").format(
+                cell=cell, corners=np.round(corners, 2).tolist(), case=case,
+                right=len(r.get(cell, [])), got=len(g.get(cell, [])))
+    return _("the records are in another order.")
 
 
 # --------------------------------------------------------------- Q6: the layer of a slice
@@ -206,28 +211,29 @@ def check_slice_layer(code) -> CheckResult:
     volumes, error = answers.run_gl(_slice_volumes_gl, code)
     if error is not None:
         if "slice_offset" in error.message:
-            return CheckResult(False, "right or not for the one instanced draw, your code never "
-                                      "reads slice_offset, so the loop of glDrawArrays (one "
-                                      "slice per draw, gl_InstanceID = 0 each time) cannot "
-                                      "choose its slice.\nhint: the loop gives the slice in "
-                                      "slice_offset.")
+            return CheckResult(False, _("right or not for the one instanced draw, your code "
+                                        "never reads slice_offset, so the loop of glDrawArrays "
+                                        "(one slice per draw, gl_InstanceID = 0 each time) "
+                                        "cannot choose its slice."))
         return error
     n = SLICE_CELLS + 1
     z = np.arange(n) / SLICE_CELLS
-    for way, volume in zip(("the one instanced draw", "the loop of draws"), volumes):
+    for way, volume in zip((_("the one instanced draw"), _("the loop of draws")), volumes):
         expected = 1.0 + 100.0 * z
         held = volume[0, 0, :] - 1.0  # at x = y = 0: 100 z of the slice the layer holds
         if not np.allclose(held + 1.0, expected, atol=1e-3):
-            said = ", ".join(f"layer {k} ← " + (f"slice {m:.0f}" if abs(m - round(m)) < 1e-2
-                                                    and 0 <= round(m) < n else "nothing")
-                             for k, m in enumerate(held / (100.0 / SLICE_CELLS)))
-            hint = ("every quad writes layer 0: the instance number says which slice"
+            said = ", ".join(_("layer {k} ← {what}").format(
+                k=k, what=_("slice {m:.0f}").format(m=m) if abs(m - round(m)) < 1e-2
+                and 0 <= round(m) < n else _("nothing"))
+                for k, m in enumerate(held / (100.0 / SLICE_CELLS)))
+            hint = (_("every quad writes layer 0, whichever slice it is")
                     if np.allclose(volume[0, 0, 1:], 0) else
-                    "a layer was never written: quad number i must write slice i, from 0 to "
-                    f"{n - 1}")
-            return CheckResult(False, f"{way}: {said}.\nhint: {hint}.")
-    return answers.passed("q06", f"every layer k of the {n}³ texture holds slice k, for one "
-                                 "instanced draw and for the loop of draws.")
+                    _("a layer was never written: quad number i must write slice i, from 0 to "
+                      "{last}").format(last=n - 1))
+            return CheckResult(False, _("{way}: {said}.\nhint: {hint}.").format(
+                way=way, said=said, hint=hint))
+    return answers.passed("q06", _("every layer k of the {n}³ texture holds slice k, for one "
+                                   "instanced draw and for the loop of draws.").format(n=n))
 
 
 # ------------------------------------------------------------- tries of a brute-forceable check
