@@ -287,7 +287,7 @@ def test_q07s_key_is_the_live_program():
     from tplib.marching_cubes.lab import gpu_state
 
     mc._run_pass("list_triangles")
-    assert _key.answer("q07") == gpu_state.live_units("list_triangles") == UNITS
+    assert _key.answer("q07") == gpu_state._pass_units("list_triangles") == UNITS
 
 
 def test_q07s_probe_shows_what_the_host_bound_on_each_unit():
@@ -396,3 +396,26 @@ def test_q11s_target_is_drawn_and_is_the_shape_the_check_wants():
     assert 0.1 < background.mean() < 0.9  # a shape, framed
     with pytest.raises(ValueError, match="target must be one of"):
         shape.target_picture("noise")
+
+
+def test_no_public_name_of_gpu_state_hands_out_q07s_units(monkeypatch):
+    """Before Q7 passed, every public function of gpu_state a student can reach through
+    ``mc.lab`` that takes no argument or a pass name keeps list_triangles' units hidden."""
+    import inspect
+
+    from tplib.marching_cubes.lab import gpu_state
+
+    monkeypatch.setattr(answers, "_passed", {})
+    mc._run_pass("list_triangles")
+    for name, fn in vars(gpu_state).items():
+        if name.startswith("_") or not inspect.isfunction(fn) or fn.__module__ != gpu_state.__name__:
+            continue
+        params = [p for p in inspect.signature(fn).parameters.values() if p.default is p.empty]
+        if params and params[0].name != "pass_name":
+            continue
+        out = fn("list_triangles") if params else fn()
+        rows = out if isinstance(out, list) else []
+        shown = {r.get("sampler"): r.get("unit") for r in rows
+                 if isinstance(r, dict) and r.get("pass") == "list_triangles"}
+        assert not (isinstance(out, dict) and out == UNITS) and shown != UNITS, \
+            f"gpu_state.{name} hands out Q7's answer: {out}"

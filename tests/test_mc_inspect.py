@@ -29,13 +29,13 @@ def test_units_listed_from_the_live_programs(monkeypatch):
     monkeypatch.setattr(answers, "_passed", {})  # Q7 not passed in this session
     v = mc.gen_vertices("1.0 - length(ws)", bounds=((-1.2,) * 3, (1.2,) * 3), cells=8)
     mc.render(v, size=(32, 32), texturing="triplanar")
-    rows = gpu_state._live_units()  # texture_units() hides them until Q7 passed
+    rows = gpu_state.texture_units()  # hides list_triangles' units until Q7 passed
     found = {(r["pass"], r["sampler"]): (r["type"], r["unit"]) for r in rows}
     # list_triangles' units are Q7's answer: hidden (None) until Q7 passed, live for its check
     for sampler, kind in (("density", "sampler3D"), ("case_triangles", "isampler2D"),
                           ("triangle_table", "isampler2D")):
         assert found[("list_triangles", sampler)] == (kind, None)
-    assert gpu_state.live_units("list_triangles") == {"density": 2, "case_triangles": 0,
+    assert gpu_state._pass_units("list_triangles") == {"density": 2, "case_triangles": 0,
                                                       "triangle_table": 1}
     assert found[("gen_vertices", "density")] == ("sampler3D", 0)
     assert found[("render", "surface_texture")] == ("sampler2D", 0)

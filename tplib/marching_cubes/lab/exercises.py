@@ -33,7 +33,7 @@ from ..passes.gen_vertices import gen_vertices
 from ..grid import make_density, make_grid
 from ..passes.list_triangles import RECORD, list_triangles, triangle_records_gl
 from ..passes.render import render
-from .gpu_state import PASS_FILES, live_units, read_triangle_table
+from .gpu_state import PASS_FILES, _pass_units, read_triangle_table
 
 
 # ------------------------------------------------------------------ Q5: the case in GLSL
@@ -111,8 +111,9 @@ def check_case_index(code) -> CheckResult:
     Returns
     -------
     CheckResult
-        PASS with the lab's lines, or FAIL naming the mistake (``>`` for ``>=``, inverted
-        bits, reversed bit order), the first wrong cell, or the compile error on your line.
+        PASS with the lab's lines, or FAIL naming the mistake (corners at 0 on the wrong side,
+        inverted bits, reversed bit order), the first wrong cell, or the compile error on your
+        line.
     """
     early = answers.unrunnable("q05", code)
     if early is not None:
@@ -291,7 +292,7 @@ TRIES = {"q07": Tries(), "q08": Tries()}
 # ------------------------------------------------------------ Q7: the units of the samplers
 def _run_pass(pass_name):
     """Run ``pass_name`` (and those before it) once on a small sphere, so that its program is
-    live for :func:`tplib.marching_cubes.lab.gpu_state.live_units`."""
+    live for Q7's check."""
     kw = dict(bounds=((-1.2,) * 3, (1.2,) * 3), cells=8)
     if pass_name == "build_density":
         build_density("1.0 - length(ws)", **kw)
@@ -332,7 +333,7 @@ def check_texture_units(answer, pass_name: str = "list_triangles", *,
         return CheckResult(False, _("answer with a dict {{sampler name: unit}}, got {kind}.")
                            .format(kind=type(answer).__name__))
     _run_pass(pass_name)
-    truth = live_units(pass_name)
+    truth = _pass_units(pass_name)
     missing = sorted(set(truth) - set(answer))
     extra = sorted(set(answer) - set(truth))
     if missing or extra:

@@ -57,10 +57,15 @@ def texture_units() -> list[dict]:
     return sorted(rows, key=lambda r: (order.index(r["pass"]), r["sampler"]))
 
 
-def live_units(pass_name: str) -> dict[str, int]:
-    """``{sampler: unit}`` of one pass's live program: what Q7's check compares with (private
-    to the check and the tests; a notebook shows :func:`texture_units`)."""
-    return {r["sampler"]: r["unit"] for r in gl.call(_units_gl) if r["pass"] == pass_name}
+def _live_units() -> list[dict]:
+    """:func:`texture_units`' rows with every unit shown, Q7's included: private to Q7's check
+    and the tests (no public call hands out Q7's answer before its check passed)."""
+    return gl.call(_units_gl)
+
+
+def _pass_units(pass_name: str) -> dict[str, int]:
+    """``{sampler: unit}`` of one pass's live program: what Q7's check compares with."""
+    return {r["sampler"]: r["unit"] for r in _live_units() if r["pass"] == pass_name}
 
 
 PROBE_UNITS = 4  #: the texture units :func:`bound_textures` asks about (0-3)
