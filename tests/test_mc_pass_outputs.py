@@ -62,3 +62,36 @@ def test_empty_blocks_counts_blocks_without_triangles():
     class World:
         triangles_per_block = np.array([[[0, 3], [5, 0]]])
     assert pass_outputs.empty_blocks(World()) == 2
+
+
+def _prediction_cell(pid):
+    """The markdown asking prediction ``pid`` of notebook 03, and its code cell."""
+    import pathlib
+
+    import nbformat
+
+    nb = nbformat.read(pathlib.Path(__file__).parents[1] / "notebooks"
+                       / "03_marching_cubes_passes.ipynb", 4)
+    i = next(i for i, c in enumerate(nb.cells) if pid in c.metadata.get("tags", []))
+    return nb.cells[i - 1].source, nb.cells[i].source
+
+
+@pytest.mark.gl
+def test_p03_cut_cells_can_be_reasoned_from_what_the_page_gives():
+    """The page gives the sphere's radius in cells: its area counted in cell faces,
+    4π r² / 32³, is an estimate a student can make before the picture, and it holds within the
+    prediction's tolerance, while a blind 1 % or 50 % misses (the page used to give no size)."""
+    import re
+
+    from tplib import answers
+
+    text, cell = _prediction_cell("p03_cut_cells")
+    radius = float(re.search(r"radius\s+is about (\d+) cells", text).group(1))
+    tolerance = float(re.search(r"tolerance=([0-9.]+)", cell).group(1))
+    passes = mc.extract_passes(mc.SPHERE, bounds=mc.SPHERE_BOUNDS, cells=32,
+                               method="transform_feedback")
+    measured = pass_outputs.cut_cell_percent(passes)
+    for guess, status in ((100 * 4 * np.pi * radius ** 2 / 32 ** 3, "HELD"), (1, "MISSED"),
+                          (50, "MISSED")):
+        answers.predict("p03_cut_cells", guess, tolerance=tolerance)
+        assert answers.held("p03_cut_cells", measured, look="").kind == status, (guess, measured)
