@@ -66,8 +66,8 @@ HINTS = {
             "the surface has length sin θ and points towards the eye."),
     "q05": ("A cell has 8 corners; the case has one bit per corner.",
             "Corner c of the cell is at cell + CORNER[c]; texelFetch reads its density exactly.",
-            "Corner 0 is the lowest bit. The check's volume puts some corners exactly on the "
-            "surface: is a point of the surface solid or empty in the lab's convention?"),
+            "Corner 0 is the lowest bit. Some corners of the check's volume lie exactly on the "
+            "surface, at density 0: the lab's tables count a point of the surface as solid."),
     "q06": ("One instanced draw runs the 4 vertices of the quad once per slice: "
             "gl_InstanceID = 0, 1, 2, ...",
             "The loop of glDrawArrays draws one instance each time, so gl_InstanceID is always "
