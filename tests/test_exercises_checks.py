@@ -271,13 +271,13 @@ def test_q03s_truth_is_what_the_gpu_computes():
 def test_q08s_key_is_the_live_measurement():
     from tplib import _key
 
-    m = mc.integer_table_measurement()
+    m = mc._integer_table_measurement()
     assert m["exact"] and m["wrong"] > m["not_whole"] > 0 and m["wrong_at_centres"] == 0
     assert _key.answer("q08") == m["wrong"] == EXERCISES["q08"][1][0]
 
 
 def test_q08_counting_the_fractions_only_gets_its_hint():
-    m = mc.integer_table_measurement()
+    m = mc._integer_table_measurement()
     result = mc.check_integer_table(m["not_whole"], tries=mc.Tries())
     assert not result.passed and "fractions only" in result.message
 
@@ -419,3 +419,20 @@ def test_no_public_name_of_gpu_state_hands_out_q07s_units(monkeypatch):
                  if isinstance(r, dict) and r.get("pass") == "list_triangles"}
         assert not (isinstance(out, dict) and out == UNITS) and shown != UNITS, \
             f"gpu_state.{name} hands out Q7's answer: {out}"
+
+
+def test_no_public_call_of_the_checks_module_hands_out_q08s_count():
+    """Q8's count is measured by the check's own private function: no public function of the
+    module that takes no argument returns it before Q8 passed (integer_table_measurement()
+    did, through mc.lab.exercises)."""
+    import inspect
+
+    count = _key.answer("q08")
+    for name, fn in vars(mc).items():
+        if name.startswith("_") or not inspect.isfunction(fn) or fn.__module__ != mc.__name__:
+            continue
+        if any(p.default is p.empty for p in inspect.signature(fn).parameters.values()):
+            continue
+        out = fn()
+        values = list(out.values()) if isinstance(out, dict) else []
+        assert count not in values, f"exercises.{name}() hands out Q8's count: {out}"

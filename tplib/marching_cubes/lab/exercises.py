@@ -366,7 +366,7 @@ def check_texture_units(answer, pass_name: str = "list_triangles", *,
 
 
 # ---------------------------------------------- Q8: what a filtered read does to an integer table
-def integer_table_measurement() -> dict:
+def _integer_table_measurement() -> dict:
     """The triangle table read back through the GPU both ways (what Q8's check rests on).
 
     Returns
@@ -393,7 +393,7 @@ def check_integer_table(count, *, tries: Tries | None = None) -> CheckResult:
     """Check the student's answer to Q8: how many of the 4096 entries of the triangle table
     the filtered float read (``read_triangle_table(filtered=True)``) gets wrong.
 
-    The truth is measured live (:func:`integer_table_measurement`): the table read through
+    The truth is measured live (:func:`_integer_table_measurement`): the table read through
     ``texelFetch`` on the ``isampler2D``, against the same numbers read with ``texture()`` and
     LINEAR filtering.
 
@@ -419,7 +419,7 @@ def check_integer_table(count, *, tries: Tries | None = None) -> CheckResult:
     tries = TRIES["q08"] if tries is None else tries
     if not tries.allow():
         return tries.refusal("q08")
-    m = integer_table_measurement()
+    m = _integer_table_measurement()
     if int(count) == m["wrong"]:
         return answers.passed("q08", _(
             "{wrong} of 4096 entries are wrong, {not_whole} of them not whole numbers; "
