@@ -95,3 +95,12 @@ def test_p03_cut_cells_can_be_reasoned_from_what_the_page_gives():
                           (50, "MISSED")):
         answers.predict("p03_cut_cells", guess, tolerance=tolerance)
         assert answers.held("p03_cut_cells", measured, look="").kind == status, (guess, measured)
+
+
+def test_p03_pillars_asks_from_the_term_not_from_the_answer():
+    """The prompt gives the pillars' term (which reads x and y only) and lets the student
+    conclude; it used to call them 'vertical pillars along z', which is the answer."""
+    text, cell = _prediction_cell("p03_pillars")
+    assert "1/r − 1" in text and "(±1, ±1)" in text
+    assert "vertical" not in text.lower() and "along z" not in text.lower(), text
+    assert "every slice" in cell  # still one of the choices
