@@ -89,7 +89,7 @@ EXERCISES = {
                            "the same on the tile faces"),
     }),
     "q05": (mc.check_case_index, [lab("q05")], {
-        "> for >=": (lab("q05").replace(">=", ">"), ">= 0.0, not > 0.0"),
+        "> for >=": (lab("q05").replace(">=", ">"), "exactly at density 0"),
         "reversed bit order": (lab("q05").replace("1 << c", "1 << (7 - c)"), "bit order is reversed"),
         "inverted bits": (lab("q05").replace(">=", "<"), "inverted"),
     }),
@@ -175,6 +175,8 @@ def test_a_typical_wrong_answer_fails_with_its_hint(question, wrong):
 # what a FAIL must never print, whatever the wrong answer: the answer's formula (compared
 # without spaces, with − read as -), so that no wrong attempt hands the student the answer
 SPELLED = {
+    "q05": [">=0", "1<<c", "(1<<"],
+    "q06": ["gl_InstanceID+slice_offset", "slice_offset+gl_InstanceID"],
     "q09": ["sample_density(ws+", "sample_density(ws-", "-normalize("],
     "q10": ["da/(da-db)", "db/(db-da)", "-da/(db-da)"],
 }
@@ -188,6 +190,20 @@ def test_a_wrong_answers_fail_does_not_spell_the_answer(question, wrong):
     said = str(result).replace(" ", "").replace("\u2212", "-")
     leaked = [f for f in SPELLED[question] if f in said]
     assert not leaked, f"{question} {wrong!r}: the FAIL spells {leaked}: {result}"
+
+
+# what the last hint must not spell: the step that is the answer (Q5's inside rule, Q8's count)
+LAST_HINT_SPELLS = {
+    "q05": [">=", "positive or exactly 0", "1 <<"],
+    "q08": ["count the true", "sum(", "count_nonzero", "!="],
+}
+
+
+@pytest.mark.parametrize("question", sorted(LAST_HINT_SPELLS))
+def test_the_last_hint_leaves_the_last_step_to_the_student(question):
+    last = answers.hint(question, 3).lower()
+    leaked = [w for w in LAST_HINT_SPELLS[question] if w in last]
+    assert not leaked, f"{question}'s hint 3 spells {leaked}: {last}"
 
 
 @pytest.mark.parametrize("question", GLSL)
@@ -249,13 +265,13 @@ def test_q03s_truth_is_what_the_gpu_computes():
 def test_q08s_key_is_the_live_measurement():
     from tplib import _key
 
-    m = mc.integer_table_measurement()
+    m = mc._integer_table_measurement()
     assert m["exact"] and m["wrong"] > m["not_whole"] > 0 and m["wrong_at_centres"] == 0
     assert _key.answer("q08") == m["wrong"] == EXERCISES["q08"][1][0]
 
 
 def test_q08_counting_the_fractions_only_gets_its_hint():
-    m = mc.integer_table_measurement()
+    m = mc._integer_table_measurement()
     result = mc.check_integer_table(m["not_whole"])
     assert not result.passed and "fractions only" in result.message
 
@@ -265,7 +281,7 @@ def test_q07s_key_is_the_live_program():
     from tplib.marching_cubes.lab import gpu_state
 
     mc._run_pass("list_triangles")
-    assert _key.answer("q07") == gpu_state.live_units("list_triangles") == UNITS
+    assert _key.answer("q07") == gpu_state._pass_units("list_triangles") == UNITS
 
 
 def test_q07s_probe_shows_what_the_host_bound_on_each_unit():
@@ -360,3 +376,43 @@ def test_q11s_target_is_drawn_and_is_the_shape_the_check_wants():
     assert 0.1 < background.mean() < 0.9  # a shape, framed
     with pytest.raises(ValueError, match="target must be one of"):
         shape.target_picture("noise")
+
+
+def test_no_public_name_of_gpu_state_hands_out_q07s_units(monkeypatch):
+    """Before Q7 passed, every public function of gpu_state a student can reach through
+    ``mc.lab`` that takes no argument or a pass name keeps list_triangles' units hidden."""
+    import inspect
+
+    from tplib.marching_cubes.lab import gpu_state
+
+    monkeypatch.setattr(answers, "_passed", {})
+    mc._run_pass("list_triangles")
+    for name, fn in vars(gpu_state).items():
+        if name.startswith("_") or not inspect.isfunction(fn) or fn.__module__ != gpu_state.__name__:
+            continue
+        params = [p for p in inspect.signature(fn).parameters.values() if p.default is p.empty]
+        if params and params[0].name != "pass_name":
+            continue
+        out = fn("list_triangles") if params else fn()
+        rows = out if isinstance(out, list) else []
+        shown = {r.get("sampler"): r.get("unit") for r in rows
+                 if isinstance(r, dict) and r.get("pass") == "list_triangles"}
+        assert not (isinstance(out, dict) and out == UNITS) and shown != UNITS, \
+            f"gpu_state.{name} hands out Q7's answer: {out}"
+
+
+def test_no_public_call_of_the_checks_module_hands_out_q08s_count():
+    """Q8's count is measured by the check's own private function: no public function of the
+    module that takes no argument returns it before Q8 passed (integer_table_measurement()
+    did, through mc.lab.exercises)."""
+    import inspect
+
+    count = _key.answer("q08")
+    for name, fn in vars(mc).items():
+        if name.startswith("_") or not inspect.isfunction(fn) or fn.__module__ != mc.__name__:
+            continue
+        if any(p.default is p.empty for p in inspect.signature(fn).parameters.values()):
+            continue
+        out = fn()
+        values = list(out.values()) if isinstance(out, dict) else []
+        assert count not in values, f"exercises.{name}() hands out Q8's count: {out}"

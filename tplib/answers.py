@@ -69,8 +69,9 @@ HINTS = {
     "q05": (N_("A cell has 8 corners; the case has one bit per corner."),
             N_("Corner c of the cell is at cell + CORNER[c]; texelFetch reads its density "
                "exactly."),
-            N_("A corner is inside when its density is positive or exactly 0; corner 0 is the "
-               "lowest bit.")),
+            N_("Corner 0 is the lowest bit. Some corners of the check's volume lie exactly on "
+               "the surface, at density 0: the lab's tables count a point of the surface as "
+               "solid.")),
     "q06": (N_("One instanced draw runs the 4 vertices of the quad once per slice: "
                "gl_InstanceID = 0, 1, 2, ..."),
             N_("The loop of glDrawArrays draws one instance each time, so gl_InstanceID is always "
@@ -85,7 +86,9 @@ HINTS = {
     "q08": (N_("What is the average of edge 3 and edge 11? Is it an edge of the same triangle?"),
             N_("exact and filtered are numpy arrays of shape (256, 16): compare them entry by "
                "entry."),
-            N_("A comparison of two arrays gives an array of booleans; numpy can count the True.")),
+            N_("Wrong means not the table's number: a fraction is wrong, and so is a whole "
+               "number naming another edge; where the blended neighbours are equal, the entry "
+               "survives.")),
     "q09": (N_("The gradient of the density points toward where it grows."),
             N_("Inside the solid the density is positive: it grows inward."),
             N_("A difference on both sides of ws along each axis is exact to second order.")),
