@@ -245,11 +245,9 @@ def test_the_preview_draws_while_dragging_and_the_exact_picture_follows(open_not
     # HELD_REST_MS late, the browser says the hand rests)
     assert during.count("preview") >= 2 and "jpeg" not in during, during
     value = slider.value
-    expected = px.render(mode=nb.dropdown("mode").value, height_scale=value,
+    expected = px.render("parallax", height_scale=value,  # 02 draws Q4's mode only
                          camera_pitch=nb.slider("camera pitch").value,
-                         camera_yaw=nb.slider("camera yaw").value,
-                         layers=int(nb.slider("layers").value),
-                         self_shadow=nb.checkbox("self_shadow").checked, size=400)
+                         camera_yaw=nb.slider("camera yaw").value, size=400)
     nb.wait_for_picture(expected, img, tolerance=0)
     assert nb.picture_bytes(img) == to_png(expected)
     assert img.evaluate("img => img.dataset.preview === undefined")  # the exact picture shows

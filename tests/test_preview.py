@@ -151,16 +151,19 @@ def test_es300_header_and_what_es_lacks():
 
 
 def test_the_scene_uses_the_loaders_expanded_source():
-    """The preview's GLSL is gl.load_source's (includes and snippet blocks expanded), not the
-    files: the phong() of the include is in the fragment stage, no tplib directive is left."""
+    """The preview's GLSL is the loader's as the pass compiles it (includes expanded, the
+    exercise blocks filled by the teacher's key), not the files nor load_source's blanks: the
+    phong() of the include and Q1's key lines are in the fragment stage, no directive is left."""
     import tplib.parallax as px
-    from tplib import gl
+    from tplib import _key
+    from tplib.gl.shaders import _compiled_source
     from tplib.parallax import renderer
 
     _, scene, _ = scene_and_picture(lambda: px.render(size=16))
     fragment = scene["sources"]["fragment"]
     assert "vec3 phong(" in fragment and "#include" not in fragment and "#begin" not in fragment
-    expanded = gl.load_source(renderer.FRAGMENT).text
+    assert all(line.strip() in fragment for line in _key.answer("q01").splitlines() if line.strip())
+    expanded = _compiled_source(renderer.FRAGMENT).text
     body = [line for line in expanded.splitlines()[1:] if line.strip() and not line.startswith("#line")]
     assert [line for line in fragment.splitlines()[4:] if line.strip()] == body
 

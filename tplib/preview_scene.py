@@ -42,10 +42,12 @@ def _texture(blobs: dict, image: np.ndarray, mipmaps: bool, flip: bool = True) -
 
 
 def _sources(vertex: str, fragment: str, snippets=None, defines=None) -> dict:
-    from . import gl
+    # as the pass compiles them: the exercise blocks filled with the teacher's key, or with
+    # the student's passed lines (gl.load_source hands out the blanks)
+    from .gl.shaders import _compiled_source
 
-    return {"vertex": es300(gl.load_source(vertex, snippets, defines).text),
-            "fragment": es300(gl.load_source(fragment, snippets, defines).text)}
+    return {"vertex": es300(_compiled_source(vertex, snippets, defines).text),
+            "fragment": es300(_compiled_source(fragment, snippets, defines).text)}
 
 
 def quad_scene(params: dict) -> tuple[dict, dict]:
