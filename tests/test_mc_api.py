@@ -92,11 +92,6 @@ def test_what_03_cut_is_linked_from_where_it_branches_off():
     assert "\n### Q6 on this GL\n" in _markdown("07_under_the_hood.ipynb")
 
 
-def test_03_holds_to_its_word_budget():
-    words = len(_markdown("03_marching_cubes_passes.ipynb").split())
-    assert words <= 1700, f"03 has {words} words of markdown (at most 1700, issue 19)"
-
-
 def test_pass_2s_host_code_takes_its_units_from_the_key():
     """Q7's answer is not in the file that binds the textures (issue 18): list_triangles.py
     binds each sampler's texture on the unit the teacher's key gives, with no unit number."""

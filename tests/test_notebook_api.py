@@ -2,6 +2,7 @@
 
 * a notebook imports at most three tplib modules (one per part, ``answers``, ``widgets``);
 * no code cell is longer than 12 lines: machinery lives in named, documented functions;
+* the path, 00-06, holds at most 7,500 words of lesson text (markdown);
 * every notebook 01-06 asks at least two predictions, each a code cell tagged ``prediction``,
   and asks none in prose.
 
@@ -16,10 +17,13 @@ from pathlib import Path
 import nbformat
 import pytest
 
+from notebook_words import markdown_words
+
 NOTEBOOK_DIR = Path(__file__).resolve().parents[1] / "notebooks"
 PATH = [f"{n:02d}" for n in range(7)]  # 00-06: the lab's path
 PENDING: set[str] = set()
 MAX_MODULES, MAX_LINES, MIN_PREDICTIONS = 3, 12, 2
+MAX_PATH_WORDS = 7500
 PROSE_PREDICTION = re.compile(r"(?i)type your guess|what do you expect\?")
 
 
@@ -75,3 +79,8 @@ def test_predictions_are_cells_not_prose(number):
     prose = [i for i, c in enumerate(nb.cells) if c.cell_type == "markdown"
              and PROSE_PREDICTION.search(c.source)]
     assert not prose, f"{number}: predictions asked in prose in cells {prose}"
+
+
+def test_the_path_holds_at_most_7500_words():
+    words = {n: markdown_words(_notebook(n)) for n in PATH}
+    assert sum(words.values()) <= MAX_PATH_WORDS, f"00-06 hold {sum(words.values())} words: {words}"
