@@ -205,7 +205,10 @@ async def _run_notebook(hub: Hub, student: str, token: str, notebook: str) -> di
                                     "kernel": {"name": "python3"}})
     kernel = session["kernel"]["id"]
     ws_url = hub.url.replace("http", "ws") + f"/user/{student}/api/kernels/{kernel}/channels"
-    ws = await websocket_connect(HTTPRequest(ws_url, headers={"Authorization": f"token {token}"}),
+    # three kernels start at once on two cores: the kernel's channels open once it answers,
+    # which takes longer than tornado's 20 s default under that load (bounded all the same)
+    ws = await websocket_connect(HTTPRequest(ws_url, headers={"Authorization": f"token {token}"},
+                                             connect_timeout=180, request_timeout=180),
                                  max_message_size=64 * 1024 * 1024)
     session_id, replies, printed = uuid.uuid4().hex, [], []
     try:
