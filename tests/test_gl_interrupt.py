@@ -6,7 +6,6 @@ import signal
 import subprocess
 import sys
 import textwrap
-import threading
 import time
 
 import numpy as np
@@ -14,6 +13,7 @@ import pytest
 
 import tplib.gl as gl
 import tplib.marching_cubes as mc
+from ticker import ticking
 from tplib.gl import rawgl
 
 pytestmark = pytest.mark.gl
@@ -30,23 +30,13 @@ def long_density(terms: int, salt: float) -> str:
 
 
 def test_other_threads_run_while_a_long_density_compiles_and_runs():
-    ticks, stop = [], threading.Event()
-
-    def ticker():  # stands for the kernel's widget threads
-        while not stop.is_set():
-            ticks.append(time.perf_counter())
-            time.sleep(0.002)
-
-    thread = threading.Thread(target=ticker)
-    thread.start()
-    start = time.perf_counter()
-    try:
-        mesh = mc.extract(long_density(120, time.time() % 1), bounds=B, cells=12,
-                          method="compute")
-    finally:
-        end = time.perf_counter()
-        stop.set()
-        thread.join()
+    with ticking(0.002) as ticks:  # the kernel's widget threads
+        start = time.perf_counter()
+        try:
+            mesh = mc.extract(long_density(120, time.time() % 1), bounds=B, cells=12,
+                              method="compute")
+        finally:
+            end = time.perf_counter()
     assert len(mesh.points) > 0
     if end - start < 0.3:
         pytest.skip(f"the extraction took {1e3 * (end - start):.0f} ms: too fast to tell")

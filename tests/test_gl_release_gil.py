@@ -1,12 +1,12 @@
 """The GL thread waits for the driver with the GIL released (tplib.gl.rawgl.finish before each
 read-back), and the pictures read back are the same bytes as when moderngl's read does the wait."""
-import threading
 import time
 
 import numpy as np
 import pytest
 
 import tplib.gl as gl
+from ticker import ticking
 import tplib.marching_cubes as mc
 import tplib.parallax as px
 from tplib.gl import rawgl
@@ -66,20 +66,8 @@ def test_another_thread_runs_while_the_gl_thread_waits_for_a_render(monkeypatch)
         waits.append((start, time.perf_counter()))
 
     monkeypatch.setattr(rawgl, "finish", timed_finish)
-    ticks, stop = [], threading.Event()
-
-    def ticker():  # stands for the kernel's message threads
-        while not stop.is_set():
-            ticks.append(time.perf_counter())
-            time.sleep(0.001)
-
-    thread = threading.Thread(target=ticker)
-    thread.start()
-    try:
+    with ticking(0.001) as ticks:  # the kernel's message threads
         image = gl.call(_slow_picture, 4000)
-    finally:
-        stop.set()
-        thread.join()
     assert image.shape == (256, 256, 4)
     assert len(waits) == 1, "render_pass waits for the draw once, before its read-back"
     start, end = waits[0]

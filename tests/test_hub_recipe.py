@@ -56,14 +56,15 @@ def test_students_get_the_environment_bench_class_measured(monkeypatch, bench, v
         assert extra[key] == bench.RECIPE_ENV[key], key
 
 
-def test_the_students_copy_comes_first(monkeypatch, values):
+def test_the_students_copy_comes_first(monkeypatch, values, tmp_path):
     env = _recipe(monkeypatch).Spawner.environment
+    home = str(tmp_path / "ada")  # a student's home
 
     class Spawner:
-        home_dir = "/home/ada"
+        home_dir = home
 
-    assert env["PYTHONPATH"](Spawner()) == "/home/ada/tp-shaders"
-    assert env["JUPYTER_CONFIG_PATH"](Spawner()) == "/home/ada/tp-shaders/jupyter_config"
+    assert env["PYTHONPATH"](Spawner()) == f"{home}/tp-shaders"
+    assert env["JUPYTER_CONFIG_PATH"](Spawner()) == f"{home}/tp-shaders/jupyter_config"
     assert values["singleuser"]["extraEnv"]["PYTHONPATH"] == "/home/jovyan/tp-shaders"
 
 
