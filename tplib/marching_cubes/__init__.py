@@ -90,6 +90,11 @@ from .lab.density_study import (basic_shapes, cone_solid_side, falloff_weight_ef
                                 noise_only_adds, pillars_without_horizontal, report_steps,
                                 terms_table)
 from .lab.lesson_panels import rock_panel, sphere_panel
+from .lab.lesson_views import (basic_shapes_view, builder_panel, gradient_direction_text,
+                               interpolation_weights_text, naive_and_triplanar,
+                               noise_in_colour_or_density_view, report_steps_view,
+                               rock_surface, signed_weights_text, smoothing_steps,
+                               target_views)
 from .lab.shading_exercises import (check_edge_interpolation, check_gradient_glsl,
                                     check_triplanar_blend)
 from .lab.shape_exercises import check_density_shape, target_picture
@@ -106,4 +111,8 @@ __all__ += ["SHAPE_BOUNDS", "DensityBuilder", "basic_shapes", "brightness_ratio"
             "noise_in_colour_or_density", "noise_only_adds", "pillars_without_horizontal",
             "report_steps", "rock_panel", "rock_texture", "shading_picture", "shading_surface",
             "signed_weights", "sphere_error_table", "sphere_panel", "target_picture",
-            "terms_table", "weights_outside_share", "what_rounds_the_outline"]
+            "terms_table", "weights_outside_share", "what_rounds_the_outline",
+            "basic_shapes_view", "builder_panel", "gradient_direction_text",
+            "interpolation_weights_text", "naive_and_triplanar", "noise_in_colour_or_density_view",
+            "report_steps_view", "rock_surface", "signed_weights_text", "smoothing_steps",
+            "target_views"]
