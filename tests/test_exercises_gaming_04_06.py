@@ -128,20 +128,21 @@ def _cell(name, tag):
 
 @pytest.mark.gl
 def test_06s_number_predictions_hold_near_the_measure_only():
-    """p06_occlusion's comment once suggested 0.9, which held (the measure is 0.73, the default
-    tolerance 25 %): a student copying the example got YOUR GUESS HELD.  Each numeric
-    prediction of 06 holds for its measured value, misses 20 % away, and no number in its
-    comment holds."""
+    """p06_occlusion's comment (now p13_occlusion, in 13) once suggested 0.9, which held (the
+    measure is 0.73, the default tolerance 25 %): a student copying the example got YOUR GUESS
+    HELD.  Each numeric prediction of 06 (and the occlusion one, moved to 13) holds for its
+    measured value, misses 20 % away, and no number in its comment holds."""
     texture = mc.rock_texture(64)
     rock = mc.shading_surface(mc.composite_body("noise"), bounds=mc.SHAPE_BOUNDS, cells=64,
                               occlusion_rays=16)
     view = dict(up="z", yaw=35, pitch=20, size=(320, 320), texture=texture, texture_scale=1.5)
     off = mc.render(rock, texturing="triplanar", occlusion=False, **view)
     on = mc.render(rock, texturing="triplanar", occlusion=True, **view)
-    measures = {"p06_occlusion": mc.brightness_ratio(off, on),
+    measures = {"p13_occlusion": mc.brightness_ratio(off, on),  # moved to 13 (issue 19)
                 "p06_stretched": 100 * mc.naive_stretch_share(rock, 2.0)}
+    notebooks = {"p13_occlusion": "13_texturing_further", "p06_stretched": "06_triplanar_texturing"}
     for pid, measured in measures.items():
-        source = _cell("06_triplanar_texturing", pid)
+        source = _cell(notebooks[pid], pid)
         examples = [float(x) for x in re.findall(r"#.*?(\d+\.\d+|\d+)", source)]
         for guess, kind in [(measured, "HELD"), (1.2 * measured, "MISSED"),
                             (0.8 * measured, "MISSED"), *((x, "MISSED") for x in examples)]:

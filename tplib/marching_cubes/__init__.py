@@ -94,7 +94,7 @@ from .lab.lesson_views import (basic_shapes_view, builder_panel, gradient_direct
                                interpolation_weights_text, naive_and_triplanar,
                                noise_in_colour_or_density_view, report_steps_view,
                                rock_surface, signed_weights_text, smoothing_steps,
-                               target_views)
+                               target_views, terms_view)
 from .lab.shading_exercises import (check_edge_interpolation, check_gradient_glsl,
                                     check_triplanar_blend)
 from .lab.shape_exercises import check_density_shape, target_picture
@@ -115,4 +115,4 @@ __all__ += ["SHAPE_BOUNDS", "DensityBuilder", "basic_shapes", "brightness_ratio"
             "basic_shapes_view", "builder_panel", "gradient_direction_text",
             "interpolation_weights_text", "naive_and_triplanar", "noise_in_colour_or_density_view",
             "report_steps_view", "rock_surface", "signed_weights_text", "smoothing_steps",
-            "target_views"]
+            "target_views", "terms_view"]

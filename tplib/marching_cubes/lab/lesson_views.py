@@ -58,6 +58,13 @@ def interpolation_weights_text(cells: int = 16) -> str:
 
 
 # ------------------------------------------------------------------------------ notebook 05
+def terms_view():
+    """The terms of Q11 (:func:`.density_study.terms_table`) as a displayed table."""
+    from IPython.display import HTML
+
+    return HTML(density_study.terms_table())
+
+
 def basic_shapes_view():
     """The report's sphere, cylinder and cone (:func:`.density_study.basic_shapes`), side by
     side."""
