@@ -39,6 +39,13 @@ def test_units_listed_from_the_live_programs(monkeypatch):
                                                       "triangle_table": 1}
     assert found[("gen_vertices", "density")] == ("sampler3D", 0)
     assert found[("render", "surface_texture")] == ("sampler2D", 0)
+    # what notebook 03 prints after Q7: the same rows, Q7's units as "?"
+    lines = gpu_state.texture_units_text(rows).splitlines()
+    assert len(lines) == len(rows)
+    assert any(l.split() == ["list_triangles", "isampler2D", "case_triangles", "unit", "?"]
+               for l in lines), lines
+    assert any(l.split() == ["render", "sampler2D", "surface_texture", "unit", "0"]
+               for l in lines), lines
 
 
 def test_records_table_shows_the_first_rows_and_counts_the_rest():
@@ -47,6 +54,12 @@ def test_records_table_shows_the_first_rows_and_counts_the_rest():
     html = gpu_state.table_html(records, rows=3)
     assert html.count("<tr>") == 4 and "<th>cell</th>" in html and "<th>edges</th>" in html
     assert "[3 4 5]" in html and "[0 8 3]" in html and "9 more rows" in html
+
+
+def test_show_table_is_the_table_under_its_caption():
+    records = np.zeros(12, mc.RECORD)
+    shown = gpu_state.show_table(records, rows=3, caption="cell = outtripos <b>")
+    assert shown.data == ("<p>cell = outtripos &lt;b&gt;</p>" + gpu_state.table_html(records, 3))
 
 
 def test_records_table_refuses_a_bad_row_count():

@@ -46,38 +46,25 @@ def test_composite_error_is_float32_rounding():
     assert error == pytest.approx(0.5, rel=1e-3)
 
 
-def test_units_in_use_counts_units_holding_a_texture():
-    rows = [{"unit": 0, "texture_3d": None, "texture_2d": (256, 1)},
-            {"unit": 1, "texture_3d": (9, 9, 9), "texture_2d": (16, 256)},
-            {"unit": 2, "texture_3d": None, "texture_2d": None}]
-    assert pass_outputs.units_in_use(rows) == 2
-
-
-@pytest.mark.gl
-def test_the_filtered_read_gives_numbers_between_entries():
-    assert pass_outputs.filtered_read_gives() == "a number between them"
-
-
 def test_empty_blocks_counts_blocks_without_triangles():
     class World:
         triangles_per_block = np.array([[[0, 3], [5, 0]]])
     assert pass_outputs.empty_blocks(World()) == 2
 
 
-def _prediction_cell(pid):
-    """The markdown asking prediction ``pid`` of notebook 03, and its code cell."""
+def _prediction_cell(pid, notebook="03_marching_cubes_passes.ipynb"):
+    """The markdown asking prediction ``pid`` of ``notebook``, and its code cell."""
     import pathlib
 
     import nbformat
 
-    nb = nbformat.read(pathlib.Path(__file__).parents[1] / "notebooks"
-                       / "03_marching_cubes_passes.ipynb", 4)
+    nb = nbformat.read(pathlib.Path(__file__).parents[1] / "notebooks" / notebook, 4)
     i = next(i for i, c in enumerate(nb.cells) if pid in c.metadata.get("tags", []))
     return nb.cells[i - 1].source, nb.cells[i].source
 
 
 @pytest.mark.gl
-def test_p03_cut_cells_can_be_reasoned_from_what_the_page_gives():
+def test_p11_cut_cells_can_be_reasoned_from_what_the_page_gives():
     """The page gives the sphere's radius in cells: its area counted in cell faces,
     4π r² / 32³, is an estimate a student can make before the picture, and it holds within the
     prediction's tolerance, while a blind 1 % or 50 % misses (the page used to give no size)."""
@@ -85,7 +72,7 @@ def test_p03_cut_cells_can_be_reasoned_from_what_the_page_gives():
 
     from tplib import answers
 
-    text, cell = _prediction_cell("p03_cut_cells")
+    text, cell = _prediction_cell("p11_cut_cells", "11_marching_cubes_further.ipynb")
     radius = float(re.search(r"radius\s+is about (\d+) cells", text).group(1))
     tolerance = float(re.search(r"tolerance=([0-9.]+)", cell).group(1))
     passes = mc.extract_passes(mc.SPHERE, bounds=mc.SPHERE_BOUNDS, cells=32,
@@ -93,8 +80,8 @@ def test_p03_cut_cells_can_be_reasoned_from_what_the_page_gives():
     measured = pass_outputs.cut_cell_percent(passes)
     for guess, status in ((100 * 4 * np.pi * radius ** 2 / 32 ** 3, "HELD"), (1, "MISSED"),
                           (50, "MISSED")):
-        answers.predict("p03_cut_cells", guess, tolerance=tolerance)
-        assert answers.held("p03_cut_cells", measured, look="").kind == status, (guess, measured)
+        answers.predict("p11_cut_cells", guess, tolerance=tolerance)
+        assert answers.held("p11_cut_cells", measured, look="").kind == status, (guess, measured)
 
 
 def test_p03_pillars_asks_from_the_term_not_from_the_answer():
@@ -104,3 +91,31 @@ def test_p03_pillars_asks_from_the_term_not_from_the_answer():
     assert "1/r − 1" in text and "(±1, ±1)" in text
     assert "vertical" not in text.lower() and "along z" not in text.lower(), text
     assert "every slice" in cell  # still one of the choices
+
+
+@pytest.mark.gl
+def test_the_slices_panel_draws_the_slice_its_slider_names():
+    """Notebook 03's slider: k from 0 to nz (corner layers), the picture of slice k of the
+    clipped volume, redrawn when the slider moves."""
+    import time
+
+    from tplib.images import to_png
+    from tplib.marching_cubes.lab import figures, lesson_panels
+
+    volume = np.linspace(-9, 9, 5 * 5 * 4, dtype=np.float32).reshape(5, 5, 4)
+    box = lesson_panels.density_slices_panel(volume, BOUNDS)
+    slider = box.children[0].children[0]
+    assert (slider.description, slider.min, slider.max, slider.value) == ("slice", 0, 3, 1)
+    picture = box.children[1].children[0]  # the ImageView's picture widget
+    clipped = np.clip(volume, -4, 4)
+
+    def expected(k):
+        return to_png(figures.density_slices_figure(clipped, BOUNDS, [k],
+                                                    title="density clipped to ±4"))
+
+    assert picture.value == expected(1)
+    slider.value = 3  # redrawn, maybe on the view's thread
+    deadline = time.monotonic() + 30
+    while picture.value != expected(3) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert picture.value == expected(3) and expected(3) != expected(1)

@@ -60,6 +60,10 @@ def test_host_calls_count_one_draw_against_one_per_slice():
     assert m["slices"] == 8
     assert m["instanced"]["draws"] == 1 and m["loop"]["draws"] == 8
     assert m["loop"]["uniform_sets"] - m["instanced"]["uniform_sets"] == 8 - 1
+    text = pass_timings.host_calls_text(m).splitlines()  # what notebook 03 prints
+    assert [line.split()[:3] for line in text] == [["instanced:", "1", "draw"],
+                                                  ["loop:", "8", "draw"]]
+    assert text[1].split()[4] == str(m["loop"]["uniform_sets"])
     # the counting is undone: a later pass counts nothing and still draws
     import moderngl
     assert moderngl.VertexArray.render.__name__ == "render"

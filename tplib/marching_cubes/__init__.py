@@ -63,20 +63,22 @@ from .lab.exercises import (check_case_index, check_integer_table, check_slice_l
                             check_texture_units)
 from .lab.figures import density_slices_figure, integer_vs_filtered
 from .lab.gpu_state import (bound_textures, bound_textures_text, layered_draw_source,
-                            read_triangle_table, table_html, texture_units)
-from .lab.pass_outputs import (FILTERED_READS, PILLAR_SLICES, cases_figure, composite_error,
-                               cut_cell_percent, filtered_read_gives, pillar_slices,
-                               records_count_text, show_vertex_mesh, units_in_use,
-                               vertex_mesh)
-from .lab.pass_timings import host_calls
+                            read_triangle_table, show_table, table_html, texture_units,
+                            texture_units_text)
+from .lab.lesson_panels import density_slices_panel
+from .lab.pass_outputs import (PILLAR_SLICES, cases_figure, composite_error, cut_cell_percent,
+                               lab_start_pictures, pillar_slices, records_count_text,
+                               show_vertex_mesh)
+from .lab.pass_timings import host_calls, host_calls_text
 
-__all__ += ["FILTERED_READS", "PILLAR_SLICES", "bound_textures", "bound_textures_text",
-            "cases_figure", "check_case_index", "check_integer_table", "check_slice_layer",
+__all__ += ["PILLAR_SLICES", "bound_textures", "bound_textures_text", "cases_figure",
+            "check_case_index", "check_integer_table", "check_slice_layer",
             "check_texture_units", "composite_error", "cut_cell_percent",
-            "density_slices_figure", "filtered_read_gives", "host_calls", "integer_vs_filtered",
-            "layered_draw_source", "pillar_slices", "read_shader", "read_triangle_table",
-            "records_count_text", "shader_lines", "show_vertex_mesh", "table_html", "texture_units",
-            "units_in_use", "vertex_mesh"]
+            "density_slices_figure", "density_slices_panel", "host_calls", "host_calls_text",
+            "integer_vs_filtered", "lab_start_pictures", "layered_draw_source",
+            "pillar_slices", "read_shader", "read_triangle_table", "records_count_text",
+            "shader_lines", "show_table", "show_vertex_mesh", "table_html", "texture_units",
+            "texture_units_text"]
 
 # ---- notebooks 04-06 (Q9-Q12)
 from .densities.terms import SHAPE_BOUNDS

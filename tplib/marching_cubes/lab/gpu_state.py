@@ -57,6 +57,15 @@ def texture_units() -> list[dict]:
     return sorted(rows, key=lambda r: (order.index(r["pass"]), r["sampler"]))
 
 
+def texture_units_text(rows=None) -> str:
+    """:func:`texture_units` as lines of text, one per sampler: its pass, type, name and unit
+    (``?`` while hidden); what notebook 03 prints after Q7."""
+    rows = texture_units() if rows is None else rows
+    return "\n".join(f"{r['pass']:15s} {r['type']:11s} {r['sampler']:16s} "
+                     + _("unit {unit}").format(unit="?" if r["unit"] is None else r["unit"])
+                     for r in rows)
+
+
 def _live_units() -> list[dict]:
     """:func:`texture_units`' rows with every unit shown, Q7's included: private to Q7's check
     and the tests (no public call hands out Q7's answer before its check passed)."""
@@ -237,6 +246,21 @@ def table_html(records: np.ndarray, rows: int = 8) -> str:
     more = f"<p>… {len(records) - rows} more rows</p>" if len(records) > rows else ""
     return (f"<table><thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table>"
             f"{more}")
+
+
+def show_table(records: np.ndarray, rows: int = 8, *, caption: str = ""):
+    """:func:`table_html` under a caption, displayed where it is a cell's last expression.
+
+    Returns
+    -------
+    IPython.display.HTML
+    """
+    import html
+
+    from IPython.display import HTML
+
+    head = f"<p>{html.escape(caption)}</p>" if caption else ""
+    return HTML(head + table_html(records, rows))
 
 
 def _fmt(value) -> str:

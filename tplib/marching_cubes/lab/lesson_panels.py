@@ -1,4 +1,4 @@
-"""The widget panels of notebooks 04 and 06: the controls and the picture they redraw, built
+"""The widget panels of notebooks 03, 04 and 06: the controls and the picture they redraw, built
 in one call so that a notebook cell stays short.  Each redraws while a control is dragged
 (:func:`tplib.widgets.interact`, :func:`tplib.orbit.orbit_render`)."""
 from __future__ import annotations
@@ -6,7 +6,35 @@ from __future__ import annotations
 from ...i18n import _
 from .. import shading
 from ..passes.render import render
+from ..densities.shapes import COMPOSITE_BOUNDS
 from .accuracy import SPHERE, SPHERE_BOUNDS, sphere_errors
+from .figures import density_slices_figure
+
+
+def density_slices_panel(volume, bounds=COMPOSITE_BOUNDS, *, clip: float = 4.0):
+    """Notebook 03's slices of pass 1's 3D texture: a ``slice`` slider (k, from 0 to nz) over
+    :func:`~.figures.density_slices_figure` (red solid, blue empty, the surface a black line),
+    the density clipped to ``±clip`` so that the colours stay readable near the pillars' axes.
+
+    Returns
+    -------
+    ipywidgets.VBox
+    """
+    import ipywidgets as w
+    import numpy as np
+
+    from ...widgets import interact
+
+    volume = np.clip(np.asarray(volume), -clip, clip)
+    title = _("density clipped to ±{clip:g}").format(clip=clip)
+
+    def draw(k):
+        return density_slices_figure(volume, bounds, [k], title=title)
+
+    last = volume.shape[2] - 1
+    box, _view = interact(draw, {"k": w.IntSlider(value=last // 2, min=0, max=last,
+                                                  description=_("slice"))})
+    return box
 
 
 def sphere_panel(density: str = SPHERE, bounds=SPHERE_BOUNDS, *, cells: int = 12,

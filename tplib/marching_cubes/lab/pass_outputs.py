@@ -20,8 +20,6 @@ PILLARS = ((-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0))
 """The x, y of the composite's four vertical pillars (notebook 05, Q11)."""
 PILLAR_SLICES = ("every slice", "some slices", "no slice")
 """The choices of notebook 03's prediction about the pillars."""
-FILTERED_READS = ("one of the two", "a number between them")
-"""The choices of notebook 03's prediction about a filtered read between two entries."""
 
 
 def composite_error(volume, bounds, cells) -> tuple[float, float]:
@@ -97,27 +95,34 @@ def vertex_mesh(passes):
     return mesh, len(passes.vertices) / mesh.n_points
 
 
-def units_in_use(rows) -> int:
-    """How many texture units hold a texture of the pass, in :func:`~.gpu_state.bound_textures`'s
-    rows."""
-    return sum(bool(r["texture_3d"] or r["texture_2d"]) for r in rows)
-
-
-def filtered_read_gives() -> str:
-    """What the filtered float read of the triangle table returns between two different
-    entries, measured: one of :data:`FILTERED_READS` (a number between them as soon as one
-    read is not a whole number)."""
-    from .gpu_state import read_triangle_table
-
-    blurred = read_triangle_table(filtered=True)
-    return FILTERED_READS[1] if np.any(np.abs(blurred - np.round(blurred)) > 1e-4) else FILTERED_READS[0]
-
-
-def show_vertex_mesh(mesh, *, title: str = ""):
-    """``mesh`` in the notebook's 3D view (:func:`tplib.view3d.show`): tan, its edges drawn."""
+def show_vertex_mesh(passes, *, title: str = ""):
+    """The vertex buffer of ``passes`` welded into a mesh (:func:`vertex_mesh`), in the
+    notebook's 3D view (:func:`tplib.view3d.show`): tan, its edges drawn."""
     from ...view3d import show
 
+    mesh, _sharing = vertex_mesh(passes)
     return show(mesh, color="tan", show_edges=True, title=title or None)
+
+
+def lab_start_pictures(cells: int = 16, size=(256, 256)):
+    """The lab's starting picture of the sphere (edge midpoints, face normals) beside the same
+    cells with linear vertices and gradient normals (Q9 and Q10, notebook 04).
+
+    Returns
+    -------
+    IPython.display.HTML
+    """
+    from IPython.display import HTML
+
+    from ...widgets import side_by_side
+    from ..extraction import picture
+    from .figures import SPHERE_BOUNDS
+
+    kw = dict(bounds=SPHERE_BOUNDS, cells=cells, size=size)
+    start = picture(shapes.SPHERE, interpolation="midpoint", normals="face", **kw)
+    smooth = picture(shapes.SPHERE, **kw)
+    return HTML(side_by_side([start, smooth], [_("midpoint + face normals (the lab's start)"),
+                                               _("linear + gradient normals")]))
 
 
 def empty_blocks(world) -> int:

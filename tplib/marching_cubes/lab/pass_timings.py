@@ -15,6 +15,7 @@ import moderngl
 import numpy as np
 
 from ... import gl
+from ...i18n import _
 
 from ..passes.build_density import build_density
 from ..extraction import extract_passes
@@ -93,6 +94,13 @@ def host_calls(density, *, bounds, cells) -> dict:
         ``draws`` and ``uniform_sets``.
     """
     return gl.call(_host_calls_gl, density, bounds, cells)
+
+
+def host_calls_text(calls) -> str:
+    """:func:`host_calls`' counts as two lines of text, one per way (what notebook 03 prints)."""
+    return "\n".join(_("{way:>9}: {draws:2d} draw calls, {sets:2d} uniform sets").format(
+        way=way, draws=calls[way]["draws"], sets=calls[way]["uniform_sets"])
+        for way in ("instanced", "loop"))
 
 
 def _host_calls_gl(ctx, density, bounds, cells):
