@@ -52,6 +52,21 @@ def test_empty_blocks_counts_blocks_without_triangles():
     assert pass_outputs.empty_blocks(World()) == 2
 
 
+def test_world_layers_text_sums_the_blocks_and_places_the_busiest_layer():
+    from tplib.marching_cubes.world import BLOCK_SIZE, WORLD_ORIGIN
+
+    class World:
+        triangles_per_block = np.zeros((3, 3, 8), int)
+    World.triangles_per_block[1, 1, 3] = 7  # the central column, layer 3
+    World.triangles_per_block[0, 2, 5] = 2
+    lines = pass_outputs.world_layers_text(World()).splitlines()
+    assert lines[0].endswith("[0 0 0 7 0 2 0 0]")
+    z0 = WORLD_ORIGIN[2] + 3 * BLOCK_SIZE[2]
+    assert f"z from {z0:g} to {z0 + BLOCK_SIZE[2]:g}" in lines[1]
+    columns = np.array([[int(v) for v in line.strip(" []").split()] for line in lines[-3:]])
+    np.testing.assert_array_equal(columns, World.triangles_per_block.sum(axis=2).T)
+
+
 def _prediction_cell(pid, notebook="03_marching_cubes_passes.ipynb"):
     """The markdown asking prediction ``pid`` of ``notebook``, and its code cell."""
     import pathlib

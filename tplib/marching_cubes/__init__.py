@@ -9,7 +9,8 @@ call, in sections (each section's names are added to ``__all__`` where it is imp
   pass's output kept for inspection), :func:`picture`, :func:`build_world` (the lab's
   3 × 3 × 8 blocks of 32³ cells);
 * the lab's shapes — :data:`SPHERE`, :data:`COMPOSITE` and their boxes;
-* notebook 03 (Q5-Q8) — the listings, the checks, and what the page measures of each pass;
+* notebooks 03 and 11 (Q5-Q8) — the listings, the checks, and what the page measures of each
+  pass;
 * notebooks 04-06 (Q9-Q12).
 
 No name of ``__all__`` is a module, and no function carries the name of a module of this
@@ -57,7 +58,7 @@ from .lab.figures import SPHERE_BOUNDS
 
 __all__ += ["COMPOSITE", "COMPOSITE_BOUNDS", "SPHERE", "SPHERE_BOUNDS"]
 
-# ---- notebook 03 (Q5-Q8): listings, checks, what the page measures
+# ---- notebooks 03 and 11 (Q5-Q8): listings, checks, what the page measures
 from ..gl.shaders import read_shader, shader_lines
 from .lab.exercises import (check_case_index, check_integer_table, check_slice_layer,
                             check_texture_units)
@@ -67,14 +68,15 @@ from .lab.gpu_state import (bound_textures, bound_textures_text, layered_draw_so
                             texture_units_text)
 from .lab.lesson_panels import density_slices_panel
 from .lab.pass_outputs import (PILLAR_SLICES, cases_figure, composite_error, cut_cell_percent,
-                               lab_start_pictures, pillar_slices, records_count_text,
-                               show_vertex_mesh)
-from .lab.pass_timings import host_calls, host_calls_text
+                               empty_blocks, lab_start_pictures, pillar_slices,
+                               records_count_text, show_vertex_mesh, world_layers_text)
+from .lab.pass_timings import host_calls, host_calls_text, pass_table
 
 __all__ += ["PILLAR_SLICES", "bound_textures", "bound_textures_text", "cases_figure",
             "check_case_index", "check_integer_table", "check_slice_layer",
             "check_texture_units", "composite_error", "cut_cell_percent",
-            "density_slices_figure", "density_slices_panel", "host_calls", "host_calls_text",
+            "density_slices_figure", "density_slices_panel", "empty_blocks", "host_calls",
+            "host_calls_text", "pass_table", "world_layers_text",
             "integer_vs_filtered", "lab_start_pictures", "layered_draw_source",
             "pillar_slices", "read_shader", "read_triangle_table", "records_count_text",
             "shader_lines", "show_table", "show_vertex_mesh", "table_html", "texture_units",

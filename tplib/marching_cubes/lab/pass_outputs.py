@@ -128,3 +128,24 @@ def lab_start_pictures(cells: int = 16, size=(256, 256)):
 def empty_blocks(world) -> int:
     """How many blocks of a :class:`~tplib.marching_cubes.World` hold no triangle."""
     return int((np.asarray(world.triangles_per_block) == 0).sum())
+
+
+def world_layers_text(world) -> str:
+    """The triangles of the lab's world (:func:`~tplib.marching_cubes.build_world`, default
+    block size and origin) per layer of 3 × 3 blocks along z and per column of blocks, with the
+    busiest layer and the central column placed in the world (what notebook 11 prints)."""
+    from ..world import BLOCK_SIZE, WORLD_ORIGIN
+
+    per_block = np.asarray(world.triangles_per_block)
+    layers = per_block.sum(axis=(0, 1))
+    z0 = WORLD_ORIGIN[2] + BLOCK_SIZE[2] * layers.argmax()
+    x0 = WORLD_ORIGIN[0] + BLOCK_SIZE[0]
+    return "\n".join([
+        _("triangles per layer of 3 × 3 blocks along z (the pillars' axis): {layers}").format(
+            layers=layers),
+        _("the busiest layer, z from {z0:g} to {z1:g}, also holds the horizontal pillar "
+          "(z = -1)").format(z0=z0, z1=z0 + BLOCK_SIZE[2]),
+        _("triangles per column of 8 blocks (x across, y down): the central column, x and y from "
+          "{x0:g} to {x1:g},\nholds the axes of the four pillars (at ±1) and of the hollow "
+          "central one").format(x0=x0, x1=x0 + BLOCK_SIZE[0]),
+        str(per_block.sum(axis=2).T)])
