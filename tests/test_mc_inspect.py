@@ -58,8 +58,9 @@ def test_records_table_shows_the_first_rows_and_counts_the_rest():
 
 def test_show_table_is_the_table_under_its_caption():
     records = np.zeros(12, mc.RECORD)
-    shown = gpu_state.show_table(records, rows=3, caption="cell = outtripos <b>")
-    assert shown.data == ("<p>cell = outtripos &lt;b&gt;</p>" + gpu_state.table_html(records, 3))
+    shown = gpu_state.show_table(records, rows=3, caption="cell = outtripos <b>\n6 records")
+    assert shown.data == ("<p>cell = outtripos &lt;b&gt;<br>6 records</p>"
+                          + gpu_state.table_html(records, 3))
 
 
 def test_records_table_refuses_a_bad_row_count():

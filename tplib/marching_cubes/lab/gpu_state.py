@@ -249,7 +249,8 @@ def table_html(records: np.ndarray, rows: int = 8) -> str:
 
 
 def show_table(records: np.ndarray, rows: int = 8, *, caption: str = ""):
-    """:func:`table_html` under a caption, displayed where it is a cell's last expression.
+    """:func:`table_html` under a caption (its lines kept), displayed where it is a cell's last
+    expression.
 
     Returns
     -------
@@ -259,7 +260,7 @@ def show_table(records: np.ndarray, rows: int = 8, *, caption: str = ""):
 
     from IPython.display import HTML
 
-    head = f"<p>{html.escape(caption)}</p>" if caption else ""
+    head = f"<p>{html.escape(caption).replace(chr(10), '<br>')}</p>" if caption else ""
     return HTML(head + table_html(records, rows))
 
 
