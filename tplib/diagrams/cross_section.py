@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..figures import figure, figure_pixels, new_figure
-from ..parallax import default_surface, read_varying, render, shifted_text_coords
+from ..parallax.renderer import default_surface, read_varying, render, shifted_text_coords
 from ..validate import picture_size
 
 LANDING_MODES = ("parallax", "offset_limited", "steep", "pom")

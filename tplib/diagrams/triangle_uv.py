@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..figures import figure, figure_pixels, new_figure
-from ..parallax import tangent_frame, triangles
+from ..parallax.quad import tangent_frame, triangles
 from ..validate import finite
 
 

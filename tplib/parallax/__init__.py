@@ -4,8 +4,8 @@ module notebooks 01 and 02 import (``from tplib import parallax as p1``).
 * :func:`render` — the quad drawn by the lab's shaders (``shaders/parallax/``), in every mode.
 * :func:`tiles`, :class:`Surface` — the colour, normal and depth maps (made here, or yours).
 * the exercises' checks (:mod:`.exercises`), the measurements under the pictures
-  (:mod:`.measurements`), the lesson's tables and panels (:mod:`.lesson`) and those of the
-  going-further notebook 10 (:mod:`.further`).
+  (:mod:`.measurements`), the lesson's tables (:mod:`.lesson`), its pictures and slider panels
+  (:mod:`.lesson_views`) and the going-further notebook 10's measurements (:mod:`.further`).
 """
 from .exercises import (check_normal_lighting, check_parallax_offset, check_tangent_frame,
                         check_varying_spaces)
@@ -14,9 +14,12 @@ from .further import (least_accurate_mode, mode_error_table, mode_errors, most_a
                       steep_against_pom)
 from .lesson import (TURNED, VIEW_01, VIEW_02, brightness_table, cast_shadow_seen,
                      flat_colour_count, glsl_function, offset_growth, offset_table,
-                     parts_that_move, shading_report, symmetry_report, tangent_near_a_line,
-                     turned_varyings, varying_lines, varying_pictures,
+                     parts_that_move, shader_frame_report, shading_report, symmetry_report,
+                     tangent_near_a_line, turned_varyings, varying_lines, varying_pictures,
                      varyings_table, when_turned, where_the_relief_shows)
+from .lesson_views import (colour_normal_result, cross_section_panel, height_and_maps, light_panel,
+                           modes_panel, normal_against_parallax, parallax_panel, rotation_panel,
+                           triangle_uv_panel)
 from .measurements import (normal_map_effect_table, shader_frame_difference, shading_not_shadow,
                            space_correction, varying_space_errors)
 from .quad import TangentFrame, tangent_frame, triangles
@@ -27,13 +30,16 @@ from .textures import Surface, decode_normals, encode_normals, normal_map, tiles
 __all__ = [
     "MODES", "SHOW", "Surface", "TEXTURE_UNITS", "TURNED", "TangentFrame", "VIEW_01", "VIEW_02",
     "brightness_table", "cast_shadow_seen", "check_normal_lighting", "check_parallax_offset",
-    "check_tangent_frame", "check_varying_spaces", "decode_normals", "default_surface",
-    "encode_normals", "flat_colour_count", "glsl_function", "least_accurate_mode", "matrices",
-    "mode_error_table", "mode_errors", "modes_image", "most_accurate_mode", "normal_map",
-    "normal_map_effect_table", "offset_growth", "offset_table", "panels", "parts_that_move",
-    "read_varying", "render", "shader_frame", "shader_frame_difference", "shading_not_shadow",
-    "shading_report", "shifted_text_coords", "space_correction", "steep_against_pom", "symmetry_report",
-    "tangent_frame", "tangent_near_a_line", "tbn_image", "texels_shown", "tiles",
-    "triangles", "turned_varyings", "varying_lines", "varying_pictures",
-    "varying_space_errors", "varyings_table", "when_turned", "where_the_relief_shows",
+    "check_tangent_frame", "check_varying_spaces", "colour_normal_result", "cross_section_panel",
+    "decode_normals", "default_surface", "encode_normals", "flat_colour_count", "glsl_function",
+    "height_and_maps", "least_accurate_mode", "light_panel", "matrices", "mode_error_table",
+    "mode_errors", "modes_image", "modes_panel", "most_accurate_mode", "normal_against_parallax",
+    "normal_map", "normal_map_effect_table", "offset_growth", "offset_table", "panels",
+    "parallax_panel", "parts_that_move", "read_varying", "render", "rotation_panel",
+    "shader_frame", "shader_frame_difference", "shader_frame_report", "shading_not_shadow",
+    "shading_report", "shifted_text_coords", "space_correction", "steep_against_pom",
+    "symmetry_report", "tangent_frame", "tangent_near_a_line", "tbn_image", "texels_shown",
+    "tiles", "triangle_uv_panel", "triangles", "turned_varyings", "varying_lines",
+    "varying_pictures", "varying_space_errors", "varyings_table", "when_turned",
+    "where_the_relief_shows",
 ]

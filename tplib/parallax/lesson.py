@@ -10,8 +10,8 @@ import numpy as np
 
 from ..figures import figure_pixels, new_figure
 from ..i18n import _
-from .measurements import brightness_by_facing, normal_map_effect, shading_not_shadow, \
-    varyings_at_texel
+from .measurements import brightness_by_facing, normal_map_effect, shader_frame_difference, \
+    shading_not_shadow, varyings_at_texel
 from .quad import tangent_frame, triangles
 from .renderer import SHOW, default_surface, render, shifted_text_coords, texels_shown
 
@@ -73,6 +73,14 @@ def tangent_near_a_line(closeness=(0.5, 0.1, 0.01)) -> str:
     if lengths[-1] > 2 * lengths[0]:
         return "grow"
     return "shrink" if lengths[-1] < lengths[0] / 2 else "stay"
+
+
+def shader_frame_report(rotations=(0.0, 30.0)) -> str:
+    """Q2's frame as the vertex shader outputs it against the formula in numpy, one line per
+    rotation of the quad (:func:`shader_frame_difference`)."""
+    return "\n".join(_("rotation {r:4.0f}°: shader against numpy, largest difference "
+                       "(6 vertices): {d:.1e}").format(r=r, d=shader_frame_difference(r))
+                     for r in rotations)
 
 
 def symmetry_report() -> str:
