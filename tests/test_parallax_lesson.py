@@ -23,7 +23,7 @@ def test_highlight_side_of_a_numpy_picture(where, side):
 def test_00s_light_from_the_top_puts_the_highlight_on_top():
     assert start.highlight_side(start.first_picture(90, 64)) == "top"
     assert start.highlight_side(start.first_picture(225, 64)) != "top"
-    assert "renderer" in start.setup_report() and "phong(" in start.shader_text()
+    assert "renderer" in start.setup_report()
 
 
 def test_the_relief_shows_on_the_bevels_and_nothing_is_cast():

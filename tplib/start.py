@@ -34,14 +34,6 @@ def setup_report() -> str:
 
 
 #: the shader files of the first picture
-SHADERS = ("start/first_picture.frag", "common/phong.glsl")
-
-
-def shader_text() -> str:
-    """The first picture's fragment shader and the Phong lighting it includes, as on disk."""
-    return "\n".join(gl.read_shader(name) for name in SHADERS)
-
-
 def sphere_3d():
     """A sphere in the 3D view Part 2 uses for its meshes (pyvista): interactive in a live
     JupyterLab, a still picture elsewhere."""
@@ -51,6 +43,13 @@ def sphere_3d():
 
     return view3d.show(pv.Sphere(radius=1.0, theta_resolution=48, phi_resolution=48),
                        color="#d9733a", smooth_shading=True, window_size=(360, 280))
+
+
+def light_slider():
+    """00's slider: ``light_angle`` from 0° to 360°, 45° to start (:func:`first_picture`)."""
+    import ipywidgets as w
+
+    return w.IntSlider(value=45, min=0, max=360, step=5, description="light_angle")
 
 
 def first_picture(light_angle: float = 45.0, size: int = 256) -> np.ndarray:
@@ -107,12 +106,6 @@ def highlight_side(image: np.ndarray) -> str:
     return ("right", "top", "left", "bottom")[int(((highlight_angle(image) + 45) % 360) // 90)]
 
 
-def highlight_table(angles=(0, 45, 90, 180, 270)) -> str:
-    """The highlight's direction measured on :func:`first_picture` for each light angle."""
-    return "\n".join(_("light at {light:3d} deg -> highlight at {spot:6.1f} deg").format(
-        light=a, spot=highlight_angle(first_picture(a, 256))) for a in angles)
-
-
 #: where 00's exercise wants the highlight: the bottom-left of the sphere, and how close
 TARGET_HIGHLIGHT, TOLERANCE = 225.0, 10.0
 
@@ -137,7 +130,8 @@ def check_highlight(angle) -> CheckResult:
         return waiting("set my_angle in the cell above to a light angle in degrees, then run "
                        "the cell again.")
     if not is_number(angle) or not math.isfinite(angle):  # numpy scalars are numbers
-        return CheckResult(False, f"my_angle must be a number of degrees, got {angle!r}.")
+        return CheckResult(False, _("my_angle must be a number of degrees, got {angle!r}.")
+                           .format(angle=angle))
     measured = highlight_angle(first_picture(angle, 256))
     off = abs((measured - TARGET_HIGHLIGHT + 180) % 360 - 180)
     if off < TOLERANCE:
@@ -147,5 +141,5 @@ def check_highlight(angle) -> CheckResult:
     # answer in one try
     return CheckResult(False, _(
         "the highlight is at {measured:.0f}°, not at the bottom-left (0° is right, 90° top). "
-        "Look back at the measurement above: how does the highlight's direction follow the "
+        "Move the slider above and watch: how does the highlight's direction follow the "
         "light's?").format(measured=measured))
