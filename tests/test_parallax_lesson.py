@@ -1,6 +1,8 @@
 """The values notebooks 00, 01, 02 and 10 hold their predictions against, and the tables they
 print (tplib.start, tplib.parallax.lesson and .further), each against numpy or against what
 the pictures must show."""
+import re
+
 import numpy as np
 import pytest
 
@@ -117,3 +119,24 @@ def test_the_rotation_sliders_picture_is_the_four_passes_under_their_names():
         assert drawn.mean() > 0.3
         assert np.array_equal(panel[drawn], im[..., :3][drawn]), name
         assert (panel[~drawn] == 255).all(), name
+
+
+def test_at_a_grazing_view_plain_parallax_discards_the_most_and_offset_limiting_the_least():
+    """10's text under discarded_table, checked against the pictures: the share of pixels lost
+    at pitch 75°, each mode against mode "normal"; and the layers walked follow mix(32, 8, z)."""
+    from tplib.parallax.further import GRAZING
+
+    line = p1.discarded_table(GRAZING, pitches=(75.0,), size=128)
+    lost = {mode: float(share) for mode, share in re.findall(r"(\w+)\s+([\d.]+)%", line)}
+    assert set(lost) == {"parallax", "offset_limited", "steep", "pom"}, line
+    assert max(lost, key=lost.get) == "parallax" and min(lost, key=lost.get) == "offset_limited"
+    layers = float(line.rsplit("layers", 1)[1])
+    assert layers == pytest.approx(32 + (8 - 32) * np.cos(np.radians(75.0)), abs=0.05)
+
+
+def test_the_mode_error_picture_shows_every_parallax_mode():
+    from tplib.parallax.further import GRAZING, PARALLAX_MODES
+
+    picture = p1.mode_error_picture(GRAZING, pitch=70.0, size=48)
+    assert picture.dtype == np.uint8 and picture.ndim == 3 and picture.shape[1] > picture.shape[0]
+    assert len(PARALLAX_MODES) == 4

@@ -10,8 +10,8 @@ module notebooks 01 and 02 import (``from tplib import parallax as p1``).
 from .exercises import (check_normal_lighting, check_parallax_offset, check_tangent_frame,
                         check_varying_spaces)
 from .figures import modes_image, panels, tbn_image
-from .further import (least_accurate_mode, mode_error_table, mode_errors, most_accurate_mode,
-                      steep_against_pom)
+from .further import (discarded_table, least_accurate_mode, mode_error_picture,
+                      mode_error_table, mode_errors, most_accurate_mode, steep_against_pom)
 from .lesson import (TURNED, VIEW_01, VIEW_02, brightness_table, cast_shadow_seen,
                      flat_colour_count, glsl_function, offset_growth, offset_table,
                      parts_that_move, shader_frame_report, shading_report, symmetry_report,
@@ -31,8 +31,8 @@ __all__ = [
     "MODES", "SHOW", "Surface", "TEXTURE_UNITS", "TURNED", "TangentFrame", "VIEW_01", "VIEW_02",
     "brightness_table", "cast_shadow_seen", "check_normal_lighting", "check_parallax_offset",
     "check_tangent_frame", "check_varying_spaces", "colour_normal_result", "cross_section_panel",
-    "decode_normals", "default_surface", "encode_normals", "flat_colour_count", "glsl_function",
-    "height_and_maps", "least_accurate_mode", "light_panel", "matrices", "mode_error_table",
+    "decode_normals", "discarded_table", "default_surface", "encode_normals", "flat_colour_count", "glsl_function",
+    "height_and_maps", "least_accurate_mode", "light_panel", "matrices", "mode_error_table", "mode_error_picture",
     "mode_errors", "modes_image", "modes_panel", "most_accurate_mode", "normal_against_parallax",
     "normal_map", "normal_map_effect_table", "offset_growth", "offset_table", "panels",
     "parallax_panel", "parts_that_move", "read_varying", "render", "rotation_panel",

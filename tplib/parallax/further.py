@@ -7,6 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..figures import figure_pixels, new_figure
 from ..i18n import _
 from .renderer import MODES, default_surface, render, shifted_text_coords
 
@@ -61,6 +62,36 @@ def mode_error_table(view, pitches=(0.0, 45.0, 70.0, 80.0), size: int = 256) -> 
             cells.append(f"{e.mean():10.1f} / {np.percentile(e, 99):6.1f}")
         lines.append(f"{pitch:5.0f}°  " + "".join(f"{c:>22s}" for c in cells))
     return "\n".join(lines)
+
+
+def discarded_table(view=GRAZING, pitches=(0.0, 45.0, 75.0), size: int = 256) -> str:
+    """The share of the quad's pixels each parallax mode discards (its shifted coordinates
+    left the texture), against mode ``"normal"``, and the layers steep and POM walk at the
+    centre of the picture (``mix(32, 8, viewDir.z)``), at each camera pitch."""
+    lines = []
+    for pitch in pitches:
+        kw = dict(view, camera_pitch=pitch, size=size)
+        drawn = (render("normal", **kw)[..., 3] > 0).sum()
+        lost = {m: 1 - (render(m, **kw)[..., 3] > 0).sum() / drawn for m in PARALLAX_MODES}
+        layers = 32 + (8 - 32) * np.cos(np.radians(pitch))
+        lines.append(_("pitch {pitch:4.0f}°  discarded: {lost}   | layers {layers:4.1f}").format(
+            pitch=pitch, lost=", ".join(f"{m} {v:5.1%}" for m, v in lost.items()),
+            layers=layers))
+    return "\n".join(lines)
+
+
+def mode_error_picture(view=GRAZING, pitch: float = 70.0, size: int = 256) -> np.ndarray:
+    """:func:`mode_errors` of every parallax mode at ``pitch``, side by side on one colour
+    scale (0 to 32 texels), as an RGB picture."""
+    fig = new_figure(figsize=(12, 3.2))
+    axes = fig.subplots(1, len(PARALLAX_MODES))
+    for ax, m in zip(axes, PARALLAX_MODES):
+        shown = ax.imshow(mode_errors(m, **dict(view, camera_pitch=pitch, size=size)),
+                          cmap="magma", vmin=0, vmax=32)
+        ax.set_title(_("{mode}, pitch {pitch:.0f}°").format(mode=m, pitch=pitch))
+        ax.axis("off")
+    fig.colorbar(shown, ax=axes, label=_("error (texels)"), shrink=0.8)
+    return figure_pixels(fig)
 
 
 @dataclass(frozen=True)
