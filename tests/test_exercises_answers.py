@@ -108,3 +108,11 @@ def test_a_non_glsl_question_reveals_its_answer_after_its_pass():
     assert body not in str(check_density_shape("return 1.0 - length(ws);"))
     result = check_density_shape(body.replace("return f;", "return 3.0 * f;"))
     assert result.passed and body in result.message and body in answers.reveal("q11")
+
+
+def test_q11s_pass_on_the_notebooks_target_shows_its_density_once():
+    from tplib.marching_cubes.lab.shape_exercises import NOTEBOOK_TARGET
+    body = _key.answer(NOTEBOOK_TARGET)
+    result = check_density_shape(body, NOTEBOOK_TARGET)
+    falloff = "f -= dot(ws.xy, ws.xy);"
+    assert result.passed and result.message.count(falloff) == 1

@@ -31,3 +31,11 @@ def test_a_guess_outside_the_choices_is_not_recorded():
 def test_a_bad_id_names_the_form():
     with pytest.raises(ValueError, match="pNN_name"):
         predictions.predict("guess", 1)
+
+
+@pytest.mark.parametrize("measured, shown", [(78.4743, "78.5"), (0.72613, "0.726"),
+                                             (3030.0, "3030"), (12.0, "12"), (1234.56, "1235")])
+def test_a_measured_number_is_shown_to_the_digits_a_student_reads(measured, shown):
+    answers.predict("p04_test_digits", 1, tolerance=0.0)
+    verdict = answers.held("p04_test_digits", measured, look="x")
+    assert f"gives {shown}." in str(verdict) and "78.4743" not in str(verdict)

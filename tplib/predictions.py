@@ -126,10 +126,18 @@ def held(pid: str, measured, *, look: str) -> Verdict:
         right = guess == measured_text
     else:
         measured = float(measured)
-        measured_text = f"{measured:g}"
+        measured_text = _number_text(measured)
         right = abs(guess - measured) <= tolerance * max(abs(measured), 1e-12)
     if right:
         return Verdict("HELD", _("the picture gives {measured}, as you guessed. {look}").format(
             measured=measured_text, look=look))
     return Verdict("MISSED", _("you guessed {guess}, the picture gives {measured}. {look}").format(
-        guess=guess if choices else f"{guess:g}", measured=measured_text, look=look))
+        guess=guess if choices else _number_text(guess), measured=measured_text, look=look))
+
+
+def _number_text(x: float) -> str:
+    """A measured number as a student reads it: whole numbers whole, others to 3 digits
+    (78.4743 reads 78.5, 0.72613 reads 0.726, 3030.0 reads 3030)."""
+    if float(x).is_integer() or abs(x) >= 100:
+        return f"{x:.0f}"
+    return f"{x:.3g}"

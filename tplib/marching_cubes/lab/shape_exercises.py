@@ -150,7 +150,8 @@ def check_density_shape(code, target: str = "falloff") -> CheckResult:
         return answers.passed("q11", _(
             "your solid and the target's overlap at {overlap:.1%} (intersection over union of "
             "the {corners}³ corners).").format(overlap=overlap, corners=SHAPE_CELLS + 1),
-            _("the target's density:\n{formula}").format(formula=_target_body(target)))
+            None if target == NOTEBOOK_TARGET  # the PASS shows the key's lines: once
+            else _("the target's density:\n{formula}").format(formula=_target_body(target)))
     extra = np.count_nonzero(solid & ~wanted)
     missing = np.count_nonzero(wanted & ~solid)
     message = _("your solid and the target's overlap at {overlap:.1%} (PASS from {least:.0%}): "
