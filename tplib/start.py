@@ -43,14 +43,12 @@ def shader_text() -> str:
 
 
 def sphere_3d():
-    """A sphere in the 3D view Part 2 uses for its meshes (pyvista): interactive in a live
-    JupyterLab, a still picture elsewhere."""
-    import pyvista as pv
-
+    """A sphere in the 3D view Part 2 uses for its meshes (:func:`tplib.view3d.show`: the lab's
+    render pass, turned by dragging)."""
     from . import view3d
 
-    return view3d.show(pv.Sphere(radius=1.0, theta_resolution=48, phi_resolution=48),
-                       color="#d9733a", smooth_shading=True, window_size=(360, 280))
+    return view3d.show(view3d.sphere(radius=1.0, resolution=48), color="#d9733a",
+                       smooth_shading=True, window_size=(360, 280))
 
 
 def first_picture(light_angle: float = 45.0, size: int = 256) -> np.ndarray:

@@ -1,6 +1,9 @@
-"""The GPU passes' output as a pyvista mesh and back: :func:`to_mesh` (a triangle soup, or
-welded by the grid edge each vertex lies on, :func:`edge_ids`) and :func:`mesh_vertices`."""
+"""The GPU passes' output as a mesh and back: :func:`to_mesh` (a pyvista mesh: a triangle soup,
+or welded by the grid edge each vertex lies on, :func:`edge_ids`), :class:`WeldedMesh` (the
+same welded mesh in numpy, for a kernel that need not load VTK) and :func:`mesh_vertices`."""
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -21,17 +24,49 @@ def edge_ids(grid: Grid, records: np.ndarray) -> np.ndarray:
     return flat * 3 + axis[records["edges"]]
 
 
-def to_mesh(grid: Grid | None, records, vertices, welded: bool, triangles=None):
-    """Build the pyvista mesh from gen_vertices' output (and the grid and records, to weld),
-    or from a welded mesh's shared vertices and ``triangles`` (:func:`_compute.mesh_gl`).
+@dataclass(frozen=True)
+class WeldedMesh:
+    """A welded triangle mesh in numpy: each point once, no zero-area triangle (:func:`weld`).
 
-    A welded mesh holds each position once and no zero-area triangle (:func:`weld`); a soup
-    is the passes' triangles as they are, three vertices each, zero-area ones included."""
-    import pyvista as pv
+    What :func:`to_mesh` makes with ``welded=True``, without VTK (about 60 MiB of a kernel
+    that only counts the points or shows the mesh: :func:`tplib.view3d.show` draws it).
 
+    Attributes
+    ----------
+    points, normals : ndarray (n, 3)
+    occlusion : ndarray (n,)
+    triangles : ndarray (k, 3) of int
+    """
+
+    points: np.ndarray
+    normals: np.ndarray
+    occlusion: np.ndarray
+    triangles: np.ndarray
+
+    @property
+    def n_points(self) -> int:
+        return len(self.points)
+
+    @property
+    def n_cells(self) -> int:
+        return len(self.triangles)
+
+    def vertices(self) -> np.ndarray:
+        """The mesh as a triangle soup of :data:`VERTEX` (three vertices per triangle)."""
+        tri = self.triangles.ravel()
+        out = np.zeros(len(tri), VERTEX)
+        out["position"] = self.points[tri]
+        out["normal"] = self.normals[tri]
+        out["occlusion"] = self.occlusion[tri]
+        return out
+
+
+def welded_mesh(grid: Grid | None, records, vertices, triangles=None) -> WeldedMesh:
+    """gen_vertices' output welded by grid edge (``grid`` and ``records``), or a welded mesh's
+    shared ``vertices`` and ``triangles`` (:func:`_compute.mesh_gl`), as a :class:`WeldedMesh`."""
     if len(vertices) == 0:
-        return pv.PolyData()
-    if welded and triangles is None:
+        return WeldedMesh(np.zeros((0, 3)), np.zeros((0, 3)), np.zeros(0), np.zeros((0, 3), np.int64))
+    if triangles is None:
         ids = edge_ids(grid, records).ravel()
         unique, first, inverse = np.unique(ids, return_index=True, return_inverse=True)
         triangles = inverse.reshape(-1, 3)
@@ -39,8 +74,23 @@ def to_mesh(grid: Grid | None, records, vertices, welded: bool, triangles=None):
         np.add.at(normals, inverse, vertices["normal"])  # face normals: averaged; gradient: equal
         vertices = vertices[first].copy()
         vertices["normal"] = normals / np.linalg.norm(normals, axis=1, keepdims=True)
+    return WeldedMesh(*weld(vertices, triangles))
+
+
+def to_mesh(grid: Grid | None, records, vertices, welded: bool, triangles=None):
+    """Build the pyvista mesh from gen_vertices' output (and the grid and records, to weld),
+    or from a welded mesh's shared vertices and ``triangles`` (:func:`_compute.mesh_gl`).
+
+    A welded mesh holds each position once and no zero-area triangle (:func:`weld`,
+    :func:`welded_mesh`); a soup is the passes' triangles as they are, three vertices each,
+    zero-area ones included."""
+    import pyvista as pv
+
+    if len(vertices) == 0:
+        return pv.PolyData()
     if welded:
-        points, normals, occlusion, connectivity = weld(vertices, triangles)
+        w = welded_mesh(grid, records, vertices, triangles)
+        points, normals, occlusion, connectivity = w.points, w.normals, w.occlusion, w.triangles
     else:  # a soup of three vertices per triangle
         points, normals, occlusion = vertices["position"], vertices["normal"], vertices["occlusion"]
         connectivity = np.arange(len(vertices)).reshape(-1, 3)

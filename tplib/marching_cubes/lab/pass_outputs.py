@@ -14,7 +14,7 @@ from ...i18n import _
 from .. import tables
 from ..densities import shapes
 from ..grid import Grid
-from ..mesh import to_mesh
+from ..mesh import welded_mesh
 
 PILLARS = ((-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0))
 """The x, y of the composite's four vertical pillars (notebook 05, Q11)."""
@@ -91,9 +91,10 @@ def records_count_text(passes) -> str:
 
 
 def vertex_mesh(passes):
-    """The vertex buffer of ``passes`` as a welded pyvista mesh (this very buffer), and the
-    number of triangles computing each surface point on average."""
-    mesh = to_mesh(passes.grid, passes.records, passes.vertices, welded=True)
+    """The vertex buffer of ``passes`` as a welded mesh (this very buffer, a
+    :class:`~tplib.marching_cubes.mesh.WeldedMesh`: no VTK), and the number of triangles
+    computing each surface point on average."""
+    mesh = welded_mesh(passes.grid, passes.records, passes.vertices)
     return mesh, len(passes.vertices) / mesh.n_points
 
 
