@@ -74,3 +74,20 @@ def test_gradient_normals_are_numpy_central_differences():
 def test_a_cell_outside_the_grid_is_refused():
     with pytest.raises(ValueError, match="from 0 to 5"):
         one_cell.step_cell(6, 0, 0)
+
+
+def test_the_3d_view_turns_and_shows_the_inside_corners_in_red():
+    step = one_cell.step_cell(1, 1, 1)
+    assert step.bits.any() and not step.bits.all()
+    front = one_cell.cell_picture(step, size=(260, 210)).astype(int)
+    turned = one_cell.cell_picture(step, yaw=30.0, pitch=60.0, size=(260, 210)).astype(int)
+    assert front.shape == (210, 260, 3)
+    assert np.abs(front - turned).max(axis=-1).mean() > 5  # another side of the cell
+    red = (front[..., 0] > 180) & (front[..., 1] < 80) & (front[..., 2] < 80)  # tab:red corners
+    assert red.sum() > 20
+    outside = one_cell.step_cell(0, 0, 0)  # the grid's corner: every corner outside the sphere
+    assert not outside.bits.any()
+    picture = one_cell.cell_picture(outside, size=(260, 210)).astype(int)
+    assert ((picture[..., 0] > 180) & (picture[..., 1] < 80) & (picture[..., 2] < 80)).sum() == 0
+    view = one_cell.cell_view(step)
+    assert view.picture().shape == (420, 520, 3)

@@ -4,7 +4,7 @@ edges, the interpolated points and the triangles, every value read back from the
 :func:`step_cell` runs ``build_density`` (the corner densities), ``list_triangles`` (the cell's
 records) and ``gen_vertices`` on those records twice (midpoint and linear vertices, gradient
 normals); :func:`one_cell_figure` draws it; :func:`one_cell_panel` is the notebook's i/j/k
-sliders; :func:`cell_view` the pyvista 3D view.
+sliders; :func:`cell_view` the same cell in 3D, turned by dragging.
 """
 from __future__ import annotations
 
@@ -242,29 +242,40 @@ def one_cell_panel(*, density=SPHERE, bounds=SPHERE_BOUNDS, cells=CELLS, cell=DE
     return box
 
 
-def cell_view(step: CellStep):
-    """The cell's wireframe, corners and triangles in a pyvista view (static under nbval)."""
-    import pyvista as pv
+def cell_view(step: CellStep, *, size=(520, 420)):
+    """The cell's edges, corners (red inside, blue outside), cut edges and triangles in 3D,
+    turned by dragging (:class:`tplib.orbit.OrbitView`; the wheel zooms).
 
-    from .. import view3d
+    Drawn by matplotlib, as the figure's 3D panel (:func:`one_cell_figure`): no VTK in the
+    kernel (a VTK view keeps 100 MiB or more of it, issue 23).
 
-    pl = view3d.plotter((520, 420))
-    p = step.positions
-    lines = np.hstack([[2, a, b] for a, b in tables.EDGE_CORNERS])
-    pl.add_mesh(pv.PolyData(p, lines=lines), color="grey", line_width=2)
-    cut = np.hstack([[2, *tables.EDGE_CORNERS[e]] for e in step.cut_edges]) if step.cut_edges \
-        else None
-    if cut is not None:
-        pl.add_mesh(pv.PolyData(p, lines=cut), color="orange", line_width=5)
-    pl.add_points(p, scalars=step.bits.astype(float), cmap=["#3b6fb6", "#d62728"],
-                  point_size=16, render_points_as_spheres=True, show_scalar_bar=False)
-    if len(step.linear):
-        n = len(step.linear)
-        faces = np.hstack([np.full((n // 3, 1), 3), np.arange(n).reshape(-1, 3)]).ravel()
-        pl.add_mesh(pv.PolyData(step.linear["position"], faces), color="#66bb77", opacity=0.8,
-                    show_edges=True)
-    pl.add_axes()
-    return view3d.show(pl, title=f"cell {step.cell}, case {step.case}")
+    Returns
+    -------
+    tplib.orbit.OrbitView
+    """
+    from ..orbit import OrbitView
+
+    title = f"cell {step.cell}, case {step.case}"
+
+    def draw(yaw, pitch, zoom, size):
+        return cell_picture(step, yaw=yaw, pitch=pitch, zoom=zoom, size=size, title=title)
+
+    return OrbitView(draw, yaw=-60.0, pitch=22.0, size=size)
+
+
+def cell_picture(step: CellStep, *, yaw: float = -60.0, pitch: float = 22.0, zoom: float = 1.0,
+                 size=(520, 420), title: str = "") -> np.ndarray:
+    """The 3D panel of :func:`one_cell_figure` alone, seen from ``yaw`` (azimuth) and ``pitch``
+    (elevation) degrees, ``zoom`` times nearer; (height, width, 3) uint8."""
+    dpi = 80
+    fig = new_figure(figsize=(size[0] / dpi, size[1] / dpi), dpi=dpi)
+    ax = fig.add_subplot(projection="3d")
+    _cube_axes(ax, step)
+    ax.view_init(elev=pitch, azim=yaw)
+    ax.set_box_aspect(None, zoom=zoom)
+    if title:
+        ax.set_title(title, fontsize=10)
+    return figure_pixels(fig)
 
 
 @figure("q05_one_cell", "Q5: one cell stepped through: corner densities, sign bits, case, table "
