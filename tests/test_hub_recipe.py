@@ -3,6 +3,7 @@
 The recipe itself runs in a real hub in tests/test_hub.py; here, fast, what must be the same
 in every form: the students' environment, the memory limit, the culling, the lab's folder."""
 import importlib.util
+import re
 import sys
 from pathlib import Path
 from urllib.parse import parse_qs, urlsplit
@@ -97,3 +98,54 @@ def test_the_link_opens_the_folder_the_hub_points_at(monkeypatch, values):
     assert opened == _recipe(monkeypatch).Spawner.default_url == values["singleuser"]["defaultUrl"]
     with pytest.raises(ValueError, match="hub must be the hub's URL"):
         link.link("hub.example.edu", "https://git.example.edu/course/tp-shaders.git")
+
+
+def _numbers(text: str) -> list[float]:
+    return [float(n) for n in re.findall(r"\d+(?:\.\d+)?", text)]
+
+
+def _sizing_table(readme: str):
+    """hub/README's bench_class table: {notebook: (peak, final, final private)} for the recipe
+    (the bold numbers), and the server's (final, private)."""
+    rows, server = {}, None
+    for line in readme.splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) == 5 and re.match(r"\d\d_", cells[0]):
+            peak, final = (float(re.search(r"\*\*(\d+)\*\*", c).group(1)) for c in cells[1:3])
+            rows[cells[0]] = (peak, final, float(cells[3]))
+        elif len(cells) == 5 and cells[0].startswith("the single-user server"):
+            server = (float(cells[2]), float(cells[3]))
+    return rows, server
+
+
+def test_the_class_size_in_the_readmes_is_bench_class_of_their_table(bench):
+    """hub/README's class size is bench_class's class_size of the table it prints, and the
+    README's 'Teaching with tplib' quotes the same numbers."""
+    hub_readme = (HUB / "README.md").read_text()
+    rows, server = _sizing_table(hub_readme)
+    assert len(rows) >= 8 and server, "the table of bench_class's rows is in hub/README.md"
+    measured = [{"notebook": name, "peak MiB": p, "final MiB": f, "final anon MiB": a,
+                 "CPU s": 1.0, "wall s": 1.0} for name, (p, f, a) in rows.items()]
+    size = bench.class_size(measured, {"final MiB": server[0], "final anon MiB": server[1]})
+    whole = next(line for line in hub_readme.splitlines() if line.startswith("| whole RSS"))
+    s, p, f, per_student, students = _numbers(whole.split("|", 2)[1]) + _numbers(whole.split("|", 2)[2])
+    assert (s, p, f) == (server[0], max(r[0] for r in rows.values()), max(r[1] for r in rows.values()))
+    assert per_student == round(size["per student MiB"])
+    assert students == size["by memory"]
+    shared = next(line for line in hub_readme.splitlines() if line.startswith("| libraries' pages"))
+    private, students_private = _numbers(shared.split("|", 2)[2])
+    assert private == round(size["private MiB"])
+    assert students_private == size["by private memory"]
+    readme = (REPO / "README.md").read_text()
+    section = readme[readme.index("## Teaching with tplib"):]
+    head = next(line for line in section.splitlines() if line.startswith("| notebook |"))
+    peaks = next(line for line in section.splitlines() if line.startswith("| kernel peak MiB"))
+    finals = next(line for line in section.splitlines() if line.startswith("| after the last cell"))
+    names = [c.strip() for c in head.strip("|").split("|")][1:]
+    notebooks = [name for name in names if name != "server"]
+    assert len(_numbers(peaks)) == len(notebooks) >= 8
+    for name, peak, final in zip(notebooks, _numbers(peaks), _numbers(finals)):
+        row = next(v for k, v in rows.items() if k.startswith(name))
+        assert (peak, final) == row[:2], name
+    assert _numbers(finals)[names.index("server")] == server[0]  # no peak: the server's RSS
+    assert f"({int(students)} by the numbers, {int(students_private)} counting" in " ".join(section.split())
