@@ -93,3 +93,10 @@ def test_00s_sphere_and_03s_vertex_mesh_load_no_vtk():
     std, vtk = out.stdout.strip().splitlines()[-2:]
     assert int(std.split()[1]) > 20, std  # both views drew a surface
     assert vtk == "vtk []", vtk
+
+
+def test_a_bad_colour_or_mesh_is_named():
+    with pytest.raises(ValueError, match="color must be"):
+        view3d.show(view3d.sphere(resolution=8), color=(1.0, 2.0, 0.0))
+    with pytest.raises(TypeError, match="show needs a mesh"):
+        view3d.show([[0.0, 0.0, 0.0]])
