@@ -221,23 +221,5 @@ def _without_vtk_wasm() -> None:
     does not use VTK.wasm; pyvista skips the module when its import fails, which ``None`` in
     ``sys.modules`` makes it do.
     """
-    import sys
-
     if "trame.widgets.vtklocal" not in sys.modules:
         sys.modules["trame.widgets.vtklocal"] = None
-
-
-def screenshot(mesh, *, window_size=(480, 360), **add_mesh_kwargs):
-    """A uint8 picture of ``mesh`` drawn by VTK offscreen (for figures and comparisons).
-
-    Returns
-    -------
-    ndarray, shape (height, width, 3), uint8
-        The plotter is closed before returning.
-    """
-    pl = plotter(window_size)
-    try:
-        pl.add_mesh(mesh, **add_mesh_kwargs)
-        return pl.screenshot(return_img=True)
-    finally:
-        pl.close()
