@@ -45,10 +45,11 @@ def test_flat_shading_gives_each_triangle_its_plane_normal():
 
 def test_the_welded_mesh_in_numpy_is_the_pyvista_one():
     import tplib.marching_cubes as mc
+    from tplib.marching_cubes.lab.pass_outputs import vertex_mesh
     from tplib.marching_cubes.mesh import mesh_vertices, to_mesh
 
     passes = mc.extract_passes(mc.SPHERE, bounds=mc.SPHERE_BOUNDS, cells=12)
-    mesh, sharing = mc.vertex_mesh(passes)
+    mesh, sharing = vertex_mesh(passes)
     vtk = to_mesh(passes.grid, passes.records, passes.vertices, welded=True)
     assert (mesh.n_points, mesh.n_cells) == (vtk.n_points, vtk.n_cells)
     assert sharing == pytest.approx(len(passes.vertices) / vtk.n_points)
@@ -74,11 +75,12 @@ def test_the_numpy_sphere_draws_as_vtks_sphere_source():
 PROBE = """
 import sys
 import tplib.marching_cubes as mc
-from tplib import start
+from tplib import start, view3d
+from tplib.marching_cubes.lab.pass_outputs import vertex_mesh
 view = start.sphere_3d()
 passes = mc.extract_passes(mc.SPHERE, bounds=mc.SPHERE_BOUNDS, cells=16)
-mesh, _ = mc.vertex_mesh(passes)
-shown = mc.show_vertex_mesh(mesh, title="welded")
+mesh, _ = vertex_mesh(passes)
+shown = view3d.show(mesh, color="tan", show_edges=True, title="welded")   # 03's view
 pictures = [view.picture(), shown.picture()]
 print("std", min(round(float(p[..., :3].std())) for p in pictures))
 print("vtk", sorted(m for m in sys.modules if m.split(".")[0] in ("pyvista", "vtk", "vtkmodules"))[:3])
