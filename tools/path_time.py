@@ -20,6 +20,11 @@ predictions           2 per prediction cell (read the question, decide, type, re
 exercises             5 for the first try, 3 per further try, 1.5 per hint opened
 views                 1 per interactive view explored (sliders dragged, picture watched)
 ====================  =====================================================================
+
+The walkers so far passed most exercises at the first try, which a student new to GLSL will
+not.  So the table is printed twice: as walked, and for a **slower student** who needs at least
+:data:`SLOWER_TRIES` tries and opens at least :data:`SLOWER_HINTS` hint on every exercise.  00's
+map gives the slower student's minutes (``tests/test_path_time.py`` holds them together).
 """
 from __future__ import annotations
 
@@ -36,6 +41,7 @@ WALK = Path(__file__).with_name("path_walk.json")
 
 WORDS_PER_MIN, CODE_LINES_PER_MIN = 110, 10
 PREDICTION_MIN, FIRST_TRY_MIN, TRY_MIN, HINT_MIN, VIEW_MIN = 2.0, 5.0, 3.0, 1.5, 1.0
+SLOWER_TRIES, SLOWER_HINTS = 2, 1
 PATH = tuple(f"{n:02d}" for n in range(7))
 
 
@@ -49,8 +55,9 @@ def notebook_counts(path):
     return words, lines, predictions
 
 
-def minutes(path, walk):
-    """The model's minutes for one notebook, as a dict of parts (see the module's table)."""
+def minutes(path, walk, *, least_tries=1, least_hints=0):
+    """The model's minutes for one notebook, as a dict of parts (see the module's table);
+    each exercise counted with at least ``least_tries`` tries and ``least_hints`` hints."""
     words, lines, predictions = notebook_counts(path)
     exercises = walk.get("exercises", {})
     return {
@@ -58,30 +65,27 @@ def minutes(path, walk):
         "code": lines / CODE_LINES_PER_MIN,
         "running": walk.get("run_s", 0.0) / 60.0,
         "predictions": PREDICTION_MIN * predictions,
-        "exercises": sum(FIRST_TRY_MIN + TRY_MIN * (e["tries"] - 1) + HINT_MIN * e["hints"]
-                         for e in exercises.values()),
+        "exercises": sum(FIRST_TRY_MIN + TRY_MIN * (max(e["tries"], least_tries) - 1)
+                         + HINT_MIN * max(e["hints"], least_hints) for e in exercises.values()),
         "views": VIEW_MIN * walk.get("views", 0),
     }
 
 
-def table(walks):
-    """Rows (notebook, parts, total) for every notebook that has a walk, path first."""
+def table(walks, *, slower=False):
+    """Rows (notebook, parts, total) for every notebook that has a walk, in number order; with
+    ``slower``, for the slower student (see the module's docstring)."""
+    least = dict(least_tries=SLOWER_TRIES, least_hints=SLOWER_HINTS) if slower else {}
     rows = []
     for path in sorted(NOTEBOOKS.glob("[0-9][0-9]_*.ipynb")):
         number = path.name[:2]
         if number not in walks:
             continue
-        parts = minutes(path, walks[number])
+        parts = minutes(path, walks[number], **least)
         rows.append((path.stem, parts, sum(parts.values())))
     return rows
 
 
-def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--walk", type=Path, default=WALK, help="the walk's record (JSON)")
-    args = parser.parse_args(argv)
-    walks = json.loads(args.walk.read_text(encoding="utf-8"))["notebooks"]
-    rows = table(walks)
+def _print(rows):
     names = list(rows[0][1]) if rows else []
     print(f"{'notebook':34s}" + "".join(f"{n:>12s}" for n in names) + f"{'total':>8s}")
     path_total = further_total = 0.0
@@ -91,8 +95,18 @@ def main(argv=None):
             path_total += total
         else:
             further_total += total
-    print(f"\nthe path, 00-06: {path_total:.0f} min ({int(path_total // 60)} h "
+    print(f"the path, 00-06: {path_total:.0f} min ({int(path_total // 60)} h "
           f"{round(path_total % 60):02d}); going further and 07: {further_total:.0f} min")
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--walk", type=Path, default=WALK, help="the walk's record (JSON)")
+    args = parser.parse_args(argv)
+    walks = json.loads(args.walk.read_text(encoding="utf-8"))["notebooks"]
+    for slower in (False, True):
+        print(f"\n{'a slower student' if slower else 'as walked'}:")
+        _print(table(walks, slower=slower))
     return 0
 
 
