@@ -266,3 +266,12 @@ def test_the_keys_q03_is_what_quad_vert_does_on_the_gpu():
         got = read_varying(shown, **kw)[drawn]
         measured[name] = ("tangent", "TBN") if np.allclose(got, expected, atol=5e-3) else None
     assert measured == RIGHT
+
+
+def test_q1_code_that_never_reads_the_normal_map_is_told_so_in_one_sentence():
+    from tplib.parallax.exercises import check_normal_lighting
+    result = check_normal_lighting("colour = phong(base, vec3(0.0, 0.0, 1.0), light_dir, "
+                                   "view_dir, 32.0);")
+    assert not result.passed
+    assert "your code never reads normal_tex, so the compiler dropped it" in result.message
+    assert "git checkout" not in result.message and result.message.count("dropped") == 1

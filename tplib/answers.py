@@ -209,8 +209,9 @@ def run_gl(fn, *args):
     except gl.ShaderError as exc:
         return None, CheckResult(False, str(exc))
     except KeyError as exc:  # the pass sets a uniform the compiler dropped with the code
+        name = getattr(exc, "name", None) or str(exc).strip("'")
         return None, CheckResult(False, _("your code never reads {name}, so the compiler "
-                                          "dropped it; the lab's lines read it.").format(name=exc))
+                                          "dropped it; the lab's lines read it.").format(name=name))
     except Exception as exc:  # the student's code broke the pass: a FAIL, never a raise
         return None, CheckResult(False, _("the pass could not run your code: {kind}: "
                                           "{error}").format(kind=type(exc).__name__, error=exc))

@@ -92,7 +92,12 @@ def _declared(sources) -> frozenset:
 
 class UniformError(KeyError):
     """``program[name]`` for a uniform the program does not have: its message names the
-    uniform, the shader files and why (dropped by the compiler, or never declared)."""
+    uniform, the shader files and why (dropped by the compiler, or never declared); ``name`` is
+    the uniform's name alone."""
+
+    def __init__(self, message: str, name: str = ""):
+        super().__init__(message)
+        self.name = name
 
     def __str__(self) -> str:  # KeyError would show the message in quotes
         return str(self.args[0])
@@ -109,7 +114,7 @@ def _missing_uniform(obj, name) -> UniformError:
     else:
         why = (f"{files} has no uniform {name!r}; its uniforms are {sorted(declared)}. If you "
                f"edited {files}, restore the declaration (git checkout -- shaders/)")
-    return UniformError(why)
+    return UniformError(why, str(name))
 
 
 class _Lookups:
