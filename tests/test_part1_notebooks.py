@@ -351,3 +351,12 @@ def test_p10_layers_does_not_hold_a_guess_of_no_shrink():
     for guess, kind in ((1, "MISSED"), (round(shrink), "HELD"), (8, "MISSED")):
         answers.predict("p10_layers", guess, tolerance=tolerance)
         assert answers.held("p10_layers", shrink, look="").kind == kind, (guess, shrink)
+
+
+def test_10_does_not_relate_offset_limiting_to_q4s_division():
+    """10 comes after Q4, but a student may open it first: it does not say that offset limiting
+    is the lab's offset without the division by viewDir.z (one step from Q4's answer), nor
+    print offset limiting's body."""
+    text = "\n".join(c.source for c in _cells("10"))
+    for term in ("division by `viewDir.z`", "without the division", "offset_limited_mapping"):
+        assert term not in text, term
