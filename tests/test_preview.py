@@ -43,21 +43,25 @@ def page():
             chromium.close()
 
 
-def preview_picture(page, scene, blobs) -> np.ndarray:
-    """The scene drawn by preview.js in the page, read back (H, W, 4) uint8, rows top down."""
+def preview_picture(page, scene, blobs, swap=None) -> np.ndarray:
+    """The scene drawn by preview.js in the page, read back (H, W, 4) uint8, rows top down;
+    with ``swap`` (a scene of the same program, and its blobs), the vertex records and box of
+    that scene swapped in first, its values drawn (a surface changed while a slider moves)."""
+    swapped, packed = (None, {}) if swap is None else (swap[0], dict(swap[1]))
     packed = {key: base64.b64encode(np.ascontiguousarray(a).view(np.uint8).tobytes()).decode()
-              for key, a in blobs.items()}
+              for key, a in {**blobs, **packed}.items()}
     data = page.evaluate(
-        """([scene, packed]) => {
+        """([scene, swapped, packed]) => {
              const blobs = new Map(Object.entries(packed).map(
                ([k, s]) => [k, Uint8Array.from(atob(s), (c) => c.charCodeAt(0))]));
              const canvas = document.createElement('canvas');
              const p = window.tplibPreview.createPreview(canvas, scene, blobs);
-             p.draw(scene.values);
+             if (swapped) p.swap(swapped, blobs);
+             p.draw((swapped || scene).values);
              const px = p.read(); p.dispose();
              let s = ''; for (let i = 0; i < px.length; i += 0x8000)
                s += String.fromCharCode.apply(null, px.subarray(i, i + 0x8000));
-             return btoa(s); }""", [scene, packed])
+             return btoa(s); }""", [scene, swapped, packed])
     width, height = scene["size"]
     return np.frombuffer(base64.b64decode(data), np.uint8).reshape(height, width, 4)
 
@@ -125,6 +129,30 @@ def test_surface_preview_matches_the_offscreen_picture(page, rock, texturing, ya
         rock, texturing=texturing, up="z", yaw=yaw, pitch=20, size=(384, 384),
         texture=textures.rock_texture(256), texture_scale=1.5))
     assert_parity(preview_picture(page, scene, blobs), expected)
+
+
+# 05's builder as the notebook makes it (pillars, 64³ cells, 320²): the browser draws the
+# surface of a weight it did not start from, its records swapped in (picture.js does so while
+# a weight slider moves)
+BUILDER = dict(step="pillars", cells=64, size=(320, 320))
+
+
+@browser_only
+@pytest.mark.parametrize("weight", [0.5, 1.6, 2.5])
+def test_the_density_builder_swaps_a_new_surface_in_and_matches(page, weight):
+    from tplib.marching_cubes.lab.density_builder import DensityBuilder
+    from tplib.marching_cubes.passes.render import render_arguments
+
+    builder = DensityBuilder(**BUILDER)
+    _, scene, blobs = scene_and_picture(builder.picture)
+    builder.sliders["pillars"].value = weight
+    expected, swapped, new_blobs = scene_and_picture(builder.picture)
+    assert swapped["box"] != scene["box"] and swapped["vertices"]["key"] != scene["vertices"]["key"]
+    params = render_arguments(builder.vertices(), **builder._view())
+    made, _ = preview_scene.surface_scene(params)  # what Link.swap sends: the same records
+    assert made["vertices"] == swapped["vertices"] and made["box"] == swapped["box"]
+    got = preview_picture(page, scene, blobs, swap=(swapped, new_blobs))
+    assert_parity(got, expected)
 
 
 @browser_only
@@ -210,3 +238,61 @@ def test_a_picture_that_is_not_the_pass_own_gets_no_scene():
         quad = px.render(size=16)
     assert preview_scene.scene_of(calls, {}, quad) is not None
     assert preview_scene.scene_of(calls, {}, quad.copy()) is None
+
+
+def test_a_weight_dragged_in_05_sends_surfaces_not_pictures(monkeypatch):
+    """While a weight slider of the density builder moves and the browser draws its scene, the
+    kernel extracts each surface and sends its vertex records (one binary message each, the
+    scene's ``frame`` acknowledged as a picture is), renders no draft, and ends on the exact
+    PNG of the last weight; the last records sent are that weight's surface."""
+    import threading
+    import time
+
+    from tplib import widgets
+    from tplib.marching_cubes.lab.density_builder import DensityBuilder
+
+    builder = DensityBuilder(step="pillars", cells=24, size=(96, 96))
+    view, sent, formats = builder.view, {}, []
+    view._on_message(None, {"type": "preview", "ok": True, "id": view.image_widget.scene["id"]}, [])
+    assert view.preview.ready and "pillars weight" not in view.preview.follows
+
+    def browser(content, buffers=None):  # the page: keeps blobs, answers pings
+        if content["type"] == "blob":
+            sent[content["key"]] = bytes(buffers[0])
+        elif content["type"] == "ping":
+            threading.Thread(target=view._on_message,
+                             args=(None, {"type": "pong", "id": content["id"]}, [])).start()
+
+    def drawn(change):  # a swapped surface, drawn at once
+        scene = change["new"]
+        view._on_message(None, {"type": "preview", "ok": True, "id": scene.get("id")}, [])
+        if scene.get("frame"):
+            view._on_message(None, {"type": "shown", "frame": scene["frame"]}, [])
+
+    def shown(_change):
+        formats.append(view.image_widget.format)
+        view._on_message(None, {"type": "shown", "frame": view.image_widget.frame}, [])
+
+    view.image_widget.send = browser
+    view.image_widget.observe(drawn, names="scene")
+    view.image_widget.observe(shown, names="value")
+    monkeypatch.setattr(widgets, "_from_widget_message", lambda: True)
+    for weight in (1.3, 1.9, 2.4):  # what picture.js sends while the slider is dragged
+        view._on_message(None, {"type": "values", "values": {"pillars weight": weight}}, [])
+        time.sleep(0.05)
+    deadline = time.monotonic() + 20
+    while time.monotonic() < deadline:
+        with view._cond:
+            busy = view._job is not None or view._unsettled is not None
+        if not busy and view.timings and view.timings[-1][0] == "final":
+            break
+        time.sleep(0.02)
+    kinds = [t[0] for t in view.timings]
+    assert "surface" in kinds and "draft" not in kinds and kinds[-1] == "final", kinds
+    assert formats == ["png"], formats  # no JPEG: the browser drew the surfaces
+    expected = DensityBuilder(step="pillars", cells=24, size=(96, 96))
+    expected.sliders["pillars"].value = 2.4
+    assert view.image_widget.value == widgets.to_png(expected.picture())
+    last = view.image_widget.scene["vertices"]["key"]
+    assert sent[last] == np.ascontiguousarray(expected.vertices()).tobytes()
+    assert view.preview.ready

@@ -19,6 +19,9 @@
 // once the control rests, and it replaces the canvas when its `scene_values` are the values
 // drawn. Blobs (textures, vertex records) are asked for once ("need") and kept for the page.
 // The preview tells the kernel whether it drew ("preview", ok): if not, nothing changes.
+// A scene that differs from the one drawn only by its vertex records (the same `program`: a
+// slider that changes the surface moved, the kernel extracted it) swaps the records alone; one
+// with a `frame` number is drawn at once and acknowledged ("shown"), as a picture is.
 
 const VALUES_MS = 8;
 const PREVIEW_ORBIT_MS = 100;  // orbit messages while the preview draws: the kernel needs the last
@@ -128,9 +131,8 @@ function previewer(model, img, box) {
     hide();
   }
   function setup() {
-    teardown();
     const next = model.get("scene");
-    if (!next || !next.pass) return;
+    if (!next || !next.pass) { teardown(); return; }
     const keys = [next.vertices.key, ...Object.values(next.textures).map((t) => t.key)];
     const missing = keys.filter((k) => !BLOBS.has(k));
     if (missing.length) {
@@ -139,6 +141,22 @@ function previewer(model, img, box) {
       return;
     }
     BLOB_WAITERS.delete(setup);
+    const old = scene && scene.vertices.key;
+    if (old !== next.vertices.key) BLOBS.delete(old);  // a surface replaced is not drawn again
+    if (drawer && next.program && next.program === scene.program) {
+      // a new surface, nothing else new (a slider that changes the surface moves): its records
+      // replace the old ones; drawn now when it comes while the control moves (a frame number)
+      drawer.swap(next, BLOBS);
+      scene = { ...next, base: scene.base };
+      model.send({ type: "preview", ok: true, id: next.id });
+      if (next.frame) {
+        lastLocal = performance.now();
+        draw();
+        model.send({ type: "shown", frame: next.frame });
+      }
+      return;
+    }
+    teardown();
     scene = { ...next, base: model.get("scene_values") };
     values = {};
     try {

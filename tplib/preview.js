@@ -2,7 +2,9 @@
 // GLSL (sent as ES 3.00 by the kernel), the same camera maths as tplib.camera. No library, no
 // build step: it is prepended to picture.js, and a browser test loads it alone.
 //
-// createPreview(canvas, scene, blobs) -> {draw(values), read(), dispose()}; it throws when
+// createPreview(canvas, scene, blobs) -> {draw(values), swap(next, blobs), read(), dispose()};
+// swap takes the vertex records and box of `next`, a scene of the same program (a new
+// surface, everything else as it was); it throws when
 // WebGL2 is missing or a shader does not compile (the view then keeps the kernel's pictures).
 // Matrices are row-major arrays of 16 numbers (as numpy's), uploaded with transpose = true.
 
@@ -143,7 +145,8 @@ const UNIFORMS = {
   },
 };
 
-export function createPreview(canvas, scene, blobs) {
+export function createPreview(canvas, first, blobs) {
+  let scene = first;
   const [width, height] = scene.size;
   canvas.width = width;
   canvas.height = height;
@@ -158,6 +161,7 @@ export function createPreview(canvas, scene, blobs) {
   const vbo = gl.createBuffer();
   gl.bindBuffer(gl.ARRAY_BUFFER, vbo);
   gl.bufferData(gl.ARRAY_BUFFER, blobs.get(scene.vertices.key), gl.STATIC_DRAW);
+
   for (const [name, [size, offset]] of Object.entries(scene.vertices.attributes)) {
     const at = gl.getAttribLocation(prog, name);
     if (at < 0) continue;  // optimised away by this pass's variant
@@ -198,6 +202,12 @@ export function createPreview(canvas, scene, blobs) {
     gl.drawArrays(gl.TRIANGLES, 0, scene.vertices.count);
   }
 
+  function swap(next, from) {
+    gl.bindBuffer(gl.ARRAY_BUFFER, vbo);
+    gl.bufferData(gl.ARRAY_BUFFER, from.get(next.vertices.key), gl.STATIC_DRAW);
+    scene = { ...scene, vertices: next.vertices, box: next.box };
+  }
+
   function read() {  // the picture drawn, rows top to bottom (as tplib's); in the task that drew it
     const pixels = new Uint8Array(width * height * 4);
     gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
@@ -216,5 +226,5 @@ export function createPreview(canvas, scene, blobs) {
   draw(scene.values);
   const error = gl.getError();
   if (error !== gl.NO_ERROR) throw new Error("preview: WebGL error " + error);
-  return { draw, read, dispose };
+  return { draw, swap, read, dispose };
 }

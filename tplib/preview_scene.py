@@ -128,8 +128,10 @@ def scene_of(calls, values: dict, picture=None):
     """The scene a render call drew, and the names of ``values`` (the controls) the browser can
     follow, or None when the call drew no previewed pass or more than one.
 
-    A control is followed when its name is a value of the scene and its value the one drawn;
-    an orbit's ``zoom`` (the inverse of the distance, :mod:`tplib.orbit`) is followed too.
+    A control is followed when its name is a value of the scene and its value the one drawn
+    (a switch for a switch: the density builder's ``occlusion`` rays are not the pass's
+    ``occlusion`` on/off); an orbit's ``zoom`` (the inverse of the distance,
+    :mod:`tplib.orbit`) is followed too.
 
     Parameters
     ----------
@@ -156,10 +158,22 @@ def scene_of(calls, values: dict, picture=None):
         scene["orbit_base"] = drawn["distance"] * drawn["zoom"]
     for name, value in values.items():
         if (isinstance(value, (bool, int, float, np.number)) and name in drawn
+                and isinstance(drawn[name], bool) == isinstance(value, (bool, np.bool_))
                 and np.isclose(float(drawn[name]), float(value), rtol=1e-9, atol=1e-9)):
             names.append(name)
     scene["follows"] = names
     return scene, blobs, names
+
+
+def _program(scene: dict) -> str:
+    """The digest of what the browser compiles and uploads once for a scene (pass, shaders,
+    textures, size, vertex layout, camera rules, controls): scenes that differ only by their
+    vertex records (and box) share it, and the browser swaps the records alone."""
+    fixed = {k: v for k, v in scene.items() if k not in ("vertices", "box", "values", "id",
+                                                          "frame", "program")}
+    layout = {k: v for k, v in scene["vertices"].items() if k not in ("key", "count")}
+    return digest(np.frombuffer(repr((sorted(fixed.items()), sorted(layout.items()))).encode(),
+                                np.uint8))
 
 
 class Link:
@@ -180,7 +194,7 @@ class Link:
         self.controls: dict = {}  # {name: ipywidgets control}, set by the view
         self.follows: list = []
         self.blobs: dict = {}
-        self._static = None
+        self._static = self._scene = None
 
     def drawn(self, calls, values: dict | None, picture=None):
         """After an exact picture was drawn: its scene sent to the browser when it changed.
@@ -200,13 +214,44 @@ class Link:
         scene["controls"] = {name: self.controls[name].model_id for name in scene["follows"]
                              if hasattr(self.controls.get(name), "model_id")}
         values = scene.pop("values")
+        scene["program"] = _program(scene)
         static = digest(np.frombuffer(repr(sorted(scene.items())).encode(), np.uint8))
         self.blobs = blobs
         if static != self._static:
-            self._static, self.ready = static, False
-            self.follows = scene["follows"]
-            self.picture.scene = {**scene, "id": static}
+            # the browser keeps drawing (ready) when it only swaps the vertex records
+            self.ready = self.ready and self._scene is not None and (
+                self._scene["program"] == scene["program"])
+            self._static, self.follows = static, scene["follows"]
+            self._scene = self.picture.scene = {**scene, "id": static}
         return values
+
+    def swap(self, params: dict, frame: int) -> bool:
+        """While a control that changes the surface moves: the browser draws the new surface
+        (``params``, a pass's recorded parameters) with the shaders, textures and camera it
+        has, the vertex records sent once, now (one binary message); ``frame`` is the number
+        the browser acknowledges ("shown") once it drew it.
+
+        Returns
+        -------
+        bool
+            False, with nothing sent, when the browser does not draw this view's scene or the
+            new scene needs more than new records (another texturing: the kernel draws it).
+        """
+        if not self.ready or self._scene is None or self._scene["pass"] != "surface":
+            return False
+        scene, blobs = SCENES["surface"](params)
+        scene.update(self.extra)
+        scene.pop("values")
+        scene["follows"], scene["controls"] = self._scene["follows"], self._scene["controls"]
+        scene["program"] = _program(scene)
+        if scene["program"] != self._scene["program"]:
+            return False
+        key = scene["vertices"]["key"]
+        self.picture.send({"type": "blob", "key": key}, buffers=[blobs[key].tobytes()])
+        self.blobs = blobs
+        self._static = digest(np.frombuffer(repr(sorted(scene.items())).encode(), np.uint8))
+        self._scene = self.picture.scene = {**scene, "id": self._static, "frame": int(frame)}
+        return True
 
     def previews(self, before: dict | None, after: dict) -> bool:
         """Whether the browser draws the change from ``before`` to ``after`` (control values)
@@ -225,8 +270,9 @@ class Link:
                 if key in self.blobs:
                     self.picture.send({"type": "blob", "key": key},
                                       buffers=[self.blobs[key].tobytes()])
-        elif kind == "preview":
-            self.ready = bool(content.get("ok")) and content.get("id") == self._static
+        elif kind == "preview":  # an older scene's answer does not undo the current one's
+            if content.get("id") == self._static or not content.get("ok"):
+                self.ready = bool(content.get("ok")) and content.get("id") == self._static
         else:
             return False
         return True

@@ -1,4 +1,4 @@
-"""Notebook display helpers: a picture updated in place, captioned panels, sliders bound to a
+"""Notebook display helpers: a picture updated in place, sliders bound to a
 render function.
 
 Sliders update *one* picture in place.  When a render fails (a student's GLSL does not
@@ -31,6 +31,7 @@ import numpy as np
 from . import preview, preview_scene
 from .i18n import _
 from .images import JPEG_QUALITY, _checked, to_jpeg, to_png  # noqa: F401  (widgets.to_png)
+from .panels import side_by_side  # noqa: F401  (widgets.side_by_side, as notebooks call it)
 from .picture import Picture
 
 
@@ -55,11 +56,13 @@ def _from_widget_message() -> bool:
 
 class _Job:
     """One value to draw: ``render`` (full quality), ``draft`` (the cheap frame, or None for
-    ``render`` itself), ``done`` (run after the lossless picture is shown) and ``values``
-    (the controls' values drawn, for the preview's scene)."""
+    ``render`` itself), ``done`` (run after the lossless picture is shown), ``values`` (the
+    controls' values drawn, for the preview's scene) and ``scene`` (the new surface, drawn by
+    the browser while the control moves)."""
 
-    def __init__(self, render, draft, done, values=None):
+    def __init__(self, render, draft, done, values=None, scene=None):
         self.render, self.draft, self.done, self.values = render, draft, done, values
+        self.scene = scene
         self.image = None  # the full-quality picture, when the draft already made it
 
 
@@ -164,8 +167,8 @@ class ImageView:
 
     # -- drawing live (from the browser)
     def request(self, render: Callable[[], np.ndarray], *, draft: Callable | None = None,
-                done: Callable[[], None] | None = None,
-                values: dict | None = None) -> bool | None:
+                done: Callable[[], None] | None = None, values: dict | None = None,
+                scene: Callable[[], dict | None] | None = None) -> bool | None:
         """Draw ``render()``, live when the request comes from the browser.
 
         From a widget message (a control moved in the browser) the view's worker draws it,
@@ -189,6 +192,11 @@ class ImageView:
         values : dict, optional
             The controls' values drawn: when the browser's preview follows all those that
             changed, no draft, only the exact picture once the browser says they rest.
+        scene : callable, optional
+            ``scene() -> dict or None``: instead of a draft while the browser draws this
+            view's surface, the pass's parameters of the new surface
+            (:func:`tplib.marching_cubes.passes.render.render_arguments`): the browser draws
+            it (:meth:`tplib.preview_scene.Link.swap`), the kernel renders nothing.
 
         Returns
         -------
@@ -202,7 +210,7 @@ class ImageView:
             if shown and done is not None:
                 done()
             return shown
-        job = _Job(render, draft, done, values)
+        job = _Job(render, draft, done, values, scene)
         with self._cond:
             # the browser draws it meanwhile, and says when the hand rests ("rest")
             self._resting = not (values is not None and self.preview.previews(before, values))
@@ -240,6 +248,8 @@ class ImageView:
                 self.show_error(exc)
 
     def _draft(self, job: _Job):
+        if job.scene is not None and self.preview.ready and self._swap(job):
+            return
         t0 = time.perf_counter()
         image = _checked((job.draft or job.render)())
         t1 = time.perf_counter()
@@ -254,6 +264,27 @@ class ImageView:
         with self._cond:
             if self._job is None:
                 self._unsettled = job
+
+    def _swap(self, job: _Job) -> bool:
+        """The job's new surface drawn by the browser (no picture made here); False when the
+        browser cannot draw it so."""
+        t0 = time.perf_counter()
+        params = job.scene()
+        t1 = time.perf_counter()
+        if params is None:
+            return False
+        self._wait_shown()
+        t2 = time.perf_counter()
+        with self._send_lock:
+            if not self.preview.swap(params, self._sent + 1):
+                return False
+            self._sent += 1
+        self.timings.append(("surface", t1 - t0, 0.0, t2 - t1, time.perf_counter() - t2,
+                             params["vertices"].nbytes))
+        with self._cond:
+            if self._job is None:
+                self._unsettled = job
+        return True
 
     def _final(self, job: _Job):
         t0 = time.perf_counter()
@@ -459,42 +490,3 @@ def interact(render: Callable[..., np.ndarray], controls: dict, *, width: int | 
     box = w.VBox([row, view.widget])
     view.owned = [box, row, *controls.values()]  # view.close() closes them too
     return box, view
-
-
-def side_by_side(images, captions, operators=None, *, height: int = 200) -> str:
-    """A captioned panel, e.g. colour + normals = result, as HTML (display with
-    ``IPython.display.HTML``).
-
-    Parameters
-    ----------
-    images : sequence of ndarray
-    captions : sequence of str
-    operators : sequence of str, optional
-        Written between consecutive pictures ("+", "=").
-    height : int
-        Height of every picture, in CSS pixels.
-
-    Returns
-    -------
-    str
-        The HTML of the panel.
-    """
-    import base64
-
-    images, captions = list(images), list(captions)
-    if len(images) != len(captions):
-        raise ValueError(f"{len(images)} images but {len(captions)} captions")
-    operators = list(operators or [""] * (len(images) - 1))
-    if len(operators) != len(images) - 1:
-        raise ValueError(f"expected {len(images) - 1} operators, got {len(operators)}")
-    cells = []
-    for i, (image, caption) in enumerate(zip(images, captions)):
-        data = base64.b64encode(to_png(image)).decode()
-        cells.append(
-            "<figure style='margin:0 6px;text-align:center'>"
-            f"<img src='data:image/png;base64,{data}' style='height:{height}px'/>"
-            f"<figcaption>{html.escape(caption)}</figcaption></figure>"
-        )
-        if i < len(operators) and operators[i]:
-            cells.append(f"<div style='font-size:32px;align-self:center'>{html.escape(operators[i])}</div>")
-    return "<div style='display:flex;flex-wrap:wrap'>" + "".join(cells) + "</div>"

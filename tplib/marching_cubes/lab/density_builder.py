@@ -7,7 +7,11 @@ look down the hollow centre) and a menu of the report's pictures, which sets the
 A change re-runs what it affects: a weight or a noise octave's frequency and amplitude is a
 uniform (every pass, nothing compiled), a checkbox, the number of octaves or the lookup quality
 makes a new density shader (compiled once, then cached), the shading and the camera re-run the
-render alone.  The picture is replaced in place and keeps the last good one;
+render alone.  While a slider moves, the browser draws the picture itself where it can
+(:mod:`tplib.preview`): the camera turns there, and a slider that changes the surface has
+the kernel extract the new surface (latest value wins) and send its vertex records once,
+with no picture rendered; the exact offscreen picture follows once the hand rests.  The
+picture is replaced in place and keeps the last good one;
 :meth:`DensityBuilder.on_surface` tells other views (the notebook's 3D view) when the surface
 itself changed.  (Q11's exercise is :func:`tplib.marching_cubes.lab.shape_exercises.check_density_shape`.)
 """
@@ -24,11 +28,12 @@ from ..densities import terms
 from ..densities.noise import QUALITIES, octave_uniforms
 from ..passes.gen_vertices import VERTEX
 from ..mesh import to_mesh
-from ..passes.render import TEXTURINGS, render
+from ..passes.render import TEXTURINGS, render, render_arguments
 from ..surface import auto_method
 
 OCTAVES = 4  #: noise octaves offered (octave k reads noiseVol{k})
 FRAME_BUDGET_S = 1 / 15  #: the longest a picture may take while a control moves
+SURFACE_BUDGET_S = 1 / 10  #: the longest a surface (no picture) may take while a control moves
 
 
 class DensityBuilder:
@@ -98,6 +103,7 @@ class DensityBuilder:
         self.preset.observe(lambda change: self._apply_preset(change["new"]), names="value")
         # the picture carries the controls' values while they move (as interact's does)
         self.view.link(self.named_controls(), self.update)
+        self.view.preview.controls = self.named_controls()  # yaw and pitch turn in the browser
         rows = [w.HBox([self.checkboxes[n], self.sliders[n]]) for n in terms.COMPOSITE]
         noise = [w.HBox([self.octaves, self.quality, self.signed, self.seed])] + [
             w.HBox([f, a]) for f, a in zip(self.frequencies, self.amplitudes)]
@@ -191,9 +197,13 @@ class DensityBuilder:
         return self._draw(self.vertices())
 
     def _draw(self, vertices, values: dict | None = None) -> np.ndarray:
+        return render(vertices, **self._view(values))
+
+    def _view(self, values: dict | None = None) -> dict:
+        """The keywords of :func:`tplib.marching_cubes.render` for the controls' values."""
         v = self._values(values)
-        return render(vertices, texturing=v["texturing"], up="z", yaw=v["yaw"],
-                      pitch=v["pitch"], size=self.size)
+        return dict(texturing=v["texturing"], up="z", yaw=v["yaw"], pitch=v["pitch"],
+                    size=self.size)
 
     def mesh(self):
         """The current surface as a pyvista mesh (vertices shared: ready for STL)."""
@@ -215,7 +225,8 @@ class DensityBuilder:
         From code the picture is drawn now (returns whether it was replaced); a control moved
         in the browser is drawn live (:meth:`tplib.widgets.ImageView.request`, returns None):
         while it moves on a grid coarser than ``cells`` when a picture at ``cells`` would take
-        longer than :data:`FRAME_BUDGET_S`, then at ``cells``.  ``values`` (``{name: value}``
+        longer than :data:`FRAME_BUDGET_S` (a surface alone, drawn by the browser's preview:
+        :data:`SURFACE_BUDGET_S`), then at ``cells``.  ``values`` (``{name: value}``
         of :meth:`named_controls`) are those the picture carried (:meth:`ImageView.link`);
         None: the controls' own.
         """
@@ -228,15 +239,19 @@ class DensityBuilder:
             drawn.append(self.vertices(cells, values))
             return self._draw(drawn[-1], values)
 
-        def draft():
+        def coarser(make, budget):  # make(cells) on the draft grid, kept within budget
             start = time.perf_counter()
-            image = draw(self._draft_cells)
+            made = make(self._draft_cells)
             took = time.perf_counter() - start
-            if took > FRAME_BUDGET_S and self._draft_cells > 16:
+            if took > budget and self._draft_cells > 16:
                 self._draft_cells //= 2
-            elif took < FRAME_BUDGET_S / 4 and self._draft_cells < self.cells:
+            elif took < budget / 4 and self._draft_cells < self.cells:
                 self._draft_cells = min(self.cells, self._draft_cells * 2)
-            return image
+            return made
+
+        def scene():  # the surface alone, for the browser to draw (None: no triangle)
+            drawn.append(coarser(lambda cells: self.vertices(cells, values), SURFACE_BUDGET_S))
+            return render_arguments(drawn[-1], **self._view(values)) if len(drawn[-1]) else None
 
         def done():
             v = drawn[-1]
@@ -247,7 +262,8 @@ class DensityBuilder:
                 for callback in self._listeners:
                     callback(self)
 
-        return self.view.request(draw, draft=draft, done=done)
+        return self.view.request(draw, draft=lambda: coarser(draw, FRAME_BUDGET_S), done=done,
+                                 values=values, scene=scene)
 
 
 _NO_SURFACE = np.zeros(0, VERTEX)

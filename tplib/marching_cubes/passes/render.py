@@ -111,6 +111,41 @@ def render(vertices, *, size=(512, 512), yaw: float = 30.0, pitch: float = 25.0,
         number or colour outside its range, a texture that is not a uint8 image, vertices not
         from :func:`gen_vertices` or a mesh.
     """
+    params = render_arguments(
+        vertices, size=size, yaw=yaw, pitch=pitch, distance=distance, target=target, up=up,
+        texturing=texturing, occlusion=occlusion, wireframe=wireframe, texture=texture,
+        texture_scale=texture_scale, sharpness=sharpness, colour=colour, background=background)
+    data, style, (width, height) = params["vertices"], params["style"], params["size"]
+    if len(data) == 0:
+        return no_surface_picture(width, height)
+    lo, hi = data["position"].min(axis=0), data["position"].max(axis=0)
+    mvp, eye = OrbitCamera(params["yaw"], params["pitch"], params["distance"], params["target"],
+                           up=up).matrices(lo, hi, width / height)
+    picture = gl.call(_render_gl, np.ascontiguousarray(data), mvp, eye, light_direction(eye, up),
+                      (width, height), style)
+    preview.record("surface", picture, **params)  # a view's live preview draws it too
+    return picture
+
+
+def render_arguments(vertices, *, size=(512, 512), yaw: float = 30.0, pitch: float = 25.0,
+                     distance: float | None = None, target=None, up: str = "y",
+                     texturing: str = "none", occlusion: bool = True, wireframe: bool = False,
+                     texture: np.ndarray | None = None, texture_scale: float = 1.0,
+                     sharpness: float = 1.0, colour=COLOUR, background=BACKGROUND) -> dict:
+    """The keywords of :func:`render`, validated, as pass 4 draws them (and as the browser's
+    preview, :mod:`tplib.preview_scene`, takes them), without drawing.
+
+    Returns
+    -------
+    dict
+        ``vertices`` (:data:`VERTEX`), ``style`` (:class:`Style`), ``size`` (width, height),
+        ``yaw``, ``pitch``, ``distance``, ``target``, ``up``.
+
+    Raises
+    ------
+    ValueError, TypeError
+        As :func:`render`.
+    """
     choice("texturing", texturing, TEXTURINGS)
     choice("up", up, UPS)
     width, height = picture_size(size)
@@ -122,15 +157,8 @@ def render(vertices, *, size=(512, 512), yaw: float = 30.0, pitch: float = 25.0,
     style = Style(texturing, bool(occlusion), bool(wireframe),
                   None if texture is None else _check_texture(texture), texture_scale, sharpness,
                   vector3("colour", colour, 0.0, 1.0), vector3("background", background, 0.0, 1.0))
-    if len(data) == 0:
-        return no_surface_picture(width, height)
-    lo, hi = data["position"].min(axis=0), data["position"].max(axis=0)
-    mvp, eye = OrbitCamera(yaw, pitch, distance, target, up=up).matrices(lo, hi, width / height)
-    picture = gl.call(_render_gl, np.ascontiguousarray(data), mvp, eye, light_direction(eye, up),
-                      (width, height), style)
-    preview.record("surface", picture, vertices=data, style=style, size=(width, height),
-                   yaw=yaw, pitch=pitch, distance=distance, target=target, up=up)  # a view's
-    return picture
+    return dict(vertices=data, style=style, size=(width, height), yaw=yaw, pitch=pitch,
+                distance=distance, target=target, up=up)
 
 
 def view_numbers(yaw, pitch, distance, texture_scale, sharpness):
