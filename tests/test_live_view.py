@@ -246,3 +246,29 @@ def test_a_value_the_browser_previews_is_drawn_exactly_once_the_hand_rests(brows
     gain.value = 0.8  # a control the preview does not follow: drawn as before
     wait_until_at_rest(view)
     assert drawn[-1] == (9, 0.8) and formats[-2:] == ["jpeg", "png"], formats
+
+
+def test_a_control_drawn_at_rest_gets_no_draft_while_it_moves(browser_side):
+    """interact(at_rest=...): a panel that follows another picture's slider (10's cross-section
+    beside the preview) draws no JPEG while that slider moves, only the PNG once it rests, of
+    the last value; its own sliders still draw live."""
+    import ipywidgets as w
+
+    angle, gain, drawn = w.IntSlider(value=0, max=40), w.FloatSlider(value=0.5), []
+
+    def render(angle, gain):
+        drawn.append((angle, gain))
+        return picture_of(angle + int(10 * gain))
+
+    _, view = widgets.interact(render, {"angle": angle, "gain": gain}, at_rest=["gain", "nothing"])
+    formats = browser_side(view)
+    assert view.at_rest == {"gain"}
+    for g in (0.6, 0.7, 0.8):  # the followed slider dragged
+        view._on_message(None, {"type": "values", "values": {"gain": g}}, [])
+        time.sleep(0.01)
+    wait_until_at_rest(view)
+    assert formats == ["png"] and drawn[1:] == [(0, 0.8)], (formats, drawn)
+    assert view.image_widget.value == widgets.to_png(picture_of(8))
+    view._on_message(None, {"type": "values", "values": {"angle": 3}}, [])  # its own: live
+    wait_until_at_rest(view)
+    assert formats[1:] == ["jpeg", "png"], formats

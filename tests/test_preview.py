@@ -147,7 +147,8 @@ def test_the_density_builder_swaps_a_new_surface_in_and_matches(page, weight):
     _, scene, blobs = scene_and_picture(builder.picture)
     builder.sliders["pillars"].value = weight
     expected, swapped, new_blobs = scene_and_picture(builder.picture)
-    assert swapped["box"] != scene["box"] and swapped["vertices"]["key"] != scene["vertices"]["key"]
+    assert swapped["box"] != scene["box"]
+    assert swapped["vertices"]["key"] != scene["vertices"]["key"]
     params = render_arguments(builder.vertices(), **builder._view())
     made, _ = preview_scene.surface_scene(params)  # what Link.swap sends: the same records
     assert made["vertices"] == swapped["vertices"] and made["box"] == swapped["box"]
@@ -253,7 +254,8 @@ def test_a_weight_dragged_in_05_sends_surfaces_not_pictures(monkeypatch):
 
     builder = DensityBuilder(step="pillars", cells=24, size=(96, 96))
     view, sent, formats = builder.view, {}, []
-    view._on_message(None, {"type": "preview", "ok": True, "id": view.image_widget.scene["id"]}, [])
+    first = view.image_widget.scene["id"]
+    view._on_message(None, {"type": "preview", "ok": True, "id": first}, [])
     assert view.preview.ready and "pillars weight" not in view.preview.follows
 
     def browser(content, buffers=None):  # the page: keeps blobs, answers pings

@@ -1,5 +1,4 @@
-"""Notebook display helpers: a picture updated in place, sliders bound to a
-render function.
+"""Notebook display helpers: a picture updated in place, sliders bound to a render function.
 
 Sliders update *one* picture in place.  When a render fails (a student's GLSL does not
 compile, a parameter is out of range) the last good picture stays and the error is shown under
@@ -55,10 +54,8 @@ def _from_widget_message() -> bool:
 
 
 class _Job:
-    """One value to draw: ``render`` (full quality), ``draft`` (the cheap frame, or None for
-    ``render`` itself), ``done`` (run after the lossless picture is shown), ``values`` (the
-    controls' values drawn, for the preview's scene) and ``scene`` (the new surface, drawn by
-    the browser while the control moves)."""
+    """One value to draw: the arguments of :meth:`ImageView.request` (``draft`` None: the
+    ``render`` itself)."""
 
     def __init__(self, render, draft, done, values=None, scene=None):
         self.render, self.draft, self.done, self.values = render, draft, done, values
@@ -124,6 +121,7 @@ class ImageView:
         self._last_key = None  # the values of the last linked redraw
         self.preview = preview_scene.Link(self.image_widget)
         self._requested = None  # the values of the last request
+        self.at_rest = frozenset()  # controls whose moves are drawn at rest only (interact)
         self.image_widget.on_msg(self._on_message)
         if image is not None:
             self.show(image)
@@ -214,7 +212,7 @@ class ImageView:
         with self._cond:
             # the browser draws it meanwhile, and says when the hand rests ("rest")
             self._resting = not (values is not None and self.preview.previews(before, values))
-            if self._resting:
+            if self._resting and not self._drawn_at_rest(before, values):
                 self._job = job
             else:
                 self._job, self._unsettled = None, job
@@ -223,6 +221,12 @@ class ImageView:
                 self._thread = threading.Thread(target=self._loop, name="tplib-live", daemon=True)
                 self._thread.start()
             self._cond.notify_all()
+
+    def _drawn_at_rest(self, before, after) -> bool:
+        """Whether every control that changed is one of :attr:`at_rest`."""
+        changed = set() if None in (before, after) else {
+            name for name, value in after.items() if before.get(name, value) != value}
+        return bool(changed) and changed <= self.at_rest
 
     def _loop(self):
         while True:
@@ -269,10 +273,9 @@ class ImageView:
         """The job's new surface drawn by the browser (no picture made here); False when the
         browser cannot draw it so."""
         t0 = time.perf_counter()
-        params = job.scene()
-        t1 = time.perf_counter()
-        if params is None:
+        if (params := job.scene()) is None:
             return False
+        t1 = time.perf_counter()
         self._wait_shown()
         t2 = time.perf_counter()
         with self._send_lock:
@@ -448,7 +451,7 @@ def close_widgets(*widgets) -> None:
 
 
 def interact(render: Callable[..., np.ndarray], controls: dict, *, width: int | None = None,
-             draft: Callable[..., np.ndarray] | None = None):
+             draft: Callable[..., np.ndarray] | None = None, at_rest=()):
     """Bind widgets to a render function; the picture updates in place when one changes.
 
     A slider moved in the browser redraws while it is dragged (unless it was made with
@@ -466,6 +469,10 @@ def interact(render: Callable[..., np.ndarray], controls: dict, *, width: int | 
         Display width of the picture in CSS pixels.
     draft : callable, optional
         Called as ``render`` is: a cheaper picture shown while a control moves.
+    at_rest : iterable of str
+        Controls whose moves redraw this picture only once they rest (:data:`SETTLE_S`), no
+        draft: a panel that follows the sliders of another picture leaves the kernel's time to
+        that one while the hand moves.
 
     Returns
     -------
@@ -477,6 +484,7 @@ def interact(render: Callable[..., np.ndarray], controls: dict, *, width: int | 
 
     view = ImageView(width=width)
     view.preview.controls = controls
+    view.at_rest = frozenset(at_rest) & set(controls)
     first = {name: c.value for name, c in controls.items()}
     view.update(lambda: render(**first), values=first)
     # now: the values of this request, not of whenever it is drawn

@@ -216,7 +216,8 @@ def cross_section_panel(controls: dict | None = None):
         The notebook's own parallax sliders ``{"height_scale": ..., "camera_pitch": ...,
         "layers": ..., "camera_yaw": ...}`` (``camera_yaw`` optional; other entries, such as
         ``mode``, are ignored): the section then follows those same widgets, shown where the
-        notebook shows them, and this panel shows the pixel sliders only.  Default: the
+        notebook shows them, once they rest (the notebook's picture follows the hand), and
+        this panel shows the pixel sliders only.  Default: the
         panel makes and shows its own height_scale, camera pitch and layers sliders.
     """
     import ipywidgets as w
@@ -239,8 +240,9 @@ def cross_section_panel(controls: dict | None = None):
             raise ValueError(f"controls must hold the sliders {sorted(missing)} too")
         shared = {k: controls[k] for k in ("height_scale", "camera_pitch", "layers",
                                            "camera_yaw") if k in controls}
+    # the notebook's sliders move its WebGL2 preview: this panel follows them once they rest
     box, view = interact(lambda x, y, **kw: cross_section_picture(pixel=(x, y), **kw),
-                         {**shared, **pixel})
+                         {**shared, **pixel}, at_rest=() if controls is None else shared)
     if controls is None:
         return box
     return w.VBox([w.HBox(list(pixel.values())), view.widget])
