@@ -272,3 +272,15 @@ def test_a_control_drawn_at_rest_gets_no_draft_while_it_moves(browser_side):
     view._on_message(None, {"type": "values", "values": {"angle": 3}}, [])  # its own: live
     wait_until_at_rest(view)
     assert formats[1:] == ["jpeg", "png"], formats
+
+
+@pytest.mark.parametrize("shape", [(9, 13), (9, 13, 1), (9, 13, 3), (9, 13, 4), (1, 1, 4)])
+def test_the_exact_picture_png_decodes_to_the_same_pixels(shape):
+    """tplib's own PNG encoder (the "up" filter, zlib's fastest level) against Pillow's
+    decoder, for every shape a view takes, a picture read through a strided view too."""
+    rng = np.random.default_rng(len(shape) * 10 + shape[-1])
+    image = rng.integers(0, 256, shape, dtype=np.uint8)
+    smooth = np.cumsum(image, axis=0, dtype=np.uint8)  # rows that look alike, as a render's
+    for picture in (image, smooth, np.ascontiguousarray(smooth[::-1])[::-1]):
+        back = np.asarray(Image.open(io.BytesIO(widgets.to_png(picture))))
+        assert np.array_equal(back, picture.reshape(back.shape))
