@@ -15,7 +15,12 @@ that the browser ↔ kernel round trip sets):
   presses, each after the picture came to rest;
 * ``drag pictures/s``: pictures shown while the mouse drags the slider for 2 s (a move every
   16 ms), button down to button up; ``of them preview``: how many the browser drew itself;
-* ``release → exact ms``: button up → the lossless PNG (the offscreen picture) on screen;
+* ``release → exact ms``: button up → the lossless PNG (the offscreen picture) on screen, and
+  where it goes (the rows under it, ``·``): button up → the browser's "rest" message (page
+  clock); the rest reaching the kernel → its exact render starting (kernel clock: the
+  kernel's queue); the render (the pass and the preview's scene); the PNG encoding; waiting
+  for the browser's last acknowledgement and sending; the rest is the two trips and the
+  browser's decoding (what is left of the total);
 * ``kernel CPU s``: the kernel's CPU seconds (all its threads) from the button down to the
   picture at rest after that 2 s drag;
 * ``150-step drag ms`` and ``× plain``: Playwright's ``mouse.move(steps=150)`` over the slider
@@ -28,9 +33,9 @@ sliders there, in the same run with the same browser: a column per tree.  ``--tr
 Chrome performance trace (CDP ``Tracing``) of the 150-step drag in this tree and prints where the
 page's main thread went (top-level tasks by kind, script time by source).
 
-05's "3D view follows the widgets" is unticked first: its pyvista view, redrawn after each
-new surface on the widgets' thread, costs about a second and holds back the next slider
-message.  Nothing here is asserted; the machine is shared, so compare columns of one run only.
+05's ``pillars weight`` changes the surface: in a tree with the preview the kernel extracts
+each surface (64³ cells) and the browser draws it (``drag pictures/s`` counts surfaces there).
+Nothing here is asserted; the machine is shared, so compare columns of one run only.
 """
 from __future__ import annotations
 
@@ -59,16 +64,30 @@ SLIDERS = [
     ("00_start_here.ipynb", "light_angle", ""),
     ("02_parallax_mapping.ipynb", "height_scale", ""),
     ("02_parallax_mapping.ipynb", "camera yaw", ""),
-    ("05_density_functions.ipynb", "pillars weight",
-     "builder.checkboxes['pillars'].value = True; follow.value = False"),
+    ("05_density_functions.ipynb", "pillars weight", "builder.checkboxes['pillars'].value = True"),
     ("06_triplanar_texturing.ipynb", "yaw", ""),
 ]
 MEASURES = ("key p50 ms", "key p90 ms", "drag pictures/s", "of them preview", "release → exact ms",
-            "kernel CPU s", "150-step drag ms", "× plain")
+            "· release → rest ms", "· rest → render ms", "· render ms", "· PNG ms",
+            "· ack + send ms", "· trips + decode ms", "kernel CPU s", "150-step drag ms",
+            "× plain")
 
 KEY_CLOCK = """() => { window.__tplibKeys = [];
     document.addEventListener('keydown', () => window.__tplibKeys.push(performance.now()), true); }"""
 CPU = "import time as _t; print(_t.process_time())"
+# the last exact picture's timings in the kernel (tplib.widgets.ImageView.timings), in ms
+FINAL = """import gc as _gc, json as _json, time as _t
+from tplib import widgets as _w
+_views = [o for o in _gc.get_objects() if isinstance(o, _w.ImageView) and o.timings
+          and o.timings[-1][0] == "final" and len(o.timings[-1]) > 6]
+_v = max(_views, key=lambda o: o.timings[-1][6], default=None)
+if _v is None:
+    print("null")
+else:
+    _f = _v.timings[-1]
+    _rest = _v._last_request + _w.SETTLE_S + (_t.perf_counter() - _t.monotonic())
+    print(_json.dumps({"· rest → render ms": (_f[6] - _rest) * 1e3, "· render ms": _f[1] * 1e3,
+                       "· PNG ms": _f[2] * 1e3, "· ack + send ms": (_f[3] + _f[4]) * 1e3}))"""
 PLAIN = ("import ipywidgets as w\n"
          "w.FloatSlider(value=0.5, min=0, max=1, step=0.001, description='plain')")
 
@@ -104,12 +123,23 @@ def measure(nb, description) -> dict:
     final = nb.wait_for_frame(img, released, fmt="png")
     nb.wait_at_rest(img)
     cpu = float(nb.kernel_exec(CPU)) - cpu
+    rest = img.evaluate("img => Number(img.dataset.restAt || NaN)")
+    try:
+        parts = json.loads(nb.kernel_exec(FINAL)) or {}
+    except ValueError:  # an older tree: no start time in its timings
+        parts = {}
+    if final is not None and parts:
+        if rest == rest and rest >= released:  # not NaN: the browser said the hand rests
+            parts["· release → rest ms"] = rest - released
+        else:
+            parts.pop("· rest → render ms")  # no rest message: the kernel settled by itself
+        parts["· trips + decode ms"] = final - released - sum(parts.values())
     steps = slider.drag_steps(0.9 if slider.position < 0.5 else 0.1, STEPS)
     nb.wait_at_rest(img)
     return {"key p50 ms": _percentile(latencies, 0.5), "key p90 ms": _percentile(latencies, 0.9),
             "drag pictures/s": len(during) / ((released - pressed) / 1e3),
             "of them preview": sum(fmt == "preview" for fmt in during),
-            "release → exact ms": None if final is None else final - released,
+            "release → exact ms": None if final is None else final - released, **parts,
             "kernel CPU s": cpu, "150-step drag ms": steps}
 
 

@@ -255,6 +255,45 @@ def test_the_preview_draws_while_dragging_and_the_exact_picture_follows(open_not
     assert "draft" not in kinds and "final" in kinds, kinds
 
 
+@pytest.mark.full
+def test_a_weight_dragged_in_05_is_drawn_by_the_browser_then_exactly(open_notebook):
+    """05's pillars weight dragged (button down): the kernel extracts each surface and the
+    browser draws it (WebGL2, the lab's pass 4), no JPEG; after the release the picture is, byte
+    for byte, the PNG of the builder's render at the weight shown."""
+    from tplib.marching_cubes.lab.density_builder import DensityBuilder
+    from tplib.widgets import to_png
+
+    nb = open_notebook("05_density_functions.ipynb")
+    nb.run_all()
+    slider = nb.slider(DENSITY_WEIGHT)
+    img = slider.picture_locator()
+    ready = "print(builder.view.preview.ready)"
+    for _ in range(100):
+        if nb.kernel_exec(ready).strip() == "True":
+            break
+        nb.page.wait_for_timeout(100)
+    assert nb.kernel_exec(ready).strip() == "True", (
+        "the browser did not draw 05's scene:\n" + "\n".join(nb.console[-10:]))
+    nb.kernel_exec("builder.view.timings.clear()")
+    nb.record_frames(img)
+    pressed, _ = slider.drag_slowly(0.9 if slider.position < 0.5 else 0.1, seconds=1.5,
+                                    release=False)
+    during = [fmt for t, fmt in nb.frames(img) if t > pressed]
+    nb.page.mouse.up()
+    assert during.count("preview") >= 2 and "jpeg" not in during, during
+    nb.wait_at_rest(img)
+    values = eval(nb.kernel_exec(
+        "print({n: c.value for n, c in builder.named_controls().items()})"))
+    assert values[DENSITY_WEIGHT] == pytest.approx(slider.value)  # the weight the page shows
+    builder = DensityBuilder(step="pillars", cells=64, size=(320, 320))  # in this process
+    expected = builder._draw(builder.vertices(values=values), values)
+    nb.wait_for_picture(expected, img, tolerance=0)
+    assert nb.picture_bytes(img) == to_png(expected)
+    assert img.evaluate("img => img.dataset.preview === undefined")  # the exact picture shows
+    kinds = eval(nb.kernel_exec("print([t[0] for t in builder.view.timings])"))
+    assert "surface" in kinds and "draft" not in kinds and kinds[-1] == "final", kinds
+
+
 def test_marching_cubes_density_slice(open_notebook):
     nb = open_notebook("03_marching_cubes_passes.ipynb")
     nb.run_all()

@@ -104,6 +104,7 @@ function previewer(model, img, box) {
     restTimer = null;
     if (!moving) return;
     moving = false;
+    img.dataset.restAt = String(performance.now());  // what the browser benchmark reads
     model.send({ type: "rest", values: controlValues });
     controlValues = {};
   }

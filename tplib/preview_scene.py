@@ -41,13 +41,23 @@ def _texture(blobs: dict, image: np.ndarray, mipmaps: bool, flip: bool = True) -
             "mipmaps": bool(mipmaps)}
 
 
+_SOURCES: dict = {}  # the ES sources of a pass, by its files, snippets, defines and blocks
+
+
 def _sources(vertex: str, fragment: str, snippets=None, defines=None) -> dict:
     # as the pass compiles them: the exercise blocks filled with the teacher's key, or with
-    # the student's passed lines (gl.load_source hands out the blanks)
-    from .gl.shaders import _compiled_source
+    # the student's passed lines (gl.load_source hands out the blanks); expanded once per
+    # generation of the blocks (a passed answer), not on every exact picture
+    from .gl.shaders import _compiled_source, block_generation
 
-    return {"vertex": es300(_compiled_source(vertex, snippets, defines).text),
-            "fragment": es300(_compiled_source(fragment, snippets, defines).text)}
+    key = (vertex, fragment, repr(sorted((snippets or {}).items())),
+           repr(sorted((defines or {}).items())), block_generation())
+    if key not in _SOURCES:
+        if len(_SOURCES) > 32:
+            _SOURCES.clear()
+        _SOURCES[key] = {"vertex": es300(_compiled_source(vertex, snippets, defines).text),
+                         "fragment": es300(_compiled_source(fragment, snippets, defines).text)}
+    return dict(_SOURCES[key])
 
 
 def quad_scene(params: dict) -> tuple[dict, dict]:

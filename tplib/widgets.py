@@ -83,8 +83,8 @@ class ImageView:
         The picture's widget (its ``value`` holds the bytes shown).
     timings : collections.deque
         The last frames sent by the live loop: ``(kind, render_s, encode_s, wait_s, send_s,
-        bytes)``, kind "draft" or "final", ``wait_s`` the time spent waiting for the browser to
-        show the frame before.
+        bytes, started)``, kind "draft", "surface" or "final", ``wait_s`` the time spent waiting
+        for the browser to show the frame before, ``started`` its ``time.perf_counter()``.
     preview : tplib.preview_scene.Link
         The browser's preview of the picture: while it draws the scene of the last exact
         picture, a change of the controls it follows gets no draft from the kernel, only the
@@ -264,7 +264,7 @@ class ImageView:
         t3 = time.perf_counter()
         self._send(data, "jpeg")
         self.timings.append(("draft", t1 - t0, t2 - t1, t3 - t2, time.perf_counter() - t3,
-                             len(data)))
+                             len(data), t0))
         with self._cond:
             if self._job is None:
                 self._unsettled = job
@@ -283,7 +283,7 @@ class ImageView:
                 return False
             self._sent += 1
         self.timings.append(("surface", t1 - t0, 0.0, t2 - t1, time.perf_counter() - t2,
-                             params["vertices"].nbytes))
+                             params["vertices"].nbytes, t0))
         with self._cond:
             if self._job is None:
                 self._unsettled = job
@@ -306,7 +306,7 @@ class ImageView:
         self._send(data, "png", image, scene_values)
         self.error.value = ""
         self.timings.append(("final", t1 - t0, t2 - t1, t3 - t2, time.perf_counter() - t3,
-                             len(data)))
+                             len(data), t0))
         if job.done is not None:
             self._follow_up(job.done)
 
