@@ -134,6 +134,8 @@ def measure(nb, description) -> dict:
         else:
             parts.pop("· rest → render ms")  # no rest message: the kernel settled by itself
         parts["· trips + decode ms"] = final - released - sum(parts.values())
+        if parts["· trips + decode ms"] < 0:  # the exact render began before the release
+            parts = {}
     steps = slider.drag_steps(0.9 if slider.position < 0.5 else 0.1, STEPS)
     nb.wait_at_rest(img)
     return {"key p50 ms": _percentile(latencies, 0.5), "key p90 ms": _percentile(latencies, 0.9),

@@ -240,14 +240,14 @@ def orbit_render(vertices, *, size=(384, 384), yaw: float = 30.0, pitch: float =
     OrbitView
     """
     from .camera import OrbitCamera
-    from .marching_cubes.passes.render import _as_vertices, render
+    from .marching_cubes.passes.render import _as_vertices, bounding_box, render
 
     data = _as_vertices(vertices)
     if "distance" in render_options:
         raise ValueError("orbit_render sets the distance from zoom: pass zoom=, not distance=")
     base = None
     if len(data):
-        lo, hi = data["position"].min(axis=0), data["position"].max(axis=0)
+        lo, hi = bounding_box(data)
         _, eye = OrbitCamera(up=render_options.get("up", "y")).matrices(lo, hi, 1.0)
         base = float(np.linalg.norm(eye - (lo + hi) / 2))
 

@@ -99,6 +99,11 @@ function previewer(model, img, box) {
     img.dataset.preview = "1";
     img.dispatchEvent(new CustomEvent("tplib-frame", { detail: { time: performance.now(), format: "preview" } }));
   }
+  function drawFrame(number) {  // a surface the kernel sent while a control moves
+    lastLocal = performance.now();
+    draw();
+    model.send({ type: "shown", frame: number });
+  }
   function rest() {  // tell the kernel: the exact picture of these values, now
     if (restTimer !== null) clearTimeout(restTimer);
     restTimer = null;
@@ -150,11 +155,7 @@ function previewer(model, img, box) {
       drawer.swap(next, BLOBS);
       scene = { ...next, base: scene.base };
       model.send({ type: "preview", ok: true, id: next.id });
-      if (next.frame) {
-        lastLocal = performance.now();
-        draw();
-        model.send({ type: "shown", frame: next.frame });
-      }
+      if (next.frame) drawFrame(next.frame);
       return;
     }
     teardown();
@@ -169,6 +170,7 @@ function previewer(model, img, box) {
     }
     state.ready = true;
     model.send({ type: "preview", ok: true, id: next.id });
+    if (next.frame) drawFrame(next.frame);  // a view that had no surface yet
     for (const [name, id] of Object.entries(next.controls || {})) {
       model.widget_manager.get_model(id).then((control) => {
         const onChange = (_m, value) => {

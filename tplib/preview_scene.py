@@ -11,14 +11,17 @@ from .preview import digest, es300
 _KNOWN: dict = {}  # id(array) -> (array, its digest): the arrays a view sends again and again
 
 
-def _blob(blobs: dict, array: np.ndarray) -> str:
-    """Put ``array`` (contiguous) in ``blobs`` under its digest; the digest."""
+def _blob(blobs: dict, array: np.ndarray, as_bytes: bool = False) -> str:
+    """Put ``array`` (contiguous; ``as_bytes``: viewed as uint8, vertex records) in ``blobs``
+    under its digest; the digest (computed once per array: a read-only array, the passes'
+    cached surfaces, is not digested again)."""
     known = _KNOWN.get(id(array))
-    if known is None or known[0] is not array:
+    if known is None or known[0] is not array or array.flags.writeable:
         if len(_KNOWN) > 16:
             _KNOWN.clear()
         known = _KNOWN[id(array)] = (array, digest(np.ascontiguousarray(array)))
-    blobs[known[1]] = np.ascontiguousarray(array)
+    blobs[known[1]] = np.ascontiguousarray(array).view(np.uint8) if as_bytes else (
+        np.ascontiguousarray(array))
     return known[1]
 
 
@@ -34,6 +37,7 @@ def _texture(blobs: dict, image: np.ndarray, mipmaps: bool, flip: bool = True) -
             if len(_FLIPPED) > 16:
                 _FLIPPED.clear()
             known = _FLIPPED[id(image)] = (image, np.ascontiguousarray(image[::-1]))
+            known[1].setflags(write=False)  # ours: its digest is kept (_blob)
         rows = known[1]
     components = 1 if rows.ndim == 2 else rows.shape[2]
     return {"key": _blob(blobs, rows), "width": int(rows.shape[1]),
@@ -92,7 +96,7 @@ def quad_scene(params: dict) -> tuple[dict, dict]:
 def surface_scene(params: dict) -> tuple[dict, dict]:
     """The scene of one :func:`tplib.marching_cubes.render` call (pass 4 of an extracted
     surface): JSON for ``preview.js`` and the blobs it names (the vertex records, the tile)."""
-    from .marching_cubes.passes.render import TEXTURINGS
+    from .marching_cubes.passes.render import TEXTURINGS, bounding_box
     from .marching_cubes.passes.gen_vertices import VERTEX
     from .marching_cubes.textures import default_texture
 
@@ -101,14 +105,14 @@ def surface_scene(params: dict) -> tuple[dict, dict]:
     if style.texturing in ("naive", "triplanar"):
         tile = default_texture() if style.texture is None else style.texture
         texture = _texture(blobs, tile if tile.shape[2] == 3 else tile[..., :3], True, flip=False)
-    lo, hi = data["position"].min(axis=0), data["position"].max(axis=0)
+    lo, hi = bounding_box(data)
     scene = {
         "pass": "surface",
         "sources": _sources("marching_cubes/render.vert", "marching_cubes/render.frag",
                             params.get("exercise"),
                             {"TEXTURING": TEXTURINGS.index(style.texturing)}),
         "size": list(params["size"]),
-        "vertices": {"key": _blob(blobs, np.ascontiguousarray(data).view(np.uint8)),
+        "vertices": {"key": _blob(blobs, data, as_bytes=True),
                      "count": len(data), "stride": VERTEX.itemsize,
                      "attributes": {"in_vert": [3, 0], "in_norm": [3, 12], "in_occ": [1, 24]}},
         "textures": {} if texture is None else {"surface_texture": texture},
