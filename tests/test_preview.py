@@ -244,19 +244,26 @@ def test_a_picture_that_is_not_the_pass_own_gets_no_scene():
 def test_a_weight_dragged_in_05_sends_surfaces_not_pictures(monkeypatch):
     """While a weight slider of the density builder moves and the browser draws its scene, the
     kernel extracts each surface and sends its vertex records (one binary message each, the
-    scene's ``frame`` acknowledged as a picture is), renders no draft, and ends on the exact
-    PNG of the last weight; the last records sent are that weight's surface."""
+    scene's ``frame`` acknowledged as a picture is), renders no draft, and once the browser
+    says the hand rests (not before) ends on the exact PNG of the last weight; the last records
+    sent are that weight's surface, and the scene names the controls that make surfaces."""
     import threading
     import time
 
     from tplib import widgets
     from tplib.marching_cubes.lab.density_builder import DensityBuilder
 
+    from tplib.marching_cubes.lab import density_builder
+
+    monkeypatch.setattr(density_builder, "SURFACE_BUDGET_S", 60.0)  # the grid kept, however busy
     builder = DensityBuilder(step="pillars", cells=24, size=(96, 96))
     view, sent, formats = builder.view, {}, []
     first = view.image_widget.scene["id"]
     view._on_message(None, {"type": "preview", "ok": True, "id": first}, [])
     assert view.preview.ready and "pillars weight" not in view.preview.follows
+    surfaces = view.image_widget.scene["surfaces"]
+    assert surfaces["pillars weight"] == builder.sliders["pillars"].model_id
+    assert "yaw" not in surfaces and "yaw" in view.image_widget.scene["controls"]
 
     def browser(content, buffers=None):  # the page: keeps blobs, answers pings
         if content["type"] == "blob":
@@ -283,6 +290,11 @@ def test_a_weight_dragged_in_05_sends_surfaces_not_pictures(monkeypatch):
         view._on_message(None, {"type": "values", "values": {"pillars weight": weight}}, [])
         time.sleep(0.05)
     deadline = time.monotonic() + 20
+    while time.monotonic() < deadline and view._job is not None:
+        time.sleep(0.02)
+    time.sleep(widgets.SETTLE_S * 3)  # the hand holds still, the button still down
+    assert "final" not in [t[0] for t in view.timings]  # the exact picture waits for the rest
+    view._on_message(None, {"type": "rest", "values": {"pillars weight": 2.4}}, [])
     while time.monotonic() < deadline:
         with view._cond:
             busy = view._job is not None or view._unsettled is not None

@@ -113,14 +113,16 @@ function previewer(model, img, box) {
     model.send({ type: "rest", values: controlValues });
     controlValues = {};
   }
-  function moved(name, value, fromControl) {  // the hand moved a followed value
-    values[name] = value;
+  // the hand moved a followed value (drawn here), or (redraw false) a control that makes a new
+  // surface, which the kernel extracts and sends: the rest is said for both
+  function moved(name, value, fromControl, redraw = true) {
+    if (redraw) values[name] = value;
     if (fromControl) controlValues[name] = value;
     lastLocal = performance.now();
     moving = true;
     if (restTimer !== null) clearTimeout(restTimer);
     restTimer = setTimeout(rest, held ? HELD_REST_MS : REST_MS);
-    if (frame === null) frame = requestAnimationFrame(draw);
+    if (redraw && frame === null) frame = requestAnimationFrame(draw);
   }
   // after the picture's own release handler (it sends the orbit's last move first)
   const onRelease = () => { held = false; setTimeout(() => { if (moving) rest(); }, 0); };
@@ -171,12 +173,13 @@ function previewer(model, img, box) {
     state.ready = true;
     model.send({ type: "preview", ok: true, id: next.id });
     if (next.frame) drawFrame(next.frame);  // a view that had no surface yet
-    for (const [name, id] of Object.entries(next.controls || {})) {
+    const followed = next.controls || {};
+    for (const [name, id] of Object.entries({ ...next.surfaces, ...followed })) {
       model.widget_manager.get_model(id).then((control) => {
         const onChange = (_m, value) => {
           const lock = control._state_lock;  // the kernel's own update: its picture follows
           if (lock && Object.prototype.hasOwnProperty.call(lock, "value")) return;
-          moved(name, value, true);
+          moved(name, value, true, name in followed);
         };
         control.on("change:value", onChange);
         unlisten.push(() => control.off("change:value", onChange));

@@ -206,6 +206,7 @@ class Link:
         self.picture, self.extra = picture, dict(extra or {})
         self.ready = False
         self.controls: dict = {}  # {name: ipywidgets control}, set by the view
+        self.surface_controls: tuple = ()  # names among them that make a new surface (swap)
         self.follows: list = []
         self.blobs: dict = {}
         self._static = self._scene = None
@@ -225,8 +226,10 @@ class Link:
             return None
         scene, blobs, _ = made
         scene.update(self.extra)
-        scene["controls"] = {name: self.controls[name].model_id for name in scene["follows"]
-                             if hasattr(self.controls.get(name), "model_id")}
+        scene["controls"], scene["surfaces"] = (
+            {name: self.controls[name].model_id for name in names
+             if hasattr(self.controls.get(name), "model_id")}
+            for names in (scene["follows"], self.surface_controls))
         values = scene.pop("values")
         scene["program"] = _program(scene)
         static = digest(np.frombuffer(repr(sorted(scene.items())).encode(), np.uint8))
@@ -256,7 +259,8 @@ class Link:
         scene, blobs = SCENES["surface"](params)
         scene.update(self.extra)
         scene.pop("values")
-        scene["follows"], scene["controls"] = self._scene["follows"], self._scene["controls"]
+        for same in ("follows", "controls", "surfaces"):
+            scene[same] = self._scene[same]
         scene["program"] = _program(scene)
         if scene["program"] != self._scene["program"]:
             return False
@@ -267,13 +271,14 @@ class Link:
         self._scene = self.picture.scene = {**scene, "id": self._static, "frame": int(frame)}
         return True
 
-    def previews(self, before: dict | None, after: dict) -> bool:
+    def previews(self, before: dict | None, after: dict, names=None) -> bool:
         """Whether the browser draws the change from ``before`` to ``after`` (control values)
-        itself: it drew the scene and follows every control that changed."""
+        itself: it drew the scene and follows every control that changed (with ``names``:
+        every control that changed is one of them, :attr:`surface_controls` for a swap)."""
         if not self.ready or before is None:
             return False
         changed = {name for name, value in after.items() if before.get(name, value) != value}
-        return bool(changed) and changed <= set(self.follows)
+        return bool(changed) and changed <= set(self.follows if names is None else names)
 
     def on_message(self, content: dict) -> bool:
         """Handle the browser's ``need`` (send these blobs) and ``preview`` (drawn, or why

@@ -191,10 +191,9 @@ class ImageView:
             The controls' values drawn: when the browser's preview follows all those that
             changed, no draft, only the exact picture once the browser says they rest.
         scene : callable, optional
-            ``scene() -> dict or None``: instead of a draft while the browser draws this
-            view's surface, the pass's parameters of the new surface
-            (:func:`tplib.marching_cubes.passes.render.render_arguments`): the browser draws
-            it (:meth:`tplib.preview_scene.Link.swap`), the kernel renders nothing.
+            ``scene() -> dict or None``, instead of a draft while the browser draws the view's
+            surface: the new surface's pass parameters (``render_arguments`` of pass 4), drawn
+            by the browser (:meth:`tplib.preview_scene.Link.swap`), exact once they rest.
 
         Returns
         -------
@@ -211,11 +210,14 @@ class ImageView:
         job = _Job(render, draft, done, values, scene)
         with self._cond:
             # the browser draws it meanwhile, and says when the hand rests ("rest")
-            self._resting = not (values is not None and self.preview.previews(before, values))
-            if self._resting and not self._drawn_at_rest(before, values):
-                self._job = job
-            else:
+            follows = values is not None and self.preview.previews(before, values)
+            reshapes = scene is not None and values is not None and self.preview.previews(
+                before, values, self.preview.surface_controls)  # the browser draws the surface
+            self._resting = not (follows or reshapes)  # not: the exact one at the browser's rest
+            if follows or self._drawn_at_rest(before, values):
                 self._job, self._unsettled = None, job
+            else:
+                self._job = job
             self._last_request = time.monotonic()
             if self._thread is None:
                 self._thread = threading.Thread(target=self._loop, name="tplib-live", daemon=True)
@@ -224,9 +226,8 @@ class ImageView:
 
     def _drawn_at_rest(self, before, after) -> bool:
         """Whether every control that changed is one of :attr:`at_rest`."""
-        changed = set() if None in (before, after) else {
-            name for name, value in after.items() if before.get(name, value) != value}
-        return bool(changed) and changed <= self.at_rest
+        changed = {n for n, v in (after or {}).items() if (before or {}).get(n, v) != v}
+        return before is not None and bool(changed) and changed <= self.at_rest
 
     def _loop(self):
         while True:
@@ -270,8 +271,7 @@ class ImageView:
                 self._unsettled = job
 
     def _swap(self, job: _Job) -> bool:
-        """The job's new surface drawn by the browser (no picture made here); False when the
-        browser cannot draw it so."""
+        """The job's new surface sent for the browser to draw (False: it cannot)."""
         t0 = time.perf_counter()
         if (params := job.scene()) is None:
             return False

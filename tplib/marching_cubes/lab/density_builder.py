@@ -99,11 +99,13 @@ class DensityBuilder:
                                  description=_("report picture"), style={"description_width": "initial"})
         self.info = w.HTML()
         self.view = ImageView()
+        self.view.preview.controls = self.named_controls()  # yaw and pitch turn in the browser
+        self.view.preview.surface_controls = tuple(sorted(  # the others make a new surface
+            set(self.named_controls()) - {"yaw", "pitch", "texturing", "quality"}))
         self._apply_preset(step)
         self.preset.observe(lambda change: self._apply_preset(change["new"]), names="value")
         # the picture carries the controls' values while they move (as interact's does)
         self.view.link(self.named_controls(), self.update)
-        self.view.preview.controls = self.named_controls()  # yaw and pitch turn in the browser
         rows = [w.HBox([self.checkboxes[n], self.sliders[n]]) for n in terms.COMPOSITE]
         noise = [w.HBox([self.octaves, self.quality, self.signed, self.seed])] + [
             w.HBox([f, a]) for f, a in zip(self.frequencies, self.amplitudes)]
