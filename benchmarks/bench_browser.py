@@ -20,7 +20,8 @@ that the browser ↔ kernel round trip sets):
   clock); the rest reaching the kernel → its exact render starting (kernel clock: the
   kernel's queue); the render (the pass and the preview's scene); the PNG encoding; waiting
   for the browser's last acknowledgement and sending; the rest is the two trips and the
-  browser's decoding (what is left of the total);
+  browser's decoding (what is left of the total; with no "rest" message, a view the
+  browser does not preview, it holds the kernel's ``SETTLE_S`` wait too);
 * ``kernel CPU s``: the kernel's CPU seconds (all its threads) from the button down to the
   picture at rest after that 2 s drag;
 * ``150-step drag ms`` and ``× plain``: Playwright's ``mouse.move(steps=150)`` over the slider
