@@ -246,3 +246,41 @@ def test_a_value_the_browser_previews_is_drawn_exactly_once_the_hand_rests(brows
     gain.value = 0.8  # a control the preview does not follow: drawn as before
     wait_until_at_rest(view)
     assert drawn[-1] == (9, 0.8) and formats[-2:] == ["jpeg", "png"], formats
+
+
+def test_a_control_drawn_at_rest_gets_no_draft_while_it_moves(browser_side):
+    """interact(at_rest=...): a panel that follows another picture's slider (10's cross-section
+    beside the preview) draws no JPEG while that slider moves, only the PNG once it rests, of
+    the last value; its own sliders still draw live."""
+    import ipywidgets as w
+
+    angle, gain, drawn = w.IntSlider(value=0, max=40), w.FloatSlider(value=0.5), []
+
+    def render(angle, gain):
+        drawn.append((angle, gain))
+        return picture_of(angle + int(10 * gain))
+
+    _, view = widgets.interact(render, {"angle": angle, "gain": gain}, at_rest=["gain", "nothing"])
+    formats = browser_side(view)
+    assert view.at_rest == {"gain"}
+    for g in (0.6, 0.7, 0.8):  # the followed slider dragged
+        view._on_message(None, {"type": "values", "values": {"gain": g}}, [])
+        time.sleep(0.01)
+    wait_until_at_rest(view)
+    assert formats == ["png"] and drawn[1:] == [(0, 0.8)], (formats, drawn)
+    assert view.image_widget.value == widgets.to_png(picture_of(8))
+    view._on_message(None, {"type": "values", "values": {"angle": 3}}, [])  # its own: live
+    wait_until_at_rest(view)
+    assert formats[1:] == ["jpeg", "png"], formats
+
+
+@pytest.mark.parametrize("shape", [(9, 13), (9, 13, 1), (9, 13, 3), (9, 13, 4), (1, 1, 4)])
+def test_the_exact_picture_png_decodes_to_the_same_pixels(shape):
+    """tplib's own PNG encoder (the "up" filter, zlib's fastest level) against Pillow's
+    decoder, for every shape a view takes, a picture read through a strided view too."""
+    rng = np.random.default_rng(len(shape) * 10 + shape[-1])
+    image = rng.integers(0, 256, shape, dtype=np.uint8)
+    smooth = np.cumsum(image, axis=0, dtype=np.uint8)  # rows that look alike, as a render's
+    for picture in (image, smooth, np.ascontiguousarray(smooth[::-1])[::-1]):
+        back = np.asarray(Image.open(io.BytesIO(widgets.to_png(picture))))
+        assert np.array_equal(back, picture.reshape(back.shape))

@@ -19,6 +19,9 @@
 // once the control rests, and it replaces the canvas when its `scene_values` are the values
 // drawn. Blobs (textures, vertex records) are asked for once ("need") and kept for the page.
 // The preview tells the kernel whether it drew ("preview", ok): if not, nothing changes.
+// A scene that differs from the one drawn only by its vertex records (the same `program`: a
+// slider that changes the surface moved, the kernel extracted it) swaps the records alone; one
+// with a `frame` number is drawn at once and acknowledged ("shown"), as a picture is.
 
 const VALUES_MS = 8;
 const PREVIEW_ORBIT_MS = 100;  // orbit messages while the preview draws: the kernel needs the last
@@ -96,22 +99,30 @@ function previewer(model, img, box) {
     img.dataset.preview = "1";
     img.dispatchEvent(new CustomEvent("tplib-frame", { detail: { time: performance.now(), format: "preview" } }));
   }
+  function drawFrame(number) {  // a surface the kernel sent while a control moves
+    lastLocal = performance.now();
+    draw();
+    model.send({ type: "shown", frame: number });
+  }
   function rest() {  // tell the kernel: the exact picture of these values, now
     if (restTimer !== null) clearTimeout(restTimer);
     restTimer = null;
     if (!moving) return;
     moving = false;
+    img.dataset.restAt = String(performance.now());  // what the browser benchmark reads
     model.send({ type: "rest", values: controlValues });
     controlValues = {};
   }
-  function moved(name, value, fromControl) {  // the hand moved a followed value
-    values[name] = value;
+  // the hand moved a followed value (drawn here), or (redraw false) a control that makes a new
+  // surface, which the kernel extracts and sends: the rest is said for both
+  function moved(name, value, fromControl, redraw = true) {
+    if (redraw) values[name] = value;
     if (fromControl) controlValues[name] = value;
     lastLocal = performance.now();
     moving = true;
     if (restTimer !== null) clearTimeout(restTimer);
     restTimer = setTimeout(rest, held ? HELD_REST_MS : REST_MS);
-    if (frame === null) frame = requestAnimationFrame(draw);
+    if (redraw && frame === null) frame = requestAnimationFrame(draw);
   }
   // after the picture's own release handler (it sends the orbit's last move first)
   const onRelease = () => { held = false; setTimeout(() => { if (moving) rest(); }, 0); };
@@ -128,9 +139,8 @@ function previewer(model, img, box) {
     hide();
   }
   function setup() {
-    teardown();
     const next = model.get("scene");
-    if (!next || !next.pass) return;
+    if (!next || !next.pass) { teardown(); return; }
     const keys = [next.vertices.key, ...Object.values(next.textures).map((t) => t.key)];
     const missing = keys.filter((k) => !BLOBS.has(k));
     if (missing.length) {
@@ -139,6 +149,18 @@ function previewer(model, img, box) {
       return;
     }
     BLOB_WAITERS.delete(setup);
+    const old = scene && scene.vertices.key;
+    if (old !== next.vertices.key) BLOBS.delete(old);  // a surface replaced is not drawn again
+    if (drawer && next.program && next.program === scene.program) {
+      // a new surface, nothing else new (a slider that changes the surface moves): its records
+      // replace the old ones; drawn now when it comes while the control moves (a frame number)
+      drawer.swap(next, BLOBS);
+      scene = { ...next, base: scene.base };
+      model.send({ type: "preview", ok: true, id: next.id });
+      if (next.frame) drawFrame(next.frame);
+      return;
+    }
+    teardown();
     scene = { ...next, base: model.get("scene_values") };
     values = {};
     try {
@@ -150,12 +172,14 @@ function previewer(model, img, box) {
     }
     state.ready = true;
     model.send({ type: "preview", ok: true, id: next.id });
-    for (const [name, id] of Object.entries(next.controls || {})) {
+    if (next.frame) drawFrame(next.frame);  // a view that had no surface yet
+    const followed = next.controls || {};
+    for (const [name, id] of Object.entries({ ...next.surfaces, ...followed })) {
       model.widget_manager.get_model(id).then((control) => {
         const onChange = (_m, value) => {
           const lock = control._state_lock;  // the kernel's own update: its picture follows
           if (lock && Object.prototype.hasOwnProperty.call(lock, "value")) return;
-          moved(name, value, true);
+          moved(name, value, true, name in followed);
         };
         control.on("change:value", onChange);
         unlisten.push(() => control.off("change:value", onChange));

@@ -1,5 +1,4 @@
-"""Notebook display helpers: a picture updated in place, captioned panels, sliders bound to a
-render function.
+"""Notebook display helpers: a picture updated in place, sliders bound to a render function.
 
 Sliders update *one* picture in place.  When a render fails (a student's GLSL does not
 compile, a parameter is out of range) the last good picture stays and the error is shown under
@@ -31,6 +30,7 @@ import numpy as np
 from . import preview, preview_scene
 from .i18n import _
 from .images import JPEG_QUALITY, _checked, to_jpeg, to_png  # noqa: F401  (widgets.to_png)
+from .panels import side_by_side  # noqa: F401  (widgets.side_by_side, as notebooks call it)
 from .picture import Picture
 
 
@@ -54,12 +54,12 @@ def _from_widget_message() -> bool:
 
 
 class _Job:
-    """One value to draw: ``render`` (full quality), ``draft`` (the cheap frame, or None for
-    ``render`` itself), ``done`` (run after the lossless picture is shown) and ``values``
-    (the controls' values drawn, for the preview's scene)."""
+    """One value to draw: the arguments of :meth:`ImageView.request` (``draft`` None: the
+    ``render`` itself)."""
 
-    def __init__(self, render, draft, done, values=None):
+    def __init__(self, render, draft, done, values=None, scene=None):
         self.render, self.draft, self.done, self.values = render, draft, done, values
+        self.scene = scene
         self.image = None  # the full-quality picture, when the draft already made it
 
 
@@ -83,8 +83,8 @@ class ImageView:
         The picture's widget (its ``value`` holds the bytes shown).
     timings : collections.deque
         The last frames sent by the live loop: ``(kind, render_s, encode_s, wait_s, send_s,
-        bytes)``, kind "draft" or "final", ``wait_s`` the time spent waiting for the browser to
-        show the frame before.
+        bytes, started)``, kind "draft", "surface" or "final", ``wait_s`` the time spent waiting
+        for the browser to show the frame before, ``started`` its ``time.perf_counter()``.
     preview : tplib.preview_scene.Link
         The browser's preview of the picture: while it draws the scene of the last exact
         picture, a change of the controls it follows gets no draft from the kernel, only the
@@ -121,6 +121,7 @@ class ImageView:
         self._last_key = None  # the values of the last linked redraw
         self.preview = preview_scene.Link(self.image_widget)
         self._requested = None  # the values of the last request
+        self.at_rest = frozenset()  # controls whose moves are drawn at rest only (interact)
         self.image_widget.on_msg(self._on_message)
         if image is not None:
             self.show(image)
@@ -164,8 +165,8 @@ class ImageView:
 
     # -- drawing live (from the browser)
     def request(self, render: Callable[[], np.ndarray], *, draft: Callable | None = None,
-                done: Callable[[], None] | None = None,
-                values: dict | None = None) -> bool | None:
+                done: Callable[[], None] | None = None, values: dict | None = None,
+                scene: Callable[[], dict | None] | None = None) -> bool | None:
         """Draw ``render()``, live when the request comes from the browser.
 
         From a widget message (a control moved in the browser) the view's worker draws it,
@@ -189,6 +190,10 @@ class ImageView:
         values : dict, optional
             The controls' values drawn: when the browser's preview follows all those that
             changed, no draft, only the exact picture once the browser says they rest.
+        scene : callable, optional
+            ``scene() -> dict or None``, instead of a draft while the browser draws the view's
+            surface: the new surface's pass parameters (``render_arguments`` of pass 4), drawn
+            by the browser (:meth:`tplib.preview_scene.Link.swap`), exact once they rest.
 
         Returns
         -------
@@ -202,19 +207,27 @@ class ImageView:
             if shown and done is not None:
                 done()
             return shown
-        job = _Job(render, draft, done, values)
+        job = _Job(render, draft, done, values, scene)
         with self._cond:
             # the browser draws it meanwhile, and says when the hand rests ("rest")
-            self._resting = not (values is not None and self.preview.previews(before, values))
-            if self._resting:
-                self._job = job
-            else:
+            follows = values is not None and self.preview.previews(before, values)
+            reshapes = scene is not None and values is not None and self.preview.previews(
+                before, values, self.preview.surface_controls)  # the browser draws the surface
+            self._resting = not (follows or reshapes)  # not: the exact one at the browser's rest
+            if follows or self._drawn_at_rest(before, values):
                 self._job, self._unsettled = None, job
+            else:
+                self._job = job
             self._last_request = time.monotonic()
             if self._thread is None:
                 self._thread = threading.Thread(target=self._loop, name="tplib-live", daemon=True)
                 self._thread.start()
             self._cond.notify_all()
+
+    def _drawn_at_rest(self, before, after) -> bool:
+        """Whether every control that changed is one of :attr:`at_rest`."""
+        changed = {n for n, v in (after or {}).items() if (before or {}).get(n, v) != v}
+        return before is not None and bool(changed) and changed <= self.at_rest
 
     def _loop(self):
         while True:
@@ -240,6 +253,8 @@ class ImageView:
                 self.show_error(exc)
 
     def _draft(self, job: _Job):
+        if job.scene is not None and self.preview.ready and self._swap(job):
+            return
         t0 = time.perf_counter()
         image = _checked((job.draft or job.render)())
         t1 = time.perf_counter()
@@ -250,10 +265,29 @@ class ImageView:
         t3 = time.perf_counter()
         self._send(data, "jpeg")
         self.timings.append(("draft", t1 - t0, t2 - t1, t3 - t2, time.perf_counter() - t3,
-                             len(data)))
+                             len(data), t0))
         with self._cond:
             if self._job is None:
                 self._unsettled = job
+
+    def _swap(self, job: _Job) -> bool:
+        """The job's new surface sent for the browser to draw (False: it cannot)."""
+        t0 = time.perf_counter()
+        if (params := job.scene()) is None:
+            return False
+        t1 = time.perf_counter()
+        self._wait_shown()
+        t2 = time.perf_counter()
+        with self._send_lock:
+            if not self.preview.swap(params, self._sent + 1):
+                return False
+            self._sent += 1
+        self.timings.append(("surface", t1 - t0, 0.0, t2 - t1, time.perf_counter() - t2,
+                             params["vertices"].nbytes, t0))
+        with self._cond:
+            if self._job is None:
+                self._unsettled = job
+        return True
 
     def _final(self, job: _Job):
         t0 = time.perf_counter()
@@ -272,7 +306,7 @@ class ImageView:
         self._send(data, "png", image, scene_values)
         self.error.value = ""
         self.timings.append(("final", t1 - t0, t2 - t1, t3 - t2, time.perf_counter() - t3,
-                             len(data)))
+                             len(data), t0))
         if job.done is not None:
             self._follow_up(job.done)
 
@@ -417,7 +451,7 @@ def close_widgets(*widgets) -> None:
 
 
 def interact(render: Callable[..., np.ndarray], controls: dict, *, width: int | None = None,
-             draft: Callable[..., np.ndarray] | None = None):
+             draft: Callable[..., np.ndarray] | None = None, at_rest=()):
     """Bind widgets to a render function; the picture updates in place when one changes.
 
     A slider moved in the browser redraws while it is dragged (unless it was made with
@@ -435,6 +469,10 @@ def interact(render: Callable[..., np.ndarray], controls: dict, *, width: int | 
         Display width of the picture in CSS pixels.
     draft : callable, optional
         Called as ``render`` is: a cheaper picture shown while a control moves.
+    at_rest : iterable of str
+        Controls whose moves redraw this picture only once they rest (:data:`SETTLE_S`), no
+        draft: a panel that follows the sliders of another picture leaves the kernel's time to
+        that one while the hand moves.
 
     Returns
     -------
@@ -446,6 +484,7 @@ def interact(render: Callable[..., np.ndarray], controls: dict, *, width: int | 
 
     view = ImageView(width=width)
     view.preview.controls = controls
+    view.at_rest = frozenset(at_rest) & set(controls)
     first = {name: c.value for name, c in controls.items()}
     view.update(lambda: render(**first), values=first)
     # now: the values of this request, not of whenever it is drawn
@@ -459,42 +498,3 @@ def interact(render: Callable[..., np.ndarray], controls: dict, *, width: int | 
     box = w.VBox([row, view.widget])
     view.owned = [box, row, *controls.values()]  # view.close() closes them too
     return box, view
-
-
-def side_by_side(images, captions, operators=None, *, height: int = 200) -> str:
-    """A captioned panel, e.g. colour + normals = result, as HTML (display with
-    ``IPython.display.HTML``).
-
-    Parameters
-    ----------
-    images : sequence of ndarray
-    captions : sequence of str
-    operators : sequence of str, optional
-        Written between consecutive pictures ("+", "=").
-    height : int
-        Height of every picture, in CSS pixels.
-
-    Returns
-    -------
-    str
-        The HTML of the panel.
-    """
-    import base64
-
-    images, captions = list(images), list(captions)
-    if len(images) != len(captions):
-        raise ValueError(f"{len(images)} images but {len(captions)} captions")
-    operators = list(operators or [""] * (len(images) - 1))
-    if len(operators) != len(images) - 1:
-        raise ValueError(f"expected {len(images) - 1} operators, got {len(operators)}")
-    cells = []
-    for i, (image, caption) in enumerate(zip(images, captions)):
-        data = base64.b64encode(to_png(image)).decode()
-        cells.append(
-            "<figure style='margin:0 6px;text-align:center'>"
-            f"<img src='data:image/png;base64,{data}' style='height:{height}px'/>"
-            f"<figcaption>{html.escape(caption)}</figcaption></figure>"
-        )
-        if i < len(operators) and operators[i]:
-            cells.append(f"<div style='font-size:32px;align-self:center'>{html.escape(operators[i])}</div>")
-    return "<div style='display:flex;flex-wrap:wrap'>" + "".join(cells) + "</div>"
