@@ -42,6 +42,7 @@ FRAGMENT = "parallax/quad.frag"
 FOV_DEGREES = 45.0
 DEFAULT_LIGHT = (0.5, 1.0, 0.6)
 NEAR, FAR = 0.1, 100.0
+QUAD_VERTICES = 6  # two triangles (:func:`tplib.parallax.quad.vertices`)
 
 
 @lru_cache(maxsize=1)
@@ -329,8 +330,10 @@ def _draw(ctx, params, dtype, exercise=None):
         prog[sampler].value = unit  # glUniform1i(location of sampler, unit)
     vao = _vertex_array(ctx, prog)
     try:
-        return gl.render_pass(ctx, lambda: vao.render(moderngl.TRIANGLES), params["size"],
-                              dtype=dtype)
+        # the quad's two triangles, GIL released (llvmpipe makes the fragment shader's machine
+        # code at the first draw of a program)
+        return gl.render_pass(ctx, lambda: gl.rawgl.draw(vao, moderngl.TRIANGLES, QUAD_VERTICES),
+                              params["size"], dtype=dtype)
     finally:
         vao.release()
 
