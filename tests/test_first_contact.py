@@ -4,8 +4,8 @@ keep their colours (the shipped exercises' WAITING is test_notebook_exercises').
 
 The server tests run the README's lab command itself (in a copy of the repository, on a free
 port, with a recorder in place of the web browser) and ask the server what it serves and opens.
-The browser test opens and saves every notebook in that server in headless Chromium; it skips,
-saying why, without Chromium.
+The browser tests open and save notebooks in that server in headless Chromium (two by default,
+every one in CI: ``BROWSER_SAVED_BY_DEFAULT``); they skip, saying why, without Chromium.
 """
 from __future__ import annotations
 
@@ -55,8 +55,10 @@ def test_pytest_prints_skip_reasons(tmp_path):
     (tmp_path / "test_sample.py").write_text(
         "import pytest\n\n@pytest.mark.skip(reason='needs a thing that is missing')\n"
         "def test_skipped():\n    pass\n")
+    # -n 0: the options' test workers (pytest-xdist) stay home for one test; the README's run
+    # prints its skip reasons through them the same way
     proc = subprocess.run([sys.executable, "-m", "pytest", "-c", str(REPO / "pyproject.toml"),
-                           "--rootdir", str(tmp_path), str(tmp_path / "test_sample.py")],
+                           "--rootdir", str(tmp_path), "-n", "0", str(tmp_path / "test_sample.py")],
                           capture_output=True, text=True, cwd=tmp_path)
     assert proc.returncode == 0, proc.stdout + proc.stderr
     assert re.search(r"SKIPPED \[1\] test_sample\.py:\d+: needs a thing that is missing", proc.stdout), \
@@ -253,11 +255,29 @@ def test_a_save_through_the_server_writes_the_normal_form(lab_command):
 
 # -- the browser: open, save and close every notebook ------------------------------------------
 
-@pytest.mark.skipif(bh.skip_reason() is not None, reason=bh.skip_reason() or "")
-def test_opening_and_saving_every_notebook_in_jupyterlab_leaves_git_clean(lab_command):
+BROWSER_SAVED_BY_DEFAULT = ("00_start_here.ipynb", "03_marching_cubes_passes.ipynb")
+"""The notebooks the default run opens and saves in the browser: the one the lab command opens
+and the longest (70 cells); CI does all twelve (about 10 s each on two idle cores: a kernel and
+a save each).  Every notebook is still saved through the server's contents API by default
+(:func:`test_a_save_through_the_server_writes_the_normal_form`), which is JupyterLab's save
+without the page's own model of the notebook."""
+
+needs_browser = pytest.mark.skipif(bh.skip_reason() is not None, reason=bh.skip_reason() or "")
+
+
+@pytest.fixture(scope="module")
+def browser():
+    """One headless Chromium for the module's browser tests (a fresh tab each)."""
     browser = bh.Browser()
+    yield browser
+    browser.close()
+
+
+@needs_browser
+def test_the_opened_page_asks_no_news_question_and_reaches_the_repository_root(lab_command,
+                                                                               browser):
+    page = browser.context.new_page()
     try:
-        page = browser.context.new_page()
         page.goto(lab_command.opened_url())
         page.wait_for_selector(".jp-Notebook", timeout=60_000)
         page.wait_for_selector(".jp-BreadCrumbs", timeout=60_000)
@@ -267,28 +287,37 @@ def test_opening_and_saving_every_notebook_in_jupyterlab_leaves_git_clean(lab_co
         # the file browser reaches the whole repository: its root lists shaders/
         page.locator(".jp-BreadCrumbs-home").first.click()
         page.wait_for_selector(".jp-DirListing-item[title*='shaders']", timeout=10_000)
-        page.close()
-        for path in NOTEBOOKS:
-            saved = lab_command.root / "notebooks" / path.name
-            before = saved.stat().st_mtime_ns
-            page = browser.context.new_page()
-            page.goto(f"{lab_command.url}/lab/tree/notebooks/{path.name}?token={lab_command.token}")
-            page.wait_for_function(
-                """name => { const w = window.jupyterapp && window.jupyterapp.shell.currentWidget;
-                             return w && w.context && w.context.path === 'notebooks/' + name
-                                    && w.sessionContext.session && w.sessionContext.session.kernel
-                                    && w.sessionContext.session.kernel.status === 'idle'
-                                    && w.model.getMetadata('language_info')
-                                    && w.model.getMetadata('language_info').version; }""",
-                arg=path.name, timeout=90_000)
-            page.evaluate("async () => { await window.jupyterapp.commands.execute('docmanager:save'); "
-                          "await window.jupyterapp.shell.currentWidget.sessionContext.shutdown(); }")
-            page.close()
-            assert saved.stat().st_mtime_ns != before, f"{path.name} was not saved"
-            assert saved.read_bytes() == path.read_bytes(), \
-                f"JupyterLab's save changed {path.name}: git diff --no-index shows how"
     finally:
-        browser.close()
+        page.close()
+
+
+@needs_browser
+@pytest.mark.parametrize("path", [
+    pytest.param(path, id=path.name,
+                 marks=() if path.name in BROWSER_SAVED_BY_DEFAULT else pytest.mark.full)
+    for path in NOTEBOOKS])
+def test_opening_and_saving_a_notebook_in_jupyterlab_leaves_git_clean(lab_command, browser,
+                                                                      path):
+    saved = lab_command.root / "notebooks" / path.name
+    before = saved.stat().st_mtime_ns
+    page = browser.context.new_page()
+    try:
+        page.goto(f"{lab_command.url}/lab/tree/notebooks/{path.name}?token={lab_command.token}")
+        page.wait_for_function(
+            """name => { const w = window.jupyterapp && window.jupyterapp.shell.currentWidget;
+                         return w && w.context && w.context.path === 'notebooks/' + name
+                                && w.sessionContext.session && w.sessionContext.session.kernel
+                                && w.sessionContext.session.kernel.status === 'idle'
+                                && w.model.getMetadata('language_info')
+                                && w.model.getMetadata('language_info').version; }""",
+            arg=path.name, timeout=90_000)
+        page.evaluate("async () => { await window.jupyterapp.commands.execute('docmanager:save'); "
+                      "await window.jupyterapp.shell.currentWidget.sessionContext.shutdown(); }")
+    finally:
+        page.close()
+    assert saved.stat().st_mtime_ns != before, f"{path.name} was not saved"
+    assert saved.read_bytes() == path.read_bytes(), \
+        f"JupyterLab's save changed {path.name}: git diff --no-index shows how"
     assert git_status(lab_command.root) == ""
 
 

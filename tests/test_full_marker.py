@@ -36,7 +36,8 @@ def test_table(n):
 def _run(tmp_path, **env):
     (tmp_path / "test_probe.py").write_text(PROBE)
     environ = {k: v for k, v in os.environ.items() if k not in ("CI", "TPLIB_FULL_TESTS")}
-    environ.update(env, PYTHONPATH=os.pathsep.join([str(TESTS), str(TESTS.parent)]))
+    environ.update(env, PYTHONPATH=os.pathsep.join([str(TESTS), str(TESTS.parent)]),
+                   PYTEST_DISABLE_PLUGIN_AUTOLOAD="1")  # the probe needs no plugin (nbval: 5 s)
     proc = subprocess.run([sys.executable, "-m", "pytest", "-p", "conftest", "-rs", "-q",
                            "-p", "no:cacheprovider", "--rootdir", str(tmp_path),
                            str(tmp_path / "test_probe.py")],
