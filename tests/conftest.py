@@ -57,7 +57,16 @@ NOTEBOOK_SKIP_REASON = ("a long notebook, run in CI (CI=true) and with TPLIB_FUL
                         "or name it: pytest notebooks/NAME.ipynb")
 
 
+LONGEST_FIRST = ("test_browser.py", "test_first_contact.py", "11_marching_cubes_further.ipynb",
+                 "test_notebook_exercises.py", "test_preview.py", "10_parallax_further.ipynb")
+"""Test files handed to the two test processes first (the longest of the README's run, from
+``--durations``): a long file started last would run on alone while the other process idles."""
+
+
 def pytest_collection_modifyitems(config, items):
+    # a stable sort: each file's tests (a notebook's cells) keep their order
+    first = {name: i for i, name in enumerate(LONGEST_FIRST)}
+    items.sort(key=lambda item: first.get(item.path.name, len(first)))
     if run_full_tests():
         return
     skip = pytest.mark.skip(reason=FULL_SKIP_REASON)
