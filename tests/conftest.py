@@ -57,10 +57,12 @@ NOTEBOOK_SKIP_REASON = ("a long notebook, run in CI (CI=true) and with TPLIB_FUL
                         "or name it: pytest notebooks/NAME.ipynb")
 
 
-LONGEST_FIRST = ("test_browser.py", "test_first_contact.py", "11_marching_cubes_further.ipynb",
+LONGEST_FIRST = ("test_course.py", "test_hub.py",  # CI's longest: nbgrader's whole lab, the hub
+                 "test_browser.py", "test_first_contact.py", "11_marching_cubes_further.ipynb",
                  "test_notebook_exercises.py", "test_preview.py", "10_parallax_further.ipynb")
-"""Test files handed to the two test processes first (the longest of the README's run, from
-``--durations``): a long file started last would run on alone while the other process idles."""
+"""Test files handed to the two test processes first (the longest of CI's run, then of the
+README's, from ``--durations``): a long file started last would run on alone while the other
+process idles."""
 
 
 def pytest_collection_modifyitems(config, items):
