@@ -217,6 +217,28 @@ def test_parallax_height_scale(open_notebook):
     nb.wait_for_picture(expected, slider, tolerance=1)
 
 
+def _drag_held_down(nb, slider_name, view):
+    """Wait until the browser drew the scene of ``view`` (a kernel expression), then drag the
+    slider ``slider_name`` for 1.5 s with the button held down and release it: the slider, its
+    picture's locator and the formats the picture showed during the drag."""
+    slider = nb.slider(slider_name)
+    img = slider.picture_locator()
+    ready = f"print({view}.preview.ready)"
+    for _ in range(100):
+        if nb.kernel_exec(ready).strip() == "True":
+            break
+        nb.page.wait_for_timeout(100)
+    assert nb.kernel_exec(ready).strip() == "True", (
+        f"the browser did not draw {view}'s scene:\n" + "\n".join(nb.console[-10:]))
+    nb.kernel_exec(f"{view}.timings.clear()")
+    nb.record_frames(img)
+    pressed, _ = slider.drag_slowly(0.9 if slider.position < 0.5 else 0.1, seconds=1.5,
+                                    release=False)
+    during = [fmt for t, fmt in nb.frames(img) if t > pressed]
+    nb.page.mouse.up()
+    return slider, img, during
+
+
 def test_the_preview_draws_while_dragging_and_the_exact_picture_follows(open_notebook):
     """02's height_scale dragged (button down): the browser draws the preview (WebGL2, the
     lab's shaders) and the kernel makes no JPEG draft; after the release the picture is, byte for
@@ -226,21 +248,7 @@ def test_the_preview_draws_while_dragging_and_the_exact_picture_follows(open_not
 
     nb = open_notebook("02_parallax_mapping.ipynb")
     nb.run_all()
-    slider = nb.slider("height_scale")
-    img = slider.picture_locator()
-    ready = "print(parallax_view.preview.ready)"
-    for _ in range(100):
-        if nb.kernel_exec(ready).strip() == "True":
-            break
-        nb.page.wait_for_timeout(100)
-    assert nb.kernel_exec(ready).strip() == "True", (
-        "the browser did not draw 02's scene:\n" + "\n".join(nb.console[-10:]))
-    nb.kernel_exec("parallax_view.timings.clear()")
-    nb.record_frames(img)
-    pressed, _ = slider.drag_slowly(0.9 if slider.position < 0.5 else 0.1, seconds=1.5,
-                                    release=False)
-    during = [fmt for t, fmt in nb.frames(img) if t > pressed]
-    nb.page.mouse.up()
+    slider, img, during = _drag_held_down(nb, "height_scale", "parallax_view")
     # (exact pictures may come during the drag: when the page takes a move more than
     # HELD_REST_MS late, the browser says the hand rests)
     assert during.count("preview") >= 2 and "jpeg" not in during, during
@@ -265,21 +273,7 @@ def test_a_weight_dragged_in_05_is_drawn_by_the_browser_then_exactly(open_notebo
 
     nb = open_notebook("05_density_functions.ipynb")
     nb.run_all()
-    slider = nb.slider(DENSITY_WEIGHT)
-    img = slider.picture_locator()
-    ready = "print(builder.view.preview.ready)"
-    for _ in range(100):
-        if nb.kernel_exec(ready).strip() == "True":
-            break
-        nb.page.wait_for_timeout(100)
-    assert nb.kernel_exec(ready).strip() == "True", (
-        "the browser did not draw 05's scene:\n" + "\n".join(nb.console[-10:]))
-    nb.kernel_exec("builder.view.timings.clear()")
-    nb.record_frames(img)
-    pressed, _ = slider.drag_slowly(0.9 if slider.position < 0.5 else 0.1, seconds=1.5,
-                                    release=False)
-    during = [fmt for t, fmt in nb.frames(img) if t > pressed]
-    nb.page.mouse.up()
+    slider, img, during = _drag_held_down(nb, DENSITY_WEIGHT, "builder.view")
     assert during.count("preview") >= 2 and "jpeg" not in during, during
     nb.wait_at_rest(img)
     values = eval(nb.kernel_exec(
