@@ -1,15 +1,23 @@
 """The GPU passes' output as a mesh and back: :func:`to_mesh` (a pyvista mesh: a triangle soup,
 or welded by the grid edge each vertex lies on, :func:`edge_ids`), :class:`WeldedMesh` (the
-same welded mesh in numpy, for a kernel that need not load VTK) and :func:`mesh_vertices`."""
+same welded mesh in numpy, for a kernel that need not load VTK, written as binary STL by
+:meth:`WeldedMesh.save` and read back by :func:`read_stl`) and :func:`mesh_vertices`."""
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
 from . import tables
 from .passes.gen_vertices import VERTEX
 from .grid import Grid
+
+#: One triangle of a binary STL file (50 bytes, little-endian): its unit normal, its three
+#: corners, and a 2-byte attribute count (0).  The file: an 80-byte header, the number of
+#: triangles (uint32), then the records.
+STL_TRIANGLE = np.dtype([("normal", "<f4", 3), ("corners", "<f4", (3, 3)), ("attributes", "<u2")])
+STL_HEADER = 80
 
 
 def edge_ids(grid: Grid, records: np.ndarray) -> np.ndarray:
@@ -59,6 +67,32 @@ class WeldedMesh:
         out["normal"] = self.normals[tri]
         out["occlusion"] = self.occlusion[tri]
         return out
+
+    def save(self, path) -> Path:
+        """Write the mesh as a binary STL file (what 3D printers and modellers read).
+
+        Each triangle's normal is its plane's, on the side its corners turn anticlockwise
+        (STL's rule); the mesh's vertex normals and occlusion are not part of STL.
+
+        Returns
+        -------
+        pathlib.Path
+        """
+        path = Path(path)
+        if path.suffix.lower() != ".stl":
+            raise ValueError(f"save writes binary STL: name the file *.stl, got {path.name!r}")
+        records = np.zeros(self.n_cells, STL_TRIANGLE)
+        corners = self.points[self.triangles].astype(np.float64)
+        face = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
+        length = np.linalg.norm(face, axis=1, keepdims=True)
+        records["normal"] = np.where(length > 0, face / np.where(length > 0, length, 1), 0.0)
+        records["corners"] = corners
+        header = b"tplib marching cubes".ljust(STL_HEADER, b" ")
+        with open(path, "wb") as f:
+            f.write(header)
+            f.write(np.uint32(self.n_cells).tobytes())
+            f.write(records.tobytes())
+        return path
 
 
 def welded_mesh(grid: Grid | None, records, vertices, triangles=None) -> WeldedMesh:
@@ -185,3 +219,24 @@ def mesh_vertices(mesh) -> np.ndarray:
         out["normal"] = np.asarray(mesh.compute_normals(cell_normals=False).point_data["Normals"])[tri]
     out["occlusion"] = np.asarray(mesh.point_data["occlusion"])[tri] if "occlusion" in mesh.point_data else 1.0
     return out
+
+
+def read_stl(path) -> np.ndarray:
+    """The triangles of a binary STL file, as :data:`STL_TRIANGLE` records.
+
+    Raises
+    ------
+    ValueError
+        The file is not binary STL (an ASCII one, or its size does not match its count).
+    """
+    data = Path(path).read_bytes()
+    if len(data) < STL_HEADER + 4:
+        raise ValueError(f"{Path(path).name}: {len(data)} bytes, shorter than a binary STL "
+                         f"header ({STL_HEADER + 4} bytes)")
+    count = int(np.frombuffer(data, "<u4", 1, STL_HEADER)[0])
+    expected = STL_HEADER + 4 + count * STL_TRIANGLE.itemsize
+    if len(data) != expected:
+        raise ValueError(f"{Path(path).name}: {len(data)} bytes, but its header counts {count} "
+                         f"triangles ({expected} bytes): not a binary STL file (an ASCII STL? "
+                         "write it again in binary)")
+    return np.frombuffer(data, STL_TRIANGLE, count, STL_HEADER + 4).copy()
