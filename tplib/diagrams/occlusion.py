@@ -6,6 +6,10 @@ The rays of one vertex are the pass's directions (:func:`tplib.marching_cubes.ra
 flipped into the hemisphere above the vertex as ``vertex.glsl`` does) marched through
 ``build_density``'s volume, sampled as the GPU samples it (trilinear, clamped); the tests check
 that this march blocks the same rays as the GPU (the fraction equals ``outocc``).
+
+The pictures are matplotlib's 3D axes (unlit grey, lines, a translucent rock), not VTK: a VTK
+render window costs a kernel 80 to 150 MiB that it keeps (issue 23); the rays view turns by
+dragging in a :class:`tplib.orbit.OrbitView`.
 """
 from __future__ import annotations
 
@@ -15,6 +19,7 @@ from functools import lru_cache
 import numpy as np
 
 from .. import gl
+from ..i18n import _
 from ..figures import figure, figure_pixels, new_figure
 from ..marching_cubes import (build_density, gen_vertices, list_triangles, ray_directions,
                               shading, terms)
@@ -124,109 +129,74 @@ def convergence(counts=RAY_COUNTS, reference=REFERENCE_RAYS, **kw) -> dict:
     return out
 
 
-def _mesh(vertices):
-    import pyvista as pv
-
-    n = len(vertices)
-    faces = np.hstack([np.full((n // 3, 1), 3), np.arange(n).reshape(-1, 3)]).ravel()
-    mesh = pv.PolyData(vertices["position"].astype(np.float32), faces)
-    mesh.point_data["occlusion"] = vertices["occlusion"]
-    return mesh
+def _camera(direction) -> tuple[float, float]:
+    """matplotlib's (elevation, azimuth) in degrees of a camera looking from ``direction``."""
+    d = np.asarray(direction, float) / np.linalg.norm(direction)
+    return float(np.degrees(np.arcsin(d[2]))), float(np.degrees(np.arctan2(d[1], d[0])))
 
 
-def _plotter(vertices, size, rays: VertexRays | None = None):
-    from .. import view3d
+def _scene(vertices, size, rays: VertexRays | None = None, *, elevation=None, azimuth=None,
+           zoom: float = 1.0, title: str | None = None) -> np.ndarray:
+    """The rock grey by its occlusion, unlit (matplotlib's 3D axes: no VTK in the kernel), and
+    with ``rays`` one vertex's rays, red blocked / green open, its normal blue, over the rock
+    near it made translucent.  The camera: ``elevation`` and ``azimuth`` in degrees (default:
+    :data:`VIEW`, or across the vertex's hemisphere), ``zoom`` 2 half the box."""
+    from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
 
-    pl = view3d.plotter(size)
-    pl.set_background("white")
-    _add_rock(pl, vertices, opacity=0.3 if rays is not None else 1.0)
-    if rays is not None:
-        _add_rays(pl, rays)
-        _rays_camera(pl, rays)
+    corners = vertices["position"].reshape(-1, 3, 3).astype(np.float64)
+    grey = vertices["occlusion"].reshape(-1, 3).mean(axis=1)
+    if rays is not None:  # the rock within reach of the rays, and a camera across them
+        near = np.linalg.norm(corners.mean(axis=1) - rays.position, axis=1) < 2.0 * rays.length
+        corners, grey = corners[near], grey[near]
+        side = np.cross(rays.normal, [0.3, 0.5, 0.8])
+        default = _camera(side)
+        centre = rays.position + 0.4 * rays.length * rays.normal
+        half = np.full(3, 1.3 * rays.length)
     else:
-        pl.view_vector((1.0, 0.8, 0.45), viewup=(0.0, 0.0, 1.0))
-        pl.camera.zoom(1.25)
-    return pl
-
-
-def _add_rock(pl, vertices, opacity: float, render: bool = True):
-    """The rock, grey by its occlusion (replacing the one ``pl`` holds)."""
-    pl.add_mesh(_mesh(vertices), scalars="occlusion", cmap="gray", clim=(0, 1), lighting=False,
-                show_scalar_bar=False, opacity=opacity, name="rock", render=render)
-
-
-def _add_rays(pl, rays: VertexRays, render: bool = True):
-    """The rays of one vertex, red blocked / green open, and its normal."""
-    import pyvista as pv
-
-    for i, (d, b, h) in enumerate(zip(rays.directions, rays.blocked, rays.hits)):
-        end = h if b else rays.position + d * rays.length
-        pl.add_mesh(pv.Line(rays.position, end), color="red" if b else "limegreen",
-                    line_width=3, name=f"ray{i}", render=render)
-    pl.add_mesh(pv.Sphere(radius=0.04 * rays.length, center=rays.position), color="blue",
-                name="vertex", render=render)
-    pl.add_mesh(pv.Arrow(start=rays.position, direction=rays.normal, scale=0.8 * rays.length),
-                color="blue", name="normal", render=render)
-
-
-def _rays_camera(pl, rays: VertexRays):
-    """A camera looking across the hemisphere of the vertex."""
-    side = np.cross(rays.normal, [0.3, 0.5, 0.8])  # look across the hemisphere
-    side /= np.linalg.norm(side)
-    pl.camera.focal_point = rays.position + 0.4 * rays.length * rays.normal
-    pl.camera.position = rays.position + 3.2 * rays.length * side
-    pl.camera.up = rays.normal
-
-
-class _Drafts:
-    """The panel's two pictures from plotters kept open while a slider moves: a new VTK window
-    costs most of a redraw (its first render); here the rock's mesh (the same triangles for
-    every ray count, so the grey view keeps its camera) and the rays are replaced."""
-
-    def __init__(self, size=(320, 320)):
-        self.size, self.grey, self.rays, self.mesh_of = size, None, None, None
-
-    def picture(self, vertices, rays: VertexRays) -> np.ndarray:
-        if self.grey is None or len(vertices) != self.mesh_of:
-            self.close()
-            self.grey = _plotter(vertices, self.size)
-            self.rays = _plotter(vertices, self.size, rays)
-            self.mesh_of = len(vertices)
-        _add_rock(self.grey, vertices, opacity=1.0, render=False)
-        self.rays.clear_actors()
-        _add_rock(self.rays, vertices, opacity=0.3, render=False)
-        _add_rays(self.rays, rays, render=False)
-        # as a new plotter's camera is when first used (its clipping range comes from there)
-        self.rays.renderer.camera_position = self.rays.renderer.get_default_cam_pos()
-        self.rays.reset_camera(render=False)
-        _rays_camera(self.rays, rays)
-        pictures = []
-        for pl in (self.grey, self.rays):
-            pl.render()  # a screenshot of a plotter rendered before does not render again
-            pictures.append(pl.screenshot(return_img=True))
-        return np.hstack(pictures)
-
-    def close(self):
-        for pl in (self.grey, self.rays):
-            if pl is not None:
-                pl.close()
+        default = (VIEW["elevation"], VIEW["azimuth"])
+        lo, hi = corners.reshape(-1, 3).min(axis=0), corners.reshape(-1, 3).max(axis=0)
+        centre, half = (lo + hi) / 2, (hi - lo) / 2
+    elevation = default[0] if elevation is None else elevation
+    azimuth = default[1] if azimuth is None else azimuth
+    dpi = 80
+    fig = new_figure(figsize=(size[0] / dpi, size[1] / dpi), dpi=dpi, layout=None)
+    ax = fig.add_axes((0, 0, 1, 1), projection="3d")
+    shades = np.repeat(np.clip(grey, 0, 1)[:, None], 3, axis=1)
+    alpha = 0.3 if rays is not None else 1.0
+    colours = np.c_[shades, np.full(len(grey), alpha)]
+    # each triangle's edges in its own grey: no light seams between neighbours
+    ax.add_collection3d(Poly3DCollection(corners, facecolors=colours,
+                                         edgecolors=colours if rays is None else "none",
+                                         linewidths=0.4))
+    ax.computed_zorder = False  # the rays over the translucent rock, in the order drawn
+    if rays is not None:
+        ends = np.where(rays.blocked[:, None], rays.hits,
+                        rays.position + rays.directions * rays.length)
+        segments = np.stack([np.broadcast_to(rays.position, ends.shape), ends], axis=1)
+        ax.add_collection3d(Line3DCollection(segments, linewidths=2, colors=np.where(
+            rays.blocked[:, None], (0.85, 0.1, 0.1), (0.2, 0.8, 0.2))))
+        tip = rays.position + 0.8 * rays.length * rays.normal
+        ax.plot(*np.stack([rays.position, tip]).T, color="blue", lw=3)
+        ax.scatter(*rays.position[:, None], color="blue", s=30, depthshade=False)
+    half = half / max(float(zoom), 1e-3)
+    for axis, c, h in zip("xyz", centre, half):
+        getattr(ax, f"set_{axis}lim")(c - h, c + h)
+    ax.set_box_aspect(2 * half, zoom=1.3)
+    ax.view_init(elev=elevation, azim=azimuth)
+    ax.set_axis_off()
+    if title:
+        fig.suptitle(title, fontsize=10, y=0.98)
+    return figure_pixels(fig)
 
 
 def grey_picture(vertices, size=(320, 320)) -> np.ndarray:
-    """The occlusion term alone, grey (1 white = open), by VTK offscreen."""
-    pl = _plotter(vertices, size)
-    try:
-        return pl.screenshot(return_img=True)
-    finally:
-        pl.close()
+    """The occlusion term alone, grey (1 white = open), unlit."""
+    return _scene(vertices, size)
 
 
 def rays_picture(vertices, rays: VertexRays, size=(320, 320)) -> np.ndarray:
-    pl = _plotter(vertices, size, rays)
-    try:
-        return pl.screenshot(return_img=True)
-    finally:
-        pl.close()
+    """One vertex's rays (red blocked, green open) and its normal, over the rock near it."""
+    return _scene(vertices, size, rays)
 
 
 def chosen_vertex(vertices) -> int:
@@ -289,7 +259,7 @@ def occlusion_panel():
     from ..widgets import interact
 
     n_vertices = len(occlusion_of(1))
-    runs, drafts = {}, _Drafts()  # gen_vertices' output per (rays, length)
+    runs = {}  # gen_vertices' output per (rays, length)
 
     def state(rays, length_cells, vertex):
         if (rays, length_cells) not in runs:
@@ -302,26 +272,30 @@ def occlusion_panel():
         vertices, vr = state(rays, length_cells, vertex)
         return np.hstack([grey_picture(vertices), rays_picture(vertices, vr)])
 
-    def draft(rays, length_cells, vertex):
-        return drafts.picture(*state(rays, length_cells, vertex))
-
     controls = {"rays": w.IntSlider(value=16, min=1, max=64, description="rays"),
                 "length_cells": w.FloatSlider(value=LENGTH_CELLS, min=1.0, max=24.0, step=1.0,
                                               description="ray length (cells)"),
                 "vertex": w.IntSlider(value=-1, min=-1, max=n_vertices - 1, description="vertex")}
-    box, _ = interact(draw, controls, draft=draft)
+    box, _ = interact(draw, controls)
     return box
 
 
 def rays_view(rays: int = 32, vertex: int | None = None, *, length_cells: float = LENGTH_CELLS):
-    """One vertex's rays in a pyvista view the student can turn (static under nbval)."""
-    from .. import view3d
+    """One vertex's rays in a view the student turns by dragging (:class:`tplib.orbit.OrbitView`:
+    yaw and pitch from the camera across the vertex's hemisphere, the wheel zooms)."""
+    from ..orbit import OrbitView
 
     vertices = occlusion_of(rays, length_cells=length_cells)
     chosen = chosen_vertex(vertices) if vertex is None else int(vertex)
     vr = vertex_rays(chosen, vertices, rays, length_cells=length_cells)
-    return view3d.show(_plotter(vertices, (640, 480), vr),
-                       title=f"vertex {chosen}: {int(vr.blocked.sum())} of {rays} rays blocked")
+    title = _("vertex {v}: {n} of {rays} rays blocked").format(v=chosen, n=int(vr.blocked.sum()),
+                                                                rays=rays)
+    elevation, azimuth = _camera(np.cross(vr.normal, [0.3, 0.5, 0.8]))
+
+    def draw(yaw, pitch, zoom, size):
+        return _scene(vertices, size, vr, elevation=pitch, azimuth=yaw, zoom=zoom, title=title)
+
+    return OrbitView(draw, yaw=azimuth, pitch=elevation, size=(640, 480))
 
 
 @figure("q12_occlusion", "Q12: the occlusion term alone as the rays grow (4 → 32, against 64), "
