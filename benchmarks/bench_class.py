@@ -302,7 +302,8 @@ def run(notebooks=None, lp_threads: int = LP_NUM_THREADS, baseline: str | None =
 
     With ``baseline`` (another checkout, e.g. ``git worktree add /tmp/before COMMIT``), each
     notebook of this checkout also runs, just before, with that checkout's tplib and without
-    the allocator settings (row ``… before``), then with this tplib and without them (row
+    the allocator settings (row ``… before``: that checkout's notebook of the same name, where
+    it has one), then with this tplib and without them (row
     ``… tplib``): what each cut saved, measured in the same run."""
     paths = ([notebook_path(k) for k in notebooks] if notebooks
              else sorted(NOTEBOOKS.glob("[0-9][0-9]_*.ipynb")))
@@ -314,7 +315,10 @@ def run(notebooks=None, lp_threads: int = LP_NUM_THREADS, baseline: str | None =
     for path in paths:
         print(f"  running {path.name}", file=sys.stderr, flush=True)
         for label, how in variants:
-            row = run_notebook(path, lp_threads, env=kernel_env(lp_threads, **how))
+            # "before": that checkout's own notebook (a notebook may call what only this tplib has)
+            theirs = how["root"] / "notebooks" / path.name if "root" in how else path
+            row = run_notebook(theirs if theirs.is_file() else path, lp_threads,
+                               env=kernel_env(lp_threads, **how))
             rows.append({**row, "notebook": row["notebook"] + label})
             print("  " + format_table(rows[-1:]).splitlines()[-1], file=sys.stderr, flush=True)
     rows.append({"notebook": "server", "cells": 0, "failed": 0, "wall s": float("nan"),
