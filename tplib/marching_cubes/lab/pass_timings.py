@@ -171,10 +171,11 @@ def pass_milliseconds(density, *, bounds, cells, repeats: int = 3,
         return extract_passes(density, bounds=bounds, cells=cells, method="transform_feedback")
 
     run()  # warm-up
-    runs = [run() for _ in range(repeats)]
-    out = {name: float(np.median([r.milliseconds[name] for r in runs])) for name in PASSES}
-    out["render"] = median_ms(lambda: render(runs[0].vertices, size=size), repeats)
-    n_cells, triangles = runs[0].grid.cell_count, len(runs[0].records)
+    first = run()  # the one run kept whole (its vertices are drawn); of the others, the times:
+    times = [first.milliseconds] + [run().milliseconds for _ in range(repeats - 1)]
+    out = {name: float(np.median([ms[name] for ms in times])) for name in PASSES}
+    out["render"] = median_ms(lambda: render(first.vertices, size=size), repeats)
+    n_cells, triangles = first.grid.cell_count, len(first.records)
     out.update(cells=n_cells, triangles=triangles,
                list_triangles_us_per_1000_cells=1e6 * out["list_triangles"] / n_cells,
                gen_vertices_us_per_1000_triangles=1e6 * out["gen_vertices"] / max(triangles, 1))
