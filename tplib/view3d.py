@@ -6,8 +6,8 @@ browser the WebGL2 preview turns it while the kernel draws the exact picture.  N
 for it: a VTK render window costs a kernel 80 to 150 MiB that it keeps (issue 23, a class on one
 node: ``benchmarks/bench_class.py``).
 
-A prepared ``pyvista.Plotter`` (the going-further diagrams' points, lines and labels) is still
-shown by pyvista, with the backend picked for the situation:
+A prepared ``pyvista.Plotter`` (no notebook makes one now: 13's occlusion rays are matplotlib's
+3D axes in an orbit view) is still shown by pyvista, with the backend picked for the situation:
 
 ========== ====================================================== =========================
 backend    what the student gets                                  when tplib picks it
