@@ -1,8 +1,4 @@
 """Settings for the whole test run (unit tests and notebooks under nbval)."""
-import os
-
-# Notebooks executed by nbval have no live frontend: pyvista draws static PNGs.
-os.environ.setdefault("TPLIB_3D_BACKEND", "static")
 
 KERNEL_STARTS = 3
 """Tries nbval gets to start a notebook's kernel.  jupyter_client picks the kernel's five TCP

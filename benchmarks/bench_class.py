@@ -54,7 +54,7 @@ NOTEBOOKS = ROOT / "notebooks"
 # What hub/ sets for every student's server and kernels (tests/test_hub_recipe.py checks that
 # hub/jupyterhub_config.py and hub/values.yaml say the same): llvmpipe's render threads (one
 # per core of the node otherwise), VTK offscreen, and glibc's allocator told to hand big freed
-# blocks back (a fixed mmap threshold) with few arenas for the GL, llvmpipe and trame threads.
+# blocks back (a fixed mmap threshold) with few arenas for the GL and llvmpipe threads.
 LP_NUM_THREADS = 2
 RECIPE_ENV = {"LP_NUM_THREADS": str(LP_NUM_THREADS), "MALLOC_ARENA_MAX": "2",
               "MALLOC_MMAP_THRESHOLD_": "262144", "VTK_DEFAULT_OPENGL_WINDOW": "vtkEGLRenderWindow",

@@ -172,9 +172,6 @@ class JupyterLab:
         env["IPYTHONDIR"] = str(self.tmp / "ipython")
         env["PYTHONPATH"] = os.pathsep.join([str(self.repo), env.get("PYTHONPATH", "")]).rstrip(os.pathsep)
         env["PYVISTA_OFF_SCREEN"] = "true"
-        # the 3D views as a student gets them (view3d's html backend), not the static pictures
-        # the root conftest.py asks for under nbval
-        env.pop("TPLIB_3D_BACKEND", None)
         return env
 
     def _wait_ready(self, timeout: float = 60) -> None:

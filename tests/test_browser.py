@@ -302,12 +302,7 @@ def test_density_term_and_weight(open_notebook):
     nb.run_all()
     check_checkbox(nb, DENSITY_TERM)
     check_slider(nb, DENSITY_WEIGHT)
-    # The 3D view, redrawn by these moves, sits in an Output widget.  pyvista's trame server
-    # enables trame-vtklocal when it can, whose background download of VTK.wasm, failing
-    # offline, once printed pages of traceback there (when its task was collected): the
-    # module must not even be loaded, and no stderr may reach the page.
-    loaded = nb.kernel_exec("import sys; print(sorted(m for m in sys.modules if m.startswith('trame_vtklocal')))")
-    assert loaded.strip() == "[]", f"trame-vtklocal was loaded by the kernel of 05: {loaded}"
+    # no stderr may reach the page (a background task's traceback once printed pages there)
     page_errors = nb.stderr_texts()
     assert not page_errors, f"stderr on the page of 05: {page_errors[0][:2000]}"
 

@@ -6,77 +6,20 @@ browser the WebGL2 preview turns it while the kernel draws the exact picture.  N
 for it: a VTK render window costs a kernel 80 to 150 MiB that it keeps (issue 23, a class on one
 node: ``benchmarks/bench_class.py``).
 
-A prepared ``pyvista.Plotter`` (no notebook makes one now: 13's occlusion rays are matplotlib's
-3D axes in an orbit view) is still shown by pyvista, with the backend picked for the situation:
-
-========== ====================================================== =========================
-backend    what the student gets                                  when tplib picks it
-========== ====================================================== =========================
-``html``   an interactive vtk.js scene embedded in the page; no   a live Jupyter kernel with
-           server, so it works on Binder too                      trame-vtk installed
-``static`` a PNG rendered offscreen                               no kernel, nbval, or no
-                                                                  trame-vtk
-``trame``  VTK rendering streamed from a trame server; needs a    only when asked for
-           port and, on Binder, jupyter-server-proxy
-========== ====================================================== =========================
-
-``TPLIB_3D_BACKEND`` overrides the choice (the test suite sets ``static``).  VTK draws with its
-own EGL window; tplib's GL layer lives on its own thread, so pyvista plots never disturb the
-lab's pictures (see :mod:`tplib.gl.context`).
+A pyvista mesh is taken as it is (its surface's triangles); pyvista and VTK stay for the tests
+that compare with VTK's contour filter and for 07's demonstration of VTK's EGL window.
 """
 from __future__ import annotations
 
-import importlib.util
-import os
-import sys
-
 import numpy as np
 
-import tplib  # noqa: F401  (sets VTK's offscreen window before pyvista loads)
-from tplib._memory import give_back
 from tplib.i18n import _
-
-BACKENDS = ("html", "static", "trame")
-
-
-def backend() -> str:
-    """The pyvista Jupyter backend tplib uses here (see the module docstring)."""
-    chosen = os.environ.get("TPLIB_3D_BACKEND", "").strip().lower()
-    if chosen:
-        if chosen not in BACKENDS:
-            raise ValueError(f"TPLIB_3D_BACKEND={chosen!r}: choose one of {BACKENDS}")
-        return chosen
-    if _in_kernel() and importlib.util.find_spec("trame_vtk") is not None:
-        return "html"
-    return "static"
 
 
 def describe() -> str:
-    """One sentence for a notebook: what draws the 3D views, and why."""
-    return _("3D views: the lab's render pass, turned by dragging (the wheel zooms); VTK "
-             "diagrams: ") + {
-        "html": _("pyvista 'html' backend — an interactive vtk.js scene in the page, "
-                  "no server needed."),
-        "static": _("pyvista 'static' backend — a PNG rendered offscreen (no live "
-                    "frontend here, e.g. under nbval; in JupyterLab they are interactive)."),
-        "trame": _("pyvista 'trame' backend — rendered by a trame server and streamed."),
-    }[backend()]
-
-
-def _in_kernel() -> bool:
-    try:
-        from IPython import get_ipython
-    except ImportError:
-        return False
-    shell = get_ipython()
-    return shell is not None and getattr(shell, "kernel", None) is not None
-
-
-def plotter(window_size=(640, 420)):
-    """An offscreen pyvista plotter sized for a notebook cell."""
-    import pyvista as pv
-
-    return pv.Plotter(off_screen=True, notebook=_in_kernel(), window_size=list(window_size))
+    """One sentence for a notebook: what draws the 3D views."""
+    return _("3D views: the lab's render pass, turned by dragging (the wheel zooms); in a live "
+             "page the browser's WebGL2 preview turns them, then the kernel's exact picture.")
 
 
 def show(mesh, *, window_size=(640, 420), title: str | None = None, color=None,
@@ -86,9 +29,9 @@ def show(mesh, *, window_size=(640, 420), title: str | None = None, color=None,
 
     Parameters
     ----------
-    mesh : pyvista.DataSet, WeldedMesh, ndarray of VERTEX or pyvista.Plotter
-        A surface (a pyvista mesh, :class:`tplib.marching_cubes.mesh.WeldedMesh`, or
-        gen_vertices' triangles); a prepared plotter is shown by pyvista (:func:`backend`).
+    mesh : pyvista.DataSet, WeldedMesh or ndarray of VERTEX
+        A surface: a pyvista mesh, :class:`tplib.marching_cubes.mesh.WeldedMesh`, or
+        gen_vertices' triangles.
     window_size : (int, int)
         The picture's width and height in pixels.
     title : str, optional
@@ -106,11 +49,8 @@ def show(mesh, *, window_size=(640, 420), title: str | None = None, color=None,
 
     Returns
     -------
-    tplib.orbit.OrbitView or what pyvista's ``show`` returns (a plotter)
-        A plotter is closed once shown, except with the ``trame`` backend (a live view).
+    tplib.orbit.OrbitView
     """
-    if _is_plotter(mesh):
-        return _show_plotter(mesh, title)
     from tplib.orbit import orbit_render
 
     vertices = surface_vertices(mesh, smooth=smooth_shading)
@@ -189,37 +129,3 @@ def _lit_colour(color) -> tuple[float, float, float]:
         if len(rgb) != 3 or not all(0.0 <= v <= 1.0 for v in rgb):
             raise ValueError(f"color must be a name, '#rrggbb' or 3 floats in 0..1, got {color!r}")
     return tuple(0.5 * v for v in rgb)
-
-
-def _is_plotter(mesh) -> bool:
-    pv = sys.modules.get("pyvista")
-    return pv is not None and isinstance(mesh, pv.Plotter)
-
-
-def _show_plotter(pl, title):
-    chosen = backend()
-    if chosen == "html":
-        _without_vtk_wasm()
-    if title:
-        pl.add_text(title, font_size=10)
-    shown = pl.show(jupyter_backend=chosen)
-    if chosen != "trame":
-        # the page holds the scene (html) or the picture (static) now: close the plotter, or
-        # its render window and the scene's copies stay in the kernel (about 30 MiB a view)
-        pl.close()
-        give_back()
-    return shown
-
-
-def _without_vtk_wasm() -> None:
-    """Keep trame-vtklocal (VTK.wasm views) out of the html backend.
-
-    The html backend exports a vtk.js scene; to do so pyvista starts its trame server, which
-    enables trame-vtklocal whenever it can be imported, and that module downloads VTK.wasm from
-    gitlab.kitware.com in a background task.  Offline the task fails and its traceback (pages
-    of it) lands in whichever output is open — the 3D view of notebook 05.  The vtk.js scene
-    does not use VTK.wasm; pyvista skips the module when its import fails, which ``None`` in
-    ``sys.modules`` makes it do.
-    """
-    if "trame.widgets.vtklocal" not in sys.modules:
-        sys.modules["trame.widgets.vtklocal"] = None
