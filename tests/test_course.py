@@ -5,6 +5,7 @@ import csv
 import re
 import subprocess
 import sys
+import warnings
 
 import nbformat
 import pytest
@@ -181,9 +182,28 @@ def test_each_wrong_answer_of_the_notes_fails_its_check(question, index):
 
 # ---- real nbgrader: release, generate_assignment, submissions, autograde, the gradebook
 def nbgrader(course, *args):
-    done = subprocess.run([sys.executable, "-m", "nbgrader", *args], cwd=course,
-                          capture_output=True, text=True, timeout=3600)
-    assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
+    """Run ``nbgrader *args`` in ``course``.  An autograde that fails is run once more: nbgrader
+    removes a student's failed output and grades only what is missing, so a kernel that failed
+    to start (two test processes start kernels at once; seen once in CI) gets a second chance,
+    while an answer that breaks a notebook fails both times.  The failure says where nbgrader
+    first reported an error, not only the tail of its log."""
+    for attempt in (1, 2):
+        done = subprocess.run([sys.executable, "-m", "nbgrader", *args], cwd=course,
+                              capture_output=True, text=True, timeout=3600)
+        if done.returncode == 0:
+            return
+        first_error = _first_error(done.stdout + done.stderr)
+        if args[0] != "autograde" or attempt == 2:
+            raise AssertionError(first_error + "\n...\n" + done.stderr[-2000:])
+        warnings.warn(f"nbgrader autograde failed once, run again: {first_error}")
+
+
+def _first_error(log: str) -> str:
+    """The lines of ``log`` around nbgrader's first ERROR or traceback."""
+    lines = log.splitlines()
+    at = next((i for i, line in enumerate(lines)
+               if "ERROR" in line or line.startswith("Traceback")), max(len(lines) - 40, 0))
+    return "\n".join(lines[max(at - 15, 0):at + 40])
 
 
 def graded_course(tmp_path, only, students):
