@@ -5,6 +5,7 @@ import numpy as np
 from tplib.gl import programs
 from tplib.marching_cubes import terms
 from tplib.marching_cubes.lab.density_builder import DensityBuilder
+from view_rest import wait_until_at_rest
 
 pytestmark = pytest.mark.gl
 
@@ -82,7 +83,6 @@ def test_the_picture_carries_a_dragged_weight_and_draws_it(monkeypatch):
     """A weight the picture sends from the browser (ImageView.link) is drawn before the slider's
     own message comes: the last picture is the PNG of a builder whose slider was set to it."""
     import threading
-    import time
 
     from tplib import widgets
 
@@ -96,13 +96,7 @@ def test_the_picture_carries_a_dragged_weight_and_draws_it(monkeypatch):
         target=view._on_message, args=(None, {"type": "pong", "id": content["id"]}, [])).start()
     for weight in (1.3, 1.9, 2.4):  # what picture.js sends while the slider is dragged
         view._on_message(None, {"type": "values", "values": {"pillars weight": weight}}, [])
-    deadline = time.monotonic() + 20
-    while time.monotonic() < deadline:
-        with view._cond:
-            busy = view._job is not None or view._unsettled is not None
-        if not busy and view.timings and view.timings[-1][0] == "final":
-            break
-        time.sleep(0.02)
+    wait_until_at_rest(view, timeout=20)
     assert b.sliders["pillars"].value == 1.0  # the kernel's slider has not moved
     expected = DensityBuilder(step="pillars", cells=24, size=(96, 96))
     expected.sliders["pillars"].value = 2.4

@@ -17,6 +17,7 @@ import pytest
 from PIL import Image
 
 from tplib import widgets
+from view_rest import wait_until_at_rest
 
 
 def picture_of(value: int, size: int = 48) -> np.ndarray:
@@ -45,17 +46,6 @@ def browser_side(monkeypatch):
         return formats
 
     return attach
-
-
-def wait_until_at_rest(view: widgets.ImageView, timeout: float = 10.0) -> None:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        with view._cond:
-            busy = view._job is not None or view._unsettled is not None
-        if not busy and view.timings and view.timings[-1][0] == "final":
-            return
-        time.sleep(0.02)
-    raise AssertionError(f"the view did not come to rest; timings {list(view.timings)[-5:]}")
 
 
 def test_latest_value_wins_and_the_last_picture_is_the_lossless_render(browser_side):

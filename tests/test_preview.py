@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 
 import browser_harness as bh
+from view_rest import wait_until_at_rest
 from tplib import preview, preview_scene
 
 reason = bh.skip_reason()
@@ -295,12 +296,7 @@ def test_a_weight_dragged_in_05_sends_surfaces_not_pictures(monkeypatch):
     time.sleep(widgets.SETTLE_S * 3)  # the hand holds still, the button still down
     assert "final" not in [t[0] for t in view.timings]  # the exact picture waits for the rest
     view._on_message(None, {"type": "rest", "values": {"pillars weight": 2.4}}, [])
-    while time.monotonic() < deadline:
-        with view._cond:
-            busy = view._job is not None or view._unsettled is not None
-        if not busy and view.timings and view.timings[-1][0] == "final":
-            break
-        time.sleep(0.02)
+    wait_until_at_rest(view, timeout=20)
     kinds = [t[0] for t in view.timings]
     assert "surface" in kinds and "draft" not in kinds and kinds[-1] == "final", kinds
     assert formats == ["png"], formats  # no JPEG: the browser drew the surfaces
