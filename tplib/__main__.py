@@ -18,11 +18,11 @@ def main(argv: list[str] | None = None) -> int:
     if args.command in ("release", "key"):
         return _run_teacher_command(args)
     if args.command == "doctor":
-        from .doctor import doctor
+        from tplib.doctor import doctor
 
         return doctor()
-    from .figures import write_figures
-    from .gl import GLUnavailableError
+    from tplib.figures import write_figures
+    from tplib.gl import GLUnavailableError
 
     try:
         paths = write_figures(args.out, only=args.only)
@@ -53,7 +53,7 @@ def _add_teacher_commands(sub) -> None:
 
 def _run_teacher_command(args) -> int:
     try:
-        from . import course
+        from tplib import course
 
         if args.command == "release":
             written = course.release(args.dir, lang=args.lang, force=args.force,
@@ -69,7 +69,7 @@ def _run_teacher_command(args) -> int:
     except (ValueError, FileExistsError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    from .course.answer_key import missing
+    from tplib.course.answer_key import missing
 
     if missing():
         print(f"warning: the key has no answer for {', '.join(missing())} "

@@ -11,8 +11,8 @@ rely on this: they run the key's lines explicitly (:func:`key_lines`).
 """
 from __future__ import annotations
 
-from . import _key
-from .gl import shaders
+from tplib import _key
+from tplib.gl import shaders
 
 #: block name -> the question whose answer it is
 QUESTION_OF = {

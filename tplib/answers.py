@@ -24,13 +24,13 @@ import json
 import re
 import sys
 
-from . import _blocks, _key, gl
-from .checks import CheckResult
-from .checks import waiting as checks_waiting
-from .gl.shaders import read_shader
-from .i18n import N_, _
-from .validate import is_integer
-from .predictions import held, predict  # noqa: F401  (notebooks: answers.predict / answers.held)
+from tplib import _blocks, _key, gl
+from tplib.checks import CheckResult
+from tplib.checks import waiting as checks_waiting
+from tplib.gl.shaders import read_shader
+from tplib.i18n import N_, _
+from tplib.validate import is_integer
+from tplib.predictions import held, predict  # noqa: F401  (notebooks: answers.predict / answers.held)
 
 #: question -> (shader file, block name) of the GLSL exercises
 BLOCKS = {

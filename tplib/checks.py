@@ -16,7 +16,7 @@ from __future__ import annotations
 import html
 from dataclasses import dataclass
 
-from .i18n import N_, _
+from tplib.i18n import N_, _
 
 # verdict → colour of its block in the notebook (WAITING: neutral grey, not an error)
 COLOURS = {"PASS": "#1b7f3b", "FAIL": "#b00020", "WAITING": "#555555"}

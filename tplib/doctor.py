@@ -6,9 +6,9 @@ import time
 
 import numpy as np
 
-from . import __version__
-from .gl import context
-from .start import first_picture
+from tplib import __version__
+from tplib.gl import context
+from tplib.start import first_picture
 
 
 def doctor(out=print) -> int:

@@ -18,7 +18,7 @@ from typing import Callable
 
 import numpy as np
 
-from .i18n import _
+from tplib.i18n import _
 
 FIGURE_MODULES: list[str] = [
     "tplib.start_figures",
@@ -156,7 +156,7 @@ def write_figures(out: str | Path, only: str | None = None, log=print) -> list[P
         When no figure name contains ``only`` (no folder is made), or a figure is not a
         uint8 image.
     """
-    from .widgets import to_png
+    from tplib.widgets import to_png
 
     out = _out_folder(Path(out))
     figures = [f for f in registry().values() if only is None or only in f.name]

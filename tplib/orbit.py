@@ -20,7 +20,7 @@ from typing import Callable
 
 import numpy as np
 
-from .validate import finite
+from tplib.validate import finite
 
 DEGREES_PER_PIXEL = 0.5  #: how far a drag of one CSS pixel turns the camera
 WHEEL_PER_DOUBLING = 500.0  #: wheel pixels (deltaY) that halve the distance
@@ -63,7 +63,7 @@ class OrbitView:
                  controls: dict | None = None):
         import ipywidgets as w
 
-        from .widgets import ImageView
+        from tplib.widgets import ImageView
 
         if not callable(draw):
             raise ValueError(f"draw must be callable, got {draw!r}")
@@ -239,8 +239,8 @@ def orbit_render(vertices, *, size=(384, 384), yaw: float = 30.0, pitch: float =
     -------
     OrbitView
     """
-    from .camera import OrbitCamera
-    from .marching_cubes.passes.render import _as_vertices, bounding_box, render
+    from tplib.camera import OrbitCamera
+    from tplib.marching_cubes.passes.render import _as_vertices, bounding_box, render
 
     data = _as_vertices(vertices)
     if "distance" in render_options:

@@ -4,7 +4,7 @@ from __future__ import annotations
 import base64
 import html
 
-from .images import to_png
+from tplib.images import to_png
 
 
 def side_by_side(images, captions, operators=None, *, height: int = 200) -> str:

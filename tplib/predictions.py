@@ -15,9 +15,9 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from .checks import Shown
-from .i18n import _
-from .validate import is_number
+from tplib.checks import Shown
+from tplib.i18n import _
+from tplib.validate import is_number
 
 # prediction id -> (the student's guess, the choices or None for a number, its tolerance)
 _guesses: dict[str, tuple[object, tuple | None, float | None]] = {}

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .preview import digest, es300
+from tplib.preview import digest, es300
 
 
 _KNOWN: dict = {}  # id(array) -> (array, its digest): the arrays a view sends again and again
@@ -52,7 +52,7 @@ def _sources(vertex: str, fragment: str, snippets=None, defines=None) -> dict:
     # as the pass compiles them: the exercise blocks filled with the teacher's key, or with
     # the student's passed lines (gl.load_source hands out the blanks); expanded once per
     # generation of the blocks (a passed answer), not on every exact picture
-    from .gl.shaders import _compiled_source, block_generation
+    from tplib.gl.shaders import _compiled_source, block_generation
 
     key = (vertex, fragment, repr(sorted((snippets or {}).items())),
            repr(sorted((defines or {}).items())), block_generation())
@@ -67,8 +67,8 @@ def _sources(vertex: str, fragment: str, snippets=None, defines=None) -> dict:
 def quad_scene(params: dict) -> tuple[dict, dict]:
     """The scene of one :func:`tplib.parallax.render` call (its recorded parameters): JSON
     for ``preview.js`` and the binary blobs it names."""
-    from .parallax import renderer as px
-    from .parallax.quad import VERTEX_DTYPE, vertices
+    from tplib.parallax import renderer as px
+    from tplib.parallax.quad import VERTEX_DTYPE, vertices
 
     surface, blobs = params["surface"], {}
     quad = vertices()
@@ -96,9 +96,9 @@ def quad_scene(params: dict) -> tuple[dict, dict]:
 def surface_scene(params: dict) -> tuple[dict, dict]:
     """The scene of one :func:`tplib.marching_cubes.render` call (pass 4 of an extracted
     surface): JSON for ``preview.js`` and the blobs it names (the vertex records, the tile)."""
-    from .marching_cubes.passes.render import TEXTURINGS, bounding_box
-    from .marching_cubes.passes.gen_vertices import VERTEX
-    from .marching_cubes.textures import default_texture
+    from tplib.marching_cubes.passes.render import TEXTURINGS, bounding_box
+    from tplib.marching_cubes.passes.gen_vertices import VERTEX
+    from tplib.marching_cubes.textures import default_texture
 
     data, style, blobs = params["vertices"], params["style"], {}
     texture = None

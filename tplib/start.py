@@ -6,10 +6,10 @@ import math
 
 import numpy as np
 
-from . import gl
-from .checks import CheckResult, waiting
-from .i18n import _
-from .validate import finite, is_integer, is_number, picture_size
+from tplib import gl
+from tplib.checks import CheckResult, waiting
+from tplib.i18n import _
+from tplib.validate import finite, is_integer, is_number, picture_size
 
 
 def setup_report() -> str:
@@ -37,7 +37,7 @@ def setup_report() -> str:
 def sphere_3d():
     """A sphere in the 3D view Part 2 uses for its meshes (:func:`tplib.view3d.show`: the lab's
     render pass, turned by dragging)."""
-    from . import view3d
+    from tplib import view3d
 
     return view3d.show(view3d.sphere(radius=1.0, resolution=48), color="#d9733a",
                        smooth_shading=True, window_size=(360, 280))

@@ -1,6 +1,6 @@
 """Figure of the start notebook."""
-from .figures import figure
-from .start import first_picture
+from tplib.figures import figure
+from tplib.start import first_picture
 
 
 @figure("q00_first_picture", "The first offscreen picture: a Phong-lit sphere (00_start_here)")

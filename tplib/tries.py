@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import time
 
-from .checks import CheckResult
-from .i18n import N_, _
+from tplib.checks import CheckResult
+from tplib.i18n import N_, _
 
 #: tries judged within :data:`WINDOW` seconds before the next one is refused
 MOST, WINDOW = 9, 60.0

@@ -27,11 +27,11 @@ from typing import Callable
 
 import numpy as np
 
-from . import preview, preview_scene
-from .i18n import _
-from .images import JPEG_QUALITY, _checked, to_jpeg, to_png  # noqa: F401  (widgets.to_png)
-from .panels import side_by_side  # noqa: F401  (widgets.side_by_side, as notebooks call it)
-from .picture import Picture
+from tplib import preview, preview_scene
+from tplib.i18n import _
+from tplib.images import JPEG_QUALITY, _checked, to_jpeg, to_png  # noqa: F401  (widgets.to_png)
+from tplib.panels import side_by_side  # noqa: F401  (widgets.side_by_side, as notebooks call it)
+from tplib.picture import Picture
 
 
 SETTLE_S = 0.08  #: seconds without a new value before the lossless picture follows

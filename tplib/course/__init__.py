@@ -7,7 +7,7 @@
 The commands need the ``teacher`` extra (``pip install "tplib[teacher]"``: nbgrader); the
 test cells need only tplib and nbformat (there wherever Jupyter runs a notebook).
 """
-from .answer_key import write_answer_document
-from .release import release
+from tplib.course.answer_key import write_answer_document
+from tplib.course.release import release
 
 __all__ = ["release", "write_answer_document"]

@@ -11,9 +11,9 @@ import json
 from pathlib import Path
 from textwrap import dedent
 
-from .. import _key
-from .assignment import POINTS
-from .notes import WRONG, note, notes_dir, sections
+from tplib import _key
+from tplib.course.assignment import POINTS
+from tplib.course.notes import WRONG, note, notes_dir, sections
 
 LANGUAGE = {".glsl": "glsl", ".py": "python", ".json": "json"}
 

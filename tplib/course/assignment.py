@@ -15,7 +15,7 @@ import copy
 
 import nbformat
 
-from . import cells
+from tplib.course import cells
 
 #: the points of each question: one each, twelve in all (a teacher changes them here, or in
 #: the formgrader after generate_assignment)

@@ -13,8 +13,8 @@ import io
 import warnings
 from dataclasses import dataclass
 
-from ..checks import COLOURS, CheckResult
-from ..i18n import _
+from tplib.checks import COLOURS, CheckResult
+from tplib.i18n import _
 
 
 @dataclass(frozen=True)

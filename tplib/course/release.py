@@ -14,8 +14,8 @@ from pathlib import Path
 
 import nbformat
 
-from . import cells
-from .assignment import POINTS, course_notebook
+from tplib.course import cells
+from tplib.course.assignment import POINTS, course_notebook
 
 ASSIGNMENT = "tp_shaders"
 #: notebooks numbered below this are the lab (graded); from it on, going further (no points)

@@ -19,8 +19,8 @@ from itertools import permutations, product
 import numpy as np
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
-from ..figures import figure, figure_pixels, new_figure
-from ..marching_cubes import tables
+from tplib.figures import figure, figure_pixels, new_figure
+from tplib.marching_cubes import tables
 
 _CORNERS = np.array(tables.CORNERS)
 #: The six faces: (axis, side) and their four corners in order around the face.

@@ -13,9 +13,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..figures import figure, figure_pixels, new_figure
-from ..parallax.renderer import default_surface, read_varying, render, shifted_text_coords
-from ..validate import picture_size
+from tplib.figures import figure, figure_pixels, new_figure
+from tplib.parallax.renderer import default_surface, read_varying, render, shifted_text_coords
+from tplib.validate import picture_size
 
 LANDING_MODES = ("parallax", "offset_limited", "steep", "pom")
 SIZE = 96
@@ -222,7 +222,7 @@ def cross_section_panel(controls: dict | None = None):
     """
     import ipywidgets as w
 
-    from ..widgets import interact
+    from tplib.widgets import interact
 
     pixel = {"x": w.IntSlider(value=PIXEL[0], min=0, max=SIZE - 1, description="pixel x"),
              "y": w.IntSlider(value=PIXEL[1], min=0, max=SIZE - 1, description="pixel y")}

@@ -15,10 +15,10 @@ from dataclasses import dataclass
 import numpy as np
 from matplotlib.patches import FancyArrowPatch, FancyBboxPatch
 
-from .. import gl
-from ..figures import figure, figure_pixels, new_figure
-from ..marching_cubes import RECORD, VERTEX, build_density, gen_vertices, list_triangles, tables
-from ..marching_cubes.grid import make_grid
+from tplib import gl
+from tplib.figures import figure, figure_pixels, new_figure
+from tplib.marching_cubes import RECORD, VERTEX, build_density, gen_vertices, list_triangles, tables
+from tplib.marching_cubes.grid import make_grid
 
 SPHERE = "1.0 - length(ws)"
 SPHERE_BOUNDS = ((-1.2, -1.2, -1.2), (1.2, 1.2, 1.2))

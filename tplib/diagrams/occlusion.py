@@ -18,13 +18,13 @@ from functools import lru_cache
 
 import numpy as np
 
-from .. import gl
-from ..i18n import _
-from ..figures import figure, figure_pixels, new_figure
-from ..marching_cubes import (build_density, gen_vertices, list_triangles, ray_directions,
+from tplib import gl
+from tplib.i18n import _
+from tplib.figures import figure, figure_pixels, new_figure
+from tplib.marching_cubes import (build_density, gen_vertices, list_triangles, ray_directions,
                               shading, terms)
-from ..marching_cubes.grid import make_grid
-from ..marching_cubes.lab.shape_figures import composite_body
+from tplib.marching_cubes.grid import make_grid
+from tplib.marching_cubes.lab.shape_figures import composite_body
 
 CELLS = 40
 RAY_COUNTS = (4, 8, 16, 32)
@@ -256,7 +256,7 @@ def occlusion_panel():
     chosen vertex's rays side by side (vertex -1: the one nearest half open)."""
     import ipywidgets as w
 
-    from ..widgets import interact
+    from tplib.widgets import interact
 
     n_vertices = len(occlusion_of(1))
     runs = {}  # gen_vertices' output per (rays, length)
@@ -283,7 +283,7 @@ def occlusion_panel():
 def rays_view(rays: int = 32, vertex: int | None = None, *, length_cells: float = LENGTH_CELLS):
     """One vertex's rays in a view the student turns by dragging (:class:`tplib.orbit.OrbitView`:
     yaw and pitch from the camera across the vertex's hemisphere, the wheel zooms)."""
-    from ..orbit import OrbitView
+    from tplib.orbit import OrbitView
 
     vertices = occlusion_of(rays, length_cells=length_cells)
     chosen = chosen_vertex(vertices) if vertex is None else int(vertex)

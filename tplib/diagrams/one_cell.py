@@ -15,10 +15,10 @@ import numpy as np
 from matplotlib.patches import Rectangle
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
-from .. import gl
-from ..figures import figure, figure_pixels, new_figure
-from ..marching_cubes import build_density, gen_vertices, list_triangles, tables
-from ..marching_cubes.grid import make_grid
+from tplib import gl
+from tplib.figures import figure, figure_pixels, new_figure
+from tplib.marching_cubes import build_density, gen_vertices, list_triangles, tables
+from tplib.marching_cubes.grid import make_grid
 
 SPHERE = "1.0 - length(ws)"
 SPHERE_BOUNDS = ((-1.2, -1.2, -1.2), (1.2, 1.2, 1.2))
@@ -230,7 +230,7 @@ def one_cell_panel(*, density=SPHERE, bounds=SPHERE_BOUNDS, cells=CELLS, cell=DE
     """
     import ipywidgets as w
 
-    from ..widgets import interact
+    from tplib.widgets import interact
 
     n = make_grid(bounds, cells, texture_limit=gl.limits().max_3d_texture_size).cells
     controls = {name: w.IntSlider(value=v, min=0, max=m - 1, description=name,
@@ -253,7 +253,7 @@ def cell_view(step: CellStep, *, size=(520, 420)):
     -------
     tplib.orbit.OrbitView
     """
-    from ..orbit import OrbitView
+    from tplib.orbit import OrbitView
 
     title = f"cell {step.cell}, case {step.case}"
 

@@ -15,10 +15,10 @@ from functools import lru_cache
 
 import numpy as np
 
-from ..figures import figure, figure_pixels, new_figure
-from ..marching_cubes import render, shading, terms
-from ..marching_cubes.lab.shape_figures import composite_body
-from ..marching_cubes.textures import DEFAULT_SIZE, grid_texture, rock_texture
+from tplib.figures import figure, figure_pixels, new_figure
+from tplib.marching_cubes import render, shading, terms
+from tplib.marching_cubes.lab.shape_figures import composite_body
+from tplib.marching_cubes.textures import DEFAULT_SIZE, grid_texture, rock_texture
 
 TEXTURE_SCALE = 1.5           # world units per tile, as q12_naive / q12_triplanar
 SIZE = (320, 320)
@@ -161,7 +161,7 @@ def stretching_panel():
     """The notebook's form: texturing, texture (grid or rock) and close-up or whole rock."""
     import ipywidgets as w
 
-    from ..widgets import interact
+    from tplib.widgets import interact
 
     textures = {"grid": grid_texture(), "rock": rock_texture()}
 

@@ -10,9 +10,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..figures import figure, figure_pixels, new_figure
-from ..parallax.quad import tangent_frame, triangles
-from ..validate import finite
+from tplib.figures import figure, figure_pixels, new_figure
+from tplib.parallax.quad import tangent_frame, triangles
+from tplib.validate import finite
 
 
 @dataclass(frozen=True)
@@ -122,7 +122,7 @@ def triangle_uv_panel(*, vertex: int = 2):
     """The notebook's form: u and v sliders for one vertex's texture coordinates."""
     import ipywidgets as w
 
-    from ..widgets import interact
+    from tplib.widgets import interact
 
     start = triangles()[1][0][vertex]
     controls = {"u": w.FloatSlider(value=start[0], min=-0.5, max=1.5, step=0.05, description="u"),

@@ -3,18 +3,18 @@
 Everything that touches moderngl lives here or is called through :func:`call`, which runs it
 on the GL thread.  See :mod:`tplib.gl.context` for why.
 """
-from .cache import ContextCache
-from .context import (GLContextLostError, GLForkedError, GLUnavailableError, Limits, backend_name, call, limits,
+from tplib.gl.cache import ContextCache
+from tplib.gl.context import (GLContextLostError, GLForkedError, GLUnavailableError, Limits, backend_name, call, limits,
                       on_gl_thread)
-from .programs import (UniformError, compute, declared_uniforms, live_programs, program, set_uniforms,
+from tplib.gl.programs import (UniformError, compute, declared_uniforms, live_programs, program, set_uniforms,
                        source_uniforms)
-from .diagnostics import ShaderDiagnostic, ShaderError, strip_comments
-from .shaders import load_source, read_shader, shader_lines, shader_root, snippet_after
-from . import loops
-from .student_code import expression_body
-from .passes import (Scope, fullscreen_pass, layered_pass, read_records, read_texture,
+from tplib.gl.diagnostics import ShaderDiagnostic, ShaderError, strip_comments
+from tplib.gl.shaders import load_source, read_shader, shader_lines, shader_root, snippet_after
+from tplib.gl import loops
+from tplib.gl.student_code import expression_body
+from tplib.gl.passes import (Scope, fullscreen_pass, layered_pass, read_records, read_texture,
                      render_pass, transform_feedback)
-from .objects import live_objects
+from tplib.gl.objects import live_objects
 
 __all__ = [
     "ContextCache", "GLContextLostError", "GLForkedError", "GLUnavailableError", "Limits", "Scope",

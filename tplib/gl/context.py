@@ -78,8 +78,8 @@ import threading
 from concurrent.futures import Future
 from dataclasses import dataclass
 
-from . import rawgl
-from .cache import clear_all
+from tplib.gl import rawgl
+from tplib.gl.cache import clear_all
 
 _PRIVATE_CACHE = "TPLIB_PRIVATE_SHADER_CACHE"  # the cache directory tplib made for this process
 _CACHE_PREFIX = "tplib-shader-cache-"  # + the pid of the process it belongs to + "-"

@@ -12,8 +12,8 @@ from __future__ import annotations
 
 import ctypes
 
-from . import rawgl
-from .context import on_gl_thread
+from tplib.gl import rawgl
+from tplib.gl.context import on_gl_thread
 
 _KINDS = ("Buffer", "Texture", "Framebuffer", "VertexArray", "Program", "Query", "Sampler")
 _WINDOW = 32  # names probed after the next free one: a build creates 1 program + <= 4 shaders

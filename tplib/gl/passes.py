@@ -13,8 +13,8 @@ from __future__ import annotations
 import numpy as np
 import moderngl
 
-from . import rawgl
-from .cache import ContextCache
+from tplib.gl import rawgl
+from tplib.gl.cache import ContextCache
 
 
 class Scope:

@@ -17,12 +17,12 @@ import warnings
 
 import moderngl
 
-from . import rawgl
-from .cache import ContextCache
-from .context import on_gl_thread
-from .objects import release_on_failure
-from .diagnostics import ShaderError, diagnose, strip_comments
-from .shaders import Source, _compiled_source
+from tplib.gl import rawgl
+from tplib.gl.cache import ContextCache
+from tplib.gl.context import on_gl_thread
+from tplib.gl.objects import release_on_failure
+from tplib.gl.diagnostics import ShaderError, diagnose, strip_comments
+from tplib.gl.shaders import Source, _compiled_source
 
 CACHE_SIZE = 64
 _STAGES = ("vertex_shader", "geometry_shader", "fragment_shader")

@@ -30,8 +30,8 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .diagnostics import LINE_BLOCK, Origin, ShaderError, strip_comments
-from .student_code import (SNIPPET_LABEL, SNIPPET_LABELS, check_defines, check_snippet,
+from tplib.gl.diagnostics import LINE_BLOCK, Origin, ShaderError, strip_comments
+from tplib.gl.student_code import (SNIPPET_LABEL, SNIPPET_LABELS, check_defines, check_snippet,
                            compilable, refused)
 
 _INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"\s*$')

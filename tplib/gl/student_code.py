@@ -12,9 +12,9 @@ from __future__ import annotations
 
 import re
 
-from . import loops as _loops
-from .context import known_limits
-from .diagnostics import LINE_BLOCK, Origin, ShaderDiagnostic, ShaderError, strip_comments
+from tplib.gl import loops as _loops
+from tplib.gl.context import known_limits
+from tplib.gl.diagnostics import LINE_BLOCK, Origin, ShaderDiagnostic, ShaderError, strip_comments
 
 SNIPPET_LABEL = "your code"
 # what the student reads for the snippets of the density pass: which of the two inputs it is

@@ -7,16 +7,16 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .. import gl
-from ..camera import OrbitCamera
-from ..validate import choice, picture_size
-from .passes.build_density import texture_to_volume
-from .grid import Grid
-from .mesh import to_mesh
-from .passes.render import (TEXTURINGS, Style, camera_numbers, draw_gl, light_direction,
+from tplib import gl
+from tplib.camera import OrbitCamera
+from tplib.validate import choice, picture_size
+from tplib.marching_cubes.passes.build_density import texture_to_volume
+from tplib.marching_cubes.grid import Grid
+from tplib.marching_cubes.mesh import to_mesh
+from tplib.marching_cubes.passes.render import (TEXTURINGS, Style, camera_numbers, draw_gl, light_direction,
                      no_surface_picture)
-from .surface import surface_arguments, surface_gl
-from .tables import cell_cases
+from tplib.marching_cubes.surface import surface_arguments, surface_gl
+from tplib.marching_cubes.tables import cell_cases
 
 
 @dataclass

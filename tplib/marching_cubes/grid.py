@@ -21,10 +21,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .. import gl
-from ..i18n import _
-from ..validate import is_integer
-from .densities import noise as _noise
+from tplib import gl
+from tplib.i18n import _
+from tplib.validate import is_integer
+from tplib.marching_cubes.densities import noise as _noise
 
 
 MAX_CORNERS = 512 ** 3

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .tables import CORNERS, EDGE_CORNERS
+from tplib.marching_cubes.tables import CORNERS, EDGE_CORNERS
 
 
 def _vtk_case(case: int) -> tuple:

@@ -9,9 +9,9 @@ from pathlib import Path
 
 import numpy as np
 
-from . import tables
-from .passes.gen_vertices import VERTEX
-from .grid import Grid
+from tplib.marching_cubes import tables
+from tplib.marching_cubes.passes.gen_vertices import VERTEX
+from tplib.marching_cubes.grid import Grid
 
 #: One triangle of a binary STL file (50 bytes, little-endian): its unit normal, its three
 #: corners, and a 2-byte attribute count (0).  The file: an 80-byte header, the number of

@@ -14,12 +14,12 @@ from collections import OrderedDict
 
 import numpy as np
 
-from .. import gl
-from .passes.build_density import build_density
-from .densities import noise as _noise
-from .densities import terms
-from .passes.render import render
-from .surface import surface_arguments, surface_gl
+from tplib import gl
+from tplib.marching_cubes.passes.build_density import build_density
+from tplib.marching_cubes.densities import noise as _noise
+from tplib.marching_cubes.densities import terms
+from tplib.marching_cubes.passes.render import render
+from tplib.marching_cubes.surface import surface_arguments, surface_gl
 
 CACHE_SIZE = 16
 _surfaces: OrderedDict = OrderedDict()

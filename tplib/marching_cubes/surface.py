@@ -11,13 +11,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .. import gl
-from ..validate import choice
-from . import _compute
-from .passes.build_density import density_texture_gl
-from .passes.gen_vertices import VERTEX, VertexOptions, vertex_options, vertices_gl
-from .grid import Density, Grid, make_density, make_grid
-from .passes.list_triangles import RECORD, triangle_records_gl
+from tplib import gl
+from tplib.validate import choice
+from tplib.marching_cubes import _compute
+from tplib.marching_cubes.passes.build_density import density_texture_gl
+from tplib.marching_cubes.passes.gen_vertices import VERTEX, VertexOptions, vertex_options, vertices_gl
+from tplib.marching_cubes.grid import Density, Grid, make_density, make_grid
+from tplib.marching_cubes.passes.list_triangles import RECORD, triangle_records_gl
 
 METHODS = ("auto", "transform_feedback", "compute")
 """How passes 2 and 3 run: ``"transform_feedback"``, the lab's geometry shaders; ``"compute"``,

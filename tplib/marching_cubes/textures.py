@@ -10,8 +10,8 @@ from functools import lru_cache
 
 import numpy as np
 
-from ..validate import is_integer
-from .densities.noise import check_seed
+from tplib.validate import is_integer
+from tplib.marching_cubes.densities.noise import check_seed
 
 DEFAULT_SIZE = 256
 DEFAULT_SEED = 3

@@ -7,14 +7,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .. import gl
-from ..i18n import _
-from ..validate import is_integer
-from .densities.shapes import COMPOSITE
-from .passes.gen_vertices import VERTEX, vertex_options
-from .grid import make_density, make_grid, vector3
-from .passes.render import render
-from .surface import resolve_method, surface_gl
+from tplib import gl
+from tplib.i18n import _
+from tplib.validate import is_integer
+from tplib.marching_cubes.densities.shapes import COMPOSITE
+from tplib.marching_cubes.passes.gen_vertices import VERTEX, vertex_options
+from tplib.marching_cubes.grid import make_density, make_grid, vector3
+from tplib.marching_cubes.passes.render import render
+from tplib.marching_cubes.surface import resolve_method, surface_gl
 
 BLOCKS = (3, 3, 8)
 BLOCK_CELLS = 32
@@ -42,7 +42,7 @@ class World:
     @property
     def mesh(self):
         """The world as one pyvista mesh (a triangle soup with Normals and occlusion)."""
-        from .mesh import to_mesh  # pyvista, loaded when asked for
+        from tplib.marching_cubes.mesh import to_mesh  # pyvista, loaded when asked for
         return to_mesh(None, None, self.vertices, welded=False)
 
     def picture(self, **kwargs) -> np.ndarray:

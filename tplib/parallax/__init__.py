@@ -7,25 +7,25 @@ module notebooks 01 and 02 import (``from tplib import parallax as p1``).
   (:mod:`.measurements`), the lesson's tables (:mod:`.lesson`), its pictures and slider panels
   (:mod:`.lesson_views`) and the going-further notebook 10's measurements (:mod:`.further`).
 """
-from .exercises import (check_normal_lighting, check_parallax_offset, check_tangent_frame,
+from tplib.parallax.exercises import (check_normal_lighting, check_parallax_offset, check_tangent_frame,
                         check_varying_spaces)
-from .figures import modes_image, panels, tbn_image
-from .further import (discarded_table, least_accurate_mode, mode_error_picture,
+from tplib.parallax.figures import modes_image, panels, tbn_image
+from tplib.parallax.further import (discarded_table, least_accurate_mode, mode_error_picture,
                       mode_error_table, mode_errors, most_accurate_mode, steep_against_pom)
-from .lesson import (TURNED, VIEW_01, VIEW_02, brightness_table, cast_shadow_seen,
+from tplib.parallax.lesson import (TURNED, VIEW_01, VIEW_02, brightness_table, cast_shadow_seen,
                      flat_colour_count, glsl_function, offset_growth, offset_table,
                      parts_that_move, shader_frame_report, shading_report, symmetry_report,
                      tangent_near_a_line, turned_varyings, varying_lines, varying_pictures,
                      varyings_table, when_turned, where_the_relief_shows)
-from .lesson_views import (colour_normal_result, cross_section_panel, height_and_maps, light_panel,
+from tplib.parallax.lesson_views import (colour_normal_result, cross_section_panel, height_and_maps, light_panel,
                            modes_panel, normal_against_parallax, parallax_panel, rotation_panel,
                            triangle_uv_panel)
-from .measurements import (normal_map_effect_table, shader_frame_difference, shading_not_shadow,
+from tplib.parallax.measurements import (normal_map_effect_table, shader_frame_difference, shading_not_shadow,
                            space_correction, varying_space_errors)
-from .quad import TangentFrame, tangent_frame, triangles
-from .renderer import (MODES, SHOW, TEXTURE_UNITS, default_surface, matrices, read_varying, render,
+from tplib.parallax.quad import TangentFrame, tangent_frame, triangles
+from tplib.parallax.renderer import (MODES, SHOW, TEXTURE_UNITS, default_surface, matrices, read_varying, render,
                        shader_frame, shifted_text_coords, texels_shown)
-from .textures import Surface, decode_normals, encode_normals, normal_map, tiles
+from tplib.parallax.textures import Surface, decode_normals, encode_normals, normal_map, tiles
 
 __all__ = [
     "MODES", "SHOW", "Surface", "TEXTURE_UNITS", "TURNED", "TangentFrame", "VIEW_01", "VIEW_02",

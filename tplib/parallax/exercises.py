@@ -15,12 +15,12 @@ import sys
 
 import numpy as np
 
-from .. import _blocks, _key, answers, gl, tries
-from ..checks import CheckResult
-from ..i18n import _
-from ..validate import finite
-from .quad import tangent_frame, triangles
-from .renderer import _defaults, _draw, _params
+from tplib import _blocks, _key, answers, gl, tries
+from tplib.checks import CheckResult
+from tplib.i18n import _
+from tplib.validate import finite
+from tplib.parallax.quad import tangent_frame, triangles
+from tplib.parallax.renderer import _defaults, _draw, _params
 
 
 # --- Q1: the normal map, decoded and lit, in GLSL --------------------------------------------

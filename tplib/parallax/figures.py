@@ -3,9 +3,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..figures import figure, figure_pixels, new_figure
-from .quad import tangent_frame, triangles
-from .renderer import MODES, SHOW, default_surface, render
+from tplib.figures import figure, figure_pixels, new_figure
+from tplib.parallax.quad import tangent_frame, triangles
+from tplib.parallax.renderer import MODES, SHOW, default_surface, render
 
 #: The view of the figures: from above the quad, slightly to the side, so relief shows; far
 #: enough for the whole quad to be in the picture.

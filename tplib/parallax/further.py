@@ -7,9 +7,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..figures import figure_pixels, new_figure
-from ..i18n import _
-from .renderer import MODES, default_surface, render, shifted_text_coords
+from tplib.figures import figure_pixels, new_figure
+from tplib.i18n import _
+from tplib.parallax.renderer import MODES, default_surface, render, shifted_text_coords
 
 #: the parallax modes compared
 PARALLAX_MODES = MODES[2:]

@@ -8,12 +8,12 @@ import functools
 
 import numpy as np
 
-from ..figures import figure_pixels, new_figure
-from ..i18n import _
-from .measurements import brightness_by_facing, normal_map_effect, shader_frame_difference, \
+from tplib.figures import figure_pixels, new_figure
+from tplib.i18n import _
+from tplib.parallax.measurements import brightness_by_facing, normal_map_effect, shader_frame_difference, \
     shading_not_shadow, varyings_at_texel
-from .quad import tangent_frame, triangles
-from .renderer import SHOW, default_surface, render, shifted_text_coords, texels_shown
+from tplib.parallax.quad import tangent_frame, triangles
+from tplib.parallax.renderer import SHOW, default_surface, render, shifted_text_coords, texels_shown
 
 #: the view of notebook 01's first pictures and of 02's comparison
 VIEW_01 = dict(camera_pitch=40.0, camera_yaw=15.0, camera_distance=3.3, size=320)
@@ -105,7 +105,7 @@ def symmetry_report() -> str:
 
 def varying_lines() -> str:
     """The lines of ``quad.vert`` that declare and set Q3's varyings."""
-    from ..gl.shaders import shader_lines
+    from tplib.gl.shaders import shader_lines
 
     name = "parallax/quad.vert"
     return "\n".join([shader_lines(name, "out vec2 vf_text_coords", "out vec3 vf_tangent_frag_pos"),
@@ -246,7 +246,7 @@ def glsl_function(signature: str) -> str:
     ValueError
         No file there defines it.
     """
-    from ..gl.shaders import shader_root
+    from tplib.gl.shaders import shader_root
 
     for path in sorted(p for folder in GLSL_FOLDERS for p in (shader_root() / folder).iterdir()):
         lines = path.read_text(encoding="utf-8").splitlines()

@@ -6,10 +6,10 @@ box; ``view`` is the picture (``view.close()`` closes the panel).
 """
 from __future__ import annotations
 
-from ..i18n import _
-from ..widgets import interact, side_by_side
-from .lesson import VIEW_01, VIEW_02, turned_varyings
-from .renderer import MODES, default_surface, render
+from tplib.i18n import _
+from tplib.widgets import interact, side_by_side
+from tplib.parallax.lesson import VIEW_01, VIEW_02, turned_varyings
+from tplib.parallax.renderer import MODES, default_surface, render
 
 
 def _html(images, captions, operators=None, *, height: int = 200):
@@ -99,7 +99,7 @@ def cross_section_panel(view=None):
     """One pixel's view ray cut along the relief (:func:`tplib.diagrams.cross_section.
     cross_section_panel`), following the sliders of ``view``, the picture of
     :func:`modes_panel` (``None``: its own sliders)."""
-    from ..diagrams.cross_section import cross_section_panel as panel
+    from tplib.diagrams.cross_section import cross_section_panel as panel
 
     return panel(None if view is None else view.preview.controls)
 
@@ -107,6 +107,6 @@ def cross_section_panel(view=None):
 def triangle_uv_panel(*, vertex: int = 2):
     """Q2's triangle in object space and in UV space, one vertex's UV on sliders:
     :func:`tplib.diagrams.triangle_uv.triangle_uv_panel`."""
-    from ..diagrams.triangle_uv import triangle_uv_panel as panel
+    from tplib.diagrams.triangle_uv import triangle_uv_panel as panel
 
     return panel(vertex=vertex)

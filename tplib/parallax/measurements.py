@@ -7,13 +7,13 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .. import answers
-from ..camera import rotation_z
-from ..i18n import _
-from .quad import tangent_frame, triangles
-from .renderer import (SHOW, default_surface, read_varying, render, shader_frame,
+from tplib import answers
+from tplib.camera import rotation_z
+from tplib.i18n import _
+from tplib.parallax.quad import tangent_frame, triangles
+from tplib.parallax.renderer import (SHOW, default_surface, read_varying, render, shader_frame,
                        shifted_text_coords, texels_shown)
-from .textures import decode_normals
+from tplib.parallax.textures import decode_normals
 
 FLAT_TEXEL = (128, 128, 255)  # the normal map's byte for n = (0, 0, 1)
 

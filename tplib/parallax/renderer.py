@@ -23,11 +23,11 @@ from functools import lru_cache
 import numpy as np
 import moderngl
 
-from .. import gl, preview
-from ..camera import look_at, orbit_eye, perspective, rotation_z
-from ..validate import choice, finite, in_range, is_integer, picture_size
-from .quad import VERTEX_DTYPE, vertices
-from .textures import Surface, tiles
+from tplib import gl, preview
+from tplib.camera import look_at, orbit_eye, perspective, rotation_z
+from tplib.validate import choice, finite, in_range, is_integer, picture_size
+from tplib.parallax.quad import VERTEX_DTYPE, vertices
+from tplib.parallax.textures import Surface, tiles
 
 #: Shading modes, in the order of the shader's ``mode`` uniform.
 MODES = ("flat", "normal", "parallax", "offset_limited", "steep", "pom")

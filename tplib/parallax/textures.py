@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..validate import choice, is_integer
+from tplib.validate import choice, is_integer
 
 PATTERNS = ("tiles", "bricks")
 MAX_SIZE = 1024

@@ -54,15 +54,15 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ... import gl
-from .. import tables
-from ..passes.build_density import non_finite_counter, raise_if_non_finite, set_density_uniforms
-from ..densities import noise as _noise
-from ..passes.gen_vertices import (VERTEX, VertexOptions, set_grid_uniforms, set_vertex_uniforms,
+from tplib import gl
+from tplib.marching_cubes import tables
+from tplib.marching_cubes.passes.build_density import non_finite_counter, raise_if_non_finite, set_density_uniforms
+from tplib.marching_cubes.densities import noise as _noise
+from tplib.marching_cubes.passes.gen_vertices import (VERTEX, VertexOptions, set_grid_uniforms, set_vertex_uniforms,
                             use_density_texture, vertex_defines)
-from ..grid import Density, Grid, too_big_advice
-from ..passes import list_triangles as _list_triangles
-from ..passes.list_triangles import RECORD, max_triangles
+from tplib.marching_cubes.grid import Density, Grid, too_big_advice
+from tplib.marching_cubes.passes import list_triangles as _list_triangles
+from tplib.marching_cubes.passes.list_triangles import RECORD, max_triangles
 
 _LOCAL = 64          # invocations per work group of the passes over a flat index
 _SCAN_RUN = 64       # values one invocation of the prefix sum adds up

@@ -20,9 +20,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ... import gl
-from ...camera import axis_rotation
-from ...validate import choice, is_integer
+from tplib import gl
+from tplib.camera import axis_rotation
+from tplib.validate import choice, is_integer
 
 SIZE = 16            #: texels along each side of a volume (the lab's 16³)
 COUNT = 4            #: volumes bound as noiseVol0 .. noiseVol3

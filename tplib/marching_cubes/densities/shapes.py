@@ -1,7 +1,7 @@
 """The densities of the lab's report, as GLSL (surface at 0, solid where positive)."""
 import numpy as np
 
-from . import terms
+from tplib.marching_cubes.densities import terms
 
 SPHERE = "1.0 - length(ws)"
 """The lab's starting density: a sphere of radius 1 at the origin."""

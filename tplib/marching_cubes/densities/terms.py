@@ -20,9 +20,9 @@ from typing import Callable
 
 import numpy as np
 
-from ... import gl
-from ...validate import finite
-from . import noise as _noise
+from tplib import gl
+from tplib.validate import finite
+from tplib.marching_cubes.densities import noise as _noise
 
 GUARD = 1e-3  #: smallest length 1/length is evaluated at (the ``0.001`` of the GLSL terms)
 

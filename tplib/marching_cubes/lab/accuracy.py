@@ -6,12 +6,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from ... import gl
-from ...i18n import _
-from .. import tables
-from ..passes.gen_vertices import gen_vertices
-from ..grid import make_grid
-from ..passes.list_triangles import list_triangles
+from tplib import gl
+from tplib.i18n import _
+from tplib.marching_cubes import tables
+from tplib.marching_cubes.passes.gen_vertices import gen_vertices
+from tplib.marching_cubes.grid import make_grid
+from tplib.marching_cubes.passes.list_triangles import list_triangles
 
 
 def sphere_errors(vertices, radius: float = 1.0, centre=(0.0, 0.0, 0.0)) -> dict:
@@ -124,7 +124,7 @@ COMBINATIONS = (("midpoint", "face"), ("midpoint", "gradient"), ("linear", "grad
 def sphere_mode_errors(cells: int = 12) -> dict:
     """:func:`sphere_errors` of the unit sphere made by the lab's passes in each of the four
     :data:`COMBINATIONS`: ``{(interpolation, normals): errors}``."""
-    from ..shading import surface
+    from tplib.marching_cubes.shading import surface
     return {(i, n): sphere_errors(surface(SPHERE, bounds=SPHERE_BOUNDS, cells=cells,
                                           interpolation=i, normals=n)) for i, n in COMBINATIONS}
 
@@ -145,7 +145,7 @@ def what_rounds_the_outline(cells: int = 12) -> str:
 def distance_ratio(interpolation: str = "linear", cells: int = 16) -> float:
     """By how many times the mean distance of the sphere's vertices to the exact sphere falls
     when the cells double from ``cells`` to ``2 · cells`` (gradient normals)."""
-    from ..shading import surface
+    from tplib.marching_cubes.shading import surface
     coarse, fine = (sphere_errors(surface(SPHERE, bounds=SPHERE_BOUNDS, cells=c,
                                           interpolation=interpolation))["mean_distance"]
                     for c in (cells, 2 * cells))
@@ -212,7 +212,7 @@ def weights_outside_share(normals) -> dict:
     """The share of ``normals`` whose blend weights leave [0, 1]: ``"signed"`` with the
     report's prose weights (:func:`signed_weights`), ``"abs"`` with the lab's (Q12's answer,
     named by its key in this dict only)."""
-    from .shading_exercises import triplanar_weights
+    from tplib.marching_cubes.lab.shading_exercises import triplanar_weights
 
     def outside(w):
         return float(np.mean(((w < 0) | (w > 1)).any(axis=-1)))

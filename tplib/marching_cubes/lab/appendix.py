@@ -3,16 +3,16 @@ constants it quotes and the measurements it runs.  The lesson (01-06) never need
 """
 from __future__ import annotations
 
-from ...gl.context import GL_THREAD_STACK
-from ...gl.student_code import MAX_SNIPPET_CHARS
-from ..densities import terms
-from ..passes.list_triangles import CELLS_PER_POINT
-from ..shading import surface
-from ..surface import COMPUTE_ABOVE_CELLS, auto_method
-from .accuracy import sphere_errors
-from .density_builder import DensityBuilder
-from .pass_timings import instanced_or_loop
-from .paths import compare_cells_per_point, compare_paths
+from tplib.gl.context import GL_THREAD_STACK
+from tplib.gl.student_code import MAX_SNIPPET_CHARS
+from tplib.marching_cubes.densities import terms
+from tplib.marching_cubes.passes.list_triangles import CELLS_PER_POINT
+from tplib.marching_cubes.shading import surface
+from tplib.marching_cubes.surface import COMPUTE_ABOVE_CELLS, auto_method
+from tplib.marching_cubes.lab.accuracy import sphere_errors
+from tplib.marching_cubes.lab.density_builder import DensityBuilder
+from tplib.marching_cubes.lab.pass_timings import instanced_or_loop
+from tplib.marching_cubes.lab.paths import compare_cells_per_point, compare_paths
 
 __all__ = ["CELLS_PER_POINT", "COMPUTE_ABOVE_CELLS", "DensityBuilder", "GL_THREAD_STACK",
            "MAX_SNIPPET_CHARS", "auto_method", "compare_cells_per_point", "compare_paths",

@@ -21,15 +21,15 @@ import time
 
 import numpy as np
 
-from ...i18n import _
-from ...validate import choice, is_integer
-from .. import shading
-from ..densities import terms
-from ..densities.noise import QUALITIES, octave_uniforms
-from ..passes.gen_vertices import VERTEX
-from ..mesh import to_mesh
-from ..passes.render import TEXTURINGS, render, render_arguments
-from ..surface import auto_method
+from tplib.i18n import _
+from tplib.validate import choice, is_integer
+from tplib.marching_cubes import shading
+from tplib.marching_cubes.densities import terms
+from tplib.marching_cubes.densities.noise import QUALITIES, octave_uniforms
+from tplib.marching_cubes.passes.gen_vertices import VERTEX
+from tplib.marching_cubes.mesh import to_mesh
+from tplib.marching_cubes.passes.render import TEXTURINGS, render, render_arguments
+from tplib.marching_cubes.surface import auto_method
 
 OCTAVES = 4  #: noise octaves offered (octave k reads noiseVol{k})
 FRAME_BUDGET_S = 1 / 15  #: the longest a picture may take while a control moves
@@ -62,7 +62,7 @@ class DensityBuilder:
     def __init__(self, step: str = "noise", cells: int = 64, size=(384, 384)):
         import ipywidgets as w
 
-        from ...widgets import ImageView
+        from tplib.widgets import ImageView
 
         choice("step", step, tuple(terms.REPORT_STEPS))
         if not is_integer(cells) or not 4 <= cells <= 256:

@@ -8,11 +8,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...i18n import _
-from .. import shading
-from ..densities import noise as _noise
-from ..densities import terms
-from ..passes.render import render
+from tplib.i18n import _
+from tplib.marching_cubes import shading
+from tplib.marching_cubes.densities import noise as _noise
+from tplib.marching_cubes.densities import terms
+from tplib.marching_cubes.passes.render import render
 
 CELLS = 48  #: cells per side of the grids measured here (the shapes' box, 6 world units)
 VIEW = dict(up="z", yaw=35.0, pitch=20.0)  # the pillars stand along z

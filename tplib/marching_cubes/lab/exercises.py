@@ -22,16 +22,16 @@ from __future__ import annotations
 
 import numpy as np
 
-from ... import answers, gl, tries
-from ...checks import CheckResult
-from ...i18n import N_, _
-from .. import tables
-from ..passes.build_density import build_density, density_texture_gl, texture_to_volume
-from ..passes.gen_vertices import gen_vertices
-from ..grid import make_density, make_grid
-from ..passes.list_triangles import RECORD, list_triangles, triangle_records_gl
-from ..passes.render import render
-from .gpu_state import PASS_FILES, _pass_units, read_triangle_table
+from tplib import answers, gl, tries
+from tplib.checks import CheckResult
+from tplib.i18n import N_, _
+from tplib.marching_cubes import tables
+from tplib.marching_cubes.passes.build_density import build_density, density_texture_gl, texture_to_volume
+from tplib.marching_cubes.passes.gen_vertices import gen_vertices
+from tplib.marching_cubes.grid import make_density, make_grid
+from tplib.marching_cubes.passes.list_triangles import RECORD, list_triangles, triangle_records_gl
+from tplib.marching_cubes.passes.render import render
+from tplib.marching_cubes.lab.gpu_state import PASS_FILES, _pass_units, read_triangle_table
 
 
 # ------------------------------------------------------------------ Q5: the case in GLSL

@@ -3,8 +3,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...figures import figure, figure_pixels, new_figure
-from ..densities import shapes
+from tplib.figures import figure, figure_pixels, new_figure
+from tplib.marching_cubes.densities import shapes
 
 SPHERE_BOUNDS = ((-1.2, -1.2, -1.2), (1.2, 1.2, 1.2))
 
@@ -54,14 +54,14 @@ def density_slices_figure(volume, bounds, slices, *, title=""):
 
 @figure("q05_faceted_sphere", "The lab's starting picture: midpoint vertices and face normals, 16³ cells")
 def faceted_sphere():
-    from ..extraction import picture
+    from tplib.marching_cubes.extraction import picture
     return picture(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=16, interpolation="midpoint",
                    normals="face", size=(384, 384))
 
 
 @figure("q05_density_slices", "Pass 1: slices of the density texture of the composite (red solid, blue empty)")
 def density_slices():
-    from ..passes.build_density import build_density
+    from tplib.marching_cubes.passes.build_density import build_density
     bounds = shapes.COMPOSITE_BOUNDS
     volume = build_density(shapes.COMPOSITE, bounds=bounds, cells=(64, 64, 40))
     return density_slices_figure(np.clip(volume, -4, 4), bounds, [5, 20, 35],
@@ -70,14 +70,14 @@ def density_slices():
 
 @figure("q05_world", "The lab's world: 3 × 3 × 8 blocks of 32³ cells, drawn together")
 def world_picture():
-    from ..world import build_world
+    from tplib.marching_cubes.world import build_world
     world = build_world(progress=False, method="transform_feedback")  # the lab's passes
     return world.picture(size=(384, 512), texturing="triplanar")
 
 
 @figure("q06_instanced_vs_loop", "Q6: one instanced draw or a loop of draws fill the same 3D texture")
 def instanced_vs_loop():
-    from ..passes.build_density import build_density
+    from tplib.marching_cubes.passes.build_density import build_density
 
     bounds = SPHERE_BOUNDS
     a = build_density(shapes.SPHERE, bounds=bounds, cells=32, instanced=True)
@@ -95,7 +95,7 @@ def instanced_vs_loop():
 
 @figure("q08_integer_vs_filtered", "Q8: the triangle table read through isampler2D + texelFetch, and as a filtered float texture")
 def integer_vs_filtered():
-    from .gpu_state import read_triangle_table
+    from tplib.marching_cubes.lab.gpu_state import read_triangle_table
 
     exact, blurred = read_triangle_table(), read_triangle_table(filtered=True)
     fig = new_figure(figsize=(7, 4.4), dpi=80)

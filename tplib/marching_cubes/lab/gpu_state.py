@@ -10,13 +10,13 @@ import textwrap
 import moderngl
 import numpy as np
 
-from ... import answers, gl
-from ...i18n import _
-from ...validate import is_integer
-from .. import tables
-from ..grid import make_density, make_grid
-from ..passes.build_density import density_texture_gl
-from ..passes.list_triangles import table_textures_gl, triangle_records_gl
+from tplib import answers, gl
+from tplib.i18n import _
+from tplib.validate import is_integer
+from tplib.marching_cubes import tables
+from tplib.marching_cubes.grid import make_density, make_grid
+from tplib.marching_cubes.passes.build_density import density_texture_gl
+from tplib.marching_cubes.passes.list_triangles import table_textures_gl, triangle_records_gl
 
 _GLSL_TYPES = {0x8B5E: "sampler2D", 0x8B5F: "sampler3D", 0x8DCA: "isampler2D",
                0x8DCB: "isampler3D", 0x8DD2: "usampler2D"}
@@ -283,7 +283,7 @@ def layered_draw_source() -> str:
     str
         A first line naming the file and line, then the branch's source.
     """
-    from ...gl import passes as gl_passes
+    from tplib.gl import passes as gl_passes
 
     source, first = inspect.getsourcelines(gl_passes.layered_pass)
     source = textwrap.dedent("".join(source))

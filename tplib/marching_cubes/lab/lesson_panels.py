@@ -3,12 +3,12 @@ in one call so that a notebook cell stays short.  Each redraws while a control i
 (:func:`tplib.widgets.interact`, :func:`tplib.orbit.orbit_render`)."""
 from __future__ import annotations
 
-from ...i18n import _
-from .. import shading
-from ..passes.render import render
-from ..densities.shapes import COMPOSITE_BOUNDS
-from .accuracy import SPHERE, SPHERE_BOUNDS, sphere_errors
-from .figures import density_slices_figure
+from tplib.i18n import _
+from tplib.marching_cubes import shading
+from tplib.marching_cubes.passes.render import render
+from tplib.marching_cubes.densities.shapes import COMPOSITE_BOUNDS
+from tplib.marching_cubes.lab.accuracy import SPHERE, SPHERE_BOUNDS, sphere_errors
+from tplib.marching_cubes.lab.figures import density_slices_figure
 
 
 def density_slices_panel(volume, bounds=COMPOSITE_BOUNDS, *, clip: float = 4.0):
@@ -23,7 +23,7 @@ def density_slices_panel(volume, bounds=COMPOSITE_BOUNDS, *, clip: float = 4.0):
     import ipywidgets as w
     import numpy as np
 
-    from ...widgets import interact
+    from tplib.widgets import interact
 
     volume = np.clip(np.asarray(volume), -clip, clip)
     title = _("density clipped to ±{clip:g}").format(clip=clip)
@@ -49,7 +49,7 @@ def sphere_panel(density: str = SPHERE, bounds=SPHERE_BOUNDS, *, cells: int = 12
     """
     import ipywidgets as w
 
-    from ...widgets import interact
+    from tplib.widgets import interact
 
     controls = {
         "interpolation": w.ToggleButtons(options=["midpoint", "linear"], value="midpoint",
@@ -87,7 +87,7 @@ def rock_panel(vertices, texture, *, size=(384, 384)):
     """
     import ipywidgets as w
 
-    from ...orbit import orbit_render
+    from tplib.orbit import orbit_render
 
     controls = {
         "texturing": w.ToggleButtons(options=["naive", "triplanar", "weights", "none"],

@@ -6,13 +6,13 @@ with :mod:`.accuracy` or :mod:`.density_study`; none of them shows an exercise's
 """
 from __future__ import annotations
 
-from ...i18n import _
-from ...widgets import side_by_side
-from .. import shading
-from ..densities import terms
-from ..passes.render import render
-from . import accuracy, density_study
-from .shape_exercises import target_picture
+from tplib.i18n import _
+from tplib.widgets import side_by_side
+from tplib.marching_cubes import shading
+from tplib.marching_cubes.densities import terms
+from tplib.marching_cubes.passes.render import render
+from tplib.marching_cubes.lab import accuracy, density_study
+from tplib.marching_cubes.lab.shape_exercises import target_picture
 
 
 def _html(pictures, captions, operators=None, *, height: int = 200):
@@ -119,7 +119,7 @@ ROCK_VIEW = dict(up="z", yaw=35, pitch=20, size=(320, 320), texture_scale=1.5)
 def rock_surface(cells: int = 64, occlusion_rays: int = 16):
     """The rock of notebook 06: Q11's composite with the report's noise, through the lab's
     passes (positions, normals, occlusion)."""
-    from .shape_figures import composite_body
+    from tplib.marching_cubes.lab.shape_figures import composite_body
 
     return shading.surface(composite_body("noise"), bounds=terms.SHAPE_BOUNDS, cells=cells,
                            occlusion_rays=occlusion_rays)

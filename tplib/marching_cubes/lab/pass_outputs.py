@@ -9,12 +9,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...figures import figure_pixels, new_figure
-from ...i18n import _
-from .. import tables
-from ..densities import shapes
-from ..grid import Grid
-from ..mesh import welded_mesh
+from tplib.figures import figure_pixels, new_figure
+from tplib.i18n import _
+from tplib.marching_cubes import tables
+from tplib.marching_cubes.densities import shapes
+from tplib.marching_cubes.grid import Grid
+from tplib.marching_cubes.mesh import welded_mesh
 
 PILLARS = ((-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0))
 """The x, y of the composite's four vertical pillars (notebook 05, Q11)."""
@@ -99,7 +99,7 @@ def vertex_mesh(passes):
 def show_vertex_mesh(passes, *, title: str = ""):
     """The vertex buffer of ``passes`` welded into a mesh (:func:`vertex_mesh`), in the
     notebook's 3D view (:func:`tplib.view3d.show`): tan, its edges drawn."""
-    from ...view3d import show
+    from tplib.view3d import show
 
     mesh, _sharing = vertex_mesh(passes)
     return show(mesh, color="tan", show_edges=True, title=title or None)
@@ -115,9 +115,9 @@ def lab_start_pictures(cells: int = 16, size=(256, 256)):
     """
     from IPython.display import HTML
 
-    from ...widgets import side_by_side
-    from ..extraction import picture
-    from .figures import SPHERE_BOUNDS
+    from tplib.widgets import side_by_side
+    from tplib.marching_cubes.extraction import picture
+    from tplib.marching_cubes.lab.figures import SPHERE_BOUNDS
 
     kw = dict(bounds=SPHERE_BOUNDS, cells=cells, size=size)
     start = picture(shapes.SPHERE, interpolation="midpoint", normals="face", **kw)
@@ -135,7 +135,7 @@ def world_layers_text(world) -> str:
     """The triangles of the lab's world (:func:`~tplib.marching_cubes.build_world`, default
     block size and origin) per layer of 3 × 3 blocks along z and per column of blocks, with the
     busiest layer and the central column placed in the world (what notebook 11 prints)."""
-    from ..world import BLOCK_SIZE, WORLD_ORIGIN
+    from tplib.marching_cubes.world import BLOCK_SIZE, WORLD_ORIGIN
 
     per_block = np.asarray(world.triangles_per_block)
     layers = per_block.sum(axis=(0, 1))

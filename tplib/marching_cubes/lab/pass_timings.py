@@ -14,12 +14,12 @@ import time
 import moderngl
 import numpy as np
 
-from ... import gl
-from ...i18n import _
+from tplib import gl
+from tplib.i18n import _
 
-from ..passes.build_density import build_density
-from ..extraction import extract_passes
-from ..passes.render import render
+from tplib.marching_cubes.passes.build_density import build_density
+from tplib.marching_cubes.extraction import extract_passes
+from tplib.marching_cubes.passes.render import render
 
 PASSES = ("build_density", "list_triangles", "gen_vertices")
 

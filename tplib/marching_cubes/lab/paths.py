@@ -10,12 +10,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from ... import gl
-from ..passes.build_density import density_texture_gl
-from ..extraction import extract_passes
-from ..grid import make_density, make_grid
-from ..passes.list_triangles import CELLS_PER_POINT, RECORD, triangle_records_gl
-from ..tables import cell_cases, triangle_counts
+from tplib import gl
+from tplib.marching_cubes.passes.build_density import density_texture_gl
+from tplib.marching_cubes.extraction import extract_passes
+from tplib.marching_cubes.grid import make_density, make_grid
+from tplib.marching_cubes.passes.list_triangles import CELLS_PER_POINT, RECORD, triangle_records_gl
+from tplib.marching_cubes.tables import cell_cases, triangle_counts
 
 
 def _largest_difference(a: np.ndarray, b: np.ndarray) -> float:

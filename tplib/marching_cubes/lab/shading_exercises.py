@@ -20,17 +20,17 @@ from __future__ import annotations
 
 import numpy as np
 
-from ... import _blocks, answers, gl
-from ...camera import OrbitCamera
-from ...checks import CheckResult
-from ...i18n import _
-from ...validate import in_range
-from .. import tables
-from ..passes.build_density import density_texture_gl, texture_to_volume
-from ..passes.gen_vertices import VERTEX, vertex_options, vertices_gl
-from ..grid import make_density, make_grid
-from ..passes.list_triangles import RECORD, triangle_records_gl
-from ..passes.render import Style, draw_gl, light_direction
+from tplib import _blocks, answers, gl
+from tplib.camera import OrbitCamera
+from tplib.checks import CheckResult
+from tplib.i18n import _
+from tplib.validate import in_range
+from tplib.marching_cubes import tables
+from tplib.marching_cubes.passes.build_density import density_texture_gl, texture_to_volume
+from tplib.marching_cubes.passes.gen_vertices import VERTEX, vertex_options, vertices_gl
+from tplib.marching_cubes.grid import make_density, make_grid
+from tplib.marching_cubes.passes.list_triangles import RECORD, triangle_records_gl
+from tplib.marching_cubes.passes.render import Style, draw_gl, light_direction
 
 
 # --------------------------------------------------------------------- Q12: triplanar weights

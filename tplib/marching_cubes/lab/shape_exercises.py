@@ -13,13 +13,13 @@ import re
 
 import numpy as np
 
-from ... import _key, answers, gl
-from ...i18n import _
-from ...checks import CheckResult
-from .. import shading
-from ..passes.build_density import build_density
-from ..densities import terms
-from ..passes.render import render
+from tplib import _key, answers, gl
+from tplib.i18n import _
+from tplib.checks import CheckResult
+from tplib.marching_cubes import shading
+from tplib.marching_cubes.passes.build_density import build_density
+from tplib.marching_cubes.densities import terms
+from tplib.marching_cubes.passes.render import render
 
 SHAPE_CELLS = 40  #: cells per side of the grid the shapes are compared on
 PASS_OVERLAP = 0.97  #: the intersection over union a density must reach

@@ -1,10 +1,10 @@
 """Figures of Q9–Q12 (``04``–``06`` notebooks): each is one setting of a notebook's widgets."""
 from __future__ import annotations
 
-from ...figures import figure
-from .. import shading
-from ..densities import terms
-from ..passes.render import render
+from tplib.figures import figure
+from tplib.marching_cubes import shading
+from tplib.marching_cubes.densities import terms
+from tplib.marching_cubes.passes.render import render
 
 SIZE = (320, 320)
 SPHERE = dict(bounds=((-1.25,) * 3, (1.25,) * 3), cells=12)   # coarse: the faults show

@@ -16,9 +16,9 @@ from __future__ import annotations
 import moderngl
 import numpy as np
 
-from ... import gl
-from ..densities import noise as _noise
-from ..grid import (GLSL_NON_FINITE_FIX, Density, Grid, make_density, make_grid,
+from tplib import gl
+from tplib.marching_cubes.densities import noise as _noise
+from tplib.marching_cubes.grid import (GLSL_NON_FINITE_FIX, Density, Grid, make_density, make_grid,
                    non_finite_error)
 
 

@@ -16,12 +16,12 @@ from dataclasses import dataclass
 import moderngl
 import numpy as np
 
-from ... import gl
-from ...validate import choice, finite, is_integer
-from .. import tables
-from .build_density import density_texture_gl
-from ..grid import Grid, make_density, make_grid
-from .list_triangles import RECORD, triangle_records_gl
+from tplib import gl
+from tplib.validate import choice, finite, is_integer
+from tplib.marching_cubes import tables
+from tplib.marching_cubes.passes.build_density import density_texture_gl
+from tplib.marching_cubes.grid import Grid, make_density, make_grid
+from tplib.marching_cubes.passes.list_triangles import RECORD, triangle_records_gl
 
 VERTEX = np.dtype([("position", "<f4", 3), ("normal", "<f4", 3), ("occlusion", "<f4")])
 """One vertex of :func:`gen_vertices`; three consecutive vertices make a triangle."""

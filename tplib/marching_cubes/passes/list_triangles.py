@@ -14,10 +14,10 @@ from __future__ import annotations
 import moderngl
 import numpy as np
 
-from ... import _key, gl
-from .. import tables
-from .build_density import density_texture_gl
-from ..grid import Grid, make_density, make_grid, too_big_advice
+from tplib import _key, gl
+from tplib.marching_cubes import tables
+from tplib.marching_cubes.passes.build_density import density_texture_gl
+from tplib.marching_cubes.grid import Grid, make_density, make_grid, too_big_advice
 
 RECORD = np.dtype([("cell", "<i4", 3), ("edges", "<i4", 3)])
 """One record of :func:`list_triangles`: the cell (i, j, k) and the edges of one triangle."""

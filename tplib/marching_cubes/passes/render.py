@@ -16,13 +16,13 @@ from dataclasses import dataclass
 import moderngl
 import numpy as np
 
-from ... import gl, preview
-from ...camera import UPS, OrbitCamera, up_turn
-from ...validate import choice, finite, in_range, picture_size
-from .gen_vertices import VERTEX
-from ..grid import vector3
-from ..mesh import mesh_vertices
-from ..textures import default_texture
+from tplib import gl, preview
+from tplib.camera import UPS, OrbitCamera, up_turn
+from tplib.validate import choice, finite, in_range, picture_size
+from tplib.marching_cubes.passes.gen_vertices import VERTEX
+from tplib.marching_cubes.grid import vector3
+from tplib.marching_cubes.mesh import mesh_vertices
+from tplib.marching_cubes.textures import default_texture
 
 TEXTURINGS = ("none", "naive", "triplanar", "weights")
 COLOUR = (0.3, 0.27, 0.24)
