@@ -1,9 +1,9 @@
-"""Hatch build hook: pack the teacher's key (``teacher/key/``) into ``tplib/_key.bin`` inside the
+"""Hatch build hook: pack the teacher's key (``teacher/key/``) into ``tplib/student/_key.bin`` inside the
 wheel, so that an installed tplib has its key without a file that shows it when opened.
 
 The packed file is written in a temporary folder and force-included into the wheel only: the
 source tree never holds it.  An editable install reads ``teacher/key/`` itself (see
-:mod:`tplib._key`) and gets nothing packed.
+:mod:`tplib.student.key`) and gets nothing packed.
 """
 from __future__ import annotations
 
@@ -15,9 +15,9 @@ from hatchling.builders.hooks.plugin.interface import BuildHookInterface
 
 
 def _key_module(root: Path):
-    """tplib/_key.py of the tree being built, loaded on its own (it needs only the standard
+    """tplib/student/key.py of the tree being built, loaded on its own (it needs only the standard
     library; tplib itself is not importable while it is being built)."""
-    spec = importlib.util.spec_from_file_location("_tplib_key", root / "tplib" / "_key.py")
+    spec = importlib.util.spec_from_file_location("_tplib_key", root / "tplib" / "student" / "key.py")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
@@ -50,7 +50,7 @@ class KeyBuildHook(BuildHookInterface):
             return
         self._folder = tempfile.TemporaryDirectory(prefix="tplib-key-")
         packed = pack_key(Path(self.root), Path(self._folder.name))
-        build_data["force_include"][str(packed)] = "tplib/_key.bin"
+        build_data["force_include"][str(packed)] = "tplib/student/_key.bin"
 
     def finalize(self, version, build_data, artifact_path):
         folder = getattr(self, "_folder", None)

@@ -76,9 +76,9 @@ MEASURES = ("key p50 ms", "key p90 ms", "drag pictures/s", "of them preview", "r
 KEY_CLOCK = """() => { window.__tplibKeys = [];
     document.addEventListener('keydown', () => window.__tplibKeys.push(performance.now()), true); }"""
 CPU = "import time as _t; print(_t.process_time())"
-# the last exact picture's timings in the kernel (tplib.widgets.ImageView.timings), in ms
+# the last exact picture's timings in the kernel (tplib.display.image_view.ImageView.timings), in ms
 FINAL = """import gc as _gc, json as _json, time as _t
-from tplib import widgets as _w
+from tplib.display import image_view as _w
 _views = [o for o in _gc.get_objects() if isinstance(o, _w.ImageView) and o.timings
           and o.timings[-1][0] == "final" and len(o.timings[-1]) > 6]
 _v = max(_views, key=lambda o: o.timings[-1][6], default=None)

@@ -51,7 +51,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = ROOT / "notebooks"
-# What hub/ sets for every student's server and kernels (tests/test_hub_recipe.py checks that
+# What hub/ sets for every student's server and kernels (tests/hub/test_hub_recipe.py checks that
 # hub/jupyterhub_config.py and hub/values.yaml say the same): llvmpipe's render threads (one
 # per core of the node otherwise), VTK offscreen, and glibc's allocator told to hand big freed
 # blocks back (a fixed mmap threshold) with few arenas for the GL and llvmpipe threads.

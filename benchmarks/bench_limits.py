@@ -18,7 +18,7 @@ Three tables:
   progress (it cannot be cut) before it ran.
 
 The machine may be shared: the load average is printed with the tables.  Nothing here is
-asserted (tests/test_gl_loops.py, tests/test_gl_interrupt.py assert the behaviour).
+asserted (tests/gl/test_loops.py, tests/gl/test_interrupt.py assert the behaviour).
 """
 from __future__ import annotations
 

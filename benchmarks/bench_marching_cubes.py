@@ -13,7 +13,7 @@ import time
 
 import numpy as np
 
-from tplib.marching_cubes.lab.pass_timings import wall_times_ms
+from tplib.lessons.part2.pass_timings import wall_times_ms
 from tplib import gl
 from tplib import marching_cubes as mc
 from tplib.camera import OrbitCamera

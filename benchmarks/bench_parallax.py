@@ -8,14 +8,15 @@ frame measured in the same run.
 A frame is timed on the GL thread (inside ``gl.call``): uniforms, texture binding, draw into a
 fresh framebuffer, read back, ``ctx.finish()`` before the clock stops.  The round trip is timed
 from the caller, as a slider callback sees it: ``tplib.parallax.render`` (validation, hop to the
-GL thread, frame) plus ``tplib.widgets.to_png``.  Medians of ``REPEATS`` after ``WARMUP``.
+GL thread, frame) plus ``tplib.display.image_view.to_png``.  Medians of ``REPEATS`` after ``WARMUP``.
 """
 from __future__ import annotations
 
 import statistics
 import time
 
-from tplib import gl, widgets
+from tplib import gl
+from tplib.display import image_view as widgets
 import tplib.parallax as px
 
 from tplib.parallax import renderer as _render

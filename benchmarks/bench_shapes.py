@@ -17,8 +17,9 @@ from __future__ import annotations
 
 import time
 
-from tplib.marching_cubes.lab.pass_timings import median_ms
-from tplib.marching_cubes import noise, render, shading, terms
+from tplib.lessons.part2.pass_timings import median_ms
+from tplib.marching_cubes import noise, render, terms
+from tplib.marching_cubes import surface_cache as shading
 
 CELLS = 64
 BOUNDS = terms.SHAPE_BOUNDS

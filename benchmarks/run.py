@@ -47,18 +47,18 @@ from pathlib import Path
 
 import numpy as np
 
-from tplib.marching_cubes.lab.pass_timings import median_ms
+from tplib.lessons.part2.pass_timings import median_ms
 from tplib import gl
 from tplib import marching_cubes as mc
 from tplib.camera import OrbitCamera
-from tplib.marching_cubes import _compute as compute
+from tplib.marching_cubes import fast_path as compute
 from tplib.marching_cubes import shapes
 from tplib.marching_cubes.passes.build_density import density_texture_gl, texture_to_volume
 from tplib.marching_cubes.passes.gen_vertices import VERTEX, vertex_options, vertices_gl
 from tplib.marching_cubes.grid import make_density, make_grid
 from tplib.marching_cubes.passes.list_triangles import triangle_records_gl
 from tplib.marching_cubes.passes.render import Style, draw_gl, light_direction
-from tplib.marching_cubes.surface import surface_gl
+from tplib.marching_cubes.chain import surface_gl
 
 SIZES = (32, 64, 128, 256)
 QUICK_SIZES = (32, 64, 128)

@@ -5,7 +5,7 @@
 Every number here comes from ``python benchmarks/bench_class.py`` (the table in hub/README.md).
 The environment variables below override the defaults without editing this file; a site's own
 config can also ``load_subconfig("hub/jupyterhub_config.py")`` and change what it needs
-(tests/test_hub.py does so to swap in a test authenticator).
+(tests/hub/test_hub.py does so to swap in a test authenticator).
 
 TPLIB_HUB_SPAWNER      ``systemd`` (default: one systemd unit per student, memory enforced by
                        the kernel's cgroup) or ``local`` (LocalProcessSpawner: nothing bounds a

@@ -8,7 +8,7 @@
 # llvmpipe, binder/start as its entry point).  --target-repo-dir keeps the repository and its
 # editable install outside /home/jovyan, which the student's volume covers.  The numbers come
 # from benchmarks/bench_class.py (hub/README.md); hub/jupyterhub_config.py sets the same for one
-# server (tests/test_hub_recipe.py checks that they agree).
+# server (tests/hub/test_hub_recipe.py checks that they agree).
 singleuser:
   image:
     name: registry.example.edu/tp-shaders/lab

@@ -59,7 +59,7 @@ NOTEBOOK_SKIP_REASON = ("a long notebook, run in CI (CI=true) and with TPLIB_FUL
 
 LONGEST_FIRST = ("test_course.py", "test_hub.py",  # CI's longest: nbgrader's whole lab, the hub
                  "test_browser.py", "test_first_contact.py", "11_marching_cubes_further.ipynb",
-                 "test_notebook_exercises.py", "test_preview.py", "10_parallax_further.ipynb")
+                 "test_exercises_as_shipped.py", "test_preview.py", "10_parallax_further.ipynb")
 """Test files handed to the two test processes first (the longest of CI's run, then of the
 README's, from ``--durations``): a long file started last would run on alone while the other
 process idles."""
@@ -101,9 +101,9 @@ def _gl_leak_check(request):
 @pytest.fixture(autouse=True)
 def _key_lines_in_the_blocks():
     """Every test starts and ends with the teacher's key in the shaders' exercise blocks: a
-    check that passed in one test draws the later pictures with its answer (tplib._blocks),
+    check that passed in one test draws the later pictures with its answer (tplib.student.blocks),
     which must not change another test's pictures."""
-    from tplib import _blocks
+    from tplib.student import blocks as _blocks
     yield
     if _blocks._passed:
         _blocks.forget()

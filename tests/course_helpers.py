@@ -5,7 +5,7 @@ from pathlib import Path
 
 import nbformat
 
-from tplib import _key
+from tplib.student import key as _key
 from tplib.course import cells, notes
 from tplib.course.answer_key import key_language
 from tplib.course.release import checkout_notebooks, lab_notebooks

@@ -1,8 +1,8 @@
-"""The clock of the limit on tries (:mod:`tplib.tries`) in the tests: it moves only when told,
+"""The clock of the limit on tries (:mod:`tplib.student.tries`) in the tests: it moves only when told,
 so no test sleeps.  Import the fixture :func:`clock` into a test module to use it."""
 import pytest
 
-from tplib import tries
+from tplib.student import tries
 
 
 class FakeClock:

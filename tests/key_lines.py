@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import re
 
-from tplib import _key
+from tplib.student import key as _key
 
 # words that say nothing of an answer: a line made of these (and numbers, punctuation,
 # one-letter names) is not a reference line worth searching for

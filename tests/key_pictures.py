@@ -1,5 +1,5 @@
 """Every pass's output that an exercise block of the shaders feeds, drawn with the lines that
-fill the blocks before any answer: what tests/test_key_pictures.py compares, byte for byte,
+fill the blocks before any answer: what tests/student/test_key_pictures.py compares, byte for byte,
 with the same outputs recorded before the answers moved out of the shaders into the teacher's
 key (tests/reference/key_pictures.json, made by ``python tests/key_pictures.py OUT.json``)."""
 from __future__ import annotations

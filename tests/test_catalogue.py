@@ -7,8 +7,11 @@ from pathlib import Path
 import pytest
 
 import tplib
-from tplib import answers, checks, i18n, tries
-from tplib.marching_cubes.lab import exercises as mc
+from tplib import i18n
+from tplib.student import answers
+from tplib.student import verdicts as checks
+from tplib.student import tries
+from tplib.student.checks import passes as mc
 
 extract = pytest.importorskip("babel.messages.extract")  # jupyterlab's dependency
 

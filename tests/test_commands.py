@@ -8,8 +8,8 @@ import pytest
 from PIL import Image
 
 import tplib.gl as gl
-from tplib import widgets
-from tplib.figures import write_figures
+from tplib.display import image_view as widgets
+from tplib.lessons.figure_book import write_figures
 
 pytestmark = pytest.mark.gl
 
@@ -117,14 +117,14 @@ def test_image_view_keeps_last_good_picture_on_error():
     ((45.0, 4), "size must be from 8 to 4096 pixels each way, got 4"),
 ])
 def test_first_picture_refuses_bad_input_with_the_allowed_values(args, message):
-    from tplib.start import first_picture
+    from tplib.lessons.start_here import first_picture
 
     with pytest.raises(ValueError, match=message.replace("(", r"\(")):
         first_picture(*args)
 
 
 def test_figures_refuses_a_figure_that_is_not_a_uint8_image(tmp_path, monkeypatch):
-    from tplib import figures
+    from tplib.lessons import figure_book as figures
 
     bad = figures.Figure("q99_float_image", "returns floats", lambda: np.zeros((4, 4, 3)))
     monkeypatch.setitem(figures._REGISTRY, bad.name, bad)

@@ -1,4 +1,4 @@
-"""Waiting for a live view (tplib.widgets.ImageView) to come to rest: no job running or waiting,
+"""Waiting for a live view (tplib.display.image_view.ImageView) to come to rest: no job running or waiting,
 and its last picture the exact one ("final"), for the tests that drive a view's messages."""
 from __future__ import annotations
 

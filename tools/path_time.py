@@ -24,7 +24,7 @@ views                 1 per interactive view explored (sliders dragged, picture 
 The walkers so far passed most exercises at the first try, which a student new to GLSL will
 not.  So the table is printed twice: as walked, and for a **slower student** who needs at least
 :data:`SLOWER_TRIES` tries and opens at least :data:`SLOWER_HINTS` hint on every exercise.  00's
-map gives the slower student's minutes (``tests/test_path_time.py`` holds them together).
+map gives the slower student's minutes (``tests/notebooks/test_path_time.py`` holds them together).
 """
 from __future__ import annotations
 

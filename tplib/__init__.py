@@ -13,10 +13,10 @@ __version__ = "0.1.0"
 
 # The exercise blocks of the shaders are blank: the teacher's key (or the student's own lines,
 # once they passed) fills them, registered before any pass can run.
-from tplib import _blocks as _blocks  # noqa: E402
+from tplib.student import blocks as _blocks  # noqa: E402
 
 _blocks.register()
 
-from tplib._memory import after_each_cell as _after_each_cell  # noqa: E402
+from tplib.display.kernel_memory import after_each_cell as _after_each_cell  # noqa: E402
 
 _after_each_cell()  # in a kernel: freed memory goes back to the system after each cell

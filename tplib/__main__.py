@@ -21,7 +21,7 @@ def main(argv: list[str] | None = None) -> int:
         from tplib.doctor import doctor
 
         return doctor()
-    from tplib.figures import write_figures
+    from tplib.lessons.figure_book import write_figures
     from tplib.gl import GLUnavailableError
 
     try:

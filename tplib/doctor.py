@@ -8,7 +8,7 @@ import numpy as np
 
 from tplib import __version__
 from tplib.gl import context
-from tplib.start import first_picture
+from tplib.lessons.start_here import first_picture
 
 
 def doctor(out=print) -> int:

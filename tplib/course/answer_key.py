@@ -11,7 +11,7 @@ import json
 from pathlib import Path
 from textwrap import dedent
 
-from tplib import _key
+from tplib.student import key as _key
 from tplib.course.assignment import POINTS
 from tplib.course.notes import WRONG, note, notes_dir, sections
 

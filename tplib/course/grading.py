@@ -13,7 +13,7 @@ import io
 import warnings
 from dataclasses import dataclass
 
-from tplib.checks import COLOURS, CheckResult
+from tplib.student.verdicts import COLOURS, CheckResult
 from tplib.i18n import _
 
 

@@ -28,7 +28,8 @@ References
 .. [2] W. E. Lorensen and H. E. Cline, "Marching cubes: A high resolution 3D surface
    construction algorithm", SIGGRAPH Computer Graphics 21(4), 163-169, 1987.
 """
-from tplib.marching_cubes import shading, tables, textures  # noqa: F401  (modules: by full path, not in __all__)
+from tplib.marching_cubes import tables, textures
+from tplib.marching_cubes import surface_cache as shading  # noqa: F401  (modules: by full path, not in __all__)
 from tplib.marching_cubes.densities import noise, shapes, terms  # noqa: F401
 
 __all__: list[str] = []
@@ -45,7 +46,7 @@ __all__ += ["Grid", "RECORD", "VERTEX", "build_density", "gen_vertices", "list_t
 
 # ---- the passes chained
 from tplib.marching_cubes.extraction import Passes, extract, extract_passes, picture
-from tplib.marching_cubes.surface import COMPUTE_ABOVE_CELLS, METHODS, auto_method
+from tplib.marching_cubes.chain import COMPUTE_ABOVE_CELLS, METHODS, auto_method
 from tplib.marching_cubes.tables import cell_cases
 from tplib.marching_cubes.world import World, build_world
 
@@ -54,23 +55,23 @@ __all__ += ["COMPUTE_ABOVE_CELLS", "METHODS", "Passes", "World", "auto_method", 
 
 # ---- the lab's shapes
 from tplib.marching_cubes.densities.shapes import COMPOSITE, COMPOSITE_BOUNDS, SPHERE
-from tplib.marching_cubes.lab.figures import SPHERE_BOUNDS
+from tplib.lessons.part2.pass_figures import SPHERE_BOUNDS
 
 __all__ += ["COMPOSITE", "COMPOSITE_BOUNDS", "SPHERE", "SPHERE_BOUNDS"]
 
 # ---- notebooks 03 and 11 (Q5-Q8): listings, checks, what the page measures
 from tplib.gl.shaders import read_shader, shader_lines
-from tplib.marching_cubes.lab.exercises import (check_case_index, check_integer_table, check_slice_layer,
+from tplib.student.checks.passes import (check_case_index, check_integer_table, check_slice_layer,
                             check_texture_units)
-from tplib.marching_cubes.lab.figures import density_slices_figure, integer_vs_filtered
-from tplib.marching_cubes.lab.gpu_state import (bound_textures, bound_textures_text, layered_draw_source,
+from tplib.lessons.part2.pass_figures import density_slices_figure, integer_vs_filtered
+from tplib.lessons.part2.gpu_state import (bound_textures, bound_textures_text, layered_draw_source,
                             read_triangle_table, show_table, table_html, texture_units,
                             texture_units_text)
-from tplib.marching_cubes.lab.lesson_panels import density_slices_panel
-from tplib.marching_cubes.lab.pass_outputs import (PILLAR_SLICES, cases_figure, composite_error, cut_cell_percent,
+from tplib.lessons.part2.panels import density_slices_panel
+from tplib.lessons.part2.pass_outputs import (PILLAR_SLICES, cases_figure, composite_error, cut_cell_percent,
                                empty_blocks, lab_start_pictures, pillar_slices,
                                records_count_text, show_vertex_mesh, world_layers_text)
-from tplib.marching_cubes.lab.pass_timings import host_calls, host_calls_text, pass_table
+from tplib.lessons.part2.pass_timings import host_calls, host_calls_text, pass_table
 
 __all__ += ["PILLAR_SLICES", "bound_textures", "bound_textures_text", "cases_figure",
             "check_case_index", "check_integer_table", "check_slice_layer",
@@ -84,27 +85,27 @@ __all__ += ["PILLAR_SLICES", "bound_textures", "bound_textures_text", "cases_fig
 
 # ---- notebooks 04-06 (Q9-Q12)
 from tplib.marching_cubes.densities.terms import SHAPE_BOUNDS
-from tplib.marching_cubes.lab.accuracy import (brightness_ratio, distance_falls, gradient_direction_on_sphere,
+from tplib.lessons.part2.accuracy import (brightness_ratio, distance_falls, gradient_direction_on_sphere,
                            interpolation_weights, naive_stretch_share, signed_weights,
                            sphere_error_table, weights_outside_share,
                            what_rounds_the_outline)
-from tplib.marching_cubes.lab.density_builder import DensityBuilder
-from tplib.marching_cubes.lab.density_study import (basic_shapes, cone_solid_side, falloff_weight_effect,
+from tplib.lessons.part2.density_builder import DensityBuilder
+from tplib.lessons.part2.density_study import (basic_shapes, cone_solid_side, falloff_weight_effect,
                                 noise_in_colour_or_density,
                                 noise_only_adds, pillars_without_horizontal, report_steps,
                                 terms_table)
-from tplib.marching_cubes.lab.lesson_panels import rock_panel, sphere_panel
-from tplib.marching_cubes.lab.lesson_views import (basic_shapes_view, builder_panel, gradient_direction_text,
+from tplib.lessons.part2.panels import rock_panel, sphere_panel
+from tplib.lessons.part2.views import (basic_shapes_view, builder_panel, gradient_direction_text,
                                interpolation_weights_text, naive_and_triplanar,
                                noise_in_colour_or_density_view, report_steps_view,
                                rock_surface, signed_weights_text, smoothing_steps,
                                target_views, terms_view)
-from tplib.marching_cubes.lab.shading_exercises import (check_edge_interpolation, check_gradient_glsl,
+from tplib.student.checks.shading import (check_edge_interpolation, check_gradient_glsl,
                                     check_triplanar_blend)
-from tplib.marching_cubes.lab.shape_exercises import check_density_shape, target_picture
-from tplib.marching_cubes.lab.shape_figures import composite_body
-from tplib.marching_cubes.shading import picture as shading_picture
-from tplib.marching_cubes.shading import surface as shading_surface
+from tplib.student.checks.shapes import check_density_shape, target_picture
+from tplib.lessons.part2.shape_figures import composite_body
+from tplib.marching_cubes.surface_cache import picture as shading_picture
+from tplib.marching_cubes.surface_cache import surface as shading_surface
 from tplib.marching_cubes.textures import rock_texture
 
 __all__ += ["SHAPE_BOUNDS", "DensityBuilder", "basic_shapes", "brightness_ratio",

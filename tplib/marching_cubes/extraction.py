@@ -15,7 +15,7 @@ from tplib.marching_cubes.grid import Grid
 from tplib.marching_cubes.mesh import to_mesh
 from tplib.marching_cubes.passes.render import (TEXTURINGS, Style, camera_numbers, draw_gl, light_direction,
                      no_surface_picture)
-from tplib.marching_cubes.surface import surface_arguments, surface_gl
+from tplib.marching_cubes.chain import surface_arguments, surface_gl
 from tplib.marching_cubes.tables import cell_cases
 
 

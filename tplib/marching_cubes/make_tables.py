@@ -3,7 +3,7 @@
 It runs VTK's ``vtkMarchingCubes`` on each of the 256 single-cell cases (corner values +1
 inside, -1 outside, so every output vertex is the midpoint of a cut edge), reads back which edge
 each vertex is and keeps VTK's triangles and vertex order; the edge mask of a case is the set
-of edges its triangles use.  ``tests/test_mc_tables.py`` checks that this reproduces the
+of edges its triangles use.  ``tests/marching_cubes/test_tables.py`` checks that this reproduces the
 committed tables exactly, text included.
 
     python -m tplib.marching_cubes.make_tables > /tmp/tables_data.py   # needs vtk

@@ -37,7 +37,7 @@ class WeldedMesh:
     """A welded triangle mesh in numpy: each point once, no zero-area triangle (:func:`weld`).
 
     What :func:`to_mesh` makes with ``welded=True``, without VTK (about 60 MiB of a kernel
-    that only counts the points or shows the mesh: :func:`tplib.view3d.show` draws it).
+    that only counts the points or shows the mesh: :func:`tplib.display.view3d.show` draws it).
 
     Attributes
     ----------

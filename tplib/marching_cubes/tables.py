@@ -31,7 +31,7 @@ How the data was produced: by :mod:`tplib.marching_cubes.make_tables`
 of the 256 single-cell cases (corner values +1 inside, -1 outside), reads back which edge
 midpoint each output vertex is, and keeps VTK's vertex order (checked to face outward).  These
 are the classic Lorensen tables as VTK ships them [1]_, so triangle counts equal VTK's marching
-cubes and flying edges.  ``tests/test_mc_tables.py`` checks that the generator writes this text
+cubes and flying edges.  ``tests/marching_cubes/test_tables.py`` checks that the generator writes this text
 exactly, and tests independent properties (sign changes, closed surfaces, orientation).
 
 ``CORNERS`` and ``EDGE_CORNERS`` are also the shaders' cube constants:

@@ -14,7 +14,7 @@ from tplib.marching_cubes.densities.shapes import COMPOSITE
 from tplib.marching_cubes.passes.gen_vertices import VERTEX, vertex_options
 from tplib.marching_cubes.grid import make_density, make_grid, vector3
 from tplib.marching_cubes.passes.render import render
-from tplib.marching_cubes.surface import resolve_method, surface_gl
+from tplib.marching_cubes.chain import resolve_method, surface_gl
 
 BLOCKS = (3, 3, 8)
 BLOCK_CELLS = 32

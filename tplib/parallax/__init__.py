@@ -7,20 +7,20 @@ module notebooks 01 and 02 import (``from tplib import parallax as p1``).
   (:mod:`.measurements`), the lesson's tables (:mod:`.lesson`), its pictures and slider panels
   (:mod:`.lesson_views`) and the going-further notebook 10's measurements (:mod:`.further`).
 """
-from tplib.parallax.exercises import (check_normal_lighting, check_parallax_offset, check_tangent_frame,
+from tplib.student.checks.quad import (check_normal_lighting, check_parallax_offset, check_tangent_frame,
                         check_varying_spaces)
-from tplib.parallax.figures import modes_image, panels, tbn_image
-from tplib.parallax.further import (discarded_table, least_accurate_mode, mode_error_picture,
+from tplib.lessons.part1.pictures import modes_image, panels, tbn_image
+from tplib.lessons.part1.further import (discarded_table, least_accurate_mode, mode_error_picture,
                       mode_error_table, mode_errors, most_accurate_mode, steep_against_pom)
-from tplib.parallax.lesson import (TURNED, VIEW_01, VIEW_02, brightness_table, cast_shadow_seen,
+from tplib.lessons.part1.tables import (TURNED, VIEW_01, VIEW_02, brightness_table, cast_shadow_seen,
                      flat_colour_count, glsl_function, offset_growth, offset_table,
                      parts_that_move, shader_frame_report, shading_report, symmetry_report,
                      tangent_near_a_line, turned_varyings, varying_lines, varying_pictures,
                      varyings_table, when_turned, where_the_relief_shows)
-from tplib.parallax.lesson_views import (colour_normal_result, cross_section_panel, height_and_maps, light_panel,
+from tplib.lessons.part1.views import (colour_normal_result, cross_section_panel, height_and_maps, light_panel,
                            modes_panel, normal_against_parallax, parallax_panel, rotation_panel,
                            triangle_uv_panel)
-from tplib.parallax.measurements import (normal_map_effect_table, shader_frame_difference, shading_not_shadow,
+from tplib.lessons.part1.measurements import (normal_map_effect_table, shader_frame_difference, shading_not_shadow,
                            space_correction, varying_space_errors)
 from tplib.parallax.quad import TangentFrame, tangent_frame, triangles
 from tplib.parallax.renderer import (MODES, SHOW, TEXTURE_UNITS, default_surface, matrices, read_varying, render,

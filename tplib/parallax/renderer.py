@@ -23,7 +23,8 @@ from functools import lru_cache
 import numpy as np
 import moderngl
 
-from tplib import gl, preview
+from tplib import gl
+from tplib.display import preview
 from tplib.camera import look_at, orbit_eye, perspective, rotation_z
 from tplib.validate import choice, finite, in_range, is_integer, picture_size
 from tplib.parallax.quad import VERTEX_DTYPE, vertices

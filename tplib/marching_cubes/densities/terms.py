@@ -243,7 +243,7 @@ def weight_uniforms(weights: dict) -> dict:
     -------
     dict
         ``{"term_weight": (w0, w1, ...)}``, one value per term of :data:`TERMS`, in order: the
-        ``uniforms=`` of :func:`tplib.marching_cubes.shading.surface`.
+        ``uniforms=`` of :func:`tplib.marching_cubes.surface_cache.surface`.
     """
     values = [0.0] * len(TERMS)
     for key, weight in weights.items():

@@ -4,7 +4,7 @@ layered framebuffer, in one instanced draw or a loop of draws (Q6).
 
 :func:`build_density` takes and returns numpy (it validates, then runs on the GL thread through
 :func:`tplib.gl.call`); :func:`density_texture_gl` is the same pass on GL objects, run on the GL
-thread, for chaining without read-backs (:mod:`tplib.marching_cubes.surface`).
+thread, for chaining without read-backs (:mod:`tplib.marching_cubes.chain`).
 
 References
 ----------

@@ -14,7 +14,8 @@ from __future__ import annotations
 import moderngl
 import numpy as np
 
-from tplib import _key, gl
+from tplib import gl
+from tplib.student import key as _key
 from tplib.marching_cubes import tables
 from tplib.marching_cubes.passes.build_density import density_texture_gl
 from tplib.marching_cubes.grid import Grid, make_density, make_grid, too_big_advice
@@ -89,7 +90,7 @@ TRIANGLE_BYTES = RECORD.itemsize + 3 * 28  # a record and three VERTEX records o
 
 compute_path_holds = None
 """``compute_path_holds(grid, triangles)``: whether the compute path holds that surface, so
-that this path's refusal names it only then; set by :mod:`tplib.marching_cubes._compute` when
+that this path's refusal names it only then; set by :mod:`tplib.marching_cubes.fast_path` when
 it is imported (it imports this module, so this one cannot import it)."""
 
 

@@ -16,7 +16,8 @@ from dataclasses import dataclass
 import moderngl
 import numpy as np
 
-from tplib import gl, preview
+from tplib import gl
+from tplib.display import preview
 from tplib.camera import UPS, OrbitCamera, up_turn
 from tplib.validate import choice, finite, in_range, picture_size
 from tplib.marching_cubes.passes.gen_vertices import VERTEX
@@ -143,7 +144,7 @@ def render_arguments(vertices, *, size=(512, 512), yaw: float = 30.0, pitch: flo
                      texture: np.ndarray | None = None, texture_scale: float = 1.0,
                      sharpness: float = 1.0, colour=COLOUR, background=BACKGROUND) -> dict:
     """The keywords of :func:`render`, validated, as pass 4 draws them (and as the browser's
-    preview, :mod:`tplib.preview_scene`, takes them), without drawing.
+    preview, :mod:`tplib.display.preview_scene`, takes them), without drawing.
 
     Returns
     -------

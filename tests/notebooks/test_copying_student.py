@@ -1,0 +1,150 @@
+"""Notebooks 04-06 tried by a student who copies what the page shows (student2's read-through):
+
+* the « En réalité » corrections of Q9, Q10 and Q12 give the answer away (Q10's is the report's
+  formula read with l = densities; Q12's divides the absolute values), so they are no longer
+  on the page, folded or not: the check's PASS prints them;
+* Q10's « Le rapport dit » keeps the report's words, not its formula (t = l_0 / (l_0 − l_1)
+  with l read as the densities is the answer), and its measurement no longer names the
+  densities;
+* help() on every function 04-06 call gives no answer: Q9's ellipsoid axes (an analytic
+  normal passed Q9 without any gradient), "one-sided", the triplanar weights' formula;
+* Q9's check runs the code on a second surface too, so normals written for the ellipsoid fail.
+"""
+from __future__ import annotations
+
+import pydoc
+import re
+from pathlib import Path
+
+import nbformat
+import pytest
+
+import tplib.marching_cubes as mc
+from tplib.student import answers
+
+NOTEBOOKS = Path(__file__).resolve().parents[2] / "notebooks"
+PATH = ("04_normals_and_interpolation", "05_density_functions", "06_triplanar_texturing")
+
+#: words of each correction that are (part of) the answer, as the PASS gives them
+CORRECTIONS = {
+    "q09": ("−normalize(grad)", "rentrante"),
+    "q10": ("l_0 / (l_0 − l_1)", "sont les densités"),
+    "q12": ("valeurs absolues", "|n.x| / (|n.x| + |n.y| + |n.z|)"),
+}
+
+CENTRAL = """vec3 g;
+for (int i = 0; i < 3; ++i) {
+    vec3 e = vec3(0.0);
+    e[i] = h[i];
+    g[i] = sample_density(ws + e) - sample_density(ws - e);
+}
+return -normalize(g);"""
+BLEND = """vec3 a = abs(n);
+vec3 w = a / (a.x + a.y + a.z);
+return w.x * texture(surface_texture, p.yz).rgb + w.y * texture(surface_texture, p.xz).rgb
+     + w.z * texture(surface_texture, p.xy).rgb;"""
+
+
+def _text(name):
+    return "\n".join(c.source for c in nbformat.read(NOTEBOOKS / f"{name}.ipynb", 4).cells)
+
+
+def _called(name):
+    cells = nbformat.read(NOTEBOOKS / f"{name}.ipynb", 4).cells
+    return sorted({m for c in cells if c.cell_type == "code"
+                   for m in re.findall(r"\bmc\.(\w+)", c.source)})
+
+
+@pytest.mark.parametrize("question", sorted(CORRECTIONS))
+def test_no_correction_that_is_the_answer_is_on_the_page(question):
+    text = "\n".join(_text(n) for n in PATH)
+    assert "<details" not in text  # a folded cell is still on the page
+    for words in CORRECTIONS[question]:
+        assert words not in text, (question, words)
+
+
+def test_q10s_box_quotes_the_reports_words_not_its_formula():
+    text = _text("04_normals_and_interpolation")
+    assert "la distance respective entre notre point et les angles v_0 et v_1" in text
+    assert "l_0 / (l_0" not in text and "l0 / (l0" not in text and "l0/(l0" not in text
+    box = text.split("Exercise Q10")[1].split("Le rapport dit")[1].split("Going further")[0]
+    assert "densit" not in box
+
+
+@pytest.mark.parametrize("name", PATH)
+def test_help_on_what_the_page_calls_gives_no_answer(name):
+    leaks = ("1.3, 1, 0.7", "1.3, 1.0, 0.7", "one-sided", "one side", "Σ|n|", "|n| /",
+             "|n.x|", "``abs``", "minus the gradient", "−normalize", "l0 / (l0", "(1, 0, 0)")
+    for function in _called(name):
+        doc = pydoc.render_doc(getattr(mc, function), renderer=pydoc.plaintext)
+        for leak in leaks:
+            assert leak not in doc, (function, leak)
+
+
+@pytest.mark.parametrize("question", sorted(CORRECTIONS))
+def test_a_hand_made_pass_reveals_nothing(question, monkeypatch):
+    monkeypatch.setattr(answers, "_passed", {})  # no real pass earlier in this session
+    answers.passed(question, "")
+    assert "first" in answers.reveal(question)
+
+
+@pytest.mark.gl
+def test_q09_normals_written_for_the_ellipsoid_fail_the_gradient_passes_with_its_correction():
+    # the ellipsoid's exact outward normal, as help() once gave its axes: no gradient at all
+    analytic = mc.check_gradient_glsl("return normalize(ws / vec3(1.69, 1.0, 0.49));")
+    assert not analytic.passed and "do not follow the density" in analytic.message
+    result = mc.check_gradient_glsl(CENTRAL)
+    assert result.passed, result.message
+    for words in CORRECTIONS["q09"]:
+        assert words in result.message
+    assert "−normalize(grad)" in answers.reveal("q09")
+
+
+@pytest.mark.gl
+def test_q10_pass_carries_the_reports_formula_and_its_correction():
+    wrong = mc.check_edge_interpolation("t = 1.0 - da / (da - db);")
+    assert not wrong.passed and "l_0" not in wrong.message
+    result = mc.check_edge_interpolation("t = da / (da - db);")
+    assert result.passed
+    for words in CORRECTIONS["q10"]:
+        assert words in result.message and words in answers.reveal("q10")
+
+
+@pytest.mark.gl
+def test_q12_pass_carries_the_correction_and_signed_weights_fail_without_it():
+    signed = BLEND.replace("abs(n)", "n")
+    wrong = mc.check_triplanar_blend(signed)
+    assert not wrong.passed and "valeurs absolues" not in wrong.message
+    result = mc.check_triplanar_blend(BLEND)
+    assert result.passed, result.message
+    for words in CORRECTIONS["q12"]:
+        assert words in result.message and words in answers.reveal("q12")
+
+
+def _cell(name, tag):
+    cells = nbformat.read(NOTEBOOKS / f"{name}.ipynb", 4).cells
+    return next(c.source for c in cells if tag in c.metadata.get("tags", []))
+
+
+@pytest.mark.gl
+def test_06s_number_predictions_hold_near_the_measure_only():
+    """p06_occlusion's comment (now p13_occlusion, in 13) once suggested 0.9, which held (the
+    measure is 0.73, the default tolerance 25 %): a student copying the example got YOUR GUESS
+    HELD.  Each numeric prediction of 06 (and the occlusion one, moved to 13) holds for its
+    measured value, misses 20 % away, and no number in its comment holds."""
+    texture = mc.rock_texture(64)
+    rock = mc.shading_surface(mc.composite_body("noise"), bounds=mc.SHAPE_BOUNDS, cells=64,
+                              occlusion_rays=16)
+    view = dict(up="z", yaw=35, pitch=20, size=(320, 320), texture=texture, texture_scale=1.5)
+    off = mc.render(rock, texturing="triplanar", occlusion=False, **view)
+    on = mc.render(rock, texturing="triplanar", occlusion=True, **view)
+    measures = {"p13_occlusion": mc.brightness_ratio(off, on),  # moved to 13 (issue 19)
+                "p06_stretched": 100 * mc.naive_stretch_share(rock, 2.0)}
+    notebooks = {"p13_occlusion": "13_texturing_further", "p06_stretched": "06_triplanar_texturing"}
+    for pid, measured in measures.items():
+        source = _cell(notebooks[pid], pid)
+        examples = [float(x) for x in re.findall(r"#.*?(\d+\.\d+|\d+)", source)]
+        for guess, kind in [(measured, "HELD"), (1.2 * measured, "MISSED"),
+                            (0.8 * measured, "MISSED"), *((x, "MISSED") for x in examples)]:
+            exec(source.replace("...", repr(guess)), {"answers": answers})
+            assert answers.held(pid, measured, look="").kind == kind, (pid, guess, measured)

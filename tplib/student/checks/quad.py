@@ -1,0 +1,468 @@
+"""Checks of the students' answers for Part 1: Q1 the normal map decoded and lit (GLSL, in
+``quad.frag``), Q2 the tangent frame (numpy), Q3 the space of each varying, Q4 the parallax
+offset (GLSL).
+
+Each check runs the student's answer, compares it with the reference on test cases, and
+returns a :class:`CheckResult` (shown as "PASS" or "FAIL" plus a hint).  A check never
+raises because of the answer: an exception or a GLSL compile error (on the student's own line)
+becomes a FAIL whose hint quotes it, so an exercise cell runs top to bottom as shipped; the
+untouched cell gets :func:`tplib.student.answers.waiting`.  A GLSL exercise's PASS shows the lab's
+lines.
+"""
+from __future__ import annotations
+
+import sys
+
+import numpy as np
+
+from tplib import gl
+from tplib.student import blocks as _blocks
+from tplib.student import key as _key
+from tplib.student import answers
+from tplib.student import tries
+from tplib.student.verdicts import CheckResult
+from tplib.i18n import _
+from tplib.validate import finite
+from tplib.parallax.quad import tangent_frame, triangles
+from tplib.parallax.renderer import _defaults, _draw, _params
+
+
+# --- Q1: the normal map, decoded and lit, in GLSL --------------------------------------------
+
+#: the views Q1's check draws: the quad turned by the model matrix (so that world and tangent
+#: space differ) under two lights
+NORMAL_VIEWS = (
+    dict(rotation=60.0, light=(1.2, 0.4, 0.8), camera_yaw=20.0, camera_pitch=-15.0),
+    dict(rotation=-35.0, light=(-1.0, -0.9, 0.5), camera_yaw=-10.0, camera_pitch=25.0),
+)
+NORMAL_SIZE = 96
+
+# what typical wrong answers draw, to name the mistake (the right lines are in quad.frag)
+_NORMAL_MISTAKES = {
+    "the normal map stores n as colour, 0.5·n + 0.5 (0..1): decode it with rgb · 2 − 1 first":
+        "vec3 n = normalize(texture(normal_tex, uv).rgb);\n"
+        "colour = phong(base, n, light_dir, view_dir, 32.0);",
+    "the normal map's normals are in tangent space, and so are light_dir and view_dir: light "
+    "with those, not with light_pos and vf_frag_pos, which are in another space":
+        "vec3 n = normalize(texture(normal_tex, uv).rgb * 2.0 - 1.0);\n"
+        "colour = phong(base, n, normalize(light_pos - vf_frag_pos), view_dir, 32.0);",
+    "a normal is a direction: the lighting takes it of length 1 (normalize it)":
+        "vec3 n = texture(normal_tex, uv).rgb * 2.0 - 1.0;\n"
+        "colour = phong(base, n, light_dir, view_dir, 32.0);",
+}
+
+
+def _normal_pictures_gl(ctx, codes):
+    out = []
+    for view in NORMAL_VIEWS:
+        params = _params(**{**_defaults(), "mode": "normal",
+                                    "size": NORMAL_SIZE, **view})
+        # clipped to 0..1, what the screen shows: a wrong answer's light can overflow far past 1
+        out.append([np.clip(_draw(ctx, params, "f4", None if code is None else
+                                          {"normal_lighting": code})[..., :3], 0.0, 1.0
+                            ).astype(np.float64)
+                    for code in codes])
+    return out
+
+
+def _same_picture(a, b) -> bool:
+    difference = np.abs(a - b)
+    return difference.mean() < 1.5 / 255 and np.quantile(difference, 0.995) < 12.0 / 255
+
+
+def check_normal_lighting(code) -> CheckResult:
+    """Check the student's GLSL for Q1: decode the normal map and light the fragment.
+
+    The code replaces the ``normal_lighting`` block of ``shaders/parallax/quad.frag`` (the
+    modes that read the normal map), where ``uv`` (the texture coordinates), ``base`` (the
+    colour map's colour), ``normal_tex`` (the normal map's sampler), ``light_dir`` and
+    ``view_dir`` (unit vectors towards the light and the eye, tangent space), ``light_pos`` and
+    ``vf_frag_pos`` (in another space, Q3's question) and
+    ``phong(base, n, l, v, shininess)`` are defined; it must
+    set ``vec3 colour`` (declared before it).  The quad, turned by the model matrix, is drawn
+    under two lights with it and with the lab's lines.
+
+    Returns
+    -------
+    CheckResult
+        PASS with the lab's lines, or FAIL naming the mistake (the colour not decoded, the
+        light in the wrong space, the normal not of length 1) or the compile error on your
+        line.
+    """
+    early = answers.unrunnable("q01", code)
+    if early is not None:
+        return early
+    codes = [code, _blocks.key_lines("normal_lighting"), *_NORMAL_MISTAKES.values()]
+    pictures, error = answers.run_gl(_normal_pictures_gl, codes)
+    if error is not None:
+        return error
+    if all(_same_picture(view[0], view[1]) for view in pictures):
+        return answers.passed("q01", "the turned quad, under two lights, is shaded as the lab "
+                                     "shades it: the bevels catch the light on the side facing "
+                                     "it (shading, not a cast shadow).")
+    for k, hint in enumerate(_NORMAL_MISTAKES, start=2):
+        if all(_same_picture(view[0], view[k]) for view in pictures):
+            return CheckResult(False, f"your picture is not the lab's.\nhint: {hint}.")
+    worst = max(float(np.abs(view[0] - view[1]).mean()) for view in pictures)
+    return CheckResult(False, f"your picture differs from the lab's by {worst * 255:.0f}/255 on "
+                              "average.\nhint: read the normal from normal_tex at uv, turn "
+                              "the colour (0..1) back into a vector (−1..1), and light base "
+                              "with phong in tangent space.")
+
+
+OFFSET_TEMPLATE = "parallax/offset_exercise.frag"
+GRID = 16  # test cases per side of the offset grid
+
+
+# --- Q2: tangent and bitangent in numpy ------------------------------------------------------
+
+def _tangent_cases():
+    positions, uvs = triangles()
+    rng = np.random.default_rng(2)
+    positions = np.concatenate([positions, rng.normal(size=(8, 3, 3))])
+    uvs = np.concatenate([uvs, rng.uniform(0, 1, size=(8, 3, 2))])
+    return positions, uvs
+
+
+def _watching_reference(student, *args):
+    """``(student(*args), True if tangent_frame ran during the call)``: tplib's own numpy
+    twin of Q2 is the answer, so calling it is copying, not writing."""
+    reference, seen, previous = tangent_frame.__code__, [], sys.getprofile()
+
+    def profile(frame, event, arg):
+        if event == "call" and frame.f_code is reference:
+            seen.append(True)
+
+    sys.setprofile(profile)
+    try:
+        answer = student(*args)
+    finally:
+        sys.setprofile(previous)
+    return answer, bool(seen)
+
+
+#: Q2's formula, shown with the PASS (never on the page before it)
+FORMULA = ("E1 = ΔU1·T + ΔV1·B and E2 = ΔU2·T + ΔV2·B, solved:\n"
+           "    [T; B] = 1 / (ΔU1·ΔV2 − ΔU2·ΔV1) · [[ΔV2, −ΔV1], [−ΔU2, ΔU1]] · [E1; E2]")
+
+
+def _reference_function():
+    """The key's ``tangent_bitangent`` (teacher/key/q02.py, as a student writes it in the cell)."""
+    namespace = {"np": np}
+    exec(compile(_key.answer("q02"), "teacher/key/q02.py", "exec"), namespace)
+    return namespace["tangent_bitangent"]
+
+
+def _reference_frames(positions, uvs):
+    """T and B of each case by the key's function: two arrays (n, 3)."""
+    reference = _reference_function()
+    pairs = [reference(p[1] - p[0], p[2] - p[0], t[1] - t[0], t[2] - t[0])
+             for p, t in zip(positions, uvs)]
+    return (np.array([np.asarray(pair[k], dtype=np.float64) for pair in pairs]) for k in (0, 1))
+
+
+def _student_frames(student, positions, uvs):
+    """``(T, B, None)`` of the student's function on each case, or ``(None, None, verdict)``
+    when it cannot be judged (not written, raised, copied tplib's own, wrong shape)."""
+    got_t, got_b = [], []
+    for p, t in zip(positions, uvs):
+        e1, e2, d1, d2 = p[1] - p[0], p[2] - p[0], t[1] - t[0], t[2] - t[0]
+        try:
+            answer, copied = _watching_reference(student, e1.copy(), e2.copy(), d1.copy(),
+                                                 d2.copy())
+            if copied:
+                return None, None, CheckResult(False, _(
+                    "your function calls px.tangent_frame, tplib's own answer to Q2: write T "
+                    "and B from the equations, with E1, E2, dUV1 and dUV2."))
+            if answer is None:
+                return None, None, CheckResult(False, _("your function returned None: end it "
+                                                        "with return T, B."))
+            tan, bit = (np.asarray(v, dtype=np.float64) for v in answer)
+        except NotImplementedError:  # the shipped stub
+            return None, None, answers.waiting("q02")
+        except Exception as exc:  # the student's bug, reported as a hint
+            return None, None, CheckResult(False, _(
+                "your function raised {kind}: {error}. It must return two vectors (T, B)."
+            ).format(kind=type(exc).__name__, error=exc))
+        if tan.shape != (3,) or bit.shape != (3,):
+            return None, None, CheckResult(False, _(
+                "T and B must be 3-vectors; got shapes {t}, {b}").format(t=tan.shape,
+                                                                         b=bit.shape))
+        got_t.append(tan)
+        got_b.append(bit)
+    return np.array(got_t), np.array(got_b), None
+
+
+def check_tangent_frame(student) -> CheckResult:
+    """Check ``student(E1, E2, dUV1, dUV2) -> (T, B)`` against Q2's answer (the teacher's key).
+
+    Parameters
+    ----------
+    student : callable
+        Called with ``E1``, ``E2``, the edge vectors (3,), and ``dUV1``, ``dUV2``, the UV
+        deltas (ΔU, ΔV) of those edges (2,); returns T and B, as the equations give them (not
+        normalised).  Tried on the lab's two triangles and on 8 random ones.
+
+    Returns
+    -------
+    CheckResult
+        PASS with the formula, or FAIL with a hint naming the usual mistake (ΔU and ΔV
+        swapped, the sign of the determinant, no division by it, normalised vectors), the
+        exception raised, or that the function calls :func:`tangent_frame`.
+    """
+    if answers.untouched(student):
+        return answers.waiting("q02")
+    if not callable(student):
+        return CheckResult(False, _("your answer must be a function (E1, E2, dUV1, dUV2) -> "
+                                    "(T, B), got {kind}.").format(kind=type(student).__name__))
+    positions, uvs = _tangent_cases()
+    tan, bit, verdict = _student_frames(student, positions, uvs)
+    if verdict is not None:
+        return verdict
+    ref_t, ref_b = _reference_frames(positions, uvs)
+
+    def close(a, b):
+        return np.allclose(a, b, rtol=1e-6, atol=1e-6)
+
+    if close(tan, ref_t) and close(bit, ref_b):
+        return answers.passed("q02", _("T and B solve E1 = ΔU1·T + ΔV1·B, E2 = ΔU2·T + ΔV2·B on "
+                                       "the lab's quad and on 8 random triangles."),
+                              answer=_("The formula: {formula}").format(formula=FORMULA))
+    if (close(tan, ref_b) or close(tan, -ref_b)) and (close(bit, ref_t) or close(bit, -ref_t)):
+        return CheckResult(False, _("your T is the bitangent and your B the tangent: ΔU and ΔV "
+                                    "are swapped (ΔU goes with T, ΔV with B)."))
+    if close(tan, -ref_t) and close(bit, -ref_b):
+        return CheckResult(False, _("right direction, wrong sign: the determinant is "
+                                    "ΔU1·ΔV2 − ΔU2·ΔV1 (in this order)."))
+    unit_t = ref_t / np.linalg.norm(ref_t, axis=1, keepdims=True)
+    unit_b = ref_b / np.linalg.norm(ref_b, axis=1, keepdims=True)
+    if close(tan, unit_t) and close(bit, unit_b):
+        return CheckResult(False, _(
+            "right directions, but you normalised T and B: return them as the equations give "
+            "them (on the lab's first triangle T = (2, 0, 0)); the vertex shader normalises "
+            "them after the model matrix."))
+    det = np.array([(t[1] - t[0])[0] * (t[2] - t[0])[1] - (t[2] - t[0])[0] * (t[1] - t[0])[1]
+                    for t in uvs])
+    if close(tan, ref_t * det[:, None]) and close(bit, ref_b * det[:, None]):
+        return CheckResult(False, _("you forgot to divide by the determinant of the 2 × 2 "
+                                    "system (on the lab's quad it is 1, so test other "
+                                    "triangles too)."))
+    wrong = "T and B" if not (close(tan, ref_t) or close(bit, ref_b)) else (
+        "T" if not close(tan, ref_t) else "B")
+    return CheckResult(False, _(
+        "{wrong} wrong. Check that your T and B solve E1 = ΔU1·T + ΔV1·B and E2 = ΔU2·T + "
+        "ΔV2·B: on the lab's first triangle T should be (2, 0, 0) and B (0, 2, 0); write the "
+        "2 × 2 system as a matrix and invert it.").format(wrong=wrong))
+
+
+# --- Q4: the parallax offset line in GLSL ----------------------------------------------------
+
+def offset_cases():
+    """The test cases of the offset grid as numpy, as the template makes them.
+
+    Returns
+    -------
+    text_coords : ndarray (GRID, GRID, 2)
+    viewDir : ndarray (GRID, GRID, 3)
+        Unit vectors towards the eye, tangent space.
+    height : ndarray (GRID, GRID)
+    """
+    c = (np.arange(GRID) + 0.5) / GRID
+    u, v = np.meshgrid(c, c[::-1])  # rows top to bottom, as render_pass returns them
+    uv = np.stack([u, v], axis=-1)
+    view = np.stack([2 * u - 1, 2 * v - 1, np.full_like(u, 0.5)], axis=-1)
+    view /= np.linalg.norm(view, axis=-1, keepdims=True)
+    return uv, view, u * v
+
+
+def run_parallax_offset(code: str, height_scale: float = 0.1) -> np.ndarray:
+    """The texture coordinates after the student's GLSL, for each case (GRID, GRID, 2).
+
+    Parameters
+    ----------
+    code : str
+        GLSL statements compiled into ``shaders/parallax/offset_exercise.frag``.
+    height_scale : float
+        The uniform's value, a finite number.
+
+    Returns
+    -------
+    ndarray (GRID, GRID, 2) float64
+        ``text_coords`` after the code, one test case per pixel (see :func:`offset_cases`).
+
+    Raises
+    ------
+    tplib.gl.ShaderError
+        When the code does not compile; the error names "your code" and its line.
+    TypeError, ValueError
+        When ``code`` is not a str or ``height_scale`` not a finite number.
+    """
+    if not isinstance(code, str):
+        raise TypeError(f"the GLSL code must be a str, got {type(code).__name__}")
+    return gl.call(_offset_grid, code, finite("height_scale", height_scale))
+
+
+def _offset_grid(ctx, code, height_scale):
+    prog = gl.program(ctx, vertex="common/fullscreen.vert", fragment=OFFSET_TEMPLATE,
+                      snippets={"parallax_offset": code})
+    gl.set_uniforms(prog, {"height_scale": height_scale})  # dropped if the code ignores it
+    image = gl.fullscreen_pass(ctx, prog, (GRID, GRID), dtype="f4", depth=False)
+    return image[..., :2].astype(np.float64)
+
+
+def check_parallax_offset(code: str) -> CheckResult:
+    """Check the student's GLSL for Q4: compute ``p`` and move ``text_coords`` by it.
+
+    The code runs inside ``shaders/parallax/offset_exercise.frag`` where ``text_coords``
+    (vec2), ``viewDir`` (vec3, tangent space, towards the eye), ``height`` (float: in the lab's
+    shader the depth read from the height texture, here one test case's value) and
+    ``height_scale`` (uniform float) are defined.  It is run with two values of
+    ``height_scale``.
+
+    Parameters
+    ----------
+    code : str
+        GLSL statements: the lab's two lines (``vec2 p = ...;`` and ``text_coords = ...;``).
+
+    Returns
+    -------
+    CheckResult
+        PASS, or FAIL with a hint (a compile error is quoted, with the line of ``code``).
+    """
+    early = answers.unrunnable("q04", code)
+    if early is not None:
+        return early
+    scale, other_scale = 0.1, 0.04
+    try:
+        got = run_parallax_offset(code, scale)
+        got_other = run_parallax_offset(code, other_scale)
+    except gl.ShaderError as exc:
+        return CheckResult(False, f"{exc}")
+    uv, view, height = offset_cases()
+    h = height[..., None]
+    p = view[..., :2] / view[..., 2:] * (h * scale)
+
+    def close(x):
+        return np.allclose(got, x, atol=1e-5)
+
+    if close(uv - p):
+        if not np.allclose(got_other, uv - p * (other_scale / scale), atol=1e-5):
+            return CheckResult(False, f"right for height_scale = {scale} but not for "
+                                      f"{other_scale}: use the uniform height_scale, not a number.")
+        return answers.passed("q04", "text_coords − viewDir.xy / viewDir.z · height · "
+                                     f"height_scale, on {GRID * GRID} view directions and "
+                                     "heights, for two values of height_scale.")
+    # each FAIL says what the offset does wrong, in the lesson's terms, never the fix
+    if close(uv + p):
+        return CheckResult(False, _(
+            "your offset moves the point the pixel reads the wrong way. The eye's ray goes down "
+            "into the surface, away from the eye: which way along the surface does it travel, "
+            "compared with viewDir.xy, which points towards the eye?"))
+    if close(uv):
+        return CheckResult(False, _(
+            "text_coords did not change: your lines must move text_coords by the offset."))
+    if close(uv - view[..., :2] * (h * scale)):
+        return CheckResult(False, _(
+            "your offset points the right way but does not grow enough at a grazing view. Draw "
+            "the ray in the plane of the normal and viewDir: going down to the depth "
+            "height * height_scale, how far does it travel sideways when it is nearly parallel "
+            "to the surface?"))
+    if close(uv - view[..., :2] / view[..., 2:] * scale):
+        return CheckResult(False, _(
+            "your offset is the same on the tile faces (depth 0) as in the grout (depth 1): how "
+            "deep does the ray go before the pixel reads the texture?"))
+    return CheckResult(False, "your text_coords are not the lab's: the largest difference, "
+                              f"over the {GRID * GRID} cases, is {np.nanmax(np.abs(got - (uv - p))):.3g} "
+                              "(texture units).\nhint: run the hint cell below, one hint at a "
+                              "time.")
+
+
+# --- Q3: the space of each varying ------------------------------------------------------------
+
+#: the varyings of ``quad.vert`` Q3 asks about
+VARYINGS = ("vf_text_coords", "vf_frag_pos", "vf_tangent_light_pos", "vf_tangent_view_pos",
+            "vf_tangent_frag_pos")
+#: the spaces a varying can be in ("texture": UV space), and the matrices that can have put
+#: it there
+SPACES = ("texture", "object", "world", "tangent", "camera", "clip")
+MATRICES = ("none", "model", "TBN", "view", "projection")
+
+
+def _varying_truth() -> dict[str, tuple[str, str]]:
+    """What ``quad.vert`` does, from the teacher's key (tests/student/test_checks.py measures
+    it on the GPU)."""
+    return {v: tuple(pair) for v, pair in _key.answer("q03").items()}
+
+
+def _unanswered(answer) -> bool:
+    return answers.untouched(answer) or (isinstance(answer, dict) and all(
+        answers.untouched(v) or (isinstance(v, tuple) and all(map(answers.untouched, v)))
+        for v in answer.values()))
+
+
+def _malformed(answer) -> CheckResult | None:
+    """A FAIL saying what shape the answer must have, else None."""
+    if not isinstance(answer, dict):
+        return CheckResult(False, _("answer with a dict {{varying: (space, matrix)}}, got "
+                                    "{kind}.").format(kind=type(answer).__name__))
+    missing = [v for v in VARYINGS if v not in answer]
+    if missing:
+        return CheckResult(False, _("give (space, matrix) for {names} too.").format(
+            names=", ".join(missing)))
+    for varying in VARYINGS:
+        pair = answer[varying]
+        if not (isinstance(pair, (tuple, list)) and len(pair) == 2):
+            return CheckResult(False, _("{varying}: give a pair (space, matrix), got "
+                                        "{pair!r}.").format(varying=varying, pair=pair))
+        if pair[0] not in SPACES or pair[1] not in MATRICES:
+            return CheckResult(False, _(
+                "{varying}: the space is one of {spaces} and the matrix one of {matrices}; got "
+                "{pair!r}.").format(varying=varying, spaces=", ".join(SPACES),
+                                    matrices=", ".join(MATRICES), pair=pair))
+    return None
+
+
+def check_varying_spaces(answer, *, clock=tries.clock) -> CheckResult:
+    """Check the student's answer to Q3: which space each varying of ``quad.vert`` is in, and
+    which matrix put it there.
+
+    A FAIL says how many varyings are right, not which (naming them would turn a loop of
+    guesses into a lookup), and a tenth try within a minute is refused
+    (:data:`tplib.student.tries.LIMIT`).
+
+    Parameters
+    ----------
+    answer : dict
+        ``{varying: (space, matrix)}`` for each of :data:`VARYINGS`, the space one of
+        :data:`SPACES`, the matrix one of :data:`MATRICES` (``"none"``: the attribute is
+        passed on as it is).
+    clock : callable, optional
+        Seconds, for the limit on tries (tests pass a fake one).
+
+    Returns
+    -------
+    CheckResult
+        PASS; FAIL with the number of varyings right (space and matrix both); FAIL saying what
+        shape the answer must have; WAITING as shipped.
+    """
+    if _unanswered(answer):
+        return answers.waiting("q03")
+    malformed = _malformed(answer)
+    if malformed is not None:
+        return malformed
+    refused = tries.LIMIT.refuse("q03", clock())
+    if refused is not None:
+        return refused
+    truth = _varying_truth()
+    right = sum(tuple(answer[v]) == truth[v] for v in VARYINGS)
+    if right < len(VARYINGS):
+        return CheckResult(False, _(
+            "{right} of {total} varyings right (space and matrix both).\nhint: for each one, "
+            "read the line of quad.vert that sets it, and look at the table above: which "
+            "values change at a texel when the model matrix turns the quad?").format(
+            right=right, total=len(VARYINGS)))
+    return answers.passed("q03", _(
+        "texture coordinates stay as the mesh gives them (UV space, no matrix), the fragment "
+        "position goes to world space by the model matrix, the light, eye and fragment "
+        "positions into tangent space by TBN, where the normal map's normals are: the "
+        "lighting compares vectors in one space."))

@@ -1,0 +1,393 @@
+"""Exercises of Q9, Q10, Q11 and Q12, each with a check that says pass or fail and gives a hint.
+
+The student writes GLSL into the lab's own shaders (the ``#begin snippet`` blocks, see
+:mod:`tplib.student.answers`); compile errors are reported on the student's own line:
+
+* Q10 :func:`check_edge_interpolation`  ``t`` along an edge, in ``include/vertex.glsl`` (gen_vertices).
+* Q9  :func:`check_gradient_glsl`       the gradient normal, in ``include/vertex.glsl``.
+* Q11 :func:`tplib.student.checks.shapes.check_density_shape`  a density, compared
+  with a hidden target shape by the overlap of their solids.
+* Q12 :func:`check_triplanar_blend`     the blend, in ``render.frag``, drawn on a floor, a wall
+  and a slanted face.
+
+:func:`triplanar_weights` is the blend weights in numpy (with the sharpness exponent as an
+extra), for the measurements shown after Q12's check.
+
+A check never raises on a wrong answer (the notebook cells run under nbval): it returns a
+:class:`tplib.student.verdicts.CheckResult` whose text says what went wrong.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from tplib import gl
+from tplib.student import blocks as _blocks
+from tplib.student import answers
+from tplib.camera import OrbitCamera
+from tplib.student.verdicts import CheckResult
+from tplib.i18n import _
+from tplib.validate import in_range
+from tplib.marching_cubes import tables
+from tplib.marching_cubes.passes.build_density import density_texture_gl, texture_to_volume
+from tplib.marching_cubes.passes.gen_vertices import VERTEX, vertex_options, vertices_gl
+from tplib.marching_cubes.grid import make_density, make_grid
+from tplib.marching_cubes.passes.list_triangles import RECORD, triangle_records_gl
+from tplib.marching_cubes.passes.render import Style, draw_gl, light_direction
+
+
+# --------------------------------------------------------------------- Q12: triplanar weights
+def triplanar_weights(normals, sharpness: float = 1.0) -> np.ndarray:
+    """The triplanar blend weights of unit normals: ``|n|^k / Σ|n|^k`` per axis.
+
+    Parameters
+    ----------
+    normals : array_like, shape (..., 3)
+        Surface normals (need not be unit length; the zero vector is refused).
+    sharpness : float
+        The exponent k, 1 to 64.  k = 1 is the lab's ``|n.x| / (|n.x| + |n.y| + |n.z|)``;
+        larger k narrows the zones where two projections blend.
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+        Weights of the yz, xz and xy projections (x, y, z), each in [0, 1], summing to 1.
+    """
+    n = np.abs(np.asarray(normals, np.float64))
+    if n.shape[-1:] != (3,):
+        raise ValueError(f"normals must have shape (..., 3), got {n.shape}")
+    if not np.isfinite(n).all():
+        raise ValueError("normals must be finite numbers (no NaN or inf)")
+    if np.any(n.max(axis=-1) == 0.0):
+        raise ValueError("a normal is the zero vector: it has no direction to blend by")
+    sharpness = in_range("sharpness", sharpness, 1.0, 64.0)
+    # divide by the largest component first: |n|^64 would underflow for small components
+    w = (n / n.max(axis=-1, keepdims=True)) ** sharpness
+    return w / w.sum(axis=-1, keepdims=True)
+
+
+# ================================================================ the GLSL exercises
+#: the surface Q9 and Q10 run on: an ellipsoid (its normal is not the radius), inside the box
+ELLIPSOID = "1.0 - length(ws / vec3(1.3, 1.0, 0.7))"
+ELLIPSOID_BOUNDS = ((-1.6, -1.6, -1.6), (1.6, 1.6, 1.6))
+ELLIPSOID_CELLS = 20
+#: the second surface Q9's check runs on (never shown to the student): normals that do not
+#: come from the density (e.g. an analytic normal written for the ellipsoid) differ there
+_LUMPY = ("1.0 - length(ws / vec3(0.8, 1.25, 1.1)) "
+          "+ 0.12 * sin(4.0 * ws.x) * cos(3.0 * ws.y)")
+#: Q9 passes when every normal is within this angle of the lab's.  Measured on the 20³
+#: ellipsoid: the lab's own gradient normals are up to 0.79° from the exact analytic normal
+#: (a right answer must not fail for being better than the lab), while a one-sided
+#: difference is 13.2° off (whatever its step), and normalize(ws) 20° and more.
+NORMAL_TOLERANCE_DEG = 2.0
+
+
+def _ellipsoid_vertices_gl(ctx, options, exercise, density=ELLIPSOID):
+    """(vertices with ``exercise``, the lab's vertices, records, corner volume) on the
+    ellipsoid (or ``density``): the same records go through gen_vertices twice."""
+    grid = make_grid(ELLIPSOID_BOUNDS, ELLIPSOID_CELLS, texture_limit=gl.limits().max_3d_texture_size)
+    spec = make_density(density, grid)
+    with gl.Scope() as scope:
+        volume = scope.track(density_texture_gl(ctx, spec, grid))
+        records, count = triangle_records_gl(ctx, volume, grid)
+        scope.track(records)
+        out = []
+        # the lab's run: the teacher's key in the same block, never an earlier passed answer
+        for code in (exercise, {block: _blocks.key_lines(block) for block in exercise}):
+            vbo, n = vertices_gl(ctx, volume, grid, records, count, options, exercise=code)
+            scope.track(vbo)
+            out.append(gl.read_records(vbo, n, VERTEX))
+        return (*out, gl.read_records(records, count, RECORD), texture_to_volume(volume))
+
+
+def _edge_t(vertices, records, volume):
+    """Along which fraction of its edge each vertex lies (from the edge's lower corner a),
+    and that edge's corner densities (da, db)."""
+    grid = make_grid(ELLIPSOID_BOUNDS, ELLIPSOID_CELLS, texture_limit=gl.limits().max_3d_texture_size)
+    corner = np.array(tables.CORNERS)
+    edges = np.array(tables.EDGE_CORNERS)
+    cell = np.repeat(records["cell"], 3, axis=0)
+    edge = records["edges"].reshape(-1)
+    a = cell + corner[edges[edge, 0]]
+    b = cell + corner[edges[edge, 1]]
+    local = (vertices["position"] - np.array(grid.lo)) / np.array(grid.spacing)
+    t = np.sum((local - a) * (b - a), axis=-1)
+    da, db = volume[tuple(a.T)], volume[tuple(b.T)]
+    return t, da, db
+
+
+def _run_on_ellipsoid(question: str, block: str, code, *, normals: str, density=ELLIPSOID):
+    """Pass 3 on the ellipsoid (or ``density``) with the student's ``code`` in ``block`` and
+    with the lab's lines: ``(yours, lab, records, volume)``, or the CheckResult that ends the
+    check (the untouched cell, code that does not compile, a different vertex count)."""
+    early = answers.unrunnable(question, code)
+    if early is not None:
+        return early
+    options = vertex_options(interpolation="linear", normals=normals)
+    got, error = answers.run_gl(_ellipsoid_vertices_gl, options, {block: code}, density)
+    if error is not None:
+        return error
+    yours, lab = got[0], got[1]
+    if len(yours) != len(lab):
+        return CheckResult(False, _("{n} vertices where the lab makes {lab}.").format(
+            n=len(yours), lab=len(lab)))
+    return got
+
+
+def _q10_report() -> str:
+    """What Q10's PASS adds to the lab's line: the report's formula, quoted, and corrected
+    (notebook 04's box keeps only the report's words that are not the answer)."""
+    return _(
+        "Le rapport dit : « Interpolation = v_0 + (v_1 − v_0) · l_0 / (l_0 − l_1) […] Avec l_0 et "
+        "l_1, la distance respective entre notre point et les angles v_0 et v_1. »\n"
+        "En réalité : l_0 et l_1 sont les densités aux deux sommets, de signes opposés : c'est "
+        "votre t. Avec des distances, toutes deux positives, l_0 / (l_0 − l_1) sort de [0, 1] (la "
+        "mesure du notebook) : le point quitterait l'arête.")
+
+
+def check_edge_interpolation(code) -> CheckResult:
+    """Check the student's GLSL for Q10: where along an edge the vertex goes.
+
+    The code replaces the ``edge_interpolation`` block of ``include/vertex.glsl`` (pass 3,
+    gen_vertices), where ``da`` and ``db`` (floats, the densities at the edge's two corners
+    ``a`` and ``b``, of opposite signs) and ``float t`` (0.5 before it) are defined; it must set
+    ``t``, the fraction of the edge from ``a``.  Run on a surface of 20³ cells, the vertices
+    are compared with the lab's.
+
+    Returns
+    -------
+    CheckResult
+        PASS with the lab's line, or FAIL saying how far the vertices are and what is wrong
+        with them, or the compile error on your line.
+    """
+    got = _run_on_ellipsoid("q10", "edge_interpolation", code, normals="face")
+    if isinstance(got, CheckResult):
+        return got
+    yours, lab, records, volume = got
+    spacing = (ELLIPSOID_BOUNDS[1][0] - ELLIPSOID_BOUNDS[0][0]) / ELLIPSOID_CELLS
+    worst = float(np.abs(yours["position"] - lab["position"]).max()) / spacing
+    if worst < 1e-4:
+        return answers.passed(
+            "q10", _("all {n} vertices of the ellipsoid where the lab puts them: where the "
+                     "density, linear along the edge, crosses 0.").format(n=len(lab)),
+            answer=_q10_report())
+    t, da, db = _edge_t(yours, records, volume)
+    right = da / (da - db)
+    if np.allclose(t, 0.5, atol=1e-4):
+        hint = _("t is 0.5 on every edge: the midpoint, the jagged sphere of Q10. Use the two "
+                 "densities")
+    elif np.allclose(t, 1.0 - right, atol=1e-4):
+        hint = _("you get 1 − t: t is measured from corner a, so it is small when da is close "
+                 "to 0")
+    elif np.any(t < -1e-4) or np.any(t > 1 + 1e-4):
+        hint = _("t goes from {lo:.3g} to {hi:.3g}: the vertex leaves its edge. da and db have "
+                 "opposite signs: look at the signs in your formula, which must give a t in "
+                 "[0, 1] for every such pair").format(lo=t.min(), hi=t.max())
+    else:
+        hint = _("t is off by up to {off:.3g}. Along the edge the density is da + t·(db − da): "
+                 "where is it 0?").format(off=np.abs(t - right).max())
+    return CheckResult(False, _("vertices up to {worst:.3g} cells from the lab's.\nhint: "
+                                "{hint}.").format(worst=worst, hint=hint))
+
+
+def _q9_report() -> str:
+    """What Q9's PASS adds to the lab's lines: the « En réalité » of notebook 04's box on the
+    report's last line (the page quotes the line; its correction is the sign of the answer)."""
+    return _(
+        "En réalité : pour la densité 1 − length(ws), positive à l'intérieur, la densité croît vers "
+        "le centre : le gradient pointe vers l'intérieur et normalize(grad) est la normale "
+        "rentrante (la mesure du notebook : cosinus −1 avec le rayon). La normale sortante est "
+        "−normalize(grad).")
+
+
+def _normal_angles(got):
+    """``(angles in degrees, lengths)`` of the student's normals against the lab's, or the
+    FAIL of normals that are zero or not a number."""
+    yours, lab = got[0]["normal"].astype(np.float64), got[1]["normal"].astype(np.float64)
+    length = np.linalg.norm(yours, axis=-1)
+    with np.errstate(all="ignore"):
+        cosine = np.clip(np.sum(yours * lab, axis=-1) / length, -1.0, 1.0)
+    if not np.isfinite(cosine).all():
+        return CheckResult(False, _("some normals are zero or not a number: normalising a zero "
+                                    "vector gives NaN. Does every axis of your gradient get "
+                                    "its own difference of densities?"))
+    return np.degrees(np.arccos(cosine)), length, yours, lab
+
+
+def check_gradient_glsl(code) -> CheckResult:
+    """Check the student's GLSL for Q9: the normal from the gradient of the density.
+
+    The code is the body of ``vec3 gradient_normal(vec3 ws)`` in ``include/vertex.glsl`` (pass 3),
+    after ``vec3 h = gradient_step * spacing;`` (the step, world units per axis); it can call
+    ``float sample_density(vec3 p)`` (the density texture, trilinear) and must ``return`` the
+    unit outward normal.  Run on two surfaces (an ellipsoid, positive inside, and another),
+    the normals are compared with the lab's.
+
+    Returns
+    -------
+    CheckResult
+        PASS with the lab's lines, or FAIL saying how far the normals are and where, or the
+        compile error on your line.
+    """
+    got = _run_on_ellipsoid("q09", "gradient_normal", code, normals="gradient")
+    if isinstance(got, CheckResult):
+        return got
+    measured = _normal_angles(got)
+    if isinstance(measured, CheckResult):
+        return measured
+    angles, length, yours, lab = measured
+    if np.median(angles) > 171.9:  # cos < −0.99
+        return CheckResult(False, _("the normals point inward. The density is positive inside "
+                                    "(1 − length(p)): it grows toward the solid, so the "
+                                    "gradient points in. The outward normal is minus the "
+                                    "gradient."))
+    worst = float(angles.max())
+    if worst > NORMAL_TOLERANCE_DEG:
+        # which component of the unit normal is furthest from the lab's: the axis to look at
+        unit = yours / np.where(length > 0, length, 1.0)[:, None]
+        axis = "xyz"[int(np.argmax(np.abs(unit - lab).mean(axis=0)))]
+        return CheckResult(False, _(
+            "the normals are up to {worst:.2f}° from the lab's (mean {mean:.2f}°), most in "
+            "their {axis} component.\nhint: on each axis, where are your samples of the "
+            "density, and on which sides of ws? A difference on one side only is exact to "
+            "first order only (see answers.hint(\"q09\", 3)).").format(
+                worst=worst, mean=angles.mean(), axis=axis))
+    if not np.allclose(length, 1.0, atol=1e-3):
+        return CheckResult(False, _("the right directions, but lengths from {lo:.3g} to "
+                                    "{hi:.3g}: the lighting takes a unit normal, normalise "
+                                    "it.").format(lo=length.min(), hi=length.max()))
+    # the same code on a second surface: normals that do not come from the density differ
+    other = _run_on_ellipsoid("q09", "gradient_normal", code, normals="gradient", density=_LUMPY)
+    measured = other if isinstance(other, CheckResult) else _normal_angles(other)
+    if isinstance(measured, CheckResult):
+        return measured
+    if float(measured[0].max()) > NORMAL_TOLERANCE_DEG:
+        return CheckResult(False, _(
+            "right on the ellipsoid, but up to {worst:.1f}° from the lab's on another surface "
+            "the check also draws: your normals do not follow the density. Your code must "
+            "work for every density, through sample_density.").format(
+                worst=float(measured[0].max())))
+    return answers.passed("q09", _("{n} normals of the ellipsoid within {worst:.1e}° of the "
+                                   "lab's, unit length, outward, and right on a second "
+                                   "surface too.").format(n=len(lab), worst=worst),
+                          answer=_q9_report())
+
+
+# ------------------------------------------------------------ Q12: the triplanar blend in GLSL
+#: the faces Q12's check draws: (name, unit normal, camera yaw and pitch looking at it).  The
+#: slope's normal has components of both signs, so the report's signed weights
+#: n / (n.x + n.y + n.z) leave [0, 1] there and fail.
+TRIPLANAR_FACES = (
+    ("floor (normal +z)", (0.0, 0.0, 1.0), 0.0, 0.0),
+    ("wall (normal −x)", (-1.0, 0.0, 0.0), -90.0, 0.0),
+    ("slope (normal (−0.6, 0.8, 0))", (-0.6, 0.8, 0.0), -90.0, 53.13),
+)
+
+
+def _face(normal):
+    """Two triangles of :data:`VERTEX`: a 2 × 2 square through (0.3, 0.2, 0.1), facing
+    ``normal``."""
+    n = np.asarray(normal, np.float64)
+    u = np.cross(n, (0.0, 0.0, 1.0) if abs(n[2]) < 0.9 else (1.0, 0.0, 0.0))
+    u /= np.linalg.norm(u)
+    v = np.cross(n, u)
+    centre = np.array([0.3, 0.2, 0.1])
+    quad = [centre + a * u + b * v for a, b in ((-1, -1), (1, -1), (1, 1), (-1, 1))]
+    data = np.zeros(6, VERTEX)
+    data["position"] = [quad[i] for i in (0, 1, 2, 0, 2, 3)]
+    data["normal"] = n
+    data["occlusion"] = 1.0
+    return data
+
+
+#: two bodies of the lab's helper triplanar_weights that the check swaps in while it runs the
+#: student's blend: code that uses the helper (called, through a macro or a function of its
+#: own) draws two different pictures, code that works the weights out draws the same one
+_POISONED_WEIGHTS = ("return vec3(1.0, 0.0, 0.0);", "return vec3(0.0, 0.5, 0.5);")
+
+
+def _triplanar_pictures_gl(ctx, exercises, size=48):
+    """For each face of :data:`TRIPLANAR_FACES`, the picture drawn with each of
+    ``exercises`` (snippets of render.frag)."""
+    pictures = []
+    for _name, normal, yaw, pitch in TRIPLANAR_FACES:
+        data = _face(normal)
+        lo, hi = data["position"].min(axis=0), data["position"].max(axis=0)
+        mvp, eye = OrbitCamera(yaw, pitch).matrices(lo, hi, 1.0)
+        row = []
+        for exercise in exercises:
+            with gl.Scope() as scope:
+                vbo = scope.track(ctx.buffer(data.tobytes()))
+                row.append(draw_gl(ctx, scope, vbo, len(data), mvp, eye, light_direction(eye),
+                                   (size, size), Style("triplanar", texture_scale=0.7),
+                                   exercise=exercise).astype(np.float64) / 255.0)
+        pictures.append(row)
+    return pictures
+
+
+def check_triplanar_blend(code) -> CheckResult:
+    """Check the student's GLSL for Q12: the triplanar blend of the rock texture.
+
+    The code replaces the ``triplanar_blend`` block of ``render.frag`` (pass 4), the body of
+    ``vec3 surface_colour(vec3 n)``: ``n`` (the unit normal), ``p`` (the position in texture
+    tiles) and ``sampler2D surface_texture`` are defined; it must ``return`` the colour.  A
+    floor, a wall facing −x and a slope are drawn with it and with the lab's lines.
+
+    Returns
+    -------
+    CheckResult
+        PASS with the lab's lines, or FAIL naming the faces that differ and what to look at
+        there, a call to the lab's ``triplanar_weights``, or the compile error on your line.
+    """
+    early = answers.unrunnable("q12", code)
+    if early is not None:
+        return early
+    exercises = [{"triplanar_blend": code, "triplanar_weights": body}
+                 for body in _POISONED_WEIGHTS]
+    exercises.append({"triplanar_blend": _blocks.key_lines("triplanar_blend")})  # the lab's
+    pictures, error = answers.run_gl(_triplanar_pictures_gl, exercises)
+    if error is not None:
+        return error
+    if any(np.any(row[0] != row[1]) for row in pictures):  # judged on what it does
+        return CheckResult(False, _("your code calls triplanar_weights (by its name, through a "
+                                    "macro or a function of yours), the lab's own weights, "
+                                    "which this check replaces: the exercise is to work the "
+                                    "three weights out from n yourself."))
+    wrong = []
+    for (name, *_face_view), (yours, _other, lab) in zip(TRIPLANAR_FACES, pictures):
+        difference = np.abs(yours[..., :3] - lab[..., :3])
+        if difference.mean() > 1.0 / 255 or difference.max() > 12.0 / 255:
+            brighter = (yours[..., :3] - lab[..., :3]).mean()
+            wrong.append((name, difference.mean(), brighter))
+    if not wrong:
+        return answers.passed("q12", _("the floor, the wall facing −x and the slope look as "
+                                       "the lab draws them."), answer=_q12_report())
+    names = [w[0] for w in wrong]
+    said = "; ".join(_("{face}: off by {off:.0f}/255 on average").format(face=n, off=m * 255)
+                     for n, m, _b in wrong)
+    if names == [TRIPLANAR_FACES[2][0]]:
+        hint = (_("only the slope differs, where two weights are not 0: it is brighter: do the "
+                  "weights sum to 1? Is each of them between 0 and 1, with a normal that "
+                  "points down one axis and up another?") if wrong[0][2] > 0 else
+                _("only the slope differs, where two weights are not 0: how much of each "
+                  "projection does it take? Is each weight between 0 and 1, with a normal "
+                  "that points down one axis and up another?"))
+    elif TRIPLANAR_FACES[1][0] in names and TRIPLANAR_FACES[0][0] not in names:
+        hint = _("the wall faces −x: a face looking down an axis uses that axis' projection "
+                 "as much as one looking up it")
+    else:
+        hint = _("on a face looking along one axis only that axis' weight is 1: which "
+                 "projection must it then show (the two other coordinates)?")
+    return CheckResult(False, _("{said}.\nhint: {hint}.").format(said=said, hint=hint))
+
+
+def _q12_report() -> str:
+    """What Q12's PASS adds to the lab's lines: the « En réalité » of notebook 06's box on
+    the report's prose weights (the page quotes the prose and measures the signed weights;
+    the correction is the answer)."""
+    return _(
+        "En réalité : avec les composantes signées, une face tournée vers −x seule reçoit encore "
+        "(1, 0, 0) : −1 / −1 = 1. Les poids sortent de [0, 1] dès que les signes se mélangent : "
+        "n = (−0.6, 0.8, 0) donne (−3, 4, 0), et quand n.x + n.y + n.z passe près de 0 ils "
+        "explosent. Il faut diviser les valeurs absolues, |n.x| / (|n.x| + |n.y| + |n.z|), "
+        "comme le fait le code du rapport (abs) ; le check de Q12 rejette les poids signés sur la "
+        "pente.")

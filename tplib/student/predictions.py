@@ -1,0 +1,143 @@
+"""Predictions: the student writes what they expect before a picture, the page checks it after.
+
+A prediction cell (tags ``prediction`` and ``pNN_name``) calls :func:`predict` with the
+student's guess, ``...`` as shipped; the cell after the picture calls :func:`held` with what
+the picture measured.  A guess is not graded: a wrong one is the lesson's best moment, so its
+verdict says what to look at, never "FAIL".
+
+Example
+-------
+>>> predict("p02_grazing", ..., choices=("grows", "shrinks", "stays"))   # as shipped: waiting
+>>> held("p02_grazing", "grows", look="the bricks slide further at a grazing view")
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from tplib.student.verdicts import Shown
+from tplib.i18n import _
+from tplib.validate import is_number
+
+# prediction id -> (the student's guess, the choices or None for a number, its tolerance)
+_guesses: dict[str, tuple[object, tuple | None, float | None]] = {}
+
+COLOURS = {"HELD": "#1b7f3b", "MISSED": "#8a5a00", "WAITING": "#555555", "NOTED": "#555555"}
+
+
+@dataclass(frozen=True, repr=False)
+class Verdict(Shown):
+    """What the page says of a prediction: ``kind`` is WAITING, NOTED, HELD or MISSED."""
+
+    kind: str
+    message: str
+
+    def __bool__(self) -> bool:
+        return self.kind == "HELD"
+
+    def _label(self) -> str:
+        return {"WAITING": _("WAITING for your guess"), "NOTED": _("GUESS NOTED"),
+                "HELD": _("YOUR GUESS HELD"), "MISSED": _("NOT WHAT HAPPENED")}[self.kind]
+
+    def _colour(self) -> str:
+        return COLOURS[self.kind]
+
+
+def _check_id(pid) -> str:
+    if not isinstance(pid, str) or not pid.startswith("p") or not pid[1:3].isdigit():
+        raise ValueError(f"a prediction id is 'pNN_name' (NN: the notebook's number), got {pid!r}")
+    return pid
+
+
+def predict(pid: str, guess, *, choices=None, tolerance: float | None = None) -> Verdict:
+    """Record the student's guess for prediction ``pid``, before the picture is drawn.
+
+    Parameters
+    ----------
+    pid : str
+        ``"pNN_name"``, NN the notebook's number.
+    guess : object
+        ``...`` as shipped (nothing guessed yet); else one of ``choices``, or a number.
+    choices : sequence of str, optional
+        The allowed answers; without it the guess is a number.
+    tolerance : float, optional
+        For a number: how far from the measured value still counts as right (relative, e.g.
+        0.25 for 25 %); default 0.25.
+
+    Returns
+    -------
+    Verdict
+        WAITING when nothing is guessed, NOTED once the guess is valid (the picture comes next);
+        a WAITING saying what to write when the guess is not one of the choices or not a number.
+    """
+    _check_id(pid)
+    _guesses.pop(pid, None)
+    choices = None if choices is None else tuple(choices)
+    if guess is Ellipsis or guess is None:
+        return Verdict("WAITING", _waiting_text(choices))
+    if choices is not None:
+        if not isinstance(guess, str) or guess.strip().lower() not in [c.lower() for c in choices]:
+            return Verdict("WAITING", _("{guess!r} is not one of the choices: {choices}.").format(
+                guess=guess, choices=", ".join(repr(c) for c in choices)))
+        guess = guess.strip().lower()
+    else:
+        if not is_number(guess) or not math.isfinite(guess):  # numpy scalars are numbers
+            return Verdict("WAITING", _("write a number in the cell, got {guess!r}.").format(
+                guess=guess))
+        guess = float(guess)
+    _guesses[pid] = (guess, choices, 0.25 if tolerance is None else float(tolerance))
+    return Verdict("NOTED", _("your guess is {guess}; run the picture below and see.").format(
+        guess=guess if choices else f"{guess:g}"))
+
+
+def _waiting_text(choices) -> str:
+    if choices:
+        return _("write your guess in the cell above, one of {choices}, then run it.").format(
+            choices=", ".join(repr(c) for c in choices))
+    return _("write your guess in the cell above, a number, then run it.")
+
+
+def held(pid: str, measured, *, look: str) -> Verdict:
+    """Compare the guess of ``pid`` with what the picture measured.
+
+    Parameters
+    ----------
+    pid : str
+        The prediction's id, as given to :func:`predict`.
+    measured : str or float
+        What the picture shows: one of the prediction's choices, or a number (computed from the
+        picture or the pass that drew it, never typed into the notebook).
+    look : str
+        What to look at in the picture, shown whichever way the guess went.
+
+    Returns
+    -------
+    Verdict
+        HELD or MISSED, each with the measured value and ``look``; WAITING when no guess was
+        recorded in this session.
+    """
+    _check_id(pid)
+    if pid not in _guesses:
+        return Verdict("WAITING", _("no guess yet: fill in the prediction cell of {pid} above "
+                                    "and run it, then run this cell again.").format(pid=pid))
+    guess, choices, tolerance = _guesses[pid]
+    if choices is not None:
+        measured_text = str(measured).strip().lower()
+        right = guess == measured_text
+    else:
+        measured = float(measured)
+        measured_text = _number_text(measured)
+        right = abs(guess - measured) <= tolerance * max(abs(measured), 1e-12)
+    if right:
+        return Verdict("HELD", _("the picture gives {measured}, as you guessed. {look}").format(
+            measured=measured_text, look=look))
+    return Verdict("MISSED", _("you guessed {guess}, the picture gives {measured}. {look}").format(
+        guess=guess if choices else _number_text(guess), measured=measured_text, look=look))
+
+
+def _number_text(x: float) -> str:
+    """A measured number as a student reads it: whole numbers whole, others to 3 digits
+    (78.4743 reads 78.5, 0.72613 reads 0.726, 3030.0 reads 3030)."""
+    if float(x).is_integer() or abs(x) >= 100:
+        return f"{x:.0f}"
+    return f"{x:.3g}"
