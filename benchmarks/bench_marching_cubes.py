@@ -17,7 +17,7 @@ from tplib.lessons.part2.pass_timings import wall_times_ms
 from tplib import gl
 from tplib import marching_cubes as mc
 from tplib.camera import OrbitCamera
-from tplib.marching_cubes import shapes
+from tplib.marching_cubes.densities import shapes
 from tplib.marching_cubes.passes.build_density import density_texture_gl
 from tplib.marching_cubes.passes.gen_vertices import vertex_options, vertices_gl
 from tplib.marching_cubes.grid import make_density, make_grid

@@ -18,7 +18,9 @@ from __future__ import annotations
 import time
 
 from tplib.lessons.part2.pass_timings import median_ms
-from tplib.marching_cubes import noise, render, terms
+from tplib.marching_cubes import render
+from tplib.marching_cubes.densities import noise
+from tplib.marching_cubes.densities import terms
 from tplib.marching_cubes import surface_cache as shading
 
 CELLS = 64

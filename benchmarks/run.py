@@ -52,7 +52,7 @@ from tplib import gl
 from tplib import marching_cubes as mc
 from tplib.camera import OrbitCamera
 from tplib.marching_cubes import fast_path as compute
-from tplib.marching_cubes import shapes
+from tplib.marching_cubes.densities import shapes
 from tplib.marching_cubes.passes.build_density import density_texture_gl, texture_to_volume
 from tplib.marching_cubes.passes.gen_vertices import VERTEX, vertex_options, vertices_gl
 from tplib.marching_cubes.grid import make_density, make_grid

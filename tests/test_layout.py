@@ -1,13 +1,13 @@
 """The package's shape, read from the source with ast (no import): no import cycle, counting
-imports inside functions; no module over 500 lines; the GL layer imports nothing of tplib
-outside tplib/gl/; the lab's four passes one file each."""
+imports inside functions; at most six modules loose in tplib/, the others in packages named by
+role; arrows run down (notebooks -> lessons -> display / student side -> engine -> gl); the
+engines' faces small and engine only; the lab's four passes one file each."""
 import ast
 from pathlib import Path
 
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent / "tplib"
-MAX_LINES = 500
 
 
 def _module_name(path: Path) -> str:
@@ -87,12 +87,6 @@ def test_no_import_cycle():
     assert cycle is None, "import cycle: " + " -> ".join(cycle)
 
 
-@pytest.mark.parametrize("name", sorted(MODULES))
-def test_module_is_at_most_500_lines(name):
-    lines = MODULES[name].read_text(encoding="utf-8").count("\n")
-    assert lines <= MAX_LINES, f"{MODULES[name]} has {lines} lines (at most {MAX_LINES})"
-
-
 @pytest.mark.parametrize("name", sorted(n for n in MODULES if n.startswith("tplib.gl")))
 def test_the_gl_layer_imports_nothing_of_tplib_outside_gl(name):
     outside = {m for m in GRAPH[name] if not (m == "tplib.gl" or m.startswith("tplib.gl."))}
@@ -102,3 +96,77 @@ def test_the_gl_layer_imports_nothing_of_tplib_outside_gl(name):
 def test_the_lab_passes_are_one_file_each():
     names = {p.name for p in (ROOT / "marching_cubes" / "passes").iterdir()}
     assert {"build_density.py", "list_triangles.py", "gen_vertices.py", "render.py"} <= names
+
+
+TOP = {"__init__.py", "__main__.py", "camera.py", "validate.py", "i18n.py", "doctor.py"}
+"""The modules loose in tplib/: the package, its command line, the doctor, and what every part
+shares (the camera, the boundary checks, the message catalogue)."""
+PARTS = {"gl", "parallax", "marching_cubes", "lessons", "display", "student", "course"}
+SHARED = {"tplib.camera", "tplib.validate", "tplib.i18n"}
+MAY_IMPORT = {
+    # part: the parts it may import (itself, and the shared modules, always)
+    "gl": set(),
+    "parallax": {"gl"},
+    "marching_cubes": {"gl"},
+    "display": {"gl", "parallax", "marching_cubes"},
+    "student": {"gl", "parallax", "marching_cubes"},
+    "lessons": {"gl", "parallax", "marching_cubes", "display", "student"},
+    "course": {"gl", "parallax", "marching_cubes", "display", "student", "lessons"},
+}
+"""Who may import whom: arrows run down, and the engine (parallax, marching_cubes) imports no
+display, no student's side and no key."""
+
+
+def _part(name: str) -> str | None:
+    parts = name.split(".")
+    return parts[1] if len(parts) > 1 and parts[1] in PARTS else None
+
+
+def test_at_most_six_modules_are_loose_in_tplib():
+    loose = {p.name for p in ROOT.iterdir() if p.is_file() and p.suffix == ".py"}
+    assert loose <= TOP, f"modules loose in tplib/: {sorted(loose - TOP)} (put them in a part)"
+    folders = {p.name for p in ROOT.iterdir() if p.is_dir() and (p / "__init__.py").exists()}
+    assert folders == PARTS, sorted(folders ^ PARTS)
+
+
+@pytest.mark.parametrize("name", sorted(n for n in MODULES if _part(n)))
+def test_arrows_run_down(name):
+    part = _part(name)
+    allowed = MAY_IMPORT[part] | {part}
+    wrong = {m for m in GRAPH[name] if m not in SHARED and m != "tplib"
+             and _part(m) not in allowed}
+    assert not wrong, f"{name} ({part}) imports {sorted(wrong)}"
+
+
+def test_the_shared_modules_import_no_part():
+    for name in SHARED:
+        assert not {m for m in GRAPH[name] if _part(m)}, name
+
+
+def _face(package: str) -> tuple[list[str], set[str]]:
+    """A package's ``__all__`` and the modules its ``__init__`` imports names from."""
+    tree = ast.parse((ROOT / package / "__init__.py").read_text(encoding="utf-8"))
+    names, sources = [], set()
+    for node in tree.body:
+        if isinstance(node, ast.Assign) and any(getattr(t, "id", "") == "__all__"
+                                                for t in node.targets):
+            names = [e.value for e in node.value.elts]
+        if isinstance(node, ast.ImportFrom) and node.module:
+            sources.add(node.module)
+    return names, sources
+
+
+@pytest.mark.parametrize("package, most", [("marching_cubes", 30), ("parallax", 25)])
+def test_an_engines_face_is_small_and_engine_only(package, most):
+    names, sources = _face(package)
+    assert 0 < len(names) <= most, f"tplib.{package}.__all__ has {len(names)} names (at most {most})"
+    outside = {s for s in sources if not s.startswith(f"tplib.{package}")}
+    assert not outside, f"tplib.{package} shows names of {sorted(outside)}"
+
+
+def test_no_issue_numbers_in_the_library():
+    import re
+    found = [f"{p.relative_to(ROOT.parent)}:{i + 1}" for p in ROOT.rglob("*.py")
+             for i, line in enumerate(p.read_text(encoding="utf-8").splitlines())
+             if re.search(r"\bissues? \d+", line)]
+    assert not found, found

@@ -15,11 +15,11 @@ names = [m.name for m in pkgutil.walk_packages(tplib.__path__, "tplib.")
 for name in names:
     importlib.import_module(name)
 import tplib.marching_cubes as mc, tplib.parallax as px
-mc.picture(mc.shapes.SPHERE, bounds=((-1.2,) * 3, (1.2,) * 3), cells=16, size=(32, 32))
+mc.picture(mc.SPHERE, bounds=((-1.2,) * 3, (1.2,) * 3), cells=16, size=(32, 32))
 px.render("normal", size=32)
 loaded = sorted(m for m in sys.modules if m.split(".")[0] in ("pyvista", "vtk", "vtkmodules"))
 print(len(names), "modules;", "vtk:", loaded[:3])
-mc.extract(mc.shapes.SPHERE, bounds=((-1.2,) * 3, (1.2,) * 3), cells=8)
+mc.extract(mc.SPHERE, bounds=((-1.2,) * 3, (1.2,) * 3), cells=8)
 print("after a mesh:", "pyvista" in sys.modules)
 """
 

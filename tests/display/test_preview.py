@@ -107,7 +107,7 @@ def test_quad_preview_matches_the_offscreen_picture(page, mode, height_scale):
 @pytest.fixture(scope="module")
 def rock():
     """06's rock, at a coarser grid (32³ cells, 8 occlusion rays: the same shading)."""
-    from tplib.marching_cubes import terms
+    from tplib.marching_cubes.densities import terms
     from tplib.marching_cubes import surface_cache as shading
     from tplib.lessons.part2.shape_figures import composite_body
 

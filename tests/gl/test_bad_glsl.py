@@ -16,7 +16,7 @@ import tplib.gl as gl
 import tplib.marching_cubes as mc
 import tplib.parallax as px
 from tplib.gl.student_code import MAX_SNIPPET_CHARS, MAX_SNIPPET_LINES
-from tplib.marching_cubes import terms
+from tplib.marching_cubes.densities import terms
 from tplib.student.checks import quad as parallax
 
 BOUNDS = ((-1.2,) * 3, (1.2,) * 3)

@@ -21,7 +21,7 @@ def work(_):
         return "refused: " + str(exc)
 
 def numpy_work(_):
-    return float(mc.shapes.SPHERE is not None)
+    return float(mc.SPHERE is not None)
 
 if __name__ == "__main__":
     mc.build_density("1.0 - length(ws)", bounds=B, cells=2)  # the GL thread exists now

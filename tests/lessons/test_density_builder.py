@@ -3,7 +3,7 @@ import pytest
 import numpy as np
 
 from tplib.gl import programs
-from tplib.marching_cubes import terms
+from tplib.marching_cubes.densities import terms
 from tplib.lessons.part2.density_builder import DensityBuilder
 from view_rest import wait_until_at_rest
 

@@ -5,22 +5,23 @@ import pytest
 from tplib import marching_cubes as mc
 from tplib.marching_cubes import tables
 from tplib.lessons.part2 import gpu_state
+from tplib.marching_cubes import gpu_state as engine_gpu_state
 
 pytestmark = pytest.mark.gl
 
 
 def test_integer_table_reads_back_exactly_and_filtered_float_does_not():
-    exact = gpu_state.read_triangle_table()
+    exact = engine_gpu_state.read_triangle_table()
     np.testing.assert_array_equal(exact, tables.triangle_table())
-    blurred = gpu_state.read_triangle_table(filtered=True)
+    blurred = engine_gpu_state.read_triangle_table(filtered=True)
     wrong = blurred != tables.triangle_table()
     assert wrong.mean() > 0.3
     assert (blurred != np.round(blurred)).any()  # edge numbers that are not integers
     # at texel centres the bilinear weights are 1 and 0: the right numbers, by exact coordinates
-    centred = gpu_state.read_triangle_table(filtered=True, half_texel=True)
+    centred = engine_gpu_state.read_triangle_table(filtered=True, half_texel=True)
     np.testing.assert_array_equal(centred, tables.triangle_table())
     with pytest.raises(ValueError, match="half_texel is for the filtered lookup"):
-        gpu_state.read_triangle_table(half_texel=True)
+        engine_gpu_state.read_triangle_table(half_texel=True)
 
 
 def test_units_listed_from_the_live_programs(monkeypatch):
@@ -35,7 +36,7 @@ def test_units_listed_from_the_live_programs(monkeypatch):
     for sampler, kind in (("density", "sampler3D"), ("case_triangles", "isampler2D"),
                           ("triangle_table", "isampler2D")):
         assert found[("list_triangles", sampler)] == (kind, None)
-    assert gpu_state._pass_units("list_triangles") == {"density": 2, "case_triangles": 0,
+    assert engine_gpu_state.live_units("list_triangles") == {"density": 2, "case_triangles": 0,
                                                       "triangle_table": 1}
     assert found[("gen_vertices", "density")] == ("sampler3D", 0)
     assert found[("render", "surface_texture")] == ("sampler2D", 0)

@@ -10,6 +10,8 @@ import tplib.parallax as p1
 from tplib.lessons import start_here as start
 from tplib.lessons.part1 import measurements as pxm
 from tplib.parallax.quad import tangent_frame, triangles
+from tplib.lessons.part1.tables import cast_shadow_seen, flat_colour_count, glsl_function, offset_growth, offset_table, parts_that_move, symmetry_report, tangent_near_a_line, turned_varyings, varying_lines, varying_pictures, when_turned, where_the_relief_shows
+from tplib.lessons.part1.further import discarded_table, least_accurate_mode, mode_error_picture, mode_errors, most_accurate_mode, steep_against_pom
 
 pytestmark = pytest.mark.gl
 
@@ -29,13 +31,13 @@ def test_00s_light_from_the_top_puts_the_highlight_on_top():
 
 
 def test_the_relief_shows_on_the_bevels_and_nothing_is_cast():
-    assert p1.where_the_relief_shows(256) == "bevels"
+    assert where_the_relief_shows(256) == "bevels"
     assert pxm.normal_map_effect(256).bevels_changed > 0.99
-    assert p1.cast_shadow_seen() == "no"
+    assert cast_shadow_seen() == "no"
 
 
 def test_t_grows_without_bound_as_the_uvs_come_to_a_line():
-    assert p1.tangent_near_a_line() == "grow"
+    assert tangent_near_a_line() == "grow"
     # numpy: the determinant of the UV deltas goes to 0 with the distance to the line
     positions, uvs = triangles()
     moved = uvs[0].copy()
@@ -46,9 +48,9 @@ def test_t_grows_without_bound_as_the_uvs_come_to_a_line():
 
 
 def test_three_varyings_are_one_flat_colour_on_the_flat_quad():
-    assert p1.flat_colour_count() == 3
+    assert flat_colour_count() == 3
     flat = []
-    for name, picture in zip(p1.SHOW, p1.varying_pictures(96)):
+    for name, picture in zip(p1.SHOW, varying_pictures(96)):
         drawn = picture[..., 3] > 0
         flat.append(name) if np.ptp(picture[..., :3][drawn], axis=0).max() <= 4 else None
     assert flat == ["tangent", "bitangent", "normal"]
@@ -57,46 +59,46 @@ def test_three_varyings_are_one_flat_colour_on_the_flat_quad():
 @pytest.mark.parametrize("name, expected", [("text_coords", "stays"), ("tangent_frag_pos", "stays"),
                                             ("frag_pos", "changes"), ("tangent_light_dir", "changes")])
 def test_what_turns_with_the_model_matrix(name, expected):
-    assert p1.when_turned(name) == expected
+    assert when_turned(name) == expected
 
 
 def test_parallax_moves_the_deep_texels_only_and_more_at_a_grazing_view():
-    assert p1.parts_that_move(height_scale=0.08) == "grout and bevels"
-    assert p1.parts_that_move(height_scale=0.0) == "nothing"
-    assert p1.offset_growth(pitches=(30.0, 70.0)) == "grows"
-    assert p1.offset_growth(pitches=(70.0, 30.0)) == "shrinks"
+    assert parts_that_move(height_scale=0.08) == "grout and bevels"
+    assert parts_that_move(height_scale=0.0) == "nothing"
+    assert offset_growth(pitches=(30.0, 70.0)) == "grows"
+    assert offset_growth(pitches=(70.0, 30.0)) == "shrinks"
 
 
 def test_the_offset_table_is_tan_theta_times_height_scale():
-    rows = p1.offset_table(scales=(0.1,), angles=(0, 60)).splitlines()
+    rows = offset_table(scales=(0.1,), angles=(0, 60)).splitlines()
     assert rows[1].split()[1:] == ["0.0", f"{np.tan(np.radians(60)) * 0.1 * 512:.1f}"]
 
 
 def test_glsl_function_finds_each_function_whole_and_names_a_missing_one():
-    text = p1.glsl_function("vec2 steep_parallax_mapping")
+    text = glsl_function("vec2 steep_parallax_mapping")
     assert text.splitlines()[1].startswith("vec2 steep_parallax_mapping(")
     assert text.splitlines()[-1] == "}" and "return mix(uv, before, w);" in text
-    assert "shaders/common/phong.glsl" in p1.glsl_function("vec3 phong")
+    assert "shaders/common/phong.glsl" in glsl_function("vec3 phong")
     with pytest.raises(ValueError, match="defines 'vec2 nowhere'"):
-        p1.glsl_function("vec2 nowhere")
+        glsl_function("vec2 nowhere")
 
 
 def test_the_varying_lines_and_the_symmetry_report():
-    lines = p1.varying_lines()
+    lines = varying_lines()
     for line in ("vf_frag_pos = vec3(model", "vf_text_coords = text_coords",
                  "vf_tangent_frag_pos = TBN * vf_frag_pos"):
         assert line in lines
-    report = p1.symmetry_report()
+    report = symmetry_report()
     assert report.count("True") == 3 and "6 of 12" in report
 
 
 def test_pom_lands_closest_plain_parallax_farthest_and_steep_shrinks_slowly():
-    assert p1.most_accurate_mode(size=96) == "pom"
-    assert p1.least_accurate_mode(size=96) == "parallax"
+    assert most_accurate_mode(size=96) == "pom"
+    assert least_accurate_mode(size=96) == "parallax"
     view = dict(camera_pitch=70.0, camera_yaw=20.0, camera_distance=2.2, height_scale=0.08,
                 size=128)
-    assert np.nanmax(p1.mode_errors("pom", **view, layers=256)) == 0
-    table = p1.steep_against_pom(view, layers=(8, 64))
+    assert np.nanmax(mode_errors("pom", **view, layers=256)) == 0
+    table = steep_against_pom(view, layers=(8, 64))
     assert 1 < table.shrink < 8 and "layers" in str(table)
 
 
@@ -107,7 +109,7 @@ def test_the_rotation_sliders_picture_is_the_four_passes_under_their_names():
     import tplib.parallax as p1
     from tplib.lessons.part1.tables import TURNED, TURNED_GAP, TURNED_SIZE, _turned_titles
 
-    picture = p1.turned_varyings(35.0)
+    picture = turned_varyings(35.0)
     titles = _turned_titles()
     assert picture.shape == (titles.shape[0] + TURNED_SIZE, titles.shape[1], 3)
     assert (titles < 128).any()  # the names are drawn
@@ -126,7 +128,7 @@ def test_at_a_grazing_view_plain_parallax_discards_the_most_and_offset_limiting_
     at pitch 75°, each mode against mode "normal"; and the layers walked follow mix(32, 8, z)."""
     from tplib.lessons.part1.further import GRAZING
 
-    line = p1.discarded_table(GRAZING, pitches=(75.0,), size=128)
+    line = discarded_table(GRAZING, pitches=(75.0,), size=128)
     lost = {mode: float(share) for mode, share in re.findall(r"(\w+)\s+([\d.]+)%", line)}
     assert set(lost) == {"parallax", "offset_limited", "steep", "pom"}, line
     assert max(lost, key=lost.get) == "parallax" and min(lost, key=lost.get) == "offset_limited"
@@ -137,6 +139,6 @@ def test_at_a_grazing_view_plain_parallax_discards_the_most_and_offset_limiting_
 def test_the_mode_error_picture_shows_every_parallax_mode():
     from tplib.lessons.part1.further import GRAZING, PARALLAX_MODES
 
-    picture = p1.mode_error_picture(GRAZING, pitch=70.0, size=48)
+    picture = mode_error_picture(GRAZING, pitch=70.0, size=48)
     assert picture.dtype == np.uint8 and picture.ndim == 3 and picture.shape[1] > picture.shape[0]
     assert len(PARALLAX_MODES) == 4

@@ -10,6 +10,9 @@ pytest.importorskip("moderngl")
 pytest.importorskip("ipywidgets")
 
 import tplib.parallax as p1  # noqa: E402
+from tplib.lessons.part1.views import cross_section_panel, light_panel, modes_panel, parallax_panel, rotation_panel
+from tplib.lessons.part1.tables import shader_frame_report, turned_varyings
+from tplib.lessons.part1.measurements import shader_frame_difference
 
 
 def _values(view):
@@ -17,7 +20,7 @@ def _values(view):
 
 
 def test_the_light_panel_draws_the_lit_quad_of_its_three_sliders():
-    box, view = p1.light_panel()
+    box, view = light_panel()
     try:
         controls = view.preview.controls
         assert [c.description for c in controls.values()] == ["light x", "light y", "light z"]
@@ -30,9 +33,9 @@ def test_the_light_panel_draws_the_lit_quad_of_its_three_sliders():
 
 
 @pytest.mark.parametrize("panel, render", [
-    (p1.parallax_panel, lambda v: p1.render("parallax", size=400, **v)),
-    (p1.modes_panel, lambda v: p1.render(size=400, **v)),
-    (p1.rotation_panel, lambda v: p1.turned_varyings(**v)),
+    (parallax_panel, lambda v: p1.render("parallax", size=400, **v)),
+    (modes_panel, lambda v: p1.render(size=400, **v)),
+    (rotation_panel, lambda v: turned_varyings(**v)),
 ])
 def test_a_panels_first_picture_is_the_render_of_its_sliders_values(panel, render):
     box, view = panel()
@@ -43,7 +46,7 @@ def test_a_panels_first_picture_is_the_render_of_its_sliders_values(panel, rende
 
 
 def test_02s_sliders_are_the_labs_keys_and_the_camera():
-    box, view = p1.parallax_panel()
+    box, view = parallax_panel()
     try:
         controls = view.preview.controls
         assert {c.description for c in controls.values()} == {
@@ -54,7 +57,7 @@ def test_02s_sliders_are_the_labs_keys_and_the_camera():
 
 
 def test_10s_panel_offers_every_mode_and_the_cross_section_follows_its_sliders():
-    box, view = p1.modes_panel()
+    box, view = modes_panel()
     try:
         controls = view.preview.controls
         assert tuple(controls["mode"].options) == tuple(p1.MODES)
@@ -62,8 +65,8 @@ def test_10s_panel_offers_every_mode_and_the_cross_section_follows_its_sliders()
                                  "self_shadow"}
         # following the view, the cross-section adds only its pixel sliders; alone, it makes
         # its own height_scale, pitch and layers
-        assert _descriptions(p1.cross_section_panel(view)) == ["pixel x", "pixel y"]
-        assert "height_scale" in _descriptions(p1.cross_section_panel())
+        assert _descriptions(cross_section_panel(view)) == ["pixel x", "pixel y"]
+        assert "height_scale" in _descriptions(cross_section_panel())
     finally:
         view.close()
 
@@ -79,10 +82,10 @@ def _descendants(widget):
 
 
 def test_the_shader_frame_report_quotes_the_measured_differences():
-    text = p1.shader_frame_report(rotations=(0.0, 30.0))
+    text = shader_frame_report(rotations=(0.0, 30.0))
     lines = text.splitlines()
     assert len(lines) == 2
     for line, rotation in zip(lines, (0.0, 30.0)):
         quoted = float(line.rsplit(":", 1)[1])
-        assert quoted == pytest.approx(p1.shader_frame_difference(rotation), abs=1e-9)
+        assert quoted == pytest.approx(shader_frame_difference(rotation), abs=1e-9)
         assert quoted < 1e-5  # the shader's frame is the formula's, normalised and turned

@@ -3,7 +3,7 @@ numpy finds on the passes' own outputs."""
 import numpy as np
 import pytest
 
-from tplib.marching_cubes import shapes
+from tplib.marching_cubes.densities import shapes
 from tplib.lessons.part2 import paths
 
 pytestmark = pytest.mark.gl

@@ -114,7 +114,7 @@ def test_bad_volumes():
 
 
 def test_the_lab_composite_matches_its_numpy_twin():
-    from tplib.marching_cubes import shapes
+    from tplib.marching_cubes.densities import shapes
     cells = (32, 32, 21)
     volume = mc.build_density(shapes.COMPOSITE, bounds=shapes.COMPOSITE_BOUNDS, cells=cells)
     x, y, z = numpy_corners(shapes.COMPOSITE_BOUNDS, cells)
@@ -127,7 +127,7 @@ def test_the_lab_composite_matches_its_numpy_twin():
 def test_the_lab_composite_is_guarded_on_the_pillars_axes():
     """shapes.COMPOSITE is made of the terms of terms.py: corners on the axes of the pillars
     and of the hollow centre stay finite (1/length capped at 1000, as the twin does)."""
-    from tplib.marching_cubes import shapes
+    from tplib.marching_cubes.densities import shapes
     bounds, cells = ((-2.0, -2.0, -1.0), (2.0, 2.0, 1.0)), (8, 8, 4)  # corners at x, y = 0, ±1
     volume = mc.build_density(shapes.COMPOSITE, bounds=bounds, cells=cells)
     assert np.isfinite(volume).all()

@@ -3,7 +3,7 @@ of the twins, and the guarded singularities keep every value finite."""
 import numpy as np
 import pytest
 
-from tplib.marching_cubes import terms
+from tplib.marching_cubes.densities import terms
 from tplib.marching_cubes import surface_cache as shading
 
 pytestmark = pytest.mark.gl

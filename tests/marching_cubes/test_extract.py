@@ -8,9 +8,11 @@ from scipy.spatial import cKDTree
 from meshes import check_closed_and_oriented
 import tplib.gl as gl
 from tplib import marching_cubes as mc
-from tplib.marching_cubes import shapes, tables
+from tplib.marching_cubes import tables
+from tplib.marching_cubes.densities import shapes
 from tplib.marching_cubes.mesh import edge_ids
 from tplib.marching_cubes.passes.render import TEXTURINGS
+from tplib.marching_cubes.gpu_state import read_triangle_table
 
 pytestmark = pytest.mark.gl
 
@@ -236,8 +238,8 @@ def test_passes_release_every_gl_object(assert_no_gl_leak):
         mc.picture("-1.0", bounds=SPHERE_BOUNDS, cells=12, size=(32, 32))
         mc.render(mc.gen_vertices(np.random.default_rng(0).normal(size=(13, 13, 13)),
                                   bounds=SPHERE_BOUNDS, cells=12), size=(32, 32))
-        mc.read_triangle_table(filtered=True)
-        mc.read_triangle_table(filtered=True, half_texel=True)
+        read_triangle_table(filtered=True)
+        read_triangle_table(filtered=True, half_texel=True)
         records = mc.list_triangles(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=12)
         mc.gen_vertices(shapes.SPHERE, records, bounds=SPHERE_BOUNDS, cells=12)
         mc.build_world(blocks=(1, 1, 2), block_cells=8, progress=False)

@@ -9,7 +9,7 @@ import tplib.gl as gl
 from tplib import marching_cubes as mc
 from tplib.camera import OrbitCamera
 from tplib.marching_cubes import fast_path as compute
-from tplib.marching_cubes import shapes
+from tplib.marching_cubes.densities import shapes
 from tplib.marching_cubes import chain as surface_module
 from tplib.marching_cubes.passes.gen_vertices import VERTEX, vertex_options
 from tplib.marching_cubes.grid import make_density, make_grid
@@ -202,7 +202,7 @@ def density_texture_spy():
 def test_formula_in_place_uses_the_seed_and_the_weight_uniforms():
     # the compute path evaluates this density in place (no volume): it must bind the noise
     # volumes of the seed and set the weights, as build_density does
-    from tplib.marching_cubes import terms
+    from tplib.marching_cubes.densities import terms
 
     body, _ = terms.compose({"sphere": 1.0, "noise": 1.0}, uniform=True)
     bounds, cells = ((-1.5,) * 3, (1.5,) * 3), 40

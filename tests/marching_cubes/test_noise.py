@@ -3,7 +3,8 @@ seed, mipmapped, and the GLSL lookups equal their numpy twins."""
 import numpy as np
 import pytest
 
-from tplib.marching_cubes import noise, terms
+from tplib.marching_cubes.densities import noise
+from tplib.marching_cubes.densities import terms
 from tplib.marching_cubes import surface_cache as shading
 
 pytestmark = pytest.mark.gl

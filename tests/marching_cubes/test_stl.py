@@ -5,7 +5,7 @@ import pytest
 import pyvista as pv
 
 from tplib import marching_cubes as mc
-from tplib.marching_cubes import shapes
+from tplib.marching_cubes.densities import shapes
 from tplib.marching_cubes.mesh import STL_TRIANGLE, read_stl, welded_mesh
 
 pytestmark = pytest.mark.gl

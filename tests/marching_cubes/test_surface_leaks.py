@@ -1,7 +1,8 @@
 """The Q9-Q12 paths release what they make: density volumes, records, vertex buffers, the
 shading's textures and framebuffers (the noise volumes are made once per seed, then kept)."""
 import pytest
-from tplib.marching_cubes import render, terms
+from tplib.marching_cubes import render
+from tplib.marching_cubes.densities import terms
 from tplib.marching_cubes import surface_cache as shading
 from tplib.marching_cubes.passes.render import TEXTURINGS
 

@@ -21,6 +21,9 @@ import pytest
 
 import tplib.marching_cubes as mc
 from tplib.student import answers
+from tplib.student.checks.shading import check_edge_interpolation, check_gradient_glsl, check_triplanar_blend
+from tplib.lessons.part2.shape_figures import composite_body
+from tplib.lessons.part2.accuracy import brightness_ratio, naive_stretch_share
 
 NOTEBOOKS = Path(__file__).resolve().parents[2] / "notebooks"
 PATH = ("04_normals_and_interpolation", "05_density_functions", "06_triplanar_texturing")
@@ -91,9 +94,9 @@ def test_a_hand_made_pass_reveals_nothing(question, monkeypatch):
 @pytest.mark.gl
 def test_q09_normals_written_for_the_ellipsoid_fail_the_gradient_passes_with_its_correction():
     # the ellipsoid's exact outward normal, as help() once gave its axes: no gradient at all
-    analytic = mc.check_gradient_glsl("return normalize(ws / vec3(1.69, 1.0, 0.49));")
+    analytic = check_gradient_glsl("return normalize(ws / vec3(1.69, 1.0, 0.49));")
     assert not analytic.passed and "do not follow the density" in analytic.message
-    result = mc.check_gradient_glsl(CENTRAL)
+    result = check_gradient_glsl(CENTRAL)
     assert result.passed, result.message
     for words in CORRECTIONS["q09"]:
         assert words in result.message
@@ -102,9 +105,9 @@ def test_q09_normals_written_for_the_ellipsoid_fail_the_gradient_passes_with_its
 
 @pytest.mark.gl
 def test_q10_pass_carries_the_reports_formula_and_its_correction():
-    wrong = mc.check_edge_interpolation("t = 1.0 - da / (da - db);")
+    wrong = check_edge_interpolation("t = 1.0 - da / (da - db);")
     assert not wrong.passed and "l_0" not in wrong.message
-    result = mc.check_edge_interpolation("t = da / (da - db);")
+    result = check_edge_interpolation("t = da / (da - db);")
     assert result.passed
     for words in CORRECTIONS["q10"]:
         assert words in result.message and words in answers.reveal("q10")
@@ -113,9 +116,9 @@ def test_q10_pass_carries_the_reports_formula_and_its_correction():
 @pytest.mark.gl
 def test_q12_pass_carries_the_correction_and_signed_weights_fail_without_it():
     signed = BLEND.replace("abs(n)", "n")
-    wrong = mc.check_triplanar_blend(signed)
+    wrong = check_triplanar_blend(signed)
     assert not wrong.passed and "valeurs absolues" not in wrong.message
-    result = mc.check_triplanar_blend(BLEND)
+    result = check_triplanar_blend(BLEND)
     assert result.passed, result.message
     for words in CORRECTIONS["q12"]:
         assert words in result.message and words in answers.reveal("q12")
@@ -133,13 +136,13 @@ def test_06s_number_predictions_hold_near_the_measure_only():
     HELD.  Each numeric prediction of 06 (and the occlusion one, moved to 13) holds for its
     measured value, misses 20 % away, and no number in its comment holds."""
     texture = mc.rock_texture(64)
-    rock = mc.shading_surface(mc.composite_body("noise"), bounds=mc.SHAPE_BOUNDS, cells=64,
+    rock = mc.shading_surface(composite_body("noise"), bounds=mc.SHAPE_BOUNDS, cells=64,
                               occlusion_rays=16)
     view = dict(up="z", yaw=35, pitch=20, size=(320, 320), texture=texture, texture_scale=1.5)
     off = mc.render(rock, texturing="triplanar", occlusion=False, **view)
     on = mc.render(rock, texturing="triplanar", occlusion=True, **view)
-    measures = {"p13_occlusion": mc.brightness_ratio(off, on),  # moved to 13 (issue 19)
-                "p06_stretched": 100 * mc.naive_stretch_share(rock, 2.0)}
+    measures = {"p13_occlusion": brightness_ratio(off, on),  # moved to 13 (issue 19)
+                "p06_stretched": 100 * naive_stretch_share(rock, 2.0)}
     notebooks = {"p13_occlusion": "13_texturing_further", "p06_stretched": "06_triplanar_texturing"}
     for pid, measured in measures.items():
         source = _cell(notebooks[pid], pid)

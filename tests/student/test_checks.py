@@ -147,18 +147,18 @@ def test_q08_counting_the_fractions_only_gets_its_hint():
 
 def test_q07s_key_is_the_live_program():
     from tplib.student import key as _key
-    from tplib.lessons.part2 import gpu_state
+    from tplib.marching_cubes import gpu_state as engine_gpu_state
 
     mc._run_pass("list_triangles")
-    assert _key.answer("q07") == gpu_state._pass_units("list_triangles") == UNITS
+    assert _key.answer("q07") == engine_gpu_state.live_units("list_triangles") == UNITS
 
 
 def test_q07s_probe_shows_what_the_host_bound_on_each_unit():
     """textureSize on each unit, right after pass 2's draw: the tables (256 × 1, 16 × 256) and
     the density (9³ corners of an 8³ grid) on the units the live program's samplers hold."""
-    from tplib.lessons.part2 import gpu_state
+    from tplib.marching_cubes import gpu_state as engine_gpu_state
 
-    rows = {r["unit"]: r for r in gpu_state.bound_textures()}
+    rows = {r["unit"]: r for r in engine_gpu_state.bound_textures()}
     sizes = {"case_triangles": (256, 1), "triangle_table": (16, 256), "density": (9, 9, 9)}
     for sampler, unit in UNITS.items():
         got = rows[unit]["texture_3d" if sampler == "density" else "texture_2d"]
@@ -253,6 +253,7 @@ def test_no_public_name_of_gpu_state_hands_out_q07s_units(monkeypatch):
     import inspect
 
     from tplib.lessons.part2 import gpu_state
+
 
     monkeypatch.setattr(answers, "_passed", {})
     mc._run_pass("list_triangles")

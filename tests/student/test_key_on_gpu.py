@@ -12,6 +12,7 @@ from tplib.student import answers
 from tplib import marching_cubes as mc
 from tplib.marching_cubes import tables
 from tplib.lessons.part2 import gpu_state
+from tplib.marching_cubes import gpu_state as engine_gpu_state
 from tplib.student.checks import shading as sh
 
 pytestmark = pytest.mark.gl
@@ -95,7 +96,7 @@ def test_texture_units_hide_q7s_answer_until_its_check_passed():
     mc.list_triangles(SPHERE, bounds=BOUNDS, cells=6)
     rows = [r for r in gpu_state.texture_units() if r["pass"] == "list_triangles"]
     assert rows and all(r["unit"] is None for r in rows)
-    assert all(isinstance(r["unit"], int) for r in gpu_state._live_units())
+    assert all(isinstance(r["unit"], int) for r in engine_gpu_state._live_units())
 
 
 def test_passed_lines_that_do_not_compile_elsewhere_leave_the_keys_lines_there():

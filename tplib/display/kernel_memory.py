@@ -1,4 +1,4 @@
-"""Give memory the kernel has freed back to the system (issue 23: a class on one node).
+"""Give memory the kernel has freed back to the system (a class shares one node).
 
 glibc's allocator keeps what a process frees for its next allocations: after a 128³ grid, a
 3D view or the lab's world, a kernel's resident memory stays at its peak although most of it is

@@ -33,14 +33,13 @@ loaded by the picture widget itself (anywidget, no build step).
 """
 from __future__ import annotations
 
-import contextlib
 import hashlib
 import re
-import threading
 
 import numpy as np
 
-_local = threading.local()
+from tplib.gl.draws import recording  # noqa: F401  (what a view's render drew, for its scene)
+
 
 #: ES 3.00 header: the desktop ``#version`` line is replaced by these lines.
 ES_HEADER = ("#version 300 es\nprecision highp float;\nprecision highp int;\n"
@@ -60,27 +59,6 @@ def es300(text: str) -> str:
     text = _LINE.sub("", text)
     text = re.sub(r"\bnoperspective\s+", "", text)
     return ES_HEADER + text.lstrip("\n")
-
-
-@contextlib.contextmanager
-def recording():
-    """Collect what the lab's passes draw in this thread: yields a list of ``(pass, params)``
-    filled by :func:`record`."""
-    previous = getattr(_local, "calls", None)
-    _local.calls = calls = []
-    try:
-        yield calls
-    finally:
-        _local.calls = previous
-
-
-def record(kind: str, picture, **params) -> None:
-    """Called by a pass that has a preview (``"quad"`` or ``"surface"``) with the picture it
-    returns and its validated parameters, while a view records (:func:`recording`); nothing
-    otherwise."""
-    calls = getattr(_local, "calls", None)
-    if calls is not None:
-        calls.append((kind, picture, params))
 
 
 def digest(*arrays) -> str:

@@ -3,7 +3,7 @@
 :func:`show` draws a mesh with the lab's own pass 4 (:func:`tplib.marching_cubes.render`) in an
 orbit view (:func:`tplib.display.orbit.orbit_render`): drag to turn it, the wheel to zoom; in the
 browser the WebGL2 preview turns it while the kernel draws the exact picture.  No VTK is loaded
-for it: a VTK render window costs a kernel 80 to 150 MiB that it keeps (issue 23, a class on one
+for it: a VTK render window costs a kernel 80 to 150 MiB that it keeps (a class on one
 node: ``benchmarks/bench_class.py``).
 
 A pyvista mesh is taken as it is (its surface's triangles); pyvista and VTK stay for the tests

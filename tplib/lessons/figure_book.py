@@ -21,7 +21,7 @@ import numpy as np
 from tplib.i18n import _
 
 FIGURE_MODULES: list[str] = [
-    "tplib.lessons.start_figures",
+    "tplib.lessons.start_here",
     "tplib.lessons.part1.pictures",
     "tplib.lessons.part2.pass_figures",
     "tplib.lessons.part2.shape_figures",

@@ -1,5 +1,6 @@
-"""What ``00_start_here.ipynb`` shows: the setup's report, a Phong-lit sphere drawn offscreen,
-a first 3D view, the measurement of the highlight and the page's small exercise."""
+"""What ``00_start_here.ipynb`` shows: the setup's report, a Phong-lit sphere drawn offscreen, a
+first 3D view, the measurement of the highlight and the page's small exercise.
+"""
 from __future__ import annotations
 
 import math
@@ -10,6 +11,11 @@ from tplib import gl
 from tplib.student.verdicts import CheckResult, waiting
 from tplib.i18n import _
 from tplib.validate import finite, is_integer, is_number, picture_size
+from tplib.display.image_view import ImageView, interact
+from tplib.lessons.figure_book import figure
+
+__all__ = ["ImageView", "check_highlight", "first_picture", "highlight_angle", "highlight_side",
+           "interact", "light_slider", "setup_report", "sphere_3d"]
 
 
 def setup_report() -> str:
@@ -141,3 +147,8 @@ def check_highlight(angle) -> CheckResult:
         "the highlight is at {measured:.0f}°, not at the bottom-left (0° is right, 90° top). "
         "Move the slider above and watch: how does the highlight's direction follow the "
         "light's?").format(measured=measured))
+
+
+@figure("q00_first_picture", "The first offscreen picture: a Phong-lit sphere (00_start_here)")
+def _first_picture():
+    return first_picture(45.0, 256)

@@ -1,5 +1,5 @@
-"""What the appendix ``07_under_the_hood`` shows of tplib's machinery, in one place: the
-constants it quotes and the measurements it runs.  The lesson (01-06) never needs these.
+"""What the appendix ``07_under_the_hood`` calls, in one module: the constants of tplib's
+machinery it quotes, the measurements it runs and its pictures.  The lesson (01-06) never needs these.
 """
 from __future__ import annotations
 
@@ -13,10 +13,14 @@ from tplib.lessons.part2.accuracy import sphere_errors
 from tplib.lessons.part2.density_builder import DensityBuilder
 from tplib.lessons.part2.pass_timings import instanced_or_loop
 from tplib.lessons.part2.paths import compare_cells_per_point, compare_paths
+from tplib.display.image_view import side_by_side
+from tplib.display.view3d import describe, show
+from tplib.lessons.start_here import first_picture
 
 __all__ = ["CELLS_PER_POINT", "COMPUTE_ABOVE_CELLS", "DensityBuilder", "GL_THREAD_STACK",
            "MAX_SNIPPET_CHARS", "auto_method", "compare_cells_per_point", "compare_paths",
-           "instanced_or_loop", "report_body", "sphere_errors", "surface", "SHAPE_BOUNDS"]
+           "instanced_or_loop", "report_body", "sphere_errors", "surface", "SHAPE_BOUNDS",
+           "describe", "first_picture", "show", "side_by_side"]
 
 SHAPE_BOUNDS = terms.SHAPE_BOUNDS
 """The box of notebook 05's shapes."""

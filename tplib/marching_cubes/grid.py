@@ -185,7 +185,7 @@ class Density:
         Corner samples, uploaded as they are.
     seed : int
         Which noise volumes the pass binds as ``noiseVol0..3``
-        (:func:`tplib.marching_cubes.noise.bind`).
+        (:func:`tplib.marching_cubes.densities.noise.bind`).
     uniforms : tuple of (name, float or tuple of floats)
         Uniform values the density pass sets (sorted by name).
     """
@@ -221,7 +221,7 @@ def make_density(density, grid: Grid, library: str = "", *, seed: int = 1,
         The noise volumes, 0 to 2**32 - 1.
     uniforms : dict, optional
         ``{name: number or sequence of numbers}``: uniform values of the density shader
-        (e.g. :func:`tplib.marching_cubes.terms.weight_uniforms`); names the shader does not
+        (e.g. :func:`tplib.marching_cubes.densities.terms.weight_uniforms`); names the shader does not
         use are ignored.
 
     Raises

@@ -27,8 +27,8 @@ _surfaces: OrderedDict = OrderedDict()
 
 def library() -> str:
     """The GLSL placed before every density here: the term weights and noise octaves read from
-    uniforms (``uniform=True`` of :func:`tplib.marching_cubes.terms.compose` and
-    :func:`tplib.marching_cubes.noise.octaves_glsl`); the noise functions come with any
+    uniforms (``uniform=True`` of :func:`tplib.marching_cubes.densities.terms.compose` and
+    :func:`tplib.marching_cubes.densities.noise.octaves_glsl`); the noise functions come with any
     density that calls them (:func:`tplib.marching_cubes.grid.make_density`)."""
     return "\n".join([terms.WEIGHT_UNIFORM, _noise.OCTAVE_UNIFORM, ""])
 
@@ -48,11 +48,11 @@ def surface(density, *, bounds, cells, seed: int = 1, interpolation: str = "line
     ----------
     density : str or ndarray
         GLSL in ``ws`` (an expression, or statements ending with ``return ...;``, e.g. the body
-        :func:`tplib.marching_cubes.terms.compose` makes), or corner samples.
+        :func:`tplib.marching_cubes.densities.terms.compose` makes), or corner samples.
     bounds, cells, interpolation, normals, gradient_step, occlusion_rays, occlusion_steps
         As in :func:`tplib.marching_cubes.extract`.
     seed : int
-        Which noise volumes ``noiseVol0..3`` hold (:func:`tplib.marching_cubes.noise.bind`).
+        Which noise volumes ``noiseVol0..3`` hold (:func:`tplib.marching_cubes.densities.noise.bind`).
     uniforms : dict, optional
         Uniform values of the density shader, e.g. ``terms.weight_uniforms(weights)``.
     method : {"auto", "transform_feedback", "compute"}

@@ -24,7 +24,7 @@ import numpy as np
 import moderngl
 
 from tplib import gl
-from tplib.display import preview
+from tplib.gl import draws
 from tplib.camera import look_at, orbit_eye, perspective, rotation_z
 from tplib.validate import choice, finite, in_range, is_integer, picture_size
 from tplib.parallax.quad import VERTEX_DTYPE, vertices
@@ -98,7 +98,7 @@ def render(mode: str = "normal", *, height_scale: float = 0.1, light=DEFAULT_LIG
     params = _params(mode, height_scale, light, camera_yaw, camera_pitch, camera_distance,
                      rotation, size, self_shadow, layers, show, surface)
     picture = gl.call(_draw, params, "f1")
-    preview.record("quad", picture, mode=mode, height_scale=params["height_scale"], light=light,
+    draws.record("quad", picture, mode=mode, height_scale=params["height_scale"], light=light,
                    camera_yaw=camera_yaw, camera_pitch=camera_pitch,
                    camera_distance=camera_distance, rotation=rotation, size=params["size"],
                    self_shadow=params["self_shadow"], layers=params["max_layers"], show=show,

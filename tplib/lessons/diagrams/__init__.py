@@ -1,4 +1,4 @@
-"""Pictures that explain (issue 12), each drawn from the live data of the lab's passes.
+"""Pictures that explain, each drawn from the live data of the lab's passes.
 
 One module per picture; each has a function returning the data it shows (checked against numpy
 in ``tests/test_diagrams_*.py``), one drawing it as a uint8 picture, and the interactive form

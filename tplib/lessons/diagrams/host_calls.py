@@ -19,9 +19,9 @@ from tplib import gl
 from tplib.lessons.figure_book import figure, figure_pixels, new_figure
 from tplib.marching_cubes import RECORD, VERTEX, build_density, gen_vertices, list_triangles, tables
 from tplib.marching_cubes.grid import make_grid
+from tplib.marching_cubes.densities.shapes import SPHERE_BOUNDS
 
 SPHERE = "1.0 - length(ws)"
-SPHERE_BOUNDS = ((-1.2, -1.2, -1.2), (1.2, 1.2, 1.2))
 CELLS = 32
 
 

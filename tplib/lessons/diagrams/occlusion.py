@@ -8,7 +8,7 @@ flipped into the hemisphere above the vertex as ``vertex.glsl`` does) marched th
 that this march blocks the same rays as the GPU (the fraction equals ``outocc``).
 
 The pictures are matplotlib's 3D axes (unlit grey, lines, a translucent rock), not VTK: a VTK
-render window costs a kernel 80 to 150 MiB that it keeps (issue 23); the rays view turns by
+render window costs a kernel 80 to 150 MiB that it keeps; the rays view turns by
 dragging in a :class:`tplib.display.orbit.OrbitView`.
 """
 from __future__ import annotations
@@ -21,7 +21,8 @@ import numpy as np
 from tplib import gl
 from tplib.i18n import _
 from tplib.lessons.figure_book import figure, figure_pixels, new_figure
-from tplib.marching_cubes import build_density, gen_vertices, list_triangles, ray_directions, terms
+from tplib.marching_cubes import build_density, gen_vertices, list_triangles, ray_directions
+from tplib.marching_cubes.densities import terms
 from tplib.marching_cubes import surface_cache as shading
 from tplib.marching_cubes.grid import make_grid
 from tplib.lessons.part2.shape_figures import composite_body

@@ -19,9 +19,9 @@ from tplib import gl
 from tplib.lessons.figure_book import figure, figure_pixels, new_figure
 from tplib.marching_cubes import build_density, gen_vertices, list_triangles, tables
 from tplib.marching_cubes.grid import make_grid
+from tplib.marching_cubes.densities.shapes import SPHERE_BOUNDS
 
 SPHERE = "1.0 - length(ws)"
-SPHERE_BOUNDS = ((-1.2, -1.2, -1.2), (1.2, 1.2, 1.2))
 CELLS = 6
 DEFAULT_CELL = (1, 1, 1)
 
@@ -247,7 +247,7 @@ def cell_view(step: CellStep, *, size=(520, 420)):
     turned by dragging (:class:`tplib.display.orbit.OrbitView`; the wheel zooms).
 
     Drawn by matplotlib, as the figure's 3D panel (:func:`one_cell_figure`): no VTK in the
-    kernel (a VTK view keeps 100 MiB or more of it, issue 23).
+    kernel (a VTK view keeps 100 MiB or more of it, and a class shares one node).
 
     Returns
     -------

@@ -16,7 +16,8 @@ from functools import lru_cache
 import numpy as np
 
 from tplib.lessons.figure_book import figure, figure_pixels, new_figure
-from tplib.marching_cubes import render, terms
+from tplib.marching_cubes import render
+from tplib.marching_cubes.densities import terms
 from tplib.marching_cubes import surface_cache as shading
 from tplib.lessons.part2.shape_figures import composite_body
 from tplib.marching_cubes.textures import DEFAULT_SIZE, grid_texture, rock_texture

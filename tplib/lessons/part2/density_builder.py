@@ -37,7 +37,7 @@ SURFACE_BUDGET_S = 1 / 10  #: the longest a surface (no picture) may take while 
 
 
 class DensityBuilder:
-    """Widgets over :func:`tplib.marching_cubes.terms.compose` and :mod:`shading`, drawn by
+    """Widgets over :func:`tplib.marching_cubes.densities.terms.compose` and :mod:`shading`, drawn by
     :func:`tplib.marching_cubes.render`.
 
     Parameters

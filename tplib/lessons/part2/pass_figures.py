@@ -5,8 +5,8 @@ import numpy as np
 
 from tplib.lessons.figure_book import figure, figure_pixels, new_figure
 from tplib.marching_cubes.densities import shapes
+from tplib.marching_cubes.densities.shapes import SPHERE_BOUNDS
 
-SPHERE_BOUNDS = ((-1.2, -1.2, -1.2), (1.2, 1.2, 1.2))
 
 
 def density_slices_figure(volume, bounds, slices, *, title=""):
@@ -95,7 +95,7 @@ def instanced_vs_loop():
 
 @figure("q08_integer_vs_filtered", "Q8: the triangle table read through isampler2D + texelFetch, and as a filtered float texture")
 def integer_vs_filtered():
-    from tplib.lessons.part2.gpu_state import read_triangle_table
+    from tplib.marching_cubes.gpu_state import read_triangle_table
 
     exact, blurred = read_triangle_table(), read_triangle_table(filtered=True)
     fig = new_figure(figsize=(7, 4.4), dpi=80)

@@ -6,11 +6,14 @@ from tplib.marching_cubes.densities import terms
 SPHERE = "1.0 - length(ws)"
 """The lab's starting density: a sphere of radius 1 at the origin."""
 
+SPHERE_BOUNDS = ((-1.2, -1.2, -1.2), (1.2, 1.2, 1.2))
+"""The box the notebooks sample :data:`SPHERE` in."""
+
 COMPOSITE, _composite_twin = terms.compose({name: 1.0 for name in terms.COMPOSITE
                                             if name != "noise"})
 """The lab's composite shape of Q11 without its noise term (pillars run along z): the terms of
-:mod:`tplib.marching_cubes.terms` (``terms.COMPOSITE`` but noise), each of weight 1, composed
-by :func:`tplib.marching_cubes.terms.compose`, ``1/length`` guarded on the axes."""
+:mod:`tplib.marching_cubes.densities.terms` (``terms.COMPOSITE`` but noise), each of weight 1, composed
+by :func:`tplib.marching_cubes.densities.terms.compose`, ``1/length`` guarded on the axes."""
 
 
 def composite_numpy(x, y, z):

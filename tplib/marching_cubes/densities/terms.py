@@ -136,17 +136,17 @@ def noise_term(octaves=((1.0, 1.0),), quality: str = "MQ", signed: bool = False,
     Parameters
     ----------
     octaves : sequence of (frequency, amplitude)
-        1 to 8 pairs, frequency > 0 (see :func:`tplib.marching_cubes.noise.octaves_glsl`).
+        1 to 8 pairs, frequency > 0 (see :func:`tplib.marching_cubes.densities.noise.octaves_glsl`).
     quality : {"LQ", "MQ", "HQ"}
         The lookup.
     signed : bool
         ``Noise_MQ`` (values in [-1, 1)) or ``Noise_MQ_unsigned`` ([0, 1)).
     seed : int
         Which volumes the numpy twin reads (the GPU reads those bound with
-        :func:`tplib.marching_cubes.noise.bind`: pass the same seed to the pass).
+        :func:`tplib.marching_cubes.densities.noise.bind`: pass the same seed to the pass).
     uniform : bool
         Read the octaves from ``noise_octave[k]`` (values from
-        :func:`tplib.marching_cubes.noise.octave_uniforms`): a frequency or amplitude change
+        :func:`tplib.marching_cubes.densities.noise.octave_uniforms`): a frequency or amplitude change
         then compiles nothing.
 
     Returns

@@ -43,7 +43,7 @@ def build_density(density, *, bounds, cells, instanced: bool = True, library: st
         Code calling the noise lookups (``Noise_MQ(ws, noiseVol0)``, ...) gets
         ``shaders/common/noise.glsl`` as well.
     seed : int
-        Which noise volumes are bound as ``noiseVol0..3`` (:mod:`tplib.marching_cubes.noise`).
+        Which noise volumes are bound as ``noiseVol0..3`` (:mod:`tplib.marching_cubes.densities.noise`).
     uniforms : dict, optional
         Uniform values of the density shader, e.g. ``terms.weight_uniforms(weights)``.
 

@@ -15,7 +15,6 @@ import moderngl
 import numpy as np
 
 from tplib import gl
-from tplib.student import key as _key
 from tplib.marching_cubes import tables
 from tplib.marching_cubes.passes.build_density import density_texture_gl
 from tplib.marching_cubes.grid import Grid, make_density, make_grid, too_big_advice
@@ -66,6 +65,10 @@ def table_textures_gl(ctx, scope):
         t.filter = (moderngl.NEAREST, moderngl.NEAREST)
     return counts, table
 
+
+TEXTURE_UNITS = {"case_triangles": 0, "triangle_table": 1, "density": 2}
+"""The texture unit the host binds each of pass 2's textures to, and sets its sampler to: the
+host's choice (the lab's C++ makes the same one)."""
 
 CELLS_PER_POINT = 8
 """Cells one geometry-shader invocation of list_triangles handles (a run along x).  The lab
@@ -138,8 +141,7 @@ def triangle_records_gl(ctx, volume, grid: Grid, *, capacity: int | None = None,
                              geometry="marching_cubes/list_triangles.geom", defines=defines,
                              varyings=("outtripos", "outtriedge"), snippets=exercise)
         counts, table = table_textures_gl(ctx, scope)
-        # the units are the host's choice, and Q7's answer: the teacher's key holds them
-        units = _key.answer("q07")
+        units = TEXTURE_UNITS
         for sampler, texture in (("case_triangles", counts), ("triangle_table", table),
                                  ("density", volume)):
             texture.use(units[sampler])

@@ -17,7 +17,7 @@ import moderngl
 import numpy as np
 
 from tplib import gl
-from tplib.display import preview
+from tplib.gl import draws
 from tplib.camera import UPS, OrbitCamera, up_turn
 from tplib.validate import choice, finite, in_range, picture_size
 from tplib.marching_cubes.passes.gen_vertices import VERTEX
@@ -124,7 +124,7 @@ def render(vertices, *, size=(512, 512), yaw: float = 30.0, pitch: float = 25.0,
                            up=up).matrices(lo, hi, width / height)
     picture = gl.call(_render_gl, np.ascontiguousarray(data), mvp, eye, light_direction(eye, up),
                       (width, height), style)
-    preview.record("surface", picture, **params)  # a view's live preview draws it too
+    draws.record("surface", picture, **params)  # a view's live preview draws it too
     return picture
 
 

@@ -33,7 +33,7 @@ from tplib.marching_cubes.passes.gen_vertices import gen_vertices
 from tplib.marching_cubes.grid import make_density, make_grid
 from tplib.marching_cubes.passes.list_triangles import RECORD, list_triangles, triangle_records_gl
 from tplib.marching_cubes.passes.render import render
-from tplib.lessons.part2.gpu_state import PASS_FILES, _pass_units, read_triangle_table
+from tplib.marching_cubes.gpu_state import PASS_FILES, live_units, read_triangle_table
 
 
 # ------------------------------------------------------------------ Q5: the case in GLSL
@@ -291,7 +291,7 @@ def check_texture_units(answer, pass_name: str = "list_triangles", *,
         return CheckResult(False, _("answer with a dict {{sampler name: unit}}, got {kind}.")
                            .format(kind=type(answer).__name__))
     _run_pass(pass_name)
-    truth = _pass_units(pass_name)
+    truth = live_units(pass_name)
     missing = sorted(set(truth) - set(answer))
     extra = sorted(set(answer) - set(truth))
     if missing or extra:
