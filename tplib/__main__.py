@@ -1,9 +1,12 @@
 """Command line: ``python -m tplib doctor``, ``python -m tplib figures --out DIR``, and the
-teacher's ``python -m tplib release DIR`` and ``python -m tplib key --out DIR``."""
+teacher's ``python -m tplib release DIR``, ``python -m tplib key --out DIR`` (the answer
+document) and ``python -m tplib key --question qNN --student NAME`` (a hand-out); ``key`` runs
+only where the teacher's key is (the checkout's teacher/, or ``pip install ./teacher``)."""
 from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -47,11 +50,53 @@ def _add_teacher_commands(sub) -> None:
                               "and the students' folders stay)")
     release.add_argument("--notebooks", default=None,
                          help="the lab's notebooks folder (default: the checkout's notebooks/)")
-    key = sub.add_parser("key", help="write the teacher's answer document (teacher extra)")
-    key.add_argument("--out", required=True, help="output folder")
+    key = sub.add_parser("key", help="write the teacher's answer document, or one question's "
+                                     "hand-out (needs the key: the checkout's teacher/)")
+    key.add_argument("--out", default=None, help="output folder (the answer document: "
+                                                 "required; a hand-out: default .)")
+    key.add_argument("--question", default=None,
+                     help="hand out this question's lines (q01 ... q12) to --student")
+    key.add_argument("--student", default=None, help="the student's id, for --question")
+    key.add_argument("--course", default=".",
+                     help="the course folder whose handouts.json records a hand-out "
+                          "(default: .); that question earns 0")
+
+
+def _run_key_command(args) -> int:
+    from tplib.student import key as _key
+
+    if not _key.available():
+        print("error: the teacher's key is not on this machine (tplib's wheel holds no answer); "
+              "run this in the course's checkout, which has teacher/key/, or install the key "
+              "there with: pip install ./teacher", file=sys.stderr)
+        return 2
+    if args.question is None and args.student is None:
+        if args.out is None:
+            print("error: --out DIR is required for the answer document (or give --question "
+                  "and --student for a hand-out)", file=sys.stderr)
+            return 2
+        return None  # the answer document: _run_teacher_command goes on
+    if args.question is None or args.student is None:
+        print("error: a hand-out needs both --question qNN and --student NAME", file=sys.stderr)
+        return 2
+    from tplib.course.handouts import LEDGER, write_handout
+
+    try:
+        path = write_handout(args.question, args.student, args.out or ".", args.course)
+    except (ValueError, OSError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    print(f"the hand-out: {path} (give it to {args.student}: answers.use_handout(\"{path.name}\") "
+          f"in their notebook); recorded in {Path(args.course) / LEDGER}: "
+          f"{args.question} earns 0 for {args.student}")
+    return 0
 
 
 def _run_teacher_command(args) -> int:
+    if args.command == "key":
+        done = _run_key_command(args)
+        if done is not None:
+            return done
     try:
         from tplib import course
 

@@ -324,6 +324,8 @@ def _draw(ctx, params, dtype, exercise=None):
         prog[name].write(_mat(params[name]))
     for name in ("light_pos", "view_pos", "mode", "height_scale", "self_shadow", "min_layers",
                  "max_layers", "show", "raw", "shifted_uv"):
+        if name == "height_scale" and prog.get(name, None) is None:
+            continue  # read by Q4's lines only: the quad drawn before them has none
         prog[name].value = params[name]
     for texture, (sampler, unit) in zip(_surface_textures(ctx, params["surface"]),
                                         TEXTURE_UNITS.items()):

@@ -1,18 +1,21 @@
 """The exercises' answers: where each GLSL exercise's blank is, a listing of its shader file,
-and the lab's answer revealed once the student's check really passed.
+what a PASS said, shown again once the student's check really passed, and a teacher's hand-out.
 
 The GLSL exercises (Q1, Q4, Q5, Q6, Q9, Q10, Q12) are ``#begin snippet NAME`` ... ``#end
 snippet`` blocks of the lab's own shader files, which hold only the blank (a comment saying
-whose code goes there).  The reference answers live in the teacher's key (``teacher/key/``,
-packed into the wheel: :mod:`tplib.student.key`); the passes compile the key's lines into the blocks,
-or the student's own once they passed (:mod:`tplib.student.blocks`), and a check runs the student's
-code in the block (:mod:`tplib.gl.shaders`) and compares it with the key's.
+whose code goes there).  The reference answers live in the teacher's key only (``teacher/key/``
+of the course's checkout, and the grader's ``tplib-teacher``: :mod:`tplib.student.key`); nothing
+a student installs holds one.  The passes draw the lab without a step until the student's own
+lines for it passed (:mod:`tplib.student.blocks`), and a check runs the student's code in the
+block (:mod:`tplib.gl.shaders`) and compares what it does with the key's stored results
+(:mod:`tplib.student.references`).
 
-No public call hands out an answer without a pass: :func:`listing` shows the file with its
-blank; a check's PASS (:func:`passed`, called by the check itself) carries the lab's lines;
-:func:`reveal` shows them again, for every question Q1-Q12, after running the question's check
-once more on the answer that passed, so calling :func:`passed` by hand unlocks nothing.
-This stops a browsing student, not one who takes tplib apart (the key ships in the wheel).
+:func:`listing` shows a shader file with its blank; a check's PASS (:func:`passed`, called by
+the check itself) says what was measured, never the answer; :func:`reveal` shows that again,
+after running the question's check once more on the answer that passed, so calling
+:func:`passed` by hand unlocks nothing.  A teacher can hand a stuck student one question's
+lines (``python -m tplib key --question qNN --student NAME``): :func:`use_handout` loads them,
+they draw the pictures, and that question earns 0.
 
 Every check turns the untouched placeholder of its exercise cell into :func:`waiting` (no
 answer yet), not into a FAIL.
@@ -23,16 +26,16 @@ import importlib
 import json
 import re
 import sys
-
 from tplib import gl
 from tplib.student import blocks as _blocks
-from tplib.student import key as _key
+from tplib.student import references
 from tplib.student.verdicts import CheckResult
 from tplib.student.verdicts import waiting as checks_waiting
 from tplib.gl.shaders import read_shader
 from tplib.i18n import N_, _
 from tplib.validate import is_integer
 from tplib.student.predictions import held, predict  # noqa: F401  (notebooks: answers.predict / answers.held)
+from tplib.student.handouts import use_handout  # noqa: F401  (notebooks: answers.use_handout)
 
 #: question -> (shader file, block name) of the GLSL exercises
 BLOCKS = {
@@ -266,32 +269,8 @@ def listing(question: str, first: str | None = None, last: str | None = None) ->
 
 
 def _key_line_count(block: str) -> int:
-    """How many lines of code the key's answer for ``block`` has (0 for an unknown block)."""
-    try:
-        text = _blocks.key_lines(block)
-    except ValueError:
-        return 0
-    return sum(1 for line in _COMMENT.sub("", text).splitlines() if line.strip())
-
-
-def _key_text(question: str) -> str:
-    """The teacher's key's answer to ``question``, as :func:`reveal` shows it."""
-    try:
-        value = _key.answer(question)
-    except ValueError:
-        return ""
-    if question in BLOCKS:
-        name, block = BLOCKS[question]
-        parts = [_("--- the lab's lines for shaders/{name}, block {block}:").format(
-            name=name, block=block) + "\n" + value.rstrip()]
-        prefix = question + "."
-        for file, text in sorted(_key.files().items()):
-            if file.startswith(prefix) and file.count(".") == 2:  # qNN.BLOCK.glsl
-                parts.append(_("--- and its block {block}:").format(block=file.split(".")[1])
-                             + "\n" + text.rstrip())
-        return "\n".join(parts)
-    text = value if isinstance(value, str) else json.dumps(value, indent=1, ensure_ascii=False)
-    return _("--- the lab's answer:") + "\n" + text.rstrip()
+    """How many lines of code the lab's answer for ``block`` has (0 for an unknown block)."""
+    return references.line_count(block)
 
 
 def _calling_check():
@@ -308,15 +287,15 @@ def _calling_check():
 
 
 def passed(question: str, message: str, answer: str | None = None) -> CheckResult:
-    """A check's PASS for ``question``, carrying the lab's answer (the teacher's key).
+    """A check's PASS for ``question``: what was measured, never the answer.
 
     Called by the question's check, once it has measured the student's answer right: the
     check and its arguments (the student's answer) are remembered for :func:`reveal`, and a
-    GLSL answer is drawn from now on in the lesson's pictures (:mod:`tplib.student.blocks`).  Called
-    from anywhere else it is a PASS that carries no answer and unlocks nothing.
+    GLSL answer is drawn from now on in the lesson's pictures, in this session and the next
+    (:mod:`tplib.student.blocks`).  Called from anywhere else it is a PASS that unlocks nothing.
 
-    ``answer`` is what the PASS shows before the key's answer (e.g. Q2's formula as a matrix),
-    or alone where the key has no text for ``question``.
+    ``answer`` is what the PASS adds after ``message`` (e.g. the report's mistake, without the
+    answer).
     """
     _question(question, QUESTIONS)
     check = _calling_check()
@@ -327,23 +306,21 @@ def passed(question: str, message: str, answer: str | None = None) -> CheckResul
         code = next((v for v in check[2].values() if isinstance(v, str)), None)
         if code is not None:
             _blocks.use_passed(question, code)
-    shown = "\n\n".join(text for text in (answer, _key_text(question)) if text)
-    _shown[question] = shown or message
-    if shown:
-        message = f"{message}\n\n{shown}"
+    if answer:
+        message = f"{message}\n\n{answer}"
+    _shown[question] = message
     return CheckResult(True, message)
 
 
 def reveal(question: str) -> str:
-    """The lab's answer to ``question`` (for a GLSL exercise the key's lines), once its check
-    passed in this session; before that, a line saying so.
+    """What the PASS of ``question`` said, once its check passed in this session; before
+    that, a line saying so.
 
     The check that passed runs again on the same answer first: only a real PASS reveals.
     """
     _question(question, QUESTIONS)
     if question not in _passed or question in _REVEALING:
-        return _("pass the check of {q} first: its PASS shows the lab's answer.").format(
-            q=question)
+        return _("pass the check of {q} first.").format(q=question)
     module, name, arguments = _passed[question]
     _REVEALING.add(question)
     try:
@@ -352,8 +329,7 @@ def reveal(question: str) -> str:
         _REVEALING.discard(question)
     if not (isinstance(result, CheckResult) and result.passed):
         _passed.pop(question, None)
-        return _("pass the check of {q} first: its PASS shows the lab's answer.").format(
-            q=question)
+        return _("pass the check of {q} first.").format(q=question)
     return _shown[question]
 
 

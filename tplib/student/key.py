@@ -1,7 +1,7 @@
-"""The teacher's key: the reference answer of every exercise, read from one place.
+"""Where the teacher's key is found, on the machines that have it: the teacher's and the grader's.
 
-In a checkout the key is the folder ``teacher/key/`` beside ``tplib/``, one file per question,
-which a teacher reads and edits:
+What students install (tplib's wheel) holds no answer in any form.  The key is the folder
+``teacher/key/`` of the course's checkout, one file per question, which a teacher reads and edits:
 
 ``qNN.glsl``  the GLSL lines of a shader exercise (what a student writes in the cell)
 ``qNN.py``    the Python a student writes (Q2)
@@ -10,28 +10,43 @@ which a teacher reads and edits:
               student's exercise (the ``#begin snippet BLOCK`` block of a shader: Q12's
               ``triplanar_weights``, which the weights-as-colours picture draws)
 
-A wheel carries the same files packed into ``tplib/student/_key.bin`` (zlib-compressed JSON), so that
-opening a file of the installed package shows no answer.  This stops a browsing student, not
-one who takes tplib apart.  The module is private: the checks, the passes' pictures drawn before
-a student's answer, and the teacher's commands read it; no public call of tplib hands out an
-answer without a pass.
+It is found in the checkout beside ``tplib/`` (self-study, the teacher), else in the
+distribution ``tplib-teacher`` (``pip install ./teacher``: the grading environment).  Nothing a
+student runs reads it: the checks compare with stored results (:mod:`tplib.student.references`),
+and the pictures before a PASS draw the lab without that step (:mod:`tplib.student.blocks`).
+The teacher's commands (the answer document, a hand-out), the script that makes the stored
+results and the tests read it.
 """
 from __future__ import annotations
 
-import base64
-import functools
+import importlib.util
 import json
-import zlib
 from pathlib import Path
 
 SUFFIXES = (".glsl", ".py", ".json")
-PACKED = Path(__file__).resolve().parent / "_key.bin"
+DISTRIBUTION = "tplib_teacher"  #: the package of ``pip install ./teacher``
+
+
+class KeyNotInstalled(FileNotFoundError):
+    """The teacher's key is not on this machine (a student's install)."""
 
 
 def key_dir() -> Path | None:
-    """The checkout's ``teacher/key`` folder, or None in an installed wheel."""
+    """The key's folder: the checkout's ``teacher/key``, else the installed ``tplib-teacher``'s,
+    else None (what students install)."""
     folder = Path(__file__).resolve().parents[2] / "teacher" / "key"
-    return folder if folder.is_dir() else None
+    if folder.is_dir():
+        return folder
+    if importlib.util.find_spec(DISTRIBUTION) is not None:
+        folder = importlib.import_module(DISTRIBUTION).key_folder()
+        if folder.is_dir():
+            return folder
+    return None
+
+
+def available() -> bool:
+    """True where the key is on this machine (the teacher's checkout, the grader)."""
+    return key_dir() is not None
 
 
 def read_folder(folder: Path) -> dict[str, str]:
@@ -40,34 +55,21 @@ def read_folder(folder: Path) -> dict[str, str]:
             if p.suffix in SUFFIXES}
 
 
-def pack(files: dict[str, str]) -> bytes:
-    """The packed form of :func:`read_folder`'s files (what the wheel ships)."""
-    return base64.b85encode(zlib.compress(json.dumps(files, sort_keys=True).encode("utf-8"), 9))
-
-
-def unpack(data: bytes) -> dict[str, str]:
-    """The files packed by :func:`pack`."""
-    return json.loads(zlib.decompress(base64.b85decode(data)).decode("utf-8"))
-
-
-@functools.lru_cache(maxsize=1)
 def files() -> dict[str, str]:
-    """Every key file's text, from the checkout's folder, else from the wheel's packed key.
+    """Every key file's text.
 
     Raises
     ------
-    FileNotFoundError
-        Neither is there (an install made without its build hook).
+    KeyNotInstalled
+        This machine has no key (tplib installed from its wheel, without ``tplib-teacher``).
     """
     folder = key_dir()
-    if folder is not None:
-        return read_folder(folder)
-    if PACKED.is_file():
-        return unpack(PACKED.read_bytes())
-    raise FileNotFoundError(
-        "tplib's teacher's key is missing: neither teacher/key/ beside tplib/ nor "
-        f"{PACKED.name} inside it. Reinstall tplib from its checkout (pip install -e . there, "
-        "or pip install . to build the wheel, which packs the key).")
+    if folder is None:
+        raise KeyNotInstalled(
+            "the teacher's key is not on this machine: tplib's wheel holds no answer. It is the "
+            "folder teacher/key/ of the course's checkout; a grading environment installs it "
+            "with pip install ./teacher (run in the checkout).")
+    return read_folder(folder)
 
 
 def answer(question: str):
@@ -78,6 +80,8 @@ def answer(question: str):
     ------
     ValueError
         The key has no file for ``question``.
+    KeyNotInstalled
+        This machine has no key.
     """
     texts = files()
     for suffix in SUFFIXES:

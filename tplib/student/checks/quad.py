@@ -6,8 +6,10 @@ Each check runs the student's answer, compares it with the reference on test cas
 returns a :class:`CheckResult` (shown as "PASS" or "FAIL" plus a hint).  A check never
 raises because of the answer: an exception or a GLSL compile error (on the student's own line)
 becomes a FAIL whose hint quotes it, so an exercise cell runs top to bottom as shipped; the
-untouched cell gets :func:`tplib.student.answers.waiting`.  A GLSL exercise's PASS shows the lab's
-lines.
+untouched cell gets :func:`tplib.student.answers.waiting`.  The reference is never the key's code:
+each check compares with the key's results stored in the wheel (:mod:`tplib.student.references`,
+made by ``tools/make_references.py`` with the ``measure_*`` functions here), and its PASS holds
+no answer.
 """
 from __future__ import annotations
 
@@ -16,9 +18,8 @@ import sys
 import numpy as np
 
 from tplib import gl
-from tplib.student import blocks as _blocks
-from tplib.student import key as _key
 from tplib.student import answers
+from tplib.student import references
 from tplib.student import tries
 from tplib.student.verdicts import CheckResult
 from tplib.i18n import _
@@ -65,6 +66,13 @@ def _normal_pictures_gl(ctx, codes):
     return out
 
 
+def measure_normal_lighting(code: str) -> dict:
+    """Q1's stored results: the turned quad drawn with ``code`` in each of :data:`NORMAL_VIEWS`
+    (what ``tools/make_references.py`` stores for the key's lines)."""
+    (pictures,) = zip(*gl.call(_normal_pictures_gl, [code]))
+    return {"pictures": np.stack(pictures).astype(np.float16)}
+
+
 def _same_picture(a, b) -> bool:
     difference = np.abs(a - b)
     return difference.mean() < 1.5 / 255 and np.quantile(difference, 0.995) < 12.0 / 255
@@ -80,22 +88,24 @@ def check_normal_lighting(code) -> CheckResult:
     ``vf_frag_pos`` (in another space, Q3's question) and
     ``phong(base, n, l, v, shininess)`` are defined; it must
     set ``vec3 colour`` (declared before it).  The quad, turned by the model matrix, is drawn
-    under two lights with it and with the lab's lines.
+    under two lights with it, and compared with the lab's pictures (stored).
 
     Returns
     -------
     CheckResult
-        PASS with the lab's lines, or FAIL naming the mistake (the colour not decoded, the
+        PASS, or FAIL naming the mistake (the colour not decoded, the
         light in the wrong space, the normal not of length 1) or the compile error on your
         line.
     """
     early = answers.unrunnable("q01", code)
     if early is not None:
         return early
-    codes = [code, _blocks.key_lines("normal_lighting"), *_NORMAL_MISTAKES.values()]
-    pictures, error = answers.run_gl(_normal_pictures_gl, codes)
+    codes = [code, *_NORMAL_MISTAKES.values()]
+    drawn, error = answers.run_gl(_normal_pictures_gl, codes)
     if error is not None:
         return error
+    lab = references.results("q01")["pictures"].astype(np.float64)
+    pictures = [[view[0], reference, *view[1:]] for view, reference in zip(drawn, lab)]
     if all(_same_picture(view[0], view[1]) for view in pictures):
         return answers.passed("q01", "the turned quad, under two lights, is shaded as the lab "
                                      "shades it: the bevels catch the light on the side facing "
@@ -141,24 +151,20 @@ def _watching_reference(student, *args):
     return answer, bool(seen)
 
 
-#: Q2's formula, shown with the PASS (never on the page before it)
-FORMULA = ("E1 = ΔU1·T + ΔV1·B and E2 = ΔU2·T + ΔV2·B, solved:\n"
-           "    [T; B] = 1 / (ΔU1·ΔV2 − ΔU2·ΔV1) · [[ΔV2, −ΔV1], [−ΔU2, ΔU1]] · [E1; E2]")
-
-
-def _reference_function():
-    """The key's ``tangent_bitangent`` (teacher/key/q02.py, as a student writes it in the cell)."""
-    namespace = {"np": np}
-    exec(compile(_key.answer("q02"), "teacher/key/q02.py", "exec"), namespace)
-    return namespace["tangent_bitangent"]
-
-
-def _reference_frames(positions, uvs):
-    """T and B of each case by the key's function: two arrays (n, 3)."""
-    reference = _reference_function()
-    pairs = [reference(p[1] - p[0], p[2] - p[0], t[1] - t[0], t[2] - t[0])
+def measure_tangent_frame(function) -> dict:
+    """Q2's stored results: T and B of ``function(E1, E2, dUV1, dUV2)`` on each test case
+    (what ``tools/make_references.py`` stores for the key's function)."""
+    positions, uvs = _tangent_cases()
+    pairs = [function(p[1] - p[0], p[2] - p[0], t[1] - t[0], t[2] - t[0])
              for p, t in zip(positions, uvs)]
-    return (np.array([np.asarray(pair[k], dtype=np.float64) for pair in pairs]) for k in (0, 1))
+    return {name: np.array([np.asarray(pair[k], dtype=np.float64) for pair in pairs])
+            for k, name in enumerate(("T", "B"))}
+
+
+def _reference_frames():
+    """The lab's T and B on each test case (stored): two arrays (n, 3)."""
+    stored = references.results("q02")
+    return stored["T"], stored["B"]
 
 
 def _student_frames(student, positions, uvs):
@@ -194,7 +200,7 @@ def _student_frames(student, positions, uvs):
 
 
 def check_tangent_frame(student) -> CheckResult:
-    """Check ``student(E1, E2, dUV1, dUV2) -> (T, B)`` against Q2's answer (the teacher's key).
+    """Check ``student(E1, E2, dUV1, dUV2) -> (T, B)`` against the lab's T and B (stored).
 
     Parameters
     ----------
@@ -206,7 +212,7 @@ def check_tangent_frame(student) -> CheckResult:
     Returns
     -------
     CheckResult
-        PASS with the formula, or FAIL with a hint naming the usual mistake (ΔU and ΔV
+        PASS, or FAIL with a hint naming the usual mistake (ΔU and ΔV
         swapped, the sign of the determinant, no division by it, normalised vectors), the
         exception raised, or that the function calls :func:`tangent_frame`.
     """
@@ -219,15 +225,14 @@ def check_tangent_frame(student) -> CheckResult:
     tan, bit, verdict = _student_frames(student, positions, uvs)
     if verdict is not None:
         return verdict
-    ref_t, ref_b = _reference_frames(positions, uvs)
+    ref_t, ref_b = _reference_frames()
 
     def close(a, b):
         return np.allclose(a, b, rtol=1e-6, atol=1e-6)
 
     if close(tan, ref_t) and close(bit, ref_b):
         return answers.passed("q02", _("T and B solve E1 = ΔU1·T + ΔV1·B, E2 = ΔU2·T + ΔV2·B on "
-                                       "the lab's quad and on 8 random triangles."),
-                              answer=_("The formula: {formula}").format(formula=FORMULA))
+                                       "the lab's quad and on 8 random triangles."))
     if (close(tan, ref_b) or close(tan, -ref_b)) and (close(bit, ref_t) or close(bit, -ref_t)):
         return CheckResult(False, _("your T is the bitangent and your B the tangent: ΔU and ΔV "
                                     "are swapped (ΔU goes with T, ΔV with B)."))
@@ -310,6 +315,17 @@ def _offset_grid(ctx, code, height_scale):
     return image[..., :2].astype(np.float64)
 
 
+#: the two values of height_scale Q4's check runs with
+SCALES = (0.1, 0.04)
+
+
+def measure_parallax_offset(code: str) -> dict:
+    """Q4's stored results: the texture coordinates after ``code`` on the grid of cases, for
+    each of :data:`SCALES` (what ``tools/make_references.py`` stores for the key's lines)."""
+    return {"offset": run_parallax_offset(code, SCALES[0]),
+            "offset_other": run_parallax_offset(code, SCALES[1])}
+
+
 def check_parallax_offset(code: str) -> CheckResult:
     """Check the student's GLSL for Q4: compute ``p`` and move ``text_coords`` by it.
 
@@ -332,7 +348,7 @@ def check_parallax_offset(code: str) -> CheckResult:
     early = answers.unrunnable("q04", code)
     if early is not None:
         return early
-    scale, other_scale = 0.1, 0.04
+    scale, other_scale = SCALES
     try:
         got = run_parallax_offset(code, scale)
         got_other = run_parallax_offset(code, other_scale)
@@ -340,18 +356,20 @@ def check_parallax_offset(code: str) -> CheckResult:
         return CheckResult(False, f"{exc}")
     uv, view, height = offset_cases()
     h = height[..., None]
-    p = view[..., :2] / view[..., 2:] * (h * scale)
+    stored = references.results("q04")
+    lab = stored["offset"]
+    p = uv - lab  # the lab's shift of each case
 
     def close(x):
         return np.allclose(got, x, atol=1e-5)
 
-    if close(uv - p):
-        if not np.allclose(got_other, uv - p * (other_scale / scale), atol=1e-5):
+    if close(lab):
+        if not np.allclose(got_other, stored["offset_other"], atol=1e-5):
             return CheckResult(False, f"right for height_scale = {scale} but not for "
                                       f"{other_scale}: use the uniform height_scale, not a number.")
-        return answers.passed("q04", "text_coords − viewDir.xy / viewDir.z · height · "
-                                     f"height_scale, on {GRID * GRID} view directions and "
-                                     "heights, for two values of height_scale.")
+        return answers.passed("q04", _("your offset is the lab's on {n} view directions and "
+                                       "heights, for two values of height_scale.").format(
+            n=GRID * GRID))
     # each FAIL says what the offset does wrong, in the lesson's terms, never the fix
     if close(uv + p):
         return CheckResult(False, _(
@@ -367,12 +385,12 @@ def check_parallax_offset(code: str) -> CheckResult:
             "the ray in the plane of the normal and viewDir: going down to the depth "
             "height * height_scale, how far does it travel sideways when it is nearly parallel "
             "to the surface?"))
-    if close(uv - view[..., :2] / view[..., 2:] * scale):
+    if close(uv - p / h):
         return CheckResult(False, _(
             "your offset is the same on the tile faces (depth 0) as in the grout (depth 1): how "
             "deep does the ray go before the pixel reads the texture?"))
     return CheckResult(False, "your text_coords are not the lab's: the largest difference, "
-                              f"over the {GRID * GRID} cases, is {np.nanmax(np.abs(got - (uv - p))):.3g} "
+                              f"over the {GRID * GRID} cases, is {np.nanmax(np.abs(got - lab)):.3g} "
                               "(texture units).\nhint: run the hint cell below, one hint at a "
                               "time.")
 
@@ -391,7 +409,7 @@ MATRICES = ("none", "model", "TBN", "view", "projection")
 def _varying_truth() -> dict[str, tuple[str, str]]:
     """What ``quad.vert`` does, from the teacher's key (tests/student/test_checks.py measures
     it on the GPU)."""
-    return {v: tuple(pair) for v, pair in _key.answer("q03").items()}
+    return {v: tuple(pair) for v, pair in references.truth("q03").items()}
 
 
 def _unanswered(answer) -> bool:

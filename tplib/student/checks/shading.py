@@ -21,17 +21,17 @@ from __future__ import annotations
 import numpy as np
 
 from tplib import gl
-from tplib.student import blocks as _blocks
 from tplib.student import answers
+from tplib.student import references
+from tplib.student.checks.volumes import density_volume_gl
 from tplib.camera import OrbitCamera
 from tplib.student.verdicts import CheckResult
 from tplib.i18n import _
 from tplib.validate import in_range
 from tplib.marching_cubes import tables
-from tplib.marching_cubes.passes.build_density import density_texture_gl, texture_to_volume
+from tplib.marching_cubes.passes.build_density import upload_volume
 from tplib.marching_cubes.passes.gen_vertices import VERTEX, vertex_options, vertices_gl
-from tplib.marching_cubes.grid import make_density, make_grid
-from tplib.marching_cubes.passes.list_triangles import RECORD, triangle_records_gl
+from tplib.marching_cubes.grid import make_grid
 from tplib.marching_cubes.passes.render import Style, draw_gl, light_direction
 
 
@@ -81,22 +81,51 @@ _LUMPY = ("1.0 - length(ws / vec3(0.8, 1.25, 1.1)) "
 NORMAL_TOLERANCE_DEG = 2.0
 
 
-def _ellipsoid_vertices_gl(ctx, options, exercise, density=ELLIPSOID):
-    """(vertices with ``exercise``, the lab's vertices, records, corner volume) on the
-    ellipsoid (or ``density``): the same records go through gen_vertices twice."""
-    grid = make_grid(ELLIPSOID_BOUNDS, ELLIPSOID_CELLS, texture_limit=gl.limits().max_3d_texture_size)
-    spec = make_density(density, grid)
+#: Q9 and Q10's surfaces: the ellipsoid, and the second one of Q9 (names of the stored results)
+SURFACES = {"ellipsoid": ELLIPSOID, "lumpy": _LUMPY}
+#: how each question places and shades the vertices: Q9 at the edges' midpoints (no Q10 in
+#: it), Q10 with face normals (no Q9 in it)
+OPTIONS = {"q09": dict(interpolation="midpoint", normals="gradient"),
+           "q10": dict(interpolation="linear", normals="face")}
+
+
+def _grid():
+    return make_grid(ELLIPSOID_BOUNDS, ELLIPSOID_CELLS,
+                     texture_limit=gl.limits().max_3d_texture_size)
+
+
+def _surface_vertices_gl(ctx, options, exercise, density, records):
+    """(vertices of pass 3 with ``exercise`` in its blocks, the corner volume) for the
+    triangle ``records`` of ``density``: pass 1 and pass 2 run without any exercise block
+    (the density slice by slice, the records stored), so a check judges one answer only."""
+    grid = _grid()
+    volume = density_volume_gl(ctx, density, grid)
     with gl.Scope() as scope:
-        volume = scope.track(density_texture_gl(ctx, spec, grid))
-        records, count = triangle_records_gl(ctx, volume, grid)
-        scope.track(records)
-        out = []
-        # the lab's run: the teacher's key in the same block, never an earlier passed answer
-        for code in (exercise, {block: _blocks.key_lines(block) for block in exercise}):
-            vbo, n = vertices_gl(ctx, volume, grid, records, count, options, exercise=code)
-            scope.track(vbo)
-            out.append(gl.read_records(vbo, n, VERTEX))
-        return (*out, gl.read_records(records, count, RECORD), texture_to_volume(volume))
+        texture = scope.track(upload_volume(ctx, volume))
+        buffer = scope.track(ctx.buffer(np.ascontiguousarray(records).tobytes()))
+        vbo, n = vertices_gl(ctx, texture, grid, buffer, len(records), options,
+                             exercise=exercise)
+        if vbo is None:
+            return np.zeros(0, VERTEX), volume
+        scope.track(vbo)
+        return gl.read_records(vbo, n, VERTEX), volume
+
+
+def measure_vertices(question: str, code: str, records: dict) -> dict:
+    """Q9's or Q10's stored results: pass 3's vertices with ``code`` in the question's block,
+    on each of :data:`SURFACES` (Q10: the ellipsoid only), for its triangle ``records``
+    (``{surface: records}``, what pass 2 gives; ``tools/make_references.py`` stores them with
+    the key's vertices)."""
+    block = "gradient_normal" if question == "q09" else "edge_interpolation"
+    field = "normal" if question == "q09" else "position"
+    options = vertex_options(**OPTIONS[question])
+    out = {}
+    for surface in (SURFACES if question == "q09" else ["ellipsoid"]):
+        vertices, _volume = gl.call(_surface_vertices_gl, options, {block: code},
+                                    SURFACES[surface], records[surface])
+        out[f"records_{surface}"] = records[surface]
+        out[f"{field}_{surface}"] = vertices[field]
+    return out
 
 
 def _edge_t(vertices, records, volume):
@@ -115,33 +144,39 @@ def _edge_t(vertices, records, volume):
     return t, da, db
 
 
-def _run_on_ellipsoid(question: str, block: str, code, *, normals: str, density=ELLIPSOID):
-    """Pass 3 on the ellipsoid (or ``density``) with the student's ``code`` in ``block`` and
-    with the lab's lines: ``(yours, lab, records, volume)``, or the CheckResult that ends the
-    check (the untouched cell, code that does not compile, a different vertex count)."""
+def _run_on_ellipsoid(question: str, block: str, code, *, surface: str = "ellipsoid"):
+    """Pass 3 on the ellipsoid (or ``surface``) with the student's ``code`` in ``block``:
+    ``(yours, lab, records, volume)`` (the lab's vertices stored, only the measured field
+    filled), or the CheckResult that ends the check (the untouched cell, code that does not
+    compile, a different vertex count)."""
     early = answers.unrunnable(question, code)
     if early is not None:
         return early
-    options = vertex_options(interpolation="linear", normals=normals)
-    got, error = answers.run_gl(_ellipsoid_vertices_gl, options, {block: code}, density)
+    stored = references.results(question)
+    records = stored[f"records_{surface}"]
+    options = vertex_options(**OPTIONS[question])
+    got, error = answers.run_gl(_surface_vertices_gl, options, {block: code},
+                                SURFACES[surface], records)
     if error is not None:
         return error
-    yours, lab = got[0], got[1]
+    yours, volume = got
+    field = "normal" if question == "q09" else "position"
+    lab = np.zeros(len(stored[f"{field}_{surface}"]), VERTEX)
+    lab[field] = stored[f"{field}_{surface}"]
     if len(yours) != len(lab):
         return CheckResult(False, _("{n} vertices where the lab makes {lab}.").format(
             n=len(yours), lab=len(lab)))
-    return got
+    return yours, lab, records, volume
 
 
 def _q10_report() -> str:
-    """What Q10's PASS adds to the lab's line: the report's formula, quoted, and corrected
-    (notebook 04's box keeps only the report's words that are not the answer)."""
+    """What Q10's PASS adds: the report's formula, quoted, and what is wrong with it (without
+    the answer: the PASS holds none)."""
     return _(
         "Le rapport dit : « Interpolation = v_0 + (v_1 − v_0) · l_0 / (l_0 − l_1) […] Avec l_0 et "
         "l_1, la distance respective entre notre point et les angles v_0 et v_1. »\n"
-        "En réalité : l_0 et l_1 sont les densités aux deux sommets, de signes opposés : c'est "
-        "votre t. Avec des distances, toutes deux positives, l_0 / (l_0 − l_1) sort de [0, 1] (la "
-        "mesure du notebook) : le point quitterait l'arête.")
+        "En réalité : avec des distances, toutes deux positives, l_0 / (l_0 − l_1) sort de [0, 1] "
+        "(la mesure du notebook) : le point quitterait l'arête ; votre t, lui, y reste.")
 
 
 def check_edge_interpolation(code) -> CheckResult:
@@ -151,15 +186,15 @@ def check_edge_interpolation(code) -> CheckResult:
     gen_vertices), where ``da`` and ``db`` (floats, the densities at the edge's two corners
     ``a`` and ``b``, of opposite signs) and ``float t`` (0.5 before it) are defined; it must set
     ``t``, the fraction of the edge from ``a``.  Run on a surface of 20³ cells, the vertices
-    are compared with the lab's.
+    are compared with the lab's (stored).
 
     Returns
     -------
     CheckResult
-        PASS with the lab's line, or FAIL saying how far the vertices are and what is wrong
+        PASS, or FAIL saying how far the vertices are and what is wrong
         with them, or the compile error on your line.
     """
-    got = _run_on_ellipsoid("q10", "edge_interpolation", code, normals="face")
+    got = _run_on_ellipsoid("q10", "edge_interpolation", code)
     if isinstance(got, CheckResult):
         return got
     yours, lab, records, volume = got
@@ -190,13 +225,13 @@ def check_edge_interpolation(code) -> CheckResult:
 
 
 def _q9_report() -> str:
-    """What Q9's PASS adds to the lab's lines: the « En réalité » of notebook 04's box on the
-    report's last line (the page quotes the line; its correction is the sign of the answer)."""
+    """What Q9's PASS adds: the « En réalité » of notebook 04's box on the report's last line,
+    without the answer (the PASS holds none)."""
     return _(
         "En réalité : pour la densité 1 − length(ws), positive à l'intérieur, la densité croît vers "
         "le centre : le gradient pointe vers l'intérieur et normalize(grad) est la normale "
-        "rentrante (la mesure du notebook : cosinus −1 avec le rayon). La normale sortante est "
-        "−normalize(grad).")
+        "rentrante (la mesure du notebook : cosinus −1 avec le rayon) ; vos normales, elles, "
+        "sortent.")
 
 
 def _normal_angles(got):
@@ -220,15 +255,15 @@ def check_gradient_glsl(code) -> CheckResult:
     after ``vec3 h = gradient_step * spacing;`` (the step, world units per axis); it can call
     ``float sample_density(vec3 p)`` (the density texture, trilinear) and must ``return`` the
     unit outward normal.  Run on two surfaces (an ellipsoid, positive inside, and another),
-    the normals are compared with the lab's.
+    at the midpoints of the edges, the normals are compared with the lab's (stored).
 
     Returns
     -------
     CheckResult
-        PASS with the lab's lines, or FAIL saying how far the normals are and where, or the
+        PASS, or FAIL saying how far the normals are and where, or the
         compile error on your line.
     """
-    got = _run_on_ellipsoid("q09", "gradient_normal", code, normals="gradient")
+    got = _run_on_ellipsoid("q09", "gradient_normal", code)
     if isinstance(got, CheckResult):
         return got
     measured = _normal_angles(got)
@@ -256,7 +291,7 @@ def check_gradient_glsl(code) -> CheckResult:
                                     "{hi:.3g}: the lighting takes a unit normal, normalise "
                                     "it.").format(lo=length.min(), hi=length.max()))
     # the same code on a second surface: normals that do not come from the density differ
-    other = _run_on_ellipsoid("q09", "gradient_normal", code, normals="gradient", density=_LUMPY)
+    other = _run_on_ellipsoid("q09", "gradient_normal", code, surface="lumpy")
     measured = other if isinstance(other, CheckResult) else _normal_angles(other)
     if isinstance(measured, CheckResult):
         return measured
@@ -324,18 +359,26 @@ def _triplanar_pictures_gl(ctx, exercises, size=48):
     return pictures
 
 
+def measure_triplanar_blend(code: str) -> dict:
+    """Q12's stored results: each face of :data:`TRIPLANAR_FACES` drawn with ``code`` (what
+    ``tools/make_references.py`` stores for the key's lines), as bytes."""
+    (pictures,) = zip(*gl.call(_triplanar_pictures_gl, [{"triplanar_blend": code}]))
+    return {"pictures": np.rint(np.stack(pictures) * 255.0).astype(np.uint8)}
+
+
 def check_triplanar_blend(code) -> CheckResult:
     """Check the student's GLSL for Q12: the triplanar blend of the rock texture.
 
     The code replaces the ``triplanar_blend`` block of ``render.frag`` (pass 4), the body of
     ``vec3 surface_colour(vec3 n)``: ``n`` (the unit normal), ``p`` (the position in texture
     tiles) and ``sampler2D surface_texture`` are defined; it must ``return`` the colour.  A
-    floor, a wall facing −x and a slope are drawn with it and with the lab's lines.
+    floor, a wall facing −x and a slope are drawn with it and compared with the lab's pictures
+    (stored).
 
     Returns
     -------
     CheckResult
-        PASS with the lab's lines, or FAIL naming the faces that differ and what to look at
+        PASS, or FAIL naming the faces that differ and what to look at
         there, a call to the lab's ``triplanar_weights``, or the compile error on your line.
     """
     early = answers.unrunnable("q12", code)
@@ -343,10 +386,11 @@ def check_triplanar_blend(code) -> CheckResult:
         return early
     exercises = [{"triplanar_blend": code, "triplanar_weights": body}
                  for body in _POISONED_WEIGHTS]
-    exercises.append({"triplanar_blend": _blocks.key_lines("triplanar_blend")})  # the lab's
-    pictures, error = answers.run_gl(_triplanar_pictures_gl, exercises)
+    drawn, error = answers.run_gl(_triplanar_pictures_gl, exercises)
     if error is not None:
         return error
+    lab = references.results("q12")["pictures"].astype(np.float64) / 255.0
+    pictures = [[*row, reference] for row, reference in zip(drawn, lab)]
     if any(np.any(row[0] != row[1]) for row in pictures):  # judged on what it does
         return CheckResult(False, _("your code calls triplanar_weights (by its name, through a "
                                     "macro or a function of yours), the lab's own weights, "
@@ -381,13 +425,11 @@ def check_triplanar_blend(code) -> CheckResult:
 
 
 def _q12_report() -> str:
-    """What Q12's PASS adds to the lab's lines: the « En réalité » of notebook 06's box on
-    the report's prose weights (the page quotes the prose and measures the signed weights;
-    the correction is the answer)."""
+    """What Q12's PASS adds: the « En réalité » of notebook 06's box on the report's prose
+    weights, without the answer (the PASS holds none)."""
     return _(
         "En réalité : avec les composantes signées, une face tournée vers −x seule reçoit encore "
         "(1, 0, 0) : −1 / −1 = 1. Les poids sortent de [0, 1] dès que les signes se mélangent : "
         "n = (−0.6, 0.8, 0) donne (−3, 4, 0), et quand n.x + n.y + n.z passe près de 0 ils "
-        "explosent. Il faut diviser les valeurs absolues, |n.x| / (|n.x| + |n.y| + |n.z|), "
-        "comme le fait le code du rapport (abs) ; le check de Q12 rejette les poids signés sur la "
-        "pente.")
+        "explosent : le check de Q12 rejette les poids signés sur la pente, que vos poids "
+        "passent.")

@@ -3,7 +3,8 @@ two solids (intersection over union of the inside corners), never by the formula
 
 * :func:`shape_targets`        the report picture's steps the check can ask for; and
   :data:`NOTEBOOK_TARGET`, notebook 05's shape, which no picture of the report shows: its
-  density is in the teacher's key only (``teacher/key/q11.glsl``), never handed out here.
+  density is in the teacher's key only (``teacher/key/q11.glsl``); tplib stores its solid
+  and its pictures (:mod:`tplib.student.references`), never its formula.
 * :func:`target_picture`       a target drawn, without its formula.
 * :func:`check_density_shape`  the check (a :class:`tplib.student.verdicts.CheckResult`, never a raise).
 """
@@ -14,12 +15,12 @@ import re
 import numpy as np
 
 from tplib import gl
-from tplib.student import key as _key
 from tplib.student import answers
+from tplib.student import references
+from tplib.student.checks.volumes import density_volume
 from tplib.i18n import _
 from tplib.student.verdicts import CheckResult
 from tplib.marching_cubes import surface_cache as shading
-from tplib.marching_cubes.passes.build_density import build_density
 from tplib.marching_cubes.densities import terms
 from tplib.marching_cubes.passes.render import render
 
@@ -48,31 +49,69 @@ def _check_target(target: str) -> None:
 
 
 def _target_body(target: str) -> str:
-    """The GLSL density of ``target`` (read from the teacher's key for
-    :data:`NOTEBOOK_TARGET`)."""
+    """The GLSL density of a report step (the notebook's target has none here)."""
     _check_target(target)
     if target == NOTEBOOK_TARGET:
-        return _key.answer(NOTEBOOK_TARGET)
+        raise ValueError(f"the density of {NOTEBOOK_TARGET!r} is the teacher's key's; tplib "
+                         "stores its solid and pictures only")
     return terms.compose({name: 1.0 for name in shape_targets()[target]})[0]
 
 
-def _target_parts(target: str, ws: np.ndarray) -> dict:
-    """``{label: the term's density at the corners ws}``, one per term of ``target`` (for the
-    key's target: one per ``f += …;`` or ``f -= …;`` line, run by pass 1)."""
-    if target != NOTEBOOK_TARGET:
-        return {name: terms.TERMS[name].twin(ws) for name in shape_targets()[target]}
+def _parts_from_lines(body: str) -> dict:
+    """``{label: the term's density at the corners}``, one per ``f += …;`` or ``f -= …;`` line
+    of a density (the key's target: what ``tools/make_references.py`` measures)."""
     parts = {}
-    for line in _target_body(target).splitlines():
+    for line in body.splitlines():
         found = _KEY_TERM.match(line)
         if found:
             sign, expression, label = found.groups()
-            code = f"return {sign}({expression});"
-            parts[label or expression] = build_density(code, bounds=terms.SHAPE_BOUNDS,
-                                                       cells=SHAPE_CELLS).astype(np.float64)
-    if not parts:  # a key written otherwise: one part, the whole density
-        parts[target] = build_density(_target_body(target), bounds=terms.SHAPE_BOUNDS,
-                                      cells=SHAPE_CELLS).astype(np.float64)
+            parts[label or expression] = density_volume(
+                f"return {sign}({expression});", bounds=terms.SHAPE_BOUNDS,
+                cells=SHAPE_CELLS).astype(np.float64)
+    if not parts:  # a density written otherwise: one part, the whole density
+        parts[NOTEBOOK_TARGET] = density_volume(body, bounds=terms.SHAPE_BOUNDS,
+                                                cells=SHAPE_CELLS).astype(np.float64)
     return parts
+
+
+def _masks(parts: dict, ws) -> dict:
+    """What the check compares a solid with, from the target's ``parts``: the target's solid
+    (``wanted``), for each part the solid without it and with its sign flipped, and the solid
+    with each term of the report's composite that is no part of it added."""
+    total = sum(parts.values())
+    out = {"wanted": total >= 0}
+    for label, part in parts.items():
+        out[f"without:{label}"] = total - part >= 0
+        out[f"flipped:{label}"] = total - 2 * part >= 0
+    for name in terms.COMPOSITE:
+        spare = terms.TERMS[name].twin(ws)
+        if name != "noise" and not _is_a_part(spare, parts):
+            out[f"extra:{name}"] = total + spare >= 0
+    return out
+
+
+def measure_target(body: str) -> dict:
+    """Q11's stored results for the notebook's target of density ``body`` (the key's): its
+    solids (:func:`_masks`, bits packed) and its pictures (:data:`TARGET_VIEWS`)."""
+    masks = _masks(_parts_from_lines(body), _corner_positions())
+    out = {f"mask:{name}": np.packbits(mask.reshape(-1)) for name, mask in masks.items()}
+    vertices = shading.surface(body, bounds=terms.SHAPE_BOUNDS, cells=64)
+    for k, view in enumerate(TARGET_VIEWS):
+        out[f"picture:{k}"] = render(vertices, up="z", **view)
+    return out
+
+
+def _target_masks(target: str, ws) -> dict:
+    if target != NOTEBOOK_TARGET:
+        return _masks({name: terms.TERMS[name].twin(ws) for name in shape_targets()[target]}, ws)
+    shape = ws.shape[:3]
+    return {name[len("mask:"):]: np.unpackbits(bits)[:np.prod(shape)].reshape(shape).astype(bool)
+            for name, bits in references.results("q11").items() if name.startswith("mask:")}
+
+
+#: the views of the notebook's target that tplib stores (:func:`target_picture`)
+TARGET_VIEWS = (dict(size=(300, 300), yaw=35.0, pitch=20.0),
+                dict(size=(300, 300), yaw=35.0, pitch=80.0))
 
 
 def target_picture(target: str = "falloff", *, size=(320, 320), yaw: float = 35.0,
@@ -83,7 +122,8 @@ def target_picture(target: str = "falloff", *, size=(320, 320), yaw: float = 35.
     Parameters
     ----------
     target : str
-        A key of :func:`shape_targets`, or :data:`NOTEBOOK_TARGET`.
+        A key of :func:`shape_targets`, or :data:`NOTEBOOK_TARGET` (a stored picture: one of
+        :data:`TARGET_VIEWS`).
     size, yaw, pitch
         As in :func:`tplib.marching_cubes.render`.
 
@@ -91,6 +131,14 @@ def target_picture(target: str = "falloff", *, size=(320, 320), yaw: float = 35.
     -------
     ndarray (height, width, 4) uint8
     """
+    _check_target(target)
+    if target == NOTEBOOK_TARGET:
+        wanted = dict(size=tuple(size), yaw=float(yaw), pitch=float(pitch))
+        for k, view in enumerate(TARGET_VIEWS):
+            if wanted == view:
+                return references.results("q11")[f"picture:{k}"].copy()
+        raise ValueError(f"the target {NOTEBOOK_TARGET!r} is stored as pictures of the views "
+                         f"{list(TARGET_VIEWS)} only, got {wanted}")
     vertices = shading.surface(_target_body(target), bounds=terms.SHAPE_BOUNDS, cells=64)
     return render(vertices, size=size, yaw=yaw, pitch=pitch, up="z")
 
@@ -120,7 +168,7 @@ def check_density_shape(code, target: str = "falloff") -> CheckResult:
     target : str
         A key of :func:`shape_targets` (default ``"falloff"``: pillars, horizontal pillar,
         hollow centre, helix and falloff, the report's shape before the noise), or
-        :data:`NOTEBOOK_TARGET` (notebook 05's, from the teacher's key).
+        :data:`NOTEBOOK_TARGET` (notebook 05's, compared with its stored solids).
 
     Returns
     -------
@@ -133,7 +181,7 @@ def check_density_shape(code, target: str = "falloff") -> CheckResult:
     if early is not None:
         return early
     try:
-        volume = build_density(code, bounds=terms.SHAPE_BOUNDS, cells=SHAPE_CELLS)
+        volume = density_volume(code, bounds=terms.SHAPE_BOUNDS, cells=SHAPE_CELLS)
     except gl.ShaderError as exc:
         return CheckResult(False, str(exc))
     except Exception as exc:  # the student's answer broke the pass: a FAIL, never a raise
@@ -144,35 +192,33 @@ def check_density_shape(code, target: str = "falloff") -> CheckResult:
                                     "corners: guard each 1/length with max(length, "
                                     "0.001).").format(n=np.count_nonzero(~np.isfinite(volume))))
     ws = _corner_positions()
-    parts = _target_parts(target, ws)
-    wanted = sum(parts.values()) >= 0
+    masks = _target_masks(target, ws)
+    wanted = masks["wanted"]
     solid = volume >= 0
     overlap = _overlap(solid, wanted)
     if overlap >= PASS_OVERLAP:
         return answers.passed("q11", _(
             "your solid and the target's overlap at {overlap:.1%} (intersection over union of "
             "the {corners}³ corners).").format(overlap=overlap, corners=SHAPE_CELLS + 1),
-            None if target == NOTEBOOK_TARGET  # the PASS shows the key's lines: once
+            None if target == NOTEBOOK_TARGET  # the key's density: never shown
             else _("the target's density:\n{formula}").format(formula=_target_body(target)))
     extra = np.count_nonzero(solid & ~wanted)
     missing = np.count_nonzero(wanted & ~solid)
     message = _("your solid and the target's overlap at {overlap:.1%} (PASS from {least:.0%}): "
                 "{extra} corners solid in yours only, {missing} in the target's "
                 "only.").format(overlap=overlap, least=PASS_OVERLAP, extra=extra, missing=missing)
-    total = sum(parts.values())
-    for name, part in parts.items():
-        if _overlap(solid, total - part >= 0) >= PASS_OVERLAP:
+    labels = [name.split(":", 1)[1] for name in masks if name.startswith("without:")]
+    for name in labels:
+        if _overlap(solid, masks[f"without:{name}"]) >= PASS_OVERLAP:
             return CheckResult(False, _("{message}\nhint: your shape has everything but one "
                                         "term; which part of the target is not in "
                                         "yours?").format(message=message))
-        if _overlap(solid, total - 2 * part >= 0) >= PASS_OVERLAP:
+        if _overlap(solid, masks[f"flipped:{name}"]) >= PASS_OVERLAP:
             return CheckResult(False, _("{message}\nhint: one term has the wrong sign: the "
                                         "solid is where the density is positive "
                                         "({name}?).").format(message=message, name=name))
-    for name in terms.COMPOSITE:
-        spare = terms.TERMS[name].twin(ws)
-        if name != "noise" and not _is_a_part(spare, parts) and _overlap(
-                solid, total + spare >= 0) >= PASS_OVERLAP:
+    for name in masks:
+        if name.startswith("extra:") and _overlap(solid, masks[name]) >= PASS_OVERLAP:
             return CheckResult(False, _("{message}\nhint: your shape has one term too many; "
                                         "which part of yours is not in the "
                                         "target?").format(message=message))
