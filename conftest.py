@@ -1,4 +1,14 @@
 """Settings for the whole test run (unit tests and notebooks under nbval)."""
+import os
+import tempfile
+
+# The passes draw the finished lab (the teacher's key in every block, as on the teacher's
+# machine), so that the engine's and the lessons' tests measure the lab's pictures; what a
+# student sees before an answer is tested on its own (tests/student/test_key_pictures.py,
+# tests/student/test_no_key_compiled.py), in processes without this setting.  The students'
+# passed lines go to a folder of this run's own, never the home's (the kernels inherit both).
+os.environ.setdefault("TPLIB_DRAW_WITH_KEY", "1")
+os.environ.setdefault("TPLIB_PASSED_DIR", tempfile.mkdtemp(prefix="tplib-passed-"))
 
 KERNEL_STARTS = 3
 """Tries nbval gets to start a notebook's kernel.  jupyter_client picks the kernel's five TCP

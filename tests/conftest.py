@@ -100,9 +100,9 @@ def _gl_leak_check(request):
 
 @pytest.fixture(autouse=True)
 def _key_lines_in_the_blocks():
-    """Every test starts and ends with the teacher's key in the shaders' exercise blocks: a
-    check that passed in one test draws the later pictures with its answer (tplib.student.blocks),
-    which must not change another test's pictures."""
+    """Every test starts and ends with no student's passed lines in the shaders' exercise
+    blocks: a check that passed in one test draws the later pictures with its answer
+    (tplib.student.blocks), which must not change another test's pictures."""
     from tplib.student import blocks as _blocks
     yield
     if _blocks._passed:

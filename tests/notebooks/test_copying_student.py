@@ -35,6 +35,13 @@ CORRECTIONS = {
     "q12": ("valeurs absolues", "|n.x| / (|n.x| + |n.y| + |n.z|)"),
 }
 
+#: the words of each correction that are the answer: on no page, and in no PASS either (the
+#: PASS texts ship in the wheel); and the words the PASS keeps (the report's mistake)
+ANSWER_WORDS = {"q09": ("−normalize(grad)",), "q10": ("sont les densités",),
+                "q12": ("valeurs absolues", "|n.x| / (|n.x| + |n.y| + |n.z|)")}
+PASS_WORDS = {"q09": ("rentrante",), "q10": ("l_0 / (l_0 − l_1)",),
+              "q12": ("rejette les poids signés",)}
+
 CENTRAL = """vec3 g;
 for (int i = 0; i < 3; ++i) {
     vec3 e = vec3(0.0);
@@ -92,36 +99,41 @@ def test_a_hand_made_pass_reveals_nothing(question, monkeypatch):
 
 
 @pytest.mark.gl
-def test_q09_normals_written_for_the_ellipsoid_fail_the_gradient_passes_with_its_correction():
+def test_q09_normals_written_for_the_ellipsoid_fail_the_gradient_passes_without_the_answer():
     # the ellipsoid's exact outward normal, as help() once gave its axes: no gradient at all
     analytic = check_gradient_glsl("return normalize(ws / vec3(1.69, 1.0, 0.49));")
     assert not analytic.passed and "do not follow the density" in analytic.message
     result = check_gradient_glsl(CENTRAL)
     assert result.passed, result.message
-    for words in CORRECTIONS["q09"]:
-        assert words in result.message
-    assert "−normalize(grad)" in answers.reveal("q09")
+    for words in PASS_WORDS["q09"]:
+        assert words in result.message and words in answers.reveal("q09")
+    for words in ANSWER_WORDS["q09"]:
+        assert words not in result.message
 
 
 @pytest.mark.gl
-def test_q10_pass_carries_the_reports_formula_and_its_correction():
+def test_q10_pass_carries_the_reports_formula_and_not_the_answer():
     wrong = check_edge_interpolation("t = 1.0 - da / (da - db);")
     assert not wrong.passed and "l_0" not in wrong.message
     result = check_edge_interpolation("t = da / (da - db);")
     assert result.passed
-    for words in CORRECTIONS["q10"]:
+    for words in PASS_WORDS["q10"]:
         assert words in result.message and words in answers.reveal("q10")
+    for words in ANSWER_WORDS["q10"]:
+        assert words not in result.message
 
 
 @pytest.mark.gl
-def test_q12_pass_carries_the_correction_and_signed_weights_fail_without_it():
+def test_q12_pass_holds_no_answer_and_signed_weights_fail():
     signed = BLEND.replace("abs(n)", "n")
     wrong = check_triplanar_blend(signed)
     assert not wrong.passed and "valeurs absolues" not in wrong.message
     result = check_triplanar_blend(BLEND)
     assert result.passed, result.message
-    for words in CORRECTIONS["q12"]:
+    for words in PASS_WORDS["q12"]:
         assert words in result.message and words in answers.reveal("q12")
+    for words in ANSWER_WORDS["q12"]:
+        assert words not in result.message
 
 
 def _cell(name, tag):

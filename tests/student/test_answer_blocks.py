@@ -71,13 +71,14 @@ def test_the_q12_listing_hides_the_weights_too():
     assert "abs(" not in listing and "w.x + w.y + w.z" not in listing
 
 
-def test_the_reference_is_revealed_only_after_the_check_passed():
+def test_a_pass_holds_no_answer_and_reveal_shows_it_again_only_after_it():
     answers._passed.pop("q06", None)
     assert "pass the check of q06 first" in answers.reveal("q06")
-    result = check_slice_layer("v_slice = gl_InstanceID + slice_offset;")
+    mine = "v_slice = slice_offset + gl_InstanceID;"
+    result = check_slice_layer(mine)
     assert result.passed
-    assert "the lab's lines" in result.message and "v_slice = gl_InstanceID" in result.message
-    assert "v_slice = gl_InstanceID + slice_offset;" in answers.reveal("q06")
+    assert not leaks(result.message) and mine not in result.message
+    assert answers.reveal("q06") == result.message
 
 
 @pytest.mark.parametrize("answer, waits", [
@@ -112,9 +113,9 @@ def test_a_non_glsl_question_reveals_its_answer_after_its_pass():
     assert result.passed and body in result.message and body in answers.reveal("q11")
 
 
-def test_q11s_pass_on_the_notebooks_target_shows_its_density_once():
+def test_q11s_pass_on_the_notebooks_target_never_shows_its_density():
     from tplib.student.checks.shapes import NOTEBOOK_TARGET
     body = _key.answer(NOTEBOOK_TARGET)
     result = check_density_shape(body, NOTEBOOK_TARGET)
-    falloff = "f -= dot(ws.xy, ws.xy);"
-    assert result.passed and result.message.count(falloff) == 1
+    assert result.passed and "dot(ws.xy, ws.xy)" not in result.message
+    assert not leaks(result.message)

@@ -1,5 +1,7 @@
-"""The teacher's key (issue 18): the answers live in teacher/key only, the passes draw with
-them until the student's own passed, and no public call hands an answer out without a pass."""
+"""The teacher's key: the answers live in teacher/key only; before a student's answer passed,
+the passes draw the lab without that step (never the key), after it the student's own lines
+(kept for the next notebooks); the key's lines fill the blocks only where the key is and
+TPLIB_DRAW_WITH_KEY=1 (the teacher's pictures, this test run's); no PASS holds an answer."""
 from __future__ import annotations
 
 import subprocess
@@ -46,6 +48,7 @@ def test_the_block_names_are_the_answers_blocks():
 
 
 def test_no_public_reference_and_a_forged_pass_reveals_nothing():
+    assert not hasattr(_blocks, "key_lines")
     assert not hasattr(answers, "reference")
     answers._passed.pop("q10", None)
     forged = answers.passed("q10", "")  # called by hand, not by the check
@@ -74,16 +77,53 @@ def test_load_source_hands_out_the_blank_not_the_key():
         snippets = empty if "compute" in name else None
         assert not leaks(gl.load_source(name, snippets, defines).text), name
         compiled = gl.shaders._compiled_source(name, snippets, defines).text
-        assert leaks(compiled), name  # what the program compiles holds the key (control)
+        assert leaks(compiled), name  # with the key (this run's setting): the lab (control)
+        with pytest.MonkeyPatch.context() as m:
+            m.setenv("TPLIB_DRAW_WITH_KEY", "0")  # a student's machine
+            compiled = gl.shaders._compiled_source(name, snippets, defines).text
+        assert not leaks(compiled), (name, leaks(compiled))
 
 
-def test_the_provider_is_registered_by_importing_the_passes_alone():
-    code = ("import tplib.marching_cubes\nfrom tplib.gl import shaders\n"
-            "text = shaders._compiled_source('marching_cubes/list_triangles.geom', "
-            "defines={'MAX_RECORDS': 5, 'CELLS_PER_POINT': 1}).text\n"
-            "assert 'cube_case |= 1 << c' in text, text\n")
+def _run(code: str, **env) -> None:
+    """``code`` in a fresh interpreter with only ``env`` set (no key drawing unless asked)."""
     subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT,
-                   env={"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin"})
+                   env={"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin", **env})
+
+
+LIST_TRIANGLES = ("text = shaders._compiled_source('marching_cubes/list_triangles.geom', "
+                  "defines={'MAX_RECORDS': 5, 'CELLS_PER_POINT': 1}).text\n")
+
+
+def test_the_provider_is_registered_by_importing_the_passes_alone(tmp_path):
+    head = "import tplib.marching_cubes\nfrom tplib.gl import shaders\n" + LIST_TRIANGLES
+    _run(head + "assert 'Q5 not passed yet' in text and 'cube_case |=' not in text, text\n",
+         TPLIB_PASSED_DIR=str(tmp_path))
+    _run(head + "assert 'cube_case |= 1 << c' in text, text\n", TPLIB_PASSED_DIR=str(tmp_path),
+         TPLIB_DRAW_WITH_KEY="1")
+
+
+def test_a_passed_answer_draws_in_the_next_session_too(tmp_path):
+    mine = "int cube_case = 0; // mine\nfor (int c = 0; c < 8; ++c) cube_case += 0;"
+    _run("from tplib.student import blocks\nblocks.use_passed('q05', %r)\n" % mine,
+         TPLIB_PASSED_DIR=str(tmp_path))
+    assert (tmp_path / "q05.glsl").read_text() == mine
+    _run("import tplib\nfrom tplib.gl import shaders\n" + LIST_TRIANGLES
+         + "assert '// mine' in text, text\n", TPLIB_PASSED_DIR=str(tmp_path))
+    _run("from tplib.student import blocks\nblocks.forget('q05')\n",
+         TPLIB_PASSED_DIR=str(tmp_path))
+    assert not (tmp_path / "q05.glsl").exists()
+
+
+def test_a_picture_without_a_step_names_the_question_and_its_notebook(monkeypatch, capsys):
+    monkeypatch.setenv("TPLIB_DRAW_WITH_KEY", "0")
+    monkeypatch.setattr(_blocks, "_told", set())
+    assert _blocks.fill("case_index") == _blocks.WITHOUT["case_index"]
+    assert _blocks.fill("case_index") == _blocks.WITHOUT["case_index"]
+    said = capsys.readouterr().err
+    assert said.count("Q5") == 2 and said.count("03_marching_cubes_passes.ipynb") == 1, said
+    for name, question in _blocks.QUESTION_OF.items():
+        assert (ROOT / "notebooks" / _blocks.NEEDS[question][0]).is_file()
+        assert not leaks(_blocks.WITHOUT[name] or ""), name
 
 
 def test_a_passed_answer_fills_the_block_and_the_key_comes_back():
@@ -98,12 +138,28 @@ def test_a_passed_answer_fills_the_block_and_the_key_comes_back():
     finally:
         _blocks.forget("q10")
     assert mine not in gl.read_shader(name)
-    assert _key.answer("q10") in _blocks.fill("edge_interpolation")
+    assert _key.answer("q10") in _blocks.fill("edge_interpolation")  # this run: the key
+    with pytest.MonkeyPatch.context() as m:
+        m.setenv("TPLIB_DRAW_WITH_KEY", "0")
+        assert _blocks.fill("edge_interpolation") is None  # the blank: the midpoint
 
 
-def test_the_q12_helper_comes_from_the_key():
+def test_the_q12_helper_comes_from_the_key_only_where_asked(monkeypatch):
     assert _blocks.fill("triplanar_weights") == _key.block("triplanar_weights")
     assert "pow(" not in gl.read_shader("marching_cubes/include/triplanar.glsl")
+    monkeypatch.setenv("TPLIB_DRAW_WITH_KEY", "0")
+    assert _blocks.fill("triplanar_weights") == _blocks.WITHOUT["triplanar_weights"]
+
+
+def test_no_key_no_key_lines_even_when_asked(monkeypatch):
+    """A student's install has no key: TPLIB_DRAW_WITH_KEY=1 changes nothing there."""
+    from tplib.student import key as key_module
+
+    monkeypatch.setattr(key_module, "key_dir", lambda: None)
+    assert not key_module.available()
+    with pytest.raises(key_module.KeyNotInstalled, match="pip install ./teacher"):
+        key_module.files()
+    assert _blocks.fill("case_index") == _blocks.WITHOUT["case_index"]
 
 
 def test_an_error_never_quotes_the_lines_the_key_filled_in():

@@ -151,12 +151,12 @@ def test_the_keys_q02_is_the_numpy_formula_on_random_triangles():
         assert np.allclose(d2[0] * got[0] + d2[1] * got[1], p[2] - p[0])
 
 
-def test_q02s_pass_shows_the_formula_and_reveal_keeps_it():
+def test_q02s_pass_holds_no_formula_and_reveal_shows_it_again():
     from tplib.student import answers
 
     result = check_tangent_frame(reference)
-    assert result.passed and "[[ΔV2, −ΔV1], [−ΔU2, ΔU1]]" in result.message
-    assert "[[ΔV2, −ΔV1], [−ΔU2, ΔU1]]" in answers.reveal("q02")
+    assert result.passed and "ΔV2, −ΔV1" not in result.message and "1 /" not in result.message
+    assert answers.reveal("q02") == result.message
 
 
 def test_no_fail_of_q02_gives_the_formula():

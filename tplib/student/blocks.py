@@ -57,7 +57,8 @@ NEEDS = {
 WITHOUT = {
     "normal_lighting": None,      # colour stays the quad's flat shading
     "parallax_offset": None,      # text_coords unchanged: no offset
-    "case_index": "int cube_case = 0;  // Q5 not passed yet: no cell has a case, no triangle",
+    "case_index": "int cube_case;  // Q5 not passed yet: no cell has a case, no triangle\n"
+                  "cube_case = 0;",
     "slice_layer": "v_slice = min(slice_offset, 0);  // Q6 not passed yet: every quad, layer 0",
     "gradient_normal": "return vec3(0.0, 0.0, 1.0);  // Q9 not passed yet: one normal, up",
     "edge_interpolation": None,   # t stays 0.5: the midpoint of each edge
