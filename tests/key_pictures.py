@@ -1,7 +1,9 @@
 """Every pass's output that an exercise block of the shaders feeds, drawn with the lines that
-fill the blocks before any answer: what tests/student/test_key_pictures.py compares, byte for byte,
-with the same outputs recorded before the answers moved out of the shaders into the teacher's
-key (tests/reference/key_pictures.json, made by ``python tests/key_pictures.py OUT.json``)."""
+fill the blocks: what tests/student/test_key_pictures.py compares, byte for byte, with the
+outputs recorded with the teacher's key (tests/reference/key_pictures.json, from before the
+answers moved out of the shaders) and before any answer (tests/reference/before_answers.json).
+``TPLIB_DRAW_WITH_KEY=1 python tests/key_pictures.py OUT.json`` records the first,
+``TPLIB_DRAW_WITH_KEY=0 python tests/key_pictures.py OUT.json`` the second."""
 from __future__ import annotations
 
 import hashlib

@@ -45,7 +45,7 @@ QUESTION_OF = {
 NEEDS = {
     "q01": ("01_normal_mapping.ipynb", N_("the normal map's lighting")),
     "q04": ("02_parallax_mapping.ipynb", N_("the parallax offset")),
-    "q05": ("03_marching_cubes_passes.ipynb", N_("the case of each cell, so every triangle")),
+    "q05": ("03_marching_cubes_passes.ipynb", N_("the cases of the cells, and so every triangle")),
     "q06": ("03_marching_cubes_passes.ipynb", N_("the density's slices")),
     "q09": ("04_normals_and_interpolation.ipynb", N_("the gradient normals")),
     "q10": ("04_normals_and_interpolation.ipynb", N_("the vertices along their edges")),
@@ -55,10 +55,12 @@ NEEDS = {
 #: block name -> what fills it before its question passed: the lab without that step (None:
 #: the blank block itself compiles to that)
 WITHOUT = {
-    "normal_lighting": None,      # colour stays the quad's flat shading
+    # the quad's flat shading; normal_tex read (the pass binds it), not decoded
+    "normal_lighting": "colour *= step(-1.0, texture(normal_tex, uv).a);  // Q1 not passed yet",
     "parallax_offset": None,      # text_coords unchanged: no offset
-    "case_index": "int cube_case;  // Q5 not passed yet: no cell has a case, no triangle\n"
-                  "cube_case = 0;",
+    # no cell has a case, so no triangle (255, all inside, has none either); density read
+    "case_index": "int cube_case;  // Q5 not passed yet\n"
+                  "cube_case = texelFetch(density, cell, 0).r > 3.0e38 ? 255 : 0;",
     "slice_layer": "v_slice = min(slice_offset, 0);  // Q6 not passed yet: every quad, layer 0",
     "gradient_normal": "return vec3(0.0, 0.0, 1.0);  // Q9 not passed yet: one normal, up",
     "edge_interpolation": None,   # t stays 0.5: the midpoint of each edge
