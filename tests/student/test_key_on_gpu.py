@@ -1,11 +1,13 @@
-"""The teacher's key on the GPU (issue 18): with the blocks blank in the shaders, the passes draw
-with the key's lines, the checks compare with the key (never with an earlier passed answer),
-and Q12's guard judges what the code does."""
+"""The teacher's key on the GPU: with the blocks blank in the shaders, the passes draw with the
+key's lines where it is asked for (this test run: TPLIB_DRAW_WITH_KEY=1), the checks compare
+with the key's stored results (never with an earlier passed answer), no PASS holds the key's
+lines, and Q12's guard judges what the code does."""
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
+from key_lines import leaks
 from tplib.student import blocks as _blocks
 from tplib.student import key as _key
 from tplib.student import answers
@@ -44,7 +46,7 @@ def test_the_linear_sphere_is_drawn_with_linear_interpolation_not_midpoints():
     np.testing.assert_allclose(t, linear, atol=1e-4)
 
 
-def test_the_check_compares_with_the_key_not_with_an_earlier_passed_answer():
+def test_the_check_compares_with_the_stored_results_not_with_an_earlier_passed_answer():
     try:
         _blocks.use_passed("q10", "t = 0.5;")  # as if the midpoint had been recorded
         assert sh.check_edge_interpolation("t = da / (da - db);").passed
@@ -57,9 +59,9 @@ def test_a_passed_answer_draws_the_later_pictures_and_reveal_reruns_its_check():
     mine = "t = clamp(da / (da - db), 0.0, 1.0) * 1.0;"
     try:
         result = sh.check_edge_interpolation(mine)
-        assert result.passed and _key.answer("q10").strip() in result.message
+        assert result.passed and not leaks(result.message)
         assert _blocks.fill("edge_interpolation") == mine
-        assert _key.answer("q10").strip() in answers.reveal("q10")
+        assert answers.reveal("q10") == result.message
     finally:
         _blocks.forget("q10")
         answers._passed.pop("q10", None)
@@ -102,7 +104,8 @@ def test_texture_units_hide_q7s_answer_until_its_check_passed():
 def test_passed_lines_that_do_not_compile_elsewhere_leave_the_keys_lines_there():
     """Q4's check runs the offset in offset_exercise.frag, where ``uv`` is the texture
     coordinates too: lines that read it pass, but quad.frag has no ``uv`` in parallax_mapping.
-    The picture then uses the key's lines there, with a warning, instead of failing."""
+    The picture then uses the lines that depend on no answer there (here the key's: this run
+    draws with it), with a warning, instead of failing."""
     from tplib.student.checks import quad as px
     from tplib.parallax import render
 

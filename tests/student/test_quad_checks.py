@@ -132,13 +132,15 @@ def test_offset_check_of_a_non_string_fails_without_raising():
     assert not result.passed and "str" in result.message
 
 
-# --- Q2's reference is the teacher's key; its PASS, not the page, shows the formula -----------
+# --- Q2's reference: the teacher's key's results, stored; no PASS shows the formula -----------
 
 def test_the_keys_q02_is_the_numpy_formula_on_random_triangles():
-    from tplib.student.checks.quad import _reference_function
+    from tplib.student import key as _key
     from tplib.parallax.quad import tangent_frame
 
-    key = _reference_function()
+    namespace = {"np": np}
+    exec(_key.answer("q02"), namespace)
+    key = namespace["tangent_bitangent"]
     rng = np.random.default_rng(7)
     for _ in range(20):
         p, t = rng.normal(size=(3, 3)), rng.uniform(0, 1, size=(3, 2))
