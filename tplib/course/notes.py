@@ -15,8 +15,16 @@ _FENCE = re.compile(r"^```(\w+)\n(.*?)^```", re.S | re.M)
 
 
 def notes_dir() -> Path | None:
-    """The checkout's ``teacher/notes`` folder, or None (an installed wheel)."""
+    """The checkout's ``teacher/notes`` folder, else the installed ``tplib-teacher``'s, else
+    None (what students install)."""
     folder = Path(__file__).resolve().parents[2] / "teacher" / "notes"
+    if folder.is_dir():
+        return folder
+    try:
+        import tplib_teacher
+    except ImportError:
+        return None
+    folder = tplib_teacher.notes_folder()
     return folder if folder.is_dir() else None
 
 
