@@ -1,8 +1,8 @@
 """Notebook 05's Q11 target: a shape no picture of the report shows, so that neither the density
 builder's menu nor the body it prints passes the check; the check still passes the target's
 own density and names a missing or an extra term.  The target's density is the teacher's key's
-(``teacher/key/q11.glsl``): the check and the picture read it there, and no public call hands it
-out."""
+(``teacher/key/q11.glsl``): tplib stores only its solids and pictures (made from the key by
+tools/make_references.py), and no public call hands it out."""
 import numpy as np
 import pytest
 
@@ -30,17 +30,30 @@ def test_the_notebook_target_is_no_picture_of_the_report():
     assert shapes.check_density_shape(body(KEY_TERMS), TARGET).passed
 
 
-def test_the_target_comes_from_the_key_and_nothing_public_hands_it_out(monkeypatch):
+def test_the_target_is_stored_from_the_key_and_nothing_public_hands_it_out(monkeypatch):
     assert TARGET not in shapes.shape_targets()
     assert not any(hasattr(shapes, name) for name in ("_NOTEBOOK_TERMS", "NOTEBOOK_TERMS"))
-    sphere = "return 2.0 - length(ws);"
-    before = shapes.target_picture(TARGET, size=(48, 48))
-    key = _key.answer  # the passes read the other questions' lines (Q6's slices) from the key
-    monkeypatch.setattr(_key, "answer", lambda q: sphere if q == "q11" else key(q))
-    assert shapes.check_density_shape(sphere, TARGET).passed      # the check reads the key
-    assert not shapes.check_density_shape(body(KEY_TERMS), TARGET).passed
-    after = shapes.target_picture(TARGET, size=(48, 48))          # and so does the picture
-    assert np.abs(after.astype(float) - before).mean() > 5
+    with pytest.raises(ValueError, match="teacher's key"):
+        shapes._target_body(TARGET)
+    # the check and the pictures read the stored results, not the key
+    monkeypatch.setattr(_key, "answer", lambda q: pytest.fail("the key was read"))
+    assert not shapes.check_density_shape("return 2.0 - length(ws);", TARGET).passed
+    assert shapes.check_density_shape(body(KEY_TERMS), TARGET).passed
+    for view in shapes.TARGET_VIEWS:
+        picture = shapes.target_picture(TARGET, **view)
+        assert picture.shape == (*view["size"][::-1], 4) and picture[..., :3].std() > 10
+    with pytest.raises(ValueError, match="stored as pictures"):
+        shapes.target_picture(TARGET, size=(48, 48))
+
+
+def test_the_stored_target_is_the_keys_solid():
+    """The stored solid is what the key's density makes (pass 1 on the corners, here again)."""
+    from tplib.student.checks.volumes import density_volume
+
+    solid = density_volume(_key.answer("q11"), bounds=terms.SHAPE_BOUNDS,
+                           cells=shapes.SHAPE_CELLS) >= 0
+    stored = shapes._target_masks(TARGET, shapes._corner_positions())["wanted"]
+    np.testing.assert_array_equal(stored, solid)
 
 
 def test_no_preset_of_the_builders_menu_passes_the_notebook_target():
@@ -79,8 +92,8 @@ def test_a_missing_or_an_extra_term_is_named():
 
 
 def test_the_notebook_target_is_drawn_and_differs_from_the_reports_last_shape():
-    ours = shapes.target_picture(TARGET, size=(64, 64)).astype(float)
-    report = shapes.target_picture("falloff", size=(64, 64)).astype(float)
+    ours = shapes.target_picture(TARGET, size=(300, 300), pitch=20.0).astype(float)  # stored
+    report = shapes.target_picture("falloff", size=(300, 300), pitch=20.0).astype(float)
     background = ours[0, 0, :3]
     shape = np.any(np.abs(ours[..., :3] - background) > 2, axis=-1)
     assert 0.1 < shape.mean() < 0.9          # a shape, framed

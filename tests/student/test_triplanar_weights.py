@@ -41,8 +41,7 @@ def test_q9_passes_the_exact_normal_and_fails_a_one_sided_difference():
     ellipsoid: exact 0.79°, one-sided difference 13.2° (at any step), the tolerance 2°."""
     # the density 1 − |ws / a| has the gradient −ws / (a² |ws / a|): outward, ws / a²
     exact = "return normalize(ws / vec3(1.69, 1.0, 0.49));"
-    got = ex.gl.call(ex._ellipsoid_vertices_gl, ex.vertex_options("linear", "gradient"),
-                     {"gradient_normal": exact})
+    got = ex._run_on_ellipsoid("q09", "gradient_normal", exact)  # against the lab's, stored
     angles = ex._normal_angles(got)[0]
     assert 0.5 < angles.max() < ex.NORMAL_TOLERANCE_DEG   # 0.79°: within the tolerance
     # ... but it is not the gradient of the density: the check's second surface fails it
