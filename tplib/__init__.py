@@ -11,8 +11,8 @@ _os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 
 __version__ = "0.1.0"
 
-# The exercise blocks of the shaders are blank: the teacher's key (or the student's own lines,
-# once they passed) fills them, registered before any pass can run.
+# The exercise blocks of the shaders are blank: the lab without that step (or the student's own
+# lines, once they passed) fills them, registered before any pass can run.
 from tplib.student import blocks as _blocks  # noqa: E402
 
 _blocks.register()

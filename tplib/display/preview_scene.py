@@ -49,7 +49,7 @@ _SOURCES: dict = {}  # the ES sources of a pass, by its files, snippets, defines
 
 
 def _sources(vertex: str, fragment: str, snippets=None, defines=None) -> dict:
-    # as the pass compiles them: the exercise blocks filled with the teacher's key, or with
+    # as the pass compiles them: the exercise blocks filled with the lab without that step, or with
     # the student's passed lines (gl.load_source hands out the blanks); expanded once per
     # generation of the blocks (a passed answer), not on every exact picture
     from tplib.gl.shaders import _compiled_source, block_generation

@@ -7,7 +7,7 @@ shader file (``shaders/`` of an editable install, or a folder of their own) gets
 recompiled at the next render: each entry remembers the files it was built from and their
 modification times.  The key of an entry holds the lines that filled the exercise blocks
 (:func:`tplib.gl.shaders.set_block_source`), so a student's answer that passed gets its own
-program, and going back to the teacher's key finds the key's again.
+program, and going back to the lines before it finds their program again.
 """
 from __future__ import annotations
 
@@ -256,7 +256,7 @@ def compute(ctx: moderngl.Context, name: str, *, snippets: dict[str, str] | None
 
 def _without_passed_blocks(sources, names, snippets, defines, error):
     """The sources again with the blocks a student's passed answers filled given the lines
-    that depend on no answer (the teacher's key), when the program did not compile with them:
+    that depend on no answer (the lab without that step), when the program did not compile with them:
     a student's lines can pass their check in one stage and not compile in another (a name
     that only the exercise's stage declares).  Warns, naming the first error; raises
     ``error`` when no block changes."""
@@ -265,7 +265,7 @@ def _without_passed_blocks(sources, names, snippets, defines, error):
     if all(again[stage].text == sources[stage].text for stage in sources):
         raise error
     warnings.warn(f"your passed lines do not compile in {', '.join(n for n in names.values() if n)} "
-                  f"({error}); this program uses the lab's lines there instead", UserWarning,
+                  f"({error}); this program draws without them there instead", UserWarning,
                   stacklevel=4)
     return again
 

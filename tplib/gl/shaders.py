@@ -17,8 +17,8 @@ Directives understood by tplib (not GLSL)
 ``#begin snippet NAME`` ... ``#end snippet``
                                      an exercise's hook: the caller's code for ``NAME``
                                      replaces the block; without it, the block source's lines
-                                     (:func:`set_block_source`: tplib's teacher's key, or the
-                                     student's own lines once they passed); without a block
+                                     (:func:`set_block_source`: tplib's lab without that
+                                     step, or the student's own lines once they passed); without a block
                                      source, the block's own lines (a comment: the blank)
 
 A snippet is checked before it reaches the compiler (:mod:`tplib.gl.student_code`), and the
@@ -63,7 +63,7 @@ def set_block_source(fn) -> None:
     NAME`` block when the caller gives no code for ``NAME`` (``None``: the block's own lines).
 
     ``passed`` is False when the loader wants lines that depend on nothing a student did (the
-    program did not compile with the others): tplib gives its teacher's key then, and with
+    program did not compile with the others): tplib gives the lab without that step then, and with
     ``passed=True`` the student's own lines once their answer passed.  tplib registers its
     source when it is imported; the GL layer itself knows no answer.
     """
@@ -227,8 +227,8 @@ def load_source(name: str, snippets: dict[str, str] | None = None,
     """Expand one stage file: resolve ``#include`` and ``#snippet``, add ``#define`` lines.
 
     An exercise block (``#begin snippet NAME``) the caller gives no code for keeps its own
-    lines, the blank: what :func:`tplib.gl.program` compiles there instead (the teacher's key,
-    or a student's passed answer) is never handed out.
+    lines, the blank: what :func:`tplib.gl.program` compiles there instead (the lab without
+    that step, or a student's passed answer) is never handed out.
 
     Parameters
     ----------

@@ -8,7 +8,7 @@ write and where).
 A PASS is only what a check measured: a ``CheckResult(True, ...)`` made by hand shows the same
 green PASS but unlocks nothing.  The check itself records its pass
 (:func:`tplib.student.answers.passed`), :func:`tplib.student.answers.reveal` runs the check again on the answer
-that passed before it shows the teacher's key, and a graded course runs its own locked check
+that passed before it shows what its PASS said, and a graded course runs its own locked check
 cells (``python -m tplib release``).
 """
 from __future__ import annotations
