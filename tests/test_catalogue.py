@@ -29,7 +29,7 @@ def extracted(*modules):
 
 
 def test_extraction_sees_every_hint_and_every_what_to_write():
-    found = extracted("answers.py")
+    found = extracted("student/answers.py")
     for question, steps in answers.HINTS.items():
         for step in steps:
             assert step in found, (question, step)
@@ -40,9 +40,9 @@ def test_extraction_sees_every_hint_and_every_what_to_write():
 
 
 def test_extraction_sees_the_verdicts_words_and_the_refusals():
-    assert set(checks.LABELS.values()) <= extracted("checks.py")
-    assert set(mc._THINK.values()) <= extracted("marching_cubes/lab/exercises.py")
-    assert tries.THINK in extracted("tries.py")
+    assert set(checks.LABELS.values()) <= extracted("student/verdicts.py")
+    assert set(mc._THINK.values()) <= extracted("student/checks/passes.py")
+    assert tries.THINK in extracted("student/tries.py")
 
 
 class Marking:

@@ -1,6 +1,7 @@
-"""The lab's path (00-06) on a small API (issue 19), read from the committed notebooks:
+"""The lab's path (00-06) on a small API, read from the committed notebooks:
 
-* a notebook imports at most three tplib modules (one per part, ``answers``, ``widgets``);
+* a notebook imports its lesson module (``tplib.lessons.NAME as lesson``), the student's side
+  (``tplib.student.answers``) and at most two others (an engine, ``tplib.gl``);
 * no code cell is longer than 12 lines: machinery lives in named, documented functions;
 * the path, 00-06, holds at most 7,500 words of lesson text (markdown);
 * every notebook 01-06 asks at least two predictions, each a code cell tagged ``prediction``,
@@ -20,7 +21,7 @@ from notebook_words import markdown_words
 
 NOTEBOOK_DIR = Path(__file__).resolve().parents[2] / "notebooks"
 PATH = [f"{n:02d}" for n in range(7)]  # 00-06: the lab's path
-MAX_MODULES, MAX_LINES, MIN_PREDICTIONS = 3, 12, 2
+MAX_OTHERS, MAX_LINES, MIN_PREDICTIONS = 2, 12, 2
 MAX_PATH_WORDS = 7500
 PROSE_PREDICTION = re.compile(r"(?i)type your guess|what do you expect\?")
 
@@ -32,17 +33,18 @@ def _notebook(number):
 
 
 def tplib_modules(source: str) -> set[str]:
-    """The tplib modules a cell imports: ``import tplib.x as y``, ``from tplib import x``,
-    ``from tplib.x import name`` (counted as ``tplib.x``)."""
+    """The tplib modules a cell imports: ``import tplib.x as y``, ``from tplib.x import y``
+    (``tplib.x.y`` where that is a module), ``from tplib.x import name`` (``tplib.x``)."""
     found = set()
     for node in ast.walk(ast.parse(source)):
         if isinstance(node, ast.Import):
             found |= {a.name for a in node.names if a.name.split(".")[0] == "tplib"}
         elif isinstance(node, ast.ImportFrom) and node.module and node.module.split(".")[0] == "tplib":
-            if node.module == "tplib":
-                found |= {f"tplib.{a.name}" for a in node.names}
-            else:
-                found.add(node.module)
+            for a in node.names:  # a module of a package counts as itself
+                sub = f"{node.module}.{a.name}"
+                path = NOTEBOOK_DIR.parent.joinpath(*sub.split("."))
+                is_module = path.with_suffix(".py").exists() or (path / "__init__.py").exists()
+                found.add(sub if is_module else node.module)
     return found
 
 
@@ -51,15 +53,21 @@ def _code(nb):
 
 
 def test_module_counter_counts_each_form_once():
-    assert tplib_modules("import tplib.marching_cubes as mc\nfrom tplib import answers, widgets\n"
+    assert tplib_modules("import tplib.marching_cubes as mc\nfrom tplib import gl, parallax\n"
                          "from tplib.display.image_view import interact\nimport numpy") == {
-        "tplib.marching_cubes", "tplib.student.answers", "tplib.display.image_view"}
+        "tplib.marching_cubes", "tplib.gl", "tplib.parallax", "tplib.display.image_view"}
 
 
-@pytest.mark.parametrize("number", [n for n in PATH])
-def test_a_notebook_imports_at_most_three_tplib_modules(number):
-    modules = set().union(*(tplib_modules(c.source) for c in _code(_notebook(number))))
-    assert len(modules) <= MAX_MODULES, f"{number} imports {sorted(modules)}"
+@pytest.mark.parametrize("number", sorted({p.name[:2] for p in NOTEBOOK_DIR.glob("[0-9]*.ipynb")}))
+def test_a_notebook_imports_its_lesson_module_and_at_most_two_others(number):
+    nb = _notebook(number)
+    modules = set().union(*(tplib_modules(c.source) for c in _code(nb)))
+    lesson = {m for m in modules if m.startswith("tplib.lessons")}
+    assert len(lesson) == 1, f"{number} imports {sorted(lesson)} of tplib.lessons"
+    (name,) = lesson
+    assert "from tplib.lessons import " in "".join(c.source for c in _code(nb))
+    others = modules - lesson - {"tplib.student.answers"}
+    assert len(others) <= MAX_OTHERS, f"{number} imports {sorted(others)} besides its lesson"
 
 
 @pytest.mark.parametrize("number", [n for n in PATH])

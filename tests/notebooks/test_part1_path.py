@@ -19,10 +19,13 @@ from tplib.student import key as _key
 NOTEBOOKS = Path(__file__).resolve().parents[2] / "notebooks"
 PART1 = {"00": "00_start_here.ipynb", "01": "01_normal_mapping.ipynb",
          "02": "02_parallax_mapping.ipynb", "10": "10_parallax_further.ipynb"}
-#: issue 19: at most 7,500 words of markdown in 00-06, of which 00-02 take at most 3,000
+LESSONS = {"00": "start_here", "01": "normal_mapping", "02": "parallax_mapping",
+           "10": "parallax_further"}
+"""Each notebook's lesson module (tplib.lessons)."""
+#: at most 7,500 words of markdown in 00-06, of which 00-02 take at most 3,000
 WORD_BUDGET = 3000
 #: the modules whose named functions measure what a prediction is compared with
-MEASURING = {"p1", "start"}
+MEASURING = {"lesson", "p1"}
 
 
 def _cells(number):
@@ -90,8 +93,8 @@ def test_each_prediction_is_held_against_a_measured_value(number):
         assert isinstance(measured, ast.Call), f"{number} {pid}: a literal typed in the notebook"
         func = measured.func
         assert isinstance(func, ast.Attribute) and getattr(func.value, "id", "") in MEASURING, (
-            f"{number} {pid}: measured by {ast.unparse(measured)}, not a function of "
-            f"tplib.parallax or tplib.lessons.start_here")
+            f"{number} {pid}: measured by {ast.unparse(measured)}, not a function of the "
+            f"notebook's lesson module or of tplib.parallax")
         assert any(k.arg == "look" for k in held[0].keywords)
 
 
@@ -121,7 +124,8 @@ def test_q1s_box_says_ombre_propre_not_ombre_portee_and_measures_both():
 
 def test_the_shading_report_measures_ombre_propre_and_no_ombre_portee():
     pytest.importorskip("moderngl")
-    from tplib.parallax import shading_report, shading_not_shadow
+    from tplib.lessons.part1.measurements import shading_not_shadow
+    from tplib.lessons.part1.tables import shading_report
 
     m = shading_not_shadow()
     assert m["away_darkening"] > 10 / 255 and m["flat_difference"] < 1.5 / 255
@@ -218,11 +222,13 @@ def _predictions_with_their_held(number):
 def test_the_measured_value_is_one_a_student_can_guess(number):
     """Run each held cell's measurement (as the notebook does) after a guess: the verdict is
     HELD or MISSED, and for a choice the measured value is one of the choices offered."""
+    import importlib
+
     import tplib.parallax as p1
     from tplib.student import answers
-    from tplib.lessons import start_here as start
 
-    namespace = {"p1": p1, "start": start, "answers": answers}
+    lesson = importlib.import_module("tplib.lessons." + LESSONS[number])
+    namespace = {"p1": p1, "lesson": lesson, "answers": answers}
     for predict, held in _predictions_with_their_held(number):
         pid = predict.args[0].value
         choices = next((ast.literal_eval(k.value) for k in predict.keywords if k.arg == "choices"),
@@ -265,21 +271,21 @@ def test_the_q3_correction_follows_the_box_and_waits_for_the_pass():
     box = next(i for i, c in enumerate(cells) if "Le rapport dit" in c.source
                and "vf_frag_pos" in c.source)
     assert box > _exercise(cells, "q03")
-    assert "p1.space_correction(" in cells[box + 1].source
+    assert "lesson.space_correction(" in cells[box + 1].source
 
 
 @pytest.mark.gl
 def test_space_correction_is_q3s_answer_only_after_its_pass():
-    import tplib.parallax as p1
+    from tplib.lessons import normal_mapping as lesson
     from tplib.student import answers
 
     answers._passed.pop("q03", None)
     assert answers.passed("q03", "by hand").passed  # a hand-made PASS unlocks nothing
-    before = p1.space_correction()
+    before = lesson.space_correction()
     assert "world" not in before and "first" in before, before
     spaces = {v: tuple(s) for v, s in _key.answer("q03").items()}
-    assert p1.check_varying_spaces(spaces).passed
-    after = p1.space_correction()
+    assert lesson.check_varying_spaces(spaces).passed
+    after = lesson.space_correction()
     assert "vf_frag_pos: world space" in after and "e-0" in after, after
 
 
@@ -311,18 +317,20 @@ ANSWER_PHRASES = ("(rgb − 128) / 127", "· 2 − 1", "normalises after decodin
 
 
 def test_help_on_tplib_parallax_tells_no_answer():
-    """The copying student runs help() on every function the page calls (and on p1 itself)."""
+    """The copying student runs help() on every function the page calls (and on the modules)."""
+    import importlib
     import pydoc
 
     import tplib.parallax as p1
 
-    for name in ["tplib.parallax", *p1.__all__]:
-        obj = p1 if name == "tplib.parallax" else getattr(p1, name)
-        if not callable(obj) and obj is not p1:
-            continue
-        text = pydoc.render_doc(obj, renderer=pydoc.plaintext)
-        found = [phrase for phrase in ANSWER_PHRASES if phrase in text]
-        assert not found, f"help(p1.{name}) says {found}"
+    for module in [p1, *(importlib.import_module("tplib.lessons." + m) for m in LESSONS.values())]:
+        for name in [None, *module.__all__]:
+            obj = module if name is None else getattr(module, name)
+            if not callable(obj) and obj is not module:
+                continue
+            text = pydoc.render_doc(obj, renderer=pydoc.plaintext)
+            found = [phrase for phrase in ANSWER_PHRASES if phrase in text]
+            assert not found, f"help({module.__name__}.{name or ''}) says {found}"
 
 
 # --- 10: its predictions are questions, not read off the page above them ------------------------
@@ -339,7 +347,7 @@ def test_10s_intro_does_not_answer_which_mode_holds_the_relief_best():
 @pytest.mark.gl
 def test_p10_layers_does_not_hold_a_guess_of_no_shrink():
     """Its tolerance once held 1 ('it does not shrink') against a measured 1.8."""
-    import tplib.parallax as p1
+    from tplib.lessons import parallax_further as lesson
     from tplib.student import answers
 
     cells = _cells("10")
@@ -348,7 +356,7 @@ def test_p10_layers_does_not_hold_a_guess_of_no_shrink():
     tolerance = next(ast.literal_eval(k.value) for k in call.keywords if k.arg == "tolerance")
     close = dict(camera_pitch=70.0, camera_yaw=20.0, camera_distance=2.2, height_scale=0.08,
                  size=512)
-    shrink = p1.steep_against_pom(close, layers=(8, 16, 32, 64)).shrink
+    shrink = lesson.steep_against_pom(close, layers=(8, 16, 32, 64)).shrink
     for guess, kind in ((1, "MISSED"), (round(shrink), "HELD"), (8, "MISSED")):
         answers.predict("p10_layers", guess, tolerance=tolerance)
         assert answers.held("p10_layers", shrink, look="").kind == kind, (guess, shrink)
