@@ -1,3 +1,4 @@
-"""What the Part 2 notebooks read: the exercises and their checks, the density builder, the
-figures, the GPU state (texture units, tables read back) and the accuracy measurements.
-Nothing outside this subpackage imports it, except the figure registry (by name)."""
+"""What notebooks 03-07 and 11-13 show of Part 2: what each pass writes (:mod:`.pass_outputs`)
+and costs (:mod:`.pass_timings`), the GPU state (:mod:`.gpu_state`), the accuracy of normals
+and vertices (:mod:`.accuracy`), the density builder and studies (:mod:`.density_builder`,
+:mod:`.density_study`), panels, views and figures."""
