@@ -1,4 +1,4 @@
-"""How fast pictures follow the hand in a real browser (issues 13 and 21), as a student gets them.
+"""How fast pictures follow the hand in a real browser, as a student gets them.
 
     python benchmarks/bench_browser.py                      # this tree alone (about 3 minutes)
     python benchmarks/bench_browser.py --against 672be45    # and another commit, same run

@@ -1,5 +1,5 @@
 """What a class costs: each notebook run top to bottom in a fresh kernel, and the class size a node
-gives for stated assumptions (issue 23).
+gives for stated assumptions.
 
     python benchmarks/bench_class.py                      # every notebook, then the sizing
     python benchmarks/bench_class.py --notebooks 00,03    # some of them

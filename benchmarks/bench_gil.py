@@ -1,4 +1,4 @@
-"""Does the kernel's other threads run while the GL thread draws? (issue 13, the GIL)
+"""Does the kernel's other threads run while the GL thread draws? (the GIL)
 
     python benchmarks/bench_gil.py
 

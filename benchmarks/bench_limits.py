@@ -1,4 +1,4 @@
-"""The measured limits of issue 22: the longest loop and the biggest density that work on each
+"""The measured limits: the longest loop and the biggest density that work on each
 path, and the time from Ctrl-C to the student's prompt during long GLSL work.
 
     python benchmarks/bench_limits.py            # about 2 to 5 minutes on llvmpipe
@@ -9,7 +9,7 @@ Three tables:
 * ``loop``: a density whose loop adds exactly 0 when it runs whole
   (``1 - length(ws) + (x - n)``, ``x`` counted up ``n`` times), extracted at 32³ on each path;
   ``points`` against the loop-free sphere's.  A loop the driver cuts shrinks the surface, or
-  (since issue 22) is refused before compiling: ``refused``.
+  is refused before compiling: ``refused``.
 * ``density``: densities of N sine terms (about 31 characters each), extracted at 12³ on each
   path, first call (compile + the first dispatch's machine code) and the same call again.
 * ``interrupt``: a fresh process runs the largest density, a thread sends it SIGINT after 1 s;

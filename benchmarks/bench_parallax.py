@@ -1,7 +1,7 @@
 """Part 1 speed: one 512² frame per mode, and the slider round trip (render + PNG encode).
 
 Run:  python benchmarks/bench_parallax.py
-Goals (issue 3): POM ≤ 16 ms a frame, slider round trip ≤ 50 ms.  The machine may be shared:
+Goals: POM ≤ 16 ms a frame, slider round trip ≤ 50 ms.  The machine may be shared:
 the table gives the median and the best of the repeats, and the ratio to the normal-mapped
 frame measured in the same run.
 

@@ -1,4 +1,4 @@
-"""Widget change → new picture, at 64³ (issue 5; goal ≤ 100 ms on llvmpipe).
+"""Widget change → new picture, at 64³ (goal ≤ 100 ms on llvmpipe).
 
 What a change of each kind of widget costs in ``05_density_functions`` / ``06_triplanar``:
 

@@ -1,4 +1,4 @@
-"""numpy volume → mesh (issue 13, part 4): the upload, and ``extract`` against VTK.
+"""numpy volume → mesh: the upload, and ``extract`` against VTK.
 
     python benchmarks/bench_volume.py            # 256³ (about a minute)
     python benchmarks/bench_volume.py 64,128

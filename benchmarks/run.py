@@ -1,4 +1,4 @@
-"""All of tplib's benchmarks in one command, and the marching-cubes speed table of issue 6.
+"""All of tplib's benchmarks in one command, and the marching-cubes speed table.
 
     python -m benchmarks                      # or: python benchmarks/run.py
     python benchmarks/run.py --sizes 32,64,128,256 --json out.json

@@ -1,7 +1,7 @@
 """Words of lesson text in a notebook: the words of its markdown cells (whitespace-separated
 tokens, so a formula or a table cell counts as what a reader has to read through).
 
-The lab's path, 00-06, holds at most 7,500 words (issue 19); each notebook's share is held by
+The lab's path, 00-06, holds at most 7,500 words; each notebook's share is held by
 its own test.  ``python tests/notebook_words.py notebooks/0*.ipynb`` prints the counts and
 their sum.
 """

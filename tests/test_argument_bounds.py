@@ -1,4 +1,4 @@
-"""Every argument has a bound checked before the work starts (issue 22, items 3 and 5):
+"""Every argument has a bound checked before the work starts:
 bounds that are not numbers, that overflow float32 or are thinner than its resolution; a world
 of too many blocks; #define lines that double the text."""
 import time

@@ -164,9 +164,10 @@ def test_an_engines_face_is_small_and_engine_only(package, most):
     assert not outside, f"tplib.{package} shows names of {sorted(outside)}"
 
 
-def test_no_issue_numbers_in_the_library():
+def test_no_issue_numbers_in_the_library_and_its_tests():
     import re
-    found = [f"{p.relative_to(ROOT.parent)}:{i + 1}" for p in ROOT.rglob("*.py")
+    files = [*ROOT.rglob("*.py"), *(ROOT.parent / "tests").rglob("*.py")]
+    found = [f"{p.relative_to(ROOT.parent)}:{i + 1}" for p in files
              for i, line in enumerate(p.read_text(encoding="utf-8").splitlines())
              if re.search(r"\bissues? \d+", line)]
     assert not found, found

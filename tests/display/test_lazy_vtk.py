@@ -1,4 +1,4 @@
-"""VTK (pyvista) loads only when a 3D view or a mesh is made (issue 23): it is about 60 MiB of
+"""VTK (pyvista) loads only when a 3D view or a mesh is made: it is about 60 MiB of
 a kernel that may never show one, so no module a notebook imports loads it, and neither do
 the lab's pictures."""
 import subprocess

@@ -1,7 +1,7 @@
 """The live preview (tplib.display.preview, preview.js): the lab's GLSL drawn by WebGL2 in headless
 Chromium against the offscreen moderngl picture, and the kernel's side of it.
 
-Parity (issue 21, item 3): for every Part 1 mode at 02's camera and for Part 2's render of an
+Parity: for every Part 1 mode at 02's camera and for Part 2's render of an
 extracted surface at 06's camera, the preview's pixels against ``render()`` of the same
 values, at three slider values each: mean |difference| ≤ 2/255 and ≥ 99 % of the pixels within
 8/255.  The preview runs in a plain page here (``preview.js`` alone, the scene and blobs as the

@@ -1,4 +1,4 @@
-"""tplib.display.view3d: the notebooks' 3D views drawn by the lab's pass 4, without VTK (issue 23).
+"""tplib.display.view3d: the notebooks' 3D views drawn by the lab's pass 4, without VTK.
 
 The numpy sphere is checked against its analytic surface and against VTK's own sphere source
 drawn the same way; the welded mesh in numpy against the pyvista mesh ``to_mesh`` builds; and a

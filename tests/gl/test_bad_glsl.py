@@ -1,4 +1,4 @@
-"""Bad GLSL through every public entry point that takes GLSL (issue 14).
+"""Bad GLSL through every public entry point that takes GLSL.
 
 Each row of :data:`DENSITY_KINDS`, :data:`LIBRARY_KINDS` and :data:`EXERCISE_KINDS` is one kind
 of mistake, with what the student must be told: the exception type, whose input holds the error
@@ -308,7 +308,7 @@ CHECK_KINDS = [
     ("extra brace", lambda right: right + "\n}", 1),
     ("#include of a missing file", lambda right: right + '\n#include "nope.glsl"', 1),
     ("undeclared name", lambda right: right + "\nfloat broken = undefined_name;", 1),
-    # issue 22: was a link error about 'outtripos' (Q5, Q9), "never reads 'in_tripos'" (Q10)
+    # was a link error about 'outtripos' (Q5, Q9), "never reads 'in_tripos'" (Q10)
     ("for loop missing its increment",
      lambda right: right + "\nfor (int k = 0; k < 3; ) { float unused = 1.0; }", 1),
 ]
@@ -328,7 +328,7 @@ def test_bad_glsl_in_an_exercise_check_fails_on_the_students_line(kind, question
     assert check(rights[-1]).passed
 
 
-# -- impossible arguments and densities that are not finite (issue 14, items 2, 3 and 8) --------
+# -- impossible arguments and densities that are not finite --------
 
 NAN, INF = float("nan"), float("inf")
 SPHERE_NAN = "sqrt(1.0 - dot(ws, ws))"  # NaN wherever |ws| > 1: 100 % NaN normals before

@@ -1,4 +1,4 @@
-"""A context that cannot be made gets advice for its own cause (issue 22, item 10): an
+"""A context that cannot be made gets advice for its own cause: an
 x11 backend without a display and MESA_GL_VERSION_OVERRIDE are not fixed by installing EGL."""
 import os
 import subprocess

@@ -1,4 +1,4 @@
-"""The GL layer under hostile input (issue 14) and its structure (issue 10): the GL thread's
+"""The GL layer under hostile input and its structure: the GL thread's
 stack, failed compiles that release their programs, the shader reader kept in its folders,
 Mesa's shader cache, a lost context, the misspelt-uniform warning, the per-context cache."""
 import ast
@@ -24,7 +24,7 @@ def _run(code: str, **env) -> subprocess.CompletedProcess:
                           env={**os.environ, **env}, timeout=600)
 
 
-# -- structure (issue 10) ------------------------------------------------------------------
+# -- structure ------------------------------------------------------------------
 
 def _imports(path: Path) -> set[str]:
     """Modules of tplib that ``path`` imports, at module level or inside functions."""
@@ -220,7 +220,7 @@ print('same result:', (mc.build_density('1.0 - length(ws)', bounds=B, cells=4) =
     assert proc.stdout.split("\n")[:3] == ["lost: True", "new context: True", "same result: True"]
 
 
-# -- issue 10: misspelt uniforms, the cache helper ------------------------------------------
+# -- misspelt uniforms, the cache helper ------------------------------------------
 
 def test_set_uniforms_warns_once_about_a_name_no_program_declares():
     def run(ctx):
@@ -295,7 +295,7 @@ def test_context_cache_keeps_contexts_apart_and_releases_tuples_and_dicts_whole(
 
 
 def test_every_cache_of_gl_objects_is_a_context_cache():
-    """One cache helper (issue 10): the parts' caches are ContextCaches, so a lost context's
+    """One cache helper: the parts' caches are ContextCaches, so a lost context's
     clear_all reaches them, and no module outside gl/cache.py keys anything by id(ctx)."""
     from tplib.marching_cubes import fast_path as _compute
     from tplib.marching_cubes.densities import noise

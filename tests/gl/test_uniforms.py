@@ -1,5 +1,5 @@
 """``program[name]`` for a uniform a program lacks names the uniform and the shader files, and
-says why (issue 22, item 6: a shader edited on disk that leaves ``self_shadow`` unused gave a
+says why (a shader edited on disk that leaves ``self_shadow`` unused gave a
 bare ``KeyError: 'self_shadow'``)."""
 import shutil
 

@@ -1,4 +1,4 @@
-"""A real JupyterHub with hub/jupyterhub_config.py: three students at once (issue 23).
+"""A real JupyterHub with hub/jupyterhub_config.py: three students at once.
 
 JupyterHub, configurable-http-proxy (npm) and three single-user servers on 127.0.0.1 only.  The
 test loads the one-server recipe unchanged and swaps in what a test needs:

@@ -1,4 +1,4 @@
-"""hub/: the one-server recipe, the Zero to JupyterHub values and bench_class agree (issue 23).
+"""hub/: the one-server recipe, the Zero to JupyterHub values and bench_class agree.
 
 The recipe itself runs in a real hub in tests/hub/test_hub.py; here, fast, what must be the same
 in every form: the students' environment, the memory limit, the culling, the lab's folder."""

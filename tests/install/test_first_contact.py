@@ -1,4 +1,4 @@
-"""What a new student meets first (issue 15): the README's two commands, skip reasons, notebooks
+"""What a new student meets first: the README's two commands, skip reasons, notebooks
 that a save in JupyterLab leaves unchanged, the shipped JupyterLab settings, and verdicts that
 keep their colours (the shipped exercises' WAITING is test_notebook_exercises').
 

@@ -1,5 +1,5 @@
 """``python -m tplib figures --out`` refuses what it cannot write with a clean message, no
-traceback, and leaves nothing half-written (issue 22, item 7)."""
+traceback, and leaves nothing half-written."""
 import errno
 import subprocess
 import sys

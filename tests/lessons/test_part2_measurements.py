@@ -1,4 +1,4 @@
-"""What the predictions of notebooks 04-06 are checked against (issue 19): each named function
+"""What the predictions of notebooks 04-06 are checked against: each named function
 measures the passes, and agrees with what theory or numpy says independently."""
 import time
 

@@ -354,7 +354,7 @@ def test_gradient_normals_are_right_in_the_outermost_cells(method, step):
     assert angle[~edge].max() < 1.0
 
 
-# -- the transform-feedback path's memory cap (issue 14, item 4) ---------------------------------
+# -- the transform-feedback path's memory cap ---------------------------------
 
 def _numpy_triangle_count(volume):
     """Triangles of marching cubes on ``volume`` by the case table, in numpy (independent of GL)."""
@@ -417,7 +417,7 @@ def test_the_transform_feedback_path_refuses_a_surface_over_its_budget_in_a_fres
     for line in refusals:
         assert f"the surface has {expected} triangles" in line
         assert "at most 9709 in TRANSFORM_FEEDBACK_BYTES = 1048576 bytes" in line
-        # the compute path holds it, so it is named (issue 22: only then)
+        # the compute path holds it, so it is named (only then)
         assert "use method='compute', which holds this surface" in line and "fewer cells" in line
     assert f"compute: {expected}" in lines
     sphere = mc.extract("1.0 - length(ws)", bounds=SPHERE_BOUNDS, cells=24,
@@ -425,7 +425,7 @@ def test_the_transform_feedback_path_refuses_a_surface_over_its_budget_in_a_fres
     assert f"sphere: {sphere}" in lines
 
 
-# -- exact zeros at grid corners (issue 14, item 9) -----------------------------------------------
+# -- exact zeros at grid corners -----------------------------------------------
 
 @pytest.mark.parametrize("method", ["transform_feedback", "compute"])
 def test_a_welded_mesh_with_zeros_at_corners_has_no_degenerate_triangle_and_survives_files(
@@ -469,7 +469,7 @@ def test_a_surface_cut_by_the_box_has_open_edges_and_one_inside_it_has_none():
     assert boundary_edges(inside) == 0 and boundary_edges(cut) > 0
 
 
-# -- the weld's way without duplicates (issue 13, numpy volume → mesh) ---------------------------
+# -- the weld's way without duplicates (numpy volume → mesh) ---------------------------
 
 def _weld_by_sorting(vertices, triangles):
     """The weld as np.unique on positions does it, every time (the reference)."""

@@ -342,7 +342,7 @@ def test_a_wrong_density_still_points_at_the_students_line_on_the_compute_path()
                    method="compute")
 
 
-# -- the two paths compared where both ran (issue 14, item 11) ------------------------------------
+# -- the two paths compared where both ran ------------------------------------
 
 def test_two_paths_that_disagree_on_the_triangle_count_warn_once():
     """The counts each path gave one GLSL density and grid are compared (stated counts here,

@@ -1,4 +1,4 @@
-"""``import tplib.marching_cubes as mc`` on a small API (issue 19): the names notebooks call are
+"""``import tplib.marching_cubes as mc`` on a small API: the names notebooks call are
 ``mc.__all__``, none of them a module, no function named like a module of the package, and
 notebook 03 reaches nothing else through ``mc``."""
 import ast

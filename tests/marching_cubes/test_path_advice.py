@@ -1,5 +1,5 @@
 """A surface too big for one path names the other only when the other holds it, so the two
-paths' errors never send the student back and forth (issue 22, item 10)."""
+paths' errors never send the student back and forth."""
 import dataclasses
 
 import pytest

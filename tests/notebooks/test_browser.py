@@ -203,7 +203,7 @@ def check_checkbox(nb: bh.Notebook, description: str) -> None:
 def test_parallax_height_scale(open_notebook):
     import tplib.parallax as px
 
-    nb = open_notebook("10_parallax_further.ipynb")  # the sliders with every mode (issue 19)
+    nb = open_notebook("10_parallax_further.ipynb")  # the sliders with every mode
     nb.run_all()
     check_slider(nb, "height_scale")
     # and the picture is tplib's own render of the values the page shows

@@ -141,7 +141,7 @@ def test_06s_number_predictions_hold_near_the_measure_only():
     view = dict(up="z", yaw=35, pitch=20, size=(320, 320), texture=texture, texture_scale=1.5)
     off = mc.render(rock, texturing="triplanar", occlusion=False, **view)
     on = mc.render(rock, texturing="triplanar", occlusion=True, **view)
-    measures = {"p13_occlusion": brightness_ratio(off, on),  # moved to 13 (issue 19)
+    measures = {"p13_occlusion": brightness_ratio(off, on),  # moved to 13
                 "p06_stretched": 100 * naive_stretch_share(rock, 2.0)}
     notebooks = {"p13_occlusion": "13_texturing_further", "p06_stretched": "06_triplanar_texturing"}
     for pid, measured in measures.items():

@@ -1,4 +1,4 @@
-"""Part 1's notebooks (00-02, and 10 going further) as issue 19 wants them, read from the
+"""Part 1's notebooks (00-02, and 10 going further) as the lab's path wants them, read from the
 committed files (no kernel): within their word budget, every prediction a cell checked against
 a measured value, Q2's formula and Q4's neighbours off the page before their exercises, the
 content errors of Q1 and Q3 fixed, no code shown through ``inspect``.

@@ -1,4 +1,4 @@
-"""Notebooks 04-06 hold what the lab asks (issue 19): at most 2,800 words of lesson text
+"""Notebooks 04-06 hold what the lab asks: at most 2,800 words of lesson text
 together, what goes beyond the lab in the going-further notebooks 12 and 13, each linked from
 where it branches off, and linked only after the exercise it would give away."""
 import re

@@ -1,4 +1,4 @@
-"""The path's time (issue 19): tools/path_time.py's model over the recorded walk, and 00's map.
+"""The path's time: tools/path_time.py's model over the recorded walk, and 00's map.
 
 * the model counts what it says it counts (a notebook built here, numbers known);
 * the recorded walk (tools/path_walk.json) covers every exercise of the path, and each of its

@@ -1,5 +1,5 @@
 """The «Le rapport dit / En réalité» boxes of notebooks 05 and 06 say what the measurement
-says (issue 19, content errors 1 and 5):
+says:
 
 * Q12: the report's signed weights n / (n.x + n.y + n.z) leave [0, 1] only for mixed signs:
   (−1, 0, 0) gives (1, 0, 0), (−0.6, 0.8, 0) gives (−3, 4, 0); notebook 06 no longer says a

@@ -1,4 +1,4 @@
-"""The notebooks teach by asking (issue 11), read from their committed .ipynb files (no kernel,
+"""The notebooks teach by asking, read from their committed .ipynb files (no kernel,
 no GL context):
 
 * every question Q1-Q12 has an exercise cell (cell tags ``exercise`` and ``qNN``) and a hint
@@ -192,7 +192,7 @@ def test_no_varying_space_named_before_q03():
 
 
 def test_the_search_catches_a_printed_answer(tmp_path):
-    """Control: the offender issue 11 found in 02 (the offset lines printed by shader_lines,
+    """Control: the offender once found in 02 (the offset lines printed by shader_lines,
     when parallax.glsl held them; here a file of the search path that holds the key's lines)
     is caught, and the blanked listing is not."""
     (tmp_path / "leaky_parallax.glsl").write_text(

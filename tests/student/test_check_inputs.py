@@ -1,4 +1,4 @@
-"""Exercise checks take what a student may write (issue 22, item 9): numpy scalars are
+"""Exercise checks take what a student may write: numpy scalars are
 numbers; a bool is no hint step."""
 import numpy as np
 import pytest

@@ -1,4 +1,4 @@
-"""The teacher's key (issue 18): the answers live in teacher/key only, the passes draw with
+"""The teacher's key: the answers live in teacher/key only, the passes draw with
 them until the student's own passed, and no public call hands an answer out without a pass."""
 from __future__ import annotations
 

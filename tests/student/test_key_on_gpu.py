@@ -1,4 +1,4 @@
-"""The teacher's key on the GPU (issue 18): with the blocks blank in the shaders, the passes draw
+"""The teacher's key on the GPU: with the blocks blank in the shaders, the passes draw
 with the key's lines, the checks compare with the key (never with an earlier passed answer),
 and Q12's guard judges what the code does."""
 from __future__ import annotations

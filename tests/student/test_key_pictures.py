@@ -1,5 +1,5 @@
 """The lab's pictures before any answer are byte for byte those drawn when the answers sat in
-the shader files (issue 18): every pass's output that an exercise block feeds, drawn now with
+the shader files: every pass's output that an exercise block feeds, drawn now with
 the teacher's key filling the blank blocks, against digests recorded at commit 824a366 (before
 the blocks were blanked) by ``python tests/key_pictures.py``.
 

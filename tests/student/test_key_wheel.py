@@ -1,4 +1,4 @@
-"""The wheel carries the teacher's key packed (issue 18): ``tplib/_key.bin``, made by the build
+"""The wheel carries the teacher's key packed: ``tplib/_key.bin``, made by the build
 hook (hatch_build.py) from teacher/key, never written into the source tree; no key line in plain
 text in any file of the wheel; the installed copy's key is the folder's."""
 from __future__ import annotations

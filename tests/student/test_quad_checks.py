@@ -218,7 +218,7 @@ def test_a_tenth_q03_try_within_a_minute_is_refused(clock):
 
 
 def test_a_loop_over_one_varying_is_slowed_down(clock):
-    """The brute force of issue 18: changing one entry at a time, 30 pairs each; with the
+    """The brute force once tried: changing one entry at a time, 30 pairs each; with the
     limit a loop gets 9 answers a minute."""
     judged = 0
     for space in SPACES:

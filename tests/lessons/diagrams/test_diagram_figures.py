@@ -1,4 +1,4 @@
-"""The seven diagrams of issue 12 are registered, written at least 200 px each way, not blank,
+"""The seven diagrams are registered, written at least 200 px each way, not blank,
 and each a different picture."""
 import itertools
 
