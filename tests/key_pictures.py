@@ -34,17 +34,20 @@ def outputs() -> dict[str, np.ndarray]:
     out["list_triangles"] = mc.list_triangles(SPHERE, **grid)
     for interpolation in ("midpoint", "linear"):
         for normals in ("face", "gradient"):
+            options = mc.SurfaceOptions(interpolation=interpolation, normals=normals,
+                                        occlusion_rays=4)
             out[f"gen_vertices_{interpolation}_{normals}"] = mc.gen_vertices(
-                SPHERE, interpolation=interpolation, normals=normals, occlusion_rays=4, **grid)
+                SPHERE, options=options, **grid)
     for method in ("transform_feedback", "compute"):
         for texturing in ("none", "naive", "triplanar", "weights"):
             out[f"picture_{method}_{texturing}"] = mc.picture(
-                SPHERE, bounds=BOUNDS, cells=16, size=(96, 96), texturing=texturing,
-                method=method)
+                SPHERE, bounds=BOUNDS, cells=16, size=(96, 96),
+                options=mc.SurfaceOptions(method=method), style=mc.Style(texturing=texturing))
         for interpolation in ("midpoint", "linear"):
+            options = mc.SurfaceOptions(method=method, normals="gradient",
+                                        interpolation=interpolation)
             out[f"extract_{method}_{interpolation}"] = np.asarray(
-                mc.extract(SPHERE, bounds=BOUNDS, cells=20, method=method, normals="gradient",
-                           interpolation=interpolation).points)
+                mc.extract(SPHERE, bounds=BOUNDS, cells=20, options=options).points)
     return out
 
 

@@ -11,6 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from tplib.validate import choice, finite, in_range
+
 UPS = ("y", "z")
 """The world axes a picture may show upward."""
 
@@ -72,8 +74,28 @@ def axis_rotation(axis, angle: float) -> np.ndarray:
 
 @dataclass(frozen=True)
 class OrbitCamera:
-    """An orbit camera around ``target``: yaw and pitch in degrees, distance in world units,
-    ``up`` the world axis drawn upward ("y" or "z")."""
+    """An orbit camera around ``target``, validated when made: where Part 2's pictures
+    (:func:`tplib.marching_cubes.render`, :func:`tplib.marching_cubes.picture`) look from.
+
+    Parameters
+    ----------
+    yaw, pitch : float
+        Degrees around the target: yaw about the up axis, pitch above it, from -89 to 89.
+    distance : float, optional
+        From the target, in world units, positive (default: the box fills the picture).
+    target : 3 floats, optional
+        The point looked at (default: the centre of the box drawn).
+    fov : float
+        Vertical field of view in degrees, more than 0 and less than 180.
+    up : {"y", "z"}
+        The world axis drawn upward (the composite's pillars stand along z).
+
+    Raises
+    ------
+    ValueError
+        A value that is not a finite number, or outside its range (the message gives it); an
+        unknown up axis.
+    """
 
     yaw: float = 30.0
     pitch: float = 25.0
@@ -81,6 +103,29 @@ class OrbitCamera:
     target: tuple[float, float, float] | None = None
     fov: float = 40.0
     up: str = "y"
+
+    def __post_init__(self):
+        choice("up", self.up, UPS)
+        set_ = object.__setattr__  # frozen: the validated values replace the given ones
+        set_(self, "yaw", finite("yaw", self.yaw))
+        set_(self, "pitch", in_range("pitch", self.pitch, -89.0, 89.0, " degrees"))
+        if self.distance is not None:
+            distance = finite("distance", self.distance)
+            if distance <= 0:
+                raise ValueError(f"distance must be positive (world units), got {distance!r}")
+            set_(self, "distance", distance)
+        if self.target is not None:
+            try:
+                target = tuple(finite("target", x) for x in self.target)
+            except TypeError:
+                target = ()
+            if len(target) != 3:
+                raise ValueError(f"target must be three finite numbers, got {self.target!r}")
+            set_(self, "target", target)
+        fov = finite("fov", self.fov)
+        if not 0 < fov < 180:
+            raise ValueError(f"fov must be more than 0 and less than 180 degrees, got {fov!r}")
+        set_(self, "fov", fov)
 
     def matrices(self, lo, hi, aspect):
         """(model-view-projection matrix, eye position in world coordinates) for a picture of

@@ -60,7 +60,7 @@ def test_the_four_spheres_are_the_passes_on_the_captioned_settings():
     pictures = _images(lesson_views.smoothing_steps(cells=6, size=(48, 48)))
     assert len(pictures) == 4
     for picture, (interpolation, normals) in zip(pictures, accuracy.COMBINATIONS):
-        expected = shading.picture(accuracy.SPHERE, bounds=accuracy.SPHERE_BOUNDS, cells=6,
+        expected = shading.picture(accuracy.SPHERE, bounds=accuracy.MEASURED_SPHERE_BOUNDS, cells=6,
                                    interpolation=interpolation, normals=normals, size=(48, 48))
         assert picture.shape[:2] == expected.shape[:2]
         assert np.abs(picture[..., :3].astype(int) - expected[..., :3]).max() <= 1

@@ -7,7 +7,7 @@ sliders move the camera, so each follows the other.  The picture is drawn live
 when a frame at full size would take longer than :data:`FRAME_BUDGET_S`; at rest, the lossless
 picture at full size.
 
->>> view = orbit_render(mesh, texturing="triplanar")   # doctest: +SKIP
+>>> view = orbit_render(mesh, style=Style(texturing="triplanar"))   # doctest: +SKIP
 >>> view                                                # drag it, turn the wheel
 """
 from __future__ import annotations
@@ -222,7 +222,8 @@ def _wrap(yaw: float) -> float:
 
 
 def orbit_render(vertices, *, size=(384, 384), yaw: float = 30.0, pitch: float = 25.0,
-                 zoom: float = 1.0, controls: dict | None = None, **render_options) -> OrbitView:
+                 zoom: float = 1.0, up: str = "y", style=None,
+                 controls: dict | None = None) -> OrbitView:
     """An :class:`OrbitView` of :func:`tplib.marching_cubes.render` (the lab's pass 4).
 
     Parameters
@@ -231,29 +232,33 @@ def orbit_render(vertices, *, size=(384, 384), yaw: float = 30.0, pitch: float =
         What :func:`tplib.marching_cubes.render` draws.
     size, yaw, pitch, zoom, controls
         As :class:`OrbitView`; ``zoom`` 1 is ``render``'s own framing (the mesh fills the
-        picture), 2 half its distance.
-    **render_options
-        The other keywords of ``render`` (``texturing``, ``up``, ``texture``...), fixed.
+        picture), 2 half its distance.  A control named after a field of
+        :class:`tplib.marching_cubes.Style` (``texturing``, ``wireframe``...) sets it.
+    up : {"y", "z"}
+        The world axis drawn upward (:class:`tplib.camera.OrbitCamera`).
+    style : tplib.marching_cubes.Style, optional
+        How the surface is shaded, where no control says otherwise.
 
     Returns
     -------
     OrbitView
     """
-    from tplib.camera import OrbitCamera
-    from tplib.marching_cubes.passes.render import _as_vertices, bounding_box, render
+    from dataclasses import replace
 
-    data = _as_vertices(vertices)
-    if "distance" in render_options:
-        raise ValueError("orbit_render sets the distance from zoom: pass zoom=, not distance=")
+    from tplib.camera import OrbitCamera
+    from tplib.marching_cubes.passes.render import (_as_vertices, bounding_box, render,
+                                                    render_style)
+
+    data, style = _as_vertices(vertices), render_style(style)
     base = None
     if len(data):
         lo, hi = bounding_box(data)
-        _, eye = OrbitCamera(up=render_options.get("up", "y")).matrices(lo, hi, 1.0)
+        _, eye = OrbitCamera(up=up).matrices(lo, hi, 1.0)
         base = float(np.linalg.norm(eye - (lo + hi) / 2))
 
     def draw(yaw, pitch, zoom, size, **others):
         distance = None if base is None else base / zoom
-        return render(data, yaw=yaw, pitch=pitch, distance=distance, size=size,
-                      **render_options, **others)
+        return render(data, size=size, camera=OrbitCamera(yaw, pitch, distance, up=up),
+                      style=replace(style, **others) if others else style)
 
     return OrbitView(draw, yaw=yaw, pitch=pitch, zoom=zoom, size=size, controls=controls)

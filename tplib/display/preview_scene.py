@@ -100,7 +100,7 @@ def surface_scene(params: dict) -> tuple[dict, dict]:
     from tplib.marching_cubes.passes.gen_vertices import VERTEX
     from tplib.marching_cubes.textures import default_texture
 
-    data, style, blobs = params["vertices"], params["style"], {}
+    data, style, camera, blobs = params["vertices"], params["style"], params["camera"], {}
     texture = None
     if style.texturing in ("naive", "triplanar"):
         tile = default_texture() if style.texture is None else style.texture
@@ -117,9 +117,9 @@ def surface_scene(params: dict) -> tuple[dict, dict]:
                      "attributes": {"in_vert": [3, 0], "in_norm": [3, 12], "in_occ": [1, 24]}},
         "textures": {} if texture is None else {"surface_texture": texture},
         "box": [lo.tolist(), hi.tolist()],
-        "camera": {"fov": 40.0, "up": params["up"],
-                   "target": None if params["target"] is None else list(params["target"])},
-        "values": {"yaw": params["yaw"], "pitch": params["pitch"], "distance": params["distance"],
+        "camera": {"fov": camera.fov, "up": camera.up,
+                   "target": None if camera.target is None else list(camera.target)},
+        "values": {"yaw": camera.yaw, "pitch": camera.pitch, "distance": camera.distance,
                    "occlusion": style.occlusion, "wireframe": style.wireframe,
                    "texture_scale": style.texture_scale, "sharpness": style.sharpness,
                    "colour": list(style.colour), "background": list(style.background)},

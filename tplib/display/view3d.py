@@ -52,11 +52,12 @@ def show(mesh, *, window_size=(640, 420), title: str | None = None, color=None,
     tplib.display.orbit.OrbitView
     """
     from tplib.display.orbit import orbit_render
+    from tplib.marching_cubes.passes.render import Style
 
     vertices = surface_vertices(mesh, smooth=smooth_shading)
-    options = {} if color is None else {"colour": _lit_colour(color)}
+    colour = {} if color is None else {"colour": _lit_colour(color)}
     view = orbit_render(vertices, size=tuple(window_size), yaw=yaw, pitch=pitch,
-                        wireframe=bool(show_edges), **options)
+                        style=Style(wireframe=bool(show_edges), **colour))
     if title:
         import html
 

@@ -1,6 +1,6 @@
 """The pipeline above the lab's passes: density → records → vertices in one chain on the GL
-thread (:func:`surface_gl`), by the lab's passes or the compute path, with its argument preamble
-(:func:`surface_arguments`), the choice of path (:data:`METHODS`, :func:`auto_method`) and the
+thread (:func:`surface_gl`), by the lab's passes or the compute path, with what it makes a
+surface from (:class:`SurfaceRequest`, :func:`surface_request`), the choice of path (:data:`METHODS`, :func:`auto_method`) and the
 pass clock.  extract, picture, the world and shading all run it.
 """
 from __future__ import annotations
@@ -13,16 +13,13 @@ import numpy as np
 
 from tplib import gl
 from tplib.validate import choice
-from tplib.marching_cubes import fast_path as _compute
+from tplib.marching_cubes import compute_path
 from tplib.marching_cubes.passes.build_density import density_texture_gl
-from tplib.marching_cubes.passes.gen_vertices import VERTEX, VertexOptions, vertex_options, vertices_gl
+from tplib.marching_cubes.passes.gen_vertices import VERTEX, vertices_gl
 from tplib.marching_cubes.grid import Density, Grid, make_density, make_grid
+from tplib.marching_cubes.options import METHODS, SurfaceOptions, surface_options
 from tplib.marching_cubes.passes.list_triangles import RECORD, triangle_records_gl
-
-METHODS = ("auto", "transform_feedback", "compute")
-"""How passes 2 and 3 run: ``"transform_feedback"``, the lab's geometry shaders; ``"compute"``,
-the compute path (the same triangles); ``"auto"``, the faster of the two for the grid
-(:func:`auto_method`)."""
+from tplib.marching_cubes.passes.render import DrawBuffers
 
 OUTPUTS = ("draw", "draw_indexed", "vertices", "records", "mesh")
 """What :func:`surface_gl` leaves: a vertex buffer to draw (``"draw"``), the same or, where the
@@ -63,15 +60,33 @@ def resolve_method(method: str, grid: Grid) -> str:
     return auto_method(grid.cells) if method == "auto" else method
 
 
-def surface_arguments(density, bounds, cells, library, interpolation, normals, gradient_step,
-                      occlusion_rays, occlusion_steps, occlusion_length, method, seed, uniforms):
-    """The validated (grid, density, vertex options, method) of extract, picture and
-    shading.surface (``method`` "auto" resolved for the grid)."""
+@dataclass(frozen=True)
+class SurfaceRequest:
+    """What :func:`surface_gl` makes a surface from, validated (:func:`surface_request`).
+
+    Attributes
+    ----------
+    grid : Grid
+    density : Density
+    options : SurfaceOptions
+    method : {"transform_feedback", "compute"}
+        ``options.method`` with ``"auto"`` resolved for the grid.
+    """
+
+    grid: Grid
+    density: Density
+    options: SurfaceOptions
+    method: str
+
+
+def surface_request(density, bounds, cells, options) -> SurfaceRequest:
+    """The validated grid, density, options and method of extract, picture and
+    shading.surface (``"auto"`` resolved for the grid)."""
+    options = surface_options(options)
     grid = make_grid(bounds, cells, texture_limit=gl.limits().max_3d_texture_size)
-    spec = make_density(density, grid, library, seed=seed, uniforms=uniforms)
-    options = vertex_options(interpolation, normals, gradient_step, occlusion_rays,
-                             occlusion_steps, occlusion_length)
-    return grid, spec, options, resolve_method(method, grid)
+    spec = make_density(density, grid, options.library, seed=options.seed,
+                        uniforms=options.uniform_values)
+    return SurfaceRequest(grid, spec, options, resolve_method(options.method, grid))
 
 
 @dataclass
@@ -101,7 +116,7 @@ class SurfaceBuffers:
         indices per triangle into ``buffer``, which then holds each shared vertex once
         (``count`` is still three per triangle).
     slabs : tuple
-        The compute path's draw order hint (:class:`_compute.DrawBuffers`), for ``draw_gl``.
+        The compute path's draw order hint, for ``draw_gl`` (:class:`DrawBuffers`).
     """
 
     volume: object
@@ -112,6 +127,11 @@ class SurfaceBuffers:
     triangles: np.ndarray | None = None
     index_buffer: object = None
     slabs: tuple = ()
+
+    @property
+    def draw_buffers(self) -> DrawBuffers:
+        """What pass 4 draws of these buffers (:func:`tplib.marching_cubes.passes.render.draw_gl`)."""
+        return DrawBuffers(self.buffer, self.index_buffer, self.count, self.slabs)
 
 
 _TRIANGLE_COUNTS = gl.ContextCache("triangle count by path", maxsize=64)
@@ -142,22 +162,22 @@ def warn_if_paths_disagree(ctx, spec: Density, grid: Grid, method: str, triangle
         _TRIANGLE_COUNTS.discard(ctx, key)  # once per disagreement
 
 
-def surface_gl(ctx, scope, spec: Density, grid: Grid, options: VertexOptions, *,
-               method: str = "auto", output: str = "draw", skip_empty: bool = False,
-               instanced: bool = True, keep_volume: bool = False,
+def surface_gl(ctx, scope, request: SurfaceRequest, *, output: str = "draw",
+               skip_empty: bool = False, instanced: bool = True, keep_volume: bool = False,
                milliseconds: dict | None = None) -> SurfaceBuffers:
     """Passes 1-3 back to back on the GL thread, every GL object tracked by ``scope``: the one
     chain density → records → vertices that extract, picture, the world and shading run.
 
     Parameters
     ----------
-    method : {"auto", "transform_feedback", "compute"}
-        See :data:`METHODS`.  The compute path's vertex buffer belongs to its workspace (valid
-        until its next call): it is drawn, not tracked.  For a GLSL density with no occlusion
-        rays, the compute path skips pass 1: it evaluates the density where it needs a sample
-        (the same values), and writing the volume would cost more than the whole extraction.
-        It builds the volume with occlusion rays (each ray step would evaluate 8 corners) and
-        where :func:`_compute.evaluates_in_place` says no.
+    request : SurfaceRequest
+        The grid, the density, the options and the path (:data:`METHODS`).  The compute
+        path's vertex buffer belongs to its workspace (valid until its next call): it is
+        drawn, not tracked.  For a GLSL density with no occlusion rays, the compute path
+        skips pass 1: it evaluates the density where it needs a sample (the same values), and
+        writing the volume would cost more than the whole extraction.  It builds the volume
+        with occlusion rays (each ray step would evaluate 8 corners) and where
+        :func:`compute_path.evaluates_in_place` says no.
     output : {"draw", "draw_indexed", "vertices", "records", "mesh"}
         What to leave (:data:`OUTPUTS`).  ``"draw"``: the vertex buffer, three vertices per
         triangle.  ``"draw_indexed"``: on the compute path with gradient normals, the welded
@@ -166,7 +186,7 @@ def surface_gl(ctx, scope, spec: Density, grid: Grid, options: VertexOptions, *,
         need a vertex per triangle corner); otherwise as ``"draw"``.  ``"vertices"``: the
         vertices read back as numpy.  ``"records"``: the vertices and each triangle's record.
         ``"mesh"``: what the caller needs to weld the mesh: the compute path with gradient
-        normals reads back its own welded mesh (``triangles``, :func:`_compute.mesh_gl`, each
+        normals reads back its own welded mesh (``triangles``, :func:`compute_path.mesh_gl`, each
         vertex once); otherwise the vertices and records, to weld by grid edge.
     skip_empty : bool
         As in :func:`tplib.marching_cubes.passes.list_triangles.triangle_records_gl` (transform
@@ -190,7 +210,7 @@ def surface_gl(ctx, scope, spec: Density, grid: Grid, options: VertexOptions, *,
         When the other path gave this GLSL density and grid a different number of triangles
         (:func:`warn_if_paths_disagree`).
     """
-    method = resolve_method(method, grid)
+    spec, grid, options, method = request.density, request.grid, request.options, request.method
     out = _surface_gl(ctx, scope, spec, grid, options, method, output, skip_empty, instanced,
                       keep_volume, milliseconds)
     warn_if_paths_disagree(ctx, spec, grid, method, out.count // 3)
@@ -204,14 +224,14 @@ def _surface_gl(ctx, scope, spec, grid, options, method, output, skip_empty, ins
         output = "records"  # no welded mesh of its own: the caller welds by the records
     clock = _Clock(ctx, milliseconds)
     in_place = (method == "compute" and not keep_volume and options.occlusion_rays == 0
-                and _compute.evaluates_in_place(spec))
+                and compute_path.evaluates_in_place(spec))
     if in_place:
         try:
             return _compute_surface(ctx, spec, None, grid, options, output, clock)
         except gl.ShaderError:
             # a name of the student's that the compute passes use too: take the texture (its
             # pass reports the error on the student's line if the code is wrong)
-            _compute.refuse_in_place(spec)
+            compute_path.refuse_in_place(spec)
     volume = scope.track(density_texture_gl(ctx, spec, grid, instanced=instanced))
     clock("build_density")
     if method == "compute":
@@ -233,17 +253,17 @@ def _surface_gl(ctx, scope, spec, grid, options, method, output, skip_empty, ins
 def _compute_surface(ctx, density, volume, grid, options, output, clock) -> SurfaceBuffers:
     """The compute path's half of :func:`surface_gl`, from the texture or the formula."""
     if output == "mesh":
-        vertices, triangles = _compute.mesh_gl(ctx, density, grid, options)
+        vertices, triangles = compute_path.mesh_gl(ctx, density, grid, options)
         clock("compute (list_triangles + gen_vertices)")
         return SurfaceBuffers(volume, None, 3 * len(triangles), vertices, None, triangles)
     if output in ("vertices", "records"):
         with_records = output == "records"
-        out = _compute.triangles_gl(ctx, density, grid, options, with_records=with_records)
+        out = compute_path.triangles_gl(ctx, density, grid, options, with_records=with_records)
         vertices, records = out if with_records else (out, None)
         clock("compute (list_triangles + gen_vertices)")
         return SurfaceBuffers(volume, None, len(vertices), vertices, records)
     indexed = output == "draw_indexed" and options.normals == "gradient"
-    drawn = _compute.vertex_buffer_gl(ctx, density, grid, options, indexed=indexed)
+    drawn = compute_path.vertex_buffer_gl(ctx, density, grid, options, indexed=indexed)
     clock("compute (list_triangles + gen_vertices)")
     return SurfaceBuffers(volume, drawn.vertices, drawn.count, index_buffer=drawn.indices,
                           slabs=drawn.slabs)

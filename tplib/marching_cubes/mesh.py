@@ -97,7 +97,8 @@ class WeldedMesh:
 
 def welded_mesh(grid: Grid | None, records, vertices, triangles=None) -> WeldedMesh:
     """gen_vertices' output welded by grid edge (``grid`` and ``records``), or a welded mesh's
-    shared ``vertices`` and ``triangles`` (:func:`_compute.mesh_gl`), as a :class:`WeldedMesh`."""
+    shared ``vertices`` and ``triangles`` (:func:`tplib.marching_cubes.compute_path.mesh_gl`),
+    as a :class:`WeldedMesh`."""
     if len(vertices) == 0:
         return WeldedMesh(np.zeros((0, 3)), np.zeros((0, 3)), np.zeros(0), np.zeros((0, 3), np.int64))
     if triangles is None:
@@ -113,7 +114,8 @@ def welded_mesh(grid: Grid | None, records, vertices, triangles=None) -> WeldedM
 
 def to_mesh(grid: Grid | None, records, vertices, welded: bool, triangles=None):
     """Build the pyvista mesh from gen_vertices' output (and the grid and records, to weld),
-    or from a welded mesh's shared vertices and ``triangles`` (:func:`_compute.mesh_gl`).
+    or from a welded mesh's shared vertices and ``triangles``
+    (:func:`tplib.marching_cubes.compute_path.mesh_gl`).
 
     A welded mesh holds each position once and no zero-area triangle (:func:`weld`,
     :func:`welded_mesh`); a soup is the passes' triangles as they are, three vertices each,

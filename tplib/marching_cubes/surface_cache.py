@@ -11,6 +11,7 @@ is the two in one call.
 from __future__ import annotations
 
 from collections import OrderedDict
+from dataclasses import replace
 
 import numpy as np
 
@@ -19,7 +20,8 @@ from tplib.marching_cubes.passes.build_density import build_density
 from tplib.marching_cubes.densities import noise as _noise
 from tplib.marching_cubes.densities import terms
 from tplib.marching_cubes.passes.render import render
-from tplib.marching_cubes.chain import surface_arguments, surface_gl
+from tplib.marching_cubes.chain import surface_gl, surface_request
+from tplib.marching_cubes.options import SurfaceOptions, surface_options
 
 CACHE_SIZE = 16
 _surfaces: OrderedDict = OrderedDict()
@@ -38,10 +40,7 @@ def clear_cache() -> None:
     _surfaces.clear()
 
 
-def surface(density, *, bounds, cells, seed: int = 1, interpolation: str = "linear",
-            normals: str = "gradient", gradient_step: float = 1.0, occlusion_rays: int = 0,
-            occlusion_steps: int = 16, uniforms: dict | None = None,
-            method: str = "auto") -> np.ndarray:
+def surface(density, *, bounds, cells, options: SurfaceOptions | None = None) -> np.ndarray:
     """The triangles where ``density`` is 0, by the GPU passes, with the noise volumes bound.
 
     Parameters
@@ -49,14 +48,13 @@ def surface(density, *, bounds, cells, seed: int = 1, interpolation: str = "line
     density : str or ndarray
         GLSL in ``ws`` (an expression, or statements ending with ``return ...;``, e.g. the body
         :func:`tplib.marching_cubes.densities.terms.compose` makes), or corner samples.
-    bounds, cells, interpolation, normals, gradient_step, occlusion_rays, occlusion_steps
+    bounds, cells
         As in :func:`tplib.marching_cubes.extract`.
-    seed : int
-        Which noise volumes ``noiseVol0..3`` hold (:func:`tplib.marching_cubes.densities.noise.bind`).
-    uniforms : dict, optional
-        Uniform values of the density shader, e.g. ``terms.weight_uniforms(weights)``.
-    method : {"auto", "transform_feedback", "compute"}
-        As in :func:`tplib.marching_cubes.extract` (the same triangles).
+    options : SurfaceOptions, optional
+        As in :func:`tplib.marching_cubes.extract` (the path gives the same triangles); the
+        options' ``library`` comes after this module's :func:`library`, ``seed`` says which
+        noise volumes ``noiseVol0..3`` hold (:func:`tplib.marching_cubes.densities.noise.bind`),
+        ``uniforms`` are the density shader's, e.g. ``terms.weight_uniforms(weights)``.
 
     Returns
     -------
@@ -64,16 +62,17 @@ def surface(density, *, bounds, cells, seed: int = 1, interpolation: str = "line
         Three vertices per triangle (the same inputs give the cached array back: do not
         modify it).
     """
-    grid, spec, options, method = surface_arguments(density, bounds, cells, library(), interpolation,
-                                            normals, gradient_step, occlusion_rays,
-                                            occlusion_steps, None, method, seed, uniforms)
-    key = (spec.glsl, None if spec.volume is None else spec.volume.tobytes(), grid, options,
-           spec.seed, spec.uniforms, method,
+    options = surface_options(options)
+    request = surface_request(density, bounds, cells,
+                              replace(options, library=library() + options.library))
+    spec = request.density
+    key = (spec.glsl, None if spec.volume is None else spec.volume.tobytes(), request.grid,
+           request.options, request.method,
            gl.shaders.block_generation())  # a passed answer now fills the exercise blocks
     if key in _surfaces:
         _surfaces.move_to_end(key)
         return _surfaces[key]
-    vertices = gl.call(_surface_gl, spec, grid, options, method)
+    vertices = gl.call(_surface_gl, request)
     vertices.setflags(write=False)
     _surfaces[key] = vertices
     while len(_surfaces) > CACHE_SIZE:
@@ -95,19 +94,13 @@ def volume(density, *, bounds, cells, seed: int = 1, uniforms: dict | None = Non
                          uniforms=uniforms)
 
 
-def _surface_gl(ctx, spec, grid, options, method):
+def _surface_gl(ctx, request):
     with gl.Scope() as scope:
-        return surface_gl(ctx, scope, spec, grid, options, method=method, output="vertices").vertices
+        return surface_gl(ctx, scope, request, output="vertices").vertices
 
 
-def picture(density, *, bounds, cells, seed: int = 1, interpolation: str = "linear",
-            normals: str = "gradient", gradient_step: float = 1.0, occlusion_rays: int = 0,
-            uniforms: dict | None = None, method: str = "auto",
-            **style) -> np.ndarray:
-    """:func:`surface` then :func:`tplib.marching_cubes.render` (``style`` holds render's
-    keywords: ``texturing``, ``up``, the camera, ...)."""
-    vertices = surface(density, bounds=bounds, cells=cells, seed=seed,
-                       interpolation=interpolation, normals=normals,
-                       gradient_step=gradient_step, occlusion_rays=occlusion_rays,
-                       uniforms=uniforms, method=method)
-    return render(vertices, **style)
+def picture(density, *, bounds, cells, options: SurfaceOptions | None = None,
+            **view) -> np.ndarray:
+    """:func:`surface` then :func:`tplib.marching_cubes.render` (``view`` holds render's
+    keywords: ``size``, ``camera``, ``style``)."""
+    return render(surface(density, bounds=bounds, cells=cells, options=options), **view)

@@ -11,15 +11,19 @@ from tplib import gl
 from tplib.i18n import _
 from tplib.validate import is_integer
 from tplib.marching_cubes.densities.shapes import COMPOSITE
-from tplib.marching_cubes.passes.gen_vertices import VERTEX, vertex_options
+from tplib.camera import OrbitCamera
+from tplib.marching_cubes.chain import SurfaceRequest, resolve_method, surface_gl
 from tplib.marching_cubes.grid import make_density, make_grid, vector3
-from tplib.marching_cubes.passes.render import render
-from tplib.marching_cubes.chain import resolve_method, surface_gl
+from tplib.marching_cubes.options import SurfaceOptions, surface_options
+from tplib.marching_cubes.passes.gen_vertices import VERTEX
+from tplib.marching_cubes.passes.render import Style, render
 
 BLOCKS = (3, 3, 8)
 BLOCK_CELLS = 32
 BLOCK_SIZE = (2.2, 2.2, 2.0)
 WORLD_ORIGIN = (-3.27, -3.27, -8.0)  # no corner on the pillars' axes, where 1/length is infinite
+CAMERA = OrbitCamera(yaw=35.0, pitch=15.0, distance=30.0, up="z")
+"""Where :meth:`World.picture` looks from: the pillars run along z, so the world stands upright."""
 
 
 @dataclass
@@ -45,13 +49,11 @@ class World:
         from tplib.marching_cubes.mesh import to_mesh  # pyvista, loaded when asked for
         return to_mesh(None, None, self.vertices, welded=False)
 
-    def picture(self, **kwargs) -> np.ndarray:
-        """The world drawn by :func:`tplib.marching_cubes.render` (same keywords)."""
-        kwargs.setdefault("up", "z")     # the pillars run along z: the world stands upright
-        kwargs.setdefault("yaw", 35.0)
-        kwargs.setdefault("pitch", 15.0)
-        kwargs.setdefault("distance", 30.0)
-        return render(self.vertices, **kwargs)
+    def picture(self, *, size=(512, 512), camera: OrbitCamera = CAMERA,
+                style: Style | None = None) -> np.ndarray:
+        """The world drawn by :func:`tplib.marching_cubes.render` (same keywords; the camera
+        by default :data:`CAMERA`)."""
+        return render(self.vertices, size=size, camera=camera, style=style)
 
 
 MAX_WORLD_BLOCKS = 4096
@@ -77,8 +79,7 @@ def _check_world_size(blocks, block_cells) -> None:
 
 def build_world(density: str = COMPOSITE, *, blocks=BLOCKS, block_cells: int = BLOCK_CELLS,
                 block_size=BLOCK_SIZE, origin=WORLD_ORIGIN, progress: bool = True,
-                library: str = "", method: str = "auto", seed: int = 1,
-                uniforms: dict | None = None, **vertex_kwargs) -> World:
+                options: SurfaceOptions | None = None) -> World:
     """Build the lab's world block by block.
 
     Parameters
@@ -95,13 +96,9 @@ def build_world(density: str = COMPOSITE, *, blocks=BLOCKS, block_cells: int = B
         World position of the lowest corner of block (0, 0, 0).
     progress : bool
         Show a progress bar (tqdm; a widget bar in a notebook).
-    library, seed, uniforms
-        As in :func:`tplib.marching_cubes.build_density`.
-    method : {"auto", "transform_feedback", "compute"}
-        How each block's triangles are made, as in :func:`tplib.marching_cubes.extract`
-        (``"auto"``: :func:`tplib.marching_cubes.auto_method` of a block's cells).
-    vertex_kwargs
-        ``interpolation``, ``normals``, ``occlusion_rays``, ... as in ``gen_vertices``.
+    options : SurfaceOptions, optional
+        As in :func:`tplib.marching_cubes.extract`; ``method`` "auto" picks the path by a
+        block's cells (:func:`tplib.marching_cubes.auto_method`).
 
     Returns
     -------
@@ -119,20 +116,21 @@ def build_world(density: str = COMPOSITE, *, blocks=BLOCKS, block_cells: int = B
     if not (size > 0).all():
         raise ValueError(f"block_size must be three positive numbers, got {block_size!r}")
     origin = np.array(vector3("origin", origin))
-    options = vertex_options(**vertex_kwargs)
+    options = surface_options(options)
     indices = list(np.ndindex(*blocks))
     limit = gl.limits().max_3d_texture_size
     grids = [make_grid((origin + size * b, origin + size * (np.array(b) + 1)), block_cells,
                        texture_limit=limit) for b in indices]
-    method = resolve_method(method, grids[0])
-    spec = make_density(density, grids[0], library, seed=seed, uniforms=uniforms)
+    method = resolve_method(options.method, grids[0])
+    spec = make_density(density, grids[0], options.library, seed=options.seed,
+                        uniforms=options.uniform_values)
     from tqdm.auto import tqdm
 
     bar = tqdm(total=len(indices), desc="blocks", unit="block", disable=not progress)
     parts, counts = [], np.zeros(blocks, np.int64)
     start = time.perf_counter()
     for b, grid in zip(indices, grids):
-        v = gl.call(_block_gl, spec, grid, options, method)
+        v = gl.call(_block_gl, SurfaceRequest(grid, spec, options, method))
         parts.append(v)
         counts[b] = len(v) // 3
         bar.update(1)
@@ -141,7 +139,6 @@ def build_world(density: str = COMPOSITE, *, blocks=BLOCKS, block_cells: int = B
     return World(np.concatenate(parts) if parts else np.zeros(0, VERTEX), counts, seconds)
 
 
-def _block_gl(ctx, spec, grid, options, method):
+def _block_gl(ctx, request):
     with gl.Scope() as scope:
-        return surface_gl(ctx, scope, spec, grid, options, method=method, output="vertices",
-                          skip_empty=True).vertices
+        return surface_gl(ctx, scope, request, output="vertices", skip_empty=True).vertices

@@ -14,10 +14,10 @@ pytestmark = pytest.mark.gl
 
 def test_texels_per_pixel_match_the_pixel_footprint():
     numbers = stretching.stretching()
-    view = stretching.CLOSE_VIEW
+    camera = stretching.CLOSE_CAMERA
     # the wall faces the camera: a pixel covers 2 d tan(fov/2) / height world units
     half_fov = math.radians(OrbitCamera.fov) / 2
-    world_per_pixel = 2 * view["distance"] * math.tan(half_fov) / stretching.SIZE[1]
+    world_per_pixel = 2 * camera.distance * math.tan(half_fov) / stretching.SIZE[1]
     expected = world_per_pixel / stretching.TEXTURE_SCALE * 256
     nx, ny = numbers["naive"]
     tx, ty = numbers["triplanar"]

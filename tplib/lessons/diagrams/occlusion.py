@@ -25,6 +25,7 @@ from tplib.marching_cubes import build_density, gen_vertices, list_triangles, ra
 from tplib.marching_cubes.densities import terms
 from tplib.marching_cubes import surface_cache as shading
 from tplib.marching_cubes.grid import make_grid
+from tplib.marching_cubes.options import SurfaceOptions
 from tplib.lessons.part2.shape_figures import composite_body
 
 CELLS = 40
@@ -59,8 +60,10 @@ def occlusion_of(rays: int, *, length_cells: float = LENGTH_CELLS, steps: int = 
     density, grid = (density, grid) if density is not None else rock()
     records = _records(density, grid["bounds"], grid["cells"], grid["library"])
     spacing = max(_grid(grid).spacing)
-    return gen_vertices(density, records, occlusion_rays=rays, occlusion_steps=steps,
-                        occlusion_length=length_cells * spacing, **grid)
+    options = SurfaceOptions(occlusion_rays=rays, occlusion_steps=steps,
+                             occlusion_length=length_cells * spacing, library=grid["library"])
+    return gen_vertices(density, records, bounds=grid["bounds"], cells=grid["cells"],
+                        options=options)
 
 
 def sample_trilinear(volume: np.ndarray, grid, points) -> np.ndarray:

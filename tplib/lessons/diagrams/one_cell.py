@@ -19,6 +19,7 @@ from tplib import gl
 from tplib.lessons.figure_book import figure, figure_pixels, new_figure
 from tplib.marching_cubes import build_density, gen_vertices, list_triangles, tables
 from tplib.marching_cubes.grid import make_grid
+from tplib.marching_cubes.options import SurfaceOptions
 from tplib.marching_cubes.densities.shapes import SPHERE_BOUNDS
 
 SPHERE = "1.0 - length(ws)"
@@ -103,8 +104,9 @@ def step_cell(i: int, j: int, k: int, *, density=SPHERE, bounds=SPHERE_BOUNDS,
     else:
         volume, records = _passes.__wrapped__(density, grid.lo, grid.hi, grid.cells)
     mine = records[(records["cell"] == np.array(cell)).all(axis=1)]
-    linear = gen_vertices(density, mine, bounds=bounds, cells=cells, interpolation="linear")
-    midpoint = gen_vertices(density, mine, bounds=bounds, cells=cells, interpolation="midpoint")
+    linear, midpoint = (gen_vertices(density, mine, bounds=bounds, cells=cells,
+                                     options=SurfaceOptions(interpolation=interpolation))
+                        for interpolation in ("linear", "midpoint"))
     corners = np.array(cell) + np.array(tables.CORNERS)
     positions = np.array(grid.lo) + corners * np.array(grid.spacing)
     densities = volume[corners[:, 0], corners[:, 1], corners[:, 2]]

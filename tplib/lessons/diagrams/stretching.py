@@ -11,12 +11,16 @@ times the tile's size in texels, is the texels per pixel.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from functools import lru_cache
 
 import numpy as np
 
+from tplib.camera import OrbitCamera
 from tplib.lessons.figure_book import figure, figure_pixels, new_figure
 from tplib.marching_cubes import render
+from tplib.marching_cubes.options import SurfaceOptions
+from tplib.marching_cubes.passes.render import Style
 from tplib.marching_cubes.densities import terms
 from tplib.marching_cubes import surface_cache as shading
 from tplib.lessons.part2.shape_figures import composite_body
@@ -24,9 +28,9 @@ from tplib.marching_cubes.textures import DEFAULT_SIZE, grid_texture, rock_textu
 
 TEXTURE_SCALE = 1.5           # world units per tile, as q12_naive / q12_triplanar
 SIZE = (320, 320)
-FULL_VIEW = dict(up="z", yaw=35.0, pitch=20.0)
+FULL_CAMERA = OrbitCamera(yaw=35.0, pitch=20.0, up="z")
 WALL = (1.68, -0.75, -0.94)   # a point on a steep wall of the rock (normal about +x)
-CLOSE_VIEW = dict(up="z", yaw=-8.0, pitch=10.0, distance=1.6, target=WALL)
+CLOSE_CAMERA = OrbitCamera(yaw=-8.0, pitch=10.0, distance=1.6, target=WALL, up="z")
 RAMP_TOP = 0.5                # ramp values 0..0.5: 0.8 × 0.5 + lighting stays under 1
 TEETH = 8                     # the ramp repeats 8 times across the tile: 8 × finer than 8 bits
 STEP = 4                      # pixels between the two samples of a difference
@@ -37,7 +41,7 @@ def rock_vertices() -> np.ndarray:
     """The Q12 rock (composite with noise, 64³ cells), as q12_naive and q12_triplanar draw it:
     by the lab's passes, whose triangle order those figures' pixels depend on."""
     return shading.surface(composite_body("noise"), bounds=terms.SHAPE_BOUNDS, cells=64,
-                           occlusion_rays=16, method="transform_feedback")
+                           options=SurfaceOptions(occlusion_rays=16, method="transform_feedback"))
 
 
 def ramp_texture(size: int = DEFAULT_SIZE) -> np.ndarray:
@@ -50,7 +54,7 @@ def ramp_texture(size: int = DEFAULT_SIZE) -> np.ndarray:
     return np.round(image * 255).astype(np.uint8)
 
 
-def texture_coordinates(texturing: str, view: dict, *, size=SIZE, vertices=None):
+def texture_coordinates(texturing: str, camera: OrbitCamera, *, size=SIZE, vertices=None):
     """The (u, v) coordinates the shader sampled at every pixel, in teeth of the ramp (one
     tooth = 1 / :data:`TEETH` of the tile, so known only up to a whole tooth), NaN where the
     lighting is near saturation.
@@ -60,11 +64,10 @@ def texture_coordinates(texturing: str, view: dict, *, size=SIZE, vertices=None)
     ndarray (h, w, 2) float
     """
     vertices = rock_vertices() if vertices is None else vertices
-    common = dict(size=size, texturing=texturing, occlusion=False,
-                  texture_scale=TEXTURE_SCALE, **view)
-    black = render(vertices, texture=np.zeros((DEFAULT_SIZE, DEFAULT_SIZE, 3), np.uint8),
-                   **common)[..., :3].astype(float)
-    ramp = render(vertices, texture=ramp_texture(), **common)[..., :3].astype(float)
+    style = Style(texturing=texturing, occlusion=False, texture_scale=TEXTURE_SCALE)
+    black, ramp = (render(vertices, size=size, camera=camera, style=replace(style, texture=t))
+                   [..., :3].astype(float)
+                   for t in (np.zeros((DEFAULT_SIZE, DEFAULT_SIZE, 3), np.uint8), ramp_texture()))
     sampled = (ramp - black) / 255.0 / 0.8 / RAMP_TOP  # position in the tooth, 0..1
     uv = sampled[..., :2].copy()
     uv[black.max(axis=-1) > 255 * (1 - 0.8 * RAMP_TOP) - 2] = np.nan  # would saturate
@@ -94,11 +97,12 @@ def texels_per_pixel(uv: np.ndarray, mask=None, texels: int = DEFAULT_SIZE) -> t
     return out[0], out[1]
 
 
-def wall_mask(view: dict, *, size=SIZE, vertices=None, steep: float = 0.15) -> np.ndarray:
+def wall_mask(camera: OrbitCamera, *, size=SIZE, vertices=None, steep: float = 0.15) -> np.ndarray:
     """Pixels of steep surface: the triplanar weights picture's blue (xy projection) below
     ``steep``, and not background."""
     vertices = rock_vertices() if vertices is None else vertices
-    weights = render(vertices, size=size, texturing="weights", **view)[..., :3].astype(float) / 255
+    weights = render(vertices, size=size, camera=camera,
+                     style=Style(texturing="weights"))[..., :3].astype(float) / 255
     covered = np.abs(weights.sum(axis=-1) - 1.0) < 0.05  # the weights sum to 1 on the surface
     return covered & (weights[..., 2] < steep)
 
@@ -111,8 +115,8 @@ def stretching() -> dict:
     dict
         ``{"naive": (x, y), "triplanar": (x, y), "wall_pixels": n}``
     """
-    mask = wall_mask(CLOSE_VIEW)
-    out = {t: texels_per_pixel(texture_coordinates(t, CLOSE_VIEW), mask)
+    mask = wall_mask(CLOSE_CAMERA)
+    out = {t: texels_per_pixel(texture_coordinates(t, CLOSE_CAMERA), mask)
            for t in ("naive", "triplanar")}
     out["wall_pixels"] = int(mask.sum())
     return out
@@ -131,12 +135,13 @@ def stretching_figure(texture: np.ndarray | None = None) -> np.ndarray:
     numbers = stretching()
     fig = new_figure(figsize=(13.5, 9.0), dpi=80)
     grid = fig.add_gridspec(2, 3, width_ratios=(1, 1, 0.62))
-    for row, (view, where) in enumerate(((FULL_VIEW, "the whole rock"),
-                                          (CLOSE_VIEW, "close-up of a steep wall"))):
+    for row, (camera, where) in enumerate(((FULL_CAMERA, "the whole rock"),
+                                            (CLOSE_CAMERA, "close-up of a steep wall"))):
         for col, texturing in enumerate(("naive", "triplanar")):
             ax = fig.add_subplot(grid[row, col])
-            ax.imshow(render(v, size=SIZE, texturing=texturing, texture=texture,
-                             texture_scale=TEXTURE_SCALE, **view))
+            ax.imshow(render(v, size=SIZE, camera=camera,
+                             style=Style(texturing=texturing, texture=texture,
+                                         texture_scale=TEXTURE_SCALE)))
             title = f"{texturing}: {where}"
             if row == 1:
                 x, y = numbers[texturing]
@@ -168,9 +173,10 @@ def stretching_panel():
     textures = {"grid": grid_texture(), "rock": rock_texture()}
 
     def draw(texturing, texture, view):
-        return render(rock_vertices(), size=SIZE, texturing=texturing, texture=textures[texture],
-                      texture_scale=TEXTURE_SCALE,
-                      **(CLOSE_VIEW if view == "close-up" else FULL_VIEW))
+        return render(rock_vertices(), size=SIZE,
+                      camera=CLOSE_CAMERA if view == "close-up" else FULL_CAMERA,
+                      style=Style(texturing=texturing, texture=textures[texture],
+                                  texture_scale=TEXTURE_SCALE))
 
     controls = {"texturing": w.ToggleButtons(options=["naive", "triplanar"],
                                              description="texturing"),

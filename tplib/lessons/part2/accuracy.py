@@ -11,6 +11,7 @@ from tplib.i18n import _
 from tplib.marching_cubes import tables
 from tplib.marching_cubes.passes.gen_vertices import gen_vertices
 from tplib.marching_cubes.grid import make_grid
+from tplib.marching_cubes.options import SurfaceOptions
 from tplib.marching_cubes.passes.list_triangles import list_triangles
 
 
@@ -96,7 +97,8 @@ def interpolation_weights(cells: int = 16) -> dict:
     kw = dict(bounds=((-1.3,) * 3, (1.3,) * 3), cells=cells)
     grid = make_grid(**kw, texture_limit=gl.limits().max_3d_texture_size)
     records = list_triangles("1.0 - length(ws)", **kw)
-    vertices = gen_vertices("1.0 - length(ws)", records, normals="face", **kw)
+    vertices = gen_vertices("1.0 - length(ws)", records, options=SurfaceOptions(normals="face"),
+                            **kw)
     corner, edges = np.array(tables.CORNERS), np.array(tables.EDGE_CORNERS)
     cell = np.repeat(records["cell"], 3, axis=0)
     edge = records["edges"].reshape(-1)
@@ -115,7 +117,9 @@ def interpolation_weights(cells: int = 16) -> dict:
 
 # ------------------------------------------- what the predictions of 04 and 06 are checked against
 SPHERE = "1.0 - length(ws)"
-SPHERE_BOUNDS = ((-1.25,) * 3, (1.25,) * 3)
+#: the box notebook 04 measures the sphere in, 1.25 each way (wider than
+#: :data:`tplib.marching_cubes.SPHERE_BOUNDS`, 1.2: its coarse grids keep a margin of cells)
+MEASURED_SPHERE_BOUNDS = ((-1.25,) * 3, (1.25,) * 3)
 #: the four settings of notebook 04: (interpolation, normals)
 COMBINATIONS = (("midpoint", "face"), ("midpoint", "gradient"), ("linear", "gradient"),
                 ("linear", "face"))
@@ -125,8 +129,9 @@ def sphere_mode_errors(cells: int = 12) -> dict:
     """:func:`sphere_errors` of the unit sphere made by the lab's passes in each of the four
     :data:`COMBINATIONS`: ``{(interpolation, normals): errors}``."""
     from tplib.marching_cubes.surface_cache import surface
-    return {(i, n): sphere_errors(surface(SPHERE, bounds=SPHERE_BOUNDS, cells=cells,
-                                          interpolation=i, normals=n)) for i, n in COMBINATIONS}
+    return {(i, n): sphere_errors(surface(SPHERE, bounds=MEASURED_SPHERE_BOUNDS, cells=cells,
+                                          options=SurfaceOptions(interpolation=i, normals=n)))
+            for i, n in COMBINATIONS}
 
 
 def what_rounds_the_outline(cells: int = 12) -> str:
@@ -146,8 +151,9 @@ def distance_ratio(interpolation: str = "linear", cells: int = 16) -> float:
     """By how many times the mean distance of the sphere's vertices to the exact sphere falls
     when the cells double from ``cells`` to ``2 · cells`` (gradient normals)."""
     from tplib.marching_cubes.surface_cache import surface
-    coarse, fine = (sphere_errors(surface(SPHERE, bounds=SPHERE_BOUNDS, cells=c,
-                                          interpolation=interpolation))["mean_distance"]
+    options = SurfaceOptions(interpolation=interpolation)
+    coarse, fine = (sphere_errors(surface(SPHERE, bounds=MEASURED_SPHERE_BOUNDS, cells=c,
+                                          options=options))["mean_distance"]
                     for c in (cells, 2 * cells))
     return coarse / fine
 

@@ -28,7 +28,9 @@ from tplib.marching_cubes.densities import terms
 from tplib.marching_cubes.densities.noise import QUALITIES, octave_uniforms
 from tplib.marching_cubes.passes.gen_vertices import VERTEX
 from tplib.marching_cubes.mesh import to_mesh
-from tplib.marching_cubes.passes.render import TEXTURINGS, render, render_arguments
+from tplib.camera import OrbitCamera
+from tplib.marching_cubes.options import SurfaceOptions
+from tplib.marching_cubes.passes.render import TEXTURINGS, Style, render, render_arguments
 from tplib.marching_cubes.chain import auto_method
 
 OCTAVES = 4  #: noise octaves offered (octave k reads noiseVol{k})
@@ -187,11 +189,12 @@ class DensityBuilder:
         if not weights:
             return _NO_SURFACE
         cells = self.cells if cells is None else cells
+        options = SurfaceOptions(occlusion_rays=v["occlusion"], method=auto_method(cells),
+                                 seed=v["seed"],
+                                 uniforms={**terms.weight_uniforms(weights),
+                                           **octave_uniforms(self._octaves(v))})
         return shading.surface(self.body(v), bounds=terms.SHAPE_BOUNDS, cells=cells,
-                               seed=v["seed"], occlusion_rays=v["occlusion"],
-                               uniforms={**terms.weight_uniforms(weights),
-                                         **octave_uniforms(self._octaves(v))},
-                               method=auto_method(cells))
+                               options=options)
 
     def picture(self) -> np.ndarray:
         """The picture of the current setting (:func:`tplib.marching_cubes.render`, the z axis
@@ -204,8 +207,8 @@ class DensityBuilder:
     def _view(self, values: dict | None = None) -> dict:
         """The keywords of :func:`tplib.marching_cubes.render` for the controls' values."""
         v = self._values(values)
-        return dict(texturing=v["texturing"], up="z", yaw=v["yaw"], pitch=v["pitch"],
-                    size=self.size)
+        return dict(size=self.size, camera=OrbitCamera(v["yaw"], v["pitch"], up="z"),
+                    style=Style(texturing=v["texturing"]))
 
     def mesh(self):
         """The current surface as a pyvista mesh (vertices shared: ready for STL)."""

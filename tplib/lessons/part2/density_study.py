@@ -12,10 +12,11 @@ from tplib.i18n import _
 from tplib.marching_cubes import surface_cache as shading
 from tplib.marching_cubes.densities import noise as _noise
 from tplib.marching_cubes.densities import terms
-from tplib.marching_cubes.passes.render import render
+from tplib.camera import OrbitCamera
+from tplib.marching_cubes.passes.render import Style, render
 
 CELLS = 48  #: cells per side of the grids measured here (the shapes' box, 6 world units)
-VIEW = dict(up="z", yaw=35.0, pitch=20.0)  # the pillars stand along z
+CAMERA = OrbitCamera(yaw=35.0, pitch=20.0, up="z")  # the pillars stand along z
 
 
 def _corners(cells: int = CELLS, bounds=terms.SHAPE_BOUNDS) -> np.ndarray:
@@ -90,10 +91,10 @@ def noise_in_colour_or_density(size=(256, 256)) -> dict:
                                noise=terms.noise_term(**terms.REPORT_NOISE))[0]
     plain = shading.surface(plain_body, bounds=terms.SHAPE_BOUNDS, cells=64)
     noisy = shading.surface(noisy_body, bounds=terms.SHAPE_BOUNDS, cells=64)
-    pictures = [render(plain, size=size, **VIEW),
-                render(plain, size=size, texturing="triplanar", texture=noise_texture(),
-                       texture_scale=2.0, **VIEW),
-                render(noisy, size=size, **VIEW)]
+    textured = Style(texturing="triplanar", texture=noise_texture(), texture_scale=2.0)
+    pictures = [render(plain, size=size, camera=CAMERA),
+                render(plain, size=size, camera=CAMERA, style=textured),
+                render(noisy, size=size, camera=CAMERA)]
     base = _outline(pictures[0])
     return {"pictures": pictures,
             "triangles": [len(v) // 3 for v in (plain, plain, noisy)],
@@ -115,7 +116,7 @@ def report_steps(size=(200, 200)) -> tuple[list, str]:
         noise = terms.noise_term(**terms.REPORT_NOISE)
         body = terms.compose({n: 1.0 for n in names}, noise=noise)[0]
         v = shading.surface(body, bounds=terms.SHAPE_BOUNDS, cells=64)
-        pictures.append(render(v, size=size, **VIEW))
+        pictures.append(render(v, size=size, camera=CAMERA))
         solid = shading.volume(body, bounds=terms.SHAPE_BOUNDS, cells=64) > 0
         rows.append(f"{step:14s} {len(v) // 3:9d} "
                     + " ".join(f"{solid[z].mean():13.1%}" for z in zones.values()))

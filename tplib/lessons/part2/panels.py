@@ -5,9 +5,10 @@ from __future__ import annotations
 
 from tplib.i18n import _
 from tplib.marching_cubes import surface_cache as shading
-from tplib.marching_cubes.passes.render import render
+from tplib.marching_cubes.options import SurfaceOptions
+from tplib.marching_cubes.passes.render import Style, render
 from tplib.marching_cubes.densities.shapes import COMPOSITE_BOUNDS
-from tplib.lessons.part2.accuracy import SPHERE, SPHERE_BOUNDS, sphere_errors
+from tplib.lessons.part2.accuracy import MEASURED_SPHERE_BOUNDS, SPHERE, sphere_errors
 from tplib.lessons.part2.pass_figures import density_slices_figure
 
 
@@ -37,7 +38,7 @@ def density_slices_panel(volume, bounds=COMPOSITE_BOUNDS, *, clip: float = 4.0):
     return box
 
 
-def sphere_panel(density: str = SPHERE, bounds=SPHERE_BOUNDS, *, cells: int = 12,
+def sphere_panel(density: str = SPHERE, bounds=MEASURED_SPHERE_BOUNDS, *, cells: int = 12,
                  size=(320, 320)):
     """Notebook 04's *Try it*: the vertices (midpoint or linear), the normals (face or
     gradient), the gradient step (in cells) and the cells along each axis, over the lab's
@@ -63,8 +64,9 @@ def sphere_panel(density: str = SPHERE, bounds=SPHERE_BOUNDS, *, cells: int = 12
     measured = w.HTML()
 
     def draw(interpolation, normals, gradient_step, cells):
-        v = shading.surface(density, bounds=bounds, cells=cells, interpolation=interpolation,
-                            normals=normals, gradient_step=gradient_step)
+        options = SurfaceOptions(interpolation=interpolation, normals=normals,
+                                 gradient_step=gradient_step)
+        v = shading.surface(density, bounds=bounds, cells=cells, options=options)
         e = sphere_errors(v)
         measured.value = _(
             "{cells}³ cells; normals: mean {mean_angle:.3f}°, max {max_angle:.3f}° from the "
@@ -97,5 +99,5 @@ def rock_panel(vertices, texture, *, size=(384, 384)):
         "texture_scale": w.FloatSlider(value=1.5, min=0.25, max=4, step=0.25,
                                        description=_("tile size")),
     }
-    return orbit_render(vertices, up="z", texture=texture, size=size, yaw=35, pitch=20,
-                        controls=controls)
+    return orbit_render(vertices, up="z", style=Style(texture=texture), size=size, yaw=35,
+                        pitch=20, controls=controls)

@@ -55,8 +55,9 @@ def density_slices_figure(volume, bounds, slices, *, title=""):
 @figure("q05_faceted_sphere", "The lab's starting picture: midpoint vertices and face normals, 16³ cells")
 def faceted_sphere():
     from tplib.marching_cubes.extraction import picture
-    return picture(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=16, interpolation="midpoint",
-                   normals="face", size=(384, 384))
+    from tplib.marching_cubes.options import SurfaceOptions
+    return picture(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=16, size=(384, 384),
+                   options=SurfaceOptions(interpolation="midpoint", normals="face"))
 
 
 @figure("q05_density_slices", "Pass 1: slices of the density texture of the composite (red solid, blue empty)")
@@ -70,9 +71,12 @@ def density_slices():
 
 @figure("q05_world", "The lab's world: 3 × 3 × 8 blocks of 32³ cells, drawn together")
 def world_picture():
+    from tplib.marching_cubes.options import SurfaceOptions
+    from tplib.marching_cubes.passes.render import Style
     from tplib.marching_cubes.world import build_world
-    world = build_world(progress=False, method="transform_feedback")  # the lab's passes
-    return world.picture(size=(384, 512), texturing="triplanar")
+    world = build_world(progress=False,  # the lab's passes
+                        options=SurfaceOptions(method="transform_feedback"))
+    return world.picture(size=(384, 512), style=Style(texturing="triplanar"))
 
 
 @figure("q06_instanced_vs_loop", "Q6: one instanced draw or a loop of draws fill the same 3D texture")

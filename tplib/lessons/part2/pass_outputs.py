@@ -117,10 +117,11 @@ def lab_start_pictures(cells: int = 16, size=(256, 256)):
 
     from tplib.display.image_view import side_by_side
     from tplib.marching_cubes.extraction import picture
-    from tplib.lessons.part2.pass_figures import SPHERE_BOUNDS
+    from tplib.marching_cubes.options import SurfaceOptions
 
-    kw = dict(bounds=SPHERE_BOUNDS, cells=cells, size=size)
-    start = picture(shapes.SPHERE, interpolation="midpoint", normals="face", **kw)
+    kw = dict(bounds=shapes.SPHERE_BOUNDS, cells=cells, size=size)
+    start = picture(shapes.SPHERE, options=SurfaceOptions(interpolation="midpoint",
+                                                          normals="face"), **kw)
     smooth = picture(shapes.SPHERE, **kw)
     return HTML(side_by_side([start, smooth], [_("midpoint + face normals (the lab's start)"),
                                                _("linear + gradient normals")]))

@@ -8,12 +8,15 @@ does the same for the runs of cells one ``list_triangles`` invocation handles.
 """
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from tplib import gl
 from tplib.marching_cubes.passes.build_density import density_texture_gl
 from tplib.marching_cubes.extraction import extract_passes
 from tplib.marching_cubes.grid import make_density, make_grid
+from tplib.marching_cubes.options import SurfaceOptions, surface_options
 from tplib.marching_cubes.passes.list_triangles import CELLS_PER_POINT, RECORD, triangle_records_gl
 from tplib.marching_cubes.tables import cell_cases, triangle_counts
 
@@ -24,16 +27,16 @@ def _largest_difference(a: np.ndarray, b: np.ndarray) -> float:
     return float(np.abs(a.astype(np.float64) - b).max()) if a.size else 0.0
 
 
-def compare_paths(density, *, bounds, cells, library: str = "", **options) -> dict:
+def compare_paths(density, *, bounds, cells, options: SurfaceOptions | None = None) -> dict:
     """Passes 1-3 by the lab's transform-feedback passes and by the compute path, compared.
 
     Parameters
     ----------
-    density, bounds, cells, library
+    density, bounds, cells
         As in :func:`tplib.marching_cubes.extract_passes`.
-    **options
-        Passed to :func:`~tplib.marching_cubes.extract_passes` for both paths
-        (``interpolation``, ``normals``, ``occlusion_rays``, ...).
+    options : SurfaceOptions, optional
+        The options of both runs (:class:`tplib.marching_cubes.SurfaceOptions`); their
+        ``method`` is set to each path in turn.
 
     Returns
     -------
@@ -45,8 +48,9 @@ def compare_paths(density, *, bounds, cells, library: str = "", **options) -> di
         difference between the two vertex buffers, vertex by vertex (``inf`` when the counts
         differ); ``milliseconds``: {path: {pass: ms}} of this one run (not a benchmark).
     """
-    runs = {method: extract_passes(density, bounds=bounds, cells=cells, library=library,
-                                   method=method, **options)
+    options = surface_options(options)
+    runs = {method: extract_passes(density, bounds=bounds, cells=cells,
+                                   options=replace(options, method=method))
             for method in ("transform_feedback", "compute")}
     lab, fast = runs["transform_feedback"], runs["compute"]
     return {

@@ -4,11 +4,13 @@ from __future__ import annotations
 from tplib.lessons.figure_book import figure
 from tplib.marching_cubes import surface_cache as shading
 from tplib.marching_cubes.densities import terms
-from tplib.marching_cubes.passes.render import render
+from tplib.camera import OrbitCamera
+from tplib.marching_cubes.options import SurfaceOptions
+from tplib.marching_cubes.passes.render import Style, render
 
 SIZE = (320, 320)
-SPHERE = dict(bounds=((-1.25,) * 3, (1.25,) * 3), cells=12)   # coarse: the faults show
-COMPOSITE_VIEW = dict(up="z", yaw=35.0, pitch=20.0)  # the pillars stand along z
+COARSE_SPHERE_GRID = dict(bounds=((-1.25,) * 3, (1.25,) * 3), cells=12)  # the faults show
+COMPOSITE_CAMERA = OrbitCamera(yaw=35.0, pitch=20.0, up="z")  # the pillars stand along z
 
 
 def composite_body(step: str) -> str:
@@ -18,18 +20,18 @@ def composite_body(step: str) -> str:
 
 
 def _sphere(interpolation, normals):
-    v = shading.surface("1.0 - length(ws)", interpolation=interpolation, normals=normals, **SPHERE)
-    return render(v, size=SIZE, yaw=30.0, pitch=25.0)
+    options = SurfaceOptions(interpolation=interpolation, normals=normals)
+    v = shading.surface("1.0 - length(ws)", options=options, **COARSE_SPHERE_GRID)
+    return render(v, size=SIZE, camera=OrbitCamera(yaw=30.0, pitch=25.0))
 
 
-def _shape(body, cells=64, occlusion_rays=0, up="y", **style):
+def _shape(body, cells=64, occlusion_rays=0, up="y", style=Style()):
     # the lab's passes draw the lab's figures (the compute path gives the same triangles in
     # another order, which can tip a pixel where two triangles meet at equal depth)
-    v = shading.surface(body, bounds=terms.SHAPE_BOUNDS, cells=cells, occlusion_rays=occlusion_rays,
-                        method="transform_feedback")
-    view = dict(COMPOSITE_VIEW) if up == "z" else dict(up="y", yaw=30.0, pitch=25.0)
-    view.update(style)
-    return render(v, size=SIZE, **view)
+    options = SurfaceOptions(occlusion_rays=occlusion_rays, method="transform_feedback")
+    v = shading.surface(body, bounds=terms.SHAPE_BOUNDS, cells=cells, options=options)
+    camera = COMPOSITE_CAMERA if up == "z" else OrbitCamera(yaw=30.0, pitch=25.0)
+    return render(v, size=SIZE, camera=camera, style=style)
 
 
 @figure("q09_gradient_normals", "Q9: gradient normals on midpoint vertices: smooth shading, still a "
@@ -76,18 +78,18 @@ _step("noise", "Q11: … plus Noise_MQ_unsigned from tplib's noise volumes, with
 @figure("q12_naive", "Q12: the texture projected on x, y only: smeared down the steep pillars "
         "(06_triplanar_texturing)")
 def _q12_naive():
-    return _shape(composite_body("noise"), up="z", occlusion_rays=16, texturing="naive",
-                  texture_scale=1.5)
+    return _shape(composite_body("noise"), up="z", occlusion_rays=16,
+                  style=Style(texturing="naive", texture_scale=1.5))
 
 
 @figure("q12_triplanar", "Q12: triplanar, three projections blended by |n|/Σ|n|, occ² · (texture · 0.8 "
         "+ 0.6 · diffuse + 0.3 · specular) (06_triplanar_texturing)")
 def _q12_triplanar():
-    return _shape(composite_body("noise"), up="z", occlusion_rays=16, texturing="triplanar",
-                  texture_scale=1.5)
+    return _shape(composite_body("noise"), up="z", occlusion_rays=16,
+                  style=Style(texturing="triplanar", texture_scale=1.5))
 
 
 @figure("q12_triplanar_weights", "Q12: the triplanar weights as RGB: red yz, green xz, blue xy "
         "projection (06_triplanar_texturing)")
 def _q12_weights():
-    return _shape(composite_body("noise"), up="z", texturing="weights")
+    return _shape(composite_body("noise"), up="z", style=Style(texturing="weights"))

@@ -10,7 +10,9 @@ from tplib.i18n import _
 from tplib.display.image_view import side_by_side
 from tplib.marching_cubes import surface_cache as shading
 from tplib.marching_cubes.densities import terms
-from tplib.marching_cubes.passes.render import render
+from tplib.camera import OrbitCamera
+from tplib.marching_cubes.options import SurfaceOptions
+from tplib.marching_cubes.passes.render import Style, render
 from tplib.lessons.part2 import accuracy
 from tplib.lessons.part2 import density_study
 from tplib.student.checks.shapes import target_picture
@@ -34,8 +36,8 @@ def smoothing_steps(cells: int = 12, size=(220, 220)):
     """
     captions = [_("midpoint + face (notebook 03)"), _("midpoint + gradient: Q9"),
                 _("linear + gradient: Q10"), _("linear + face (not in the report)")]
-    pictures = [shading.picture(accuracy.SPHERE, bounds=accuracy.SPHERE_BOUNDS, cells=cells,
-                                interpolation=i, normals=n, size=size)
+    pictures = [shading.picture(accuracy.SPHERE, bounds=accuracy.MEASURED_SPHERE_BOUNDS, cells=cells,
+                                options=SurfaceOptions(interpolation=i, normals=n), size=size)
                 for i, n in accuracy.COMBINATIONS]
     return _html(pictures, captions, ["→", "→", "|"])
 
@@ -113,8 +115,9 @@ def report_steps_view():
 
 
 # ------------------------------------------------------------------------------ notebook 06
-#: the camera and texture scale of notebook 06's rock
-ROCK_VIEW = dict(up="z", yaw=35, pitch=20, size=(320, 320), texture_scale=1.5)
+#: the camera of notebook 06's rock, and its size and texture scale
+ROCK_CAMERA = OrbitCamera(yaw=35, pitch=20, up="z")
+ROCK_SIZE, ROCK_TEXTURE_SCALE = (320, 320), 1.5
 
 
 def rock_surface(cells: int = 64, occlusion_rays: int = 16):
@@ -123,13 +126,15 @@ def rock_surface(cells: int = 64, occlusion_rays: int = 16):
     from tplib.lessons.part2.shape_figures import composite_body
 
     return shading.surface(composite_body("noise"), bounds=terms.SHAPE_BOUNDS, cells=cells,
-                           occlusion_rays=occlusion_rays)
+                           options=SurfaceOptions(occlusion_rays=occlusion_rays))
 
 
 def naive_and_triplanar(rock, texture):
     """The rock drawn with the texture projected along z (naive), with the lab's triplanar
     blend, and with the three weights as colours."""
-    pictures = [render(rock, texturing=t, texture=texture, **ROCK_VIEW)
+    pictures = [render(rock, size=ROCK_SIZE, camera=ROCK_CAMERA,
+                       style=Style(texturing=t, texture=texture,
+                                   texture_scale=ROCK_TEXTURE_SCALE))
                 for t in ("naive", "triplanar", "weights")]
     return _html(pictures, [_("naive: texture(x, y)"), _("triplanar"),
                             _("the weights: R of x, G of y, B of z")])

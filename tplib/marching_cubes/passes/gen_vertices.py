@@ -1,7 +1,7 @@
 """Pass 3 of the lab, ``gen_vertices``: each record of pass 2 becomes one triangle (``outvert``,
 ``outnorm``, ``outocc``), by a geometry shader and transform feedback
-(``shaders/marching_cubes/gen_vertices.*``), with the options shared by both extraction paths
-(vertex placement, normals, ambient-occlusion rays).
+(``shaders/marching_cubes/gen_vertices.*``), with what both extraction paths share of the
+surface's options (vertex placement, normals, ambient-occlusion rays: :mod:`.options`).
 
 References
 ----------
@@ -11,14 +11,15 @@ References
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import moderngl
 import numpy as np
 
 from tplib import gl
-from tplib.validate import choice, finite, is_integer
+from tplib.validate import is_integer
 from tplib.marching_cubes import tables
+from tplib.marching_cubes.options import (INTERPOLATIONS, MAX_RAYS, NORMALS, SurfaceOptions,
+                                          surface_options)
 from tplib.marching_cubes.passes.build_density import density_texture_gl
 from tplib.marching_cubes.grid import Grid, make_density, make_grid
 from tplib.marching_cubes.passes.list_triangles import RECORD, triangle_records_gl
@@ -26,80 +27,21 @@ from tplib.marching_cubes.passes.list_triangles import RECORD, triangle_records_
 VERTEX = np.dtype([("position", "<f4", 3), ("normal", "<f4", 3), ("occlusion", "<f4")])
 """One vertex of :func:`gen_vertices`; three consecutive vertices make a triangle."""
 
-INTERPOLATIONS = ("midpoint", "linear")
-NORMALS = ("face", "gradient")
-MAX_RAYS = 64
-
-
-@dataclass(frozen=True)
-class VertexOptions:
-    """How :func:`gen_vertices` places and shades the vertices (validated)."""
-
-    interpolation: str = "linear"
-    normals: str = "gradient"
-    gradient_step: float = 1.0
-    occlusion_rays: int = 0
-    occlusion_steps: int = 16
-    occlusion_length: float | None = None
-
-
-def vertex_options(interpolation="linear", normals="gradient", gradient_step=1.0,
-                   occlusion_rays=0, occlusion_steps=16, occlusion_length=None) -> VertexOptions:
-    """Validate the options of :func:`gen_vertices` (same names and meanings).
-
-    Returns
-    -------
-    VertexOptions
-
-    Raises
-    ------
-    ValueError
-        An unknown mode, or a number outside its range (the message gives the range).
-    """
-    choice("interpolation", interpolation, INTERPOLATIONS)
-    choice("normals", normals, NORMALS)
-    if not 0 < finite("gradient_step", gradient_step) <= 8:
-        raise ValueError(f"gradient_step must be a number of cells in (0, 8], got {gradient_step!r}")
-    if not (is_integer(occlusion_rays) and 0 <= occlusion_rays <= MAX_RAYS):
-        raise ValueError(f"occlusion_rays must be an integer from 0 (off) to {MAX_RAYS}, "
-                         f"got {occlusion_rays!r}")
-    if not (is_integer(occlusion_steps) and 1 <= occlusion_steps <= 256):
-        raise ValueError(f"occlusion_steps must be an integer from 1 to 256, got {occlusion_steps!r}")
-    if occlusion_length is not None and not finite("occlusion_length", occlusion_length) > 0:
-        raise ValueError(f"occlusion_length must be a positive distance, got {occlusion_length!r}")
-    return VertexOptions(interpolation, normals, float(gradient_step), int(occlusion_rays),
-                         int(occlusion_steps),
-                         None if occlusion_length is None else float(occlusion_length))
-
-
 def gen_vertices(density, records: np.ndarray | None = None, *, bounds, cells,
-                 interpolation: str = "linear", normals: str = "gradient",
-                 gradient_step: float = 1.0, occlusion_rays: int = 0, occlusion_steps: int = 16,
-                 occlusion_length: float | None = None, library: str = "", seed: int = 1,
-                 uniforms: dict | None = None) -> np.ndarray:
+                 options: SurfaceOptions | None = None) -> np.ndarray:
     """Pass 3: each record becomes one triangle, by a geometry shader and transform feedback.
 
     Parameters
     ----------
-    density, bounds, cells, library, seed, uniforms
+    density, bounds, cells
         As in :func:`build_density`.
     records : ndarray of :data:`RECORD`, optional
         The output of :func:`list_triangles`; computed on the GPU when not given.
-    interpolation : {"linear", "midpoint"}
-        Vertex where the density crosses 0 along the edge, or the edge's middle (Q10).  Each
-        edge is interpolated from its lower-index corner, so shared vertices are bit-identical.
-    normals : {"gradient", "face"}
-        Minus the density gradient by central differences (Q9), or each triangle's own normal.
-    gradient_step : float
-        Central-difference step, in cells (0 to 8).
-    occlusion_rays : int
-        Rays per vertex for ambient occlusion, 0 to 64 (Poisson-disc directions over the
-        hemisphere above the surface, marched through the density texture); 0 switches it
-        off (all 1).
-    occlusion_steps : int
-        Samples along each ray, 1 to 256.
-    occlusion_length : float, optional
-        World distance a ray travels (default: 8 cells of the largest spacing).
+    options : SurfaceOptions, optional
+        Vertex placement (Q10), normals (Q9), ambient-occlusion rays, and the density's
+        library, seed and uniforms (:class:`tplib.marching_cubes.SurfaceOptions`; default:
+        its defaults).  This is the lab's pass by transform feedback: ``method`` may not be
+        ``"compute"``.
 
     Returns
     -------
@@ -110,13 +52,17 @@ def gen_vertices(density, records: np.ndarray | None = None, *, bounds, cells,
     Raises
     ------
     ValueError, TypeError
-        An unknown mode, a number outside its range, records not of :data:`RECORD` or outside
-        the grid; and as in :func:`build_density`.
+        Options not a :class:`SurfaceOptions` or asking for the compute path, records not of
+        :data:`RECORD` or outside the grid; and as in :func:`build_density`.
     """
+    options = surface_options(options)
+    if options.method == "compute":
+        raise ValueError("gen_vertices is the lab's pass 3 by transform feedback: its options "
+                         "take method='auto' or 'transform_feedback', got 'compute' (extract "
+                         "and picture run the compute path)")
     grid = make_grid(bounds, cells, texture_limit=gl.limits().max_3d_texture_size)
-    spec = make_density(density, grid, library, seed=seed, uniforms=uniforms)
-    options = vertex_options(interpolation, normals, gradient_step, occlusion_rays,
-                             occlusion_steps, occlusion_length)
+    spec = make_density(density, grid, options.library, seed=options.seed,
+                        uniforms=options.uniform_values)
     if records is not None:
         records = np.asarray(records)
         if records.dtype != RECORD:
@@ -191,7 +137,7 @@ def ray_directions(count: int, seed: int = 7) -> np.ndarray:
     return _RAYS[key].copy()
 
 
-def vertices_gl(ctx, volume, grid: Grid, records, count: int, options: VertexOptions,
+def vertices_gl(ctx, volume, grid: Grid, records, count: int, options: SurfaceOptions,
                 exercise: dict | None = None):
     """Pass 3 on the GL thread: (buffer of :data:`VERTEX`, vertex count), or (None, 0) for no
     record.  The caller releases the buffer.  ``exercise`` is a student's code for the
@@ -212,7 +158,7 @@ def vertices_gl(ctx, volume, grid: Grid, records, count: int, options: VertexOpt
                                      capacity=3 * count)
 
 
-def vertex_defines(options: VertexOptions) -> dict:
+def vertex_defines(options: SurfaceOptions) -> dict:
     """The ``#define`` values of ``vertex.glsl`` for ``options``: both extraction paths compile
     their vertex passes with them, so both place and shade vertices alike."""
     return {"INTERPOLATION": INTERPOLATIONS.index(options.interpolation),
@@ -235,7 +181,7 @@ def set_grid_uniforms(program, grid: Grid) -> None:
                               "corners": tuple(float(n) for n in grid.corners)})
 
 
-def set_vertex_uniforms(program, grid: Grid, options: VertexOptions) -> None:
+def set_vertex_uniforms(program, grid: Grid, options: SurfaceOptions) -> None:
     """The uniforms of ``vertex.glsl``: gradient step and occlusion rays (the ray length
     defaults to 8 cells)."""
     gl.set_uniforms(program, {

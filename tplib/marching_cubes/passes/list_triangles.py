@@ -93,7 +93,7 @@ TRIANGLE_BYTES = RECORD.itemsize + 3 * 28  # a record and three VERTEX records o
 
 compute_path_holds = None
 """``compute_path_holds(grid, triangles)``: whether the compute path holds that surface, so
-that this path's refusal names it only then; set by :mod:`tplib.marching_cubes.fast_path` when
+that this path's refusal names it only then; set by :mod:`tplib.marching_cubes.compute_path` when
 it is imported (it imports this module, so this one cannot import it)."""
 
 

@@ -12,13 +12,14 @@ References
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import moderngl
 import numpy as np
 
 from tplib import gl
 from tplib.gl import draws
-from tplib.camera import UPS, OrbitCamera, up_turn
+from tplib.camera import OrbitCamera, up_turn
 from tplib.validate import choice, finite, in_range, picture_size
 from tplib.marching_cubes.passes.gen_vertices import VERTEX
 from tplib.marching_cubes.grid import vector3
@@ -40,25 +41,7 @@ def light_direction(eye, up: str = "y") -> np.ndarray:
 
 @dataclass(frozen=True)
 class Style:
-    """How :func:`draw_gl` shades the triangles (the keywords of :func:`render`, validated;
-    ``texture`` None: :func:`tplib.marching_cubes.textures.default_texture`)."""
-
-    texturing: str = "none"
-    occlusion: bool = True
-    wireframe: bool = False
-    texture: np.ndarray | None = None
-    texture_scale: float = 1.0
-    sharpness: float = 1.0
-    colour: tuple[float, float, float] = COLOUR
-    background: tuple[float, float, float] = BACKGROUND
-
-
-def render(vertices, *, size=(512, 512), yaw: float = 30.0, pitch: float = 25.0,
-           distance: float | None = None, target=None, up: str = "y", texturing: str = "none",
-           occlusion: bool = True, wireframe: bool = False, texture: np.ndarray | None = None,
-           texture_scale: float = 1.0, sharpness: float = 1.0, colour=COLOUR,
-           background=BACKGROUND) -> np.ndarray:
-    """Pass 4: draw the triangles offscreen with the report's shading (Q12).
+    """How pass 4 shades the triangles, validated when made: the report's shading (Q12).
 
     ``colour = occ² · (texture · 0.8 + 0.6 · diffuse + 0.3 · specular)``, the texture being
     the plain ``colour``, one projection of ``texture`` or three blended
@@ -66,20 +49,6 @@ def render(vertices, *, size=(512, 512), yaw: float = 30.0, pitch: float = 25.0,
 
     Parameters
     ----------
-    vertices : ndarray of :data:`VERTEX` or pyvista.PolyData
-        Triangles as :func:`gen_vertices` makes them (3 vertices each), or a mesh from
-        :func:`tplib.marching_cubes.extract`.
-    size : (width, height)
-        8 to 4096 pixels each.
-    yaw, pitch : float
-        Camera angles in degrees around the target (yaw about the up axis, pitch above it,
-        from -89 to 89).
-    distance : float, optional
-        Camera distance in world units (default: the mesh fills the picture).
-    target : 3 floats, optional
-        The point looked at (default: the centre of the mesh's bounding box).
-    up : {"y", "z"}
-        The world axis drawn upward (the composite's pillars stand along z).
     texturing : {"none", "naive", "triplanar", "weights"}
         Plain ``colour``; the texture at ``(x, y)`` (the naive projection along z: it stretches
         on steep faces); the three planar projections blended by the triplanar weights (Q12's
@@ -91,7 +60,8 @@ def render(vertices, *, size=(512, 512), yaw: float = 30.0, pitch: float = 25.0,
         Draw the triangle edges.
     texture : ndarray (h, w, 3 or 4) uint8, optional
         The picture tiled over the surface (default:
-        :func:`tplib.marching_cubes.textures.default_texture`, a procedural rock).
+        :func:`tplib.marching_cubes.textures.default_texture`, a procedural rock); kept as
+        its three colour channels.
     texture_scale : float
         World units per texture tile (positive).
     sharpness : float
@@ -99,6 +69,55 @@ def render(vertices, *, size=(512, 512), yaw: float = 30.0, pitch: float = 25.0,
         narrow the blend zones.
     colour, background : 3 floats in 0..1
         The surface's colour without texture, and the background's.
+
+    Raises
+    ------
+    ValueError
+        An unknown texturing, a number or colour outside its range, a texture that is not a
+        uint8 image.
+    """
+
+    texturing: str = "none"
+    occlusion: bool = True
+    wireframe: bool = False
+    texture: np.ndarray | None = None
+    texture_scale: float = 1.0
+    sharpness: float = 1.0
+    colour: tuple[float, float, float] = COLOUR
+    background: tuple[float, float, float] = BACKGROUND
+
+    def __post_init__(self):
+        choice("texturing", self.texturing, TEXTURINGS)
+        texture_scale = finite("texture_scale", self.texture_scale)
+        if texture_scale <= 0:
+            raise ValueError(f"texture_scale must be positive, got {texture_scale}")
+        set_ = object.__setattr__  # frozen: the validated values replace the given ones
+        set_(self, "occlusion", bool(self.occlusion))
+        set_(self, "wireframe", bool(self.wireframe))
+        if self.texture is not None:
+            set_(self, "texture", _check_texture(self.texture))
+        set_(self, "texture_scale", texture_scale)
+        set_(self, "sharpness", in_range("sharpness", self.sharpness, 1.0, 64.0))
+        set_(self, "colour", vector3("colour", self.colour, 0.0, 1.0))
+        set_(self, "background", vector3("background", self.background, 0.0, 1.0))
+
+
+def render(vertices, *, size=(512, 512), camera: OrbitCamera | None = None,
+           style: Style | None = None) -> np.ndarray:
+    """Pass 4: draw the triangles offscreen with the report's shading (Q12).
+
+    Parameters
+    ----------
+    vertices : ndarray of :data:`VERTEX` or pyvista.PolyData
+        Triangles as :func:`gen_vertices` makes them (3 vertices each), or a mesh from
+        :func:`tplib.marching_cubes.extract`.
+    size : (width, height)
+        8 to 4096 pixels each.
+    camera : OrbitCamera, optional
+        Where the picture looks from (:class:`tplib.camera.OrbitCamera`; default: yaw 30°,
+        pitch 25°, y up, the mesh filling the picture around the centre of its bounding box).
+    style : Style, optional
+        How the triangles are shaded (:class:`Style`; default: plain colour, occlusion on).
 
     Returns
     -------
@@ -108,22 +127,16 @@ def render(vertices, *, size=(512, 512), yaw: float = 30.0, pitch: float = 25.0,
     Raises
     ------
     ValueError, TypeError
-        An unknown texturing or up axis, a size outside 8 to 4096, pitch outside -89 to 89, a
-        number or colour outside its range, a texture that is not a uint8 image, vertices not
-        from :func:`gen_vertices` or a mesh.
+        A size outside 8 to 4096, a camera or style not of their class, vertices not from
+        :func:`gen_vertices` or a mesh.
     """
-    params = render_arguments(
-        vertices, size=size, yaw=yaw, pitch=pitch, distance=distance, target=target, up=up,
-        texturing=texturing, occlusion=occlusion, wireframe=wireframe, texture=texture,
-        texture_scale=texture_scale, sharpness=sharpness, colour=colour, background=background)
-    data, style, (width, height) = params["vertices"], params["style"], params["size"]
+    params = render_arguments(vertices, size=size, camera=camera, style=style)
+    data, camera, (width, height) = params["vertices"], params["camera"], params["size"]
     if len(data) == 0:
         return no_surface_picture(width, height)
-    lo, hi = bounding_box(data)
-    mvp, eye = OrbitCamera(params["yaw"], params["pitch"], params["distance"], params["target"],
-                           up=up).matrices(lo, hi, width / height)
-    picture = gl.call(_render_gl, np.ascontiguousarray(data), mvp, eye, light_direction(eye, up),
-                      (width, height), style)
+    view = camera_view(camera, *bounding_box(data), (width, height))
+    picture = gl.call(_render_gl, np.ascontiguousarray(data), view, (width, height),
+                      params["style"])
     draws.record("surface", picture, **params)  # a view's live preview draws it too
     return picture
 
@@ -138,82 +151,58 @@ def bounding_box(data: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return columns.min(axis=1), columns.max(axis=1)
 
 
-def render_arguments(vertices, *, size=(512, 512), yaw: float = 30.0, pitch: float = 25.0,
-                     distance: float | None = None, target=None, up: str = "y",
-                     texturing: str = "none", occlusion: bool = True, wireframe: bool = False,
-                     texture: np.ndarray | None = None, texture_scale: float = 1.0,
-                     sharpness: float = 1.0, colour=COLOUR, background=BACKGROUND) -> dict:
-    """The keywords of :func:`render`, validated, as pass 4 draws them (and as the browser's
+def render_arguments(vertices, *, size=(512, 512), camera: OrbitCamera | None = None,
+                     style: Style | None = None) -> dict:
+    """The keywords of :func:`render`, checked, as pass 4 draws them (and as the browser's
     preview, :mod:`tplib.display.preview_scene`, takes them), without drawing.
 
     Returns
     -------
     dict
-        ``vertices`` (:data:`VERTEX`), ``style`` (:class:`Style`), ``size`` (width, height),
-        ``yaw``, ``pitch``, ``distance``, ``target``, ``up``.
+        ``vertices`` (:data:`VERTEX`), ``size`` (width, height), ``camera``
+        (:class:`tplib.camera.OrbitCamera`), ``style`` (:class:`Style`).
 
     Raises
     ------
     ValueError, TypeError
         As :func:`render`.
     """
-    choice("texturing", texturing, TEXTURINGS)
-    choice("up", up, UPS)
     width, height = picture_size(size)
     data = _as_vertices(vertices)
-    yaw, pitch, distance, texture_scale, sharpness = view_numbers(yaw, pitch, distance,
-                                                                  texture_scale, sharpness)
-    if target is not None:
-        target = vector3("target", target)
-    style = Style(texturing, bool(occlusion), bool(wireframe),
-                  None if texture is None else _check_texture(texture), texture_scale, sharpness,
-                  vector3("colour", colour, 0.0, 1.0), vector3("background", background, 0.0, 1.0))
-    return dict(vertices=data, style=style, size=(width, height), yaw=yaw, pitch=pitch,
-                distance=distance, target=target, up=up)
+    return dict(vertices=data, size=(width, height), camera=orbit_camera(camera),
+                style=render_style(style))
 
 
-def view_numbers(yaw, pitch, distance, texture_scale, sharpness):
-    """Validate the numbers of a view (the keywords of :func:`render`).
-
-    Returns
-    -------
-    (yaw, pitch, distance or None, texture_scale, sharpness) as floats
+def orbit_camera(camera) -> OrbitCamera:
+    """``camera`` checked: an :class:`tplib.camera.OrbitCamera` as it is, None as the default.
 
     Raises
     ------
-    ValueError
-        A value that is not a finite number; pitch outside -89 to 89 degrees; distance or
-        texture_scale not positive; sharpness outside 1 to 64.
+    TypeError
+        Anything else.
     """
-    yaw, pitch, distance = camera_numbers(yaw, pitch, distance)
-    texture_scale = finite("texture_scale", texture_scale)
-    if texture_scale <= 0:
-        raise ValueError(f"texture_scale must be positive, got {texture_scale}")
-    sharpness = in_range("sharpness", sharpness, 1.0, 64.0)
-    return yaw, pitch, distance, texture_scale, sharpness
+    if camera is None:
+        return OrbitCamera()
+    if not isinstance(camera, OrbitCamera):
+        raise TypeError(f"camera must be an OrbitCamera, e.g. OrbitCamera(yaw=30, pitch=25), "
+                        f"got {type(camera).__name__} {camera!r}")
+    return camera
 
 
-def camera_numbers(yaw, pitch, distance):
-    """Validate the orbit camera's numbers, as :func:`render` and
-    :func:`tplib.marching_cubes.picture` take them.
-
-    Returns
-    -------
-    (yaw, pitch, distance or None) as floats
+def render_style(style) -> Style:
+    """``style`` checked: a :class:`Style` as it is, None as the default.
 
     Raises
     ------
-    ValueError
-        A value that is not a finite number; pitch outside -89 to 89 degrees; distance not
-        positive.
+    TypeError
+        Anything else.
     """
-    yaw = finite("yaw", yaw)
-    pitch = in_range("pitch", pitch, -89.0, 89.0, " degrees")
-    if distance is not None:
-        distance = finite("distance", distance)
-        if distance <= 0:
-            raise ValueError(f"distance must be positive (world units), got {distance!r}")
-    return yaw, pitch, distance
+    if style is None:
+        return Style()
+    if not isinstance(style, Style):
+        raise TypeError(f"style must be a Style, e.g. Style(texturing='triplanar'), got "
+                        f"{type(style).__name__} {style!r}")
+    return style
 
 
 def _as_vertices(vertices) -> np.ndarray:
@@ -259,26 +248,71 @@ def render_program(ctx, texturing: str, exercise: dict | None = None):
                       defines={"TEXTURING": TEXTURINGS.index(texturing)}, snippets=exercise)
 
 
-def _render_gl(ctx, data, mvp, eye, light, size, style):
+class View(NamedTuple):
+    """Where pass 4 looks from, as its shader takes it (:func:`camera_view`)."""
+
+    mvp: np.ndarray
+    """The model-view-projection matrix, (4, 4) row-major."""
+    eye: np.ndarray
+    """The eye in world coordinates."""
+    light: np.ndarray
+    """The unit direction towards the light (:func:`light_direction`)."""
+
+
+def camera_view(camera: OrbitCamera, lo, hi, size) -> View:
+    """The :class:`View` of ``camera`` for a picture of ``size`` (width, height) framing the
+    box ``lo``..``hi`` (:meth:`tplib.camera.OrbitCamera.matrices`)."""
+    mvp, eye = camera.matrices(lo, hi, size[0] / size[1])
+    return View(mvp, eye, light_direction(eye, camera.up))
+
+
+class DrawBuffers(NamedTuple):
+    """The GL buffers pass 4 draws (:func:`draw_gl`).
+
+    Attributes
+    ----------
+    vertices : moderngl.Buffer or None
+        :data:`VERTEX` records (None for no surface).
+    indices : moderngl.Buffer or None
+        Three uint32 vertex indices per triangle, or None: three vertex records per triangle.
+    count : int
+        Vertices (or indices) to draw, three per triangle.
+    slabs : tuple of (z_low, z_high, first, count)
+        Where the compute path made them (:func:`tplib.marching_cubes.compute_path.vertex_buffer_gl`):
+        the triangles come in cell order, z slowest, and each slab is a range of them
+        (``first`` and ``count`` in vertices, as ``count``) between two world z.  Drawing the
+        slabs nearest the eye along z first lets the depth test reject hidden fragments
+        before they are shaded (llvmpipe tests depth early): the same picture, sooner for the
+        default camera, which looks mostly along z (for a camera looking along x or y the
+        order gains nothing, and costs nothing; ``benchmarks/README.md``).
+    """
+
+    vertices: object
+    indices: object = None
+    count: int = 0
+    slabs: tuple = ()
+
+
+def _render_gl(ctx, data, view, size, style):
     with gl.Scope() as scope:
         vbo = scope.track(ctx.buffer(data.tobytes()))
-        return draw_gl(ctx, scope, vbo, len(data), mvp, eye, light, size, style)
+        return draw_gl(ctx, scope, DrawBuffers(vbo, None, len(data)), view, size, style)
 
 
-def draw_gl(ctx, scope, vbo, count, mvp, eye, light, size, style: Style = Style(),
-            index_buffer=None, slabs=(), exercise: dict | None = None):
-    """Draw ``count`` vertices of :data:`VERTEX` from ``vbo`` (GL thread) → picture.
+def draw_gl(ctx, scope, buffers: DrawBuffers, view: View, size, style: Style = Style(),
+            exercise: dict | None = None):
+    """Draw ``buffers`` (GL thread) → picture of ``size`` (width, height).
 
-    With ``index_buffer`` (uint32, three per triangle), ``count`` indices into ``vbo``; the
-    wireframe needs a vertex per triangle corner, so it refuses an index buffer.  With
-    ``slabs`` (``(z_low, z_high, first, count)`` ranges covering the ``count`` vertices,
-    :class:`_compute.DrawBuffers`), the ranges nearest the eye along z are drawn first: the
+    With an index buffer (``buffers.indices``), ``buffers.count`` indices into the vertices;
+    the wireframe needs a vertex per triangle corner, so it refuses an index buffer.  With
+    slabs, the ranges nearest the eye along z are drawn first (:class:`DrawBuffers`): the
     same picture, sooner.
 
-    ``mvp`` and ``eye`` from :meth:`tplib.camera.OrbitCamera.matrices`, ``light`` from :func:`light_direction`;
-    the GL objects made here are tracked by ``scope``; ``exercise`` as for
-    :func:`render_program`.
+    ``view`` from :func:`camera_view`; the GL objects made here are tracked by ``scope``;
+    ``exercise`` as for :func:`render_program`.
     """
+    vbo, index_buffer, count, slabs = buffers
+    mvp, eye, light = view
     if index_buffer is not None and style.wireframe:
         raise ValueError("the wireframe takes its barycentric coordinates from the vertex "
                          "order: draw three vertices per triangle, not an index buffer")

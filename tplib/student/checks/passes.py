@@ -32,7 +32,7 @@ from tplib.marching_cubes.passes.build_density import build_density, density_tex
 from tplib.marching_cubes.passes.gen_vertices import gen_vertices
 from tplib.marching_cubes.grid import make_density, make_grid
 from tplib.marching_cubes.passes.list_triangles import RECORD, list_triangles, triangle_records_gl
-from tplib.marching_cubes.passes.render import render
+from tplib.marching_cubes.passes.render import Style, render
 from tplib.marching_cubes.gpu_state import PASS_FILES, live_units, read_triangle_table
 
 
@@ -259,7 +259,7 @@ def _run_pass(pass_name):
     else:
         vertices = gen_vertices("1.0 - length(ws)", **kw)
         if pass_name == "render":
-            render(vertices, size=(16, 16), texturing="triplanar")
+            render(vertices, size=(16, 16), style=Style(texturing="triplanar"))
 
 
 def check_texture_units(answer, pass_name: str = "list_triangles", *,

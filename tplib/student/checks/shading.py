@@ -29,10 +29,11 @@ from tplib.i18n import _
 from tplib.validate import in_range
 from tplib.marching_cubes import tables
 from tplib.marching_cubes.passes.build_density import density_texture_gl, texture_to_volume
-from tplib.marching_cubes.passes.gen_vertices import VERTEX, vertex_options, vertices_gl
+from tplib.marching_cubes.options import SurfaceOptions
+from tplib.marching_cubes.passes.gen_vertices import VERTEX, vertices_gl
 from tplib.marching_cubes.grid import make_density, make_grid
 from tplib.marching_cubes.passes.list_triangles import RECORD, triangle_records_gl
-from tplib.marching_cubes.passes.render import Style, draw_gl, light_direction
+from tplib.marching_cubes.passes.render import DrawBuffers, Style, camera_view, draw_gl
 
 
 # --------------------------------------------------------------------- Q12: triplanar weights
@@ -122,7 +123,7 @@ def _run_on_ellipsoid(question: str, block: str, code, *, normals: str, density=
     early = answers.unrunnable(question, code)
     if early is not None:
         return early
-    options = vertex_options(interpolation="linear", normals=normals)
+    options = SurfaceOptions(interpolation="linear", normals=normals)
     got, error = answers.run_gl(_ellipsoid_vertices_gl, options, {block: code}, density)
     if error is not None:
         return error
@@ -312,12 +313,12 @@ def _triplanar_pictures_gl(ctx, exercises, size=48):
     for _name, normal, yaw, pitch in TRIPLANAR_FACES:
         data = _face(normal)
         lo, hi = data["position"].min(axis=0), data["position"].max(axis=0)
-        mvp, eye = OrbitCamera(yaw, pitch).matrices(lo, hi, 1.0)
+        view = camera_view(OrbitCamera(yaw, pitch), lo, hi, (size, size))
         row = []
         for exercise in exercises:
             with gl.Scope() as scope:
                 vbo = scope.track(ctx.buffer(data.tobytes()))
-                row.append(draw_gl(ctx, scope, vbo, len(data), mvp, eye, light_direction(eye),
+                row.append(draw_gl(ctx, scope, DrawBuffers(vbo, None, len(data)), view,
                                    (size, size), Style("triplanar", texture_scale=0.7),
                                    exercise=exercise).astype(np.float64) / 255.0)
         pictures.append(row)

@@ -21,6 +21,7 @@ from tplib.student.verdicts import CheckResult
 from tplib.marching_cubes import surface_cache as shading
 from tplib.marching_cubes.passes.build_density import build_density
 from tplib.marching_cubes.densities import terms
+from tplib.camera import OrbitCamera
 from tplib.marching_cubes.passes.render import render
 
 SHAPE_CELLS = 40  #: cells per side of the grid the shapes are compared on
@@ -85,14 +86,14 @@ def target_picture(target: str = "falloff", *, size=(320, 320), yaw: float = 35.
     target : str
         A key of :func:`shape_targets`, or :data:`NOTEBOOK_TARGET`.
     size, yaw, pitch
-        As in :func:`tplib.marching_cubes.render`.
+        As in :class:`tplib.camera.OrbitCamera` and :func:`tplib.marching_cubes.render`.
 
     Returns
     -------
     ndarray (height, width, 4) uint8
     """
     vertices = shading.surface(_target_body(target), bounds=terms.SHAPE_BOUNDS, cells=64)
-    return render(vertices, size=size, yaw=yaw, pitch=pitch, up="z")
+    return render(vertices, size=size, camera=OrbitCamera(yaw, pitch, up="z"))
 
 
 def _corner_positions():
