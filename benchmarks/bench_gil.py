@@ -40,7 +40,8 @@ CASES = {  # what a live view draws: 02's height_scale picture, a 05-like Part 2
                                        camera_distance=3.3, size=400),
     "Part 2 picture 64³ 384²": lambda i: mc.picture(mc.COMPOSITE,
                                                    bounds=((-3.05, -3.05, -2.0), (3.05, 3.05, 2.0)),
-                                                   cells=64, size=(384, 384), yaw=30.0 + i),
+                                                   cells=64, size=(384, 384),
+                                                   camera=mc.OrbitCamera(yaw=30.0 + i)),
 }
 
 

@@ -47,11 +47,12 @@ def long_density(terms: int, salt: float) -> str:
 def loops(lengths) -> list[tuple]:
     rows = []
     for method in METHODS:
-        plain = len(mc.extract("1.0 - length(ws)", bounds=BOUNDS, cells=32, method=method).points)
+        plain = len(mc.extract("1.0 - length(ws)", bounds=BOUNDS, cells=32,
+                               options=mc.SurfaceOptions(method=method)).points)
         for n in lengths:
             try:
                 points = len(mc.extract(LOOP.format(n=n), bounds=BOUNDS, cells=32,
-                                        method=method).points)
+                                        options=mc.SurfaceOptions(method=method)).points)
                 verdict = "right" if points == plain else "WRONG"
             except gl.ShaderError:
                 points, verdict = "-", "refused"
@@ -67,7 +68,7 @@ def densities(sizes) -> list[tuple]:
             times = []
             for _ in range(2):
                 start = time.perf_counter()
-                mc.extract(code, bounds=BOUNDS, cells=12, method=method)
+                mc.extract(code, bounds=BOUNDS, cells=12, options=mc.SurfaceOptions(method=method))
                 times.append(time.perf_counter() - start)
             rows.append(("density", method, f"{terms} terms, {len(code)} chars",
                          f"{times[0]:.2f} s first", f"{times[1]:.3f} s again", ""))

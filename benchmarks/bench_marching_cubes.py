@@ -19,10 +19,10 @@ from tplib import marching_cubes as mc
 from tplib.camera import OrbitCamera
 from tplib.marching_cubes.densities import shapes
 from tplib.marching_cubes.passes.build_density import density_texture_gl
-from tplib.marching_cubes.passes.gen_vertices import vertex_options, vertices_gl
+from tplib.marching_cubes.passes.gen_vertices import vertices_gl
 from tplib.marching_cubes.grid import make_density, make_grid
 from tplib.marching_cubes.passes.list_triangles import CELLS_PER_POINT, triangle_records_gl
-from tplib.marching_cubes.passes.render import Style, draw_gl, light_direction
+from tplib.marching_cubes.passes.render import DrawBuffers, Style, camera_view, draw_gl
 from tplib.marching_cubes.world import build_world
 
 REPEATS = 7
@@ -49,7 +49,7 @@ VARIANTS = {  # list_triangles: (cells per geometry-shader point, skip empty gro
 def _pass_times(ctx, spec, grid, cells_per_point, skip_empty):
     """Each pass once, finished, on the GL thread: {pass: ms}."""
     out = {}
-    options = vertex_options()
+    options = mc.SurfaceOptions()
     with gl.Scope() as scope:
         t = time.perf_counter()
         volume = scope.track(density_texture_gl(ctx, spec, grid))
@@ -66,10 +66,10 @@ def _pass_times(ctx, spec, grid, cells_per_point, skip_empty):
         scope.track(vbo)
         ctx.finish()
         out["gen_vertices"] = time.perf_counter() - t
-        mvp, eye = OrbitCamera().matrices(grid.lo, grid.hi, 1.0)
+        view = camera_view(OrbitCamera(), grid.lo, grid.hi, (512, 512))
         t = time.perf_counter()
-        draw_gl(ctx, scope, vbo, n, mvp, eye, light_direction(eye), (512, 512),
-                  Style(texturing="triplanar"))
+        draw_gl(ctx, scope, DrawBuffers(vbo, None, n), view, (512, 512),
+                Style(texturing="triplanar"))
         out["render 512² + read-back"] = time.perf_counter() - t
     return {k: 1e3 * v for k, v in out.items()}, count
 
@@ -101,7 +101,8 @@ def run(sizes=SIZES, repeats=REPEATS):
                     rows.append((name, n, label, (statistics.median(times), min(times)),
                                  triangles))
             rows.append((name, n, "end to end: picture() 512²", median_and_min_ms(
-                lambda: mc.picture(code, bounds=bounds, cells=n, texturing="triplanar"), repeats),
+                lambda: mc.picture(code, bounds=bounds, cells=n,
+                                   style=mc.Style(texturing="triplanar")), repeats),
                 triangles))
             rows.append((name, n, "extract() → pyvista mesh", median_and_min_ms(
                 lambda: mc.extract(code, bounds=bounds, cells=n), repeats), triangles))

@@ -22,6 +22,7 @@ from tplib.marching_cubes import render
 from tplib.marching_cubes.densities import noise
 from tplib.marching_cubes.densities import terms
 from tplib.marching_cubes import surface_cache as shading
+from tplib.marching_cubes import OrbitCamera, Style, SurfaceOptions
 
 CELLS = 64
 BOUNDS = terms.SHAPE_BOUNDS
@@ -33,13 +34,15 @@ def _surface(weights, rays=0, fresh=False, uniform=True, method="transform_feedb
     body, _ = terms.compose(weights, noise=terms.noise_term(**terms.REPORT_NOISE), uniform=uniform)
     if fresh:
         shading.clear_cache()
-    return shading.surface(body, bounds=BOUNDS, cells=CELLS, occlusion_rays=rays,
-                           uniforms=terms.weight_uniforms(weights) if uniform else None,
-                           method=method)
+    options = SurfaceOptions(occlusion_rays=rays, method=method,
+                             uniforms=terms.weight_uniforms(weights) if uniform else None)
+    return shading.surface(body, bounds=BOUNDS, cells=CELLS, options=options)
 
 
-def _picture(weights, rays=0, fresh=False, uniform=True, method="transform_feedback", **style):
-    return render(_surface(weights, rays, fresh, uniform, method), size=SIZE, up="z", **style)
+def _picture(weights, rays=0, fresh=False, uniform=True, method="transform_feedback",
+             texturing="none", yaw=30.0):
+    return render(_surface(weights, rays, fresh, uniform, method), size=SIZE,
+                  camera=OrbitCamera(yaw=yaw, up="z"), style=Style(texturing=texturing))
 
 
 COLUMNS = ("widget change → new picture", "median ms", "triangles")
@@ -74,8 +77,9 @@ def run():
         body, _ = terms.compose(full, noise=terms.noise_term(octaves, uniform=True), uniform=True)
         shading.clear_cache()
         v = shading.surface(body, bounds=BOUNDS, cells=CELLS,
-                            uniforms={**terms.weight_uniforms(full), **noise.octave_uniforms(octaves)})
-        render(v, size=SIZE, up="z")
+                            options=SurfaceOptions(uniforms={**terms.weight_uniforms(full),
+                                                             **noise.octave_uniforms(octaves)}))
+        render(v, size=SIZE, camera=OrbitCamera(up="z"))
     rows.append(("noise frequency slider: composite + noise",
                  median_ms(noise_frequency, REPEATS), None))
     for label, style in (("shading change: triplanar", dict(texturing="triplanar")),

@@ -66,7 +66,8 @@ def run(repeats: int = REPEATS, sizes=SIZES) -> list[tuple]:
         times = {k: [] for k in ("up_old", "up_new", "ex_old", "ex_new", "vtk")}
 
         def extract():
-            return mc.extract(volume, bounds=BOUNDS, cells=n, method="compute", welded=True)
+            return mc.extract(volume, bounds=BOUNDS, cells=n, welded=True,
+                              options=mc.SurfaceOptions(method="compute"))
 
         def vtk():
             image = pv.ImageData(dimensions=grid.corners, origin=grid.lo, spacing=grid.spacing)

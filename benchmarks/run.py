@@ -51,14 +51,14 @@ from tplib.lessons.part2.pass_timings import median_ms
 from tplib import gl
 from tplib import marching_cubes as mc
 from tplib.camera import OrbitCamera
-from tplib.marching_cubes import fast_path as compute
+from tplib.marching_cubes import compute_path as compute
 from tplib.marching_cubes.densities import shapes
 from tplib.marching_cubes.passes.build_density import density_texture_gl, texture_to_volume
-from tplib.marching_cubes.passes.gen_vertices import VERTEX, vertex_options, vertices_gl
+from tplib.marching_cubes.passes.gen_vertices import VERTEX, vertices_gl
 from tplib.marching_cubes.grid import make_density, make_grid
 from tplib.marching_cubes.passes.list_triangles import triangle_records_gl
-from tplib.marching_cubes.passes.render import Style, draw_gl, light_direction
-from tplib.marching_cubes.chain import surface_gl
+from tplib.marching_cubes.passes.render import Style, camera_view, draw_gl
+from tplib.marching_cubes.chain import SurfaceRequest, surface_gl
 
 SIZES = (32, 64, 128, 256)
 QUICK_SIZES = (32, 64, 128)
@@ -105,7 +105,7 @@ COLUMNS = [  # (key, heading, format)
 
 def _gpu_stages(ctx, spec, grid, repeats):
     """The GL-thread stages, each timed with ctx.finish() inside the clock."""
-    options = vertex_options()
+    options = mc.SurfaceOptions()
 
     def timed(fn):
         def run():
@@ -132,14 +132,12 @@ def _gpu_stages(ctx, spec, grid, repeats):
         row["triangles"] = len(compute.triangles_gl(ctx, volume, grid, options)) // 3
         # drawn as pictures are: the welded mesh through its index buffer, slabs nearest first
         drawn = compute.vertex_buffer_gl(ctx, volume, grid, options, indexed=True)
-        mvp, eye = OrbitCamera().matrices(grid.lo, grid.hi, RENDER[0] / RENDER[1])
+        view = camera_view(OrbitCamera(), grid.lo, grid.hi, RENDER)
         style = Style(texturing="triplanar")
 
         def render():
             with gl.Scope() as inner:
-                draw_gl(ctx, inner, drawn.vertices, drawn.count, mvp, eye,
-                          light_direction(eye), RENDER, style, index_buffer=drawn.indices,
-                          slabs=drawn.slabs)
+                draw_gl(ctx, inner, drawn, view, RENDER, style)
 
         row["render_ms"] = timed(render) if drawn.count else float("nan")
         return row, texture_to_volume(volume)
@@ -152,8 +150,8 @@ def _formula_to_mesh(ctx, spec, grid, options, method="compute"):
         vertices, triangles = compute.mesh_gl(ctx, spec, grid, options)
         return vertices["position"], vertices["normal"], triangles
     with gl.Scope() as scope:
-        vertices = surface_gl(ctx, scope, spec, grid, options, method="transform_feedback",
-                              output="vertices").vertices
+        request = SurfaceRequest(grid, spec, options, "transform_feedback")
+        vertices = surface_gl(ctx, scope, request, output="vertices").vertices
         return vertices["position"], vertices["normal"], None
 
 
@@ -189,8 +187,9 @@ def measure(name: str, n: int, repeats: int) -> dict:
     for method in ("transform_feedback", "compute"):
         key = "picture_tf_ms" if method == "transform_feedback" else "picture_compute_ms"
         row[key] = median_ms(lambda: mc.picture(code, bounds=bounds, cells=n, size=RENDER,
-                                                texturing="triplanar", method=method), repeats)
-    options = vertex_options()
+                                                options=mc.SurfaceOptions(method=method),
+                                                style=mc.Style(texturing="triplanar")), repeats)
+    options = mc.SurfaceOptions()
     row["formula_tplib_ms"] = median_ms(
         lambda: gl.call(_formula_to_mesh, spec, grid, options), repeats)
     axes = grid.axes()
@@ -254,7 +253,7 @@ def peak_rss_alone(way: str, shape: str, n: int) -> None:
                 [0.0], scalars="density", method="flying_edges").points)
     else:
         spec = make_density(code, grid)
-        options = vertex_options()
+        options = mc.SurfaceOptions()
         for _ in range(3):
             points = gl.call(_formula_to_mesh, spec, grid, options, way)[0]
     assert len(points) > 0

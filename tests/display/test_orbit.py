@@ -7,6 +7,7 @@ import pytest
 
 from tplib.display import orbit
 from tplib.marching_cubes import extract, render
+from tplib.marching_cubes import OrbitCamera
 
 BOUNDS = ((-1.2,) * 3, (1.2,) * 3)
 
@@ -32,7 +33,7 @@ def test_drag_turns_the_camera_and_the_sliders_follow(box):
     turned = view.view.image
     assert not np.array_equal(turned, before)
     # zoom 1 is render's own framing (the distance recomputed: a pixel may round otherwise)
-    expected = render(box, yaw=-10, pitch=15, size=(96, 96))
+    expected = render(box, size=(96, 96), camera=OrbitCamera(yaw=-10, pitch=15))
     assert np.abs(turned.astype(int) - expected.astype(int)).max() <= 1
     view.drag(1, 1)  # less than a slider step: the camera moves, the sliders show it rounded
     assert view.camera["yaw"] == pytest.approx(-10.5) and view.yaw.value in (-10, -11)
@@ -47,7 +48,7 @@ def test_the_sliders_turn_the_camera(box):
     view.yaw.value = 60  # a student's move, not an echo of the drag
     assert view.camera["yaw"] == 60
     assert np.abs(view.view.image.astype(int)
-                  - render(box, yaw=60, pitch=20, size=(96, 96)).astype(int)).max() <= 1
+                  - render(box, size=(96, 96), camera=OrbitCamera(yaw=60, pitch=20)).astype(int)).max() <= 1
 
 
 def test_a_key_right_after_a_drag_is_the_students_move(box):
@@ -63,7 +64,7 @@ def test_a_key_right_after_a_drag_is_the_students_move(box):
     view.yaw.value = -5  # the arrow key: one step back, a value the drag set before
     assert view.camera["yaw"] == -5
     assert np.abs(view.view.image.astype(int)
-                  - render(box, yaw=-5, pitch=20, size=(96, 96)).astype(int)).max() <= 1
+                  - render(box, size=(96, 96), camera=OrbitCamera(yaw=-5, pitch=20)).astype(int)).max() <= 1
 
 
 def test_the_wheel_zooms(box):
@@ -77,9 +78,9 @@ def test_the_wheel_zooms(box):
     assert view.camera["zoom"] == pytest.approx(2.0) and covered(view.view.image) > area
 
 
-def test_bad_drag_and_distance_are_refused(box):
+def test_a_bad_drag_and_a_bad_style_are_refused(box):
     view = orbit.orbit_render(box, size=(32, 32))
     with pytest.raises(ValueError, match="dx must be a finite number"):
         view.drag(float("nan"), 0)
-    with pytest.raises(ValueError, match="pass zoom="):
-        orbit.orbit_render(box, distance=3.0)
+    with pytest.raises(TypeError, match="style must be a Style"):
+        orbit.orbit_render(box, style={"texturing": "triplanar"})

@@ -112,7 +112,7 @@ def rock():
     from tplib.lessons.part2.shape_figures import composite_body
 
     return shading.surface(composite_body("noise"), bounds=terms.SHAPE_BOUNDS, cells=32,
-                           occlusion_rays=8)
+                           options=mc.SurfaceOptions(occlusion_rays=8))
 
 
 SURFACE_CASES = [pytest.param(texturing, yaw, marks=() if (texturing, yaw) == ("triplanar", 35)
@@ -128,9 +128,9 @@ def test_surface_preview_matches_the_offscreen_picture(page, rock, texturing, ya
     from tplib import marching_cubes as mc
     from tplib.marching_cubes import textures
 
-    expected, scene, blobs = scene_and_picture(lambda: mc.render(
-        rock, texturing=texturing, up="z", yaw=yaw, pitch=20, size=(384, 384),
-        texture=textures.rock_texture(256), texture_scale=1.5))
+    expected, scene, blobs = scene_and_picture(lambda: mc.render(rock, size=(384, 384),
+                                                                 camera=mc.OrbitCamera(up="z", yaw=yaw, pitch=20),
+                                                                 style=mc.Style(texturing=texturing, texture=textures.rock_texture(256), texture_scale=1.5)))
     assert_parity(preview_picture(page, scene, blobs), expected)
 
 

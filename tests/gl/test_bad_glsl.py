@@ -42,17 +42,20 @@ ENTRY_POINTS = {
                       np.copy),
     "list_triangles": (lambda d, lib: mc.list_triangles(d, library=lib, bounds=BOUNDS,
                                                         cells=CELLS), np.copy),
-    "gen_vertices": (lambda d, lib: mc.gen_vertices(d, library=lib, bounds=BOUNDS, cells=CELLS),
+    "gen_vertices": (lambda d, lib: mc.gen_vertices(d, bounds=BOUNDS, cells=CELLS,
+                                                    options=mc.SurfaceOptions(library=lib)),
                      np.copy),
-    "extract": (lambda d, lib: mc.extract(d, library=lib, bounds=BOUNDS, cells=CELLS), _mesh),
-    "extract(method='compute')": (lambda d, lib: mc.extract(d, library=lib, bounds=BOUNDS,
-                                                            cells=CELLS, method="compute"), _mesh),
-    "extract_passes": (lambda d, lib: mc.extract_passes(d, library=lib, bounds=BOUNDS,
-                                                        cells=CELLS), _passes),
-    "picture": (lambda d, lib: mc.picture(d, library=lib, bounds=BOUNDS, cells=CELLS,
-                                          size=(16, 16)), np.copy),
-    "build_world": (lambda d, lib: mc.build_world(d, library=lib, blocks=(1, 1, 1),
-                                                  block_cells=CELLS, progress=False), _world),
+    "extract": (lambda d, lib: mc.extract(d, bounds=BOUNDS, cells=CELLS,
+                                          options=mc.SurfaceOptions(library=lib)), _mesh),
+    "extract(method='compute')": (lambda d, lib: mc.extract(d, bounds=BOUNDS, cells=CELLS,
+                                                            options=mc.SurfaceOptions(library=lib, method="compute")), _mesh),
+    "extract_passes": (lambda d, lib: mc.extract_passes(d, bounds=BOUNDS, cells=CELLS,
+                                                        options=mc.SurfaceOptions(library=lib)), _passes),
+    "picture": (lambda d, lib: mc.picture(d, bounds=BOUNDS, cells=CELLS, size=(16, 16),
+                                          options=mc.SurfaceOptions(library=lib)), np.copy),
+    "build_world": (lambda d, lib: mc.build_world(d, blocks=(1, 1, 1), block_cells=CELLS,
+                                                  progress=False,
+                                                  options=mc.SurfaceOptions(library=lib)), _world),
 }
 # terms.evaluate_plane takes a density *body* (statements with 'return'), no library
 PLANE = (lambda body: terms.evaluate_plane(body, (-1, -1, 0), (2, 0, 0), (0, 2, 0), (4, 4)))
@@ -338,12 +341,13 @@ SPHERE_NAN_COUNT = int((np.sum(np.stack(np.meshgrid(_AXIS, _AXIS, _AXIS)) ** 2, 
 NAN_VOLUME = np.where(np.arange(125).reshape(5, 5, 5) == 62, np.nan, 1.0)  # NaN at (2, 2, 2)
 
 
-def _picture(**kw):
-    return mc.picture(GOOD, bounds=BOUNDS, cells=CELLS, **{"size": (16, 16), **kw})
+def _picture(size=(16, 16), **camera):
+    return mc.picture(GOOD, bounds=BOUNDS, cells=CELLS, size=size,
+                      camera=mc.OrbitCamera(**camera))
 
 
-def _extract(density, **kw):
-    return mc.extract(density, bounds=BOUNDS, cells=CELLS, **kw)
+def _extract(density, **options):
+    return mc.extract(density, bounds=BOUNDS, cells=CELLS, options=mc.SurfaceOptions(**options))
 
 
 # (id, call, exception, text the message must hold); after each, the next good call of the

@@ -297,10 +297,10 @@ def test_context_cache_keeps_contexts_apart_and_releases_tuples_and_dicts_whole(
 def test_every_cache_of_gl_objects_is_a_context_cache():
     """One cache helper (issue 10): the parts' caches are ContextCaches, so a lost context's
     clear_all reaches them, and no module outside gl/cache.py keys anything by id(ctx)."""
-    from tplib.marching_cubes import fast_path as _compute
+    from tplib.marching_cubes.compute_path import workspace as _compute
     from tplib.marching_cubes.densities import noise
     from tplib.parallax import renderer
-    for cache in (_compute._WORKSPACE, noise._uploaded, renderer._textures, renderer._vbo):
+    for cache in (_compute.WORKSPACE, noise._uploaded, renderer._textures, renderer._vbo):
         assert isinstance(cache, ContextCache) and cache in gl.cache.caches()
     root = GL_DIR.parent
     keyed = sorted(str(p.relative_to(root)) for p in root.rglob("*.py")

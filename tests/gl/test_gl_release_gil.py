@@ -30,10 +30,10 @@ def _pictures():
     """What live views draw: Part 1's POM and a Part 2 picture (render_pass, transform
     feedback and the compute path's read-backs)."""
     return [px.render("pom", height_scale=0.08, camera_pitch=50.0, size=200),
-            mc.picture(mc.SPHERE, bounds=((-1.2,) * 3, (1.2,) * 3), cells=24,
-                       size=(160, 160), method="transform_feedback"),
-            mc.picture(mc.SPHERE, bounds=((-1.2,) * 3, (1.2,) * 3), cells=24,
-                       size=(160, 160), method="compute")]
+            mc.picture(mc.SPHERE, bounds=((-1.2,) * 3, (1.2,) * 3), cells=24, size=(160, 160),
+                       options=mc.SurfaceOptions(method="transform_feedback")),
+            mc.picture(mc.SPHERE, bounds=((-1.2,) * 3, (1.2,) * 3), cells=24, size=(160, 160),
+                       options=mc.SurfaceOptions(method="compute"))]
 
 
 def test_pictures_are_byte_identical_with_and_without_the_wait_outside_moderngl(monkeypatch):

@@ -34,7 +34,7 @@ def test_other_threads_run_while_a_long_density_compiles_and_runs():
         start = time.perf_counter()
         try:
             mesh = mc.extract(long_density(120, time.time() % 1), bounds=B, cells=12,
-                              method="compute")
+                              options=mc.SurfaceOptions(method="compute"))
         finally:
             end = time.perf_counter()
     assert len(mesh.points) > 0

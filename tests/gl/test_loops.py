@@ -59,10 +59,12 @@ LOOP = ("float x = 0.0;\nfor (int i = 0; i < {n}; i++) {{ x += 1.0; }}\n"
 @pytest.mark.parametrize("method", ["compute", "transform_feedback"])
 def test_a_loop_of_4000_iterations_gives_the_loop_free_surface_on_each_path(method):
     # the loop adds exactly 0 when it runs whole; cut, it shrinks the sphere
-    plain = mc.extract("1.0 - length(ws)", bounds=B, cells=32, method=method)
+    plain = mc.extract("1.0 - length(ws)", bounds=B, cells=32,
+                       options=mc.SurfaceOptions(method=method))
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # no disagreement between the paths, no loop warning
-        looped = mc.extract(LOOP.format(n=4000), bounds=B, cells=32, method=method)
+        looped = mc.extract(LOOP.format(n=4000), bounds=B, cells=32,
+                            options=mc.SurfaceOptions(method=method))
     assert len(looped.points) == len(plain.points) > 0
     np.testing.assert_allclose(looped.points, plain.points, atol=1e-5)
 
@@ -100,7 +102,7 @@ def test_a_loop_tplib_cannot_count_warns_on_llvmpipe():
 
 
 def test_long_densities_and_loops_take_the_texture_on_the_compute_path():
-    from tplib.marching_cubes.fast_path import IN_PLACE_MAX_CHARS, evaluates_in_place
+    from tplib.marching_cubes.compute_path import IN_PLACE_MAX_CHARS, evaluates_in_place
     from tplib.marching_cubes.grid import Density
 
     assert evaluates_in_place(Density(glsl="return 1.0 - length(ws);"))

@@ -29,7 +29,7 @@ def test_units_listed_from_the_live_programs(monkeypatch):
 
     monkeypatch.setattr(answers, "_passed", {})  # Q7 not passed in this session
     v = mc.gen_vertices("1.0 - length(ws)", bounds=((-1.2,) * 3, (1.2,) * 3), cells=8)
-    mc.render(v, size=(32, 32), texturing="triplanar")
+    mc.render(v, size=(32, 32), style=mc.Style(texturing="triplanar"))
     rows = gpu_state.texture_units()  # hides list_triangles' units until Q7 passed
     found = {(r["pass"], r["sampler"]): (r["type"], r["unit"]) for r in rows}
     # list_triangles' units are Q7's answer: hidden (None) until Q7 passed, live for its check

@@ -14,6 +14,7 @@ from tplib.marching_cubes import surface_cache as shading
 from tplib.lessons.part2 import accuracy
 from tplib.lessons.part2 import density_study
 from tplib.lessons.part2 import views as lesson_views
+from tplib.marching_cubes import SurfaceOptions
 
 
 def _images(html) -> list[np.ndarray]:
@@ -60,8 +61,9 @@ def test_the_four_spheres_are_the_passes_on_the_captioned_settings():
     pictures = _images(lesson_views.smoothing_steps(cells=6, size=(48, 48)))
     assert len(pictures) == 4
     for picture, (interpolation, normals) in zip(pictures, accuracy.COMBINATIONS):
-        expected = shading.picture(accuracy.SPHERE, bounds=accuracy.MEASURED_SPHERE_BOUNDS, cells=6,
-                                   interpolation=interpolation, normals=normals, size=(48, 48))
+        expected = shading.picture(accuracy.SPHERE, bounds=accuracy.MEASURED_SPHERE_BOUNDS,
+                                   cells=6, size=(48, 48),
+                                   options=SurfaceOptions(interpolation=interpolation, normals=normals))
         assert picture.shape[:2] == expected.shape[:2]
         assert np.abs(picture[..., :3].astype(int) - expected[..., :3]).max() <= 1
     # the settings differ in the picture: midpoint + face is not linear + gradient

@@ -28,7 +28,8 @@ def test_pillar_slices_reads_the_corners_on_the_pillars_axes(slices, expected):
 @pytest.mark.gl
 def test_cut_cell_percent_is_numpys_share_of_cut_cases():
     bounds = ((-1.2,) * 3, (1.2,) * 3)
-    passes = mc.extract_passes(mc.SPHERE, bounds=bounds, cells=16, method="transform_feedback")
+    passes = mc.extract_passes(mc.SPHERE, bounds=bounds, cells=16,
+                               options=mc.SurfaceOptions(method="transform_feedback"))
     x, y, z = mc.Grid(*bounds, (16,) * 3).points().transpose(3, 0, 1, 2)
     cases = tables.cell_cases(1.0 - np.sqrt(x * x + y * y + z * z))
     share = 100.0 * np.mean((cases != 0) & (cases != 255))
@@ -91,7 +92,7 @@ def test_p11_cut_cells_can_be_reasoned_from_what_the_page_gives():
     radius = float(re.search(r"radius\s+is about (\d+) cells", text).group(1))
     tolerance = float(re.search(r"tolerance=([0-9.]+)", cell).group(1))
     passes = mc.extract_passes(mc.SPHERE, bounds=mc.SPHERE_BOUNDS, cells=32,
-                               method="transform_feedback")
+                               options=mc.SurfaceOptions(method="transform_feedback"))
     measured = pass_outputs.cut_cell_percent(passes)
     for guess, status in ((100 * 4 * np.pi * radius ** 2 / 32 ** 3, "HELD"), (1, "MISSED"),
                           (50, "MISSED")):

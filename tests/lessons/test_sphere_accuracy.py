@@ -6,6 +6,7 @@ import pytest
 from tplib.marching_cubes import VERTEX
 from tplib.lessons.part2.accuracy import sphere_errors
 from tplib.marching_cubes.surface_cache import surface
+from tplib.marching_cubes import SurfaceOptions
 
 pytestmark = pytest.mark.gl
 
@@ -37,7 +38,7 @@ def test_known_perturbation():
 def test_linear_and_gradient_are_closer_than_midpoint_and_face():
     bounds = ((-1.3,) * 3, (1.3,) * 3)
     e = {(i, n): sphere_errors(surface("1.0 - length(ws)", bounds=bounds, cells=24,
-                                       interpolation=i, normals=n))
+                                       options=SurfaceOptions(interpolation=i, normals=n)))
          for i in ("midpoint", "linear") for n in ("face", "gradient")}
     assert e["linear", "gradient"]["max_distance"] < e["midpoint", "gradient"]["max_distance"] / 3
     assert e["linear", "gradient"]["mean_angle"] < e["linear", "face"]["mean_angle"] / 3

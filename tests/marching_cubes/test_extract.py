@@ -116,7 +116,8 @@ def test_welded_mesh_saves_and_loads(tmp_path):
 def test_linear_interpolation_is_closer_to_the_sphere_than_midpoint():
     dist = {}
     for mode in ("midpoint", "linear"):
-        v = mc.gen_vertices(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=32, interpolation=mode)
+        v = mc.gen_vertices(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=32,
+                            options=mc.SurfaceOptions(interpolation=mode))
         dist[mode] = np.abs(np.linalg.norm(v["position"], axis=1) - 1).max()
     assert dist["linear"] < 0.3 * dist["midpoint"]
     assert dist["linear"] < 0.01
@@ -125,7 +126,8 @@ def test_linear_interpolation_is_closer_to_the_sphere_than_midpoint():
 def test_gradient_normals_follow_the_sphere_and_face_normals_less():
     angle = {}
     for mode in ("face", "gradient"):
-        v = mc.gen_vertices(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=64, normals=mode)
+        v = mc.gen_vertices(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=64,
+                            options=mc.SurfaceOptions(normals=mode))
         exact = v["position"] / np.linalg.norm(v["position"], axis=1, keepdims=True)
         cos = np.clip(np.einsum("ij,ij->i", v["normal"], exact), -1, 1)
         angle[mode] = np.degrees(np.arccos(cos)).mean()
@@ -137,11 +139,13 @@ def test_occlusion_darkens_the_inside_of_a_hollow_and_zero_rays_switches_it_off(
     # a slab with a narrow well: vertices at the bottom of the well see little sky
     well = "return min(0.5 - ws.z, length(ws.xy) - 0.3);"
     bounds = ((-1.0, -1.0, -1.0), (1.0, 1.0, 0.9))
-    v = mc.gen_vertices(well, bounds=bounds, cells=24, occlusion_rays=32, occlusion_length=1.0)
+    v = mc.gen_vertices(well, bounds=bounds, cells=24,
+                        options=mc.SurfaceOptions(occlusion_rays=32, occlusion_length=1.0))
     top = v["occlusion"][(v["position"][:, 2] > 0.45) & (np.hypot(*v["position"][:, :2].T) > 0.6)]
     deep = v["occlusion"][v["position"][:, 2] < -0.5]
     assert top.mean() > 0.9 and deep.mean() < 0.5 * top.mean()
-    off = mc.gen_vertices(well, bounds=bounds, cells=24, occlusion_rays=0)
+    off = mc.gen_vertices(well, bounds=bounds, cells=24,
+                          options=mc.SurfaceOptions(occlusion_rays=0))
     assert (off["occlusion"] == 1).all()
     rays = mc.ray_directions(32)
     assert np.allclose(np.linalg.norm(rays, axis=1), 1)
@@ -173,8 +177,9 @@ def test_empty_surface_gives_an_empty_mesh_and_a_picture_that_says_so():
 
 def test_render_draws_the_sphere_where_the_camera_sees_it():
     v = mc.gen_vertices(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=24)
-    image = mc.render(v, size=(128, 128), yaw=0, pitch=0, distance=4.0, target=(0, 0, 0),
-                      background=(0, 0, 0))
+    image = mc.render(v, size=(128, 128),
+                      camera=mc.OrbitCamera(yaw=0, pitch=0, distance=4.0, target=(0, 0, 0)),
+                      style=mc.Style(background=(0, 0, 0)))
     covered = image[..., :3].max(axis=2) > 12  # unlit, the colour alone: 0.8 x 0.24 x 255
     # the sphere of radius 1 seen from 4 units with a 40 degree field of view
     expected_radius = 64 / np.tan(np.radians(20)) * np.tan(np.arcsin(1 / 4))
@@ -182,9 +187,9 @@ def test_render_draws_the_sphere_where_the_camera_sees_it():
     assert area == pytest.approx(np.pi * expected_radius ** 2, rel=0.05)
     rows, cols = np.nonzero(covered)
     assert abs(rows.mean() - 63.5) < 1.5 and abs(cols.mean() - 63.5) < 1.5
-    modes = {m: mc.render(v, size=(64, 64), texturing=m).tobytes() for m in TEXTURINGS}
+    modes = {m: mc.render(v, size=(64, 64), style=mc.Style(texturing=m)).tobytes() for m in TEXTURINGS}
     assert len(set(modes.values())) == 4  # none, naive, triplanar, weights: four pictures
-    assert mc.render(v, size=(64, 64), wireframe=True).tobytes() != modes["none"]
+    assert mc.render(v, size=(64, 64), style=mc.Style(wireframe=True)).tobytes() != modes["none"]
 
 
 @pytest.mark.parametrize("kwargs, words", [
@@ -196,14 +201,16 @@ def test_render_draws_the_sphere_where_the_camera_sees_it():
 ])
 def test_unknown_modes_are_refused(kwargs, words):
     with pytest.raises(ValueError, match=words):
-        mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=4, **kwargs)
+        mc.SurfaceOptions(**kwargs)
+    with pytest.raises(TypeError, match="options must be a SurfaceOptions"):
+        mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=4, options=kwargs)
 
 
 def test_render_refuses_bad_modes():
     with pytest.raises(ValueError, match="texturing must be one of 'none', 'naive', 'triplanar', 'weights'"):
-        mc.render(np.zeros(0, mc.VERTEX), texturing="planar")
+        mc.render(np.zeros(0, mc.VERTEX), style=mc.Style(texturing="planar"))
     with pytest.raises(ValueError, match="pitch"):
-        mc.render(np.zeros(0, mc.VERTEX), pitch=120)
+        mc.render(np.zeros(0, mc.VERTEX), camera=mc.OrbitCamera(pitch=120))
     with pytest.raises(TypeError, match="gen_vertices"):
         mc.render(np.zeros((3, 3)))
 
@@ -215,8 +222,9 @@ def test_glsl_error_in_the_density_names_the_students_line_and_nothing_breaks():
 
 
 def test_end_to_end_picture_equals_render_of_the_extracted_vertices():
-    kwargs = dict(size=(96, 80), yaw=20.0, pitch=10.0, texturing="triplanar")
-    direct = mc.picture(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=20, **kwargs)
+    style = mc.Style(texturing="triplanar")
+    direct = mc.picture(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=20, size=(96, 80),
+                        camera=mc.OrbitCamera(yaw=20.0, pitch=10.0), style=style)
     v = mc.gen_vertices(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=20)
     # render() aims at the mesh's own box; aim it at the grid's centre like picture() does
     lo, hi = np.array(SPHERE_BOUNDS)
@@ -224,7 +232,9 @@ def test_end_to_end_picture_equals_render_of_the_extracted_vertices():
     import math
     radius = np.linalg.norm(hi - lo) / 2
     distance = radius / math.sin(math.radians(OrbitCamera.fov) / 2) * 0.9
-    via_numpy = mc.render(v, distance=distance, target=(0, 0, 0), **kwargs)
+    via_numpy = mc.render(v, size=(96, 80), style=style,
+                          camera=mc.OrbitCamera(yaw=20.0, pitch=10.0, distance=distance,
+                                                target=(0, 0, 0)))
     assert np.abs(direct.astype(int) - via_numpy).max() <= 1
     assert mc.picture("-1.0", bounds=SPHERE_BOUNDS, cells=4, size=(64, 64)).tobytes() == \
         mc.render(np.zeros(0, mc.VERTEX), size=(64, 64)).tobytes()
@@ -232,7 +242,8 @@ def test_end_to_end_picture_equals_render_of_the_extracted_vertices():
 
 def test_passes_release_every_gl_object(assert_no_gl_leak):
     def everything(_round):
-        mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=12, welded=True, occlusion_rays=4)
+        mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=12, welded=True,
+                   options=mc.SurfaceOptions(occlusion_rays=4))
         mc.extract_passes(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=12, instanced=False)
         mc.picture(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=12, size=(32, 32))
         mc.picture("-1.0", bounds=SPHERE_BOUNDS, cells=12, size=(32, 32))
@@ -257,16 +268,18 @@ def test_a_numpy_volume_gives_the_mesh_of_the_same_glsl_density():
 
 def test_faceted_sphere_matches_the_stored_reference_picture():
     from reference_images import check_reference
-    image = mc.picture(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=16, interpolation="midpoint",
-                       normals="face", size=(128, 128))
+    image = mc.picture(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=16, size=(128, 128),
+                       options=mc.SurfaceOptions(interpolation="midpoint", normals="face"))
     assert np.ptp(image[..., :3]) > 100  # a picture, not a blank
     # llvmpipe is deterministic; a GPU driver may round differently: at most 2 levels in 99.5 %
     check_reference("mc_faceted_sphere_128", image, level=2, fraction=0.005)
 
 
 def test_render_of_the_welded_mesh_equals_render_of_the_triangle_soup():
-    soup = mc.gen_vertices(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=14, occlusion_rays=8)
-    mesh = mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=14, welded=True, occlusion_rays=8)
+    soup = mc.gen_vertices(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=14,
+                           options=mc.SurfaceOptions(occlusion_rays=8))
+    mesh = mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=14, welded=True,
+                      options=mc.SurfaceOptions(occlusion_rays=8))
     assert mesh.n_points < len(soup) / 4  # shared vertices
     a = mc.render(mesh, size=(96, 96))
     b = mc.render(soup, size=(96, 96))
@@ -275,13 +288,13 @@ def test_render_of_the_welded_mesh_equals_render_of_the_triangle_soup():
 
 def test_triplanar_sharpness_changes_only_the_blend():
     v = mc.gen_vertices(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=16)
-    soft = mc.render(v, size=(64, 64), texturing="triplanar", sharpness=1)
-    sharp = mc.render(v, size=(64, 64), texturing="triplanar", sharpness=16)
-    plain = mc.render(v, size=(64, 64), texturing="none", sharpness=16)
+    soft = mc.render(v, size=(64, 64), style=mc.Style(texturing="triplanar", sharpness=1))
+    sharp = mc.render(v, size=(64, 64), style=mc.Style(texturing="triplanar", sharpness=16))
+    plain = mc.render(v, size=(64, 64), style=mc.Style(texturing="none", sharpness=16))
     assert soft.tobytes() != sharp.tobytes()
-    assert plain.tobytes() == mc.render(v, size=(64, 64), texturing="none").tobytes()
+    assert plain.tobytes() == mc.render(v, size=(64, 64), style=mc.Style(texturing="none")).tobytes()
     with pytest.raises(ValueError, match="sharpness must be from 1 to 64"):
-        mc.render(v, sharpness=0)
+        mc.render(v, style=mc.Style(sharpness=0))
 
 
 def test_ray_directions_depend_on_the_seed_and_refuse_a_bad_count():
@@ -294,11 +307,14 @@ def test_ray_directions_depend_on_the_seed_and_refuse_a_bad_count():
 
 def test_numpy_numbers_are_accepted_and_bools_refused():
     v = mc.gen_vertices(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=6,
-                        gradient_step=np.float32(0.5), occlusion_rays=np.int64(4))
+                        options=mc.SurfaceOptions(gradient_step=np.float32(0.5),
+                                                  occlusion_rays=np.int64(4)))
     assert len(v) > 0
     with pytest.raises(ValueError, match="occlusion_rays must be an integer"):
-        mc.gen_vertices(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=6, occlusion_rays=True)
-    image = mc.render(v, size=(16, 16), sharpness=np.float32(2.0), distance=np.float64(5.0))
+        mc.gen_vertices(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=6,
+                        options=mc.SurfaceOptions(occlusion_rays=True))
+    image = mc.render(v, size=(16, 16), camera=mc.OrbitCamera(distance=np.float64(5.0)),
+                      style=mc.Style(sharpness=np.float32(2.0)))
     assert image.shape == (16, 16, 4)
 
 
@@ -311,9 +327,9 @@ def test_numpy_numbers_are_accepted_and_bools_refused():
     (dict(yaw=float("nan")), "yaw must be a finite number"),
 ])
 def test_render_refuses_bad_colours_target_and_distance(kwargs, words):
-    v = mc.gen_vertices(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=4)
+    made = mc.Style if set(kwargs) <= {"colour", "background"} else mc.OrbitCamera
     with pytest.raises(ValueError, match=words):
-        mc.render(v, size=(16, 16), **kwargs)
+        made(**kwargs)
 
 
 def test_up_z_draws_the_z_axis_upward():
@@ -322,7 +338,8 @@ def test_up_z_draws_the_z_axis_upward():
     v = mc.gen_vertices("0.3 - length(ws.xy)", bounds=((-1, -1, -1), (1, 1, 1)), cells=12)
 
     def extent(**view):
-        image = mc.render(v, size=(96, 96), pitch=0.0, background=(0, 0, 0), **view)
+        image = mc.render(v, size=(96, 96), camera=mc.OrbitCamera(pitch=0.0, **view),
+                          style=mc.Style(background=(0, 0, 0)))
         rows, cols = np.nonzero(image[..., :3].max(axis=2) > 12)
         return np.ptp(rows), np.ptp(cols)
 
@@ -331,7 +348,7 @@ def test_up_z_draws_the_z_axis_upward():
     tall, wide = extent(up="y", yaw=90.0)
     assert wide > 2 * tall
     with pytest.raises(ValueError, match="up must be one of 'y', 'z'"):
-        mc.render(v, up="x")
+        mc.render(v, camera=mc.OrbitCamera(up="x"))
 
 
 @pytest.mark.parametrize("method", ["transform_feedback", "compute"])
@@ -342,8 +359,8 @@ def test_gradient_normals_are_right_in_the_outermost_cells(method, step):
     a plane's gradient normals are its normal everywhere, edge vertices included."""
     n = np.array([0.48, 0.6, 0.64])  # a unit normal, tilted against every axis
     bounds, cells = ((-0.9, -1.2, -0.7), (1.1, 0.8, 1.4)), (9, 11, 7)
-    mesh = mc.extract(f"0.05 - dot(ws, vec3({n[0]}, {n[1]}, {n[2]}))", bounds=bounds,
-                      cells=cells, gradient_step=step, method=method)
+    mesh = mc.extract(f"0.05 - dot(ws, vec3({n[0]}, {n[1]}, {n[2]}))", bounds=bounds, cells=cells,
+                      options=mc.SurfaceOptions(gradient_step=step, method=method))
     points, normals = np.asarray(mesh.points), np.asarray(mesh.point_data["Normals"])
     lo, hi = np.array(bounds)
     spacing = (hi - lo) / np.array(cells)
@@ -385,17 +402,17 @@ import sys, numpy as np, tplib.marching_cubes as mc
 sys.modules["tplib.marching_cubes.passes.list_triangles"].TRANSFORM_FEEDBACK_BYTES = 1 << 20   # 9709 triangles: a small grid is over it
 B = ((-1.2,) * 3, (1.2,) * 3)
 volume = np.random.default_rng(0).choice(np.array([-1.0, 1.0], np.float32), size=(25,) * 3)
-for call in (lambda: mc.extract(volume, bounds=B, cells=24, method="transform_feedback"),
-             lambda: mc.picture(volume, bounds=B, cells=24, size=(16, 16),
-                                method="transform_feedback")):
+lab = mc.SurfaceOptions(method="transform_feedback")
+for call in (lambda: mc.extract(volume, bounds=B, cells=24, options=lab),
+             lambda: mc.picture(volume, bounds=B, cells=24, size=(16, 16), options=lab)):
     try:
         call()
         print("no refusal")
     except ValueError as error:
         print("refused:", error)
-print("compute:", mc.extract(volume, bounds=B, cells=24, method="compute").n_cells)
-print("sphere:", mc.extract("1.0 - length(ws)", bounds=B, cells=24,
-                            method="transform_feedback").n_cells)
+print("compute:", mc.extract(volume, bounds=B, cells=24,
+                             options=mc.SurfaceOptions(method="compute")).n_cells)
+print("sphere:", mc.extract("1.0 - length(ws)", bounds=B, cells=24, options=lab).n_cells)
 """
 
 
@@ -421,7 +438,7 @@ def test_the_transform_feedback_path_refuses_a_surface_over_its_budget_in_a_fres
         assert "use method='compute', which holds this surface" in line and "fewer cells" in line
     assert f"compute: {expected}" in lines
     sphere = mc.extract("1.0 - length(ws)", bounds=SPHERE_BOUNDS, cells=24,
-                        method="transform_feedback").n_cells
+                        options=mc.SurfaceOptions(method="transform_feedback")).n_cells
     assert f"sphere: {sphere}" in lines
 
 
@@ -433,8 +450,10 @@ def test_a_welded_mesh_with_zeros_at_corners_has_no_degenerate_triangle_and_surv
     """At 12³ over ±1.2 the corners (±1, 0, 0), ... lie on the unit sphere: density exactly 0.
     The welded mesh holds each position once, no zero-area triangle, is closed and oriented,
     and STL (which merges points by position), PLY and OBJ read back the same counts."""
-    mesh = mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=12, welded=True, method=method)
-    soup = mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=12, method=method)
+    mesh = mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=12, welded=True,
+                      options=mc.SurfaceOptions(method=method))
+    soup = mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=12,
+                      options=mc.SurfaceOptions(method=method))
     points = np.asarray(mesh.points)
     assert len(np.unique(points, axis=0)) == len(points)
     assert len(points) == len(np.unique(np.asarray(soup.points), axis=0))  # every position once
@@ -450,8 +469,9 @@ def test_a_welded_mesh_with_zeros_at_corners_has_no_degenerate_triangle_and_surv
 
 def test_both_paths_weld_to_the_same_mesh_with_zeros_at_corners():
     tf = mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=12, welded=True,
-                    method="transform_feedback")
-    cs = mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=12, welded=True, method="compute")
+                    options=mc.SurfaceOptions(method="transform_feedback"))
+    cs = mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=12, welded=True,
+                    options=mc.SurfaceOptions(method="compute"))
     assert (tf.n_points, tf.n_cells) == (cs.n_points, cs.n_cells)
     key = lambda m: np.sort(np.sort(np.asarray(m.points)[m.faces.reshape(-1, 4)[:, 1:]],
                                     axis=1).reshape(len(m.faces) // 4, -1), axis=0)
@@ -509,7 +529,8 @@ def test_weld_is_byte_identical_to_sorting_the_positions(change):
     from tplib.marching_cubes.mesh import weld
 
     vertices, triangles = _welded_vertices(
-        mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=24, welded=True, method="compute"))
+        mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=24, welded=True,
+                   options=mc.SurfaceOptions(method="compute")))
     if change == "a duplicate":
         vertices["position"][7] = vertices["position"][3]
     elif change == "-0.0 and 0.0":
@@ -524,7 +545,8 @@ def test_weld_is_byte_identical_to_sorting_the_positions(change):
 
 def test_to_mesh_cells_are_the_legacy_faces_array():
     """from_regular_faces gives the same cells as pyvista's [3, a, b, c, ...] array."""
-    mesh = mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=24, welded=True, method="compute")
+    mesh = mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=24, welded=True,
+                      options=mc.SurfaceOptions(method="compute"))
     vertices, triangles = _welded_vertices(mesh)
     legacy = pv.PolyData(np.asarray(mesh.points),
                          np.hstack([np.full((len(triangles), 1), 3), triangles]).ravel())

@@ -157,9 +157,9 @@ def test_every_pass_reads_the_noise_of_its_seed_and_its_uniforms():
     assert np.abs(other - gpu).max() > 0.1
     blobs = "Noise_MQ(ws * 0.5, noiseVol0) - 0.2"
     box = ((-2.0, -2.0, -2.0), (2.0, 2.0, 2.0))
-    a = mc.extract(blobs, bounds=box, cells=24, seed=5)
-    b = mc.extract(blobs, bounds=box, cells=24, seed=6)
+    a = mc.extract(blobs, bounds=box, cells=24, options=mc.SurfaceOptions(seed=5))
+    b = mc.extract(blobs, bounds=box, cells=24, options=mc.SurfaceOptions(seed=6))
     assert a.n_cells > 100 and a.n_cells != b.n_cells
     world = mc.build_world(blobs, blocks=(1, 1, 1), block_cells=24, block_size=(4.0,) * 3,
-                           origin=box[0], progress=False, seed=5)
+                           origin=box[0], progress=False, options=mc.SurfaceOptions(seed=5))
     assert world.triangles_per_block.sum() == a.n_cells

@@ -30,7 +30,7 @@ def small_storage_blocks(monkeypatch):
 
 def _error(method):
     with pytest.raises(ValueError) as info:
-        mc.extract(mc.SPHERE, bounds=B, cells=CELLS, method=method)
+        mc.extract(mc.SPHERE, bounds=B, cells=CELLS, options=mc.SurfaceOptions(method=method))
     return str(info.value)
 
 
@@ -54,5 +54,6 @@ def test_when_neither_holds_it_neither_names_the_other(small_transform_feedback,
 def test_the_cells_advised_fit(small_transform_feedback):
     message = _error("transform_feedback")
     advised = eval(message.split("cells=")[-1].split(" would fit")[0])
-    mesh = mc.extract(mc.SPHERE, bounds=B, cells=advised, method="transform_feedback")
+    mesh = mc.extract(mc.SPHERE, bounds=B, cells=advised,
+                      options=mc.SurfaceOptions(method="transform_feedback"))
     assert len(mesh.points) > 0

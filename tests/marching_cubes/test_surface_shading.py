@@ -7,6 +7,7 @@ import pytest
 from tplib.marching_cubes import render, textures
 from tplib.marching_cubes import surface_cache as shading
 from tplib.student.checks.shading import triplanar_weights
+from tplib.marching_cubes import OrbitCamera, Style, SurfaceOptions
 
 pytestmark = pytest.mark.gl
 
@@ -15,9 +16,10 @@ FLAT = "0.2 - ws.z"     # solid below z = 0.2: the surface faces +z
 STEEP = "0.2 - ws.x"    # solid on the -x side: the surface faces +x (a wall)
 
 
-def _render(density, texturing, yaw=20.0, **kw):
+def _render(density, texturing, yaw=20.0):
     v = shading.surface(density, bounds=BOUNDS, cells=16)
-    return render(v, texturing=texturing, yaw=yaw, pitch=35, size=(96, 96), texture_scale=0.5, **kw)
+    return render(v, size=(96, 96), camera=OrbitCamera(yaw=yaw, pitch=35),
+                  style=Style(texturing=texturing, texture_scale=0.5))
 
 
 def test_naive_and_triplanar_agree_on_faces_facing_z():
@@ -42,7 +44,7 @@ def test_the_weights_picture():
     surface = wall[..., :3].astype(int).sum(-1) > 200
     assert (wall[surface][:, 0] >= 254).all() and (wall[surface][:, 1:3] <= 1).all()  # pure red
     v = shading.surface("0.8 - length(ws)", bounds=BOUNDS, cells=24)
-    sphere = render(v, texturing="weights", size=(96, 96), sharpness=4.0)
+    sphere = render(v, size=(96, 96), style=Style(texturing="weights", sharpness=4.0))
     lit = sphere[..., :3].astype(int)
     on = lit.sum(-1) > 200
     assert on.mean() > 0.2
@@ -58,7 +60,7 @@ def test_the_shader_weights_are_the_numpy_weights(sharpness):
     n = np.array([0.48, 0.6, 0.64])
     v = shading.surface(f"0.1 - dot(ws, vec3({n[0]}, {n[1]}, {n[2]}))", bounds=BOUNDS, cells=8).copy()
     v["normal"] = n
-    picture = render(v, texturing="weights", sharpness=sharpness, size=(64, 64))[..., :3]
+    picture = render(v, size=(64, 64), style=Style(texturing="weights", sharpness=sharpness))[..., :3]
     on = np.any(picture != picture[0, 0], axis=-1)
     assert on.mean() > 0.3
     expected = 255 * triplanar_weights(n, sharpness)
@@ -69,8 +71,8 @@ def test_the_shader_weights_are_the_numpy_weights(sharpness):
 
 def test_sharpness_narrows_the_blend():
     v = shading.surface("0.8 - length(ws)", bounds=BOUNDS, cells=24)
-    soft = render(v, texturing="weights", size=(96, 96), sharpness=1.0)[..., :3].astype(float)
-    sharp = render(v, texturing="weights", size=(96, 96), sharpness=16.0)[..., :3].astype(float)
+    soft = render(v, size=(96, 96), style=Style(texturing="weights", sharpness=1.0))[..., :3].astype(float)
+    sharp = render(v, size=(96, 96), style=Style(texturing="weights", sharpness=16.0))[..., :3].astype(float)
     on = soft.sum(-1) > 200
     assert sharp[on].max(-1).mean() > soft[on].max(-1).mean() + 40  # the dominant axis wins
 
@@ -79,8 +81,8 @@ def test_occlusion_darkens_and_is_squared():
     v = shading.surface(STEEP, bounds=BOUNDS, cells=16)
     half = v.copy()
     half["occlusion"] = 0.5
-    on = render(half, texturing="none", occlusion=True, size=(64, 64))[..., :3].astype(float)
-    off = render(half, texturing="none", occlusion=False, size=(64, 64))[..., :3].astype(float)
+    on = render(half, size=(64, 64), style=Style(texturing="none", occlusion=True))[..., :3].astype(float)
+    off = render(half, size=(64, 64), style=Style(texturing="none", occlusion=False))[..., :3].astype(float)
     surface = off.sum(-1) > 150
     ratio = on[surface].sum() / off[surface].sum()
     assert ratio == pytest.approx(0.25, abs=0.02)  # occ² with occ = 0.5
@@ -89,7 +91,8 @@ def test_occlusion_darkens_and_is_squared():
 def test_shading_changes_reuse_the_surface():
     a = shading.surface("0.7 - length(ws)", bounds=BOUNDS, cells=20)
     b = shading.surface("0.7 - length(ws)", bounds=BOUNDS, cells=20)
-    c = shading.surface("0.7 - length(ws)", bounds=BOUNDS, cells=20, normals="face")
+    c = shading.surface("0.7 - length(ws)", bounds=BOUNDS, cells=20,
+                        options=SurfaceOptions(normals="face"))
     assert a is b and c is not a
     assert not a.flags.writeable
 
@@ -114,9 +117,14 @@ def test_noise_is_bound_for_the_density_pass():
     (dict(colour=(2.0, 0.5, 0.5)), "colour must be three numbers from 0 to 1"),
 ])
 def test_bad_render_options_are_refused(kwargs, message):
-    v = shading.surface(FLAT, bounds=BOUNDS, cells=8)
+    made = OrbitCamera if set(kwargs) <= {"up", "pitch", "yaw", "distance"} else Style
     with pytest.raises(ValueError, match=message):
-        render(v, **kwargs)
+        made(**kwargs)
+    v = shading.surface(FLAT, bounds=BOUNDS, cells=8)
+    with pytest.raises(TypeError, match="camera must be an OrbitCamera"):
+        render(v, camera=kwargs)
+    with pytest.raises(TypeError, match="style must be a Style"):
+        render(v, style=kwargs)
 
 
 def test_no_surface_gives_a_picture_not_an_error():
@@ -138,7 +146,7 @@ def test_rock_texture_tiles_and_is_deterministic():
                                       {"term_weight": [[1.0, 2.0]]}])
 def test_bad_uniforms_are_refused(uniforms):
     with pytest.raises(ValueError, match="uniform 'term_weight' must be a finite number"):
-        shading.surface(FLAT, bounds=BOUNDS, cells=8, uniforms=uniforms)
+        shading.surface(FLAT, bounds=BOUNDS, cells=8, options=SurfaceOptions(uniforms=uniforms))
 
 
 @pytest.mark.parametrize("density, view, along", [
@@ -157,8 +165,10 @@ def test_triplanar_reads_the_labs_projections(density, view, along):
     v = shading.surface(density, bounds=BOUNDS, cells=8)
 
     def draw(texture):
-        return render(v, texturing="triplanar", texture=texture, texture_scale=2.0, occlusion=False,
-                      size=(64, 64), background=(0, 0, 0), **view)[8:-8, 8:-8, 0].astype(float)
+        style = Style(texturing="triplanar", texture=texture, texture_scale=2.0,
+                      occlusion=False, background=(0, 0, 0))
+        return render(v, size=(64, 64), camera=OrbitCamera(**view),
+                      style=style)[8:-8, 8:-8, 0].astype(float)
 
     picture = draw(ramp) - draw(np.zeros_like(ramp))
     assert picture.max() > 60  # the texture, times 0.8

@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 
 import tplib.gl as gl
-from tplib.marching_cubes import fast_path as compute
+from tplib.marching_cubes import compute_path as compute
 from tplib.marching_cubes.passes.build_density import texture_to_volume, upload_volume
-from tplib.marching_cubes.passes.gen_vertices import vertex_options
+from tplib.marching_cubes.options import SurfaceOptions
 from tplib.marching_cubes.grid import make_grid
 
 pytestmark = pytest.mark.gl
@@ -25,7 +25,7 @@ def _both(ctx, volume, grid):
     """(read-back, mesh) from the slab upload and from the one-copy transpose of before."""
     old = ctx.texture3d(grid.corners, 1, volume.transpose(2, 1, 0).tobytes(), dtype="f4")
     new = upload_volume(ctx, volume)
-    options = vertex_options()
+    options = SurfaceOptions()
     try:
         return [(texture_to_volume(t), gl.read_texture(t, "f4"), compute.mesh_gl(ctx, t, grid, options))
                 for t in (new, old)]

@@ -310,7 +310,7 @@ def test_density_term_and_weight(open_notebook):
 # -- tplib.display.orbit: dragging on the lab's picture turns the camera, its sliders follow ----------
 
 BOX = "0.8 - max(abs(ws.x), max(abs(ws.y), abs(ws.z)))"  # a box: turning it shows
-ORBIT = dict(size=(256, 256), yaw=10, pitch=20, texturing="triplanar")
+ORBIT = dict(size=(256, 256), yaw=10, pitch=20)  # and the triplanar style
 
 
 def test_dragging_the_picture_orbits_and_the_sliders_follow(lab, browser):
@@ -318,17 +318,19 @@ def test_dragging_the_picture_orbits_and_the_sliders_follow(lab, browser):
     the release), the yaw and pitch sliders show where it went, the last picture is the
     full-quality render of those values (tolerance 0), and a key on a slider turns it back."""
     from tplib.display import orbit
-    from tplib.marching_cubes import extract
+    from tplib.marching_cubes import Style, extract
 
     lab.write_notebook("orbit_test.ipynb", [
-        "from tplib.display import orbit\nfrom tplib.marching_cubes import extract\n"
+        "from tplib.display import orbit\nfrom tplib.marching_cubes import Style, extract\n"
         f"mesh = extract({BOX!r}, bounds=((-1.2,) * 3, (1.2,) * 3), cells=24)\n"
-        f"orbit_view = orbit.orbit_render(mesh, **{ORBIT!r})\norbit_view"])
+        f"orbit_view = orbit.orbit_render(mesh, style=Style(texturing='triplanar'), **{ORBIT!r})\n"
+        "orbit_view"])
     nb = bh.Notebook(lab, browser, "orbit_test.ipynb")
     try:
         nb.run_all()
         mesh = extract(BOX, bounds=((-1.2,) * 3, (1.2,) * 3), cells=24)
-        here = orbit.orbit_render(mesh, **ORBIT)  # the same view, rendered by this process
+        here = orbit.orbit_render(mesh, style=Style(texturing="triplanar"),
+                                  **ORBIT)  # the same view, rendered by this process
         yaw, pitch = nb.slider("yaw"), nb.slider("pitch")
         img = yaw.picture_locator()
         nb.wait_for_picture(here.view.image, img, tolerance=0)

@@ -13,6 +13,7 @@
 from __future__ import annotations
 
 import pydoc
+from dataclasses import replace
 import re
 from pathlib import Path
 
@@ -137,10 +138,11 @@ def test_06s_number_predictions_hold_near_the_measure_only():
     measured value, misses 20 % away, and no number in its comment holds."""
     texture = mc.rock_texture(64)
     rock = mc.shading_surface(composite_body("noise"), bounds=mc.SHAPE_BOUNDS, cells=64,
-                              occlusion_rays=16)
-    view = dict(up="z", yaw=35, pitch=20, size=(320, 320), texture=texture, texture_scale=1.5)
-    off = mc.render(rock, texturing="triplanar", occlusion=False, **view)
-    on = mc.render(rock, texturing="triplanar", occlusion=True, **view)
+                              options=mc.SurfaceOptions(occlusion_rays=16))
+    view = dict(camera=mc.OrbitCamera(yaw=35, pitch=20, up="z"), size=(320, 320))
+    style = mc.Style(texturing="triplanar", texture=texture, texture_scale=1.5)
+    off = mc.render(rock, style=replace(style, occlusion=False), **view)
+    on = mc.render(rock, style=replace(style, occlusion=True), **view)
     measures = {"p13_occlusion": brightness_ratio(off, on),  # moved to 13 (issue 19)
                 "p06_stretched": 100 * naive_stretch_share(rock, 2.0)}
     notebooks = {"p13_occlusion": "13_texturing_further", "p06_stretched": "06_triplanar_texturing"}

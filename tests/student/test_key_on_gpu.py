@@ -38,7 +38,8 @@ def _edge_fractions(vertices, records, cells):
 
 def test_the_linear_sphere_is_drawn_with_linear_interpolation_not_midpoints():
     records = mc.list_triangles(SPHERE, bounds=BOUNDS, cells=10)
-    vertices = mc.gen_vertices(SPHERE, records, bounds=BOUNDS, cells=10, normals="face")
+    vertices = mc.gen_vertices(SPHERE, records, bounds=BOUNDS, cells=10,
+                               options=mc.SurfaceOptions(normals="face"))
     t, linear = _edge_fractions(vertices, records, 10)
     assert not np.allclose(t, 0.5, atol=1e-3)  # not the midpoints of a blank block
     np.testing.assert_allclose(t, linear, atol=1e-4)

@@ -41,7 +41,7 @@ def test_q9_passes_the_exact_normal_and_fails_a_one_sided_difference():
     ellipsoid: exact 0.79°, one-sided difference 13.2° (at any step), the tolerance 2°."""
     # the density 1 − |ws / a| has the gradient −ws / (a² |ws / a|): outward, ws / a²
     exact = "return normalize(ws / vec3(1.69, 1.0, 0.49));"
-    got = ex.gl.call(ex._ellipsoid_vertices_gl, ex.vertex_options("linear", "gradient"),
+    got = ex.gl.call(ex._ellipsoid_vertices_gl, ex.SurfaceOptions("linear", "gradient"),
                      {"gradient_normal": exact})
     angles = ex._normal_angles(got)[0]
     assert 0.5 < angles.max() < ex.NORMAL_TOLERANCE_DEG   # 0.79°: within the tolerance

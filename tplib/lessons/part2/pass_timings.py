@@ -20,6 +20,7 @@ from tplib.i18n import _
 from tplib.marching_cubes.passes.build_density import build_density
 from tplib.marching_cubes.extraction import extract_passes
 from tplib.marching_cubes.passes.render import render
+from tplib.marching_cubes.options import SurfaceOptions
 
 PASSES = ("build_density", "list_triangles", "gen_vertices")
 
@@ -168,7 +169,8 @@ def pass_milliseconds(density, *, bounds, cells, repeats: int = 3,
         raise ValueError(f"repeats must be an integer of at least 1, got {repeats!r}")
 
     def run():
-        return extract_passes(density, bounds=bounds, cells=cells, method="transform_feedback")
+        return extract_passes(density, bounds=bounds, cells=cells,
+                              options=SurfaceOptions(method="transform_feedback"))
 
     run()  # warm-up
     first = run()  # the one run kept whole (its vertices are drawn); of the others, the times:

@@ -8,13 +8,13 @@ import pytest
 import tplib.gl as gl
 from tplib import marching_cubes as mc
 from tplib.camera import OrbitCamera
-from tplib.marching_cubes import fast_path as compute
+from tplib.marching_cubes import compute_path as compute
 from tplib.marching_cubes.densities import shapes
 from tplib.marching_cubes import chain as surface_module
-from tplib.marching_cubes.passes.gen_vertices import VERTEX, vertex_options
+from tplib.marching_cubes.passes.gen_vertices import VERTEX
 from tplib.marching_cubes.grid import make_density, make_grid
-from tplib.marching_cubes.passes.render import Style, _render_gl, draw_gl, light_direction
-from tplib.marching_cubes.chain import auto_method, surface_gl
+from tplib.marching_cubes.passes.render import Style, _render_gl, camera_view, draw_gl
+from tplib.marching_cubes.chain import SurfaceRequest, auto_method, surface_gl
 
 pytestmark = pytest.mark.gl
 
@@ -38,11 +38,11 @@ def both_paths(density, bounds, cells, chunk_bytes=None, source="texture", **opt
     texture (``source="texture"``) or evaluating the formula in place (``"formula"``)."""
     grid = make_grid(bounds, cells, texture_limit=gl.limits().max_3d_texture_size)
     spec = make_density(density, grid)
-    opts = vertex_options(**options)
+    opts = mc.SurfaceOptions(**options)
 
     def run(ctx):
         with gl.Scope() as scope:
-            tf = surface_gl(ctx, scope, spec, grid, opts, method="transform_feedback",
+            tf = surface_gl(ctx, scope, SurfaceRequest(grid, spec, opts, "transform_feedback"),
                             output="records")
             fast = compute.triangles_gl(ctx, tf.volume if source == "texture" else spec, grid,
                                         opts, chunk_bytes=chunk_bytes, with_records=True)
@@ -53,8 +53,10 @@ def both_paths(density, bounds, cells, chunk_bytes=None, source="texture", **opt
 
 @pytest.mark.parametrize("density, bounds, cells", CASES)
 def test_same_triangles_as_transform_feedback(density, bounds, cells):
-    tf = mc.extract(density, bounds=bounds, cells=cells, method="transform_feedback")
-    fast = mc.extract(density, bounds=bounds, cells=cells, method="compute")
+    tf = mc.extract(density, bounds=bounds, cells=cells,
+                    options=mc.SurfaceOptions(method="transform_feedback"))
+    fast = mc.extract(density, bounds=bounds, cells=cells,
+                      options=mc.SurfaceOptions(method="compute"))
     assert tf.n_cells > 500
     assert fast.n_cells == tf.n_cells
     np.testing.assert_allclose(sorted_rows(fast.points), sorted_rows(tf.points), rtol=0, atol=1e-6)
@@ -101,7 +103,8 @@ def test_chunk_too_small_for_a_triangle_is_refused():
 
 def test_welded_mesh_and_picture_equal_the_teaching_path():
     tf = mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=30, welded=True)
-    fast = mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=30, welded=True, method="compute")
+    fast = mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=30, welded=True,
+                      options=mc.SurfaceOptions(method="compute"))
     # the compute path shares its vertices itself (compute.mesh_gl), in its own order: the same
     # points, and the same triangles in the same order with the same corners
     assert fast.n_points == tf.n_points and fast.n_cells == tf.n_cells
@@ -111,7 +114,8 @@ def test_welded_mesh_and_picture_equal_the_teaching_path():
                                tf.point_data["Normals"][tf.regular_faces], rtol=0, atol=1e-5)
     assert fast.is_manifold
     a = mc.picture(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=30, size=(96, 96))
-    b = mc.picture(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=30, size=(96, 96), method="compute")
+    b = mc.picture(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=30, size=(96, 96),
+                   options=mc.SurfaceOptions(method="compute"))
     assert a.std() > 10  # a sphere was drawn, not a blank picture
     # normals agree to 1e-5, so a pixel may round one level apart
     assert np.abs(a.astype(int) - b).max() <= 1
@@ -119,7 +123,8 @@ def test_welded_mesh_and_picture_equal_the_teaching_path():
 
 def test_extract_passes_by_the_compute_path_keeps_the_same_outputs():
     tf = mc.extract_passes(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=20)
-    fast = mc.extract_passes(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=20, method="compute")
+    fast = mc.extract_passes(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=20,
+                             options=mc.SurfaceOptions(method="compute"))
     np.testing.assert_array_equal(fast.volume, tf.volume)
     np.testing.assert_array_equal(fast.records, tf.records)
     np.testing.assert_array_equal(fast.vertices["position"], tf.vertices["position"])
@@ -127,14 +132,17 @@ def test_extract_passes_by_the_compute_path_keeps_the_same_outputs():
 
 
 def test_no_surface_gives_an_empty_mesh():
-    mesh = mc.extract("1.0", bounds=SPHERE_BOUNDS, cells=16, method="compute")
+    mesh = mc.extract("1.0", bounds=SPHERE_BOUNDS, cells=16,
+                      options=mc.SurfaceOptions(method="compute"))
     assert mesh.n_cells == 0 and mesh.n_points == 0
 
 
 def test_no_gl_object_leak_over_repeated_calls(assert_no_gl_leak):
     def extract_twice(_round=0):
-        mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=20, method="compute")
-        mc.picture(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=20, size=(32, 32), method="compute")
+        mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=20,
+                   options=mc.SurfaceOptions(method="compute"))
+        mc.picture(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=20, size=(32, 32),
+                   options=mc.SurfaceOptions(method="compute"))
 
     # the first call compiles the programs and makes the workspace buffers
     before = assert_no_gl_leak(extract_twice, rounds=5)
@@ -158,7 +166,8 @@ def test_auto_method_switches_above_the_measured_crossover():
 
 def test_unknown_method_is_refused():
     with pytest.raises(ValueError, match="compute"):
-        mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=8, method="cuda")
+        mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=8,
+                   options=mc.SurfaceOptions(method="cuda"))
 
 
 def test_world_and_shading_surface_by_the_compute_path_equal_the_teaching_path(monkeypatch):
@@ -171,20 +180,22 @@ def test_world_and_shading_surface_by_the_compute_path_equal_the_teaching_path(m
                         lambda *a, **k: calls.append(1) or original(*a, **k))
     kwargs = dict(blocks=(2, 1, 1), block_cells=12, block_size=(2.2, 2.2, 2.0), progress=False)
     tf = world.build_world(**kwargs)
-    fast = world.build_world(method="compute", **kwargs)
+    fast = world.build_world(options=mc.SurfaceOptions(method="compute"), **kwargs)
     np.testing.assert_array_equal(fast.triangles_per_block, tf.triangles_per_block)
     assert tf.triangles_per_block.sum() > 100
     # the world skips empty groups on the teaching path, so the order differs: compare as sets
     np.testing.assert_array_equal(sorted_rows(fast.vertices["position"]),
                                   sorted_rows(tf.vertices["position"]))
-    a = shading.surface(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=18, method="transform_feedback")
-    b = shading.surface(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=18, method="compute")
+    a = shading.surface(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=18,
+                        options=mc.SurfaceOptions(method="transform_feedback"))
+    b = shading.surface(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=18,
+                        options=mc.SurfaceOptions(method="compute"))
     assert len(a) > 100
     np.testing.assert_array_equal(b["position"], a["position"])
     np.testing.assert_allclose(b["normal"], a["normal"], atol=1e-5)
     assert len(calls) == 2 + 1  # the two blocks and the surface went through the compute path
     with pytest.raises(ValueError, match="compute"):
-        world.build_world(method="fast", progress=False)
+        world.build_world(progress=False, options=mc.SurfaceOptions(method="fast"))
 
 
 @contextlib.contextmanager
@@ -208,8 +219,10 @@ def test_formula_in_place_uses_the_seed_and_the_weight_uniforms():
     bounds, cells = ((-1.5,) * 3, (1.5,) * 3), 40
 
     def mesh(method, seed, weights):
-        return mc.extract(body, bounds=bounds, cells=cells, method=method, seed=seed,
-                          library=terms.WEIGHT_UNIFORM, uniforms=terms.weight_uniforms(weights))
+        return mc.extract(body, bounds=bounds, cells=cells,
+                          options=mc.SurfaceOptions(method=method, seed=seed,
+                                                    library=terms.WEIGHT_UNIFORM,
+                                                    uniforms=terms.weight_uniforms(weights)))
 
     for seed, weights in [(5, {"sphere": 1.0, "noise": 0.7}), (2, {"sphere": 1.0, "noise": 1.3})]:
         tf = mesh("transform_feedback", seed, weights)
@@ -227,7 +240,7 @@ def test_formula_in_place_uses_the_seed_and_the_weight_uniforms():
 def test_welded_mesh_indexes_the_triangles_of_the_soup(chunk_bytes):
     grid = make_grid(SPHERE_BOUNDS, 40, texture_limit=gl.limits().max_3d_texture_size)
     spec = make_density(shapes.SPHERE, grid)
-    opts = vertex_options()
+    opts = mc.SurfaceOptions()
 
     def run(ctx):
         return (compute.triangles_gl(ctx, spec, grid, opts),
@@ -244,7 +257,7 @@ def test_welded_mesh_needs_gradient_normals():
     grid = make_grid(SPHERE_BOUNDS, 8, texture_limit=gl.limits().max_3d_texture_size)
     spec = make_density(shapes.SPHERE, grid)
     with pytest.raises(ValueError, match="normals='gradient'"):
-        gl.call(compute.mesh_gl, spec, grid, vertex_options(normals="face"))
+        gl.call(compute.mesh_gl, spec, grid, mc.SurfaceOptions(normals="face"))
 
 
 @pytest.mark.parametrize("wireframe", [False, True])
@@ -256,9 +269,10 @@ def test_picture_of_the_welded_mesh_equals_the_teaching_path(wireframe, monkeypa
     monkeypatch.setattr(compute, "vertex_buffer_gl",
                         lambda *a, **k: calls.append(k.get("indexed")) or original(*a, **k))
     kwargs = dict(bounds=((-3.05, -3.05, -2.0), (3.05, 3.05, 2.0)), cells=(40, 36, 24),
-                  size=(128, 128), wireframe=wireframe)
-    a = mc.picture(shapes.COMPOSITE, method="transform_feedback", **kwargs)
-    b = mc.picture(shapes.COMPOSITE, method="compute", **kwargs)
+                  size=(128, 128), style=mc.Style(wireframe=wireframe))
+    a = mc.picture(shapes.COMPOSITE, options=mc.SurfaceOptions(method="transform_feedback"),
+                   **kwargs)
+    b = mc.picture(shapes.COMPOSITE, options=mc.SurfaceOptions(method="compute"), **kwargs)
     assert calls == [not wireframe]
     assert a.std() > 10
     assert (np.abs(a.astype(int) - b) > 1).mean() < 0.001
@@ -269,11 +283,11 @@ def test_wireframe_refuses_an_index_buffer():
     spec = make_density(shapes.SPHERE, grid)
 
     def run(ctx):
-        vbo, ibo, n, _ = compute.vertex_buffer_gl(ctx, spec, grid, vertex_options(), indexed=True)
-        mvp, eye = OrbitCamera().matrices(grid.lo, grid.hi, 1.0)
+        drawn = compute.vertex_buffer_gl(ctx, spec, grid, mc.SurfaceOptions(), indexed=True)
+        assert drawn.indices is not None
+        view = camera_view(OrbitCamera(), grid.lo, grid.hi, (16, 16))
         with gl.Scope() as scope:
-            draw_gl(ctx, scope, vbo, n, mvp, eye, light_direction(eye), (16, 16),
-                      Style(wireframe=True), index_buffer=ibo)
+            draw_gl(ctx, scope, drawn, view, (16, 16), Style(wireframe=True))
 
     with pytest.raises(ValueError, match="wireframe"):
         gl.call(run)
@@ -289,19 +303,18 @@ def test_slabs_cover_the_triangles_in_z_order_and_keep_the_picture(indexed, chun
     grid = make_grid(((-3.05, -3.05, -2.0), (3.05, 3.05, 2.0)), (40, 36, 30),
                      texture_limit=gl.limits().max_3d_texture_size)
     spec = make_density(shapes.COMPOSITE, grid)
-    opts = vertex_options()
+    opts = mc.SurfaceOptions()
 
     def run(ctx):
-        mvp, eye = OrbitCamera().matrices(grid.lo, grid.hi, 1.0)
-        view = (mvp, eye, light_direction(eye), (160, 160), Style("triplanar"))
+        view = (camera_view(OrbitCamera(), grid.lo, grid.hi, (160, 160)), (160, 160),
+                Style("triplanar"))
         soup = compute.triangles_gl(ctx, spec, grid, opts)
         reference = _render_gl(ctx, soup, *view)
         # the buffers belong to the workspace until the next compute call: use them first
         drawn = compute.vertex_buffer_gl(ctx, spec, grid, opts, indexed=indexed,
                                          chunk_bytes=chunk_bytes)
         with gl.Scope() as scope:
-            by_slabs = draw_gl(ctx, scope, drawn.vertices, drawn.count, *view,
-                                 index_buffer=drawn.indices, slabs=drawn.slabs)
+            by_slabs = draw_gl(ctx, scope, drawn, *view)
         return drawn, soup, reference, by_slabs
 
     drawn, soup, reference, by_slabs = gl.call(run)
@@ -327,10 +340,12 @@ def test_slabs_cover_the_triangles_in_z_order_and_keep_the_picture(indexed, chun
     ("return 1.0 - cells(ws);", "float cells(vec3 p) { return length(p); }", "name clash"),
 ])
 def test_densities_the_compute_passes_cannot_evaluate_take_the_texture(density, library, why):
-    kwargs = dict(bounds=SPHERE_BOUNDS, cells=30, library=library)
-    tf = mc.extract(density, method="transform_feedback", **kwargs)
+    kwargs = dict(bounds=SPHERE_BOUNDS, cells=30)
+    tf = mc.extract(density, options=mc.SurfaceOptions(method="transform_feedback", library=library),
+                    **kwargs)
     with density_texture_spy() as textures:
-        fast = mc.extract(density, method="compute", **kwargs)
+        fast = mc.extract(density, options=mc.SurfaceOptions(method="compute", library=library),
+                          **kwargs)
     assert len(textures) == 1, why
     assert fast.n_cells == tf.n_cells > 1000
     np.testing.assert_allclose(sorted_rows(fast.points), sorted_rows(tf.points), rtol=0, atol=1e-6)
@@ -339,7 +354,7 @@ def test_densities_the_compute_passes_cannot_evaluate_take_the_texture(density, 
 def test_a_wrong_density_still_points_at_the_students_line_on_the_compute_path():
     with pytest.raises(gl.ShaderError, match="your density, line 2"):
         mc.extract("float r = length(ws);\nreturn 1.0 - r +;", bounds=SPHERE_BOUNDS, cells=20,
-                   method="compute")
+                   options=mc.SurfaceOptions(method="compute"))
 
 
 # -- the two paths compared where both ran (issue 14, item 11) ------------------------------------
@@ -375,4 +390,5 @@ def test_a_density_that_is_the_same_function_on_both_paths_stays_quiet():
     with warnings_module.catch_warnings():
         warnings_module.simplefilter("error")
         for method in ("transform_feedback", "compute", "transform_feedback"):
-            mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=4, method=method)
+            mc.extract(shapes.SPHERE, bounds=SPHERE_BOUNDS, cells=4,
+                       options=mc.SurfaceOptions(method=method))
