@@ -35,9 +35,9 @@ COLUMNS = ("picture", "read-back wait", "pictures/s", "other thread ticks/s", "i
            "ticks vs idle")
 
 CASES = {  # what a live view draws: 02's height_scale picture, a 05-like Part 2 picture
-    "02 POM 400²": lambda i: px.render("pom", height_scale=0.05 + 0.0005 * (i % 100),
-                                       camera_pitch=50.0, camera_yaw=15.0,
-                                       camera_distance=3.3, size=400),
+    "02 POM 400²": lambda i: px.render("pom",
+                                        view=px.QuadView(camera_pitch=50.0, camera_yaw=15.0, camera_distance=3.3),
+                                        height_scale=0.05 + 0.0005 * (i % 100), size=400),
     "Part 2 picture 64³ 384²": lambda i: mc.picture(mc.COMPOSITE,
                                                    bounds=((-3.05, -3.05, -2.0), (3.05, 3.05, 2.0)),
                                                    cells=64, size=(384, 384),

@@ -24,7 +24,7 @@ from tplib.parallax import renderer as _render
 SIZE = 512
 WARMUP = 3
 REPEATS = 15
-VIEW = dict(camera_pitch=60.0, camera_yaw=20.0, height_scale=0.08, size=SIZE)
+VIEW = dict(view=px.QuadView(camera_pitch=60.0, camera_yaw=20.0), height_scale=0.08, size=SIZE)
 
 
 CASES = [(mode, False) for mode in px.MODES] + [("pom", True)]

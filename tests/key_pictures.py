@@ -9,11 +9,12 @@ import json
 import sys
 
 import numpy as np
+from tplib.parallax import QuadView
 
 SPHERE = "1.0 - length(ws)"
 BOUNDS = ((-1.2,) * 3, (1.2,) * 3)
-PARALLAX_VIEWS = {"oblique": dict(camera_pitch=35.0, camera_yaw=20.0, size=96),
-                  "grazing": dict(camera_pitch=70.0, camera_yaw=-30.0, size=96)}
+PARALLAX_VIEWS = {"oblique": dict(view=QuadView(camera_pitch=35.0, camera_yaw=20.0), size=96),
+                  "grazing": dict(view=QuadView(camera_pitch=70.0, camera_yaw=-30.0), size=96)}
 
 
 def outputs() -> dict[str, np.ndarray]:

@@ -1,7 +1,8 @@
 """The package's shape, read from the source with ast (no import): no import cycle, counting
 imports inside functions; at most six modules loose in tplib/, the others in packages named by
 role; arrows run down (notebooks -> lessons -> display / student side -> engine -> gl); the
-engines' faces small and engine only; the lab's four passes one file each."""
+engines' faces small and engine only; the lab's four passes one file each; no public function
+with more than eight parameters."""
 import ast
 from pathlib import Path
 
@@ -160,8 +161,63 @@ def _face(package: str) -> tuple[list[str], set[str]]:
 def test_an_engines_face_is_small_and_engine_only(package, most):
     names, sources = _face(package)
     assert 0 < len(names) <= most, f"tplib.{package}.__all__ has {len(names)} names (at most {most})"
-    outside = {s for s in sources if not s.startswith(f"tplib.{package}")}
+    # the shared modules lie below the engine: Part 2's pictures take tplib.camera's OrbitCamera
+    outside = {s for s in sources if not s.startswith(f"tplib.{package}") and s not in SHARED}
     assert not outside, f"tplib.{package} shows names of {sorted(outside)}"
+
+
+MOST_PARAMETERS = 8
+"""The most parameters a public function or method of tplib takes (scikit-image's
+marching_cubes takes 8): more options become an object (``SurfaceOptions``, ``Style``,
+``OrbitCamera``, ``QuadView``)."""
+
+
+def _parameter_counts(tree, where: str = "") -> list[tuple[str, str, int]]:
+    """``(where, name, parameter count)`` of the public functions and methods of a parsed
+    module: functions and classes not named with a leading underscore (``__init__`` counts),
+    ``self`` and ``cls`` left out, ``*args`` and ``**kwargs`` one each."""
+    found = []
+
+    def visit(node, prefix, in_class):
+        for child in ast.iter_child_nodes(node):
+            if isinstance(child, ast.ClassDef) and not child.name.startswith("_"):
+                visit(child, f"{prefix}{child.name}.", True)
+            elif isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                if child.name.startswith("_") and child.name != "__init__":
+                    continue
+                a = child.args
+                names = [p.arg for p in a.posonlyargs + a.args + a.kwonlyargs]
+                if in_class and names[:1] in (["self"], ["cls"]):
+                    names = names[1:]
+                count = len(names) + (a.vararg is not None) + (a.kwarg is not None)
+                found.append((f"{where}:{child.lineno}", prefix + child.name, count))
+
+    visit(tree, "", False)
+    return found
+
+
+def _public_functions():
+    """:func:`_parameter_counts` of every public module of tplib."""
+    return [found for name, path in MODULES.items()
+            if not any(part.startswith("_") for part in name.split("."))
+            for found in _parameter_counts(ast.parse(path.read_text(encoding="utf-8")),
+                                           str(path.relative_to(ROOT.parent)))]
+
+
+def test_the_counter_counts_stars_leaves_self_out_and_private_names_alone():
+    source = ("def f(a, /, b, *c, d, **e): pass\n"
+              "class K:\n    def __init__(self, x): pass\n    def _p(self, y): pass\n"
+              "    @classmethod\n    def c(cls, z, w): pass\n"
+              "def _g(a, b, c): pass\nclass _H:\n    def m(self, q): pass\n")
+    counts = {name: n for _, name, n in _parameter_counts(ast.parse(source))}
+    assert counts == {"f": 5, "K.__init__": 1, "K.c": 2}
+    assert any(name == "OrbitView.__init__" for _, name, _n in _public_functions())
+
+
+def test_no_public_function_takes_more_than_eight_parameters():
+    many = [f"{where} {name}: {n}" for where, name, n in _public_functions()
+            if n > MOST_PARAMETERS]
+    assert not many, f"more than {MOST_PARAMETERS} parameters: {many}"
 
 
 def test_no_issue_numbers_in_the_library():

@@ -88,7 +88,7 @@ def assert_parity(got, expected):
 
 
 # 02's view: pitch 55, 400², height_scale 0.1 (its slider runs 0 to 0.2)
-QUAD = dict(camera_pitch=55.0, camera_yaw=0.0, size=400, layers=32)
+QUAD = dict(view=px.QuadView(camera_pitch=55.0, camera_yaw=0.0), size=400, layers=32)
 MODES = ("flat", "normal", "parallax", "offset_limited", "steep", "pom")
 QUAD_CASES = [pytest.param(mode, h, marks=() if (mode, h) == ("pom", 0.1) else pytest.mark.full)
               for mode in MODES for h in (0.03, 0.1, 0.2)]
@@ -107,6 +107,7 @@ def test_quad_preview_matches_the_offscreen_picture(page, mode, height_scale):
 @pytest.fixture(scope="module")
 def rock():
     """06's rock, at a coarser grid (32³ cells, 8 occlusion rays: the same shading)."""
+    from tplib import marching_cubes as mc
     from tplib.marching_cubes.densities import terms
     from tplib.marching_cubes import surface_cache as shading
     from tplib.lessons.part2.shape_figures import composite_body
@@ -128,9 +129,10 @@ def test_surface_preview_matches_the_offscreen_picture(page, rock, texturing, ya
     from tplib import marching_cubes as mc
     from tplib.marching_cubes import textures
 
-    expected, scene, blobs = scene_and_picture(lambda: mc.render(rock, size=(384, 384),
-                                                                 camera=mc.OrbitCamera(up="z", yaw=yaw, pitch=20),
-                                                                 style=mc.Style(texturing=texturing, texture=textures.rock_texture(256), texture_scale=1.5)))
+    camera = mc.OrbitCamera(up="z", yaw=yaw, pitch=20)
+    style = mc.Style(texturing=texturing, texture=textures.rock_texture(256), texture_scale=1.5)
+    expected, scene, blobs = scene_and_picture(
+        lambda: mc.render(rock, size=(384, 384), camera=camera, style=style))
     assert_parity(preview_picture(page, scene, blobs), expected)
 
 
@@ -204,7 +206,7 @@ def test_followed_controls_are_those_named_as_drawn():
     import tplib.parallax as px
 
     with preview.recording() as calls:
-        px.render(mode="pom", height_scale=0.05, camera_pitch=40.0, size=16)
+        px.render(view=px.QuadView(camera_pitch=40.0), mode="pom", height_scale=0.05, size=16)
     _, _, names = preview_scene.scene_of(calls, {"height_scale": 0.05, "camera_pitch": 40.0,
                                            "camera_yaw": 12.0, "brightness": 3.0})
     assert names == ["height_scale", "camera_pitch"]  # yaw drawn 0, not 12; no brightness

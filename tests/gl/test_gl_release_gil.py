@@ -29,7 +29,7 @@ void main() {
 def _pictures():
     """What live views draw: Part 1's POM and a Part 2 picture (render_pass, transform
     feedback and the compute path's read-backs)."""
-    return [px.render("pom", height_scale=0.08, camera_pitch=50.0, size=200),
+    return [px.render("pom", view=px.QuadView(camera_pitch=50.0), height_scale=0.08, size=200),
             mc.picture(mc.SPHERE, bounds=((-1.2,) * 3, (1.2,) * 3), cells=24, size=(160, 160),
                        options=mc.SurfaceOptions(method="transform_feedback")),
             mc.picture(mc.SPHERE, bounds=((-1.2,) * 3, (1.2,) * 3), cells=24, size=(160, 160),

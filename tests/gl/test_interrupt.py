@@ -105,7 +105,7 @@ def interrupt():
 threading.Thread(target=interrupt, daemon=True).start()
 start = time.perf_counter()
 try:
-    mc.extract(density, bounds=B, cells=12, method="compute")
+    mc.extract(density, bounds=B, cells=12, options=mc.SurfaceOptions(method="compute"))
     print("FINISHED", time.perf_counter() - start)
 except KeyboardInterrupt:
     caught = time.perf_counter()

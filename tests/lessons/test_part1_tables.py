@@ -95,8 +95,8 @@ def test_the_varying_lines_and_the_symmetry_report():
 def test_pom_lands_closest_plain_parallax_farthest_and_steep_shrinks_slowly():
     assert most_accurate_mode(size=96) == "pom"
     assert least_accurate_mode(size=96) == "parallax"
-    view = dict(camera_pitch=70.0, camera_yaw=20.0, camera_distance=2.2, height_scale=0.08,
-                size=128)
+    view = dict(view=p1.QuadView(camera_pitch=70.0, camera_yaw=20.0, camera_distance=2.2),
+                height_scale=0.08, size=128)
     assert np.nanmax(mode_errors("pom", **view, layers=256)) == 0
     table = steep_against_pom(view, layers=(8, 64))
     assert 1 < table.shrink < 8 and "layers" in str(table)
@@ -114,7 +114,8 @@ def test_the_rotation_sliders_picture_is_the_four_passes_under_their_names():
     assert picture.shape == (titles.shape[0] + TURNED_SIZE, titles.shape[1], 3)
     assert (titles < 128).any()  # the names are drawn
     for k, name in enumerate(TURNED):
-        im = p1.render(show=name, rotation=35.0, camera_pitch=30.0, size=TURNED_SIZE)
+        im = p1.render(view=p1.QuadView(rotation=35.0, camera_pitch=30.0), show=name,
+                       size=TURNED_SIZE)
         x = k * (TURNED_SIZE + TURNED_GAP)
         panel = picture[titles.shape[0]:, x:x + TURNED_SIZE]
         drawn = im[..., 3] > 0

@@ -25,16 +25,25 @@ def test_the_light_panel_draws_the_lit_quad_of_its_three_sliders():
         controls = view.preview.controls
         assert [c.description for c in controls.values()] == ["light x", "light y", "light z"]
         v = _values(view)
-        expected = p1.render("normal", light=(v["x"], v["y"], v["z"]), camera_pitch=30.0, size=320)
+        expected = p1.render("normal",
+                             view=p1.QuadView(light=(v["x"], v["y"], v["z"]), camera_pitch=30.0),
+                             size=320)
         assert np.array_equal(view.image, expected)
         assert controls["z"].min > 0  # the light stays above the quad
     finally:
         view.close()
 
 
+def _camera_apart(values: dict) -> dict:
+    """The sliders' values as render's keywords: the camera's two in a QuadView."""
+    view = p1.QuadView(camera_pitch=values["camera_pitch"], camera_yaw=values["camera_yaw"])
+    others = {k: v for k, v in values.items() if k not in ("camera_pitch", "camera_yaw")}
+    return dict(others, view=view)
+
+
 @pytest.mark.parametrize("panel, render", [
-    (parallax_panel, lambda v: p1.render("parallax", size=400, **v)),
-    (modes_panel, lambda v: p1.render(size=400, **v)),
+    (parallax_panel, lambda v: p1.render("parallax", size=400, **_camera_apart(v))),
+    (modes_panel, lambda v: p1.render(size=400, **_camera_apart(v))),
     (rotation_panel, lambda v: turned_varyings(**v)),
 ])
 def test_a_panels_first_picture_is_the_render_of_its_sliders_values(panel, render):

@@ -210,9 +210,9 @@ def test_parallax_height_scale(open_notebook):
     slider = nb.slider("height_scale")
     value = slider.press("ArrowRight" if slider.position < 1.0 else "ArrowLeft")
     h, w = slider.picture().shape[:2]
-    expected = px.render(mode=nb.dropdown("mode").value, height_scale=value,
-                         camera_pitch=nb.slider("camera pitch").value,
-                         camera_yaw=nb.slider("camera yaw").value,
+    camera = px.QuadView(camera_pitch=nb.slider("camera pitch").value,
+                         camera_yaw=nb.slider("camera yaw").value)
+    expected = px.render(view=camera, mode=nb.dropdown("mode").value, height_scale=value,
                          self_shadow=nb.checkbox("self_shadow").checked, size=(w, h))
     nb.wait_for_picture(expected, slider, tolerance=1)
 
@@ -253,9 +253,10 @@ def test_the_preview_draws_while_dragging_and_the_exact_picture_follows(open_not
     # HELD_REST_MS late, the browser says the hand rests)
     assert during.count("preview") >= 2 and "jpeg" not in during, during
     value = slider.value
-    expected = px.render("parallax", height_scale=value,  # 02 draws Q4's mode only
-                         camera_pitch=nb.slider("camera pitch").value,
-                         camera_yaw=nb.slider("camera yaw").value, size=400)
+    camera = px.QuadView(camera_pitch=nb.slider("camera pitch").value,
+                         camera_yaw=nb.slider("camera yaw").value)
+    expected = px.render("parallax", view=camera, height_scale=value,  # 02: Q4's mode only
+                         size=400)
     nb.wait_for_picture(expected, img, tolerance=0)
     assert nb.picture_bytes(img) == to_png(expected)
     assert img.evaluate("img => img.dataset.preview === undefined")  # the exact picture shows

@@ -346,8 +346,8 @@ def test_p10_layers_does_not_hold_a_guess_of_no_shrink():
     (call,) = [c for cell in cells if "p10_layers" in _tags(cell)
                for c in _calls(cell.source, "predict")]
     tolerance = next(ast.literal_eval(k.value) for k in call.keywords if k.arg == "tolerance")
-    close = dict(camera_pitch=70.0, camera_yaw=20.0, camera_distance=2.2, height_scale=0.08,
-                 size=512)
+    close = dict(view=p1.QuadView(camera_pitch=70.0, camera_yaw=20.0, camera_distance=2.2),
+                 height_scale=0.08, size=512)
     shrink = p1.steep_against_pom(close, layers=(8, 16, 32, 64)).shrink
     for guess, kind in ((1, "MISSED"), (round(shrink), "HELD"), (8, "MISSED")):
         answers.predict("p10_layers", guess, tolerance=tolerance)

@@ -15,15 +15,15 @@ from tplib.parallax.renderer import _defaults, _draw, _params
 
 pytestmark = pytest.mark.gl
 
-CASES = [dict(mode="normal"), dict(mode="pom", height_scale=0.08, camera_pitch=50.0,
-                                    self_shadow=True),
-         dict(mode="parallax", rotation=30.0, size=(96, 64)), dict(mode="flat")]
+CASES = [dict(mode="normal"), dict(view=px.QuadView(camera_pitch=50.0), mode="pom",
+                                   height_scale=0.08, self_shadow=True),
+         dict(view=px.QuadView(rotation=30.0), mode="parallax", size=(96, 64)), dict(mode="flat")]
 
 
 def _pictures():
     return ([px.render(**{"size": 128, **case}) for case in CASES]
-            + [px.read_varying("tangent_view_dir", camera_yaw=20.0, size=64),
-               px.shifted_text_coords("steep", camera_pitch=40.0, size=64)])
+            + [px.read_varying("tangent_view_dir", view=px.QuadView(camera_yaw=20.0), size=64),
+               px.shifted_text_coords("steep", view=px.QuadView(camera_pitch=40.0), size=64)])
 
 
 def test_pictures_are_byte_identical_to_modernglls_own_draw(monkeypatch):

@@ -4,12 +4,13 @@ import pytest
 
 from tplib.parallax import (MODES, SHOW, Surface, default_surface, normal_map, read_varying, render,
                             shifted_text_coords, texels_shown, tiles)
+from tplib.parallax import QuadView
 from tplib.parallax import matrices as px_matrices
 from reference_images import check_reference
 
 pytestmark = pytest.mark.gl
 
-VIEW = dict(camera_pitch=35.0, camera_yaw=20.0, size=128)
+VIEW = dict(view=QuadView(camera_pitch=35.0, camera_yaw=20.0), size=128)
 
 
 def _diff(a, b):
@@ -35,7 +36,8 @@ def test_difference_from_normal_mapping_grows_with_height_scale():
 def test_pom_matches_parallax_at_normal_incidence_not_at_grazing():
     # far away, the rays are nearly parallel: at pitch 0 they all meet the quad head-on
     def compare(pitch):
-        kw = dict(camera_pitch=pitch, camera_distance=12.0, size=256, height_scale=0.08)
+        kw = dict(view=QuadView(camera_pitch=pitch, camera_distance=12.0), size=256,
+                  height_scale=0.08)
         a, b = render("parallax", **kw), render("pom", **kw)
         covered = (a[..., 3] > 0) | (b[..., 3] > 0)
         return _diff(a, b)[covered]
@@ -46,7 +48,7 @@ def test_pom_matches_parallax_at_normal_incidence_not_at_grazing():
 
 
 def test_normal_map_changes_only_where_it_is_not_flat():
-    kw = dict(size=256, light=(0.3, 0.8, 0.5))
+    kw = dict(view=QuadView(light=(0.3, 0.8, 0.5)), size=256)
     flat, mapped = render("flat", **kw), render("normal", **kw)
     rows, cols = texels_shown(**kw)
     covered = rows >= 0
@@ -72,7 +74,8 @@ def test_normal_map_changes_only_where_it_is_not_flat():
 def test_varyings_and_the_model_matrix():
     # the quad turned by 90° about its normal: seen head-on, its picture turns by 90°
     def both(name):
-        return read_varying(name, size=64), read_varying(name, size=64, rotation=90.0)
+        return read_varying(name, size=64), read_varying(name, view=QuadView(rotation=90.0),
+                                                         size=64)
 
     # texture coordinates and the tangent-space position belong to the surface: they turn with it
     for name in ("text_coords", "tangent_frag_pos"):
@@ -82,14 +85,14 @@ def test_varyings_and_the_model_matrix():
     a, b = both("frag_pos")
     np.testing.assert_allclose(a, b, atol=1e-5, equal_nan=True)
     # the tangent, x before the rotation, is y after it
-    t = read_varying("tangent", size=32, rotation=90.0)
+    t = read_varying("tangent", view=QuadView(rotation=90.0), size=32)
     np.testing.assert_allclose(t[16, 16], [0, 1, 0], atol=1e-6)
 
 
 @pytest.mark.parametrize("show", SHOW)
 def test_show_paints_false_colour(show):
-    image = render(show=show, size=32, rotation=30.0)
-    raw = read_varying(show, size=32, rotation=30.0)
+    image = render(view=QuadView(rotation=30.0), show=show, size=32)
+    raw = read_varying(show, view=QuadView(rotation=30.0), size=32)
     expected = raw if show == "text_coords" else 0.5 * raw + 0.5
     inside = ~np.isnan(raw[..., 0])
     np.testing.assert_allclose(image[..., :3][inside] / 255.0, np.clip(expected[inside], 0, 1),
@@ -113,7 +116,7 @@ def test_self_shadow_darkens_only():
 
 
 def test_parallax_modes_discard_outside_the_texture():
-    kw = dict(camera_pitch=60.0, size=128, height_scale=0.2)
+    kw = dict(view=QuadView(camera_pitch=60.0), size=128, height_scale=0.2)
     assert (render("parallax", **kw)[..., 3] > 0).sum() < (render("normal", **kw)[..., 3] > 0).sum()
 
 
@@ -136,8 +139,17 @@ def test_own_surface():
     ({"surface": np.zeros((8, 8, 3), np.uint8)}, "Surface"),
 ])
 def test_bad_input(kwargs, match):
+    fields = {"light", "camera_pitch"}
     with pytest.raises(ValueError, match=match):
-        render(**kwargs)
+        if set(kwargs) <= fields:
+            QuadView(**kwargs)
+        else:
+            render(**kwargs)
+
+
+def test_a_view_that_is_not_a_quad_view_is_refused():
+    with pytest.raises(TypeError, match="view must be a QuadView"):
+        render(view={"camera_pitch": 30.0})
 
 
 @pytest.mark.parametrize("view", [dict(camera_pitch=30.0, camera_yaw=20.0, rotation=15.0),
@@ -155,7 +167,7 @@ def test_matrices_place_the_quad_where_it_is_drawn(view):
     corners = np.c_[(ndc[:, 0] + 1) / 2 * width, (1 - ndc[:, 1]) / 2 * height]  # rows go down
     y, x = np.mgrid[0:height, 0:width] + 0.5
     inside = Path(corners).contains_points(np.c_[x.ravel(), y.ravel()]).reshape(height, width)
-    drawn = render("flat", size=(width, height), **view)[..., 3] > 0
+    drawn = render("flat", size=(width, height), view=QuadView(**view))[..., 3] > 0
     assert inside.sum() > 0.1 * inside.size
     assert (inside != drawn).sum() <= 8  # a pixel centre exactly on an edge may go either way
 
@@ -182,7 +194,7 @@ def test_texels_shown_head_on():
 
 
 def test_shifted_coordinates_without_offset_are_the_varying():
-    kw = dict(camera_pitch=40.0, camera_yaw=15.0, size=64)
+    kw = dict(view=QuadView(camera_pitch=40.0, camera_yaw=15.0), size=64)
     uv = read_varying("text_coords", **kw)[..., :2]
     np.testing.assert_array_equal(shifted_text_coords("normal", **kw), uv)
     np.testing.assert_array_equal(shifted_text_coords("parallax", height_scale=0.0, **kw), uv)
@@ -196,7 +208,8 @@ def test_shifted_coordinates_on_a_relief_of_constant_depth(pitch):
     # limiting does not divide by viewDir.z
     depth = np.full((64, 64), 128, np.uint8)
     flat = Surface(tiles(64).colour, normal_map(depth), depth)
-    kw = dict(camera_pitch=pitch, camera_yaw=25.0, size=96, surface=flat, height_scale=0.1)
+    kw = dict(view=QuadView(camera_pitch=pitch, camera_yaw=25.0), size=96, surface=flat,
+              height_scale=0.1)
     uv = read_varying("text_coords", **kw)[..., :2]
     view = read_varying("tangent_view_dir", **kw)
     expected = uv - view[..., :2] / view[..., 2:] * (128 / 255 * 0.1)

@@ -11,6 +11,7 @@ from tplib.student.checks import shapes as shape
 from tplib.marching_cubes.passes.render import BACKGROUND
 from tplib.lessons.part1 import measurements as pxm
 from tplib.parallax.renderer import read_varying, shader_frame
+from tplib.parallax import QuadView
 from fake_clock import clock  # noqa: F401  (the fixture: no try counted around each test)
 from exercise_table import CASES, EXERCISES, GLSL, SHAPE, SPACES, UNITS
 
@@ -108,9 +109,9 @@ def test_q03s_truth_is_what_the_gpu_computes():
     """vf_frag_pos = model · position (world, not object, once the quad is turned); the
     tangent vectors = TBN · (their world values), TBN's rows the vertex shader's T, B, N."""
     rotation = 50.0
-    uv = read_varying("text_coords", rotation=rotation, size=32)[..., :2]
-    frag = read_varying("frag_pos", rotation=rotation, size=32)
-    tangent_frag = read_varying("tangent_frag_pos", rotation=rotation, size=32)
+    uv = read_varying("text_coords", view=QuadView(rotation=rotation), size=32)[..., :2]
+    frag = read_varying("frag_pos", view=QuadView(rotation=rotation), size=32)
+    tangent_frag = read_varying("tangent_frag_pos", view=QuadView(rotation=rotation), size=32)
     drawn = np.isfinite(frag[..., 0])
     assert drawn.sum() > 200
     a = np.radians(rotation)

@@ -14,6 +14,7 @@ from tplib.marching_cubes import tables
 from tplib.lessons.part2 import gpu_state
 from tplib.marching_cubes import gpu_state as engine_gpu_state
 from tplib.student.checks import shading as sh
+from tplib.parallax import QuadView
 
 pytestmark = pytest.mark.gl
 
@@ -107,13 +108,13 @@ def test_passed_lines_that_do_not_compile_elsewhere_leave_the_keys_lines_there()
     from tplib.student.checks import quad as px
     from tplib.parallax import render
 
-    before = render("parallax", size=48, camera_pitch=40.0)
+    before = render("parallax", view=QuadView(camera_pitch=40.0), size=48)
     mine = "text_coords = uv - viewDir.xy / viewDir.z * (height * height_scale);"
     try:
         assert px.check_parallax_offset(mine).passed
         assert _blocks.fill("parallax_offset") == mine
         with pytest.warns(UserWarning, match="your passed lines do not compile"):
-            after = render("parallax", size=48, camera_pitch=40.0)
+            after = render("parallax", view=QuadView(camera_pitch=40.0), size=48)
     finally:
         _blocks.forget()
         answers._passed.pop("q04", None)
@@ -125,13 +126,13 @@ def test_the_program_cache_follows_the_lines_in_the_blocks():
     draws the key's picture again (the programs are keyed on the lines that filled them)."""
     from tplib.parallax import render
 
-    key = render("normal", size=48, camera_pitch=30.0)
+    key = render("normal", view=QuadView(camera_pitch=30.0), size=48)
     mine = ("vec3 n = normalize(texture(normal_tex, uv).rgb * 2.0 - 1.0);\n"
             "colour = phong(base, n, light_dir, view_dir, 32.0) * 0.5;")  # a visibly other one
     try:
         _blocks.use_passed("q01", mine)
-        other = render("normal", size=48, camera_pitch=30.0)
+        other = render("normal", view=QuadView(camera_pitch=30.0), size=48)
     finally:
         _blocks.forget("q01")
     assert np.abs(other.astype(int) - key.astype(int)).max() > 20
-    np.testing.assert_array_equal(render("normal", size=48, camera_pitch=30.0), key)
+    np.testing.assert_array_equal(render("normal", view=QuadView(camera_pitch=30.0), size=48), key)

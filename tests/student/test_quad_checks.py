@@ -234,7 +234,7 @@ def test_the_keys_q03_is_what_quad_vert_does_on_the_gpu():
     from tplib.parallax import matrices, read_varying, shader_frame
     from tplib.parallax.renderer import DEFAULT_LIGHT
 
-    kw = dict(rotation=50.0, camera_pitch=30.0, size=40)
+    kw = dict(view=px.QuadView(rotation=50.0, camera_pitch=30.0), size=40)
     uv = read_varying("text_coords", **kw)[..., :2]
     drawn = np.isfinite(uv[..., 0])
     uv = uv[drawn]

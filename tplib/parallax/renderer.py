@@ -18,6 +18,7 @@ References
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
@@ -52,10 +53,52 @@ def default_surface() -> Surface:
     return tiles(512)
 
 
-def render(mode: str = "normal", *, height_scale: float = 0.1, light=DEFAULT_LIGHT,
-           camera_yaw: float = 0.0, camera_pitch: float = 0.0, camera_distance: float = 2.8,
-           rotation: float = 0.0, size=256, self_shadow: bool = False, layers: int = 32,
-           show: str | None = None, surface: Surface | None = None) -> np.ndarray:
+@dataclass(frozen=True)
+class QuadView:
+    """Where the eye, the light and the quad are, validated when made.
+
+    Parameters
+    ----------
+    camera_yaw, camera_pitch : float
+        Camera direction in degrees around the quad's centre: (0, 0) looks straight at it;
+        pitch −85 to 85 (towards ±85 is a grazing view).
+    camera_distance : float
+        From the quad's centre, 0.5 to 50.
+    light : 3 numbers
+        Light position, world space (the quad is [−1, 1]² in the plane z = 0).
+    rotation : float
+        Model matrix: the quad turned by this many degrees about its normal (z).
+
+    Raises
+    ------
+    ValueError
+        A value that is not a finite number or outside its range (the message gives it), a
+        light that is not three finite numbers.
+    """
+
+    camera_yaw: float = 0.0
+    camera_pitch: float = 0.0
+    camera_distance: float = 2.8
+    light: tuple[float, float, float] = DEFAULT_LIGHT
+    rotation: float = 0.0
+
+    def __post_init__(self):
+        light = np.asarray(self.light, dtype=np.float64)
+        if light.shape != (3,) or not np.isfinite(light).all():
+            raise ValueError(f"light must be 3 finite numbers (x, y, z), got {light.tolist()!r}")
+        set_ = object.__setattr__  # frozen: the validated values replace the given ones
+        set_(self, "camera_yaw", finite("camera_yaw", self.camera_yaw))
+        set_(self, "camera_pitch", in_range("camera_pitch", self.camera_pitch, -85.0, 85.0,
+                                            " degrees"))
+        set_(self, "camera_distance", in_range("camera_distance", self.camera_distance, 0.5,
+                                               50.0))
+        set_(self, "light", tuple(light.tolist()))
+        set_(self, "rotation", finite("rotation", self.rotation))
+
+
+def render(mode: str = "normal", *, view: QuadView | None = None, height_scale: float = 0.1,
+           size=256, self_shadow: bool = False, layers: int = 32, show: str | None = None,
+           surface: Surface | None = None) -> np.ndarray:
     """The quad drawn by the lab's shaders, as an RGBA image.
 
     Parameters
@@ -67,17 +110,11 @@ def render(mode: str = "normal", *, height_scale: float = 0.1, light=DEFAULT_LIG
         the view ray walked down in layers.  ``pom``: steep plus interpolation between the last
         two layers (parallax occlusion mapping).  The parallax modes discard fragments whose
         shifted texture coordinates leave [0, 1].
+    view : QuadView, optional
+        The camera, the light and the quad's rotation (:class:`QuadView`; default: the camera
+        straight in front at 2.8, the light at :data:`DEFAULT_LIGHT`, no rotation).
     height_scale : float
         Depth of the relief, 0 to 1 (the lab's 'e'/'E' keys).
-    light : 3 numbers
-        Light position, world space (the quad is [−1, 1]² in the plane z = 0).
-    camera_yaw, camera_pitch : float
-        Camera direction in degrees around the quad's centre: (0, 0) looks straight at it;
-        pitch −85 to 85 (towards ±85 is a grazing view).
-    camera_distance : float
-        From the quad's centre, 0.5 to 50.
-    rotation : float
-        Model matrix: the quad turned by this many degrees about its normal (z).
     size : int or (int, int)
         Image width and height in pixels, 8 to 4096 each.
     self_shadow : bool
@@ -95,14 +132,15 @@ def render(mode: str = "normal", *, height_scale: float = 0.1, light=DEFAULT_LIG
     ndarray (H, W, 4) uint8
         Alpha 255 where the quad is drawn, 0 elsewhere.
     """
-    params = _params(mode, height_scale, light, camera_yaw, camera_pitch, camera_distance,
-                     rotation, size, self_shadow, layers, show, surface)
+    params = _params(mode, view, height_scale, size, self_shadow, layers, show, surface)
     picture = gl.call(_draw, params, "f1")
-    draws.record("quad", picture, mode=mode, height_scale=params["height_scale"], light=light,
-                   camera_yaw=camera_yaw, camera_pitch=camera_pitch,
-                   camera_distance=camera_distance, rotation=rotation, size=params["size"],
-                   self_shadow=params["self_shadow"], layers=params["max_layers"], show=show,
-                   surface=params["surface"])  # what a view's browser preview draws
+    view = params["quad_view"]
+    draws.record("quad", picture, mode=mode, height_scale=params["height_scale"],
+                 light=view.light, camera_yaw=view.camera_yaw, camera_pitch=view.camera_pitch,
+                 camera_distance=view.camera_distance, rotation=view.rotation,
+                 size=params["size"], self_shadow=params["self_shadow"],
+                 layers=params["max_layers"], show=show,
+                 surface=params["surface"])  # what a view's browser preview draws
     return picture
 
 
@@ -114,7 +152,7 @@ def read_varying(name: str, **kwargs) -> np.ndarray:
     name : str
         One of :data:`SHOW`.
     **kwargs
-        The camera, light, rotation and size arguments of :func:`render`.
+        The ``view``, ``size`` and ``surface`` arguments of :func:`render`.
 
     Returns
     -------
@@ -160,7 +198,7 @@ def texels_shown(**kwargs) -> tuple[np.ndarray, np.ndarray]:
     Parameters
     ----------
     **kwargs
-        The camera, light, rotation, size and ``surface`` arguments of :func:`render`.
+        The ``view``, ``size`` and ``surface`` arguments of :func:`render`.
 
     Returns
     -------
@@ -201,7 +239,7 @@ def matrices(camera_yaw=0.0, camera_pitch=0.0, camera_distance=2.8, rotation=0.0
     Parameters
     ----------
     camera_yaw, camera_pitch, camera_distance, rotation : float
-        As in :func:`render` (pitch −85 to 85 degrees, distance 0.5 to 50).
+        As in :class:`QuadView` (pitch −85 to 85 degrees, distance 0.5 to 50).
     aspect : float
         Image width / height, a positive number.
 
@@ -240,15 +278,16 @@ def _defaults():
     return {k: p.default for k, p in sig.parameters.items()}
 
 
-def _params(mode, height_scale, light, camera_yaw, camera_pitch, camera_distance, rotation,
-            size, self_shadow, layers, show, surface):
+def _params(mode, view, height_scale, size, self_shadow, layers, show, surface):
     choice("mode", mode, MODES)
     if show is not None:
         choice("show", show, SHOW)
+    if view is None:
+        view = QuadView()
+    if not isinstance(view, QuadView):
+        raise TypeError(f"view must be a QuadView, e.g. QuadView(camera_pitch=30.0), got "
+                        f"{type(view).__name__} {view!r}")
     width, height = picture_size(size)
-    light = np.asarray(light, dtype=np.float64)
-    if light.shape != (3,) or not np.isfinite(light).all():
-        raise ValueError(f"light must be 3 finite numbers (x, y, z), got {light.tolist()!r}")
     if not isinstance(self_shadow, (bool, np.bool_)):
         raise ValueError(f"self_shadow must be True or False, got {self_shadow!r}")
     if not is_integer(layers) or not 4 <= layers <= 256:
@@ -258,11 +297,12 @@ def _params(mode, height_scale, light, camera_yaw, camera_pitch, camera_distance
     if not isinstance(surface, Surface):
         raise ValueError(f"surface must be a tplib.parallax.Surface (see tiles() and "
                          f"Surface.from_files()), got {type(surface).__name__}")
-    m = matrices(camera_yaw, camera_pitch, camera_distance, rotation, width / height)
+    m = matrices(view.camera_yaw, view.camera_pitch, view.camera_distance, view.rotation,
+                 width / height)
     return {
         "mode": MODES.index(mode),
         "height_scale": in_range("height_scale", height_scale, 0.0, 1.0),
-        "light_pos": tuple(light),
+        "light_pos": view.light,
         "view_pos": tuple(m["eye"]),
         "model": m["model"], "view": m["view"], "projection": m["projection"],
         "size": (int(width), int(height)),
@@ -271,6 +311,7 @@ def _params(mode, height_scale, light, camera_yaw, camera_pitch, camera_distance
         "show": 0 if show is None else SHOW.index(show) + 1,
         "raw": False, "shifted_uv": False,
         "surface": surface,
+        "quad_view": view,
     }
 
 

@@ -14,7 +14,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from tplib.lessons.figure_book import figure, figure_pixels, new_figure
-from tplib.parallax.renderer import default_surface, read_varying, render, shifted_text_coords
+from tplib.parallax.renderer import (QuadView, default_surface, read_varying, render,
+                                     shifted_text_coords)
 from tplib.validate import picture_size
 
 LANDING_MODES = ("parallax", "offset_limited", "steep", "pom")
@@ -106,13 +107,13 @@ def cross_section(*, height_scale: float = 0.1, camera_pitch: float = 55.0, laye
         in :func:`tplib.parallax.render`.
     """
     surface = surface or default_surface()
-    view_args = dict(height_scale=height_scale, camera_pitch=camera_pitch, layers=layers,
-                     camera_yaw=camera_yaw, size=size, surface=surface)
+    view_args = dict(view=QuadView(camera_pitch=camera_pitch, camera_yaw=camera_yaw),
+                     height_scale=height_scale, layers=layers, size=size, surface=surface)
     x, y = PIXEL if pixel is None else (int(pixel[0]), int(pixel[1]))
     width, height = picture_size(size)
     if not (0 <= x < width and 0 <= y < height):
         raise ValueError(f"pixel must be inside the {width}×{height} picture, got {pixel!r}")
-    camera = {k: view_args[k] for k in ("camera_pitch", "camera_yaw", "size", "surface")}
+    camera = {k: view_args[k] for k in ("view", "size", "surface")}
     uv = read_varying("text_coords", **camera)[y, x, :2].astype(np.float64)
     view = read_varying("tangent_view_dir", **camera)[y, x].astype(np.float64)
     if np.isnan(uv).any():
@@ -201,8 +202,8 @@ def cross_section_picture(*, height_scale=0.1, camera_pitch=55.0, layers=16, cam
     """The POM render and its cross-section for one setting of the controls."""
     c = cross_section(height_scale=height_scale, camera_pitch=camera_pitch, layers=layers,
                       camera_yaw=camera_yaw, pixel=pixel, size=size, surface=surface)
-    picture = render("pom", height_scale=height_scale, camera_pitch=camera_pitch, layers=layers,
-                     camera_yaw=camera_yaw, size=size, surface=surface)
+    picture = render("pom", view=QuadView(camera_pitch=camera_pitch, camera_yaw=camera_yaw),
+                     height_scale=height_scale, layers=layers, size=size, surface=surface)
     return cross_section_figure(c, picture)
 
 

@@ -3,18 +3,24 @@ lands from the ray's true intersection with the relief, and steep parallax again
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from tplib.lessons.figure_book import figure_pixels, new_figure
 from tplib.i18n import _
-from tplib.parallax.renderer import MODES, default_surface, render, shifted_text_coords
+from tplib.parallax.renderer import MODES, default_surface, QuadView, render, shifted_text_coords
 
 #: the parallax modes compared
 PARALLAX_MODES = MODES[2:]
 #: the grazing view of the comparisons
-GRAZING = dict(camera_pitch=75.0, camera_yaw=20.0, camera_distance=2.2, height_scale=0.08)
+GRAZING = dict(view=QuadView(camera_pitch=75.0, camera_yaw=20.0, camera_distance=2.2),
+               height_scale=0.08)
+
+
+def _at_pitch(settings: dict, pitch: float) -> dict:
+    """``settings`` (render's keywords, its ``view`` among them) with the camera at ``pitch``."""
+    return dict(settings, view=replace(settings.get("view") or QuadView(), camera_pitch=pitch))
 
 
 def mode_errors(mode: str, **view) -> np.ndarray:
@@ -57,7 +63,7 @@ def mode_error_table(view, pitches=(0.0, 45.0, 70.0, 80.0), size: int = 256) -> 
     for pitch in pitches:
         cells = []
         for m in PARALLAX_MODES:
-            e = mode_errors(m, **{**view, "camera_pitch": pitch, "size": size})
+            e = mode_errors(m, **_at_pitch(view, pitch), size=size)
             e = e[~np.isnan(e)]
             cells.append(f"{e.mean():10.1f} / {np.percentile(e, 99):6.1f}")
         lines.append(f"{pitch:5.0f}°  " + "".join(f"{c:>22s}" for c in cells))
@@ -70,7 +76,7 @@ def discarded_table(view=GRAZING, pitches=(0.0, 45.0, 75.0), size: int = 256) ->
     centre of the picture (``mix(32, 8, viewDir.z)``), at each camera pitch."""
     lines = []
     for pitch in pitches:
-        kw = dict(view, camera_pitch=pitch, size=size)
+        kw = dict(_at_pitch(view, pitch), size=size)
         drawn = (render("normal", **kw)[..., 3] > 0).sum()
         lost = {m: 1 - (render(m, **kw)[..., 3] > 0).sum() / drawn for m in PARALLAX_MODES}
         layers = 32 + (8 - 32) * np.cos(np.radians(pitch))
@@ -86,7 +92,7 @@ def mode_error_picture(view=GRAZING, pitch: float = 70.0, size: int = 256) -> np
     fig = new_figure(figsize=(12, 3.2))
     axes = fig.subplots(1, len(PARALLAX_MODES))
     for ax, m in zip(axes, PARALLAX_MODES):
-        shown = ax.imshow(mode_errors(m, **dict(view, camera_pitch=pitch, size=size)),
+        shown = ax.imshow(mode_errors(m, **_at_pitch(view, pitch), size=size),
                           cmap="magma", vmin=0, vmax=32)
         ax.set_title(_("{mode}, pitch {pitch:.0f}°").format(mode=m, pitch=pitch))
         ax.axis("off")

@@ -11,8 +11,8 @@ from tplib.student import answers
 from tplib.camera import rotation_z
 from tplib.i18n import _
 from tplib.parallax.quad import tangent_frame, triangles
-from tplib.parallax.renderer import (SHOW, default_surface, read_varying, render, shader_frame,
-                       shifted_text_coords, texels_shown)
+from tplib.parallax.renderer import (SHOW, QuadView, default_surface, read_varying, render,
+                                     shader_frame, shifted_text_coords, texels_shown)
 from tplib.parallax.textures import decode_normals
 
 FLAT_TEXEL = (128, 128, 255)  # the normal map's byte for n = (0, 0, 1)
@@ -43,7 +43,7 @@ def normal_map_effect(size: int = 256, light=(0.3, 0.8, 0.5)) -> NormalMapEffect
         The light's position, as in :func:`tplib.parallax.render`.
     """
     surface = default_surface()
-    kw = dict(size=size, light=light)
+    kw = dict(view=QuadView(light=light), size=size)
     changed = (render("flat", **kw) != render("normal", **kw)).any(axis=-1)
     rows, cols = texels_shown(**kw)
     covered = rows >= 0
@@ -84,7 +84,7 @@ def brightness_by_facing(light_x=(-1.5, 0.0, 1.5), size: int = 320) -> dict:
     groups = {"right-facing": nx > 0.5, "left-facing": nx < -0.5, "flat": np.abs(nx) < 0.01}
     out = {}
     for x in light_x:
-        picture = render("normal", light=(x, 0.0, 0.6), size=size)
+        picture = render("normal", view=QuadView(light=(x, 0.0, 0.6)), size=size)
         brightness = picture[..., :3].mean(axis=-1)[covered]
         out[float(x)] = {name: float(brightness[where].mean()) for name, where in groups.items()}
     return out
@@ -117,7 +117,7 @@ def varyings_at_texel(rotations=(0.0, 45.0, 90.0), u: float = 0.75, v: float = 0
     """
     out = {name: [] for name in SHOW}
     for rotation in rotations:
-        kw = dict(rotation=rotation, camera_pitch=30.0, size=160)
+        kw = dict(view=QuadView(rotation=rotation, camera_pitch=30.0), size=160)
         tc = read_varying("text_coords", **kw)
         r, c = np.unravel_index(np.nanargmin(np.hypot(tc[..., 0] - u, tc[..., 1] - v)),
                                 tc.shape[:2])
@@ -147,9 +147,10 @@ def shading_not_shadow(light=(1.5, 0.3, 0.6), size: int = 160) -> dict:
         pixels) and ``away_darkening`` (mean brightness of the flat pixels minus that of the
         bevels turned away from the light, 0..1).
     """
-    normal = render("normal", light=light, size=size)[..., :3].astype(np.float64) / 255
-    flat = render("flat", light=light, size=size)[..., :3].astype(np.float64) / 255
-    uv = shifted_text_coords("normal", light=light, size=size)
+    lit = QuadView(light=light)
+    normal = render("normal", view=lit, size=size)[..., :3].astype(np.float64) / 255
+    flat = render("flat", view=lit, size=size)[..., :3].astype(np.float64) / 255
+    uv = shifted_text_coords("normal", view=lit, size=size)
     texels = default_surface().normal
     is_flat = np.all(texels == (128, 128, 255), axis=-1)
     r = 6
@@ -186,7 +187,7 @@ def varying_space_errors(rotation: float = 50.0, size: int = 48) -> dict:
         model · p), ``frag_pos_vs_p`` (against p), ``tangent_frag_pos_vs_tbn`` (vf_tangent_frag_pos
         against TBN · vf_frag_pos, TBN's rows the T, B, N the shader computed).
     """
-    kw = dict(rotation=rotation, size=size)
+    kw = dict(view=QuadView(rotation=rotation), size=size)
     uv = read_varying("text_coords", **kw)[..., :2]
     frag = read_varying("frag_pos", **kw)
     tangent_frag = read_varying("tangent_frag_pos", **kw)

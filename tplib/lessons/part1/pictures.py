@@ -5,11 +5,11 @@ import numpy as np
 
 from tplib.lessons.figure_book import figure, figure_pixels, new_figure
 from tplib.parallax.quad import tangent_frame, triangles
-from tplib.parallax.renderer import MODES, SHOW, default_surface, render
+from tplib.parallax.renderer import MODES, SHOW, default_surface, QuadView, render
 
 #: The view of the figures: from above the quad, slightly to the side, so relief shows; far
 #: enough for the whole quad to be in the picture.
-VIEW = dict(camera_pitch=45.0, camera_yaw=15.0, camera_distance=3.4, size=384)
+VIEW = dict(view=QuadView(camera_pitch=45.0, camera_yaw=15.0, camera_distance=3.4), size=384)
 
 
 def panels(images, titles, *, columns=None, width=3.0):
@@ -69,13 +69,14 @@ def tbn_image(rotation: float = 0.0) -> np.ndarray:
 
 def varyings_image(rotation: float = 0.0, size: int = 192) -> np.ndarray:
     """Every varying of Q3 as false colour, side by side."""
-    kw = dict(camera_pitch=30.0, camera_distance=3.8, rotation=rotation, size=size)
+    kw = dict(view=QuadView(camera_pitch=30.0, camera_distance=3.8, rotation=rotation),
+              size=size)
     return panels([render(show=name, **kw)[..., :3] for name in SHOW], SHOW, columns=4)
 
 
 def modes_image(size: int = 256, **view) -> np.ndarray:
     """The same view in every mode (and POM with self-shadowing), side by side."""
-    view = {**dict(camera_pitch=60.0, camera_yaw=20.0, height_scale=0.08), **view}
+    view = {"view": QuadView(camera_pitch=60.0, camera_yaw=20.0), "height_scale": 0.08, **view}
     images = [render(mode, size=size, **view)[..., :3] for mode in MODES]
     images.append(render("pom", size=size, self_shadow=True, **view)[..., :3])
     return panels(images, [*MODES, "pom + self_shadow"], columns=4)

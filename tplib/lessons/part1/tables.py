@@ -13,11 +13,12 @@ from tplib.i18n import _
 from tplib.lessons.part1.measurements import brightness_by_facing, normal_map_effect, shader_frame_difference, \
     shading_not_shadow, varyings_at_texel
 from tplib.parallax.quad import tangent_frame, triangles
-from tplib.parallax.renderer import SHOW, default_surface, render, shifted_text_coords, texels_shown
+from tplib.parallax.renderer import (SHOW, QuadView, default_surface, render,
+                                     shifted_text_coords, texels_shown)
 
 #: the view of notebook 01's first pictures and of 02's comparison
-VIEW_01 = dict(camera_pitch=40.0, camera_yaw=15.0, camera_distance=3.3, size=320)
-VIEW_02 = dict(camera_pitch=50.0, camera_yaw=15.0, camera_distance=3.3, size=320)
+VIEW_01 = dict(view=QuadView(camera_pitch=40.0, camera_yaw=15.0, camera_distance=3.3), size=320)
+VIEW_02 = dict(view=QuadView(camera_pitch=50.0, camera_yaw=15.0, camera_distance=3.3), size=320)
 
 
 # --- Q1 -------------------------------------------------------------------------------------
@@ -115,7 +116,7 @@ def varying_lines() -> str:
 
 def varying_pictures(size: int = 160) -> list:
     """Every varying of :data:`SHOW` painted as false colour, camera pitch 30°."""
-    return [render(show=name, camera_pitch=30.0, size=size) for name in SHOW]
+    return [render(view=QuadView(camera_pitch=30.0), show=name, size=size) for name in SHOW]
 
 
 def flat_colour_count(size: int = 96) -> int:
@@ -152,7 +153,8 @@ def _turned_titles() -> np.ndarray:
 def turned_varyings(rotation: float) -> np.ndarray:
     """The four varyings of :data:`TURNED` with the quad turned by ``rotation`` degrees, side
     by side under their names, as one RGB picture (the rotation slider's)."""
-    images = [render(show=name, rotation=rotation, camera_pitch=30.0, size=TURNED_SIZE)
+    images = [render(view=QuadView(rotation=rotation, camera_pitch=30.0), show=name,
+                     size=TURNED_SIZE)
               for name in TURNED]
     gap = np.full((TURNED_SIZE, TURNED_GAP, 3), 255, np.uint8)
     row = [gap] * (2 * len(images) - 1)
@@ -223,7 +225,8 @@ def offset_table(scales=(0.02, 0.05, 0.1), angles=(0, 30, 60, 80)) -> str:
 def offset_growth(pitches=(30.0, 70.0), height_scale: float = 0.1) -> str:
     """``"grows"``, ``"shrinks"`` or ``"stays"``: how the mean shift of the texture coordinates
     (parallax against normal mapping) changes from the first camera pitch to the second."""
-    means = [float(np.nanmean(_shift_in_texels(height_scale, camera_pitch=p, size=160)))
+    means = [float(np.nanmean(_shift_in_texels(height_scale, view=QuadView(camera_pitch=p),
+                                               size=160)))
              for p in pitches]
     if means[1] > 1.2 * means[0]:
         return "grows"

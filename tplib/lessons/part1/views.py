@@ -6,10 +6,12 @@ box; ``view`` is the picture (``view.close()`` closes the panel).
 """
 from __future__ import annotations
 
+from dataclasses import fields
+
 from tplib.i18n import _
 from tplib.display.image_view import interact, side_by_side
 from tplib.lessons.part1.tables import VIEW_01, VIEW_02, turned_varyings
-from tplib.parallax.renderer import MODES, default_surface, render
+from tplib.parallax.renderer import MODES, QuadView, default_surface, render
 
 
 def _html(images, captions, operators=None, *, height: int = 200):
@@ -39,7 +41,8 @@ def light_panel():
     keyboard moves of the light."""
     controls = {axis: _slider(value, low, 2.0, 0.05, _("light {axis}").format(axis=axis))
                 for axis, value, low in (("x", 0.5, -2.0), ("y", 1.0, -2.0), ("z", 0.6, 0.05))}
-    return interact(lambda x, y, z: render("normal", light=(x, y, z), camera_pitch=30.0,
+    return interact(lambda x, y, z: render("normal",
+                                           view=QuadView(light=(x, y, z), camera_pitch=30.0),
                                            size=320), controls)
 
 
@@ -67,6 +70,20 @@ def normal_against_parallax(height_scale: float = 0.08):
                   _("parallax mapping, height_scale = {h}").format(h=height_scale)])
 
 
+def _render_controls(mode: str | None = None, **values):
+    """:func:`~tplib.parallax.renderer.render` at 400 pixels of the controls' ``values``: those
+    named after a field of :class:`~tplib.parallax.renderer.QuadView` (``camera_pitch``...)
+    make its view; ``mode``, when given, is fixed."""
+    view = {k: v for k, v in values.items() if k in _VIEW_FIELDS}
+    others = {k: v for k, v in values.items() if k not in _VIEW_FIELDS}
+    if mode is not None:
+        others["mode"] = mode
+    return render(size=400, view=QuadView(**view), **others)
+
+
+_VIEW_FIELDS = {field.name for field in fields(QuadView)}
+
+
 def _camera_controls(pitch: float) -> dict:
     return {
         "height_scale": _slider(0.1, 0.0, 0.2, 0.001, "height_scale", readout_format=".3f"),
@@ -78,7 +95,7 @@ def _camera_controls(pitch: float) -> dict:
 def parallax_panel():
     """The lab's parallax mapping under ``height_scale`` (the lab's 'e'/'E' keys) and the
     camera's pitch and yaw."""
-    return interact(lambda **kw: render("parallax", size=400, **kw), _camera_controls(30.0))
+    return interact(lambda **kw: _render_controls("parallax", **kw), _camera_controls(30.0))
 
 
 # --- 10 -------------------------------------------------------------------------------------
@@ -92,7 +109,7 @@ def modes_panel():
     controls["layers"] = _slider(32, 4, 64, 1, "layers")
     controls["mode"] = w.Dropdown(options=MODES, value="parallax", description="mode")
     controls["self_shadow"] = w.Checkbox(value=False, description="self_shadow")
-    return interact(lambda **kw: render(size=400, **kw), controls)
+    return interact(_render_controls, controls)
 
 
 def cross_section_panel(view=None):

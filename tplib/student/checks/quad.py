@@ -24,7 +24,7 @@ from tplib.student.verdicts import CheckResult
 from tplib.i18n import _
 from tplib.validate import finite
 from tplib.parallax.quad import tangent_frame, triangles
-from tplib.parallax.renderer import _defaults, _draw, _params
+from tplib.parallax.renderer import QuadView, _defaults, _draw, _params
 
 
 # --- Q1: the normal map, decoded and lit, in GLSL --------------------------------------------
@@ -32,8 +32,10 @@ from tplib.parallax.renderer import _defaults, _draw, _params
 #: the views Q1's check draws: the quad turned by the model matrix (so that world and tangent
 #: space differ) under two lights
 NORMAL_VIEWS = (
-    dict(rotation=60.0, light=(1.2, 0.4, 0.8), camera_yaw=20.0, camera_pitch=-15.0),
-    dict(rotation=-35.0, light=(-1.0, -0.9, 0.5), camera_yaw=-10.0, camera_pitch=25.0),
+    dict(view=QuadView(rotation=60.0, light=(1.2, 0.4, 0.8), camera_yaw=20.0,
+                       camera_pitch=-15.0)),
+    dict(view=QuadView(rotation=-35.0, light=(-1.0, -0.9, 0.5), camera_yaw=-10.0,
+                       camera_pitch=25.0)),
 )
 NORMAL_SIZE = 96
 
