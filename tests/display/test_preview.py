@@ -19,6 +19,7 @@ import browser_harness as bh
 from view_rest import wait_until_at_rest
 from tplib.display import preview
 from tplib.display import preview_scene
+from tplib.parallax import QuadView
 
 reason = bh.skip_reason()
 browser_only = pytest.mark.skipif(reason is not None, reason=reason or "")
@@ -88,7 +89,7 @@ def assert_parity(got, expected):
 
 
 # 02's view: pitch 55, 400², height_scale 0.1 (its slider runs 0 to 0.2)
-QUAD = dict(view=px.QuadView(camera_pitch=55.0, camera_yaw=0.0), size=400, layers=32)
+QUAD = dict(view=QuadView(camera_pitch=55.0, camera_yaw=0.0), size=400, layers=32)
 MODES = ("flat", "normal", "parallax", "offset_limited", "steep", "pom")
 QUAD_CASES = [pytest.param(mode, h, marks=() if (mode, h) == ("pom", 0.1) else pytest.mark.full)
               for mode in MODES for h in (0.03, 0.1, 0.2)]

@@ -231,10 +231,10 @@ def test_a_loop_over_one_varying_is_slowed_down(clock):
 def test_the_keys_q03_is_what_quad_vert_does_on_the_gpu():
     """Each varying read back from the GPU, quad turned by 50° (object ≠ world), classified by
     what it equals, and the classification compared with the key (teacher/key/q03.json)."""
-    from tplib.parallax import matrices, read_varying, shader_frame
+    from tplib.parallax import QuadView, matrices, read_varying, shader_frame
     from tplib.parallax.renderer import DEFAULT_LIGHT
 
-    kw = dict(view=px.QuadView(rotation=50.0, camera_pitch=30.0), size=40)
+    kw = dict(view=QuadView(rotation=50.0, camera_pitch=30.0), size=40)
     uv = read_varying("text_coords", **kw)[..., :2]
     drawn = np.isfinite(uv[..., 0])
     uv = uv[drawn]

@@ -5,7 +5,6 @@ import numpy as np
 import pytest
 
 from tplib.lessons.diagrams import cross_section as cs
-from tplib.parallax import QuadView
 
 pytestmark = pytest.mark.gl
 
@@ -31,12 +30,10 @@ def numpy_landings(c, layers):
     return out
 
 
-@pytest.mark.parametrize("setting", [dict(), dict(view=QuadView(camera_pitch=40.0),
-                                                  height_scale=0.2, layers=32),
-                                     dict(view=QuadView(camera_pitch=65.0), pixel=(48, 40)),
+@pytest.mark.parametrize("setting", [dict(), dict(height_scale=0.2, camera_pitch=40.0, layers=32),
+                                     dict(pixel=(48, 40), camera_pitch=65.0),
                                      dict(pixel=(60, 48), height_scale=0.05, layers=8),
-                                     dict(view=QuadView(camera_pitch=30.0, camera_yaw=40.0),
-                                          pixel=(48, 48))])
+                                     dict(pixel=(48, 48), camera_pitch=30.0, camera_yaw=40.0)])
 def test_landings_are_each_modes_formula(setting):
     c = cs.cross_section(**setting)
     expected = numpy_landings(c, setting.get("layers", 16))
