@@ -30,9 +30,10 @@ from tplib.i18n import _
 from tplib.validate import in_range
 from tplib.marching_cubes import tables
 from tplib.marching_cubes.passes.build_density import upload_volume
-from tplib.marching_cubes.passes.gen_vertices import VERTEX, vertex_options, vertices_gl
+from tplib.marching_cubes.options import SurfaceOptions
+from tplib.marching_cubes.passes.gen_vertices import VERTEX, vertices_gl
 from tplib.marching_cubes.grid import make_grid
-from tplib.marching_cubes.passes.render import Style, draw_gl, light_direction
+from tplib.marching_cubes.passes.render import DrawBuffers, Style, camera_view, draw_gl
 
 
 # --------------------------------------------------------------------- Q12: triplanar weights
@@ -118,7 +119,7 @@ def measure_vertices(question: str, code: str, records: dict) -> dict:
     the key's vertices)."""
     block = "gradient_normal" if question == "q09" else "edge_interpolation"
     field = "normal" if question == "q09" else "position"
-    options = vertex_options(**OPTIONS[question])
+    options = SurfaceOptions(**OPTIONS[question])
     out = {}
     for surface in (SURFACES if question == "q09" else ["ellipsoid"]):
         vertices, _volume = gl.call(_surface_vertices_gl, options, {block: code},
@@ -154,7 +155,7 @@ def _run_on_ellipsoid(question: str, block: str, code, *, surface: str = "ellips
         return early
     stored = references.results(question)
     records = stored[f"records_{surface}"]
-    options = vertex_options(**OPTIONS[question])
+    options = SurfaceOptions(**OPTIONS[question])
     got, error = answers.run_gl(_surface_vertices_gl, options, {block: code},
                                 SURFACES[surface], records)
     if error is not None:
@@ -347,12 +348,12 @@ def _triplanar_pictures_gl(ctx, exercises, size=48):
     for _name, normal, yaw, pitch in TRIPLANAR_FACES:
         data = _face(normal)
         lo, hi = data["position"].min(axis=0), data["position"].max(axis=0)
-        mvp, eye = OrbitCamera(yaw, pitch).matrices(lo, hi, 1.0)
+        view = camera_view(OrbitCamera(yaw, pitch), lo, hi, (size, size))
         row = []
         for exercise in exercises:
             with gl.Scope() as scope:
                 vbo = scope.track(ctx.buffer(data.tobytes()))
-                row.append(draw_gl(ctx, scope, vbo, len(data), mvp, eye, light_direction(eye),
+                row.append(draw_gl(ctx, scope, DrawBuffers(vbo, None, len(data)), view,
                                    (size, size), Style("triplanar", texture_scale=0.7),
                                    exercise=exercise).astype(np.float64) / 255.0)
         pictures.append(row)

@@ -22,6 +22,7 @@ from tplib.i18n import _
 from tplib.student.verdicts import CheckResult
 from tplib.marching_cubes import surface_cache as shading
 from tplib.marching_cubes.densities import terms
+from tplib.camera import OrbitCamera
 from tplib.marching_cubes.passes.render import render
 
 SHAPE_CELLS = 40  #: cells per side of the grid the shapes are compared on
@@ -125,7 +126,7 @@ def target_picture(target: str = "falloff", *, size=(320, 320), yaw: float = 35.
         A key of :func:`shape_targets`, or :data:`NOTEBOOK_TARGET` (a stored picture: one of
         :data:`TARGET_VIEWS`).
     size, yaw, pitch
-        As in :func:`tplib.marching_cubes.render`.
+        As in :class:`tplib.camera.OrbitCamera` and :func:`tplib.marching_cubes.render`.
 
     Returns
     -------
@@ -140,7 +141,7 @@ def target_picture(target: str = "falloff", *, size=(320, 320), yaw: float = 35.
         raise ValueError(f"the target {NOTEBOOK_TARGET!r} is stored as pictures of the views "
                          f"{list(TARGET_VIEWS)} only, got {wanted}")
     vertices = shading.surface(_target_body(target), bounds=terms.SHAPE_BOUNDS, cells=64)
-    return render(vertices, size=size, yaw=yaw, pitch=pitch, up="z")
+    return render(vertices, size=size, camera=OrbitCamera(yaw, pitch, up="z"))
 
 
 def _corner_positions():
