@@ -98,7 +98,8 @@ def measure_target(body: str) -> dict:
     out = {f"mask:{name}": np.packbits(mask.reshape(-1)) for name, mask in masks.items()}
     vertices = shading.surface(body, bounds=terms.SHAPE_BOUNDS, cells=64)
     for k, view in enumerate(TARGET_VIEWS):
-        out[f"picture:{k}"] = render(vertices, up="z", **view)
+        out[f"picture:{k}"] = render(vertices, size=view["size"],
+                                     camera=OrbitCamera(view["yaw"], view["pitch"], up="z"))
     return out
 
 
