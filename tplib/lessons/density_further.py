@@ -16,7 +16,9 @@ from tplib.marching_cubes.densities import terms
 from tplib.marching_cubes.mesh import read_stl, welded_mesh
 from tplib.marching_cubes.surface_cache import surface, volume
 
+from tplib.student.needs import waiting_for
+
 __all__ = ['DensityBuilder', 'ImageView', 'builder_panel', 'composite_body',
            'falloff_weight_effect', 'noise', 'pillars_without_horizontal', 'read_stl',
            'report_steps_view', 'show', 'sphere_errors', 'surface', 'terms', 'volume',
-           'welded_mesh']
+           'welded_mesh', 'waiting_for']

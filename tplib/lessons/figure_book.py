@@ -2,7 +2,9 @@
 
 The parts register their figures with :func:`figure`; each is named after its question
 (``q01_colour_map``) and is a function of no argument returning a uint8 image.  The modules
-that register figures are listed in :data:`FIGURE_MODULES`.
+that register figures are listed in :data:`FIGURE_MODULES`.  A figure drawn with an exercise's
+step names its question (``needs``): on a student's install, before that answer passed, the
+book names the figure and the answer instead of writing it (:mod:`tplib.student.needs`).
 """
 from __future__ import annotations
 
@@ -19,6 +21,7 @@ from typing import Callable
 import numpy as np
 
 from tplib.i18n import _
+from tplib.student.needs import Needs, missing
 
 FIGURE_MODULES: list[str] = [
     "tplib.lessons.start_here",
@@ -53,27 +56,49 @@ def figure_pixels(fig) -> np.ndarray:
     return np.asarray(fig.canvas.buffer_rgba())[..., :3].copy()
 
 
+def needs_picture(waiting, figsize=(9, 3)) -> np.ndarray:
+    """A picture saying what ``waiting`` (a :class:`tplib.student.needs.Needs`) says: which
+    answer the figure needs and where to pass it, grey on white.
+
+    Returns
+    -------
+    ndarray (h, w, 3), uint8
+    """
+    fig = new_figure(figsize=figsize, dpi=80)
+    fig.text(0.5, 0.5, str(waiting).replace(": ", ":\n", 1), ha="center", va="center", wrap=True,
+             color="#555555", fontsize=11)
+    return figure_pixels(fig)
+
+
 @dataclass(frozen=True)
 class Figure:
-    """One registered figure: its file name (``q04_parallax``), its title and how to make it."""
+    """One registered figure: its file name (``q04_parallax``), its title, how to make it, and
+    the questions whose steps it draws (:data:`tplib.student.blocks.NEEDS`)."""
 
     name: str
     title: str
     make: Callable[[], np.ndarray]
+    needs: tuple[str, ...] = ()
+
+    def waiting(self) -> Needs | None:
+        """What the figure waits for (the answers not passed yet), or None: it can be drawn."""
+        absent = missing(self.needs)
+        return Needs(absent) if absent else None
 
 
 _REGISTRY: dict[str, Figure] = {}
 
 
-def figure(name: str, title: str):
-    """Register ``fn`` as the figure ``name`` (``qNN_what``) with a one-line title."""
+def figure(name: str, title: str, needs=()):
+    """Register ``fn`` as the figure ``name`` (``qNN_what``) with a one-line title; ``needs``:
+    the questions whose steps it draws (``("q05", "q06")``: a surface by the lab's passes)."""
     if not (name[:1] == "q" and name[1:3].isdigit() and name[3:4] == "_"):
         raise ValueError(f"figure names start with the question, like 'q01_colour_map'; got {name!r}")
 
     def register(fn):
         if name in _REGISTRY and _REGISTRY[name].make.__qualname__ != fn.__qualname__:
             raise ValueError(f"figure {name!r} is registered twice")
-        _REGISTRY[name] = Figure(name, title, fn)
+        _REGISTRY[name] = Figure(name, title, fn, tuple(needs))
         return fn
 
     return register
@@ -128,7 +153,9 @@ def _refusal(out: Path, exc: OSError) -> FiguresOutError:
 
 
 def write_figures(out: str | Path, only: str | None = None, log=print) -> list[Path]:
-    """Write each figure (or those whose name contains ``only``) as PNG plus ``index.html``.
+    """Write each figure (or those whose name contains ``only``) as PNG plus ``index.html``;
+    a figure that needs an answer not passed yet (:meth:`Figure.waiting`) is not drawn: one
+    line names it and the answer, and ``index.html`` lists it.
 
     Every file is written into a temporary folder beside ``out`` first and moved into ``out``
     once all are made, so a full disk or a figure that fails leaves nothing half-written.
@@ -140,7 +167,7 @@ def write_figures(out: str | Path, only: str | None = None, log=print) -> list[P
     only : str, optional
         Write only the figures whose name contains this text.
     log : callable
-        Called with one line per figure written.
+        Called with one line per figure written or waiting.
 
     Returns
     -------
@@ -169,8 +196,12 @@ def write_figures(out: str | Path, only: str | None = None, log=print) -> list[P
     except OSError as exc:
         raise _refusal(out, exc) from None
     try:
-        made = []
+        made, waiting = [], []
         for fig in figures:
+            why = fig.waiting()
+            if why is not None:
+                waiting.append((fig, why))
+                continue
             image = np.asarray(fig.make())
             try:
                 png = to_png(image)
@@ -178,10 +209,15 @@ def write_figures(out: str | Path, only: str | None = None, log=print) -> list[P
                 raise ValueError(f"figure {fig.name}: {exc}") from None
             _write_bytes(staging / f"{fig.name}.png", png)
             made.append((fig, image))
+        pending = _("not drawn yet: it needs the answers to {where}")
         cards = "".join(
             f"<figure><img src='{f.name}.png'><figcaption><b>{html.escape(f.name)}</b><br>"
             f"{html.escape(f.title)}</figcaption></figure>"
             for f, _image in made
+        ) + "".join(
+            f"<figure><figcaption><b>{html.escape(f.name)}</b><br>{html.escape(f.title)}<br>"
+            f"<i>{html.escape(pending.format(where=why.where()))}</i></figcaption></figure>"
+            for f, why in waiting
         )
         _write_bytes(staging / "index.html", (
             "<!doctype html><meta charset='utf-8'><title>TP Shaders — figures</title>"
@@ -196,6 +232,9 @@ def write_figures(out: str | Path, only: str | None = None, log=print) -> list[P
     written = [out / f"{fig.name}.png" for fig, _image in made]
     for path, (fig, image) in zip(written, made):
         log(f"{path}  {image.shape[1]}x{image.shape[0]}  {fig.title}")
+    for fig, why in waiting:
+        log(_("{name} not drawn: it needs the answers to {where}; pass their checks, then run "
+              "the figures again.").format(name=fig.name, where=why.where()))
     return written
 
 

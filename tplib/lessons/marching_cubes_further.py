@@ -13,7 +13,9 @@ from tplib.lessons.part2.pass_outputs import (composite_error, cut_cell_percent,
                                               world_layers_text)
 from tplib.lessons.part2.pass_timings import pass_table
 
+from tplib.student.needs import waiting_for
+
 __all__ = ['ImageView', 'ambiguous_faces', 'case_classes', 'case_classes_figure', 'cell_view',
            'composite_error', 'cut_cell_percent', 'empty_blocks', 'host_calls_picture',
            'host_calls_table', 'one_cell_panel', 'orbit_render', 'pass_table', 'step_cell',
-           'world_layers_text']
+           'world_layers_text', 'waiting_for']

@@ -5,13 +5,13 @@ visible, stretching measured.
 through :mod:`tplib.student.answers` and the engine through its package.
 """
 from tplib.display.image_view import ImageView, side_by_side
-from tplib.lessons.diagrams.occlusion import (convergence, occlusion_figure, occlusion_panel,
-                                              rays_view)
+from tplib.lessons.diagrams.occlusion import (convergence, convergence_text, occlusion_figure,
+                                              occlusion_panel, rays_view)
 from tplib.lessons.diagrams.stretching import stretching, stretching_panel
 from tplib.lessons.part2.accuracy import brightness_ratio
 from tplib.lessons.part2.views import rock_surface
 from tplib.student.checks.shading import triplanar_weights
 
-__all__ = ['ImageView', 'brightness_ratio', 'convergence', 'occlusion_figure', 'occlusion_panel',
-           'rays_view', 'rock_surface', 'side_by_side', 'stretching', 'stretching_panel',
-           'triplanar_weights']
+__all__ = ['ImageView', 'brightness_ratio', 'convergence', 'convergence_text', 'occlusion_figure',
+           'occlusion_panel', 'rays_view', 'rock_surface', 'side_by_side', 'stretching',
+           'stretching_panel', 'triplanar_weights']

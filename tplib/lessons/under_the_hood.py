@@ -16,11 +16,12 @@ from tplib.lessons.part2.paths import compare_cells_per_point, compare_paths
 from tplib.display.image_view import side_by_side
 from tplib.display.view3d import describe, show
 from tplib.lessons.start_here import first_picture
+from tplib.student.needs import waiting_for
 
 __all__ = ["CELLS_PER_POINT", "COMPUTE_ABOVE_CELLS", "DensityBuilder", "GL_THREAD_STACK",
            "MAX_SNIPPET_CHARS", "auto_method", "compare_cells_per_point", "compare_paths",
            "instanced_or_loop", "report_body", "sphere_errors", "surface", "SHAPE_BOUNDS",
-           "describe", "first_picture", "show", "side_by_side"]
+           "describe", "first_picture", "show", "side_by_side", "waiting_for"]
 
 SHAPE_BOUNDS = terms.SHAPE_BOUNDS
 """The box of notebook 05's shapes."""

@@ -102,6 +102,16 @@ def _with_key() -> bool:
     return os.environ.get("TPLIB_DRAW_WITH_KEY", "").strip() == "1" and _key.available()
 
 
+def draws(question: str) -> bool:
+    """True when the blocks draw ``question``'s step: the student's lines passed (or a
+    hand-out was loaded), or the key fills the blocks (``TPLIB_DRAW_WITH_KEY=1``); False
+    when the pictures are drawn without it (:data:`WITHOUT`)."""
+    if question not in NEEDS:
+        raise ValueError(f"no exercise block answers {question!r}; the blocks' questions are "
+                         f"{', '.join(sorted(NEEDS))}")
+    return passed_lines(question) is not None or _with_key()
+
+
 def _tell(question: str) -> None:
     """Say once per session that a picture is drawn without ``question``'s step."""
     if question in _told:

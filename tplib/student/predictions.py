@@ -15,6 +15,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from tplib.student.needs import Needs
 from tplib.student.verdicts import Shown
 from tplib.i18n import _
 from tplib.validate import is_number
@@ -104,7 +105,7 @@ def held(pid: str, measured, *, look: str) -> Verdict:
     ----------
     pid : str
         The prediction's id, as given to :func:`predict`.
-    measured : str or float
+    measured : str, float or Needs
         What the picture shows: one of the prediction's choices, or a number (computed from the
         picture or the pass that drew it, never typed into the notebook).
     look : str
@@ -114,9 +115,13 @@ def held(pid: str, measured, *, look: str) -> Verdict:
     -------
     Verdict
         HELD or MISSED, each with the measured value and ``look``; WAITING when no guess was
-        recorded in this session.
+        recorded in this session, or when ``measured`` is a :class:`~tplib.student.needs.Needs`
+        (the picture needs an answer not passed yet: it says which and where).
     """
     _check_id(pid)
+    if isinstance(measured, Needs):  # the picture needs an answer not passed yet
+        return Verdict("WAITING", _("the picture cannot be measured yet: {why}").format(
+            why=measured.reason))
     if pid not in _guesses:
         return Verdict("WAITING", _("no guess yet: fill in the prediction cell of {pid} above "
                                     "and run it, then run this cell again.").format(pid=pid))

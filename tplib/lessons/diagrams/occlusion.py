@@ -20,13 +20,16 @@ import numpy as np
 
 from tplib import gl
 from tplib.i18n import _
-from tplib.lessons.figure_book import figure, figure_pixels, new_figure
+from tplib.lessons.figure_book import figure, figure_pixels, needs_picture, new_figure
 from tplib.marching_cubes import build_density, gen_vertices, list_triangles, ray_directions
 from tplib.marching_cubes.densities import terms
 from tplib.marching_cubes import surface_cache as shading
 from tplib.marching_cubes.grid import make_grid
 from tplib.marching_cubes.options import SurfaceOptions
 from tplib.lessons.part2.shape_figures import composite_body
+from tplib.student.needs import needs
+
+SURFACE = ("q05", "q06")  # no rock before the cases and the slices
 
 CELLS = 40
 RAY_COUNTS = (4, 8, 16, 32)
@@ -123,6 +126,15 @@ def vertex_rays(vertex: int, vertices: np.ndarray, rays: int, *, length_cells=LE
                       float(vertices["occlusion"][vertex]))
 
 
+@needs(*SURFACE)
+def convergence_text(counts=RAY_COUNTS, reference=REFERENCE_RAYS) -> str:
+    """:func:`convergence` as notebook 13 prints it, one line per ray count."""
+    return "\n".join(
+        _("{rays:2d} rays: mean |occ − occ({reference} rays)| = {mean:.3f}, 95 % of the vertices "
+          "within {p95:.3f}").format(rays=rays, reference=reference, mean=mean, p95=p95)
+        for rays, (mean, p95) in convergence(counts, reference).items())
+
+
 def convergence(counts=RAY_COUNTS, reference=REFERENCE_RAYS, **kw) -> dict:
     """Mean and 95th-percentile |occlusion(rays) − occlusion(reference)| over all vertices."""
     ref = occlusion_of(reference, **kw)["occlusion"]
@@ -208,6 +220,7 @@ def chosen_vertex(vertices) -> int:
     return int(np.argmin(np.abs(vertices["occlusion"] - 0.5)))
 
 
+@needs(*SURFACE, instead=needs_picture)
 def occlusion_figure(*, length_cells: float = LENGTH_CELLS) -> np.ndarray:
     """Grey pictures at 4, 16 and 32 rays and the 64-ray reference, one vertex's 32 rays, and
     the error against 64 rays as the rays grow.
@@ -255,6 +268,7 @@ def occlusion_figure(*, length_cells: float = LENGTH_CELLS) -> np.ndarray:
     return figure_pixels(fig)
 
 
+@needs(*SURFACE)
 def occlusion_panel():
     """The notebook's form: ray count, ray length and vertex sliders; the grey picture and the
     chosen vertex's rays side by side (vertex -1: the one nearest half open)."""
@@ -284,6 +298,7 @@ def occlusion_panel():
     return box
 
 
+@needs(*SURFACE)
 def rays_view(rays: int = 32, vertex: int | None = None, *, length_cells: float = LENGTH_CELLS):
     """One vertex's rays in a view the student turns by dragging (:class:`tplib.display.orbit.OrbitView`:
     yaw and pitch from the camera across the vertex's hemisphere, the wheel zooms)."""
@@ -303,6 +318,6 @@ def rays_view(rays: int = 32, vertex: int | None = None, *, length_cells: float 
 
 
 @figure("q12_occlusion", "Q12: the occlusion term alone as the rays grow (4 → 32, against 64), "
-        "one vertex's rays red blocked / green open (13_texturing_further)")
+        "one vertex's rays red blocked / green open (13_texturing_further)", needs=SURFACE)
 def _q12_occlusion():
     return occlusion_figure()

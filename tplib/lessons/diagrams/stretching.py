@@ -188,6 +188,6 @@ def stretching_panel():
 
 @figure("q12_naive_vs_triplanar", "Q12: a grid texture shows the stretching: naive vs triplanar "
         "on the rock and on a steep wall, texels per pixel along the screen's axes "
-        "(13_texturing_further)")
+        "(13_texturing_further)", needs=("q05", "q06", "q12"))
 def _q12_naive_vs_triplanar():
     return stretching_figure()

@@ -9,6 +9,7 @@ import numpy as np
 
 from tplib.lessons.figure_book import figure_pixels, new_figure
 from tplib.i18n import _
+from tplib.student.needs import needs
 from tplib.parallax.renderer import MODES, default_surface, QuadView, render, shifted_text_coords
 
 #: the parallax modes compared
@@ -121,6 +122,7 @@ class SteepAgainstPom:
         return "\n".join(lines)
 
 
+@needs("q04")  # before it, neither steep nor POM moves a texel: nothing to compare
 def steep_against_pom(view, layers=(8, 16, 32, 64)) -> SteepAgainstPom:
     """Steep parallax and POM drawn with each number of ``layers`` and compared."""
     means, over = [], []

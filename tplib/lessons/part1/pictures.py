@@ -94,7 +94,7 @@ def _normal_map():
 
 
 @figure("q01_lit_result", "Q1: colour + normals = result: Phong lighting, normal mapping "
-                          "(notebook 01)")
+                          "(notebook 01)", needs=("q01",))
 def _lit_result():
     return render("normal", **VIEW)
 
@@ -115,11 +115,11 @@ def _height_map():
     return default_surface().depth
 
 
-@figure("q04_parallax_result", "Q4: parallax mapping, height_scale 0.08 (notebook 02)")
+@figure("q04_parallax_result", "Q4: parallax mapping, height_scale 0.08 (notebook 02)", needs=("q01", "q04"))
 def _parallax_result():
     return render("parallax", height_scale=0.08, **VIEW)
 
 
-@figure("q04_modes", "Q4 and beyond: every mode at a grazing view, pitch 60° (notebook 02)")
+@figure("q04_modes", "Q4 and beyond: every mode at a grazing view, pitch 60° (notebook 02)", needs=("q01", "q04"))
 def _modes():
     return modes_image()

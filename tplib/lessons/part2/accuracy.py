@@ -13,6 +13,10 @@ from tplib.marching_cubes.passes.gen_vertices import gen_vertices
 from tplib.marching_cubes.grid import make_grid
 from tplib.marching_cubes.options import SurfaceOptions
 from tplib.marching_cubes.passes.list_triangles import list_triangles
+from tplib.student.needs import needs
+
+SURFACE = ("q05", "q06")
+"""The questions without whose steps the lab's passes make no surface (no case, no slice)."""
 
 
 def sphere_errors(vertices, radius: float = 1.0, centre=(0.0, 0.0, 0.0)) -> dict:
@@ -134,6 +138,7 @@ def sphere_mode_errors(cells: int = 12) -> dict:
             for i, n in COMBINATIONS}
 
 
+@needs(*SURFACE, "q10")  # before Q10, linear vertices are the midpoints
 def what_rounds_the_outline(cells: int = 12) -> str:
     """Which change of pass 3 brings the vertices of the sphere onto it (a round outline):
     ``"normals"`` (Q9), ``"vertices"`` (Q10), ``"both"`` or ``"neither"``, measured as the
@@ -158,6 +163,7 @@ def distance_ratio(interpolation: str = "linear", cells: int = 16) -> float:
     return coarse / fine
 
 
+@needs(*SURFACE, "q10")
 def distance_falls(interpolation: str = "linear", cells: int = 16) -> str:
     """:func:`distance_ratio` said as notebook 04's prediction asks it: ``"twice"`` (an error
     proportional to the cell size) or ``"four times"`` (to its square), whichever the measured
@@ -165,6 +171,7 @@ def distance_falls(interpolation: str = "linear", cells: int = 16) -> str:
     return "four times" if distance_ratio(interpolation, cells) > 8 ** 0.5 else "twice"
 
 
+@needs(*SURFACE, "q09", "q10")  # it compares the four settings of Q9 and Q10
 def sphere_error_table(resolutions=(8, 16, 32, 64)) -> str:
     """The table of notebook 04: for each resolution and each of :data:`COMBINATIONS`, the
     mean and largest normal angle (degrees) and vertex distance to the sphere."""
@@ -197,6 +204,7 @@ def signed_weights(normals) -> np.ndarray:
     return n / total + 0.0  # + 0.0: no −0 printed for a zero weight
 
 
+@needs(*SURFACE)  # the vertices are the lab's passes' (notebook 06's rock)
 def naive_stretch_share(vertices, factor: float = 2.0) -> float:
     """The share of the vertices where the naive projection along z, ``texture(x, y)``,
     stretches the texture more than ``factor`` times along the slope (``1 / |n.z| >

@@ -14,6 +14,7 @@ from tplib.marching_cubes.densities import noise as _noise
 from tplib.marching_cubes.densities import terms
 from tplib.camera import OrbitCamera
 from tplib.marching_cubes.passes.render import Style, render
+from tplib.student.needs import needs
 
 CELLS = 48  #: cells per side of the grids measured here (the shapes' box, 6 world units)
 CAMERA = OrbitCamera(yaw=35.0, pitch=20.0, up="z")  # the pillars stand along z
@@ -29,6 +30,7 @@ def _solid(names, cells: int = CELLS, noise=None) -> np.ndarray:
     return shading.volume(body, bounds=terms.SHAPE_BOUNDS, cells=cells) > 0
 
 
+@needs("q06")  # before it, pass 1 writes every slice on layer 0
 def cone_solid_side() -> str:
     """Where the report's cone ``dot((0.7, 0.3), (length(p.xz), p.y))`` is solid:
     ``"inside"`` or ``"outside"`` its surface (the corners below the tip within the cone,
@@ -38,6 +40,7 @@ def cone_solid_side() -> str:
     return "inside" if _solid(["cone"])[inside_cone].mean() > 0.5 else "outside"
 
 
+@needs("q06")
 def pillars_without_horizontal() -> str:
     """What unticking ``horizontal_pillar`` does to the four vertical pillars:
     ``"thicker"``, ``"thinner"`` or ``"the same"`` (their solid on the slice z = 1.5, far
@@ -50,6 +53,7 @@ def pillars_without_horizontal() -> str:
     return "thicker" if alone > both else "thinner"
 
 
+@needs("q06")
 def noise_only_adds() -> str:
     """What the report's unsigned noise does to the shape before it (the ``falloff`` picture):
     ``"only adds"`` when no corner solid without the noise is empty with it, else ``"carves
@@ -149,6 +153,7 @@ def basic_shapes(size=(256, 256)) -> tuple[list, list]:
     return pictures, captions
 
 
+@needs("q06")
 def falloff_weight_effect(weight: float = 2.0) -> str:
     """What the falloff's weight above 1 does to the report's shape before the noise:
     ``"shrinks"`` or ``"swells"`` (its share of solid corners against weight 1)."""

@@ -8,7 +8,8 @@ from tplib.marching_cubes import surface_cache as shading
 from tplib.marching_cubes.options import SurfaceOptions
 from tplib.marching_cubes.passes.render import Style, render
 from tplib.marching_cubes.densities.shapes import COMPOSITE_BOUNDS
-from tplib.lessons.part2.accuracy import MEASURED_SPHERE_BOUNDS, SPHERE, sphere_errors
+from tplib.lessons.part2.accuracy import MEASURED_SPHERE_BOUNDS, SPHERE, SURFACE, sphere_errors
+from tplib.student.needs import needs
 from tplib.lessons.part2.pass_figures import density_slices_figure
 
 
@@ -38,6 +39,7 @@ def density_slices_panel(volume, bounds=COMPOSITE_BOUNDS, *, clip: float = 4.0):
     return box
 
 
+@needs(*SURFACE)
 def sphere_panel(density: str = SPHERE, bounds=MEASURED_SPHERE_BOUNDS, *, cells: int = 12,
                  size=(320, 320)):
     """Notebook 04's *Try it*: the vertices (midpoint or linear), the normals (face or

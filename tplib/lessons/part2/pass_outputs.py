@@ -9,12 +9,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from tplib.lessons.figure_book import figure_pixels, new_figure
+from tplib.lessons.figure_book import figure_pixels, needs_picture, new_figure
 from tplib.i18n import _
 from tplib.marching_cubes import tables
 from tplib.marching_cubes.densities import shapes
 from tplib.marching_cubes.grid import Grid
 from tplib.marching_cubes.mesh import welded_mesh
+from tplib.student.needs import needs
 
 PILLARS = ((-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0))
 """The x, y of the composite's four vertical pillars (notebook 05, Q11)."""
@@ -31,6 +32,7 @@ def composite_error(volume, bounds, cells) -> tuple[float, float]:
     return float(np.abs(np.asarray(volume) - expected).max()), float(np.abs(expected).max())
 
 
+@needs("q06")  # before it, pass 1 writes every slice on layer 0
 def pillar_slices(volume, bounds) -> str:
     """On how many z slices of ``volume`` the four pillars are solid: one of
     :data:`PILLAR_SLICES`, read at the corner nearest each pillar's axis."""
@@ -50,6 +52,7 @@ def cut_cell_percent(passes) -> float:
     return float(100.0 * (per_case.sum() - per_case[0] - per_case[255]) / per_case.sum())
 
 
+@needs("q05", instead=needs_picture)  # before it, every cell is case 0
 def cases_figure(passes) -> np.ndarray:
     """The cells of each case present in ``passes``, as bars coloured by the case's number of
     triangles in the lab's table (log scale).
@@ -78,6 +81,7 @@ def cases_figure(passes) -> np.ndarray:
     return figure_pixels(fig)
 
 
+@needs("q05")
 def records_count_text(passes) -> str:
     """The measurement under :func:`cases_figure`: the records are Σ cells(case) ×
     triangles(case)."""
@@ -96,6 +100,7 @@ def vertex_mesh(passes):
     return mesh, len(passes.vertices) / mesh.n_points
 
 
+@needs("q05", "q06")  # before them, the vertex buffer is empty
 def show_vertex_mesh(passes, *, title: str = ""):
     """The vertex buffer of ``passes`` welded into a mesh (:func:`vertex_mesh`), in the
     notebook's 3D view (:func:`tplib.display.view3d.show`): tan, its edges drawn."""
@@ -105,6 +110,7 @@ def show_vertex_mesh(passes, *, title: str = ""):
     return show(mesh, color="tan", show_edges=True, title=title or None)
 
 
+@needs("q05", "q06")
 def lab_start_pictures(cells: int = 16, size=(256, 256)):
     """The lab's starting picture of the sphere (edge midpoints, face normals) beside the same
     cells with linear vertices and gradient normals (Q9 and Q10, notebook 04).

@@ -35,31 +35,31 @@ def _shape(body, cells=64, occlusion_rays=0, up="y", style=Style()):
 
 
 @figure("q09_gradient_normals", "Q9: gradient normals on midpoint vertices: smooth shading, still a "
-        "notched outline (04_normals_and_interpolation)")
+        "notched outline (04_normals_and_interpolation)", needs=("q05", "q06", "q09"))
 def _q09():
     return _sphere("midpoint", "gradient")
 
 
 @figure("q10_smooth_sphere", "Q10: linear interpolation + gradient normals: the smooth sphere "
-        "(04_normals_and_interpolation)")
+        "(04_normals_and_interpolation)", needs=("q05", "q06", "q09", "q10"))
 def _q10():
     return _sphere("linear", "gradient")
 
 
 @figure("q11_cylinder", "Q11: density 1.5 − length(ws.xz − (1, 1)): a cylinder "
-        "(05_density_functions)")
+        "(05_density_functions)", needs=("q05", "q06"))
 def _q11_cylinder():
     return _shape(terms.compose({"cylinder": 1.0})[0])
 
 
 @figure("q11_cone", "Q11: density dot((0.7, 0.3), (length(ws.xz), ws.y)): a cone "
-        "(05_density_functions)")
+        "(05_density_functions)", needs=("q05", "q06"))
 def _q11_cone():
     return _shape(terms.compose({"cone": 1.0})[0])
 
 
 def _step(step, title):
-    @figure(f"q11_{step}", title)
+    @figure(f"q11_{step}", title, needs=("q05", "q06"))
     def make():
         return _shape(composite_body(step), up="z", occlusion_rays=16 if step == "noise" else 0)
     make.__qualname__ = f"q11_{step}"
@@ -76,20 +76,20 @@ _step("noise", "Q11: … plus Noise_MQ_unsigned from tplib's noise volumes, with
 
 
 @figure("q12_naive", "Q12: the texture projected on x, y only: smeared down the steep pillars "
-        "(06_triplanar_texturing)")
+        "(06_triplanar_texturing)", needs=("q05", "q06"))
 def _q12_naive():
     return _shape(composite_body("noise"), up="z", occlusion_rays=16,
                   style=Style(texturing="naive", texture_scale=1.5))
 
 
 @figure("q12_triplanar", "Q12: triplanar, three projections blended by |n|/Σ|n|, occ² · (texture · 0.8 "
-        "+ 0.6 · diffuse + 0.3 · specular) (06_triplanar_texturing)")
+        "+ 0.6 · diffuse + 0.3 · specular) (06_triplanar_texturing)", needs=("q05", "q06", "q12"))
 def _q12_triplanar():
     return _shape(composite_body("noise"), up="z", occlusion_rays=16,
                   style=Style(texturing="triplanar", texture_scale=1.5))
 
 
 @figure("q12_triplanar_weights", "Q12: the triplanar weights as RGB: red yz, green xz, blue xy "
-        "projection (06_triplanar_texturing)")
+        "projection (06_triplanar_texturing)", needs=("q05", "q06", "q12"))
 def _q12_weights():
     return _shape(composite_body("noise"), up="z", style=Style(texturing="weights"))

@@ -15,6 +15,7 @@ from tplib.marching_cubes.options import SurfaceOptions
 from tplib.marching_cubes.passes.render import Style, render
 from tplib.lessons.part2 import accuracy
 from tplib.lessons.part2 import density_study
+from tplib.student.needs import needs
 from tplib.student.checks.shapes import target_picture
 
 
@@ -25,6 +26,7 @@ def _html(pictures, captions, operators=None, *, height: int = 200):
 
 
 # ------------------------------------------------------------------------------ notebook 04
+@needs(*accuracy.SURFACE)
 def smoothing_steps(cells: int = 12, size=(220, 220)):
     """Notebook 04's four spheres at ``cells``³ cells, one per setting of pass 3
     (:data:`.accuracy.COMBINATIONS`): midpoint or linear vertices, face or gradient normals.
@@ -42,6 +44,7 @@ def smoothing_steps(cells: int = 12, size=(220, 220)):
     return _html(pictures, captions, ["→", "→", "|"])
 
 
+@needs(*accuracy.SURFACE, "q09")  # it measures the lab's normals
 def gradient_direction_text(cells: int = 24) -> str:
     """The measurement of notebook 04's box on Q9 (:func:`.accuracy.gradient_direction_on_sphere`)
     as one line."""
@@ -51,6 +54,7 @@ def gradient_direction_text(cells: int = 24) -> str:
                                                      lab=m["lab_cosine"])
 
 
+@needs(*accuracy.SURFACE, "q10")  # it measures where the lab's vertices lie
 def interpolation_weights_text(cells: int = 16) -> str:
     """The measurement of notebook 04's box on Q10 (:func:`.accuracy.interpolation_weights`) as
     one line."""
