@@ -85,3 +85,17 @@ def test_every_figure_drawn_with_a_step_names_its_question():
     surfaces = [name for name in book if name[:3] in ("q09", "q10", "q11", "q12")]
     assert surfaces and all({"q05", "q06"} <= set(book[name].needs) for name in surfaces)
     assert set(book["q04_parallax_result"].needs) == {"q01", "q04"}
+
+
+@needs.needs("q05", made_before=lambda records: len(records) == 0)
+def records_shown(records):
+    return f"{len(records)} records"
+
+
+def test_an_input_made_before_the_answer_passed_says_to_run_its_cell_again(student):
+    assert records_shown([]).questions == ("q05",)  # not passed: the usual wait
+    blocks.use_passed("q05", "int cube_case = 0;", keep=False)
+    stale = records_shown([])
+    assert stale.questions == ("q05",)
+    assert "made before Q5's answer passed: run again the cell above" in stale
+    assert records_shown([1, 2]) == "2 records"

@@ -42,17 +42,27 @@ class Needs(Shown, str):
     caption); a notebook shows it as a grey block; what is taken from it, a product
     (``100 * share``) or a public attribute (``table.shrink``), is itself: a measurement of
     a waiting one still waits.  :attr:`questions` are the missing ones; :attr:`message`, as
-    a verdict's, is :attr:`reason`."""
+    a verdict's, is :attr:`reason`.
+
+    With ``made_before``, the answers have passed but the cell's input (a volume, the passes'
+    output) was made by a cell run before they did: the reason says to run that cell again.
+    """
 
     questions: tuple[str, ...]
     reason: str  #: the sentences of :func:`needs_text`, one per question, then to run again
 
-    def __new__(cls, questions):
+    def __new__(cls, questions, made_before: bool = False):
         questions = tuple(questions)
         if not questions:
             raise ValueError("a Needs names at least one question not passed yet")
-        reason = "\n".join([needs_text(q) for q in questions]
-                           + [_("Then run this cell again.")])
+        if made_before:
+            reason = _("this cell's input was made before {answers} passed: run again the "
+                       "cell above that makes it, then this one.").format(
+                answers=_(" and ").join(_("Q{n}'s answer").format(n=int(q[1:]))
+                                        for q in questions))
+        else:
+            reason = "\n".join([needs_text(q) for q in questions]
+                               + [_("Then run this cell again.")])
         self = str.__new__(cls, f"{_('WAITING for an earlier answer')}: {reason}")
         self.questions, self.reason, self.message = questions, reason, reason
         return self
@@ -86,12 +96,17 @@ def waiting_for(*questions: str) -> Needs | None:
     return Needs(absent) if absent else None
 
 
-def needs(*questions: str, instead=None):
+def needs(*questions: str, instead=None, made_before=None):
     """Decorate a lesson function whose result needs ``questions``' steps drawn: while one is
     missing (:func:`missing`), the function is not run and returns ``Needs(missing)``, or
     ``instead(Needs(missing))`` where the caller wants another kind of result (a picture
     saying so, a stored picture of the result).  The decorated function's ``needs`` attribute
     holds ``questions`` (the figure book reads it).
+
+    ``made_before``, for a function of an earlier cell's output: called with the function's
+    arguments, True when that output was drawn without the steps (an empty vertex buffer, a
+    volume with one layer): the function then returns ``Needs(questions, made_before=True)``,
+    which says to run that cell again.
 
     Raises
     ------
@@ -107,6 +122,8 @@ def needs(*questions: str, instead=None):
         @functools.wraps(fn)
         def wrapper(*args, **kwargs):
             waiting = waiting_for(*questions)
+            if waiting is None and made_before is not None and made_before(*args, **kwargs):
+                waiting = Needs(questions, made_before=True)
             if waiting is not None:
                 return waiting if instead is None else instead(waiting)
             return fn(*args, **kwargs)

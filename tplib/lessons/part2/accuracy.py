@@ -204,7 +204,7 @@ def signed_weights(normals) -> np.ndarray:
     return n / total + 0.0  # + 0.0: no −0 printed for a zero weight
 
 
-@needs(*SURFACE)  # the vertices are the lab's passes' (notebook 06's rock)
+@needs(*SURFACE, made_before=lambda vertices, *a, **k: len(vertices["normal"]) == 0)
 def naive_stretch_share(vertices, factor: float = 2.0) -> float:
     """The share of the vertices where the naive projection along z, ``texture(x, y)``,
     stretches the texture more than ``factor`` times along the slope (``1 / |n.z| >

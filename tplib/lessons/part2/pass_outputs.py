@@ -32,7 +32,17 @@ def composite_error(volume, bounds, cells) -> tuple[float, float]:
     return float(np.abs(np.asarray(volume) - expected).max()), float(np.abs(expected).max())
 
 
-@needs("q06")  # before it, pass 1 writes every slice on layer 0
+def _one_layer(volume, *args, **kwargs) -> bool:
+    """True for a volume drawn before Q6: every slice on layer 0, the others left empty."""
+    return not np.asarray(volume)[..., 1:].any()
+
+
+def _no_record(passes, *args, **kwargs) -> bool:
+    """True for passes drawn before Q5 or Q6: no triangle."""
+    return len(passes.records) == 0
+
+
+@needs("q06", made_before=_one_layer)  # before it, pass 1 writes every slice on layer 0
 def pillar_slices(volume, bounds) -> str:
     """On how many z slices of ``volume`` the four pillars are solid: one of
     :data:`PILLAR_SLICES`, read at the corner nearest each pillar's axis."""
@@ -52,7 +62,7 @@ def cut_cell_percent(passes) -> float:
     return float(100.0 * (per_case.sum() - per_case[0] - per_case[255]) / per_case.sum())
 
 
-@needs("q05", instead=needs_picture)  # before it, every cell is case 0
+@needs("q05", instead=needs_picture, made_before=_no_record)  # before it, every cell is case 0
 def cases_figure(passes) -> np.ndarray:
     """The cells of each case present in ``passes``, as bars coloured by the case's number of
     triangles in the lab's table (log scale).
@@ -81,7 +91,7 @@ def cases_figure(passes) -> np.ndarray:
     return figure_pixels(fig)
 
 
-@needs("q05")
+@needs("q05", made_before=_no_record)
 def records_count_text(passes) -> str:
     """The measurement under :func:`cases_figure`: the records are Σ cells(case) ×
     triangles(case)."""
@@ -100,7 +110,7 @@ def vertex_mesh(passes):
     return mesh, len(passes.vertices) / mesh.n_points
 
 
-@needs("q05", "q06")  # before them, the vertex buffer is empty
+@needs("q05", "q06", made_before=_no_record)  # before them, the vertex buffer is empty
 def show_vertex_mesh(passes, *, title: str = ""):
     """The vertex buffer of ``passes`` welded into a mesh (:func:`vertex_mesh`), in the
     notebook's 3D view (:func:`tplib.display.view3d.show`): tan, its edges drawn."""
