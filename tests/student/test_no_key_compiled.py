@@ -55,8 +55,9 @@ with draws.recording() as calls:
 for kind, _picture, params in calls:
     scene, _blobs = SCENES[kind](params)
     previews.extend(scene["sources"].values())
+waiting = [name for name, figure in registry().items() if figure.waiting() is not None]
 json.dump({"compiled": compiled, "previews": previews, "figures": drawn, "failed": failed,
-           "draws": len(calls)}, open(sys.argv[1], "w"))
+           "waiting": waiting, "draws": len(calls)}, open(sys.argv[1], "w"))
 '''
 
 
@@ -89,9 +90,10 @@ def _leaks(captured, kind):
                    if leak[0].split(".")[0] not in captured["passed"]})
 
 
-#: the figures that need an earlier answer to be drawn at all: the occlusion rays of a vertex
-#: (12_density_further) need Q5's triangles; before Q5 passed there is no vertex to cast from
-NEED_AN_ANSWER = {"q12_occlusion"}
+#: a figure that needs an earlier answer to be drawn at all: the occlusion rays of a vertex
+#: (13_texturing_further) need Q5's triangles; before Q5 passed there is no vertex to cast
+#: from, and the figure says so (the book names it: tplib.student.needs)
+NEED_AN_ANSWER = "q12_occlusion"
 
 
 def test_the_fresh_run_compiled_and_previewed_the_lab(captured):
@@ -102,10 +104,11 @@ def test_the_fresh_run_compiled_and_previewed_the_lab(captured):
     assert len(captured["previews"]) >= 2
     if captured["passed"]:  # triangles: pass 4 and every figure drew
         assert "surface_colour" in texts and "triplanar_weights" in texts
-        assert not captured["failed"], captured["failed"]
         assert leaks(texts)  # the student's passed lines (here the key's) drew (control)
+        assert NEED_AN_ANSWER not in captured["waiting"]
     else:
-        assert set(captured["failed"]) == NEED_AN_ANSWER, captured["failed"]
+        assert NEED_AN_ANSWER in captured["waiting"]
+    assert not captured["failed"], captured["failed"]  # each draws, or says what it needs
 
 
 def test_nothing_compiled_before_a_pass_holds_a_key_line(captured):
