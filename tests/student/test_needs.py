@@ -14,7 +14,9 @@ def student(monkeypatch, tmp_path):
     monkeypatch.delenv("TPLIB_DRAW_WITH_KEY", raising=False)
     monkeypatch.setenv("TPLIB_PASSED_DIR", str(tmp_path / "passed"))
     blocks._passed.clear()
+    blocks.shaders.block_source_changed()  # the caches know the blocks, not this setting
     yield
+    monkeypatch.undo()
     blocks._passed.clear()
     blocks.shaders.block_source_changed()
 

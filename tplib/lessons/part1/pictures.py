@@ -115,11 +115,13 @@ def _height_map():
     return default_surface().depth
 
 
-@figure("q04_parallax_result", "Q4: parallax mapping, height_scale 0.08 (notebook 02)", needs=("q01", "q04"))
+@figure("q04_parallax_result", "Q4: parallax mapping, height_scale 0.08 (notebook 02)",
+        needs=("q01", "q04"))
 def _parallax_result():
     return render("parallax", height_scale=0.08, **VIEW)
 
 
-@figure("q04_modes", "Q4 and beyond: every mode at a grazing view, pitch 60° (notebook 02)", needs=("q01", "q04"))
+@figure("q04_modes", "Q4 and beyond: every mode at a grazing view, pitch 60° (notebook 02)",
+        needs=("q01", "q04"))
 def _modes():
     return modes_image()

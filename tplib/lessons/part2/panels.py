@@ -11,8 +11,17 @@ from tplib.marching_cubes.densities.shapes import COMPOSITE_BOUNDS
 from tplib.lessons.part2.accuracy import MEASURED_SPHERE_BOUNDS, SPHERE, SURFACE, sphere_errors
 from tplib.student.needs import needs
 from tplib.lessons.part2.pass_figures import density_slices_figure
+from tplib.lessons.part2.pass_outputs import one_layer
+from tplib.lessons.part2.stored import stored_instead
 
 
+def _stored_slices(waiting):
+    from tplib.display.image_view import ImageView
+
+    return ImageView(stored_instead("q06_density_slices")(waiting))
+
+
+@needs("q06", instead=_stored_slices, made_before=one_layer)  # before it, one layer filled
 def density_slices_panel(volume, bounds=COMPOSITE_BOUNDS, *, clip: float = 4.0):
     """Notebook 03's slices of pass 1's 3D texture: a ``slice`` slider (k, from 0 to nz) over
     :func:`~.figures.density_slices_figure` (red solid, blue empty, the surface a black line),

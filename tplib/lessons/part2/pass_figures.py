@@ -52,7 +52,8 @@ def density_slices_figure(volume, bounds, slices, *, title=""):
     return figure_pixels(fig)
 
 
-@figure("q05_faceted_sphere", "The lab's starting picture: midpoint vertices and face normals, 16³ cells", needs=("q05", "q06"))
+@figure("q05_faceted_sphere", "The lab's starting picture: midpoint vertices and face normals, 16³ cells",
+        needs=("q05", "q06"))
 def faceted_sphere():
     from tplib.marching_cubes.extraction import picture
     from tplib.marching_cubes.options import SurfaceOptions
@@ -60,7 +61,8 @@ def faceted_sphere():
                    options=SurfaceOptions(interpolation="midpoint", normals="face"))
 
 
-@figure("q05_density_slices", "Pass 1: slices of the density texture of the composite (red solid, blue empty)", needs=("q06",))
+@figure("q05_density_slices", "Pass 1: slices of the density texture of the composite (red solid, blue empty)",
+        needs=("q06",))
 def density_slices():
     from tplib.marching_cubes.passes.build_density import build_density
     bounds = shapes.COMPOSITE_BOUNDS
@@ -69,7 +71,8 @@ def density_slices():
                                  title="build_density: the composite shape, density clipped to ±4")
 
 
-@figure("q05_world", "The lab's world: 3 × 3 × 8 blocks of 32³ cells, drawn together", needs=("q05", "q06"))
+@figure("q05_world", "The lab's world: 3 × 3 × 8 blocks of 32³ cells, drawn together",
+        needs=("q05", "q06"))
 def world_picture():
     from tplib.marching_cubes.options import SurfaceOptions
     from tplib.marching_cubes.passes.render import Style
@@ -79,7 +82,8 @@ def world_picture():
     return world.picture(size=(384, 512), style=Style(texturing="triplanar"))
 
 
-@figure("q06_instanced_vs_loop", "Q6: one instanced draw or a loop of draws fill the same 3D texture", needs=("q06",))
+@figure("q06_instanced_vs_loop", "Q6: one instanced draw or a loop of draws fill the same 3D texture",
+        needs=("q06",))
 def instanced_vs_loop():
     from tplib.marching_cubes.passes.build_density import build_density
 

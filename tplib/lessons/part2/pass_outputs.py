@@ -9,7 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from tplib.lessons.figure_book import figure_pixels, needs_picture, new_figure
+from tplib.lessons.figure_book import figure_pixels, new_figure
+from tplib.lessons.part2.stored import stored_instead
 from tplib.i18n import _
 from tplib.marching_cubes import tables
 from tplib.marching_cubes.densities import shapes
@@ -32,7 +33,7 @@ def composite_error(volume, bounds, cells) -> tuple[float, float]:
     return float(np.abs(np.asarray(volume) - expected).max()), float(np.abs(expected).max())
 
 
-def _one_layer(volume, *args, **kwargs) -> bool:
+def one_layer(volume, *args, **kwargs) -> bool:
     """True for a volume drawn before Q6: every slice on layer 0, the others left empty."""
     return not np.asarray(volume)[..., 1:].any()
 
@@ -42,7 +43,7 @@ def _no_record(passes, *args, **kwargs) -> bool:
     return len(passes.records) == 0
 
 
-@needs("q06", made_before=_one_layer)  # before it, pass 1 writes every slice on layer 0
+@needs("q06", made_before=one_layer)  # before it, pass 1 writes every slice on layer 0
 def pillar_slices(volume, bounds) -> str:
     """On how many z slices of ``volume`` the four pillars are solid: one of
     :data:`PILLAR_SLICES`, read at the corner nearest each pillar's axis."""
@@ -62,7 +63,7 @@ def cut_cell_percent(passes) -> float:
     return float(100.0 * (per_case.sum() - per_case[0] - per_case[255]) / per_case.sum())
 
 
-@needs("q05", instead=needs_picture, made_before=_no_record)  # before it, every cell is case 0
+@needs("q05", instead=stored_instead("q05_cases"), made_before=_no_record)  # every cell case 0
 def cases_figure(passes) -> np.ndarray:
     """The cells of each case present in ``passes``, as bars coloured by the case's number of
     triangles in the lab's table (log scale).
