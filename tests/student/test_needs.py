@@ -101,3 +101,9 @@ def test_an_input_made_before_the_answer_passed_says_to_run_its_cell_again(stude
     assert stale.questions == ("q05",)
     assert "made before Q5's answer passed: run again the cell above" in stale
     assert records_shown([1, 2]) == "2 records"
+
+
+def test_a_prediction_waits_on_a_picture_with_nothing_to_measure():
+    predictions.predict("p13_test", 1.5)
+    verdict = predictions.held("p13_test", float("nan"), look="look here")
+    assert verdict.kind == "WAITING" and "nothing was drawn to measure" in verdict.message

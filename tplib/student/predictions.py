@@ -131,6 +131,11 @@ def held(pid: str, measured, *, look: str) -> Verdict:
         right = guess == measured_text
     else:
         measured = float(measured)
+        if not math.isfinite(measured):  # nothing drawn to measure (0 / 0)
+            return Verdict("WAITING", _("the picture gives no number to compare with ({measured}):"
+                                        " nothing was drawn to measure; the notes above the "
+                                        "picture name the answer it waits for.").format(
+                measured=measured))
         measured_text = _number_text(measured)
         right = abs(guess - measured) <= tolerance * max(abs(measured), 1e-12)
     if right:

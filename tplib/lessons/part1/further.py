@@ -45,12 +45,14 @@ def _mean_errors(view) -> dict[str, float]:
     return {m: float(np.nanmean(mode_errors(m, **view))) for m in PARALLAX_MODES}
 
 
+@needs("q04")  # before it, parallax moves nothing: it looks as accurate as POM
 def most_accurate_mode(view=None, size: int = 128) -> str:
     """The mode whose mean :func:`mode_errors` is the smallest, at the grazing view."""
     errors = _mean_errors({**GRAZING, **(view or {}), "size": size})
     return min(errors, key=errors.get)
 
 
+@needs("q04")
 def least_accurate_mode(view=None, size: int = 128) -> str:
     """The mode whose mean :func:`mode_errors` is the largest, at the grazing view."""
     errors = _mean_errors({**GRAZING, **(view or {}), "size": size})

@@ -10,6 +10,7 @@ import numpy as np
 
 from tplib.lessons.figure_book import figure_pixels, new_figure
 from tplib.i18n import _
+from tplib.student.needs import needs
 from tplib.lessons.part1.measurements import brightness_by_facing, normal_map_effect, shader_frame_difference, \
     shading_not_shadow, varyings_at_texel
 from tplib.parallax.quad import tangent_frame, triangles
@@ -23,6 +24,7 @@ VIEW_02 = dict(view=QuadView(camera_pitch=50.0, camera_yaw=15.0, camera_distance
 
 # --- Q1 -------------------------------------------------------------------------------------
 
+@needs("q01")  # before it, the normal map lights nothing
 def where_the_relief_shows(size: int = 512) -> str:
     """``"bevels"``, ``"tile faces"`` or ``"everywhere"``: where the normal map changes the
     picture (against mode ``"flat"``), from the texel each pixel shows: the share of bevel
@@ -192,6 +194,7 @@ def _shift_in_texels(height_scale: float, **view) -> np.ndarray:
     return np.hypot(*np.moveaxis(moved - still, -1, 0)) * default_surface().size[0]
 
 
+@needs("q04")  # before it, no texel moves
 def parts_that_move(height_scale: float = 0.08, view=VIEW_02) -> str:
     """``"tile faces"``, ``"grout and bevels"``, ``"everything"`` or ``"nothing"``: where
     parallax moves the texture coordinates by more than half a texel (the median pixel), from
@@ -222,6 +225,7 @@ def offset_table(scales=(0.02, 0.05, 0.1), angles=(0, 30, 60, 80)) -> str:
     return "\n".join(lines)
 
 
+@needs("q04")
 def offset_growth(pitches=(30.0, 70.0), height_scale: float = 0.1) -> str:
     """``"grows"``, ``"shrinks"`` or ``"stays"``: how the mean shift of the texture coordinates
     (parallax against normal mapping) changes from the first camera pitch to the second."""

@@ -214,6 +214,12 @@ def naive_stretch_share(vertices, factor: float = 2.0) -> float:
     return float(np.mean(nz < 1.0 / factor))
 
 
+def _no_surface(without, *args, **kwargs) -> bool:
+    without = np.asarray(without)
+    return not np.any(without != without[0, 0])
+
+
+@needs(*SURFACE, made_before=_no_surface)  # the rock's pictures, drawn by the lab's passes
 def brightness_ratio(without, with_) -> float:
     """The mean brightness of the surface's pixels in picture ``with_`` over that in
     ``without`` (the same view; the background is the colour of the corner pixel)."""

@@ -57,6 +57,12 @@ def pillar_slices(volume, bounds) -> str:
     return PILLAR_SLICES[0] if solid.all() else PILLAR_SLICES[1] if solid.any() else PILLAR_SLICES[2]
 
 
+def _no_triangle(world, *args, **kwargs) -> bool:
+    """True for a world built before Q5 or Q6: no triangle in any block."""
+    return int(np.asarray(world.triangles_per_block).sum()) == 0
+
+
+@needs("q05", "q06", made_before=_no_record)
 def cut_cell_percent(passes) -> float:
     """The percentage of the grid's cells the surface crosses (case neither 0 nor 255)."""
     per_case = passes.cells_per_case
@@ -144,11 +150,13 @@ def lab_start_pictures(cells: int = 16, size=(256, 256)):
                                                _("linear + gradient normals")]))
 
 
+@needs("q05", "q06", made_before=_no_triangle)
 def empty_blocks(world) -> int:
     """How many blocks of a :class:`~tplib.marching_cubes.World` hold no triangle."""
     return int((np.asarray(world.triangles_per_block) == 0).sum())
 
 
+@needs("q05", "q06", made_before=_no_triangle)
 def world_layers_text(world) -> str:
     """The triangles of the lab's world (:func:`~tplib.marching_cubes.build_world`, default
     block size and origin) per layer of 3 × 3 blocks along z and per column of blocks, with the
