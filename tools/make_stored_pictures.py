@@ -4,7 +4,7 @@ editing teacher/key/ or the pictures' code.
 
     python tools/make_stored_pictures.py [OUT]     # default: tplib/lessons/part2/stored
 
-Each picture is :data:`tplib.lessons.part2.stored.PICTURES`' function drawn with the key in
+Each picture is :data:`tplib.lessons.part2.pass_outputs.STORED_PICTURES`' function drawn with the key in
 every block, written as a palette PNG (small: the repository keeps it).
 """
 from __future__ import annotations
@@ -15,7 +15,8 @@ from pathlib import Path
 
 os.environ["TPLIB_DRAW_WITH_KEY"] = "1"  # before tplib: the passes draw the finished lab
 
-from tplib.lessons.part2.stored import FOLDER, PICTURES  # noqa: E402
+from tplib.lessons.part2.pass_outputs import STORED_PICTURES  # noqa: E402
+from tplib.lessons.part2.stored import FOLDER  # noqa: E402
 from tplib.student.blocks import forget  # noqa: E402
 
 COLOURS = 64  #: the palette of a stored picture (its charts and slices have few colours)
@@ -28,7 +29,7 @@ def write(out: Path) -> list[Path]:
     forget()  # no student's passed lines: the key in every block
     out.mkdir(parents=True, exist_ok=True)
     written = []
-    for name, draw in PICTURES.items():
+    for name, draw in STORED_PICTURES.items():
         path = out / f"{name}.png"
         image = Image.fromarray(draw()[..., :3]).quantize(COLOURS, dither=Image.Dither.NONE)
         image.save(path, optimize=True)

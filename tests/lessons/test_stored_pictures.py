@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from tplib.lessons.part2 import stored
+from tplib.lessons.part2.pass_outputs import STORED_PICTURES
 from tplib.student import blocks
 
 pytestmark = pytest.mark.gl
@@ -12,10 +13,14 @@ pytestmark = pytest.mark.gl
 MOST_BYTES = 40_000  #: the repository keeps them: a picture stays small
 
 
-@pytest.mark.parametrize("name", sorted(stored.PICTURES))
+def test_every_stored_picture_has_what_draws_it():
+    assert sorted(STORED_PICTURES) == sorted(stored.NAMES)
+
+
+@pytest.mark.parametrize("name", stored.NAMES)
 def test_the_stored_picture_is_what_the_key_draws(name):
     blocks.forget()  # the key in every block (this run's setting)
-    drawn = stored.PICTURES[name]()[..., :3].astype(int)
+    drawn = STORED_PICTURES[name]()[..., :3].astype(int)
     kept = stored.stored_picture(name).astype(int)
     assert kept.shape == drawn.shape, "run python tools/make_stored_pictures.py"
     assert np.abs(kept - drawn).mean() < 2.0, "run python tools/make_stored_pictures.py"

@@ -176,3 +176,28 @@ def world_layers_text(world) -> str:
           "{x0:g} to {x1:g},\nholds the axes of the four pillars (at ±1) and of the hollow "
           "central one").format(x0=x0, x1=x0 + BLOCK_SIZE[0]),
         str(per_block.sum(axis=2).T)])
+
+
+# ------------------------------------------- the pictures stored for notebook 03 (part2.stored)
+def stored_density_slices() -> np.ndarray:
+    """Pass 1's slices of notebook 03's composite, as its panel draws them (clipped to ±4)."""
+    from tplib.lessons.part2.pass_figures import density_slices_figure
+    from tplib.marching_cubes.passes.build_density import build_density
+
+    volume = build_density(shapes.COMPOSITE, bounds=shapes.COMPOSITE_BOUNDS, cells=(48, 48, 32))
+    return density_slices_figure(np.clip(volume, -4.0, 4.0), shapes.COMPOSITE_BOUNDS,
+                                 [4, 12, 20, 28])
+
+
+def stored_cases() -> np.ndarray:
+    """The cells per case of notebook 03's sphere, 32³ cells (:func:`cases_figure`)."""
+    from tplib.marching_cubes.extraction import extract_passes
+    from tplib.marching_cubes.options import SurfaceOptions
+
+    passes = extract_passes(shapes.SPHERE, bounds=shapes.SPHERE_BOUNDS, cells=32,
+                            options=SurfaceOptions(method="transform_feedback"))
+    return cases_figure.__wrapped__(passes)
+
+
+#: stored picture -> what draws it, with the key in the blocks (tools/make_stored_pictures.py)
+STORED_PICTURES = {"q05_cases": stored_cases, "q06_density_slices": stored_density_slices}

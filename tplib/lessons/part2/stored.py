@@ -1,8 +1,8 @@
 """Pictures of the finished lab that notebook 03 needs before the student can draw them: the
 density slices of pass 1 (Q6 comes after them) and the cells per case of pass 2 (Q5 comes after
-them).  Each is stored as a PNG made by the teacher's ``tools/make_references.py`` with the key
-in every block (the picture of the result, never its code); a lesson function shows it, with a
-note saying which answer draws the student's own, while that answer waits
+them).  Each is stored as a PNG made by the teacher's ``tools/make_stored_pictures.py`` with
+the key in every block (the picture of the result, never its code); a lesson function shows
+it, with a note saying which answer draws the student's own, while that answer waits
 (:func:`stored_instead`).  ``tests/lessons/test_stored_pictures.py`` checks they are current.
 """
 from __future__ import annotations
@@ -13,40 +13,12 @@ import numpy as np
 
 FOLDER = Path(__file__).resolve().parent / "stored"
 
-DENSITY_CELLS = (48, 48, 32)  #: notebook 03's composite grid
-DENSITY_SLICES = (4, 12, 20, 28)  #: the slices of the stored picture, z from −2 to 2
-CASES_CELLS = 32  #: notebook 03's sphere grid
-
-
-def density_slices() -> np.ndarray:
-    """Pass 1's slices of notebook 03's composite, as its panel draws them (clipped to ±4)."""
-    from tplib.lessons.part2.pass_figures import density_slices_figure
-    from tplib.marching_cubes.densities import shapes
-    from tplib.marching_cubes.passes.build_density import build_density
-
-    volume = build_density(shapes.COMPOSITE, bounds=shapes.COMPOSITE_BOUNDS, cells=DENSITY_CELLS)
-    return density_slices_figure(np.clip(volume, -4.0, 4.0), shapes.COMPOSITE_BOUNDS,
-                                 list(DENSITY_SLICES))
-
-
-def cases() -> np.ndarray:
-    """The cells per case of notebook 03's sphere (:func:`.pass_outputs.cases_figure`)."""
-    from tplib.lessons.part2.pass_outputs import cases_figure
-    from tplib.marching_cubes.densities import shapes
-    from tplib.marching_cubes.extraction import extract_passes
-    from tplib.marching_cubes.options import SurfaceOptions
-
-    passes = extract_passes(shapes.SPHERE, bounds=shapes.SPHERE_BOUNDS, cells=CASES_CELLS,
-                            options=SurfaceOptions(method="transform_feedback"))
-    return cases_figure.__wrapped__(passes)
-
-
-#: name -> what draws it (with the key in the blocks: tools/make_references.py)
-PICTURES = {"q06_density_slices": density_slices, "q05_cases": cases}
+NAMES = ("q05_cases", "q06_density_slices")
+"""The stored pictures; what draws each is :data:`.pass_outputs.STORED_PICTURES`."""
 
 
 def stored_picture(name: str) -> np.ndarray:
-    """The stored picture ``name`` (one of :data:`PICTURES`), RGB uint8.
+    """The stored picture ``name`` (one of :data:`NAMES`), RGB uint8.
 
     Raises
     ------
@@ -57,8 +29,8 @@ def stored_picture(name: str) -> np.ndarray:
     """
     from PIL import Image
 
-    if name not in PICTURES:
-        raise ValueError(f"no stored picture {name!r}; they are {', '.join(sorted(PICTURES))}")
+    if name not in NAMES:
+        raise ValueError(f"no stored picture {name!r}; they are {', '.join(NAMES)}")
     path = FOLDER / f"{name}.png"
     if not path.is_file():
         raise FileNotFoundError(f"tplib's stored picture {name} is missing ({path}); "
