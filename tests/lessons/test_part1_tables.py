@@ -10,7 +10,7 @@ import tplib.parallax as p1
 from tplib.lessons import start_here as start
 from tplib.lessons.part1 import measurements as pxm
 from tplib.parallax.quad import tangent_frame, triangles
-from tplib.lessons.part1.tables import cast_shadow_seen, flat_colour_count, glsl_function, offset_growth, offset_table, parts_that_move, symmetry_report, tangent_near_a_line, turned_varyings, varying_lines, varying_pictures, when_turned, where_the_relief_shows
+from tplib.lessons.part1.tables import VIEW_02, cast_shadow_seen, deep_texels_shift, flat_colour_count, glsl_function, offset_growth, offset_table, parts_that_move, symmetry_report, tangent_near_a_line, turned_varyings, varying_lines, varying_pictures, when_turned, where_the_relief_shows
 from tplib.lessons.part1.further import discarded_table, least_accurate_mode, mode_error_picture, mode_errors, most_accurate_mode, steep_against_pom
 
 pytestmark = pytest.mark.gl
@@ -67,6 +67,16 @@ def test_parallax_moves_the_deep_texels_only_and_more_at_a_grazing_view():
     assert parts_that_move(height_scale=0.0) == "nothing"
     assert offset_growth(pitches=(30.0, 70.0)) == "grows"
     assert offset_growth(pitches=(70.0, 30.0)) == "shrinks"
+
+
+@pytest.mark.parametrize("view", [{}, {"camera_yaw": -60.0}, {"camera_pitch": -40.0}])
+def test_parallax_moves_the_grout_towards_the_eye_on_the_screen(view):
+    """What the deep texels show moves towards the camera's side of the quad (the eye's
+    position, from the camera, against the move measured in the two pictures), whichever
+    side the camera looks from; up the screen in 02's view, down it from below."""
+    m = deep_texels_shift(0.08, {**VIEW_02, **view})
+    assert m["pixels"] > 3 and m["cosine"] > 0.95, m
+    assert m["up"] == (0.0 if view.get("camera_pitch", 0) < 0 else 1.0), m
 
 
 def test_the_offset_table_is_tan_theta_times_height_scale():

@@ -207,6 +207,58 @@ def parts_that_move(height_scale: float = 0.08, view=VIEW_02) -> str:
     return "nothing"
 
 
+def deep_texels_shift(height_scale: float = 0.08, view=VIEW_02) -> dict:
+    """Which way, on the screen, parallax moves what the grout and bevels show, against the
+    direction towards the eye.
+
+    The texel parallax shows at pixel x, ``uv_p(x)``, is the one normal mapping alone shows at
+    x' with ``uv_n(x') = uv_p(x)``: on the screen it moved by ``x − x' = J⁻¹ · (uv_n(x) −
+    uv_p(x))``, J the screen Jacobian of ``uv_n`` (the pixels where the quad is drawn both
+    ways and the texel shown lies at depth > 0.5).
+
+    Returns
+    -------
+    dict
+        ``pixels``: the median length of the move, in pixels of the ``view``'s picture;
+        ``cosine``: the median cosine between the move and the screen direction of the eye
+        (the quad's point under the camera, ``eye.xy``, seen from the pixel): +1 towards the
+        eye, −1 away; ``up``: the share of those pixels that moved up the screen.
+    """
+    from tplib.parallax.renderer import matrices
+
+    moved = shifted_text_coords("parallax", height_scale=height_scale, **view)
+    still = shifted_text_coords("normal", **view)
+    du_dy, du_dx = np.gradient(still[..., 0])
+    dv_dy, dv_dx = np.gradient(still[..., 1])
+    jac = np.stack([np.stack([du_dx, du_dy], -1), np.stack([dv_dx, dv_dy], -1)], -2)
+    surface = default_surface()
+    height, width = surface.depth.shape
+    uv = np.nan_to_num(moved)
+    rows = np.clip(np.floor((1.0 - uv[..., 1]) * height), 0, height - 1).astype(int)
+    cols = np.clip(np.floor(uv[..., 0] * width), 0, width - 1).astype(int)
+    deep = (surface.depth[rows, cols] > 0.5) & np.isfinite(moved[..., 0])
+    deep &= np.isfinite(jac).all(axis=(-1, -2)) & (np.abs(np.linalg.det(np.nan_to_num(jac))) > 0)
+    inverse = np.linalg.inv(jac[deep])
+    move = np.einsum("nij,nj->ni", inverse, (still - moved)[deep])  # (x, y): right, down
+    # the eye seen from each pixel's point on the quad, in texture space (the quad spans
+    # −1..1 in world x and y, unturned: u = (x + 1) / 2, v = (y + 1) / 2)
+    eye_uv = (np.asarray(matrices(view.get("camera_yaw", 0.0), view.get("camera_pitch", 0.0),
+                                  view.get("camera_distance", 2.8))["eye"][:2]) + 1.0) / 2.0
+    towards = np.einsum("nij,nj->ni", inverse, eye_uv - still[deep])
+    cosine = np.sum(move * towards, -1) / (np.linalg.norm(move, axis=-1)
+                                            * np.linalg.norm(towards, axis=-1))
+    return {"pixels": float(np.median(np.linalg.norm(move, axis=-1))),
+            "cosine": float(np.median(cosine)), "up": float(np.mean(move[:, 1] < 0))}
+
+
+def deep_texels_shift_text(height_scale: float = 0.08) -> str:
+    """:func:`deep_texels_shift` in a sentence."""
+    m = deep_texels_shift(height_scale)
+    return _("height_scale = {scale}: what the grout and bevels show moves {pixels:.1f} pixels "
+             "(median); cosine with the direction towards the eye {cosine:+.2f} (+1: towards "
+             "it); {up:.0%} of those pixels move up the screen.").format(scale=height_scale, **m)
+
+
 def offset_table(scales=(0.02, 0.05, 0.1), angles=(0, 30, 60, 80)) -> str:
     """The lab's offset for the deepest texel (height 1), in texels of the 512² map, for each
     ``height_scale`` and view angle θ from the normal: its growth at grazing angles (its
