@@ -70,7 +70,8 @@ def test_the_four_spheres_are_the_passes_on_the_captioned_settings():
 
 @pytest.mark.gl
 def test_the_noise_view_prints_the_studys_counts():
-    m = density_study.noise_in_colour_or_density(size=(32, 32))
-    view = lesson_views.noise_in_colour_or_density_view()
+    m = density_study.unsigned_or_signed_noise(size=(32, 32))
+    view = lesson_views.unsigned_or_signed_noise_view()
     assert len(_images(view)) == 3
-    assert str(m["triangles"]) in view.data  # triangle counts do not depend on the picture size
+    for count in m["triangles"]:  # triangle counts do not depend on the picture size
+        assert f"{count} triangles" in view.data

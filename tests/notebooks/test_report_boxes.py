@@ -4,8 +4,10 @@ says (issue 19, content errors 1 and 5):
 * Q12: the report's signed weights n / (n.x + n.y + n.z) leave [0, 1] only for mixed signs:
   (−1, 0, 0) gives (1, 0, 0), (−0.6, 0.8, 0) gives (−3, 4, 0); notebook 06 no longer says a
   face towards −x gets a negative weight, and shows both normals measured;
-* Q11: the report's ``color += Noise_MQ_unsigned(...)`` adds the noise to the colour, not to
-  the density ``f``: notebook 05 quotes it and measures that it leaves the surface as it was.
+* Q11: the report's ``color += Noise_MQ_unsigned(...)`` is right (the lab's build_density.frag
+  writes the density through ``out vec4 color``): notebook 05 says so, never calls it a
+  mistake, and measures what unsigned noise does: it only adds (the solid swells, nothing is
+  carved), where a signed octave adds and carves; the GPU's volumes against the numpy twins.
 """
 from pathlib import Path
 
@@ -37,19 +39,39 @@ def test_06s_box_measures_the_signed_weights_and_drops_the_wrong_claim():
     assert "signed_weights" in text and "(-0.6, 0.8, 0" in text and "(-1, 0, 0)" in text
 
 
-def test_05_quotes_the_reports_noise_line_and_corrects_it():
+def test_05_quotes_the_reports_noise_line_and_does_not_call_it_a_mistake():
     text = _text("05_density_functions.ipynb")
-    assert "color += Noise_MQ_unsigned" in text
-    assert "noise_in_colour_or_density" in text
+    assert "color += Noise_MQ_unsigned" in text and "out vec4 color" in text
+    assert "unsigned_or_signed_noise" in text
+    for withdrawn in ("la forme reste celle d'avant", "ajoute le bruit à la **couleur**",
+                      "noise_in_colour_or_density"):
+        assert withdrawn not in text, withdrawn
+
+
+def _corner_solids(noise, cells=64):
+    """The solid of the report's falloff shape (+ ``noise``) at the corners, from the numpy
+    twins of the terms: what the GPU's pass 1 must agree with."""
+    from tplib.marching_cubes.densities import terms
+
+    step = "falloff" if noise is None else "noise"
+    twin = terms.compose({n: 1.0 for n in terms.REPORT_STEPS[step]}, noise=noise)[1]
+    axes = [np.linspace(lo, hi, cells + 1) for lo, hi in zip(*terms.SHAPE_BOUNDS)]
+    return twin(np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1)) > 0
 
 
 @pytest.mark.gl
-def test_noise_in_the_colour_leaves_the_surface_noise_in_f_changes_it():
-    m = density_study.noise_in_colour_or_density(size=(128, 128))
-    plain, colour, density = m["triangles"]
-    assert colour == plain and density != plain
-    in_colour, in_density = m["outline_changed"]
-    assert in_colour == 0.0 and in_density > 0.01
-    # the colour version is not the plain picture: the noise is in its colour
-    a, b = (p[..., :3].astype(float) for p in m["pictures"][:2])
-    assert np.abs(a - b).mean() > 2
+def test_unsigned_noise_only_adds_a_signed_octave_adds_and_carves():
+    from tplib.marching_cubes.densities import terms
+
+    m = density_study.unsigned_or_signed_noise(size=(128, 128))
+    (unsigned_gained, signed_gained), (unsigned_lost, signed_lost) = m["gained"], m["lost"]
+    assert unsigned_lost == 0.0 and unsigned_gained > 0.01      # it swells, carves nothing
+    assert signed_lost > 0.001 and signed_gained > 0.001        # both ways
+    none, unsigned, signed = m["solid"]
+    assert unsigned > 1.3 * none and abs(signed - none) < 0.25 * (unsigned - none)
+    assert m["outline_gained"][0] > 0.01 and m["outline_gained"][0] > m["outline_gained"][1]
+    # the GPU's solids are the numpy twins' (the box's corners, to a few corners in a thousand)
+    noises = (None, terms.noise_term(**terms.REPORT_NOISE),
+              terms.noise_term(**{**terms.REPORT_NOISE, "signed": True}))
+    for share, noise in zip(m["solid"], noises):
+        assert abs(share - _corner_solids(noise).mean()) < 2e-3

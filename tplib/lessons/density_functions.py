@@ -7,9 +7,9 @@ through :mod:`tplib.student.answers` and the engine through its package.
 from tplib.lessons.part2.density_builder import DensityBuilder
 from tplib.lessons.part2.density_study import cone_solid_side, noise_only_adds
 from tplib.lessons.part2.views import (basic_shapes_view, builder_panel,
-                                       noise_in_colour_or_density_view, target_views, terms_view)
+                                       target_views, terms_view, unsigned_or_signed_noise_view)
 from tplib.student.checks.shapes import check_density_shape
 
 __all__ = ['DensityBuilder', 'basic_shapes_view', 'builder_panel', 'check_density_shape',
-           'cone_solid_side', 'noise_in_colour_or_density_view', 'noise_only_adds', 'target_views',
-           'terms_view']
+           'cone_solid_side', 'noise_only_adds', 'target_views', 'terms_view',
+           'unsigned_or_signed_noise_view']

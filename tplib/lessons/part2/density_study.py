@@ -1,5 +1,5 @@
 """The measurements of notebook 05 (Q11): what each prediction is checked against, the report's
-pictures term by term, and the correction of the report's noise line.
+pictures term by term, and what the report's unsigned noise does to the solid.
 
 Each function runs the lab's first pass (``build_density``) on the density it studies and
 measures the solid (density > 0) it makes, or draws it with the lab's passes.
@@ -10,7 +10,6 @@ import numpy as np
 
 from tplib.i18n import _
 from tplib.marching_cubes import surface_cache as shading
-from tplib.marching_cubes.densities import noise as _noise
 from tplib.marching_cubes.densities import terms
 from tplib.marching_cubes.passes.render import render
 
@@ -58,46 +57,47 @@ def noise_only_adds() -> str:
     return "carves holes" if np.any(before & ~after) else "only adds"
 
 
-def noise_texture(size: int = 128, seed: int = 1) -> np.ndarray:
-    """A grey texture of the report's noise, ``Noise_MQ_unsigned`` on a plane (uint8 RGB): the
-    noise used as a colour."""
-    t = (np.arange(size) + 0.5) / size
-    u, v = np.meshgrid(t, t, indexing="ij")
-    points = np.stack([u, v, np.full_like(u, 0.3)], axis=-1)
-    values = _noise.lookup(points, _noise.noise_volumes(seed)[0], "MQ")
-    grey = (255 * np.clip(values, 0.0, 1.0)).astype(np.uint8)
-    return np.repeat(grey[..., None], 3, axis=-1)
-
-
 def _outline(picture: np.ndarray) -> np.ndarray:
     return np.any(picture != picture[0, 0], axis=-1)
 
 
-def noise_in_colour_or_density(size=(256, 256)) -> dict:
-    """The report's ``color += Noise_MQ_unsigned(ws, noiseVol0)`` against the noise added to
-    the density ``f``.
+def unsigned_or_signed_noise(size=(256, 256), cells: int = 64) -> dict:
+    """What the report's unsigned noise does to the falloff shape, against one signed octave of
+    the same frequency and amplitude: the solid's volume and its outline on the screen.
+
+    The report's line ``color += Noise_MQ_unsigned(ws, noiseVol0)`` adds the noise to the
+    density: the lab's ``build_density.frag`` writes the density through ``out vec4 color``.
+    Each density is run through the lab's first pass (the corners of a ``cells``³ grid) and
+    drawn by its passes.
 
     Returns
     -------
     dict
-        ``pictures``: the falloff shape with no noise, with the noise as its colour (a texture
-        of the noise on the same triangles), with the noise in ``f``; ``triangles``: their
-        triangle counts; ``outline_changed``: for the colour and the density, the share of the
-        picture's pixels that the shape covers in one of it and the noise-free picture only.
+        ``names``: ``"none"``, ``"unsigned"``, ``"signed"``; for each, ``pictures`` (drawn),
+        ``triangles``, ``solid`` (the share of the box's corners that are solid); for the two
+        noises, ``gained`` and ``lost`` (the share of the box's corners solid with the noise
+        only, without it only) and ``outline_gained``, ``outline_lost`` (the share of the
+        picture's pixels the shape covers with the noise only, without it only).
     """
-    plain_body = terms.compose({n: 1.0 for n in terms.REPORT_STEPS["falloff"]})[0]
-    noisy_body = terms.compose({n: 1.0 for n in terms.REPORT_STEPS["noise"]},
-                               noise=terms.noise_term(**terms.REPORT_NOISE))[0]
-    plain = shading.surface(plain_body, bounds=terms.SHAPE_BOUNDS, cells=64)
-    noisy = shading.surface(noisy_body, bounds=terms.SHAPE_BOUNDS, cells=64)
-    pictures = [render(plain, size=size, **VIEW),
-                render(plain, size=size, texturing="triplanar", texture=noise_texture(),
-                       texture_scale=2.0, **VIEW),
-                render(noisy, size=size, **VIEW)]
-    base = _outline(pictures[0])
-    return {"pictures": pictures,
-            "triangles": [len(v) // 3 for v in (plain, plain, noisy)],
-            "outline_changed": [float(np.mean(_outline(p) ^ base)) for p in pictures[1:]]}
+    names = ("none", "unsigned", "signed")
+    noises = (None, terms.noise_term(**terms.REPORT_NOISE),
+              terms.noise_term(**{**terms.REPORT_NOISE, "signed": True}))
+    solids, pictures, triangles = [], [], []
+    for noise in noises:
+        step = "falloff" if noise is None else "noise"
+        body = terms.compose({n: 1.0 for n in terms.REPORT_STEPS[step]}, noise=noise)[0]
+        solids.append(shading.volume(body, bounds=terms.SHAPE_BOUNDS, cells=cells) > 0)
+        vertices = shading.surface(body, bounds=terms.SHAPE_BOUNDS, cells=cells)
+        triangles.append(len(vertices) // 3)
+        pictures.append(render(vertices, size=size, **VIEW))
+    base, outline = solids[0], _outline(pictures[0])
+    shapes = [_outline(p) for p in pictures]
+    return {"names": names, "pictures": pictures, "triangles": triangles,
+            "solid": [float(v.mean()) for v in solids],
+            "gained": [float(np.mean(v & ~base)) for v in solids[1:]],
+            "lost": [float(np.mean(base & ~v)) for v in solids[1:]],
+            "outline_gained": [float(np.mean(o & ~outline)) for o in shapes[1:]],
+            "outline_lost": [float(np.mean(outline & ~o)) for o in shapes[1:]]}
 
 
 def report_steps(size=(200, 200)) -> tuple[list, str]:
@@ -136,13 +136,13 @@ def terms_table() -> str:
 
 
 def basic_shapes(size=(256, 256)) -> tuple[list, list]:
-    """The report's sphere, cylinder and cone drawn by the lab's passes at 64³ cells:
-    ``(pictures, captions)``, each caption the term's formula."""
+    """The report's sphere, cylinder and cone drawn by the lab's passes at 64³ cells, z up as
+    every picture of notebook 05: ``(pictures, captions)``, each caption the term's formula."""
     pictures, captions = [], []
     for name in ("sphere", "cylinder", "cone"):
         bounds = ((-1.5,) * 3, (1.5,) * 3) if name == "sphere" else terms.SHAPE_BOUNDS
         body = terms.compose({name: 1.0})[0]
-        pictures.append(shading.picture(body, bounds=bounds, cells=64, size=size))
+        pictures.append(shading.picture(body, bounds=bounds, cells=64, size=size, **VIEW))
         captions.append(_("{name}: {formula} (64³ cells)").format(
             name=name, formula=terms.TERMS[name].formula))
     return pictures, captions

@@ -80,19 +80,25 @@ def builder_panel(builder, *controls):
     return w.HBox([w.VBox(list(controls)), builder.view.widget])
 
 
-def noise_in_colour_or_density_view():
+def unsigned_or_signed_noise_view():
     """Notebook 05's box on the report's noise line
-    (:func:`.density_study.noise_in_colour_or_density`): the three pictures, then their
-    triangles and the share of the picture where the outline moved."""
+    (:func:`.density_study.unsigned_or_signed_noise`): the three pictures, then for each the
+    solid's volume and, for the noises, what the solid and the outline gained and lost."""
     from IPython.display import HTML
 
-    m = density_study.noise_in_colour_or_density()
-    row = side_by_side(m["pictures"], [_("no noise"), _("noise in the colour"),
-                                       _("noise in the density f")])
-    colour, density = m["outline_changed"]
-    text = _("triangles: {triangles};   outline moved: colour {colour:.1%}, density "
-             "{density:.1%}").format(triangles=m["triangles"], colour=colour, density=density)
-    return HTML(f"{row}<pre>{text}</pre>")
+    m = density_study.unsigned_or_signed_noise()
+    row = side_by_side(m["pictures"], [_("no noise"), _("the report's unsigned noise"),
+                                       _("one signed octave")])
+    lines = [_("no noise: {triangles} triangles, solid {solid:.1%} of the box's corners").format(
+        triangles=m["triangles"][0], solid=m["solid"][0])]
+    for k, name in enumerate((_("unsigned noise"), _("signed octave"))):
+        lines.append(_("{name}: {triangles} triangles, solid {solid:.1%} of the corners "
+                       "({gained:.1%} gained, {lost:.1%} lost); outline: {outline_gained:.1%} of "
+                       "the picture gained, {outline_lost:.1%} lost").format(
+            name=name, triangles=m["triangles"][k + 1], solid=m["solid"][k + 1],
+            gained=m["gained"][k], lost=m["lost"][k], outline_gained=m["outline_gained"][k],
+            outline_lost=m["outline_lost"][k]))
+    return HTML(f"{row}<pre>{chr(10).join(lines)}</pre>")
 
 
 def target_views(target: str = "q11", size=(300, 300)):
