@@ -52,13 +52,13 @@ UNITS = {"density": 2, "case_triangles": 0, "triangle_table": 1}  # the key's (t
 # question: (check, reference answers, {wrong answer's name: (answer, words of its hint)})
 EXERCISES = {
     "q01": (px.check_normal_lighting, [lab("q01"), NORMAL], {
-        "no *2-1 decode": (NORMAL.replace(" * 2.0 - 1.0", ""), "rgb · 2 − 1"),
+        "no *2-1 decode": (NORMAL.replace(" * 2.0 - 1.0", ""), "lean the same way"),
         "light in world space": (NORMAL.replace("light_dir, view_dir",
                                                 "normalize(light_pos - vf_frag_pos), view_dir"),
                                  "tangent space"),
         "normal not normalised": (NORMAL.replace("normalize(texture(normal_tex, uv).rgb * 2.0 - 1.0)",
                                                  "texture(normal_tex, uv).rgb * 2.0 - 1.0"),
-                                  "normalize it"),
+                                  "shorter than 1"),
     }),
     "q02": (px.check_tangent_frame, [tangent_frame], {
         "sign of the determinant": (determinant_sign, "wrong sign"),
@@ -132,9 +132,9 @@ EXERCISES = {
             .replace("p.QQ", "p.xy"), "which projection"),
         "abs missing": (TRIPLANAR.replace("abs(n) /", "n /"), "the wall faces −x"),
         "weights not normalised": (TRIPLANAR.replace(" / (abs(n.x) + abs(n.y) + abs(n.z))", ""),
-                                   "sum to 1"),
+                                   "add up to"),
         "the report's signed weights": (TRIPLANAR.replace("abs(n) / (abs(n.x) + abs(n.y) + abs(n.z))",
-                                                          "n / (n.x + n.y + n.z)"), "between 0 and 1"),
+                                                          "n / (n.x + n.y + n.z)"), "their signs"),
     }),
 }
 CASES = [(q, name) for q, (_, _, wrong) in EXERCISES.items() for name in wrong]

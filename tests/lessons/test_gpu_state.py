@@ -79,3 +79,14 @@ def test_layered_draw_source_is_the_instanced_branch_at_its_line():
     assert file_lines[line - 1].strip() == "if instanced:"
     assert body.startswith("if instanced:\n")
     assert "instances=nz" in body and "for z in range(nz):" in body
+
+
+def test_an_integer_table_under_a_linear_filter_reads_0_even_through_texelfetch():
+    """03's Q8 box: an integer texture cannot be filtered. With NEAREST (the pass's) texelFetch
+    reads the table exactly; with LINEAR set on the same texture the GL calls it incomplete and
+    every read gives 0 (the table's own zeros are the only entries left right)."""
+    m = gpu_state.integer_table_filters()
+    assert m["NEAREST"]["right"] == 4096
+    assert m["LINEAR"]["values"] == [0.0]
+    assert m["LINEAR"]["right"] == int((tables.triangle_table() == 0).sum())
+    assert "4096 of 4096" in gpu_state.integer_table_filters_text()

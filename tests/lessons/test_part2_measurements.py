@@ -71,3 +71,22 @@ def test_the_sphere_panel_measures_what_it_draws():
     while measured.value == faceted and time.monotonic() < deadline:
         time.sleep(0.05)
     assert measured.value != faceted and "8³ cells" in measured.value
+
+
+@pytest.mark.gl
+def test_occlusion_darkens_the_rocks_tunnel_and_leaves_an_open_floor_lit():
+    """06's table: gen_vertices' occ, median per zone of the rock, falls from the outside to
+    the tunnel of the hollow centre; on an open floor (nothing above it) every ray escapes."""
+    from tplib.lessons.part2.views import rock_surface
+    from tplib.marching_cubes import surface_cache as shading
+
+    zones = accuracy.occlusion_by_zone(rock_surface(cells=32, occlusion_rays=16))
+    tunnel, ring, outside = (z["occ"] for z in zones)
+    assert tunnel < ring < outside and outside > 0.85 and tunnel < 0.75, zones
+    assert all(z["occ2"] == pytest.approx(z["occ"] ** 2, abs=0.05) for z in zones)
+    floor = shading.surface("return 0.2 - ws.z;", bounds=((-1.0,) * 3, (1.0,) * 3), cells=16,
+                            occlusion_rays=16)
+    inner = np.all(np.abs(floor["position"][:, :2]) < 0.5, axis=1)
+    assert np.median(floor["occlusion"][inner]) > 0.95
+    with pytest.raises(ValueError, match="no vertex"):
+        accuracy.occlusion_by_zone(floor, zones=((5.0, 6.0),))

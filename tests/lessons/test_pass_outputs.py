@@ -135,3 +135,18 @@ def test_the_slices_panel_draws_the_slice_its_slider_names():
     while picture.value != expected(3) and time.monotonic() < deadline:
         time.sleep(0.05)
     assert picture.value == expected(3) and expected(3) != expected(1)
+
+
+@pytest.mark.gl
+def test_each_layer_of_pass_1_holds_its_slice_and_a_shifted_volume_shows():
+    """03's framebuffer box: layer k of the 3D texture is slice k of the numpy density; a
+    volume whose layers are one slice off differs by far more."""
+    cells = (12, 12, 8)
+    volume = mc.build_density(mc.COMPOSITE, bounds=mc.COMPOSITE_BOUNDS, cells=cells)
+    m = pass_outputs.layer_errors(volume, mc.COMPOSITE_BOUNDS)
+    assert m["shape"] == (13, 13, 9)
+    assert m["own"] < 1e-4 * m["largest"] and m["next"] > 100 * m["own"]
+    shifted = np.concatenate([volume[..., 1:], volume[..., -1:]], axis=-1)
+    assert pass_outputs.layer_errors(shifted, mc.COMPOSITE_BOUNDS)["own"] > 0.1
+    text = pass_outputs.layer_errors_text(volume, mc.COMPOSITE_BOUNDS)
+    assert "13 × 13 texels per layer, 9 layers" in text

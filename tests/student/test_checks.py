@@ -44,10 +44,16 @@ def test_a_typical_wrong_answer_fails_with_its_hint(question, wrong):
 # what a FAIL must never print, whatever the wrong answer: the answer's formula (compared
 # without spaces, with − read as -), so that no wrong attempt hands the student the answer
 SPELLED = {
-    "q05": [">=0", "1<<c", "(1<<"],
-    "q06": ["gl_InstanceID+slice_offset", "slice_offset+gl_InstanceID"],
-    "q09": ["sample_density(ws+", "sample_density(ws-", "-normalize("],
-    "q10": ["da/(da-db)", "db/(db-da)", "-da/(db-da)"],
+    "q01": ["*2.0-1.0", "*2-1", "·2-1", "0.5·n+0.5", "127·n+128", "-128", "/127", "normalize("],
+    "q02": ["ΔU1·ΔV2-ΔU2·ΔV1", "[[ΔV2,-ΔV1]"],
+    "q04": ["/viewDir.z", "text_coords-p", "-=viewDir"],
+    "q05": [">=0", "1<<c", "(1<<", "CORNER[c]"],
+    "q06": ["gl_InstanceID+slice_offset", "slice_offset+gl_InstanceID", "sliceimustwrite",
+            "mustwriteslicei"],
+    "q09": ["sample_density(ws+", "sample_density(ws-", "-normalize(", "minusthegradient",
+            "-∇", "-grad"],
+    "q10": ["da/(da-db)", "db/(db-da)", "-da/(db-da)", "da+t·(db-da)", "da+t*(db-da)"],
+    "q12": ["abs(n", "|n.x|", "sumto1", "addupto1", "p.yz", "(thetwoothercoordinates)"],
 }
 
 
@@ -63,8 +69,15 @@ def test_a_wrong_answers_fail_does_not_spell_the_answer(question, wrong):
 
 # what the last hint must not spell: the step that is the answer (Q5's inside rule, Q8's count)
 LAST_HINT_SPELLS = {
-    "q05": [">=", "positive or exactly 0", "1 <<"],
+    "q01": ["2.0 - 1.0", "* 2 − 1", "· 2 − 1", "normalize("],
+    "q02": ["δu1·δv2 − δu2·δv1", "[[δv2"],
+    "q03": ["tangent space", "world", "surface's own axes"],
+    "q04": ["/ viewdir.z", "tan θ", "- p"],
+    "q05": [">=", "positive or exactly 0", "1 <<", "count a point of the surface as solid"],
     "q08": ["count the true", "sum(", "count_nonzero", "!="],
+    "q09": ["−∇", "-∇", "minus the gradient", "-normalize", "−normalize"],
+    "q10": ["da / (da", "da/(da", "db / (db"],
+    "q12": ["abs(", "add up to 1", "sum to 1", "divide"],
 }
 
 

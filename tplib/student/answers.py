@@ -50,17 +50,18 @@ BLOCKS = {
 #: catalogue here (:func:`~tplib.i18n.N_`), looked up when shown (:func:`hint`)
 HINTS = {
     "q01": (N_("The normal map stores a unit vector per texel as a colour: each channel in 0..1."),
-            N_("A colour c in 0..1 came from a component n in −1..1 by c = 0.5·n + 0.5."),
+            N_("Each byte b of the normal map was written from a component n in −1..1 as "
+               "b = 127·n + 128 (tplib's textures.py); texture() reads it as b / 255, in 0..1."),
             N_("light_dir and view_dir are in tangent space, like the normal map's normals; "
                "phong(base, n, l, v, shininess) wants all three there and of length 1.")),
     "q02": (N_("Write E1 = ΔU1·T + ΔV1·B and E2 = ΔU2·T + ΔV2·B as one matrix equation."),
             N_("The 2 × 2 matrix is [[ΔU1, ΔV1], [ΔU2, ΔV2]]: what is its inverse?"),
-            N_("Its determinant is ΔU1·ΔV2 − ΔU2·ΔV1; check your T on the lab's first "
-               "triangle, where it is (2, 0, 0).")),
+            N_("Invert it with its determinant, then check your T on the lab's first triangle, "
+               "where it is (2, 0, 0).")),
     "q03": (N_("Read quad.vert: which matrix multiplies each value before it is written?"),
             N_("Turn the quad with the rotation slider: which varyings change for the same texel?"),
-            N_("The rows of TBN are T, B and N: TBN · v gives v's components along the surface's "
-               "own axes.")),
+            N_("The rows of TBN are T, B and N: the components of TBN · v are v's components "
+               "along which three axes?")),
     "q04": (N_("Draw the eye's ray in the plane that holds the normal and viewDir: from the "
                "fragment it goes down into the surface, away from the eye."),
             N_("Follow it down to the depth the pixel assumes, height · height_scale: the right "
@@ -72,8 +73,8 @@ HINTS = {
             N_("Corner c of the cell is at cell + CORNER[c]; texelFetch reads its density "
                "exactly."),
             N_("Corner 0 is the lowest bit. Some corners of the check's volume lie exactly on "
-               "the surface, at density 0: the lab's tables count a point of the surface as "
-               "solid.")),
+               "the surface, at density 0: the case tables do not say on which side they are; "
+               "tplib's convention, stated with the exercise, decides.")),
     "q06": (N_("One instanced draw runs the 4 vertices of the quad once per slice: "
                "gl_InstanceID = 0, 1, 2, ..."),
             N_("The loop of glDrawArrays draws one instance each time, so gl_InstanceID is always "
@@ -105,8 +106,8 @@ HINTS = {
     "q12": (N_("A face looking along x sees the texture well in the plane of y and z."),
             N_("Each weight says how squarely the face looks along its axis; a face looking down "
                "an axis counts as much as one looking up."),
-            N_("Three weights mix three colours: they must add up to 1, or the texture "
-               "brightens.")),
+            N_("Three weights mix three colours: on a slope between two faces, is your mix "
+               "brighter than the texture itself? What do your weights add up to there?")),
 }
 
 

@@ -200,6 +200,39 @@ def naive_stretch_share(vertices, factor: float = 2.0) -> float:
     return float(np.mean(nz < 1.0 / factor))
 
 
+#: notebook 06's zones of the rock, by the distance r = length(ws.xy) from its axis: the
+#: tunnel of the hollow centre, the ring of the pillars, the outside
+OCCLUSION_ZONES = ((0.0, 1.0), (1.0, 2.0), (2.0, np.inf))
+
+
+def occlusion_by_zone(vertices, zones=OCCLUSION_ZONES) -> list[dict]:
+    """``gen_vertices``' occlusion ``occ`` (the share of a vertex's rays that escape) in each
+    zone of the rock: for each, ``zone`` (r from, to), ``vertices`` (how many), ``occ`` (its
+    median) and ``occ2`` (the median of occ², what the colour is multiplied by)."""
+    p = np.asarray(vertices["position"], np.float64)
+    occ = np.asarray(vertices["occlusion"], np.float64)
+    r = np.hypot(p[:, 0], p[:, 1])
+    out = []
+    for lo, hi in zones:
+        inside = (r >= lo) & (r < hi)
+        if not inside.any():
+            raise ValueError(f"no vertex at r from {lo} to {hi}: pick zones the surface crosses")
+        out.append({"zone": (lo, hi), "vertices": int(inside.sum()),
+                    "occ": float(np.median(occ[inside])), "occ2": float(np.median(occ[inside] ** 2))})
+    return out
+
+
+def occlusion_by_zone_text(vertices) -> str:
+    """:func:`occlusion_by_zone` as a table."""
+    lines = [_("zone (r = length(ws.xy))     vertices   median occ   median occ²")]
+    for z in occlusion_by_zone(vertices):
+        lo, hi = z["zone"]
+        where = _("r ≥ {lo:g}").format(lo=lo) if np.isinf(hi) else _("{lo:g} ≤ r < {hi:g}").format(
+            lo=lo, hi=hi)
+        lines.append(f"{where:28s} {z['vertices']:8d}   {z['occ']:10.2f}   {z['occ2']:11.2f}")
+    return "\n".join(lines)
+
+
 def brightness_ratio(without, with_) -> float:
     """The mean brightness of the surface's pixels in picture ``with_`` over that in
     ``without`` (the same view; the background is the colour of the corner pixel)."""

@@ -31,6 +31,38 @@ def composite_error(volume, bounds, cells) -> tuple[float, float]:
     return float(np.abs(np.asarray(volume) - expected).max()), float(np.abs(expected).max())
 
 
+def layer_errors(volume, bounds) -> dict:
+    """Each layer k of pass 1's 3D texture (read back as ``volume``) against the composite's
+    density computed in numpy at the corners of slice k, and at those of slice k + 1.
+
+    Returns
+    -------
+    dict
+        ``shape``: the texture's texels (x, y, layers); ``own``: the largest difference of any
+        layer with its own slice; ``next``: the smallest, over the layers, of the largest
+        difference with the next slice (what a layer written one slice off would show);
+        ``largest``: the largest |density|, for scale.
+    """
+    volume = np.asarray(volume)
+    cells = tuple(n - 1 for n in volume.shape)
+    x, y, z = Grid(*bounds, cells).points().transpose(3, 0, 1, 2)
+    expected = shapes.composite_numpy(x, y, z)
+    own = np.abs(volume - expected).reshape(-1, volume.shape[2]).max(axis=0)
+    shifted = np.abs(volume[..., :-1] - expected[..., 1:]).reshape(-1, volume.shape[2] - 1)
+    return {"shape": volume.shape, "own": float(own.max()), "next": float(shifted.max(axis=0).min()),
+            "largest": float(np.abs(expected).max())}
+
+
+def layer_errors_text(volume, bounds) -> str:
+    """:func:`layer_errors` in two lines."""
+    m = layer_errors(volume, bounds)
+    nx, ny, nz = m["shape"]
+    return _("the 3D texture: {nx} × {ny} texels per layer, {nz} layers\n"
+             "each layer against the numpy density of its slice: largest difference {own:.1e}; "
+             "against the next slice: at least {next:.2f} (densities up to {largest:.0f})").format(
+        nx=nx, ny=ny, nz=nz, own=m["own"], next=m["next"], largest=m["largest"])
+
+
 def pillar_slices(volume, bounds) -> str:
     """On how many z slices of ``volume`` the four pillars are solid: one of
     :data:`PILLAR_SLICES`, read at the corner nearest each pillar's axis."""

@@ -130,8 +130,8 @@ def check_case_index(code) -> CheckResult:
     # each typical mistake says what the student's code does wrong, not the line that fixes it
     wrong = {
         _("the cells with a corner exactly at density 0 got the wrong case: your code puts "
-          "those corners, which lie on the surface, outside the solid; the lab's table puts "
-          "them inside"): _cases(volume, np.greater),
+          "those corners, which lie on the surface, outside the solid, where tplib's "
+          "convention (stated with the exercise) puts them inside"): _cases(volume, np.greater),
         _("the bits are inverted: your code sets the bits of the corners outside the solid"):
             _cases(volume, np.less),
         _("the bit order is reversed: your corner 0 lands on the highest bit of cube_case, "
@@ -144,9 +144,9 @@ def check_case_index(code) -> CheckResult:
                                         "lab's {right}).\nhint: {hint}.").format(
                 got=len(got), right=len(right), hint=hint))
     return CheckResult(False, _("{got} triangles listed where the lab lists {right}; {where}\n"
-                                "hint: one bit per corner: corner c (CORNER[c]) sets bit c of "
-                                "cube_case when its density, read with texelFetch, is "
-                                "inside.").format(got=len(got), right=len(right),
+                                "hint: compare that cell's corners with its case, bit by bit: "
+                                "which corners did your code count as inside, and on which "
+                                "bit?").format(got=len(got), right=len(right),
                                                   where=_first_wrong_cell(got, right, volume)))
 
 
@@ -229,8 +229,9 @@ def check_slice_layer(code) -> CheckResult:
                 for k, m in enumerate(held / (100.0 / SLICE_CELLS)))
             hint = (_("every quad writes layer 0, whichever slice it is")
                     if np.allclose(volume[0, 0, 1:], 0) else
-                    _("a layer was never written: quad number i must write slice i, from 0 to "
-                      "{last}").format(last=n - 1))
+                    _("a layer was never written: follow the first quad of a draw, and the "
+                      "layers from 0 to {last}: which layer does your v_slice send it "
+                      "to?").format(last=n - 1))
             return CheckResult(False, _("{way}: {said}.\nhint: {hint}.").format(
                 way=way, said=said, hint=hint))
     return answers.passed("q06", _("every layer k of the {n}³ texture holds slice k, for one "

@@ -21,7 +21,7 @@ from tplib.student import key as _key
 from tplib.student import answers
 from tplib.student import tries
 from tplib.student.verdicts import CheckResult
-from tplib.i18n import _
+from tplib.i18n import N_, _
 from tplib.validate import finite
 from tplib.parallax.quad import tangent_frame, triangles
 from tplib.parallax.renderer import _defaults, _draw, _params
@@ -37,16 +37,21 @@ NORMAL_VIEWS = (
 )
 NORMAL_SIZE = 96
 
-# what typical wrong answers draw, to name the mistake (the right lines are in quad.frag)
+# what typical wrong answers draw, to name the mistake (the right lines are in quad.frag); each
+# hint names what went wrong and where to look, never the lines that fix it
 _NORMAL_MISTAKES = {
-    "the normal map stores n as colour, 0.5·n + 0.5 (0..1): decode it with rgb · 2 − 1 first":
+    N_("your normals all lean the same way, towards (1, 1, 1): texture() gives the colour, each "
+       "channel in 0..1, not the vector it encodes. How was a component in −1..1 written as a "
+       "byte (hint 2)?"):
         "vec3 n = normalize(texture(normal_tex, uv).rgb);\n"
         "colour = phong(base, n, light_dir, view_dir, 32.0);",
-    "the normal map's normals are in tangent space, and so are light_dir and view_dir: light "
-    "with those, not with light_pos and vf_frag_pos, which are in another space":
+    N_("your light and your normal are in different spaces: the normal map's normals are in "
+       "tangent space, and light_pos and vf_frag_pos are not (Q3's question). Which of the "
+       "vectors defined above the exercise are in tangent space?"):
         "vec3 n = normalize(texture(normal_tex, uv).rgb * 2.0 - 1.0);\n"
         "colour = phong(base, n, normalize(light_pos - vf_frag_pos), view_dir, 32.0);",
-    "a normal is a direction: the lighting takes it of length 1 (normalize it)":
+    N_("your decoded normals are a little shorter than 1 (filtering and 8-bit rounding shorten "
+       "them), so the lighting is a little dim: phong takes directions of length 1"):
         "vec3 n = texture(normal_tex, uv).rgb * 2.0 - 1.0;\n"
         "colour = phong(base, n, light_dir, view_dir, 32.0);",
 }
@@ -97,17 +102,18 @@ def check_normal_lighting(code) -> CheckResult:
     if error is not None:
         return error
     if all(_same_picture(view[0], view[1]) for view in pictures):
-        return answers.passed("q01", "the turned quad, under two lights, is shaded as the lab "
-                                     "shades it: the bevels catch the light on the side facing "
-                                     "it (shading, not a cast shadow).")
+        return answers.passed("q01", _("the turned quad, under two lights, is shaded as the lab "
+                                       "shades it: the bevels catch the light on the side facing "
+                                       "it (shading, not a cast shadow)."))
     for k, hint in enumerate(_NORMAL_MISTAKES, start=2):
         if all(_same_picture(view[0], view[k]) for view in pictures):
-            return CheckResult(False, f"your picture is not the lab's.\nhint: {hint}.")
+            return CheckResult(False, _("your picture is not the lab's.\nhint: {hint}.").format(
+                hint=_(hint)))
     worst = max(float(np.abs(view[0] - view[1]).mean()) for view in pictures)
-    return CheckResult(False, f"your picture differs from the lab's by {worst * 255:.0f}/255 on "
-                              "average.\nhint: read the normal from normal_tex at uv, turn "
-                              "the colour (0..1) back into a vector (−1..1), and light base "
-                              "with phong in tangent space.")
+    return CheckResult(False, _(
+        "your picture differs from the lab's by {worst:.0f}/255 on average.\nhint: the normal "
+        "comes from normal_tex at uv, as a colour to turn back into a unit vector; the lighting "
+        "is phong, with vectors all in tangent space.").format(worst=worst * 255))
 
 
 OFFSET_TEMPLATE = "parallax/offset_exercise.frag"
@@ -232,8 +238,9 @@ def check_tangent_frame(student) -> CheckResult:
         return CheckResult(False, _("your T is the bitangent and your B the tangent: ΔU and ΔV "
                                     "are swapped (ΔU goes with T, ΔV with B)."))
     if close(tan, -ref_t) and close(bit, -ref_b):
-        return CheckResult(False, _("right direction, wrong sign: the determinant is "
-                                    "ΔU1·ΔV2 − ΔU2·ΔV1 (in this order)."))
+        return CheckResult(False, _("right direction, wrong sign: your T and B point backwards. "
+                                    "Look at the order of the two products in your "
+                                    "determinant."))
     unit_t = ref_t / np.linalg.norm(ref_t, axis=1, keepdims=True)
     unit_b = ref_b / np.linalg.norm(ref_b, axis=1, keepdims=True)
     if close(tan, unit_t) and close(bit, unit_b):
@@ -347,11 +354,12 @@ def check_parallax_offset(code: str) -> CheckResult:
 
     if close(uv - p):
         if not np.allclose(got_other, uv - p * (other_scale / scale), atol=1e-5):
-            return CheckResult(False, f"right for height_scale = {scale} but not for "
-                                      f"{other_scale}: use the uniform height_scale, not a number.")
-        return answers.passed("q04", "text_coords − viewDir.xy / viewDir.z · height · "
-                                     f"height_scale, on {GRID * GRID} view directions and "
-                                     "heights, for two values of height_scale.")
+            return CheckResult(False, _("right for height_scale = {scale} but not for {other}: "
+                                        "your offset must follow the uniform height_scale, not "
+                                        "a number.").format(scale=scale, other=other_scale))
+        return answers.passed("q04", _("text_coords − viewDir.xy / viewDir.z · height · "
+                                       "height_scale, on {n} view directions and heights, for "
+                                       "two values of height_scale.").format(n=GRID * GRID))
     # each FAIL says what the offset does wrong, in the lesson's terms, never the fix
     if close(uv + p):
         return CheckResult(False, _(
@@ -371,10 +379,10 @@ def check_parallax_offset(code: str) -> CheckResult:
         return CheckResult(False, _(
             "your offset is the same on the tile faces (depth 0) as in the grout (depth 1): how "
             "deep does the ray go before the pixel reads the texture?"))
-    return CheckResult(False, "your text_coords are not the lab's: the largest difference, "
-                              f"over the {GRID * GRID} cases, is {np.nanmax(np.abs(got - (uv - p))):.3g} "
-                              "(texture units).\nhint: run the hint cell below, one hint at a "
-                              "time.")
+    return CheckResult(False, _("your text_coords are not the lab's: the largest difference, "
+                                "over the {n} cases, is {worst:.3g} (texture units).\nhint: run "
+                                "the hint cell below, one hint at a time.").format(
+        n=GRID * GRID, worst=np.nanmax(np.abs(got - (uv - p)))))
 
 
 # --- Q3: the space of each varying ------------------------------------------------------------

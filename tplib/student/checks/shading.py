@@ -139,7 +139,8 @@ def _q10_report() -> str:
     return _(
         "Le rapport dit : « Interpolation = v_0 + (v_1 − v_0) · l_0 / (l_0 − l_1) […] Avec l_0 et "
         "l_1, la distance respective entre notre point et les angles v_0 et v_1. »\n"
-        "En réalité : l_0 et l_1 sont les densités aux deux sommets, de signes opposés : c'est "
+        "En réalité : v_0 et v_1 sont les sommets de l'arête, pas des « angles » ; l_0 et l_1 "
+        "sont les densités en ces deux sommets, de signes opposés : c'est "
         "votre t. Avec des distances, toutes deux positives, l_0 / (l_0 − l_1) sort de [0, 1] (la "
         "mesure du notebook) : le point quitterait l'arête.")
 
@@ -173,8 +174,8 @@ def check_edge_interpolation(code) -> CheckResult:
     t, da, db = _edge_t(yours, records, volume)
     right = da / (da - db)
     if np.allclose(t, 0.5, atol=1e-4):
-        hint = _("t is 0.5 on every edge: the midpoint, the jagged sphere of Q10. Use the two "
-                 "densities")
+        hint = _("t is 0.5 on every edge: the midpoint, the jagged sphere of Q10. Where along the "
+                 "edge the surface crosses depends on da and db")
     elif np.allclose(t, 1.0 - right, atol=1e-4):
         hint = _("you get 1 − t: t is measured from corner a, so it is small when da is close "
                  "to 0")
@@ -183,8 +184,8 @@ def check_edge_interpolation(code) -> CheckResult:
                  "opposite signs: look at the signs in your formula, which must give a t in "
                  "[0, 1] for every such pair").format(lo=t.min(), hi=t.max())
     else:
-        hint = _("t is off by up to {off:.3g}. Along the edge the density is da + t·(db − da): "
-                 "where is it 0?").format(off=np.abs(t - right).max())
+        hint = _("t is off by up to {off:.3g}. Take the density as linear along the edge, from "
+                 "da at a to db at b: at which t is it 0?").format(off=np.abs(t - right).max())
     return CheckResult(False, _("vertices up to {worst:.3g} cells from the lab's.\nhint: "
                                 "{hint}.").format(worst=worst, hint=hint))
 
@@ -236,10 +237,10 @@ def check_gradient_glsl(code) -> CheckResult:
         return measured
     angles, length, yours, lab = measured
     if np.median(angles) > 171.9:  # cos < −0.99
-        return CheckResult(False, _("the normals point inward. The density is positive inside "
-                                    "(1 − length(p)): it grows toward the solid, so the "
-                                    "gradient points in. The outward normal is minus the "
-                                    "gradient."))
+        return CheckResult(False, _("the normals point inward, into the solid. Which way does "
+                                    "the density grow, given that it is positive inside, and "
+                                    "which way does its gradient point? The exercise asks for "
+                                    "the normal that points out."))
     worst = float(angles.max())
     if worst > NORMAL_TOLERANCE_DEG:
         # which component of the unit normal is furthest from the lab's: the axis to look at
@@ -365,18 +366,19 @@ def check_triplanar_blend(code) -> CheckResult:
     said = "; ".join(_("{face}: off by {off:.0f}/255 on average").format(face=n, off=m * 255)
                      for n, m, _b in wrong)
     if names == [TRIPLANAR_FACES[2][0]]:
-        hint = (_("only the slope differs, where two weights are not 0: it is brighter: do the "
-                  "weights sum to 1? Is each of them between 0 and 1, with a normal that "
-                  "points down one axis and up another?") if wrong[0][2] > 0 else
-                _("only the slope differs, where two weights are not 0: how much of each "
-                  "projection does it take? Is each weight between 0 and 1, with a normal "
-                  "that points down one axis and up another?"))
+        hint = (_("only the slope differs, where two weights are not 0, and it is brighter: the "
+                  "three projections add up to more light than one texture has. Look at what "
+                  "your weights add up to there, and at their signs, with a normal that points "
+                  "down one axis and up another") if wrong[0][2] > 0 else
+                _("only the slope differs, where two weights are not 0, and it is darker: how "
+                  "much of each projection does it take? Look at your weights there, and at their "
+                  "signs, with a normal that points down one axis and up another"))
     elif TRIPLANAR_FACES[1][0] in names and TRIPLANAR_FACES[0][0] not in names:
         hint = _("the wall faces −x: a face looking down an axis uses that axis' projection "
                  "as much as one looking up it")
     else:
-        hint = _("on a face looking along one axis only that axis' weight is 1: which "
-                 "projection must it then show (the two other coordinates)?")
+        hint = _("on a face looking straight along one axis only that axis' weight is not 0: "
+                 "which projection shows such a face without stretching it?")
     return CheckResult(False, _("{said}.\nhint: {hint}.").format(said=said, hint=hint))
 
 
