@@ -221,3 +221,32 @@ def space_correction(rotation: float = 50.0) -> str:
         "curved mesh they part.").format(rotation=rotation, world=m["frag_pos_vs_model_p"],
                                          object=m["frag_pos_vs_p"],
                                          tbn=m["tangent_frag_pos_vs_tbn"])
+
+
+def quad_texture_units() -> dict:
+    """The texture unit each sampler of ``quad.frag`` holds in the live program, after a draw
+    (Q2's texture units): ``{sampler: unit}``, read from the GL program, not from tplib's own
+    table."""
+    from tplib import gl
+    from tplib.parallax.renderer import FRAGMENT
+
+    render("normal", size=8)  # compiles the program and sets its samplers
+
+    def read(ctx):
+        for stages, prog in gl.live_programs(ctx):
+            if stages.get("fragment") == FRAGMENT:
+                return {name: int(prog[name].value) for name in prog
+                        if name.endswith("_tex") and hasattr(prog[name], "value")}
+        raise RuntimeError("quad.frag's program is not compiled")
+
+    return gl.call(read)
+
+
+def quad_texture_units_text() -> str:
+    """:func:`quad_texture_units` with the texture the host bound on each unit."""
+    bound = {"colour_tex": _("the colour map"), "normal_tex": _("the normal map"),
+             "height_tex": _("the height map")}
+    lines = [_("sampler       holds unit   where the host bound")]
+    for name, unit in sorted(quad_texture_units().items(), key=lambda item: item[1]):
+        lines.append(f"{name:13s} {unit:10d}   {bound.get(name, '?')}")
+    return "\n".join(lines)
