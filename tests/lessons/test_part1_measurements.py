@@ -103,3 +103,15 @@ def test_cross_section_follows_the_notebooks_sliders():
     with pytest.raises(ValueError, match="layers"):
         cross_section_panel({"height_scale": controls["height_scale"],
                              "camera_pitch": controls["camera_pitch"]})
+
+
+@pytest.mark.gl
+def test_the_quads_samplers_hold_the_units_the_host_bound():
+    """01's texture units: each sampler uniform of the live program holds a unit number, the
+    one the renderer binds its texture to (one unit each)."""
+    from tplib.parallax.renderer import TEXTURE_UNITS
+
+    units = pxm.quad_texture_units()
+    assert units == TEXTURE_UNITS and len(set(units.values())) == 3
+    text = pxm.quad_texture_units_text()
+    assert "normal_tex" in text and "the normal map" in text

@@ -75,3 +75,36 @@ def test_unsigned_noise_only_adds_a_signed_octave_adds_and_carves():
               terms.noise_term(**{**terms.REPORT_NOISE, "signed": True}))
     for share, noise in zip(m["solid"], noises):
         assert abs(share - _corner_solids(noise).mean()) < 2e-3
+
+
+PATH_NOTEBOOKS = sorted(NOTEBOOKS.glob("0[0-6]_*.ipynb"))
+
+
+@pytest.mark.parametrize("path", PATH_NOTEBOOKS, ids=lambda p: p.stem)
+def test_every_report_box_shows_its_correction_on_the_page(path):
+    """Every « Le rapport dit » box has its « En réalité » in the same markdown cell, for every
+    student (a PASS may add the measurement, never the correction itself)."""
+    cells = nbformat.read(path, as_version=4).cells
+    boxes = [c.source for c in cells if "**Le rapport dit**" in c.source]
+    for box in boxes:
+        assert "**En réalité**" in box, f"{path.stem}: a box without its correction: {box[:200]}"
+        said = box.split("**En réalité**")[1]
+        assert len(said.split()) >= 12, f"{path.stem}: the correction says too little: {said}"
+
+
+def test_the_reports_own_slips_are_corrected_in_their_boxes():
+    """The report's slips: glActiveTexture selects a texture *unit* (01's Q2 box, 03's Q7 box)
+    and takes one parameter (03); « TexelFetch » is texelFetch (03's Q8 box); « angles du
+    cube » are sommets (04's Q10 box)."""
+    def box(name, quote):
+        cells = nbformat.read(NOTEBOOKS / name, as_version=4).cells
+        (source,) = [c.source for c in cells if "**Le rapport dit**" in c.source
+                     and quote in c.source]
+        return source.split("**En réalité**")[1]
+
+    assert "**unité** de texture" in box("01_normal_mapping.ipynb", "texture courante")
+    q7 = box("03_marching_cubes_passes.ipynb", "deux paramètres")
+    assert "**unité** de texture" in q7 and "un seul" in q7
+    q8 = box("03_marching_cubes_passes.ipynb", "TexelFetch")
+    assert "`texelFetch`" in q8 and "ne se filtre pas" in q8 and "isampler2D" in q8
+    assert "**sommets**" in box("04_normals_and_interpolation.ipynb", "les angles v_0")

@@ -5,7 +5,7 @@ tangent frame (TBN), the varyings' spaces.
 through :mod:`tplib.student.answers` and the engine through its package.
 """
 from tplib.display.image_view import ImageView
-from tplib.lessons.part1.measurements import space_correction
+from tplib.lessons.part1.measurements import quad_texture_units_text, space_correction
 from tplib.lessons.part1.pictures import tbn_image
 from tplib.lessons.part1.tables import (cast_shadow_seen, glsl_function, shader_frame_report,
                                         shading_report, varying_lines, when_turned)
@@ -15,5 +15,5 @@ from tplib.student.checks.quad import (check_normal_lighting, check_tangent_fram
 
 __all__ = ['ImageView', 'cast_shadow_seen', 'check_normal_lighting', 'check_tangent_frame',
            'check_varying_spaces', 'colour_normal_result', 'glsl_function', 'light_panel',
-           'rotation_panel', 'shader_frame_report', 'shading_report', 'space_correction',
-           'tbn_image', 'varying_lines', 'when_turned']
+           'quad_texture_units_text', 'rotation_panel', 'shader_frame_report', 'shading_report',
+           'space_correction', 'tbn_image', 'varying_lines', 'when_turned']
