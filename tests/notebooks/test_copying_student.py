@@ -1,11 +1,12 @@
 """Notebooks 04-06 tried by a student who copies what the page shows (student2's read-through):
 
-* the « En réalité » corrections of Q9, Q10 and Q12 give the answer away (Q10's is the report's
-  formula read with l = densities; Q12's divides the absolute values), so they are no longer
-  on the page, folded or not: the check's PASS prints them;
+* the « En réalité » corrections of Q9, Q10 and Q12 are on the page, for every student (a
+  correction a failing student never sees is withheld), but without the answer's formula or
+  code: Q9's says the report's normal points inward, not what to write; Q10's that l_0, l_1
+  are densities, not the formula (the report's, read with densities, is the answer: the
+  PASS prints it); Q12's that the report's code takes abs, not the weights' formula;
 * Q10's « Le rapport dit » keeps the report's words, not its formula (t = l_0 / (l_0 − l_1)
-  with l read as the densities is the answer), and its measurement no longer names the
-  densities;
+  with l read as the densities is the answer);
 * help() on every function 04-06 call gives no answer: Q9's ellipsoid axes (an analytic
   normal passed Q9 without any gradient), "one-sided", the triplanar weights' formula;
 * Q9's check runs the code on a second surface too, so normals written for the ellipsoid fail.
@@ -23,16 +24,23 @@ import tplib.marching_cubes as mc
 from tplib.student import answers
 from tplib.student.checks.shading import check_edge_interpolation, check_gradient_glsl, check_triplanar_blend
 from tplib.lessons.part2.shape_figures import composite_body
-from tplib.lessons.part2.accuracy import brightness_ratio, naive_stretch_share
+from tplib.lessons.part2.accuracy import brightness_ratio
 
 NOTEBOOKS = Path(__file__).resolve().parents[2] / "notebooks"
 PATH = ("04_normals_and_interpolation", "05_density_functions", "06_triplanar_texturing")
 
-#: words of each correction that are (part of) the answer, as the PASS gives them
+#: words of each correction's answer, as the PASS gives them
 CORRECTIONS = {
     "q09": ("−normalize(grad)", "rentrante"),
     "q10": ("l_0 / (l_0 − l_1)", "sont les densités"),
     "q12": ("valeurs absolues", "|n.x| / (|n.x| + |n.y| + |n.z|)"),
+}
+#: the answer's formula or code in each correction: never on the page (the box on the page
+#: names the mistake; the PASS adds the formula)
+FORMULAS = {
+    "q09": ("−normalize(grad)", "-normalize(grad)", "normale rentrante", "−∇d"),
+    "q10": ("l_0 / (l_0 − l_1)", "da / (da − db)", "da / (da - db)"),
+    "q12": ("|n.x| / (|n.x| + |n.y| + |n.z|)", "abs(n) /", "abs(n.x) / sum"),
 }
 
 CENTRAL = """vec3 g;
@@ -58,11 +66,11 @@ def _called(name):
                    for m in re.findall(r"\bmc\.(\w+)", c.source)})
 
 
-@pytest.mark.parametrize("question", sorted(CORRECTIONS))
+@pytest.mark.parametrize("question", sorted(FORMULAS))
 def test_no_correction_that_is_the_answer_is_on_the_page(question):
     text = "\n".join(_text(n) for n in PATH)
     assert "<details" not in text  # a folded cell is still on the page
-    for words in CORRECTIONS[question]:
+    for words in FORMULAS[question]:
         assert words not in text, (question, words)
 
 
@@ -70,8 +78,8 @@ def test_q10s_box_quotes_the_reports_words_not_its_formula():
     text = _text("04_normals_and_interpolation")
     assert "la distance respective entre notre point et les angles v_0 et v_1" in text
     assert "l_0 / (l_0" not in text and "l0 / (l0" not in text and "l0/(l0" not in text
-    box = text.split("Exercise Q10")[1].split("Le rapport dit")[1].split("Going further")[0]
-    assert "densit" not in box
+    box = text.split("Exercise Q10")[1].split("**Le rapport dit**")[1].split("Going further")[0]
+    assert "**En réalité**" in box and "t =" not in box
 
 
 @pytest.mark.parametrize("name", PATH)
@@ -130,20 +138,19 @@ def _cell(name, tag):
 
 
 @pytest.mark.gl
-def test_06s_number_predictions_hold_near_the_measure_only():
+def test_13s_occlusion_prediction_holds_near_the_measure_only():
     """p06_occlusion's comment (now p13_occlusion, in 13) once suggested 0.9, which held (the
     measure is 0.73, the default tolerance 25 %): a student copying the example got YOUR GUESS
-    HELD.  Each numeric prediction of 06 (and the occlusion one, moved to 13) holds for its
-    measured value, misses 20 % away, and no number in its comment holds."""
+    HELD.  The occlusion prediction holds for its measured value, misses 20 % away, and no
+    number in its comment holds."""
     texture = mc.rock_texture(64)
     rock = mc.shading_surface(composite_body("noise"), bounds=mc.SHAPE_BOUNDS, cells=64,
                               occlusion_rays=16)
     view = dict(up="z", yaw=35, pitch=20, size=(320, 320), texture=texture, texture_scale=1.5)
     off = mc.render(rock, texturing="triplanar", occlusion=False, **view)
     on = mc.render(rock, texturing="triplanar", occlusion=True, **view)
-    measures = {"p13_occlusion": brightness_ratio(off, on),  # moved to 13
-                "p06_stretched": 100 * naive_stretch_share(rock, 2.0)}
-    notebooks = {"p13_occlusion": "13_texturing_further", "p06_stretched": "06_triplanar_texturing"}
+    measures = {"p13_occlusion": brightness_ratio(off, on)}  # moved to 13
+    notebooks = {"p13_occlusion": "13_texturing_further"}
     for pid, measured in measures.items():
         source = _cell(notebooks[pid], pid)
         examples = [float(x) for x in re.findall(r"#.*?(\d+\.\d+|\d+)", source)]

@@ -1,5 +1,5 @@
-"""What ``12_density_further`` calls, in one module: going further with Q11: noise volumes, the
-report's steps, the gradient step, an STL of the composite.
+"""What ``12_density_further`` calls, in one module: going further with Q9-Q11: the sphere under
+sliders, noise volumes, the report's steps, the gradient step, an STL of the composite.
 
 ``from tplib.lessons import density_further as lesson``; the notebook reads the student's side
 through :mod:`tplib.student.answers` and the engine through its package.
@@ -9,6 +9,7 @@ from tplib.display.view3d import show
 from tplib.lessons.part2.accuracy import sphere_errors
 from tplib.lessons.part2.density_builder import DensityBuilder
 from tplib.lessons.part2.density_study import falloff_weight_effect, pillars_without_horizontal
+from tplib.lessons.part2.panels import sphere_panel
 from tplib.lessons.part2.shape_figures import composite_body
 from tplib.lessons.part2.views import builder_panel, report_steps_view
 from tplib.marching_cubes.densities import noise
@@ -18,5 +19,5 @@ from tplib.marching_cubes.surface_cache import surface, volume
 
 __all__ = ['DensityBuilder', 'ImageView', 'builder_panel', 'composite_body',
            'falloff_weight_effect', 'noise', 'pillars_without_horizontal', 'read_stl',
-           'report_steps_view', 'show', 'sphere_errors', 'surface', 'terms', 'volume',
-           'welded_mesh']
+           'report_steps_view', 'show', 'sphere_errors', 'sphere_panel', 'surface', 'terms',
+           'volume', 'welded_mesh']
