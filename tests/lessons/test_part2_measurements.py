@@ -39,6 +39,10 @@ def test_terms_table_lists_every_term():
 
 @pytest.mark.gl
 def test_the_sphere_predictions_follow_the_order_of_the_errors():
+    # linear vertices: error ∝ cell size² (ratio near 4); midpoint: ∝ cell size (near 2)
+    assert accuracy.distance_ratio("linear") > 8 ** 0.5 > accuracy.distance_ratio("midpoint")
+    assert accuracy.distance_falls("linear") == "four times"
+    assert accuracy.distance_falls("midpoint") == "twice"
     # the gradient normals move no vertex: only the vertices round the outline
     e = accuracy.sphere_mode_errors(12)
     assert e["midpoint", "face"]["max_distance"] == e["midpoint", "gradient"]["max_distance"]

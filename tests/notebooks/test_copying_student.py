@@ -24,7 +24,7 @@ import tplib.marching_cubes as mc
 from tplib.student import answers
 from tplib.student.checks.shading import check_edge_interpolation, check_gradient_glsl, check_triplanar_blend
 from tplib.lessons.part2.shape_figures import composite_body
-from tplib.lessons.part2.accuracy import brightness_ratio
+from tplib.lessons.part2.accuracy import brightness_ratio, naive_stretch_share
 
 NOTEBOOKS = Path(__file__).resolve().parents[2] / "notebooks"
 PATH = ("04_normals_and_interpolation", "05_density_functions", "06_triplanar_texturing")
@@ -138,19 +138,20 @@ def _cell(name, tag):
 
 
 @pytest.mark.gl
-def test_13s_occlusion_prediction_holds_near_the_measure_only():
+def test_06s_number_predictions_hold_near_the_measure_only():
     """p06_occlusion's comment (now p13_occlusion, in 13) once suggested 0.9, which held (the
     measure is 0.73, the default tolerance 25 %): a student copying the example got YOUR GUESS
-    HELD.  The occlusion prediction holds for its measured value, misses 20 % away, and no
-    number in its comment holds."""
+    HELD.  Each numeric prediction of 06 (and the occlusion one, moved to 13) holds for its
+    measured value, misses 20 % away, and no number in its comment holds."""
     texture = mc.rock_texture(64)
     rock = mc.shading_surface(composite_body("noise"), bounds=mc.SHAPE_BOUNDS, cells=64,
                               occlusion_rays=16)
     view = dict(up="z", yaw=35, pitch=20, size=(320, 320), texture=texture, texture_scale=1.5)
     off = mc.render(rock, texturing="triplanar", occlusion=False, **view)
     on = mc.render(rock, texturing="triplanar", occlusion=True, **view)
-    measures = {"p13_occlusion": brightness_ratio(off, on)}  # moved to 13
-    notebooks = {"p13_occlusion": "13_texturing_further"}
+    measures = {"p13_occlusion": brightness_ratio(off, on),  # moved to 13
+                "p06_stretched": 100 * naive_stretch_share(rock, 2.0)}
+    notebooks = {"p13_occlusion": "13_texturing_further", "p06_stretched": "06_triplanar_texturing"}
     for pid, measured in measures.items():
         source = _cell(notebooks[pid], pid)
         examples = [float(x) for x in re.findall(r"#.*?(\d+\.\d+|\d+)", source)]

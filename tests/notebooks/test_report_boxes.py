@@ -102,7 +102,7 @@ def test_the_reports_own_slips_are_corrected_in_their_boxes():
                      and quote in c.source]
         return source.split("**En réalité**")[1]
 
-    assert "**unité** de texture" in box("01_normal_mapping.ipynb", "texture courante")
+    assert "**unité** de texture" in box("01_normal_mapping.ipynb", "sélectionner une texture")
     q7 = box("03_marching_cubes_passes.ipynb", "deux paramètres")
     assert "**unité** de texture" in q7 and "un seul" in q7
     q8 = box("03_marching_cubes_passes.ipynb", "TexelFetch")

@@ -10,10 +10,10 @@ from tplib.lessons.diagrams.case_classes import ambiguous_faces, case_classes, c
 from tplib.lessons.diagrams.host_calls import host_calls_picture, host_calls_table
 from tplib.lessons.diagrams.one_cell import cell_view, one_cell_panel, step_cell
 from tplib.lessons.part2.pass_outputs import (composite_error, cut_cell_percent, empty_blocks,
-                                              world_layers_text)
+                                              show_vertex_mesh, world_layers_text)
 from tplib.lessons.part2.pass_timings import pass_table
 
 __all__ = ['ImageView', 'ambiguous_faces', 'case_classes', 'case_classes_figure', 'cell_view',
            'composite_error', 'cut_cell_percent', 'empty_blocks', 'host_calls_picture',
-           'host_calls_table', 'one_cell_panel', 'orbit_render', 'pass_table', 'step_cell',
-           'world_layers_text']
+           'host_calls_table', 'one_cell_panel', 'orbit_render', 'pass_table', 'show_vertex_mesh',
+           'step_cell', 'world_layers_text']

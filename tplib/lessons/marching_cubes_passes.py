@@ -13,7 +13,7 @@ from tplib.marching_cubes.gpu_state import read_triangle_table
 from tplib.lessons.part2.panels import density_slices_panel
 from tplib.lessons.part2.pass_figures import integer_vs_filtered
 from tplib.lessons.part2.pass_outputs import (cases_figure, lab_start_pictures, layer_errors_text,
-                                              pillar_slices, records_count_text, show_vertex_mesh)
+                                              pillar_slices, records_count_text)
 from tplib.lessons.part2.pass_timings import host_calls, host_calls_text
 from tplib.student.checks.passes import (check_case_index, check_integer_table, check_slice_layer,
                                          check_texture_units)
@@ -22,5 +22,5 @@ __all__ = ['ImageView', 'bound_textures_text', 'cases_figure', 'check_case_index
            'check_integer_table', 'check_slice_layer', 'check_texture_units',
            'density_slices_panel', 'host_calls', 'host_calls_text', 'integer_table_filters_text',
            'integer_vs_filtered', 'lab_start_pictures', 'layer_errors_text', 'layered_draw_source',
-           'pillar_slices', 'read_shader', 'read_triangle_table', 'records_count_text', 'show_table', 'show_vertex_mesh',
+           'pillar_slices', 'read_shader', 'read_triangle_table', 'records_count_text', 'show_table',
            'texture_units', 'texture_units_text']

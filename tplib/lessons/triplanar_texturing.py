@@ -6,10 +6,8 @@ side through :mod:`tplib.student.answers` and the engine through its package.
 """
 from tplib.lessons.part2.accuracy import (naive_stretch_share, occlusion_by_zone_text,
                                          signed_weights)
-from tplib.lessons.part2.panels import rock_panel
 from tplib.lessons.part2.views import naive_and_triplanar, rock_surface, signed_weights_text
 from tplib.student.checks.shading import check_triplanar_blend
 
 __all__ = ['check_triplanar_blend', 'naive_and_triplanar', 'naive_stretch_share',
-           'occlusion_by_zone_text', 'rock_panel',
-           'rock_surface', 'signed_weights', 'signed_weights_text']
+           'occlusion_by_zone_text', 'rock_surface', 'signed_weights', 'signed_weights_text']

@@ -142,6 +142,23 @@ def what_rounds_the_outline(cells: int = 12) -> str:
             (False, False): "neither"}[by_normals, by_vertices]
 
 
+def distance_ratio(interpolation: str = "linear", cells: int = 16) -> float:
+    """By how many times the mean distance of the sphere's vertices to the exact sphere falls
+    when the cells double from ``cells`` to ``2 · cells`` (gradient normals)."""
+    from tplib.marching_cubes.surface_cache import surface
+    coarse, fine = (sphere_errors(surface(SPHERE, bounds=SPHERE_BOUNDS, cells=c,
+                                          interpolation=interpolation))["mean_distance"]
+                    for c in (cells, 2 * cells))
+    return coarse / fine
+
+
+def distance_falls(interpolation: str = "linear", cells: int = 16) -> str:
+    """:func:`distance_ratio` said as notebook 04's prediction asks it: ``"twice"`` (an error
+    proportional to the cell size) or ``"four times"`` (to its square), whichever the measured
+    ratio is nearer to (on a log scale: above √8 is nearer 4)."""
+    return "four times" if distance_ratio(interpolation, cells) > 8 ** 0.5 else "twice"
+
+
 def sphere_error_table(resolutions=(8, 16, 32, 64)) -> str:
     """The table of notebook 04: for each resolution and each of :data:`COMBINATIONS`, the
     mean and largest normal angle (degrees) and vertex distance to the sphere."""
