@@ -1,11 +1,12 @@
 """Notebooks 04-06 tried by a student who copies what the page shows (student2's read-through):
 
-* the « En réalité » corrections of Q9, Q10 and Q12 give the answer away (Q10's is the report's
-  formula read with l = densities; Q12's divides the absolute values), so they are no longer
-  on the page, folded or not: the check's PASS prints them;
+* the « En réalité » corrections of Q9, Q10 and Q12 are on the page, for every student (a
+  correction a failing student never sees is withheld), but without the answer's formula or
+  code: Q9's says the report's normal points inward, not what to write; Q10's that l_0, l_1
+  are densities, not the formula (the report's, read with densities, is the answer: the
+  PASS prints it); Q12's that the report's code takes abs, not the weights' formula;
 * Q10's « Le rapport dit » keeps the report's words, not its formula (t = l_0 / (l_0 − l_1)
-  with l read as the densities is the answer), and its measurement no longer names the
-  densities;
+  with l read as the densities is the answer);
 * help() on every function 04-06 call gives no answer: Q9's ellipsoid axes (an analytic
   normal passed Q9 without any gradient), "one-sided", the triplanar weights' formula;
 * Q9's check runs the code on a second surface too, so normals written for the ellipsoid fail.
@@ -29,11 +30,18 @@ from tplib.lessons.part2.accuracy import brightness_ratio, naive_stretch_share
 NOTEBOOKS = Path(__file__).resolve().parents[2] / "notebooks"
 PATH = ("04_normals_and_interpolation", "05_density_functions", "06_triplanar_texturing")
 
-#: words of each correction that are (part of) the answer, as the PASS gives them
+#: words of each correction's answer, as the PASS gives them
 CORRECTIONS = {
     "q09": ("−normalize(grad)", "rentrante"),
     "q10": ("l_0 / (l_0 − l_1)", "sont les densités"),
     "q12": ("valeurs absolues", "|n.x| / (|n.x| + |n.y| + |n.z|)"),
+}
+#: the answer's formula or code in each correction: never on the page (the box on the page
+#: names the mistake; the PASS adds the formula)
+FORMULAS = {
+    "q09": ("−normalize(grad)", "-normalize(grad)", "normale rentrante", "−∇d"),
+    "q10": ("l_0 / (l_0 − l_1)", "da / (da − db)", "da / (da - db)"),
+    "q12": ("|n.x| / (|n.x| + |n.y| + |n.z|)", "abs(n) /", "abs(n.x) / sum"),
 }
 
 #: the words of each correction that are the answer: on no page, and in no PASS either (the
@@ -66,11 +74,11 @@ def _called(name):
                    for m in re.findall(r"\bmc\.(\w+)", c.source)})
 
 
-@pytest.mark.parametrize("question", sorted(CORRECTIONS))
+@pytest.mark.parametrize("question", sorted(FORMULAS))
 def test_no_correction_that_is_the_answer_is_on_the_page(question):
     text = "\n".join(_text(n) for n in PATH)
     assert "<details" not in text  # a folded cell is still on the page
-    for words in CORRECTIONS[question]:
+    for words in FORMULAS[question]:
         assert words not in text, (question, words)
 
 
@@ -78,8 +86,8 @@ def test_q10s_box_quotes_the_reports_words_not_its_formula():
     text = _text("04_normals_and_interpolation")
     assert "la distance respective entre notre point et les angles v_0 et v_1" in text
     assert "l_0 / (l_0" not in text and "l0 / (l0" not in text and "l0/(l0" not in text
-    box = text.split("Exercise Q10")[1].split("Le rapport dit")[1].split("Going further")[0]
-    assert "densit" not in box
+    box = text.split("Exercise Q10")[1].split("**Le rapport dit**")[1].split("Going further")[0]
+    assert "**En réalité**" in box and "t =" not in box
 
 
 @pytest.mark.parametrize("name", PATH)
