@@ -8,7 +8,9 @@ import tempfile
 # tests/student/test_no_key_compiled.py), in processes without this setting.  The students'
 # passed lines go to a folder of this run's own, never the home's (the kernels inherit both).
 os.environ.setdefault("TPLIB_DRAW_WITH_KEY", "1")
-os.environ.setdefault("TPLIB_PASSED_DIR", tempfile.mkdtemp(prefix="tplib-passed-"))
+# one folder per test process (each xdist worker imports this file itself): a check passed in
+# one process never draws another process's pictures
+os.environ["TPLIB_PASSED_DIR"] = tempfile.mkdtemp(prefix="tplib-passed-")
 
 KERNEL_STARTS = 3
 """Tries nbval gets to start a notebook's kernel.  jupyter_client picks the kernel's five TCP

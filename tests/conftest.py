@@ -105,7 +105,7 @@ def _key_lines_in_the_blocks():
     (tplib.student.blocks), which must not change another test's pictures."""
     from tplib.student import blocks as _blocks
     yield
-    if _blocks._passed:
+    if _blocks._passed or any(_blocks.passed_dir().glob("q*.glsl")):
         _blocks.forget()
 
 

@@ -3,6 +3,8 @@ print (tplib.lessons.start_here, tplib.lessons.part1.tables and .further), each 
 the pictures must show."""
 import re
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -74,7 +76,7 @@ def test_parallax_moves_the_grout_towards_the_eye_on_the_screen(view):
     """What the deep texels show moves towards the camera's side of the quad (the eye's
     position, from the camera, against the move measured in the two pictures), whichever
     side the camera looks from; up the screen in 02's view, down it from below."""
-    m = deep_texels_shift(0.08, {**VIEW_02, **view})
+    m = deep_texels_shift(0.08, {**VIEW_02, "view": replace(VIEW_02["view"], **view)})
     assert m["pixels"] > 3 and m["cosine"] > 0.95, m
     assert m["up"] == (0.0 if view.get("camera_pitch", 0) < 0 else 1.0), m
 

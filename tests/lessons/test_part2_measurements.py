@@ -79,13 +79,14 @@ def test_occlusion_darkens_the_rocks_tunnel_and_leaves_an_open_floor_lit():
     the tunnel of the hollow centre; on an open floor (nothing above it) every ray escapes."""
     from tplib.lessons.part2.views import rock_surface
     from tplib.marching_cubes import surface_cache as shading
+    from tplib.marching_cubes.options import SurfaceOptions
 
     zones = accuracy.occlusion_by_zone(rock_surface(cells=32, occlusion_rays=16))
     tunnel, ring, outside = (z["occ"] for z in zones)
     assert tunnel < ring < outside and outside > 0.85 and tunnel < 0.75, zones
     assert all(z["occ2"] == pytest.approx(z["occ"] ** 2, abs=0.05) for z in zones)
     floor = shading.surface("return 0.2 - ws.z;", bounds=((-1.0,) * 3, (1.0,) * 3), cells=16,
-                            occlusion_rays=16)
+                            options=SurfaceOptions(occlusion_rays=16))
     inner = np.all(np.abs(floor["position"][:, :2]) < 0.5, axis=1)
     assert np.median(floor["occlusion"][inner]) > 0.95
     with pytest.raises(ValueError, match="no vertex"):

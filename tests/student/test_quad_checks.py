@@ -81,7 +81,7 @@ def test_offset_check_passes_the_lab_lines():
     ("text_coords -= viewDir.xy * (height * height_scale);", "does not grow enough at a grazing"),
     ("text_coords -= viewDir.xy / viewDir.z * height_scale;", "the same on the tile faces"),
     ("text_coords -= viewDir.xy * 0.5;", "are not the lab's"),
-    ("text_coords -= viewDir.xy / viewDir.z * (height * 0.1);", "use the uniform height_scale"),
+    ("text_coords -= viewDir.xy / viewDir.z * (height * 0.1);", "follow the uniform height_scale"),
 ])
 def test_offset_check_fails_wrong_lines(code, hint):
     result = check_parallax_offset(code)

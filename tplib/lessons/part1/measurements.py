@@ -234,7 +234,7 @@ def quad_texture_units() -> dict:
     render("normal", size=8)  # compiles the program and sets its samplers
 
     def read(ctx):
-        for stages, prog in gl.live_programs(ctx):
+        for stages, prog in reversed(gl.live_programs(ctx)):  # the one the draw just used
             if stages.get("fragment") == FRAGMENT:
                 return {name: int(prog[name].value) for name in prog
                         if name.endswith("_tex") and hasattr(prog[name], "value")}

@@ -244,8 +244,9 @@ def deep_texels_shift(height_scale: float = 0.08, view=VIEW_02) -> dict:
     move = np.einsum("nij,nj->ni", inverse, (still - moved)[deep])  # (x, y): right, down
     # the eye seen from each pixel's point on the quad, in texture space (the quad spans
     # −1..1 in world x and y, unturned: u = (x + 1) / 2, v = (y + 1) / 2)
-    eye_uv = (np.asarray(matrices(view.get("camera_yaw", 0.0), view.get("camera_pitch", 0.0),
-                                  view.get("camera_distance", 2.8))["eye"][:2]) + 1.0) / 2.0
+    quad = view.get("view", QuadView())
+    eye_uv = (np.asarray(matrices(quad.camera_yaw, quad.camera_pitch,
+                                  quad.camera_distance)["eye"][:2]) + 1.0) / 2.0
     towards = np.einsum("nij,nj->ni", inverse, eye_uv - still[deep])
     cosine = np.sum(move * towards, -1) / (np.linalg.norm(move, axis=-1)
                                             * np.linalg.norm(towards, axis=-1))

@@ -176,10 +176,9 @@ def _q10_report() -> str:
     return _(
         "Le rapport dit : « Interpolation = v_0 + (v_1 − v_0) · l_0 / (l_0 − l_1) […] Avec l_0 et "
         "l_1, la distance respective entre notre point et les angles v_0 et v_1. »\n"
-        "En réalité : v_0 et v_1 sont les sommets de l'arête, pas des « angles » ; l_0 et l_1 "
-        "sont les densités en ces deux sommets, de signes opposés : c'est "
-        "votre t. Avec des distances, toutes deux positives, l_0 / (l_0 − l_1) sort de [0, 1] (la "
-        "mesure du notebook) : le point quitterait l'arête.")
+        "En réalité : v_0 et v_1 sont les sommets de l'arête, pas des « angles ». Avec des "
+        "distances, toutes deux positives, l_0 / (l_0 − l_1) sort de [0, 1] (la mesure du "
+        "notebook) : le point quitterait l'arête ; votre t, lui, y reste.")
 
 
 def check_edge_interpolation(code) -> CheckResult:
