@@ -17,6 +17,12 @@ from . import _blocks as _blocks  # noqa: E402
 
 _blocks.register()
 
+# The GL layer's messages go through the one catalogue (it imports nothing of tplib itself).
+from . import i18n as _i18n  # noqa: E402
+from .gl import messages as _gl_messages  # noqa: E402
+
+_gl_messages.set_catalogue(_i18n._)
+
 from ._memory import after_each_cell as _after_each_cell  # noqa: E402
 
 _after_each_cell()  # in a kernel: freed memory goes back to the system after each cell

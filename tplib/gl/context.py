@@ -24,16 +24,11 @@ the compiler goes), and snippets above :data:`tplib.gl.student_code.MAX_SNIPPET_
 
 Mesa's shader cache
 -------------------
-Mesa keeps compiled shaders on disk (``~/.cache/mesa_shader_cache``) and, with a warm cache,
-has been seen to accept a shader that a cold one refuses (``#version 450`` in a snippet).
-So that a result never depends on what an earlier run left there, tplib gives its process a
-cache of its own: an empty temporary directory (``MESA_SHADER_CACHE_DIR``, set when
-``tplib.gl`` is imported, before any EGL display is opened), removed by the next tplib process
-once this one has ended (not at exit: Mesa may still be writing into it then).
-Unless the environment sets ``MESA_SHADER_CACHE_DISABLE`` itself, then its choice stands.
-tplib keeps its own in-process program cache as well; the private Mesa cache is what lets a
-program compile without the GIL (:func:`tplib.gl.rawgl.precompile`: compiled once through
-ctypes, then moderngl's compile of the same source is a cache hit).
+tplib gives its process a Mesa shader cache of its own, in a folder with room for it, or turns
+it off and says so (:mod:`tplib.gl.shader_cache`): set when ``tplib.gl`` is imported, before
+any EGL display is opened.  tplib keeps its own in-process program cache as well; the private
+Mesa cache is what lets a program compile without the GIL (:func:`tplib.gl.rawgl.precompile`:
+compiled once through ctypes, then moderngl's compile of the same source is a cache hit).
 
 Interrupts
 ----------
@@ -72,56 +67,16 @@ from __future__ import annotations
 
 import os
 import queue
-import shutil
-import tempfile
 import threading
 from concurrent.futures import Future
 from dataclasses import dataclass
 
-from . import rawgl
+from . import rawgl, shader_cache
 from .cache import clear_all
-
-_PRIVATE_CACHE = "TPLIB_PRIVATE_SHADER_CACHE"  # the cache directory tplib made for this process
-_CACHE_PREFIX = "tplib-shader-cache-"  # + the pid of the process it belongs to + "-"
-
-
-def _remove_stale_caches(folder: str) -> None:
-    """Remove the private caches of processes that have ended.
-
-    Not at exit: Mesa writes its cache on a thread of its own, which may still be writing as
-    the process exits, and complains on stderr when the folder has gone."""
-    for name in os.listdir(folder):
-        if not name.startswith(_CACHE_PREFIX):
-            continue
-        pid = name[len(_CACHE_PREFIX):].split("-", 1)[0]
-        if not pid.isdigit() or int(pid) == os.getpid():
-            continue
-        try:
-            os.kill(int(pid), 0)
-        except ProcessLookupError:
-            shutil.rmtree(os.path.join(folder, name), ignore_errors=True)
-        except OSError:  # alive, another user's
-            pass
-
-
-def _private_shader_cache() -> str | None:
-    """Make this process's own Mesa shader cache (see "Mesa's shader cache" above); None when
-    the environment chose itself.  A child process inherits the parent's variables: it is
-    told apart by ``TPLIB_PRIVATE_SHADER_CACHE`` and makes its own."""
-    inherited = os.environ.get(_PRIVATE_CACHE)
-    if "MESA_SHADER_CACHE_DISABLE" in os.environ and (
-            inherited is None or os.environ.get("MESA_SHADER_CACHE_DIR") != inherited):
-        return None
-    path = tempfile.mkdtemp(prefix=f"{_CACHE_PREFIX}{os.getpid()}-")
-    _remove_stale_caches(os.path.dirname(path))
-    os.environ.update(MESA_SHADER_CACHE_DISABLE="false", MESA_SHADER_CACHE_DIR=path,
-                      **{_PRIVATE_CACHE: path})
-    return path
-
 
 # Mesa reads these when an EGL display is first opened, perhaps by VTK before tplib's first
 # call: so at import
-rawgl.shader_cache_dir = _private_shader_cache()
+rawgl.shader_cache_dir = shader_cache.private_cache()
 
 BACKENDS = ("egl", "x11")
 REQUIRED_GL_VERSION = 430  # compute shaders and SSBOs; 3D textures, GS and TF come with it
@@ -277,6 +232,7 @@ class _GLThread:
         with self._lock:
             if self._thread is None:
                 self._start()
+        shader_cache.warn_once()  # a cache moved or turned off: said once, to the caller
         future: Future = Future()
         abandoned = threading.Event()
         self._jobs.put((fn, args, kwargs, future, abandoned))
