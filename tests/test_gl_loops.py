@@ -46,6 +46,37 @@ def test_endless_loops_are_told_apart(code, why):
         assert why in loop.endless
 
 
+@pytest.mark.parametrize("code, why", [
+    # 'if (' read as a call that might change 'c': Q5's loop missing its 'c++' looked ended
+    ("for (int c = 0; c < 8; ) {\n  if (texelFetch(density, cell + CORNER[c], 0).r >= 0.0)"
+     " cube_case |= 1 << c;\n}", "'c++' missing"),
+    ("int c = 0;\nwhile (c < 8) { if (f(1.0) > 0.0) x += float(c); }", "nothing in it changes 'c'"),
+    ("int c = 0;\nwhile (c < 8) { x += 1.0; if (x > 3.0) break; }", None),
+    ("for (;;) { x += 1.0; if (x > 3.0) break; }", None),
+    ("for (int i = 0; i < 10; ) { if (x > 1.0) return x; x += 0.5; }", None),
+    ("do { x += 1.0; if (x > 3.0) break; } while (true);", None),
+    ("int c = 1;\nwhile (c < 8) { c <<= 1; }", None),
+])
+def test_statements_are_not_calls_and_a_loop_with_a_way_out_may_end(code, why):
+    loop = next(loops.walk(loops.loops_in(code)))
+    if why is None:
+        assert loop.endless is None, loop.endless
+    else:
+        assert loop.endless is not None and why in loop.endless
+
+
+@pytest.mark.gl
+def test_q5s_loop_missing_its_increment_fails_with_the_loop_guard_on_the_students_line():
+    from tplib.marching_cubes.lab import exercises as mcx
+
+    code = ("int cube_case = 0;\nfor (int c = 0; c < 8; ) {\n"
+            "    if (texelFetch(density, cell + CORNER[c], 0).r >= 0.0) cube_case |= 1 << c;\n}")
+    verdict = mcx.check_case_index(code)
+    assert not verdict.passed
+    assert "your code, line 2: this 'for' loop never ends" in verdict.message, verdict.message
+    assert "outtripos" not in verdict.message
+
+
 def test_a_loop_changed_through_a_function_is_not_called_endless():
     (loop,) = loops.loops_in("for (int i = 0; i < 10; ) { advance(i); }")
     assert loop.endless is None

@@ -1,7 +1,11 @@
-"""``program[name]`` for a uniform a program lacks names the uniform and the shader files, and
-says why (issue 22, item 6: a shader edited on disk that leaves ``self_shadow`` unused gave a
-bare ``KeyError: 'self_shadow'``)."""
+"""``program[name]`` for a uniform a program lacks: a shader edited on disk that leaves a
+uniform unused still draws, as GL draws it, with one warning naming the uniform and the file
+(it gave a bare ``KeyError: 'self_shadow'``, then a ``UniformError``); a name no file declares
+names the uniforms there are."""
 import shutil
+import warnings
+
+import numpy as np
 
 import pytest
 
@@ -24,17 +28,20 @@ def edited_shaders(tmp_path, monkeypatch):
     forget()  # none compiled from the copy outlives it
 
 
-def test_a_uniform_left_unused_by_an_edited_shader_is_named_with_its_file(edited_shaders):
+def test_a_uniform_left_unused_by_an_edited_shader_draws_with_one_warning(edited_shaders):
     frag = edited_shaders / "parallax" / "quad.frag"
     text = frag.read_text()
     assert "if (self_shadow && mode >= 4)" in text
+    plain = px.render("pom", size=32, self_shadow=False)
     frag.write_text(text.replace("if (self_shadow && mode >= 4)", "if (false && mode >= 4)"))
-    with pytest.raises(gl.UniformError) as info:
-        px.render("pom", size=32)
-    message = str(info.value)
-    assert "'self_shadow'" in message and "parallax/quad.frag" in message
-    assert "never uses it" in message
-    assert isinstance(info.value, KeyError)  # code catching KeyError still does
+    with pytest.warns(UserWarning, match="never uses it") as caught:
+        edited = px.render("pom", size=32, self_shadow=True)  # set, and ignored by the edit
+    (warning,) = [w for w in caught if "never uses it" in str(w.message)]
+    assert "'self_shadow'" in str(warning.message) and "parallax/quad.frag" in str(warning.message)
+    np.testing.assert_array_equal(edited, plain)  # drawn as the edit says: no self-shadow
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # said once per program and name
+        px.render("pom", size=32, self_shadow=True)
 
 
 def test_an_undeclared_uniform_lists_the_ones_there_are():

@@ -85,6 +85,14 @@ class ShaderError(Exception):
         super().__init__(f"{summary}\n{body}")
 
 
+def refused(origin: Origin, line: int, column: int | None, message: str) -> ShaderError:
+    """A :class:`ShaderError` raised before compiling, on the student's line (and column)."""
+    text = origin.lines[line - 1].strip() if 1 <= line <= len(origin.lines) else ""
+    where = f"{origin.label}, line {line}" + (f", column {column}" if column else "")
+    diagnostic = ShaderDiagnostic("source", origin.label, line, text, message, True, origin.owner)
+    return ShaderError(f"GLSL refused in {where}: {message}", [diagnostic], log="")
+
+
 # "function `main' redefined", "`float f(float)' has static recursion", "'x' : redefinition"
 _QUOTED_NAME = re.compile(r"[`'\"](?:\w+\s+)?(\w+)\s*(?:\([^)]*\))?['\"]")
 
@@ -101,7 +109,7 @@ def _retarget(diagnostic: ShaderDiagnostic, source: Source) -> ShaderDiagnostic:
     for origin in source.origins:
         if not origin.is_snippet:
             continue
-        code = strip_comments("\n".join(origin.lines)).splitlines()
+        code = strip_comments("\n".join(origin.lines)).split("\n")
         found = [i for i, text in enumerate(code, 1) if definition.search(text)]
         bodies = [i for i in found if not prototype.search(code[i - 1])]  # not 'float g(float);'
         line = (bodies or found or [None])[0]

@@ -5,8 +5,9 @@ loops share one counter: two loops of 40 000 iterations stop at 65 534 together,
 300 inside a loop of 300 at about 65 100), silently, where a GPU runs them all or hangs.  A
 surface made from such a density is wrong with no error.  So, before compiling:
 
-* a loop that never ends (``for (;;)``, ``while (true)``, a ``for`` whose condition's variable
-  nothing changes, such as one missing its ``i++``) is refused on its line, everywhere;
+* a loop that never ends (``for (;;)``, ``while (true)``, a ``for`` or ``while`` whose
+  condition's variable nothing changes, such as one missing its ``i++``, and with no
+  ``break``, ``return`` or ``discard`` in it) is refused on its line, everywhere;
 * where every loop has literal bounds (``for (int i = 0; i < 4000; i++)``), their iterations are
   added up (a nested loop's multiplied by its parents'): above the limit, on llvmpipe, the code
   is refused on the loop's line;
@@ -99,13 +100,28 @@ _PURE_CALLS = frozenset(
     "normalize texture textureLod texelFetch imageLoad noise Noise_LQ Noise_MQ Noise_HQ".split())
 
 
+# words followed by '(' that are statements, not calls: 'if (texelFetch(..., c) ...)' changes
+# nothing (read as a call, it made a loop missing its 'c++' look ended)
+_NOT_CALLS = frozenset("if while for switch return".split())
+
+
 def _changes(name: str, text: str) -> bool:
     """Whether ``text`` may change the variable ``name``: assigned, stepped, or passed to a
     function that is not one of GLSL's pure built-ins (it may take it ``inout``)."""
-    if re.search(rf"(\+\+|--)\s*\b{name}\b|\b{name}\b\s*(\+\+|--|[-+*/%&|^]?=(?!=))", text):
+    if re.search(rf"(\+\+|--)\s*\b{name}\b|\b{name}\b\s*(\+\+|--|(?:<<|>>|[-+*/%&|^])?=(?!=))",
+                 text):
         return True
-    return any(call.group(1) not in _PURE_CALLS
+    return any(call.group(1) not in _PURE_CALLS and call.group(1) not in _NOT_CALLS
                for call in re.finditer(rf"(\w+)\s*\([^;{{}}]*\b{name}\b", text))
+
+
+_LEAVES = re.compile(r"\b(break|return|discard)\b")
+
+
+def _leaves(body: str) -> bool:
+    """Whether ``body`` may leave its loop by itself: a ``break``, ``return`` or ``discard``
+    (one inside a nested loop counted too: a guess on the side of not refusing)."""
+    return bool(_LEAVES.search(body))
 
 
 def _for_count(init: str, condition: str, step: str) -> int | None:
@@ -155,9 +171,10 @@ def loops_in(code: str) -> list[Loop]:
             if tail:
                 paren = end + 1 + tail.end() - 1
                 condition = code[paren + 1:_matching(code, paren, "(", ")")]
+            always = _ALWAYS.match(condition) and condition.strip()
             loop = Loop(line, "do", None,
-                        "its 'while' condition is always true" if _ALWAYS.match(condition)
-                        and condition.strip() else None)
+                        "its 'while' condition is always true"
+                        if always and not _leaves(code[match.end():end + 1]) else None)
             found.append((at, end, loop))
             continue
         if kind == "while" and re.search(r"}\s*$", code[:at]) and _closes_do(code, at, found):
@@ -170,8 +187,15 @@ def loops_in(code: str) -> list[Loop]:
         end = _body_end(code, close + 1)
         body = code[close + 1:end + 1]
         if kind == "while":
-            endless = ("its condition is always true: it never ends"
-                       if _ALWAYS.match(header) else None)
+            endless = None
+            test = _CONDITION.match(header)
+            if _ALWAYS.match(header):
+                endless = "its condition is always true: it never ends"
+            elif test and not _changes(test.group(1), body):
+                endless = (f"nothing in it changes '{test.group(1)}', so its condition never "
+                           "becomes false")
+            if _leaves(body):
+                endless = None
             found.append((at, end, Loop(line, "while", None, endless)))
             continue
         parts = _split_header(header)
@@ -187,6 +211,8 @@ def loops_in(code: str) -> list[Loop]:
             if name and not _changes(name, step) and not _changes(name, body):
                 endless = (f"nothing changes '{name}', so its condition never becomes false "
                            f"(is '{name}++' missing?)")
+        if _leaves(body):
+            endless = None
         found.append((at, end, Loop(line, "for", _for_count(init, condition, step), endless)))
     return _nest(found)
 

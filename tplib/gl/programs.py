@@ -22,6 +22,7 @@ from .cache import ContextCache
 from .context import on_gl_thread
 from .objects import release_on_failure
 from .diagnostics import ShaderError, diagnose, strip_comments
+from .messages import _
 from .shaders import Source, _compiled_source
 
 CACHE_SIZE = 64
@@ -91,9 +92,9 @@ def _declared(sources) -> frozenset:
 
 
 class UniformError(KeyError):
-    """``program[name]`` for a uniform the program does not have: its message names the
-    uniform, the shader files and why (dropped by the compiler, or never declared); ``name`` is
-    the uniform's name alone."""
+    """``program[name]`` for a uniform the program does not have (never declared, or dropped
+    by the compiler where a student's snippet is in the program): its message names the
+    uniform, the shader files and why; ``name`` is the uniform's name alone."""
 
     def __init__(self, message: str, name: str = ""):
         super().__init__(message)
@@ -117,14 +118,49 @@ def _missing_uniform(obj, name) -> UniformError:
     return UniformError(why, str(name))
 
 
+class _Dropped:
+    """What ``program[name]`` gives for a uniform that the program's files declare and the
+    compiler dropped, in a program of files alone: setting it does nothing, as in GL."""
+
+    def __init__(self, name: str):
+        self.name, self.value = name, None
+
+    def write(self, data) -> None:
+        """Ignore ``data``, as GL ignores a value for a uniform it dropped."""
+
+
+def _dropped(obj, name) -> _Dropped | None:
+    """A :class:`_Dropped` for ``name``, warning once per program and name, when the program
+    was made from files alone (a shader edited on disk may leave a uniform unused, and GL draws
+    without it); None when a student's snippet is in it (the check says what the code does not
+    read) or when no file declares ``name``."""
+    extra = obj.extra if isinstance(obj.extra, dict) else {}
+    if extra.get("snippets") or str(name).split("[")[0] not in (extra.get("declared") or ()):
+        return None
+    warned = extra.setdefault("warned", set())
+    if name not in warned:
+        warned.add(name)
+        warnings.warn(_("{files} declares uniform {name!r} but never uses it, so the compiler "
+                        "dropped it and the value tplib gives it changes nothing (the picture "
+                        "is drawn without it). If you edited {files}, that is what your edit "
+                        "does.").format(files=extra.get("files", "the shader"), name=str(name)),
+                      UserWarning, stacklevel=3)
+    return _Dropped(str(name))
+
+
 class _Lookups:
-    """``program[name]`` raising :class:`UniformError` instead of a bare ``KeyError``."""
+    """``program[name]`` for a uniform the program lacks: :class:`_Dropped` when its files
+    declare it (a program of files alone), :class:`UniformError` otherwise, instead of a
+    bare ``KeyError``."""
 
     def __getitem__(self, name):
         try:
             return super().__getitem__(name)
         except KeyError:
-            raise _missing_uniform(self, name) from None
+            dropped = _dropped(self, name)
+            if dropped is None:
+                raise _missing_uniform(self, name) from None
+            return dropped
 
     def __setitem__(self, name, value):
         self[name].value = value
@@ -138,11 +174,13 @@ class _ComputeShader(_Lookups, moderngl.ComputeShader):
     pass
 
 
-def _tag(obj, sources, names):
+def _tag(obj, sources, names, snippets=None):
     """Record what :func:`set_uniforms` needs to tell a misspelt uniform from a dropped one,
-    and make ``obj[name]`` say which file lacks ``name`` (:class:`UniformError`)."""
+    and make ``obj[name]`` say which file lacks ``name`` (:class:`UniformError`), or, in a
+    program of files alone, ignore a dropped one (:func:`_dropped`)."""
     obj.extra = {"declared": _declared(sources),
-                 "files": " + ".join(f for f in names.values() if f), "warned": set()}
+                 "files": " + ".join(f for f in names.values() if f), "warned": set(),
+                 "snippets": bool(snippets)}
     if type(obj) is moderngl.Program:
         obj.__class__ = _Program
     elif type(obj) is moderngl.ComputeShader:
@@ -204,7 +242,7 @@ def program(ctx: moderngl.Context, *, vertex: str, fragment: str | None = None,
             prog = link(sources)
         except moderngl.Error:
             raise error from None
-    return _remember(ctx, key, _tag(prog, sources.values(), names), sources.values())
+    return _remember(ctx, key, _tag(prog, sources.values(), names, snippets), sources.values())
 
 
 def compute(ctx: moderngl.Context, name: str, *, snippets: dict[str, str] | None = None,
@@ -251,7 +289,8 @@ def compute(ctx: moderngl.Context, name: str, *, snippets: dict[str, str] | None
             shader = build(source)
         except moderngl.Error:
             raise error from None
-    return _remember(ctx, key, _tag(shader, [source], {"compute_shader": name}), [source])
+    return _remember(ctx, key, _tag(shader, [source], {"compute_shader": name}, snippets),
+                     [source])
 
 
 def _without_passed_blocks(sources, names, snippets, defines, error):

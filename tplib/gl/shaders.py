@@ -21,7 +21,8 @@ Directives understood by tplib (not GLSL)
                                      student's own lines once they passed); without a block
                                      source, the block's own lines (a comment: the blank)
 
-A snippet is checked before it reaches the compiler (:mod:`tplib.gl.student_code`), and the
+A snippet is checked before it reaches the compiler (:mod:`tplib.gl.student_code`; it may not
+``#include``: the stage files include what they need), and the
 driver's log is mapped back to origins by :mod:`tplib.gl.diagnostics`.
 """
 from __future__ import annotations
@@ -31,8 +32,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .diagnostics import LINE_BLOCK, Origin, ShaderError, strip_comments
-from .student_code import (SNIPPET_LABEL, SNIPPET_LABELS, check_defines, check_snippet,
-                           compilable, refused)
+from .student_code import SNIPPET_LABEL, SNIPPET_LABELS, check_defines, check_snippet
+from .student_text import compilable, student_lines
 
 _INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"\s*$')
 _SNIPPET = re.compile(r"^\s*#\s*snippet\s+(\w+)\s*$")
@@ -317,7 +318,7 @@ def _compiled_source(name: str, snippets: dict[str, str] | None = None,
                     used.add(key)
                 else:
                     filled_blocks.append((key, filled))
-                s_index = expand_snippet(key, stack + (path,), filled,
+                s_index = expand_snippet(key, filled,
                                          from_source=key not in snippets)
                 out.append(f"#line {index * LINE_BLOCK + end + 1}")
                 # a missing ';' is reported at the next statement, past any '#endif'
@@ -341,7 +342,7 @@ def _compiled_source(name: str, snippets: dict[str, str] | None = None,
                 if key not in snippets:
                     raise ValueError(f"{label}, line {number}: no code given for snippet {key!r}")
                 used.add(key)
-                s_index = expand_snippet(key, stack + (path,), snippets[key])
+                s_index = expand_snippet(key, snippets[key])
                 out.append(f"#line {index * LINE_BLOCK + number + 1}")
                 # the compiler meets the end of the student's code at the next line of code
                 code_after = strip_comments("\n".join(lines[number:])).splitlines()
@@ -351,8 +352,7 @@ def _compiled_source(name: str, snippets: dict[str, str] | None = None,
             else:
                 out.append(line)
 
-    def expand_snippet(key: str, stack: tuple[Path, ...], text: str,
-                       from_source: bool = False) -> int:
+    def expand_snippet(key: str, text: str, from_source: bool = False) -> int:
         """Write ``text``, the code of snippet ``key`` (numbered 1, 2, ... as the student wrote
         it); its index.  Lines ``from_source`` (the block source's) are compiled but never
         quoted in an error: their origin keeps blank lines."""
@@ -363,7 +363,7 @@ def _compiled_source(name: str, snippets: dict[str, str] | None = None,
             out.append(f"#line {emit_origin(Origin(_label(prelude), p_lines)) * LINE_BLOCK + 1}")
             out.extend(p_lines)
             text = "\n".join(text.split("\n")[text.file_lines:])
-        lines = text.splitlines() or [""]
+        lines = student_lines(text)
         shown = getattr(text, "shown", None) or lines  # an expression_body: the student's text
         label = SNIPPET_LABELS.get(key, SNIPPET_LABEL)
         if from_source:
@@ -372,19 +372,7 @@ def _compiled_source(name: str, snippets: dict[str, str] | None = None,
         index = emit_origin(origin)
         check_snippet(origin)
         out.append(f"#line {index * LINE_BLOCK + 1}")
-        for number, line in enumerate(compilable(lines), start=1):
-            inc = _INCLUDE.match(line)
-            if not inc:
-                out.append(line)
-                continue
-            try:
-                target = _resolve(inc.group(1))
-            except (FileNotFoundError, ValueError) as exc:
-                raise refused(origin, number, None, str(exc)) from None
-            if target not in included:
-                included.add(target)
-                expand(target, stack)
-            out.append(f"#line {index * LINE_BLOCK + number + 1}")
+        out.extend(compilable(lines))  # no '#include' in it: check_snippet refused those
         return index
 
     top = _resolve(name)

@@ -1,12 +1,15 @@
 """What a student's snippet may hold, checked before it reaches the compiler.
 
 A snippet is the student's own text, so what the compiler cannot report on the right line is
-refused here, on the student's line (:class:`ShaderError`, owner = the snippet's name):
-``#line`` and ``#version`` (they would break tplib's numbering), non-ASCII characters outside
-comments (Mesa reports them as "unexpected end of file"), an unclosed ``/*`` (reported at the
-end of the whole source otherwise), unbalanced brackets or ``#if``, and a ``#define`` of a name
-the template uses.  Above :data:`MAX_SNIPPET_CHARS` characters or :data:`MAX_SNIPPET_LINES`
-lines a snippet is refused with ``ValueError``.
+refused here, on the student's line (:class:`ShaderError`, owner = the snippet's name): a
+character GLSL does not read (:mod:`tplib.gl.student_text`, which also gives the snippet's lines
+as the student counts them), a directive that would break the template
+(:mod:`tplib.gl.directives`), more variables than the compiler handles in reasonable time or a
+binding tplib owns (:mod:`tplib.gl.resources`), an unclosed ``/*`` (reported at the end of the
+whole source otherwise), unbalanced brackets, a macro that grows past the size limit, a loop
+that never ends, and a ``#define`` of a name the template uses.  Above
+:data:`MAX_SNIPPET_CHARS` characters or :data:`MAX_SNIPPET_LINES` lines a snippet is refused
+with ``ValueError``.
 """
 from __future__ import annotations
 
@@ -14,7 +17,10 @@ import re
 
 from . import loops as _loops
 from .context import known_limits
-from .diagnostics import LINE_BLOCK, Origin, ShaderDiagnostic, ShaderError, strip_comments
+from .diagnostics import LINE_BLOCK, Origin, refused, strip_comments
+from .directives import check_directives
+from .resources import check_bindings, check_locals
+from .student_text import check_characters, student_lines
 
 SNIPPET_LABEL = "your code"
 # what the student reads for the snippets of the density pass: which of the two inputs it is
@@ -23,8 +29,7 @@ SNIPPET_LABELS = {"density": "your density", "library": "your library"}
 # thread's large stack (tplib.gl.context.GL_THREAD_STACK) this size compiles
 MAX_SNIPPET_CHARS = 200_000
 MAX_SNIPPET_LINES = LINE_BLOCK - 1  # the line numbering encodes the origin above this
-_DIRECTIVE = re.compile(r"^\s*#\s*(line|version)\b")
-_DEFINE = re.compile(r"^\s*#\s*define\s+(\w+)")
+_DEFINE = re.compile(r"^\s*#\s*(define|undef)\s+(\w+)")
 
 class _Expression(str):
     """A function body made from an expression; ``shown`` is the student's text."""
@@ -45,22 +50,14 @@ def expression_body(code: str) -> str:
         ``code`` is only a ``;`` or a comment.
     """
     visible = strip_comments(code)
-    visible = "\n".join(line.rstrip() for line in visible.rstrip().splitlines())
+    visible = "\n".join(line.rstrip() for line in student_lines(visible.rstrip()))
     visible = visible[:-1].rstrip() if visible.endswith(";") else visible
     if not visible.strip():
         raise ValueError("the expression is only a ';' or a comment: give a GLSL expression "
                          "such as '1.0 - length(ws)'")
     body = _Expression(f"return {visible};")
-    body.shown = code.splitlines()
+    body.shown = student_lines(code)
     return body
-
-
-def refused(origin: Origin, line: int, column: int | None, message: str) -> ShaderError:
-    """A :class:`ShaderError` raised before compiling, on the student's line."""
-    text = origin.lines[line - 1].strip() if 1 <= line <= len(origin.lines) else ""
-    where = f"{origin.label}, line {line}" + (f", column {column}" if column else "")
-    diagnostic = ShaderDiagnostic("source", origin.label, line, text, message, True, origin.owner)
-    return ShaderError(f"GLSL refused in {where}: {message}", [diagnostic], log="")
 
 
 def check_snippet(origin: Origin) -> None:
@@ -71,25 +68,18 @@ def check_snippet(origin: Origin) -> None:
             f"{origin.label} has {len(text)} characters in {len(origin.lines)} lines; the most "
             f"tplib compiles is {MAX_SNIPPET_CHARS} characters and {MAX_SNIPPET_LINES} lines "
             "(write a loop or a function instead of repeating terms)")
+    check_characters(origin)
     code = strip_comments(text)
     unclosed = code.find("/*")
     if unclosed >= 0:
         line = code.count("\n", 0, unclosed) + 1
         raise refused(origin, line, None, "this '/*' comment is never closed: add '*/'")
+    check_directives(origin, code)
     _check_balance(origin, code)
     check_macro_growth(origin, code)
+    check_bindings(origin, code)
+    check_locals(origin, code)
     check_loops(origin, code)
-    for number, line in enumerate(code.splitlines(), start=1):
-        directive = _DIRECTIVE.match(line)
-        if directive:
-            raise refused(origin, number, None,
-                           f"'#{directive.group(1)}' is not allowed in {origin.label}: tplib "
-                           "sets the GLSL version and numbers your lines itself; remove it")
-        for column, char in enumerate(line, start=1):
-            if ord(char) > 127:
-                raise refused(origin, number, column,
-                               f"column {column}: the character {char!r} is not ASCII; GLSL "
-                               "code is ASCII only (write it in a // comment if you need it)")
 
 
 def check_loops(origin: Origin, code: str) -> None:
@@ -129,7 +119,7 @@ def check_macro_growth(origin: Origin, code: str, limit: int | None = None) -> N
         return len(text) + sum(sizes[w] - len(w) for w in _WORD.findall(text) if w in sizes)
 
     total = 0
-    for number, line in enumerate(code.splitlines(), start=1):
+    for number, line in enumerate(code.split("\n"), start=1):
         definition = _DEFINITION.match(line)
         size = expanded(definition.group(3) if definition else line)
         if definition:
@@ -153,24 +143,13 @@ def unknown_loops(code: str) -> list[int]:
 
 
 _PAIRS = {")": "(", "}": "{"}
-_CONDITIONAL = re.compile(r"^\s*#\s*(if|ifdef|ifndef|endif)\b")
 
 
 def _check_balance(origin: Origin, code: str) -> None:
-    """Braces, parentheses and ``#if``/``#endif`` must pair up inside one snippet: otherwise
-    the compiler reports the end of the whole source, or a template line."""
+    """Braces and parentheses must pair up inside one snippet: otherwise the compiler reports
+    the end of the whole source, or a template line (directives: :mod:`tplib.gl.directives`)."""
     open_at: list[tuple[str, int]] = []
-    conditionals: list[int] = []
-    for number, line in enumerate(code.splitlines(), start=1):
-        directive = _CONDITIONAL.match(line)
-        if directive:
-            if directive.group(1) != "endif":
-                conditionals.append(number)
-            elif not conditionals:
-                raise refused(origin, number, None, "this '#endif' has no '#if' before it")
-            else:
-                conditionals.pop()
-            continue
+    for number, line in enumerate(code.split("\n"), start=1):
         if line.lstrip().startswith("#"):  # '#error (', '#define F(x)': not code brackets
             continue
         for char in line:
@@ -185,19 +164,6 @@ def _check_balance(origin: Origin, code: str) -> None:
         char, number = open_at[-1]
         closer = {v: k for k, v in _PAIRS.items()}[char]
         raise refused(origin, number, None, f"this '{char}' is never closed: add '{closer}'")
-    if conditionals:
-        raise refused(origin, conditionals[-1], None, "this '#if' has no '#endif'")
-
-
-def compilable(lines: list[str]) -> list[str]:
-    """The student's lines as sent to the compiler: non-ASCII inside comments (French
-    accents) become spaces, which no compiler chokes on; the lines shown stay the student's."""
-    text = "\n".join(lines)
-    if text.isascii():
-        return lines
-    kept = strip_comments(text)
-    return ["".join(c if c.isascii() or k != " " else " " for c, k in zip(line, blank))
-            for line, blank in zip(lines, kept.split("\n"))]
 
 
 def check_defines(origins: list[Origin]) -> None:
@@ -207,16 +173,16 @@ def check_defines(origins: list[Origin]) -> None:
     for origin in origins:
         if not origin.is_snippet:
             continue
-        for number, line in enumerate(strip_comments("\n".join(origin.lines)).splitlines(), 1):
+        for number, line in enumerate(strip_comments("\n".join(origin.lines)).split("\n"), 1):
             define = _DEFINE.match(line)
             if not define:
                 continue
-            name = define.group(1)
+            word, name = define.groups()
             used = next(((o, n) for o, n, text in template
                          if re.search(rf"\b{name}\b", strip_comments(text))), None)
             if used:
                 raise refused(origin, number, None,
-                               f"'#define {name}' changes `{name}`, which {used[0].label} uses "
+                               f"'#{word} {name}' changes `{name}`, which {used[0].label} uses "
                                f"(line {used[1]}); give your macro another name")
 
 
