@@ -13,6 +13,7 @@ Example
 from __future__ import annotations
 
 import math
+import sys
 from dataclasses import dataclass
 
 from .checks import Shown
@@ -49,6 +50,29 @@ def _check_id(pid) -> str:
     return pid
 
 
+def _finite(value, what: str, fix: str = "") -> float:
+    """``value`` (a real number) as a finite float, or a ValueError naming ``what`` and the
+    numbers a prediction takes: ``10**400`` does not fit a float (OverflowError otherwise),
+    and an infinite or NaN value can be neither guessed nor measured."""
+    try:
+        number = float(value)
+    except OverflowError:
+        number = math.inf
+    if not math.isfinite(number):
+        raise ValueError(_("{what} is {value}: a prediction compares finite numbers only, "
+                           "between -{largest:.3g} and {largest:.3g}.{fix}").format(
+            what=what, value=_shown(value), largest=sys.float_info.max,
+            fix=f" {fix}" if fix else ""))
+    return number
+
+
+def _shown(value) -> str:
+    """``value`` as the student wrote it, shortened when it is a huge integer."""
+    text = repr(value) if not isinstance(value, int) else str(value)
+    return text if len(text) <= 24 else _("a number of {digits} digits").format(
+        digits=len(text.lstrip("-")))
+
+
 def predict(pid: str, guess, *, choices=None, tolerance: float | None = None) -> Verdict:
     """Record the student's guess for prediction ``pid``, before the picture is drawn.
 
@@ -69,10 +93,23 @@ def predict(pid: str, guess, *, choices=None, tolerance: float | None = None) ->
     Verdict
         WAITING when nothing is guessed, NOTED once the guess is valid (the picture comes next);
         a WAITING saying what to write when the guess is not one of the choices or not a number.
+
+    Raises
+    ------
+    ValueError
+        A number that is not finite (inf, NaN) or does not fit a float (``10**400``), or a
+        ``tolerance`` that is not a finite number of at least 0.
     """
     _check_id(pid)
     _guesses.pop(pid, None)
     choices = None if choices is None else tuple(choices)
+    if tolerance is not None:
+        if not is_number(tolerance):
+            raise ValueError(f"tolerance must be a number of at least 0 (0.25 for 25 %), "
+                             f"got {tolerance!r}")
+        tolerance = _finite(tolerance, "tolerance")
+        if tolerance < 0:
+            raise ValueError(f"tolerance must be at least 0 (0.25 for 25 %), got {tolerance!r}")
     if guess is Ellipsis or guess is None:
         return Verdict("WAITING", _waiting_text(choices))
     if choices is not None:
@@ -81,10 +118,10 @@ def predict(pid: str, guess, *, choices=None, tolerance: float | None = None) ->
                 guess=guess, choices=", ".join(repr(c) for c in choices)))
         guess = guess.strip().lower()
     else:
-        if not is_number(guess) or not math.isfinite(guess):  # numpy scalars are numbers
+        if not is_number(guess):  # numpy scalars are numbers
             return Verdict("WAITING", _("write a number in the cell, got {guess!r}.").format(
                 guess=guess))
-        guess = float(guess)
+        guess = _finite(guess, _("your guess"), _("Write a finite number in the cell."))
     _guesses[pid] = (guess, choices, 0.25 if tolerance is None else float(tolerance))
     return Verdict("NOTED", _("your guess is {guess}; run the picture below and see.").format(
         guess=guess if choices else f"{guess:g}"))
@@ -115,6 +152,12 @@ def held(pid: str, measured, *, look: str) -> Verdict:
     Verdict
         HELD or MISSED, each with the measured value and ``look``; WAITING when no guess was
         recorded in this session.
+
+    Raises
+    ------
+    ValueError
+        A measured number that is not a number, not finite (inf, NaN: the measurement failed,
+        and no guess holds against it) or does not fit a float.
     """
     _check_id(pid)
     if pid not in _guesses:
@@ -125,7 +168,9 @@ def held(pid: str, measured, *, look: str) -> Verdict:
         measured_text = str(measured).strip().lower()
         right = guess == measured_text
     else:
-        measured = float(measured)
+        if not is_number(measured):
+            raise ValueError(f"the measured value of {pid} must be a number, got {measured!r}")
+        measured = _finite(measured, _("the measured value of {pid}").format(pid=pid))
         measured_text = _number_text(measured)
         right = abs(guess - measured) <= tolerance * max(abs(measured), 1e-12)
     if right:
