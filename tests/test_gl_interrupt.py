@@ -111,9 +111,14 @@ except KeyboardInterrupt:
     caught = time.perf_counter()
     busy = context._GL._current is not None  # the GL thread still on the interrupted job
     print("INTERRUPTED", f"{caught - sent[0]:.3f}", "busy" if busy else "idle", flush=True)
+import warnings
 before = time.perf_counter()
-volume = mc.build_density("1.0 - length(ws)", bounds=B, cells=4)
+with warnings.catch_warnings(record=True) as caught:
+    warnings.simplefilter("always")
+    volume = mc.build_density("1.0 - length(ws)", bounds=B, cells=4)
 print("WAITED", f"{time.perf_counter() - before:.3f}")  # for the interrupted job's last call
+told = [str(w.message) for w in caught if w.category is context.DriverBusyWarning]
+print("TOLD", told[0] if told else "-")
 grid = np.linspace(-1.5, 1.5, 5)
 x, y, z = np.meshgrid(grid, grid, grid, indexing="ij")
 print("NEXT", bool(np.allclose(volume, 1.0 - np.sqrt(x * x + y * y + z * z), atol=1e-5)))
@@ -132,3 +137,17 @@ def test_ctrl_c_reaches_the_caller_during_long_gl_work_and_the_next_call_works()
     # the interrupt did not wait for the GL job to end: the GL thread was still on it
     assert state == "busy", proc.stdout
     assert lines["NEXT"] == "True", proc.stdout
+    if float(lines["WAITED"]) > 1.0:  # a wait a student notices is said, with the time left
+        told = lines["TOLD"]
+        assert "waits for the one you interrupted" in told, proc.stdout
+        assert "cannot be cut and has run" in told
+        assert "s left" in told or "cannot tell how long it still takes" in told
+
+
+def test_the_driver_call_in_progress_is_told_with_its_time_left():
+    running = rawgl._Running("compile of a 10-character shader", 20.0)
+    assert rawgl.in_progress() is None
+    with running:
+        what, elapsed, expected = rawgl.in_progress()
+        assert what == "compile of a 10-character shader" and 0 <= elapsed < 5 and expected == 20.0
+    assert rawgl.in_progress() is None

@@ -36,7 +36,9 @@ The long work of a job (compiling, drawing, dispatching, waiting) runs in ctypes
 release the GIL, so the caller's wait is interrupted by Ctrl-C at once and the other threads
 run meanwhile.  The interrupted job is abandoned: it stops at its next long call
 (:data:`tplib.gl.rawgl.checkpoint`) and releases what it made; the driver call in progress
-cannot be cut, so the next job starts when that one returns.
+cannot be cut, so the next job starts when that one returns, and its caller is told so, with
+the time that call has run and the time left (:class:`DriverBusyWarning`, from
+:func:`tplib.gl.rawgl.in_progress`).
 
 Fork
 ----
@@ -68,11 +70,13 @@ from __future__ import annotations
 import os
 import queue
 import threading
+import warnings
 from concurrent.futures import Future
 from dataclasses import dataclass
 
 from . import rawgl, shader_cache
 from .cache import clear_all
+from .messages import _
 
 # Mesa reads these when an EGL display is first opened, perhaps by VTK before tplib's first
 # call: so at import
@@ -99,6 +103,10 @@ class GLUnavailableError(RuntimeError):
 
 class GLForkedError(RuntimeError):
     """A GL call in a process forked after the parent's GL context was made (see "Fork")."""
+
+
+class DriverBusyWarning(UserWarning):
+    """A call waits for the driver call of a job its caller interrupted (see "Interrupts")."""
 
 
 class _Abandoned(BaseException):
@@ -233,6 +241,7 @@ class _GLThread:
             if self._thread is None:
                 self._start()
         shader_cache.warn_once()  # a cache moved or turned off: said once, to the caller
+        self._say_if_still_interrupted()
         future: Future = Future()
         abandoned = threading.Event()
         self._jobs.put((fn, args, kwargs, future, abandoned))
@@ -241,6 +250,28 @@ class _GLThread:
         except BaseException:
             abandoned.set()  # Ctrl-C (or any exception) while waiting: the job stops early
             raise
+
+    def _say_if_still_interrupted(self) -> None:
+        """Warn (:class:`DriverBusyWarning`) when this call must wait for the driver call of a
+        job whose caller was interrupted (it cannot be cut), with the time it has run and the
+        time left, instead of a silent wait."""
+        current = self._current
+        running = rawgl.in_progress()
+        if current is None or not current.is_set() or running is None:
+            return
+        what, elapsed, expected = running
+        if expected is None:
+            left = _("tplib cannot tell how long it still takes")
+        elif expected > elapsed:
+            left = _("about {left:.0f} s left").format(left=max(1.0, expected - elapsed))
+        else:
+            left = _("that is longer than this machine's earlier compiles suggested (about "
+                     "{expected:.0f} s: it may be busy), so tplib cannot tell how long it still "
+                     "takes").format(expected=expected)
+        warnings.warn(_("this call waits for the one you interrupted: the driver's {what} cannot "
+                        "be cut and has run {elapsed:.0f} s; {left}. Your call runs right "
+                        "after.").format(what=what, elapsed=elapsed, left=left),
+                      DriverBusyWarning, stacklevel=4)
 
     def after_fork_in_child(self) -> None:
         """The child of a fork has no GL thread: refuse GL calls if the parent had one."""

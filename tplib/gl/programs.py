@@ -231,6 +231,7 @@ def program(ctx: moderngl.Context, *, vertex: str, fragment: str | None = None,
         failed = rawgl.precompile(texts, tuple(varyings))  # the long part, GIL released
         if failed is not None:  # moderngl's own words, without compiling again
             raise moderngl.Error(failed)
+        rawgl.checkpoint()  # interrupted meanwhile: not moderngl's compile too (GIL held)
         return release_on_failure(lambda: ctx.program(**texts, varyings=tuple(varyings)))
 
     try:
@@ -277,6 +278,7 @@ def compute(ctx: moderngl.Context, name: str, *, snippets: dict[str, str] | None
         failed = rawgl.precompile({"compute_shader": source.text})  # GIL released
         if failed is not None:  # moderngl's own words, without compiling again
             raise moderngl.Error(failed)
+        rawgl.checkpoint()  # interrupted meanwhile: not moderngl's compile too (GIL held)
         return release_on_failure(lambda: ctx.compute_shader(source.text))
 
     try:

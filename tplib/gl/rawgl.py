@@ -101,6 +101,55 @@ checkpoint = lambda: None  # noqa: E731 - tplib.gl.context sets it: raises if th
 """Called before each long call below; the GL thread's job stops there once its caller has
 been interrupted (Ctrl-C), instead of running its remaining passes."""
 
+
+# -- the driver call in progress -----------------------------------------------------------------
+COMPILE_SECONDS_PER_SQUARE_CHAR = 1.2e-10
+"""How long Mesa's compiler takes, per square character of source (it grows with the square,
+or faster: 38 kB in 0.17 s, 74 kB in 0.67 s, 147 kB in 2.7 s on llvmpipe with 2 cores to
+itself; 5 to 9 times that on a loaded machine); the first guess of :func:`in_progress`,
+measured again by each compile of the process of at least :data:`LEARN_FROM_CHARS`."""
+LEARN_FROM_CHARS = 4000  # below, the compiler's fixed cost hides its rate
+FIRST_DRAW_OF_COMPILE = 0.5
+"""The first draw or dispatch of a program turns it into machine code on llvmpipe: about this
+fraction of its compile's time (0.58 s after a compile of 2.7 s), at most."""
+
+_busy: list = [None]  # (what, started, expected seconds or None) of the call running now
+_learned = {"rate": COMPILE_SECONDS_PER_SQUARE_CHAR, "compile": 0.0}
+_drawn: set[int] = set()  # programs drawn or dispatched once (their machine code is made)
+
+
+class _Running:
+    """``with _Running(what, expected):`` around a driver call that cannot be cut."""
+
+    def __init__(self, what: str, expected: float | None):
+        self.entry = (what, time.perf_counter(), expected)
+
+    def __enter__(self):
+        _busy[0] = self.entry
+
+    def __exit__(self, *exc):
+        _busy[0] = None
+
+
+def in_progress() -> tuple[str, float, float | None] | None:
+    """The driver call the GL thread is in now, read from any thread: ``(what, seconds it has
+    run, seconds it is expected to take in all or None)``; None between calls."""
+    entry = _busy[0]
+    if entry is None:
+        return None
+    what, started, expected = entry
+    return what, time.perf_counter() - started, expected
+
+
+def _first_use(program_glo: int, what: str) -> _Running:
+    """The running record of a draw or dispatch: the machine code of a program not run yet is
+    made now (see :data:`FIRST_DRAW_OF_COMPILE`)."""
+    if program_glo in _drawn:
+        return _Running(what, None)
+    _drawn.add(program_glo)
+    return _Running(f"{what} (its first, which turns the shaders into machine code)",
+                    FIRST_DRAW_OF_COMPILE * _learned["compile"] or None)
+
 _uint, _int = ctypes.c_uint, ctypes.c_int
 _GEOMETRY_CAPTURE = {0x0000: 0x0000, 0x0001: 0x0001, 0x0003: 0x0001, 0x0004: 0x0004, 0x0005: 0x0004}
 # (a geometry shader's output, points, lines or triangles, strips captured as lists)
@@ -124,15 +173,17 @@ def draw(vao, mode: int, vertices: int, *, first: int = 0, instances: int = 1) -
     checkpoint()
     function("glUseProgram", None, _uint)(vao.program.glo)
     function("glBindVertexArray", None, _uint)(vao.glo)
-    function("glDrawArraysInstanced", None, _uint, _int, _int, _int)(
-        int(mode), int(first), int(vertices), int(instances))
+    with _first_use(vao.program.glo, "draw"):
+        function("glDrawArraysInstanced", None, _uint, _int, _int, _int)(
+            int(mode), int(first), int(vertices), int(instances))
 
 
 def dispatch(shader, x: int, y: int = 1, z: int = 1) -> None:
     """``compute_shader.run(x, y, z)`` with the GIL released."""
     checkpoint()
     function("glUseProgram", None, _uint)(shader.glo)
-    function("glDispatchCompute", None, _uint, _uint, _uint)(int(x), int(y), int(z))
+    with _first_use(shader.glo, "dispatch"):
+        function("glDispatchCompute", None, _uint, _uint, _uint)(int(x), int(y), int(z))
 
 
 def transform(vao, buffer, mode: int, vertices: int) -> None:
@@ -155,7 +206,9 @@ def transform(vao, buffer, mode: int, vertices: int) -> None:
         GL_TRANSFORM_FEEDBACK_BUFFER, 0, buffer.glo, 0, buffer.size)
     function("glEnable", None, _uint)(GL_RASTERIZER_DISCARD)
     function("glBeginTransformFeedback", None, _uint)(capture)
-    function("glDrawArraysInstanced", None, _uint, _int, _int, _int)(int(mode), 0, int(vertices), 1)
+    with _first_use(vao.program.glo, "draw"):
+        function("glDrawArraysInstanced", None, _uint, _int, _int, _int)(int(mode), 0,
+                                                                         int(vertices), 1)
     function("glEndTransformFeedback", None)()
     function("glDisable", None, _uint)(GL_RASTERIZER_DISCARD)
     function("glFlush", None)()
@@ -200,6 +253,39 @@ def _cache_entries() -> int:
     return count
 
 
+def _build(program: int, shaders: list[int], stages: dict[str, str], varyings) -> str | None:
+    """Compile ``stages`` into ``program`` (each shader made appended to ``shaders``) and link
+    it: None, or the failure as moderngl words it."""
+    for stage, text in stages.items():
+        shader = function("glCreateShader", _uint, _uint)(STAGE_TYPES[stage])
+        shaders.append(shader)
+        source = (ctypes.c_char_p * 1)(text.encode())
+        function("glShaderSource", None, _uint, _int, ctypes.POINTER(ctypes.c_char_p),
+                 ctypes.c_void_p)(shader, 1, source, None)
+        function("glCompileShader", None, _uint)(shader)
+        if not _status("Shader", shader, GL_COMPILE_STATUS):
+            return (f"GLSL Compiler failed\n\n{stage}\n{_UNDERLINE[stage]}\n"
+                    f"{_log('Shader', shader)}\n")
+        function("glAttachShader", None, _uint, _uint)(program, shader)
+    if varyings:
+        names = (ctypes.c_char_p * len(varyings))(*(v.encode() for v in varyings))
+        function("glTransformFeedbackVaryings", None, _uint, _int,
+                 ctypes.POINTER(ctypes.c_char_p), _uint)(program, len(varyings), names,
+                                                          GL_INTERLEAVED_ATTRIBS)
+    function("glLinkProgram", None, _uint)(program)
+    if not _status("Program", program, GL_LINK_STATUS):
+        return f"GLSL Linker failed\n\nProgram\n=======\n{_log('Program', program)}\n"
+    return None
+
+
+def _learn(stages: dict[str, str], seconds: float) -> None:
+    """Keep this compile's time: the next first draw's guess, and, for a source of at least
+    :data:`LEARN_FROM_CHARS`, the compiler's rate on this machine now."""
+    _learned["compile"] = seconds
+    if sum(len(text) for text in stages.values()) >= LEARN_FROM_CHARS:
+        _learned["rate"] = seconds / sum(len(text) ** 2 for text in stages.values())
+
+
 def precompile(stages: dict[str, str], varyings: tuple[str, ...] = ()) -> str | None:
     """Compile and link ``stages`` (moderngl's stage names to GLSL) as moderngl would, with the
     GIL released, so that moderngl's own compile of the same program, next, is a hit in Mesa's
@@ -218,31 +304,19 @@ def precompile(stages: dict[str, str], varyings: tuple[str, ...] = ()) -> str | 
     before = _cache_entries()
     start = time.perf_counter()
     program = function("glCreateProgram", _uint)()
-    shaders = []
+    shaders: list[int] = []
+    size = sum(len(text) for text in stages.values())
+    expected = _learned["rate"] * sum(len(text) ** 2 for text in stages.values())
     try:
-        for stage, text in stages.items():
-            shader = function("glCreateShader", _uint, _uint)(STAGE_TYPES[stage])
-            shaders.append(shader)
-            source = (ctypes.c_char_p * 1)(text.encode())
-            function("glShaderSource", None, _uint, _int, ctypes.POINTER(ctypes.c_char_p),
-                     ctypes.c_void_p)(shader, 1, source, None)
-            function("glCompileShader", None, _uint)(shader)
-            if not _status("Shader", shader, GL_COMPILE_STATUS):
-                return (f"GLSL Compiler failed\n\n{stage}\n{_UNDERLINE[stage]}\n"
-                        f"{_log('Shader', shader)}\n")
-            function("glAttachShader", None, _uint, _uint)(program, shader)
-        if varyings:
-            names = (ctypes.c_char_p * len(varyings))(*(v.encode() for v in varyings))
-            function("glTransformFeedbackVaryings", None, _uint, _int,
-                     ctypes.POINTER(ctypes.c_char_p), _uint)(program, len(varyings), names,
-                                                              GL_INTERLEAVED_ATTRIBS)
-        function("glLinkProgram", None, _uint)(program)
-        if not _status("Program", program, GL_LINK_STATUS):
-            return f"GLSL Linker failed\n\nProgram\n=======\n{_log('Program', program)}\n"
+        with _Running(f"compile of a {size:,}-character shader", expected):
+            failed = _build(program, shaders, stages, varyings)
     finally:
         for shader in shaders:
             function("glDeleteShader", None, _uint)(shader)
         function("glDeleteProgram", None, _uint)(program)
+        _learn(stages, time.perf_counter() - start)
+    if failed is not None:
+        return failed
     # Mesa writes the linked program into its cache on a thread of its own: wait for the entry
     # (a link that was itself a hit writes none, so the wait is bounded by the link's time)
     linked = time.perf_counter() - start
