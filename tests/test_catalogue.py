@@ -74,3 +74,29 @@ def test_the_verdicts_words_are_looked_up_when_shown(monkeypatch):
     assert str(passed) == "«PASS»: right" and str(failed) == "«FAIL»: wrong"
     assert "<b>«FAIL»</b>: wrong" in failed._repr_html_()
     assert passed.verdict == "PASS" and failed.verdict == "FAIL"  # the key stays the same
+
+
+def test_the_gl_layers_messages_go_through_the_catalogue(monkeypatch):
+    """tplib.gl imports nothing of tplib outside gl: tplib registers its lookup there
+    (tplib.gl.messages), so a refusal on the student's line follows the catalogue too."""
+    import tplib.gl as gl
+    from tplib.gl import messages
+    from tplib.gl.diagnostics import Origin
+    from tplib.gl.directives import check_directives
+
+    assert messages._lookup is i18n._
+    message = "this '#{word}' has no '#if' before it in {label}"
+    monkeypatch.setattr(i18n, "_translation", Marking([message]))
+    with pytest.raises(gl.ShaderError, match="«this '#elif' has no '#if' before it in your code»"):
+        check_directives(Origin("your code", ["#elif 1"], True, "q12"), "#elif 1")
+
+
+def test_extraction_sees_the_gl_layers_messages():
+    found = set()
+    for path in (TPLIB / "gl").glob("*.py"):
+        for _lineno, message, _comments, _context in extract.extract_from_file("python", path):
+            found.add(message)
+    from tplib.gl import environment
+
+    assert set(environment.OVERRIDES.values()) <= found
+    assert "this '#{word}' has no '#if' before it in {label}" in found

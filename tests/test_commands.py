@@ -13,9 +13,8 @@ from tplib.figures import write_figures
 
 pytestmark = pytest.mark.gl
 
-# EGL with no driver to load (glvnd finds no vendor): what a machine without Mesa's EGL
-# meets, the case the install hint is for (an x11 backend without a display gets advice of
-# its own: test_gl_advice)
+# EGL with no driver to load (glvnd finds no vendor, as on a machine without Mesa's EGL),
+# here because a variable says so: the advice names it (test_gl_advice: each cause its own)
 NO_CONTEXT = {**{k: v for k, v in os.environ.items() if k != "TPLIB_GL_BACKEND"},
               "__EGL_VENDOR_LIBRARY_FILENAMES": "/nonexistent/egl_vendor.json"}
 
@@ -28,11 +27,12 @@ def test_doctor_names_the_renderer_and_passes():
     assert "max 3D texture size" in proc.stdout and "OK" in proc.stdout
 
 
-def test_doctor_fails_with_the_install_hint_when_no_context():
+def test_doctor_fails_naming_the_variable_that_leaves_egl_no_driver():
     proc = subprocess.run([sys.executable, "-m", "tplib", "doctor"], capture_output=True,
                           text=True, env=NO_CONTEXT)
     assert proc.returncode == 1
-    assert "apt-get install libegl1" in proc.stdout
+    assert "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json" in proc.stdout
+    assert "apt-get install" not in proc.stdout  # the libraries are there
 
 
 def test_doctor_asks_glx_for_a_context_with_the_x11_backend():
@@ -45,7 +45,7 @@ def test_doctor_asks_glx_for_a_context_with_the_x11_backend():
     assert "DISPLAY=:99 could not be used" in proc.stdout
 
 
-def test_doctor_fails_with_the_install_hint_when_the_limits_cannot_be_read():
+def test_doctor_fails_naming_what_the_driver_lacks_when_the_limits_cannot_be_read():
     """A context whose driver lacks an entry point tplib needs is refused, not half used."""
     code = ("import sys, tplib.gl.rawgl as raw\n"
             "def missing(name): raise OSError('the GL driver does not provide glGetIntegerv')\n"
@@ -55,14 +55,15 @@ def test_doctor_fails_with_the_install_hint_when_the_limits_cannot_be_read():
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert proc.returncode == 1, proc.stdout + proc.stderr
     assert "limits could not be read: the GL driver does not provide glGetIntegerv" in proc.stdout
-    assert "apt-get install libegl1" in proc.stdout and "Traceback" not in proc.stderr
+    assert "lacks the GL driver does not provide glGetIntegerv" in proc.stdout
+    assert "apt-get install" not in proc.stdout and "Traceback" not in proc.stderr
 
 
-def test_figures_without_a_context_prints_the_install_hint_not_a_traceback(tmp_path):
+def test_figures_without_a_context_prints_the_advice_not_a_traceback(tmp_path):
     proc = subprocess.run([sys.executable, "-m", "tplib", "figures", "--out", str(tmp_path),
                            "--only", "q00_"], capture_output=True, text=True, env=NO_CONTEXT)
     assert proc.returncode == 1
-    assert "apt-get install libegl1" in proc.stderr and "Traceback" not in proc.stderr
+    assert "__EGL_VENDOR_LIBRARY_FILENAMES" in proc.stderr and "Traceback" not in proc.stderr
 
 
 def test_figures_writes_png_and_contact_sheet(tmp_path):

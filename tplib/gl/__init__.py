@@ -10,7 +10,7 @@ from .programs import (UniformError, compute, declared_uniforms, live_programs, 
                        source_uniforms)
 from .diagnostics import ShaderDiagnostic, ShaderError, strip_comments
 from .shaders import load_source, read_shader, shader_lines, shader_root, snippet_after
-from . import loops
+from . import environment, loops
 from .student_code import expression_body
 from .passes import (Scope, fullscreen_pass, layered_pass, read_records, read_texture,
                      render_pass, transform_feedback)

@@ -74,7 +74,7 @@ import warnings
 from concurrent.futures import Future
 from dataclasses import dataclass
 
-from . import rawgl, shader_cache
+from . import environment, rawgl, shader_cache
 from .cache import clear_all
 from .messages import _
 
@@ -85,17 +85,6 @@ rawgl.shader_cache_dir = shader_cache.private_cache()
 BACKENDS = ("egl", "x11")
 REQUIRED_GL_VERSION = 430  # compute shaders and SSBOs; 3D textures, GS and TF come with it
 GL_THREAD_STACK = 512 * 2**20  # bytes; Mesa's compiler recurses per term of an expression
-
-INSTALL_HINT = """\
-tplib renders offscreen with OpenGL >= 4.3 through EGL.  No such context could be made.
-Install an EGL loader and Mesa's EGL driver:
-  Debian/Ubuntu:  sudo apt-get install libegl1 libegl-mesa0 libgl1 libgl1-mesa-dri libgbm1
-  Fedora:         sudo dnf install mesa-libEGL mesa-dri-drivers
-  conda:          conda install -c conda-forge libegl libgl   (the glvnd loaders; the Mesa
-                  driver they load, libEGL_mesa, still comes from the system packages above)
-Without a GPU, Mesa's llvmpipe (software OpenGL 4.5) is used; with one, its vendor driver.
-Then check with:  python -m tplib doctor"""
-
 
 class GLUnavailableError(RuntimeError):
     """No OpenGL context with what the lab needs could be created."""
@@ -135,6 +124,7 @@ class Limits:
     max_shader_storage_block_size: int
     max_compute_shared_memory_size: int
     max_texture_size: int
+    compute_shaders: bool = True  # whether a compute shader can be made (see _has_compute)
 
     @property
     def software(self) -> bool:
@@ -335,30 +325,32 @@ def on_gl_thread() -> bool:
     return threading.current_thread() is _GL._thread
 
 
-def failure_advice(backend: str) -> str:
-    """What to do when no context could be made, for what this environment chose: the EGL
-    install hint only when nothing else explains the failure.
+def _offered(settings: dict) -> str | None:
+    """What the driver offers when asked for any context (its version and renderer), or None
+    when not even that can be made: measured for the advice of a failure."""
+    import moderngl
 
-    * ``MESA_GL_VERSION_OVERRIDE`` set: Mesa offers the version it names (below 4.3, no
-      context tplib can use; above what the driver has, none at all), whatever is installed;
-    * ``TPLIB_GL_BACKEND=x11``: GLX needs a display, and installing EGL changes nothing.
-    """
-    override = os.environ.get("MESA_GL_VERSION_OVERRIDE")
-    if override is not None:
-        return (f"MESA_GL_VERSION_OVERRIDE={override} is set in this environment: Mesa then "
-                f"offers OpenGL {override} instead of what the driver has, and tplib needs a "
-                f"{REQUIRED_GL_VERSION // 100}.{REQUIRED_GL_VERSION % 100 // 10} core context. "
-                "Unset it (unset MESA_GL_VERSION_OVERRIDE, or remove it from the kernel's "
-                "environment) and restart the kernel.\nThen check with:  python -m tplib doctor")
-    if backend == "x11":
-        display = os.environ.get("DISPLAY")
-        where = (f"DISPLAY={display} could not be used" if display
-                 else "DISPLAY is not set (no X server)")
-        return (f"TPLIB_GL_BACKEND=x11 asks for GLX, which needs an X display, and {where}. "
-                "Unset TPLIB_GL_BACKEND to render offscreen through EGL, which needs no display "
-                "(the default), or start tplib where an X server runs.\n"
-                "Then check with:  python -m tplib doctor")
-    return INSTALL_HINT
+    try:
+        ctx = moderngl.create_standalone_context(**settings)
+    except Exception:
+        return None
+    try:
+        return f"{ctx.info['GL_VERSION']}, {ctx.info['GL_RENDERER']}"
+    except Exception:  # a context that cannot even say what it is
+        return None
+    finally:
+        ctx.release()
+
+
+def _has_compute(ctx) -> bool:
+    """Whether this context makes a compute shader: not always so in a 4.3 context, e.g. with
+    ``MESA_EXTENSION_OVERRIDE=-GL_ARB_compute_shader`` and ``MESA_GL_VERSION_OVERRIDE=4.5``."""
+    try:
+        shader = ctx.compute_shader("#version 430\nlayout(local_size_x = 1) in;\nvoid main() {}\n")
+    except Exception:
+        return False
+    shader.release()
+    return True
 
 
 def _create_context(backend: str):
@@ -366,12 +358,13 @@ def _create_context(backend: str):
     try:
         import moderngl
     except ImportError as exc:  # pragma: no cover - moderngl is a hard dependency
-        raise GLUnavailableError(f"moderngl is not importable ({exc}).\n{INSTALL_HINT}") from exc
-    advice = failure_advice(backend)
+        raise GLUnavailableError(f"moderngl is not importable ({exc}).\n"
+                                 f"{environment.install_hint()}") from exc
+    settings = {"backend": backend} if backend != "x11" else {}  # x11: glcontext's default
     try:
-        settings = {"backend": backend} if backend != "x11" else {}  # x11: glcontext's default
         ctx = moderngl.create_standalone_context(require=REQUIRED_GL_VERSION, **settings)
     except Exception as exc:
+        advice = environment.failure_advice(backend, _offered(settings))
         raise GLUnavailableError(
             f"Could not create an OpenGL {REQUIRED_GL_VERSION // 100}.{REQUIRED_GL_VERSION % 100 // 10} "
             f"context with backend {backend!r}: {exc}\n{advice}"
@@ -379,9 +372,14 @@ def _create_context(backend: str):
     try:
         lim = _read_limits(ctx)
     except Exception as exc:  # e.g. no glGetIntegerv entry point: not a usable context
+        try:
+            offered = f"{ctx.info['GL_VERSION']}, {ctx.info['GL_RENDERER']}"
+        except Exception:
+            offered = None
         ctx.release()
         raise GLUnavailableError(
-            f"The OpenGL context was made but its limits could not be read: {exc}\n{advice}"
+            f"The OpenGL context was made but its limits could not be read: {exc}\n"
+            f"{environment.failure_advice(backend, offered, str(exc))}"
         ) from exc
     missing = [
         what
@@ -398,7 +396,7 @@ def _create_context(backend: str):
         ctx.release()
         raise GLUnavailableError(
             f"The OpenGL context ({lim.renderer}, {lim.version}) lacks: {', '.join(missing)}.\n"
-            f"{advice}"
+            f"{environment.failure_advice(backend, f'{lim.version}, {lim.renderer}', ', '.join(missing))}"
         )
     rawgl.mesa_driver = "mesa" in lim.version.lower()  # Mesa's cache makes precompile pay
     return ctx, lim
@@ -427,4 +425,5 @@ def _read_limits(ctx) -> Limits:
         max_shader_storage_block_size=geti("GL_MAX_SHADER_STORAGE_BLOCK_SIZE"),
         max_compute_shared_memory_size=rawgl.get_integer("GL_MAX_COMPUTE_SHARED_MEMORY_SIZE"),
         max_texture_size=geti("GL_MAX_TEXTURE_SIZE"),
+        compute_shaders=_has_compute(ctx),
     )

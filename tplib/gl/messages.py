@@ -32,3 +32,9 @@ def set_catalogue(lookup) -> None:
 def _(message: str) -> str:
     """``message`` in the chosen language (itself without a catalogue)."""
     return message if _lookup is None else _lookup(message)
+
+
+def N_(message: str) -> str:
+    """``message`` itself: marks a message defined before it is shown (a table), looked up
+    with :func:`_` where it is shown."""
+    return message

@@ -57,10 +57,26 @@ def auto_method(cells) -> str:
     return "compute" if int(np.prod(n)) > COMPUTE_ABOVE_CELLS else "transform_feedback"
 
 
+class NoComputeWarning(UserWarning):
+    """The context has no compute shaders: the marching cubes take the transform-feedback
+    path (said once per process)."""
+
+
+_said_no_compute = []
+
+
 def resolve_method(method: str, grid: Grid) -> str:
-    """``method`` checked against :data:`METHODS`, ``"auto"`` replaced by :func:`auto_method`."""
+    """``method`` checked against :data:`METHODS`, ``"auto"`` replaced by :func:`auto_method`;
+    ``"transform_feedback"`` wherever the context has no compute shaders, said once
+    (:class:`NoComputeWarning`, naming the cause: :func:`tplib.gl.environment.compute_advice`)."""
     choice("method", method, METHODS)
-    return auto_method(grid.cells) if method == "auto" else method
+    method = auto_method(grid.cells) if method == "auto" else method
+    if method == "compute" and not gl.limits().compute_shaders:
+        if not _said_no_compute:
+            _said_no_compute.append(True)
+            warnings.warn(gl.environment.compute_advice(), NoComputeWarning, stacklevel=3)
+        return "transform_feedback"
+    return method
 
 
 def surface_arguments(density, bounds, cells, library, interpolation, normals, gradient_step,

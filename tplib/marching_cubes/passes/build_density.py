@@ -140,7 +140,17 @@ def raise_if_non_finite(counter, grid: Grid) -> None:
 def check_finite_gl(ctx, texture, grid: Grid) -> None:
     """Count pass 1's NaN or infinite samples on the GPU (one invocation per row of samples,
     ``checks/finite.comp``) and refuse them (ValueError naming how many and the first's world
-    position), as numpy volumes are refused: one rule for both kinds of density."""
+    position), as numpy volumes are refused: one rule for both kinds of density.  Without
+    compute shaders (:attr:`tplib.gl.Limits.compute_shaders`) the samples are read back and
+    counted with numpy."""
+    if not gl.limits().compute_shaders:
+        volume = texture_to_volume(texture)
+        bad = ~np.isfinite(volume)
+        if bad.any():
+            first = np.argwhere(bad.transpose(2, 1, 0))[0][::-1]  # x fastest, as the GPU's
+            raise non_finite_error("your density", int(bad.sum()), tuple(int(i) for i in first),
+                                   grid, GLSL_NON_FINITE_FIX)
+        return
     program = gl.compute(ctx, "marching_cubes/checks/finite.comp")
     counter = non_finite_counter(ctx)
     counter.bind_to_storage_buffer(0)
