@@ -38,7 +38,7 @@ CAUSES = [
 ]
 
 
-@pytest.mark.parametrize("case", sampled(CAUSES, 2, ids=[c[1].split("=")[0] for c in CAUSES]))
+@pytest.mark.parametrize("case", sampled(CAUSES, 3, ids=[c[1].split("=")[0] for c in CAUSES]))
 def test_the_failure_names_its_own_cause_not_the_install_hint(case):
     env, words = case
     proc = _doctor(**env)

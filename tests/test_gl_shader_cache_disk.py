@@ -67,6 +67,7 @@ def test_a_nearly_full_temporary_folder_moves_the_cache_and_says_so(tmp_path):
     assert not list((tmp_path / "tmp").iterdir())  # nothing left in the full folder
 
 
+@pytest.mark.full  # ~2 s: a fresh process
 def test_no_folder_with_room_turns_the_cache_off_and_says_so(tmp_path):
     env = _env(tmp_path, FULL=f"{tmp_path / 'tmp'}:{tmp_path / 'cache'}", FREE="16384")
     proc, out = _run(FAKE_FULL + RENDER, env)
@@ -76,6 +77,7 @@ def test_no_folder_with_room_turns_the_cache_off_and_says_so(tmp_path):
     assert "turned off" in proc.stderr and "16 KiB free" in proc.stderr
 
 
+@pytest.mark.full  # ~2 s: a fresh process
 def test_the_cache_choice_of_the_environment_is_not_reported(tmp_path):
     env = _env(tmp_path, MESA_SHADER_CACHE_DISABLE="true")
     proc, out = _run(RENDER, env)
@@ -112,6 +114,7 @@ def _fill(folder: Path, leave: int) -> None:
             out.flush()
 
 
+@pytest.mark.full  # ~2 s: a fresh process (the faked folder above runs by default)
 def test_a_real_temporary_folder_with_16_kib_free_does_not_kill_the_first_link(tmp_path, tmpfs):
     # what killed the kernel (SIGBUS at the first program link): a nearly full /tmp
     small = tmpfs("256k")
