@@ -12,7 +12,7 @@ tables:
 * ``loop``: a density whose loop adds exactly 0 when it runs whole
   (``1 - length(ws) + (x - n)``, ``x`` counted up ``n`` times), extracted at 32³ on each path;
   ``points`` against the loop-free sphere's.  A loop the driver cuts shrinks the surface, or
-  (since issue 22) is refused before compiling: ``refused``.
+  is refused before compiling: ``refused``.
 * ``density``: densities of N sine terms (about 31 characters each), extracted at 12³ on each
   path, first call (compile + the first dispatch's machine code) and the same call again.
 * ``interrupt``: a fresh process runs the largest density, a thread sends it SIGINT after 1 s;
@@ -25,8 +25,8 @@ tables:
   run, what the compiler takes without the limit (``unlimited``).
 
 The machine may be shared: the load average is printed with the tables.  Nothing here is
-asserted (tests/test_gl_loops.py, tests/test_gl_interrupt.py, tests/test_gl_resources.py and
-tests/test_gl_shader_cache_disk.py assert the behaviour).
+asserted (tests/gl/test_loops.py, tests/gl/test_interrupt.py, tests/gl/test_resources.py and
+tests/gl/test_shader_cache_disk.py assert the behaviour).
 """
 from __future__ import annotations
 
@@ -84,8 +84,8 @@ def densities(sizes) -> list[tuple]:
 
 
 def interrupt(terms: int) -> list[tuple]:
-    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-    from test_gl_interrupt import INTERRUPTED
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "gl"))
+    from test_interrupt import INTERRUPTED
 
     code = long_density(terms, 0.125 + time.time() % 1)
     proc = subprocess.run([sys.executable, "-c", INTERRUPTED, code], capture_output=True,
@@ -105,7 +105,7 @@ def interrupt(terms: int) -> list[tuple]:
 LOCALS = r"""
 import resource, sys, time
 from tplib.gl import resources
-from tplib.parallax import exercises as px
+from tplib.student.checks import quad as px
 n = int(sys.argv[1])
 if sys.argv[2] == "unlimited":  # what the compiler takes without the limit
     resources.MAX_LOCAL_COMPONENTS = 10 ** 12

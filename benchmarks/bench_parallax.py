@@ -1,21 +1,22 @@
 """Part 1 speed: one 512² frame per mode, and the slider round trip (render + PNG encode).
 
 Run:  python benchmarks/bench_parallax.py
-Goals (issue 3): POM ≤ 16 ms a frame, slider round trip ≤ 50 ms.  The machine may be shared:
+Goals: POM ≤ 16 ms a frame, slider round trip ≤ 50 ms.  The machine may be shared:
 the table gives the median and the best of the repeats, and the ratio to the normal-mapped
 frame measured in the same run.
 
 A frame is timed on the GL thread (inside ``gl.call``): uniforms, texture binding, draw into a
 fresh framebuffer, read back, ``ctx.finish()`` before the clock stops.  The round trip is timed
 from the caller, as a slider callback sees it: ``tplib.parallax.render`` (validation, hop to the
-GL thread, frame) plus ``tplib.widgets.to_png``.  Medians of ``REPEATS`` after ``WARMUP``.
+GL thread, frame) plus ``tplib.display.image_view.to_png``.  Medians of ``REPEATS`` after ``WARMUP``.
 """
 from __future__ import annotations
 
 import statistics
 import time
 
-from tplib import gl, widgets
+from tplib import gl
+from tplib.display import image_view as widgets
 import tplib.parallax as px
 
 from tplib.parallax import renderer as _render

@@ -13,16 +13,16 @@ __version__ = "0.1.0"
 
 # The exercise blocks of the shaders are blank: the teacher's key (or the student's own lines,
 # once they passed) fills them, registered before any pass can run.
-from . import _blocks as _blocks  # noqa: E402
+from tplib.student import blocks as _blocks  # noqa: E402
 
 _blocks.register()
 
 # The GL layer's messages go through the one catalogue (it imports nothing of tplib itself).
-from . import i18n as _i18n  # noqa: E402
-from .gl import messages as _gl_messages  # noqa: E402
+from tplib import i18n as _i18n  # noqa: E402
+from tplib.gl import messages as _gl_messages  # noqa: E402
 
 _gl_messages.set_catalogue(_i18n._)
 
-from ._memory import after_each_cell as _after_each_cell  # noqa: E402
+from tplib.display.kernel_memory import after_each_cell as _after_each_cell  # noqa: E402
 
 _after_each_cell()  # in a kernel: freed memory goes back to the system after each cell

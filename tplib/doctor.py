@@ -12,10 +12,10 @@ import time
 
 import numpy as np
 
-from . import __version__
-from .gl import context, environment, shader_cache
-from .i18n import _
-from .start import first_picture
+from tplib import __version__
+from tplib.gl import context, environment, shader_cache
+from tplib.i18n import _
+from tplib.lessons.start_here import first_picture
 
 
 def _facts(out) -> None:

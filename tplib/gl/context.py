@@ -74,9 +74,9 @@ import warnings
 from concurrent.futures import Future
 from dataclasses import dataclass
 
-from . import environment, rawgl, shader_cache
-from .cache import clear_all
-from .messages import _
+from tplib.gl import environment, rawgl, shader_cache
+from tplib.gl.cache import clear_all
+from tplib.gl.messages import _
 
 # Mesa reads these when an EGL display is first opened, perhaps by VTK before tplib's first
 # call: so at import

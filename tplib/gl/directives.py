@@ -16,8 +16,8 @@ from __future__ import annotations
 
 import re
 
-from .diagnostics import Origin, refused
-from .messages import _
+from tplib.gl.diagnostics import Origin, refused
+from tplib.gl.messages import _
 
 _CONDITIONAL = re.compile(r"^\s*#\s*(if|ifdef|ifndef|elif|else|endif)\b(.*)$")
 _FORBIDDEN = re.compile(r"^\s*#\s*(line|version|include)\b")

@@ -13,7 +13,7 @@ import ctypes
 import os
 from pathlib import Path
 
-from .messages import N_, _
+from tplib.gl.messages import N_, _
 
 REQUIRED = "4.3"  # the context tplib asks for (tplib.gl.context.REQUIRED_GL_VERSION)
 

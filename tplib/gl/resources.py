@@ -27,8 +27,8 @@ import ast
 import operator
 import re
 
-from .diagnostics import Origin, refused
-from .messages import _
+from tplib.gl.diagnostics import Origin, refused
+from tplib.gl.messages import _
 
 MAX_LOCAL_COMPONENTS = 4096
 """The numbers (floats, ints, bools; a vec4 is 4, a mat4 16) a snippet's variables may hold in

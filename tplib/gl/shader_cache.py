@@ -37,7 +37,7 @@ import shutil
 import tempfile
 import warnings
 
-from .messages import _
+from tplib.gl.messages import _
 
 PRIVATE = "TPLIB_PRIVATE_SHADER_CACHE"  # the cache directory tplib made for this process
 PREFIX = "tplib-shader-cache-"  # + the pid of the process it belongs to + "-"

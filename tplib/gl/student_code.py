@@ -15,12 +15,12 @@ from __future__ import annotations
 
 import re
 
-from . import loops as _loops
-from .context import known_limits
-from .diagnostics import LINE_BLOCK, Origin, refused, strip_comments
-from .directives import check_directives
-from .resources import check_bindings, check_locals
-from .student_text import check_characters, student_lines
+from tplib.gl import loops as _loops
+from tplib.gl.context import known_limits
+from tplib.gl.diagnostics import LINE_BLOCK, Origin, refused, strip_comments
+from tplib.gl.directives import check_directives
+from tplib.gl.resources import check_bindings, check_locals
+from tplib.gl.student_text import check_characters, student_lines
 
 SNIPPET_LABEL = "your code"
 # what the student reads for the snippets of the density pass: which of the two inputs it is

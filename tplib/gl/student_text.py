@@ -24,8 +24,8 @@ from __future__ import annotations
 import re
 import unicodedata
 
-from .diagnostics import Origin, refused, strip_comments
-from .messages import _
+from tplib.gl.diagnostics import Origin, refused, strip_comments
+from tplib.gl.messages import _
 
 _LINE_END = re.compile(r"\r\n?")
 _PLAIN = re.compile(r"[ -~\t]*")

@@ -20,9 +20,9 @@ from typing import Callable
 
 import numpy as np
 
-from ... import gl
-from ...validate import finite
-from . import noise as _noise
+from tplib import gl
+from tplib.validate import finite
+from tplib.marching_cubes.densities import noise as _noise
 
 GUARD = 1e-3  #: smallest length 1/length is evaluated at (the ``0.001`` of the GLSL terms)
 
@@ -136,17 +136,17 @@ def noise_term(octaves=((1.0, 1.0),), quality: str = "MQ", signed: bool = False,
     Parameters
     ----------
     octaves : sequence of (frequency, amplitude)
-        1 to 8 pairs, frequency > 0 (see :func:`tplib.marching_cubes.noise.octaves_glsl`).
+        1 to 8 pairs, frequency > 0 (see :func:`tplib.marching_cubes.densities.noise.octaves_glsl`).
     quality : {"LQ", "MQ", "HQ"}
         The lookup.
     signed : bool
         ``Noise_MQ`` (values in [-1, 1)) or ``Noise_MQ_unsigned`` ([0, 1)).
     seed : int
         Which volumes the numpy twin reads (the GPU reads those bound with
-        :func:`tplib.marching_cubes.noise.bind`: pass the same seed to the pass).
+        :func:`tplib.marching_cubes.densities.noise.bind`: pass the same seed to the pass).
     uniform : bool
         Read the octaves from ``noise_octave[k]`` (values from
-        :func:`tplib.marching_cubes.noise.octave_uniforms`): a frequency or amplitude change
+        :func:`tplib.marching_cubes.densities.noise.octave_uniforms`): a frequency or amplitude change
         then compiles nothing.
 
     Returns
@@ -243,7 +243,7 @@ def weight_uniforms(weights: dict) -> dict:
     -------
     dict
         ``{"term_weight": (w0, w1, ...)}``, one value per term of :data:`TERMS`, in order: the
-        ``uniforms=`` of :func:`tplib.marching_cubes.shading.surface`.
+        ``uniforms=`` of :func:`tplib.marching_cubes.surface_cache.surface`.
     """
     values = [0.0] * len(TERMS)
     for key, weight in weights.items():

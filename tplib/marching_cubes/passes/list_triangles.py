@@ -14,10 +14,10 @@ from __future__ import annotations
 import moderngl
 import numpy as np
 
-from ... import _key, gl
-from .. import tables
-from .build_density import density_texture_gl
-from ..grid import Grid, make_density, make_grid, too_big_advice
+from tplib import gl
+from tplib.marching_cubes import tables
+from tplib.marching_cubes.passes.build_density import density_texture_gl
+from tplib.marching_cubes.grid import Grid, make_density, make_grid, too_big_advice
 
 RECORD = np.dtype([("cell", "<i4", 3), ("edges", "<i4", 3)])
 """One record of :func:`list_triangles`: the cell (i, j, k) and the edges of one triangle."""
@@ -66,6 +66,10 @@ def table_textures_gl(ctx, scope):
     return counts, table
 
 
+TEXTURE_UNITS = {"case_triangles": 0, "triangle_table": 1, "density": 2}
+"""The texture unit the host binds each of pass 2's textures to, and sets its sampler to: the
+host's choice (the lab's C++ makes the same one)."""
+
 CELLS_PER_POINT = 8
 """Cells one geometry-shader invocation of list_triangles handles (a run along x).  The lab
 uses 1; llvmpipe pays per invocation, so runs of 8 are faster (``benchmarks/README.md``), with the
@@ -89,7 +93,7 @@ TRIANGLE_BYTES = RECORD.itemsize + 3 * 28  # a record and three VERTEX records o
 
 compute_path_holds = None
 """``compute_path_holds(grid, triangles)``: whether the compute path holds that surface, so
-that this path's refusal names it only then; set by :mod:`tplib.marching_cubes._compute` when
+that this path's refusal names it only then; set by :mod:`tplib.marching_cubes.fast_path` when
 it is imported (it imports this module, so this one cannot import it)."""
 
 
@@ -137,8 +141,7 @@ def triangle_records_gl(ctx, volume, grid: Grid, *, capacity: int | None = None,
                              geometry="marching_cubes/list_triangles.geom", defines=defines,
                              varyings=("outtripos", "outtriedge"), snippets=exercise)
         counts, table = table_textures_gl(ctx, scope)
-        # the units are the host's choice, and Q7's answer: the teacher's key holds them
-        units = _key.answer("q07")
+        units = TEXTURE_UNITS
         for sampler, texture in (("case_triangles", counts), ("triangle_table", table),
                                  ("density", volume)):
             texture.use(units[sampler])

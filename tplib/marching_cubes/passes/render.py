@@ -16,13 +16,14 @@ from dataclasses import dataclass
 import moderngl
 import numpy as np
 
-from ... import gl, preview
-from ...camera import UPS, OrbitCamera, up_turn
-from ...validate import choice, finite, in_range, picture_size
-from .gen_vertices import VERTEX
-from ..grid import vector3
-from ..mesh import mesh_vertices
-from ..textures import default_texture
+from tplib import gl
+from tplib.gl import draws
+from tplib.camera import UPS, OrbitCamera, up_turn
+from tplib.validate import choice, finite, in_range, picture_size
+from tplib.marching_cubes.passes.gen_vertices import VERTEX
+from tplib.marching_cubes.grid import vector3
+from tplib.marching_cubes.mesh import mesh_vertices
+from tplib.marching_cubes.textures import default_texture
 
 TEXTURINGS = ("none", "naive", "triplanar", "weights")
 COLOUR = (0.3, 0.27, 0.24)
@@ -123,7 +124,7 @@ def render(vertices, *, size=(512, 512), yaw: float = 30.0, pitch: float = 25.0,
                            up=up).matrices(lo, hi, width / height)
     picture = gl.call(_render_gl, np.ascontiguousarray(data), mvp, eye, light_direction(eye, up),
                       (width, height), style)
-    preview.record("surface", picture, **params)  # a view's live preview draws it too
+    draws.record("surface", picture, **params)  # a view's live preview draws it too
     return picture
 
 
@@ -143,7 +144,7 @@ def render_arguments(vertices, *, size=(512, 512), yaw: float = 30.0, pitch: flo
                      texture: np.ndarray | None = None, texture_scale: float = 1.0,
                      sharpness: float = 1.0, colour=COLOUR, background=BACKGROUND) -> dict:
     """The keywords of :func:`render`, validated, as pass 4 draws them (and as the browser's
-    preview, :mod:`tplib.preview_scene`, takes them), without drawing.
+    preview, :mod:`tplib.display.preview_scene`, takes them), without drawing.
 
     Returns
     -------
