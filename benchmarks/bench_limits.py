@@ -84,7 +84,8 @@ def densities(sizes) -> list[tuple]:
 
 
 def interrupt(terms: int) -> list[tuple]:
-    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "gl"))
+    tests = Path(__file__).resolve().parents[1] / "tests"
+    sys.path[:0] = [str(tests), str(tests / "gl")]  # test_interrupt imports its helpers by name
     from test_interrupt import INTERRUPTED
 
     code = long_density(terms, 0.125 + time.time() % 1)

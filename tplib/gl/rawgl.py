@@ -114,7 +114,7 @@ FIRST_DRAW_OF_COMPILE = 0.5
 fraction of its compile's time (0.58 s after a compile of 2.7 s), at most."""
 
 _busy: list = [None]  # (what, started, expected seconds or None) of the call running now
-_learned = {"rate": COMPILE_SECONDS_PER_SQUARE_CHAR, "compile": 0.0}
+_learned = {"rate": None, "compile": 0.0}  # the rate measured here, once a compile gives it
 _drawn: set[int] = set()  # programs drawn or dispatched once (their machine code is made)
 
 
@@ -278,6 +278,19 @@ def _build(program: int, shaders: list[int], stages: dict[str, str], varyings) -
     return None
 
 
+def _compile_rate() -> float:
+    """Seconds per square character: the last long compile's here; before one, the quiet
+    machine's rate times the machine's load per core (a compile shares the cores with the
+    processes that wait for them: 5 to 9 times slower at a load of 14 to 18 on 2 cores)."""
+    if _learned["rate"] is not None:
+        return _learned["rate"]
+    try:
+        load = os.getloadavg()[0] / (os.cpu_count() or 1)
+    except OSError:  # no load average here
+        load = 1.0
+    return COMPILE_SECONDS_PER_SQUARE_CHAR * max(1.0, load)
+
+
 def _learn(stages: dict[str, str], seconds: float) -> None:
     """Keep this compile's time: the next first draw's guess, and, for a source of at least
     :data:`LEARN_FROM_CHARS`, the compiler's rate on this machine now."""
@@ -306,7 +319,7 @@ def precompile(stages: dict[str, str], varyings: tuple[str, ...] = ()) -> str | 
     program = function("glCreateProgram", _uint)()
     shaders: list[int] = []
     size = sum(len(text) for text in stages.values())
-    expected = _learned["rate"] * sum(len(text) ** 2 for text in stages.values())
+    expected = _compile_rate() * sum(len(text) ** 2 for text in stages.values())
     try:
         with _Running(f"compile of a {size:,}-character shader", expected):
             failed = _build(program, shaders, stages, varyings)
