@@ -105,7 +105,7 @@ def _split_top(text: str, separator: str = ",") -> list[str]:
 def _statements(code: str):
     """``(text, line)`` of each piece of ``code`` between ``;``, ``{`` and ``}`` (outside
     parentheses), ``line`` where its first word is."""
-    start, depth = 0, 0
+    start, depth, line, counted = 0, 0, 1, 0
     for index, char in enumerate(code + ";"):
         depth += char == "("
         depth -= char == ")"
@@ -114,7 +114,9 @@ def _statements(code: str):
             stripped = piece.lstrip()
             if stripped:
                 at = start + len(piece) - len(stripped)
-                yield stripped, code.count("\n", 0, at) + 1
+                line += code.count("\n", counted, at)
+                counted = at
+                yield stripped, line
             start, depth = index + 1, 0
 
 
@@ -200,9 +202,9 @@ def check_locals(origin: Origin, code: str, limit: int | None = None) -> None:
 
 _OPAQUE = r"(?:[iu]?(?:sampler|image)\w+|atomic_uint)"
 _BINDABLE = re.compile(
-    rf"(?P<layout>layout\s*\((?P<settings>[^)]*)\)\s*)?(?P<qualifiers>(?:\w+\s+)*?)"
-    rf"(?:(?P<block>buffer|uniform)\s+(?P<block_name>\w+)\s*\{{|uniform\s+(?:\w+\s+)*?"
-    rf"(?P<opaque>{_OPAQUE})\s+(?P<opaque_name>\w+))")
+    rf"(?P<layout>\blayout\s*\((?P<settings>[^)]*)\)\s*)?(?P<qualifiers>(?:\w+\s+)*?)"
+    rf"(?:\b(?P<block>buffer|uniform)\s+(?P<block_name>\w+)\s*\{{|\buniform\s+(?:\w+\s+)*?"
+    rf"(?P<opaque>\b{_OPAQUE})\s+(?P<opaque_name>\w+))")
 _WHAT = {"buffer": "a storage buffer block", "uniform": "a uniform block",
          "sampler": "a texture sampler", "image": "an image", "atomic_uint": "an atomic counter"}
 
