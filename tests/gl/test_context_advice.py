@@ -81,10 +81,12 @@ print("COMPUTE", gl.limits().compute_shaders)
 with warnings.catch_warnings(record=True) as caught:
     warnings.simplefilter("always")
     auto = mc.extract("1.0 - length(ws)", bounds=B, cells=24)  # 'auto': compute above 16^3
-    asked = mc.extract("1.0 - length(ws)", bounds=B, cells=24, method="compute")
+    asked = mc.extract("1.0 - length(ws)", bounds=B, cells=24,
+                       options=mc.SurfaceOptions(method="compute"))
 told = [str(w.message) for w in caught if w.category.__name__ == "NoComputeWarning"]
 print("TOLD", len(told), told[0] if told else "-")
-tf = mc.extract("1.0 - length(ws)", bounds=B, cells=24, method="transform_feedback")
+tf = mc.extract("1.0 - length(ws)", bounds=B, cells=24,
+                options=mc.SurfaceOptions(method="transform_feedback"))
 print("SAME", np.array_equal(auto.points, tf.points) and np.array_equal(asked.points, tf.points),
       len(tf.points))
 try:

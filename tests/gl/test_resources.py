@@ -91,7 +91,8 @@ BINDINGS = [
 def test_a_binding_tplib_owns_is_refused_on_each_path(library, binding, what, method):
     density = GOOD + " + 0.0 * k" if "float k" in library else GOOD
     with pytest.raises(gl.ShaderError) as info:
-        mc.extract(density, library=library, bounds=B, cells=6, method=method)
+        mc.extract(density, bounds=B, cells=6,
+                   options=mc.SurfaceOptions(library=library, method=method))
     err = info.value
     assert err.owner == "library" and err.line == library.count("\n") + 1, str(err)
     assert binding in str(err) and what in str(err), str(err)
