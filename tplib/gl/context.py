@@ -24,16 +24,11 @@ the compiler goes), and snippets above :data:`tplib.gl.student_code.MAX_SNIPPET_
 
 Mesa's shader cache
 -------------------
-Mesa keeps compiled shaders on disk (``~/.cache/mesa_shader_cache``) and, with a warm cache,
-has been seen to accept a shader that a cold one refuses (``#version 450`` in a snippet).
-So that a result never depends on what an earlier run left there, tplib gives its process a
-cache of its own: an empty temporary directory (``MESA_SHADER_CACHE_DIR``, set when
-``tplib.gl`` is imported, before any EGL display is opened), removed by the next tplib process
-once this one has ended (not at exit: Mesa may still be writing into it then).
-Unless the environment sets ``MESA_SHADER_CACHE_DISABLE`` itself, then its choice stands.
-tplib keeps its own in-process program cache as well; the private Mesa cache is what lets a
-program compile without the GIL (:func:`tplib.gl.rawgl.precompile`: compiled once through
-ctypes, then moderngl's compile of the same source is a cache hit).
+tplib gives its process a Mesa shader cache of its own, in a folder with room for it, or turns
+it off and says so (:mod:`tplib.gl.shader_cache`): set when ``tplib.gl`` is imported, before
+any EGL display is opened.  tplib keeps its own in-process program cache as well; the private
+Mesa cache is what lets a program compile without the GIL (:func:`tplib.gl.rawgl.precompile`:
+compiled once through ctypes, then moderngl's compile of the same source is a cache hit).
 
 Interrupts
 ----------
@@ -41,7 +36,9 @@ The long work of a job (compiling, drawing, dispatching, waiting) runs in ctypes
 release the GIL, so the caller's wait is interrupted by Ctrl-C at once and the other threads
 run meanwhile.  The interrupted job is abandoned: it stops at its next long call
 (:data:`tplib.gl.rawgl.checkpoint`) and releases what it made; the driver call in progress
-cannot be cut, so the next job starts when that one returns.
+cannot be cut, so the next job starts when that one returns, and its caller is told so, with
+the time that call has run and the time left (:class:`DriverBusyWarning`, from
+:func:`tplib.gl.rawgl.in_progress`).
 
 Fork
 ----
@@ -72,71 +69,22 @@ from __future__ import annotations
 
 import os
 import queue
-import shutil
-import tempfile
 import threading
+import warnings
 from concurrent.futures import Future
 from dataclasses import dataclass
 
-from tplib.gl import rawgl
+from tplib.gl import environment, rawgl, shader_cache
 from tplib.gl.cache import clear_all
-
-_PRIVATE_CACHE = "TPLIB_PRIVATE_SHADER_CACHE"  # the cache directory tplib made for this process
-_CACHE_PREFIX = "tplib-shader-cache-"  # + the pid of the process it belongs to + "-"
-
-
-def _remove_stale_caches(folder: str) -> None:
-    """Remove the private caches of processes that have ended.
-
-    Not at exit: Mesa writes its cache on a thread of its own, which may still be writing as
-    the process exits, and complains on stderr when the folder has gone."""
-    for name in os.listdir(folder):
-        if not name.startswith(_CACHE_PREFIX):
-            continue
-        pid = name[len(_CACHE_PREFIX):].split("-", 1)[0]
-        if not pid.isdigit() or int(pid) == os.getpid():
-            continue
-        try:
-            os.kill(int(pid), 0)
-        except ProcessLookupError:
-            shutil.rmtree(os.path.join(folder, name), ignore_errors=True)
-        except OSError:  # alive, another user's
-            pass
-
-
-def _private_shader_cache() -> str | None:
-    """Make this process's own Mesa shader cache (see "Mesa's shader cache" above); None when
-    the environment chose itself.  A child process inherits the parent's variables: it is
-    told apart by ``TPLIB_PRIVATE_SHADER_CACHE`` and makes its own."""
-    inherited = os.environ.get(_PRIVATE_CACHE)
-    if "MESA_SHADER_CACHE_DISABLE" in os.environ and (
-            inherited is None or os.environ.get("MESA_SHADER_CACHE_DIR") != inherited):
-        return None
-    path = tempfile.mkdtemp(prefix=f"{_CACHE_PREFIX}{os.getpid()}-")
-    _remove_stale_caches(os.path.dirname(path))
-    os.environ.update(MESA_SHADER_CACHE_DISABLE="false", MESA_SHADER_CACHE_DIR=path,
-                      **{_PRIVATE_CACHE: path})
-    return path
-
+from tplib.gl.messages import _
 
 # Mesa reads these when an EGL display is first opened, perhaps by VTK before tplib's first
 # call: so at import
-rawgl.shader_cache_dir = _private_shader_cache()
+rawgl.shader_cache_dir = shader_cache.private_cache()
 
 BACKENDS = ("egl", "x11")
 REQUIRED_GL_VERSION = 430  # compute shaders and SSBOs; 3D textures, GS and TF come with it
 GL_THREAD_STACK = 512 * 2**20  # bytes; Mesa's compiler recurses per term of an expression
-
-INSTALL_HINT = """\
-tplib renders offscreen with OpenGL >= 4.3 through EGL.  No such context could be made.
-Install an EGL loader and Mesa's EGL driver:
-  Debian/Ubuntu:  sudo apt-get install libegl1 libegl-mesa0 libgl1 libgl1-mesa-dri libgbm1
-  Fedora:         sudo dnf install mesa-libEGL mesa-dri-drivers
-  conda:          conda install -c conda-forge libegl libgl   (the glvnd loaders; the Mesa
-                  driver they load, libEGL_mesa, still comes from the system packages above)
-Without a GPU, Mesa's llvmpipe (software OpenGL 4.5) is used; with one, its vendor driver.
-Then check with:  python -m tplib doctor"""
-
 
 class GLUnavailableError(RuntimeError):
     """No OpenGL context with what the lab needs could be created."""
@@ -144,6 +92,10 @@ class GLUnavailableError(RuntimeError):
 
 class GLForkedError(RuntimeError):
     """A GL call in a process forked after the parent's GL context was made (see "Fork")."""
+
+
+class DriverBusyWarning(UserWarning):
+    """A call waits for the driver call of a job its caller interrupted (see "Interrupts")."""
 
 
 class _Abandoned(BaseException):
@@ -172,6 +124,7 @@ class Limits:
     max_shader_storage_block_size: int
     max_compute_shared_memory_size: int
     max_texture_size: int
+    compute_shaders: bool = True  # whether a compute shader can be made (see _has_compute)
 
     @property
     def software(self) -> bool:
@@ -277,6 +230,8 @@ class _GLThread:
         with self._lock:
             if self._thread is None:
                 self._start()
+        shader_cache.warn_once()  # a cache moved or turned off: said once, to the caller
+        self._say_if_still_interrupted()
         future: Future = Future()
         abandoned = threading.Event()
         self._jobs.put((fn, args, kwargs, future, abandoned))
@@ -285,6 +240,28 @@ class _GLThread:
         except BaseException:
             abandoned.set()  # Ctrl-C (or any exception) while waiting: the job stops early
             raise
+
+    def _say_if_still_interrupted(self) -> None:
+        """Warn (:class:`DriverBusyWarning`) when this call must wait for the driver call of a
+        job whose caller was interrupted (it cannot be cut), with the time it has run and the
+        time left, instead of a silent wait."""
+        current = self._current
+        running = rawgl.in_progress()
+        if current is None or not current.is_set() or running is None:
+            return
+        what, elapsed, expected = running
+        if expected is None:
+            left = _("tplib cannot tell how long it still takes")
+        elif expected > elapsed:
+            left = _("about {left:.0f} s left").format(left=max(1.0, expected - elapsed))
+        else:
+            left = _("that is longer than this machine's earlier compiles suggested (about "
+                     "{expected:.0f} s: it may be busy), so tplib cannot tell how long it still "
+                     "takes").format(expected=expected)
+        warnings.warn(_("this call waits for the one you interrupted: the driver's {what} cannot "
+                        "be cut and has run {elapsed:.0f} s; {left}. Your call runs right "
+                        "after.").format(what=what, elapsed=elapsed, left=left),
+                      DriverBusyWarning, stacklevel=4)
 
     def after_fork_in_child(self) -> None:
         """The child of a fork has no GL thread: refuse GL calls if the parent had one."""
@@ -348,30 +325,32 @@ def on_gl_thread() -> bool:
     return threading.current_thread() is _GL._thread
 
 
-def failure_advice(backend: str) -> str:
-    """What to do when no context could be made, for what this environment chose: the EGL
-    install hint only when nothing else explains the failure.
+def _offered(settings: dict) -> str | None:
+    """What the driver offers when asked for any context (its version and renderer), or None
+    when not even that can be made: measured for the advice of a failure."""
+    import moderngl
 
-    * ``MESA_GL_VERSION_OVERRIDE`` set: Mesa offers the version it names (below 4.3, no
-      context tplib can use; above what the driver has, none at all), whatever is installed;
-    * ``TPLIB_GL_BACKEND=x11``: GLX needs a display, and installing EGL changes nothing.
-    """
-    override = os.environ.get("MESA_GL_VERSION_OVERRIDE")
-    if override is not None:
-        return (f"MESA_GL_VERSION_OVERRIDE={override} is set in this environment: Mesa then "
-                f"offers OpenGL {override} instead of what the driver has, and tplib needs a "
-                f"{REQUIRED_GL_VERSION // 100}.{REQUIRED_GL_VERSION % 100 // 10} core context. "
-                "Unset it (unset MESA_GL_VERSION_OVERRIDE, or remove it from the kernel's "
-                "environment) and restart the kernel.\nThen check with:  python -m tplib doctor")
-    if backend == "x11":
-        display = os.environ.get("DISPLAY")
-        where = (f"DISPLAY={display} could not be used" if display
-                 else "DISPLAY is not set (no X server)")
-        return (f"TPLIB_GL_BACKEND=x11 asks for GLX, which needs an X display, and {where}. "
-                "Unset TPLIB_GL_BACKEND to render offscreen through EGL, which needs no display "
-                "(the default), or start tplib where an X server runs.\n"
-                "Then check with:  python -m tplib doctor")
-    return INSTALL_HINT
+    try:
+        ctx = moderngl.create_standalone_context(**settings)
+    except Exception:
+        return None
+    try:
+        return f"{ctx.info['GL_VERSION']}, {ctx.info['GL_RENDERER']}"
+    except Exception:  # a context that cannot even say what it is
+        return None
+    finally:
+        ctx.release()
+
+
+def _has_compute(ctx) -> bool:
+    """Whether this context makes a compute shader: not always so in a 4.3 context, e.g. with
+    ``MESA_EXTENSION_OVERRIDE=-GL_ARB_compute_shader`` and ``MESA_GL_VERSION_OVERRIDE=4.5``."""
+    try:
+        shader = ctx.compute_shader("#version 430\nlayout(local_size_x = 1) in;\nvoid main() {}\n")
+    except Exception:
+        return False
+    shader.release()
+    return True
 
 
 def _create_context(backend: str):
@@ -379,12 +358,13 @@ def _create_context(backend: str):
     try:
         import moderngl
     except ImportError as exc:  # pragma: no cover - moderngl is a hard dependency
-        raise GLUnavailableError(f"moderngl is not importable ({exc}).\n{INSTALL_HINT}") from exc
-    advice = failure_advice(backend)
+        raise GLUnavailableError(f"moderngl is not importable ({exc}).\n"
+                                 f"{environment.install_hint()}") from exc
+    settings = {"backend": backend} if backend != "x11" else {}  # x11: glcontext's default
     try:
-        settings = {"backend": backend} if backend != "x11" else {}  # x11: glcontext's default
         ctx = moderngl.create_standalone_context(require=REQUIRED_GL_VERSION, **settings)
     except Exception as exc:
+        advice = environment.failure_advice(backend, _offered(settings))
         raise GLUnavailableError(
             f"Could not create an OpenGL {REQUIRED_GL_VERSION // 100}.{REQUIRED_GL_VERSION % 100 // 10} "
             f"context with backend {backend!r}: {exc}\n{advice}"
@@ -392,9 +372,14 @@ def _create_context(backend: str):
     try:
         lim = _read_limits(ctx)
     except Exception as exc:  # e.g. no glGetIntegerv entry point: not a usable context
+        try:
+            offered = f"{ctx.info['GL_VERSION']}, {ctx.info['GL_RENDERER']}"
+        except Exception:
+            offered = None
         ctx.release()
         raise GLUnavailableError(
-            f"The OpenGL context was made but its limits could not be read: {exc}\n{advice}"
+            f"The OpenGL context was made but its limits could not be read: {exc}\n"
+            f"{environment.failure_advice(backend, offered, str(exc))}"
         ) from exc
     missing = [
         what
@@ -411,7 +396,7 @@ def _create_context(backend: str):
         ctx.release()
         raise GLUnavailableError(
             f"The OpenGL context ({lim.renderer}, {lim.version}) lacks: {', '.join(missing)}.\n"
-            f"{advice}"
+            f"{environment.failure_advice(backend, f'{lim.version}, {lim.renderer}', ', '.join(missing))}"
         )
     rawgl.mesa_driver = "mesa" in lim.version.lower()  # Mesa's cache makes precompile pay
     return ctx, lim
@@ -440,4 +425,5 @@ def _read_limits(ctx) -> Limits:
         max_shader_storage_block_size=geti("GL_MAX_SHADER_STORAGE_BLOCK_SIZE"),
         max_compute_shared_memory_size=rawgl.get_integer("GL_MAX_COMPUTE_SHARED_MEMORY_SIZE"),
         max_texture_size=geti("GL_MAX_TEXTURE_SIZE"),
+        compute_shaders=_has_compute(ctx),
     )
