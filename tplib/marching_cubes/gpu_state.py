@@ -111,7 +111,8 @@ def units_gl(ctx):
     return rows
 
 
-def read_triangle_table(filtered: bool = False, *, half_texel: bool = False) -> np.ndarray:
+def read_triangle_table(filtered: bool = False, *, half_texel: bool = False,
+                        integer_filter: str = "nearest") -> np.ndarray:
     """The triangle table read back through the GPU by a shader (Q8).
 
     Parameters
@@ -124,6 +125,9 @@ def read_triangle_table(filtered: bool = False, *, half_texel: bool = False) -> 
     half_texel : bool
         With ``filtered``: add the half texel, ``(column + 0.5, case + 0.5) / (16, 256)``, so
         that the lookup lands on texel centres.
+    integer_filter : {"nearest", "linear"}
+        Unfiltered: the filter set on the integer texture that ``texelFetch`` reads (pass 2
+        sets NEAREST; LINEAR makes an integer texture incomplete, and every read returns 0).
 
     Returns
     -------
@@ -136,10 +140,14 @@ def read_triangle_table(filtered: bool = False, *, half_texel: bool = False) -> 
     if half_texel and not filtered:
         raise ValueError("half_texel is for the filtered lookup (filtered=True); texelFetch "
                          "takes integer texel indices")
-    return gl.call(_readback_gl, bool(filtered), bool(half_texel))
+    if integer_filter not in ("nearest", "linear"):
+        raise ValueError(f"integer_filter must be 'nearest' or 'linear', got {integer_filter!r}")
+    if filtered and integer_filter != "nearest":
+        raise ValueError("integer_filter is for the integer texture (filtered=False)")
+    return gl.call(_readback_gl, bool(filtered), bool(half_texel), integer_filter == "linear")
 
 
-def _readback_gl(ctx, filtered, half_texel):
+def _readback_gl(ctx, filtered, half_texel, linear_integer=False):
     prog = gl.program(ctx, vertex="marching_cubes/tools/table_readback.vert",
                       defines={"FILTERED": int(filtered),
                                "HALF_TEXEL": "0.5" if half_texel else "0.0"},
@@ -151,6 +159,8 @@ def _readback_gl(ctx, filtered, half_texel):
             texture.filter = (moderngl.LINEAR, moderngl.LINEAR)
         else:
             _, texture = table_textures_gl(ctx, scope)
+            if linear_integer:
+                texture.filter = (moderngl.LINEAR, moderngl.LINEAR)
         texture.use(0)
         prog["triangle_table"].value = 0
         vao = scope.track(ctx.vertex_array(prog, []))

@@ -14,7 +14,7 @@ from tplib.student import answers
 from tplib.i18n import _
 from tplib.validate import is_integer
 from tplib.marching_cubes import tables
-from tplib.marching_cubes.gpu_state import PASS_FILES, bound_textures, units_gl
+from tplib.marching_cubes.gpu_state import PASS_FILES, bound_textures, read_triangle_table, units_gl
 
 
 QUIZ_PASS = "list_triangles"
@@ -149,26 +149,6 @@ def layered_draw_source() -> str:
     raise LookupError("layered_pass has no 'if instanced:' branch any more")
 
 
-def _fetch_under_filter_gl(ctx, linear):
-    import moderngl
-
-    from tplib.marching_cubes.passes.list_triangles import table_textures_gl
-
-    prog = gl.program(ctx, vertex="marching_cubes/tools/table_readback.vert",
-                      defines={"FILTERED": 0, "HALF_TEXEL": "0.0"}, varyings=("entry",))
-    with gl.Scope() as scope:
-        _, texture = table_textures_gl(ctx, scope)
-        if linear:
-            texture.filter = (moderngl.LINEAR, moderngl.LINEAR)
-        texture.use(0)
-        prog["triangle_table"].value = 0
-        vao = scope.track(ctx.vertex_array(prog, []))
-        buffer, count = gl.transform_feedback(ctx, vao, mode=moderngl.POINTS, vertices=16 * 256,
-                                              record_dtype=np.float32, capacity=16 * 256)
-        scope.track(buffer)
-        return gl.read_records(buffer, count, np.float32).reshape(256, 16)
-
-
 def integer_table_filters() -> dict:
     """Pass 2's integer triangle table (``GL_R32I``, its ``isampler2D``) read with
     ``texelFetch``, first with the pass's NEAREST filter, then with LINEAR set on the same
@@ -186,7 +166,7 @@ def integer_table_filters() -> dict:
     table = tables.triangle_table()
     out = {}
     for name in ("NEAREST", "LINEAR"):
-        read = gl.call(_fetch_under_filter_gl, name == "LINEAR")
+        read = read_triangle_table(integer_filter=name.lower())
         out[name] = {"right": int((read == table).sum()),
                      "values": sorted(float(v) for v in np.unique(read))}
     return out
