@@ -245,7 +245,7 @@ def _polydata(arrays):
 
     triangles = arrays["triangles"]
     faces = np.column_stack([np.full(len(triangles), 3, np.int64), triangles]).ravel()
-    mesh = pv.PolyData(arrays["points"].astype(np.float64), faces)
+    mesh = pv.PolyData(arrays["points"], faces)
     mesh.point_data["Normals"] = arrays["normals"]
     mesh.point_data.active_normals_name = "Normals"
     mesh.point_data["occlusion"] = arrays["occlusion"]
