@@ -19,6 +19,7 @@ reason when Chromium or Playwright is missing; ``.ci/run`` installs Chromium fir
 from __future__ import annotations
 
 import sys
+import time
 
 import numpy as np
 import pytest
@@ -347,5 +348,85 @@ def test_dragging_the_picture_orbits_and_the_sliders_follow(lab, browser):
 
         value = yaw.press("ArrowRight")
         nb.wait_for_picture(here.picture(values={**values, "yaw": value}), img, tolerance=0)
+    finally:
+        nb.close()
+
+
+# -- tplib.display.pyvista_view: a pyvista mesh drawn by vtk.js, turned by the hand, offline ---
+
+PYVISTA_CELL = ("from tplib.display import pyvista_view as pvv\nfrom tplib.display.view3d import sphere\n"
+                "ball = sphere(resolution=24)\nball['position'][:, 0] *= 1.6   # not round: turning it shows\n")
+
+
+def _canvas_picture(canvas) -> np.ndarray:
+    import io
+
+    from PIL import Image
+
+    return np.asarray(Image.open(io.BytesIO(canvas.screenshot())).convert("RGB")).astype(int)
+
+
+def test_the_pyvista_view_turns_when_dragged_and_fetches_nothing(lab, browser):
+    """The view's canvas (vtk.js, in the cell's iframe) shows the mesh, and a drag across it
+    changes its pixels; the page asks nothing of any address but the lab's own server."""
+    from tplib.display import pyvista_view as pvv
+
+    if pvv.missing():
+        pytest.skip(f"not installed: {pvv.missing()}")
+    lab.write_notebook("pyvista_test.ipynb", [PYVISTA_CELL + "pvv.pyvista_view(ball, scalars='normal')"])
+    nb = bh.Notebook(lab, browser, "pyvista_test.ipynb")
+    asked = []
+    nb.page.context.on("request", lambda request: asked.append(request.url))
+    try:
+        nb.run_all()
+        frame = nb.page.locator(".tplib-pyvista-view iframe")
+        frame.scroll_into_view_if_needed()
+        canvas = nb.page.frame_locator(".tplib-pyvista-view iframe").locator("canvas")
+        canvas.wait_for(state="visible", timeout=60_000)
+        deadline = time.monotonic() + bh.PICTURE_TIMEOUT_S
+        while (before := _canvas_picture(canvas)).std() < 5:  # the mesh is drawn
+            assert time.monotonic() < deadline, "the pyvista view drew nothing"
+            time.sleep(0.5)
+        box = canvas.bounding_box()
+        x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+        nb.page.mouse.move(x, y)
+        nb.page.mouse.down()
+        for step in range(1, 21):
+            nb.page.mouse.move(x + 6 * step, y + 2 * step)
+            time.sleep(0.02)
+        nb.page.mouse.up()
+        time.sleep(0.5)
+        after = _canvas_picture(canvas)
+        changed = np.abs(after - before).max(axis=2) > 16
+        assert changed.mean() > 0.01, f"{changed.mean():.2%} of the canvas changed after a drag"
+        caption = nb.page.locator(".tplib-pyvista-view").inner_text()
+        assert "vtk.js" in caption
+        away = [url for url in asked if not url.startswith((lab.url, "data:", "blob:", "about:"))]
+        assert not away, f"the page asked past the lab's server: {away[:5]}"
+    finally:
+        nb.close()
+
+
+def test_without_trame_vtk_the_lab_orbit_view_says_why_and_turns(lab, browser):
+    """Where trame-vtk cannot be imported, the cell shows why, and the lab's orbit view of the
+    same mesh instead (the picture of tplib.display.view3d.show, exactly): dragging on it
+    changes the picture."""
+    from tplib.display.view3d import show, sphere
+
+    ball = sphere(resolution=24)
+    ball["position"][:, 0] *= 1.6
+    here = show(ball, window_size=(256, 192), smooth_shading=True)   # rendered by this process
+    lab.write_notebook("pyvista_missing_test.ipynb", [
+        PYVISTA_CELL + "pvv.REQUIRED = (*pvv.REQUIRED, 'tplib_no_such_package')\n"
+        "view = pvv.pyvista_view(ball, size=(256, 192))\nview"])
+    nb = bh.Notebook(lab, browser, "pyvista_missing_test.ipynb")
+    try:
+        nb.run_all()
+        note = nb.page.locator(".tplib-pyvista-fallback")
+        assert "tplib_no_such_package" in note.inner_text() and "orbit" in note.inner_text()
+        img = nb.picture_locator(0)
+        before = nb.wait_for_picture(here.view.image, img, tolerance=0)
+        bh.drag_picture(nb, img, dx=80, dy=-20, seconds=1.0)
+        nb.wait_for_change(before, img)
     finally:
         nb.close()
