@@ -217,7 +217,8 @@ def _run_child(mesh, request: dict) -> tuple[dict, str]:
                 seconds=CHILD_TIMEOUT_S)) from None
         answer = folder / "result.json"
         if done.returncode != 0 or not answer.is_file():
-            last = (done.stderr.strip().splitlines() or ["exit status {}".format(done.returncode)])
+            last = (done.stderr.strip().splitlines()
+                    or [_("exit status {code}").format(code=done.returncode)])
             raise RuntimeError(last[-1])
         page = folder / "view.html"
         return json.loads(answer.read_text()), (page.read_text() if page.is_file() else "")

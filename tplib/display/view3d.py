@@ -7,7 +7,8 @@ for it: a VTK render window costs a kernel 80 to 150 MiB that it keeps (a class 
 node: ``benchmarks/bench_class.py``).
 
 A pyvista mesh is taken as it is (its surface's triangles); pyvista and VTK stay for the tests
-that compare with VTK's contour filter and for 07's demonstration of VTK's EGL window.
+that compare with VTK's contour filter, for 07's demonstration of VTK's EGL window, and for
+03's pyvista view drawn by the browser, made in a child process (:mod:`.pyvista_view`).
 """
 from __future__ import annotations
 
