@@ -1,7 +1,9 @@
 """Every pass's output that an exercise block of the shaders feeds, drawn with the lines that
-fill the blocks before any answer: what tests/student/test_key_pictures.py compares, byte for byte,
-with the same outputs recorded before the answers moved out of the shaders into the teacher's
-key (tests/reference/key_pictures.json, made by ``python tests/key_pictures.py OUT.json``)."""
+fill the blocks: what tests/student/test_key_pictures.py compares, byte for byte, with the
+outputs recorded with the teacher's key (tests/reference/key_pictures.json, from before the
+answers moved out of the shaders) and before any answer (tests/reference/before_answers.json).
+``TPLIB_DRAW_WITH_KEY=1 python tests/key_pictures.py OUT.json`` records the first,
+``TPLIB_DRAW_WITH_KEY=0 python tests/key_pictures.py OUT.json`` the second."""
 from __future__ import annotations
 
 import hashlib
@@ -9,11 +11,12 @@ import json
 import sys
 
 import numpy as np
+from tplib.parallax import QuadView
 
 SPHERE = "1.0 - length(ws)"
 BOUNDS = ((-1.2,) * 3, (1.2,) * 3)
-PARALLAX_VIEWS = {"oblique": dict(camera_pitch=35.0, camera_yaw=20.0, size=96),
-                  "grazing": dict(camera_pitch=70.0, camera_yaw=-30.0, size=96)}
+PARALLAX_VIEWS = {"oblique": dict(view=QuadView(camera_pitch=35.0, camera_yaw=20.0), size=96),
+                  "grazing": dict(view=QuadView(camera_pitch=70.0, camera_yaw=-30.0), size=96)}
 
 
 def outputs() -> dict[str, np.ndarray]:
@@ -34,17 +37,20 @@ def outputs() -> dict[str, np.ndarray]:
     out["list_triangles"] = mc.list_triangles(SPHERE, **grid)
     for interpolation in ("midpoint", "linear"):
         for normals in ("face", "gradient"):
+            options = mc.SurfaceOptions(interpolation=interpolation, normals=normals,
+                                        occlusion_rays=4)
             out[f"gen_vertices_{interpolation}_{normals}"] = mc.gen_vertices(
-                SPHERE, interpolation=interpolation, normals=normals, occlusion_rays=4, **grid)
+                SPHERE, options=options, **grid)
     for method in ("transform_feedback", "compute"):
         for texturing in ("none", "naive", "triplanar", "weights"):
             out[f"picture_{method}_{texturing}"] = mc.picture(
-                SPHERE, bounds=BOUNDS, cells=16, size=(96, 96), texturing=texturing,
-                method=method)
+                SPHERE, bounds=BOUNDS, cells=16, size=(96, 96),
+                options=mc.SurfaceOptions(method=method), style=mc.Style(texturing=texturing))
         for interpolation in ("midpoint", "linear"):
+            options = mc.SurfaceOptions(method=method, normals="gradient",
+                                        interpolation=interpolation)
             out[f"extract_{method}_{interpolation}"] = np.asarray(
-                mc.extract(SPHERE, bounds=BOUNDS, cells=20, method=method, normals="gradient",
-                           interpolation=interpolation).points)
+                mc.extract(SPHERE, bounds=BOUNDS, cells=20, options=options).points)
     return out
 
 

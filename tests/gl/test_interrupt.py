@@ -34,7 +34,7 @@ def test_other_threads_run_while_a_long_density_compiles_and_runs():
         start = time.perf_counter()
         try:
             mesh = mc.extract(long_density(120, time.time() % 1), bounds=B, cells=12,
-                              method="compute")
+                              options=mc.SurfaceOptions(method="compute"))
         finally:
             end = time.perf_counter()
     assert len(mesh.points) > 0
@@ -105,7 +105,7 @@ def interrupt():
 threading.Thread(target=interrupt, daemon=True).start()
 start = time.perf_counter()
 try:
-    mc.extract(density, bounds=B, cells=12, method="compute")
+    mc.extract(density, bounds=B, cells=12, options=mc.SurfaceOptions(method="compute"))
     print("FINISHED", time.perf_counter() - start)
 except KeyboardInterrupt:
     caught = time.perf_counter()
