@@ -294,6 +294,10 @@ def test_marching_cubes_density_slice(open_notebook):
     nb = open_notebook("03_marching_cubes_passes.ipynb")
     nb.run_all()
     check_slider(nb, "slice")
+    from tplib.display import pyvista_view as pvv
+
+    if not pvv.missing():   # the same run: 03's pyvista view of the vertex buffer turns too
+        _drag_the_pyvista_view(nb)
 
 
 DENSITY_TERM, DENSITY_WEIGHT = "pillars", "pillars weight"
@@ -369,6 +373,30 @@ def _canvas_picture(canvas) -> np.ndarray:
     return np.asarray(Image.open(io.BytesIO(canvas.screenshot())).convert("RGB")).astype(int)
 
 
+def _drag_the_pyvista_view(nb) -> None:
+    """The first pyvista view's canvas shows a mesh, and a drag across it changes its pixels."""
+    nb.page.locator(".tplib-pyvista-view iframe").first.scroll_into_view_if_needed()
+    canvas = nb.page.frame_locator(".tplib-pyvista-view iframe >> nth=0").locator("canvas")
+    canvas.wait_for(state="visible", timeout=60_000)
+    deadline = time.monotonic() + bh.PICTURE_TIMEOUT_S
+    while (before := _canvas_picture(canvas)).std() < 5:  # the mesh is drawn
+        assert time.monotonic() < deadline, "the pyvista view drew nothing"
+        time.sleep(0.5)
+    box = canvas.bounding_box()
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    nb.page.mouse.move(x, y)
+    nb.page.mouse.down()
+    for step in range(1, 21):
+        nb.page.mouse.move(x + 6 * step, y + 2 * step)
+        time.sleep(0.02)
+    nb.page.mouse.up()
+    time.sleep(0.5)
+    after = _canvas_picture(canvas)
+    changed = np.abs(after - before).max(axis=2) > 16
+    assert changed.mean() > 0.01, f"{changed.mean():.2%} of the canvas changed after a drag"
+    assert "vtk.js" in nb.page.locator(".tplib-pyvista-view").first.inner_text()
+
+
 def test_the_pyvista_view_turns_when_dragged_and_fetches_nothing(lab, browser):
     """The view's canvas (vtk.js, in the cell's iframe) shows the mesh, and a drag across it
     changes its pixels; the page asks nothing of any address but the lab's own server."""
@@ -382,28 +410,7 @@ def test_the_pyvista_view_turns_when_dragged_and_fetches_nothing(lab, browser):
     nb.page.context.on("request", lambda request: asked.append(request.url))
     try:
         nb.run_all()
-        frame = nb.page.locator(".tplib-pyvista-view iframe")
-        frame.scroll_into_view_if_needed()
-        canvas = nb.page.frame_locator(".tplib-pyvista-view iframe").locator("canvas")
-        canvas.wait_for(state="visible", timeout=60_000)
-        deadline = time.monotonic() + bh.PICTURE_TIMEOUT_S
-        while (before := _canvas_picture(canvas)).std() < 5:  # the mesh is drawn
-            assert time.monotonic() < deadline, "the pyvista view drew nothing"
-            time.sleep(0.5)
-        box = canvas.bounding_box()
-        x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
-        nb.page.mouse.move(x, y)
-        nb.page.mouse.down()
-        for step in range(1, 21):
-            nb.page.mouse.move(x + 6 * step, y + 2 * step)
-            time.sleep(0.02)
-        nb.page.mouse.up()
-        time.sleep(0.5)
-        after = _canvas_picture(canvas)
-        changed = np.abs(after - before).max(axis=2) > 16
-        assert changed.mean() > 0.01, f"{changed.mean():.2%} of the canvas changed after a drag"
-        caption = nb.page.locator(".tplib-pyvista-view").inner_text()
-        assert "vtk.js" in caption
+        _drag_the_pyvista_view(nb)
         away = [url for url in asked if not url.startswith((lab.url, "data:", "blob:", "about:"))]
         assert not away, f"the page asked past the lab's server: {away[:5]}"
     finally:
