@@ -185,3 +185,17 @@ def test_no_network_and_no_vtk_in_the_caller(tmp_path):
         inet = [line for line in calls if "AF_INET" in line
                 and not re.search(r'inet_addr\("127\.|inet_pton\(AF_INET6, "::1"', line)]
         assert not inet, inet[:5]
+
+
+def test_a_mesh_without_triangles_is_said_not_run(monkeypatch):
+    """The vertex buffer before list_triangles emits a record: a sentence, no child process."""
+    from tplib.marching_cubes.passes.gen_vertices import VERTEX
+
+    def no_child(*_args, **_kwargs):
+        raise AssertionError("a child process was started for an empty mesh")
+
+    monkeypatch.setattr(pvv, "_run_child", no_child)
+    empty = np.zeros(0, VERTEX)
+    shown = pvv.pyvista_view(empty)._repr_html_()
+    assert "tplib-pyvista-empty" in shown and "no triangles" in shown
+    assert pvv.in_pyvista(empty, "print(mesh.area)") == pvv.empty_text()

@@ -48,6 +48,11 @@ CHILD_TIMEOUT_S = 300
 CODE_NAME = "<your pyvista code>"
 
 
+def empty_text() -> str:
+    """What the view and the filter say of a mesh without triangles (nothing is run)."""
+    return _("The mesh has no triangles: nothing for pyvista to draw or measure.")
+
+
 def missing() -> list[str]:
     """The packages of :data:`REQUIRED` that this Python cannot import (none imported here)."""
     return [name for name in REQUIRED if importlib.util.find_spec(name) is None]
@@ -105,9 +110,10 @@ def pyvista_view(mesh, *, scalars: str = "occlusion", size=(480, 360), title: st
 
     Returns
     -------
-    BrowserView, or tplib.display.orbit.OrbitView
+    BrowserView, tplib.display.orbit.OrbitView or IPython.display.HTML
         The browser's view; where pyvista or trame-vtk is missing or the child failed, the lab's
-        orbit view of the same mesh under a line saying why.
+        orbit view of the same mesh under a line saying why; for a mesh without triangles, that
+        line alone (:func:`empty_text`).
     """
     if scalars not in SCALARS:
         raise ValueError(_("scalars must be one of {allowed}, got {value!r}").format(
@@ -117,13 +123,18 @@ def pyvista_view(mesh, *, scalars: str = "occlusion", size=(480, 360), title: st
 
     request = {"view": {"scalars": scalars, "size": list(size), "yaw": finite("yaw", yaw),
                         "pitch": finite("pitch", pitch)}}
+    arrays = mesh_arrays(mesh)
+    if not len(arrays["triangles"]):
+        from IPython.display import HTML
+
+        return HTML(f'<div class="tplib-pyvista-empty">{html.escape(empty_text())}</div>')
     absent = missing()
     if absent:
         return _orbit_instead(mesh, _("The pyvista view needs {names}, not installed in this "
                                       "Python (pip install \"tplib[lab]\"): the lab's orbit view "
                                       "instead.").format(names=", ".join(absent)), size, title)
     try:
-        result, page = _run_child(mesh, request)
+        result, page = _run_child(arrays, request)
     except RuntimeError as exc:
         return _orbit_instead(mesh, _("The pyvista view could not be made ({reason}): the lab's "
                                       "orbit view instead.").format(reason=exc), size, title)
@@ -145,7 +156,8 @@ def in_pyvista(mesh, code: str) -> str:
     Returns
     -------
     str
-        What ``code`` printed, or, where pyvista is not installed, a sentence saying so.
+        What ``code`` printed, or, where pyvista is not installed or the mesh has no triangles,
+        a sentence saying so.
 
     Raises
     ------
@@ -155,11 +167,14 @@ def in_pyvista(mesh, code: str) -> str:
     if not isinstance(code, str) or not code.strip():
         raise ValueError(_("code must be Python using pyvista (a str), got {value!r}").format(
             value=code))
+    arrays = mesh_arrays(mesh)
+    if not len(arrays["triangles"]):
+        return empty_text()
     absent = missing()
     if absent:
         return _("This cell runs pyvista, which needs {names}, not installed in this Python "
                  "(pip install \"tplib[lab]\").").format(names=", ".join(absent))
-    result, _page = _run_child(mesh, {"code": code})
+    result, _page = _run_child(arrays, {"code": code})
     if result.get("error") and result.get("line"):
         raise ValueError(_("Your pyvista code failed on its line {line} ({source}): "
                            "{error}").format(**result))
@@ -200,9 +215,9 @@ def mesh_arrays(mesh) -> dict:
             "triangles": np.asarray(triangles, np.int64)}
 
 
-def _run_child(mesh, request: dict) -> tuple[dict, str]:
-    """Run the child on ``mesh`` and ``request``; return its result and its page ("" if none)."""
-    arrays = mesh_arrays(mesh)
+def _run_child(arrays: dict, request: dict) -> tuple[dict, str]:
+    """Run the child on the mesh's ``arrays`` (:func:`mesh_arrays`) and ``request``; return its
+    result and its page ("" if none)."""
     with tempfile.TemporaryDirectory(prefix="tplib-pyvista-") as folder:
         folder = Path(folder)
         np.savez(folder / "mesh.npz", **arrays)

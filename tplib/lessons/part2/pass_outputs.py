@@ -91,9 +91,9 @@ def records_count_text(passes) -> str:
 def vertex_mesh(passes):
     """The vertex buffer of ``passes`` as a welded mesh (this very buffer, a
     :class:`~tplib.marching_cubes.mesh.WeldedMesh`: no VTK), and the number of triangles
-    computing each surface point on average."""
+    computing each surface point on average (0 for an empty buffer)."""
     mesh = welded_mesh(passes.grid, passes.records, passes.vertices)
-    return mesh, len(passes.vertices) / mesh.n_points
+    return mesh, (len(passes.vertices) / mesh.n_points if mesh.n_points else 0.0)
 
 
 def show_vertex_mesh(passes, *, title: str = ""):
