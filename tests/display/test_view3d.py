@@ -91,7 +91,8 @@ print("vtk", sorted(m for m in sys.modules if m.split(".")[0] in ("pyvista", "vt
 def test_00s_sphere_and_03s_vertex_mesh_load_no_vtk():
     out = subprocess.run([sys.executable, "-c", PROBE], cwd=REPO, capture_output=True, text=True,
                          timeout=300, env={"PYTHONPATH": str(REPO), "PATH": "/usr/bin:/bin",
-                                           "LP_NUM_THREADS": "1"})
+                                           "LP_NUM_THREADS": "1",
+                                           "TPLIB_DRAW_WITH_KEY": "1"})  # the finished lab
     assert out.returncode == 0, out.stderr[-2000:]
     std, vtk = out.stdout.strip().splitlines()[-2:]
     assert int(std.split()[1]) > 20, std  # both views drew a surface
