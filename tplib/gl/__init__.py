@@ -10,7 +10,7 @@ from tplib.gl.programs import (UniformError, compute, declared_uniforms, live_pr
                        source_uniforms)
 from tplib.gl.diagnostics import ShaderDiagnostic, ShaderError, strip_comments
 from tplib.gl.shaders import load_source, read_shader, shader_lines, shader_root, snippet_after
-from tplib.gl import loops
+from tplib.gl import environment, loops
 from tplib.gl.student_code import expression_body
 from tplib.gl.passes import (Scope, fullscreen_pass, layered_pass, read_records, read_texture,
                      render_pass, transform_feedback)

@@ -33,6 +33,38 @@ def composite_error(volume, bounds, cells) -> tuple[float, float]:
     return float(np.abs(np.asarray(volume) - expected).max()), float(np.abs(expected).max())
 
 
+def layer_errors(volume, bounds) -> dict:
+    """Each layer k of pass 1's 3D texture (read back as ``volume``) against the composite's
+    density computed in numpy at the corners of slice k, and at those of slice k + 1.
+
+    Returns
+    -------
+    dict
+        ``shape``: the texture's texels (x, y, layers); ``own``: the largest difference of any
+        layer with its own slice; ``next``: the smallest, over the layers, of the largest
+        difference with the next slice (what a layer written one slice off would show);
+        ``largest``: the largest |density|, for scale.
+    """
+    volume = np.asarray(volume)
+    cells = tuple(n - 1 for n in volume.shape)
+    x, y, z = Grid(*bounds, cells).points().transpose(3, 0, 1, 2)
+    expected = shapes.composite_numpy(x, y, z)
+    own = np.abs(volume - expected).reshape(-1, volume.shape[2]).max(axis=0)
+    shifted = np.abs(volume[..., :-1] - expected[..., 1:]).reshape(-1, volume.shape[2] - 1)
+    return {"shape": volume.shape, "own": float(own.max()), "next": float(shifted.max(axis=0).min()),
+            "largest": float(np.abs(expected).max())}
+
+
+def layer_errors_text(volume, bounds) -> str:
+    """:func:`layer_errors` in two lines."""
+    m = layer_errors(volume, bounds)
+    nx, ny, nz = m["shape"]
+    return _("the 3D texture: {nx} × {ny} texels per layer, {nz} layers\n"
+             "each layer against the numpy density of its slice: largest difference {own:.1e}; "
+             "against the next slice: at least {next:.2f} (densities up to {largest:.0f})").format(
+        nx=nx, ny=ny, nz=nz, own=m["own"], next=m["next"], largest=m["largest"])
+
+
 def one_layer(volume, *args, **kwargs) -> bool:
     """True for a volume drawn before Q6: every slice on layer 0, the others left empty."""
     return not np.asarray(volume)[..., 1:].any()
@@ -112,9 +144,9 @@ def records_count_text(passes) -> str:
 def vertex_mesh(passes):
     """The vertex buffer of ``passes`` as a welded mesh (this very buffer, a
     :class:`~tplib.marching_cubes.mesh.WeldedMesh`: no VTK), and the number of triangles
-    computing each surface point on average."""
+    computing each surface point on average (0 for an empty buffer)."""
     mesh = welded_mesh(passes.grid, passes.records, passes.vertices)
-    return mesh, len(passes.vertices) / mesh.n_points
+    return mesh, (len(passes.vertices) / mesh.n_points if mesh.n_points else 0.0)
 
 
 @needs("q05", "q06", made_before=_no_record)  # before them, the vertex buffer is empty
