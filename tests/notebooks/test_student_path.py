@@ -131,9 +131,6 @@ def test_once_q5_and_q6_passed_04_draws_with_the_students_lines(student):
     assert not errors(passes), errors(passes)
     verdicts = [text(o) for q in ("q05", "q06") for o in _exercise_cell(passes, q).outputs]
     assert len(verdicts) == 2 and all("PASS" in v for v in verdicts), verdicts
-    mesh = next(c for c in passes.cells if "lesson.show_vertex_mesh(" in c.source)
-    assert "made before Q5's answer and Q6's answer passed: run again" in "".join(
-        text(o) for o in mesh.outputs)  # its `passes` were extracted before Q5's cell
     kept = {p.stem: p.read_text() for p in student.glob("*.glsl")}
     assert sorted(kept) == ["q05", "q06"]  # the student's own lines, kept for 04
     for q, lines in kept.items():

@@ -12,7 +12,8 @@ from tplib.lessons.part2.accuracy import brightness_ratio
 from tplib.lessons.part2.panels import rock_panel
 from tplib.lessons.part2.views import rock_surface
 from tplib.student.checks.shading import triplanar_weights
+from tplib.student.needs import waiting_for
 
 __all__ = ['ImageView', 'brightness_ratio', 'convergence', 'convergence_text', 'occlusion_figure',
            'occlusion_panel', 'rays_view', 'rock_panel', 'rock_surface', 'side_by_side', 'stretching',
-           'stretching_panel', 'triplanar_weights']
+           'stretching_panel', 'triplanar_weights', 'waiting_for']

@@ -236,6 +236,7 @@ def occlusion_by_zone(vertices, zones=OCCLUSION_ZONES) -> list[dict]:
     return out
 
 
+@needs(*SURFACE, made_before=lambda vertices, *a, **k: len(vertices["position"]) == 0)
 def occlusion_by_zone_text(vertices) -> str:
     """:func:`occlusion_by_zone` as a table."""
     lines = [_("zone (r = length(ws.xy))     vertices   median occ   median occ²")]

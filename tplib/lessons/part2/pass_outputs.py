@@ -33,6 +33,16 @@ def composite_error(volume, bounds, cells) -> tuple[float, float]:
     return float(np.abs(np.asarray(volume) - expected).max()), float(np.abs(expected).max())
 
 
+def one_layer(volume, *args, **kwargs) -> bool:
+    """True for a volume drawn before Q6: every slice on layer 0, the others left empty."""
+    return not np.asarray(volume)[..., 1:].any()
+
+
+def _no_record(passes, *args, **kwargs) -> bool:
+    """True for passes drawn before Q5 or Q6: no triangle."""
+    return len(passes.records) == 0
+
+
 def layer_errors(volume, bounds) -> dict:
     """Each layer k of pass 1's 3D texture (read back as ``volume``) against the composite's
     density computed in numpy at the corners of slice k, and at those of slice k + 1.
@@ -55,6 +65,7 @@ def layer_errors(volume, bounds) -> dict:
             "largest": float(np.abs(expected).max())}
 
 
+@needs("q06", made_before=one_layer)  # before it, every slice lands on layer 0
 def layer_errors_text(volume, bounds) -> str:
     """:func:`layer_errors` in two lines."""
     m = layer_errors(volume, bounds)
@@ -63,16 +74,6 @@ def layer_errors_text(volume, bounds) -> str:
              "each layer against the numpy density of its slice: largest difference {own:.1e}; "
              "against the next slice: at least {next:.2f} (densities up to {largest:.0f})").format(
         nx=nx, ny=ny, nz=nz, own=m["own"], next=m["next"], largest=m["largest"])
-
-
-def one_layer(volume, *args, **kwargs) -> bool:
-    """True for a volume drawn before Q6: every slice on layer 0, the others left empty."""
-    return not np.asarray(volume)[..., 1:].any()
-
-
-def _no_record(passes, *args, **kwargs) -> bool:
-    """True for passes drawn before Q5 or Q6: no triangle."""
-    return len(passes.records) == 0
 
 
 @needs("q06", made_before=one_layer)  # before it, pass 1 writes every slice on layer 0
