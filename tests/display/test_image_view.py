@@ -38,11 +38,11 @@ def browser_side(monkeypatch):
 
         def shown(change):
             formats.append(view.image_widget.format)
-            view._on_message(None, {"type": "shown", "frame": view.image_widget.frame}, [])
+            view.channel.receive({"type": "shown", "frame": view.image_widget.frame})
 
         view.image_widget.observe(shown, names="value")
         view.image_widget.send = lambda content, buffers=None: threading.Thread(
-            target=view._on_message, args=(None, {"type": "pong", "id": content["id"]}, [])).start()
+            target=view.channel.receive, args=({"type": "pong", "id": content["id"]},)).start()
         return formats
 
     return attach
@@ -140,7 +140,7 @@ def test_the_picture_carries_linked_values_and_the_sliders_trailing_messages_are
     view, angle, gain, drawn, _ = _linked_view(browser_side)
     assert view.image_widget.controls == {"angle": angle.model_id, "gain": gain.model_id}
     for v in (5, 9, 14):  # what picture.js sends while the slider is dragged
-        view._on_message(None, {"type": "values", "values": {"angle": v}}, [])
+        view.channel.receive({"type": "values", "values": {"angle": v}})
     wait_until_at_rest(view)
     assert drawn[-1] == (14, 0.5) and isinstance(drawn[-1][0], int)
     assert view.image_widget.value == widgets.to_png(picture_of(14 + 5))
@@ -155,7 +155,7 @@ def test_the_picture_carries_linked_values_and_the_sliders_trailing_messages_are
     wait_until_at_rest(view)
     assert drawn[-1] == (14, 0.8)
     renders = len(drawn)
-    view._on_message(None, {"type": "values", "values": {"gain": 0.8}}, [])  # the picture's, after
+    view.channel.receive({"type": "values", "values": {"gain": 0.8}})  # the picture's, after
     time.sleep(widgets.SETTLE_S * 2)
     assert len(drawn) == renders, drawn
     assert view.image_widget.value == widgets.to_png(picture_of(14 + 8))
@@ -163,7 +163,7 @@ def test_the_picture_carries_linked_values_and_the_sliders_trailing_messages_are
 
 def test_a_linked_slider_set_from_code_redraws_at_once(browser_side, monkeypatch):
     view, angle, gain, drawn, _ = _linked_view(browser_side)
-    view._on_message(None, {"type": "values", "values": {"angle": 7}}, [])
+    view.channel.receive({"type": "values", "values": {"angle": 7}})
     wait_until_at_rest(view)
     monkeypatch.setattr(widgets, "_from_widget_message", lambda: False)
     angle.value = 30
@@ -175,12 +175,12 @@ def test_a_linked_slider_set_from_code_redraws_at_once(browser_side, monkeypatch
 
 def test_the_same_values_twice_in_a_row_are_drawn_once(browser_side):
     view, angle, gain, drawn, _ = _linked_view(browser_side)
-    view._on_message(None, {"type": "values", "values": {"angle": 6}}, [])
-    view._on_message(None, {"type": "values", "values": {"angle": 6}}, [])  # two views, one page
+    view.channel.receive({"type": "values", "values": {"angle": 6}})
+    view.channel.receive({"type": "values", "values": {"angle": 6}})  # two views, one page
     wait_until_at_rest(view)
     assert drawn.count((6, 0.5)) == 1, drawn
-    view._on_message(None, {"type": "values", "values": {"angle": 8}}, [])
-    view._on_message(None, {"type": "values", "values": {"angle": 6}}, [])  # back: drawn again
+    view.channel.receive({"type": "values", "values": {"angle": 8}})
+    view.channel.receive({"type": "values", "values": {"angle": 6}})  # back: drawn again
     wait_until_at_rest(view)
     assert drawn[-1] == (6, 0.5)
     assert view.image_widget.value == widgets.to_png(picture_of(6 + 5))
@@ -225,10 +225,10 @@ def test_a_value_the_browser_previews_is_drawn_exactly_once_the_hand_rests(brows
     view, angle, gain, drawn, formats = _linked_view(browser_side)
     view.preview.ready, view.preview.follows = True, ["angle"]
     for v in (5, 6, 7):
-        view._on_message(None, {"type": "values", "values": {"angle": v}}, [])
+        view.channel.receive({"type": "values", "values": {"angle": v}})
     time.sleep(widgets.SETTLE_S * 4)
     assert drawn == [] and formats == [], (drawn, formats)
-    view._on_message(None, {"type": "rest", "values": {"angle": 9}}, [])
+    view.channel.receive({"type": "rest", "values": {"angle": 9}})
     wait_until_at_rest(view)
     assert drawn == [(9, 0.5)] and formats == ["png"], (drawn, formats)
     assert view.image_widget.value == widgets.to_png(picture_of(9 + 5))
@@ -254,12 +254,12 @@ def test_a_control_drawn_at_rest_gets_no_draft_while_it_moves(browser_side):
     formats = browser_side(view)
     assert view.at_rest == {"gain"}
     for g in (0.6, 0.7, 0.8):  # the followed slider dragged
-        view._on_message(None, {"type": "values", "values": {"gain": g}}, [])
+        view.channel.receive({"type": "values", "values": {"gain": g}})
         time.sleep(0.01)
     wait_until_at_rest(view)
     assert formats == ["png"] and drawn[1:] == [(0, 0.8)], (formats, drawn)
     assert view.image_widget.value == widgets.to_png(picture_of(8))
-    view._on_message(None, {"type": "values", "values": {"angle": 3}}, [])  # its own: live
+    view.channel.receive({"type": "values", "values": {"angle": 3}})  # its own: live
     wait_until_at_rest(view)
     assert formats[1:] == ["jpeg", "png"], formats
 

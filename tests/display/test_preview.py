@@ -18,6 +18,7 @@ import pytest
 import browser_harness as bh
 from view_rest import wait_until_at_rest
 from tplib.display import preview
+from tplib.display import messages
 from tplib.display import preview_scene
 
 reason = bh.skip_reason()
@@ -218,19 +219,20 @@ def test_link_previews_only_what_the_browser_drew_and_follows():
     from tplib.display.image_view import Picture
 
     picture = Picture()
-    link = preview_scene.Link(picture)
+    channel = messages.Channel(picture)
+    link = preview_scene.Link(picture, channel)
     with preview.recording() as calls:
         px.render(height_scale=0.05, size=16)
     values = link.drawn(calls, {"height_scale": 0.05, "mode": "normal"})
     assert values["height_scale"] == 0.05 and picture.scene["pass"] == "quad"
     before, after = {"height_scale": 0.05, "mode": "normal"}, {"height_scale": 0.07, "mode": "normal"}
     assert not link.previews(before, after)  # the browser has not said it drew the scene
-    link.on_message({"type": "preview", "ok": True, "id": "another scene"})
+    channel.receive({"type": "preview", "ok": True, "id": "another scene"})
     assert not link.previews(before, after)
-    link.on_message({"type": "preview", "ok": True, "id": picture.scene["id"]})
+    channel.receive({"type": "preview", "ok": True, "id": picture.scene["id"]})
     assert link.previews(before, after)
     assert not link.previews(before, {"height_scale": 0.07, "mode": "pom"})  # mode: not followed
-    link.on_message({"type": "preview", "ok": False, "id": picture.scene["id"]})  # no WebGL2
+    channel.receive({"type": "preview", "ok": False, "id": picture.scene["id"]})  # no WebGL2
     assert not link.previews(before, after)
 
 
@@ -262,7 +264,7 @@ def test_a_weight_dragged_in_05_sends_surfaces_not_pictures(monkeypatch):
     builder = DensityBuilder(step="pillars", cells=24, size=(96, 96))
     view, sent, formats = builder.view, {}, []
     first = view.image_widget.scene["id"]
-    view._on_message(None, {"type": "preview", "ok": True, "id": first}, [])
+    view.channel.receive({"type": "preview", "ok": True, "id": first})
     assert view.preview.ready and "pillars weight" not in view.preview.follows
     surfaces = view.image_widget.scene["surfaces"]
     assert surfaces["pillars weight"] == builder.sliders["pillars"].model_id
@@ -272,32 +274,32 @@ def test_a_weight_dragged_in_05_sends_surfaces_not_pictures(monkeypatch):
         if content["type"] == "blob":
             sent[content["key"]] = bytes(buffers[0])
         elif content["type"] == "ping":
-            threading.Thread(target=view._on_message,
-                             args=(None, {"type": "pong", "id": content["id"]}, [])).start()
+            threading.Thread(target=view.channel.receive,
+                             args=({"type": "pong", "id": content["id"]},)).start()
 
     def drawn(change):  # a swapped surface, drawn at once
         scene = change["new"]
-        view._on_message(None, {"type": "preview", "ok": True, "id": scene.get("id")}, [])
+        view.channel.receive({"type": "preview", "ok": True, "id": scene.get("id")})
         if scene.get("frame"):
-            view._on_message(None, {"type": "shown", "frame": scene["frame"]}, [])
+            view.channel.receive({"type": "shown", "frame": scene["frame"]})
 
     def shown(_change):
         formats.append(view.image_widget.format)
-        view._on_message(None, {"type": "shown", "frame": view.image_widget.frame}, [])
+        view.channel.receive({"type": "shown", "frame": view.image_widget.frame})
 
     view.image_widget.send = browser
     view.image_widget.observe(drawn, names="scene")
     view.image_widget.observe(shown, names="value")
     monkeypatch.setattr(widgets, "_from_widget_message", lambda: True)
     for weight in (1.3, 1.9, 2.4):  # what picture.js sends while the slider is dragged
-        view._on_message(None, {"type": "values", "values": {"pillars weight": weight}}, [])
+        view.channel.receive({"type": "values", "values": {"pillars weight": weight}})
         time.sleep(0.05)
     deadline = time.monotonic() + 20
     while time.monotonic() < deadline and view._job is not None:
         time.sleep(0.02)
     time.sleep(widgets.SETTLE_S * 3)  # the hand holds still, the button still down
     assert "final" not in [t[0] for t in view.timings]  # the exact picture waits for the rest
-    view._on_message(None, {"type": "rest", "values": {"pillars weight": 2.4}}, [])
+    view.channel.receive({"type": "rest", "values": {"pillars weight": 2.4}})
     wait_until_at_rest(view, timeout=20)
     kinds = [t[0] for t in view.timings]
     assert "surface" in kinds and "draft" not in kinds and kinds[-1] == "final", kinds

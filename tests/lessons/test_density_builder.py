@@ -90,12 +90,11 @@ def test_the_picture_carries_a_dragged_weight_and_draws_it(monkeypatch):
     view = b.view
     assert "pillars weight" in view.image_widget.controls
     monkeypatch.setattr(widgets, "_from_widget_message", lambda: True)  # as in a comm handler
-    view.image_widget.observe(lambda _c: view._on_message(
-        None, {"type": "shown", "frame": view.image_widget.frame}, []), names="value")
+    view.image_widget.observe(lambda _c: view.channel.receive({"type": "shown", "frame": view.image_widget.frame}), names="value")
     view.image_widget.send = lambda content, buffers=None: threading.Thread(
-        target=view._on_message, args=(None, {"type": "pong", "id": content["id"]}, [])).start()
+        target=view.channel.receive, args=({"type": "pong", "id": content["id"]},)).start()
     for weight in (1.3, 1.9, 2.4):  # what picture.js sends while the slider is dragged
-        view._on_message(None, {"type": "values", "values": {"pillars weight": weight}}, [])
+        view.channel.receive({"type": "values", "values": {"pillars weight": weight}})
     wait_until_at_rest(view, timeout=20)
     assert b.sliders["pillars"].value == 1.0  # the kernel's slider has not moved
     expected = DensityBuilder(step="pillars", cells=24, size=(96, 96))

@@ -27,6 +27,7 @@ from typing import Callable
 
 import numpy as np
 
+from tplib.display import messages
 from tplib.display import preview
 from tplib.display import preview_scene
 from tplib.i18n import _
@@ -120,10 +121,13 @@ class ImageView:
         self._redraw = None
         self._carried = set()  # linked values the picture sent since the controls' last message
         self._last_key = None  # the values of the last linked redraw
-        self.preview = preview_scene.Link(self.image_widget)
+        self.channel = messages.Channel(self.image_widget)
+        self.preview = preview_scene.Link(self.image_widget, self.channel)
         self._requested = None  # the values of the last request
         self.at_rest = frozenset()  # controls whose moves are drawn at rest only (interact)
-        self.image_widget.on_msg(self._on_message)
+        for kind, handler in (("rest", self._on_rest), ("shown", self._on_shown),
+                              ("values", self._on_linked_values), ("pong", self._on_pong)):
+            self.channel.on(kind, handler)
         if image is not None:
             self.show(image)
 
@@ -337,35 +341,54 @@ class ImageView:
         """Run ``callback`` in the handler of a widget message: ask the browser for a pong."""
         key = secrets.token_hex(4)
         self._followups[key] = callback
-        self.image_widget.send({"type": "ping", "id": key})
+        self.channel.send("ping", id=key)
 
-    def _on_message(self, _widget, content, _buffers):
-        kind = content.get("type") if isinstance(content, dict) else None
-        if kind in ("need", "preview"):
-            self.preview.on_message(content)
-        elif kind == "rest":  # the hand rests: the exact picture of the values drawn, now
-            values = content.get("values") or {}
-            if values and self.on_rest is not None:
-                self.on_rest(values)
-            elif values and self._linked:
-                self._on_values(values)
-            with self._cond:
-                self._resting = True
-                self._last_request = time.monotonic() - SETTLE_S
-                self._cond.notify_all()
-        elif kind == "shown":
-            with self._cond:
-                self._shown = max(self._shown, int(content.get("frame", 0)))
-                self._cond.notify_all()
-        elif kind == "values" and self._linked:
-            self._on_values(content.get("values") or {})
-        elif kind == "pong":
-            callback = self._followups.pop(content.get("id"), None)
-            if callback is not None:
-                try:
-                    callback()
-                except Exception as exc:  # shown to the student
-                    self.show_error(exc)
+    # -- the browser's messages (tplib.display.messages: checked before they come here)
+    def _on_rest(self, values):
+        """The hand rests: the exact picture of the values drawn, now."""
+        values = self._known(values, "rest")
+        if values and self.on_rest is not None:
+            self.on_rest(values)
+        elif values and self._linked:
+            self._on_values(values)
+        with self._cond:
+            self._resting = True
+            self._last_request = time.monotonic() - SETTLE_S
+            self._cond.notify_all()
+
+    def _on_shown(self, frame):
+        with self._cond:
+            self._shown = max(self._shown, int(frame))
+            self._cond.notify_all()
+
+    def _on_linked_values(self, values):
+        if self._linked and (values := self._known(values, "values")):
+            self._on_values(values)
+
+    def _known(self, values: dict, kind: str) -> dict:
+        """``values`` of the view's controls, each within its control's range: a value of a
+        control the view does not have, or out of its range, is ignored (and logged)."""
+        controls, kept = {**self.preview.controls, **self._controls}, {}
+        for name, value in values.items():
+            control = controls.get(name)
+            low, high = getattr(control, "min", None), getattr(control, "max", None)
+            if hasattr(control, "base"):  # a log slider: its min and max are exponents
+                low, high = control.base ** low, control.base ** high
+            if control is None or (isinstance(low, (int, float)) and isinstance(high, (int, float))
+                                   and not low - 1e-9 * abs(low) <= value <= high + 1e-9 * abs(high)):
+                self.channel.ignore(kind, f"{name}={value!r} is no value of this view's "
+                                              "controls")
+                continue
+            kept[name] = value
+        return kept
+
+    def _on_pong(self, id):
+        callback = self._followups.pop(id, None)
+        if callback is not None:
+            try:
+                callback()
+            except Exception as exc:  # shown to the student
+                self.show_error(exc)
 
     # -- controls linked to the picture
     def link(self, controls: dict, redraw: Callable[[dict], None]) -> None:

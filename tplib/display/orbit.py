@@ -94,7 +94,7 @@ class OrbitView:
         self.view.preview.extra = {"orbit": {
             "degrees_per_pixel": DEGREES_PER_PIXEL, "wheel_per_doubling": WHEEL_PER_DOUBLING,
             "pitch_limit": PITCH_LIMIT, "zoom_range": list(ZOOM_RANGE)}}
-        self.view.image_widget.on_msg(self._on_message)
+        self.view.channel.on("orbit", self._on_orbit)
         for name, control in self.controls.items():
             control.observe(lambda change, name=name: self._on_control(name, change["new"]),
                             names="value")
@@ -193,12 +193,9 @@ class OrbitView:
         finally:
             self._quiet = False
 
-    def _on_message(self, _widget, content, _buffers):
-        if isinstance(content, dict) and content.get("type") == "orbit":
-            try:
-                self.drag(content.get("dx", 0), content.get("dy", 0), content.get("wheel", 0))
-            except ValueError as exc:  # a malformed message: say so under the picture
-                self.view.show_error(exc)
+    def _on_orbit(self, dx, dy, wheel):
+        """The browser's drag (finite, in range: :mod:`tplib.display.messages` checked it)."""
+        self.drag(dx, dy, wheel)
 
     def close(self) -> None:
         """Close the picture, the sliders and the boxes (:meth:`ImageView.close`)."""

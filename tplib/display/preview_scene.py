@@ -198,12 +198,16 @@ class Link:
     ----------
     picture : tplib.display.image_view.Picture
         The view's picture widget (traits ``scene`` and ``scene_values``).
+    channel : tplib.display.messages.Channel
+        The picture's messages: the link handles the browser's ``need`` and ``preview``.
     extra : dict, optional
         Merged into every scene (the orbit's drag rules).
     """
 
-    def __init__(self, picture, extra: dict | None = None):
-        self.picture, self.extra = picture, dict(extra or {})
+    def __init__(self, picture, channel, extra: dict | None = None):
+        self.picture, self.channel, self.extra = picture, channel, dict(extra or {})
+        channel.on("need", self._on_need)
+        channel.on("preview", self._on_preview)
         self.ready = False
         self.controls: dict = {}  # {name: ipywidgets control}, set by the view
         self.surface_controls: tuple = ()  # names among them that make a new surface (swap)
@@ -265,7 +269,7 @@ class Link:
         if scene["program"] != self._scene["program"]:
             return False
         key = scene["vertices"]["key"]
-        self.picture.send({"type": "blob", "key": key}, buffers=[blobs[key].tobytes()])
+        self.channel.send("blob", key=key, buffers=[blobs[key].tobytes()])
         self.blobs = blobs
         self._static = digest(np.frombuffer(repr(sorted(scene.items())).encode(), np.uint8))
         self._scene = self.picture.scene = {**scene, "id": self._static, "frame": int(frame)}
@@ -280,18 +284,13 @@ class Link:
         changed = {name for name, value in after.items() if before.get(name, value) != value}
         return bool(changed) and changed <= set(self.follows if names is None else names)
 
-    def on_message(self, content: dict) -> bool:
-        """Handle the browser's ``need`` (send these blobs) and ``preview`` (drawn, or why
-        not) messages; False for any other message."""
-        kind = content.get("type")
-        if kind == "need":
-            for key in content.get("keys") or []:
-                if key in self.blobs:
-                    self.picture.send({"type": "blob", "key": key},
-                                      buffers=[self.blobs[key].tobytes()])
-        elif kind == "preview":  # an older scene's answer does not undo the current one's
-            if content.get("id") == self._static or not content.get("ok"):
-                self.ready = bool(content.get("ok")) and content.get("id") == self._static
-        else:
-            return False
-        return True
+    def _on_need(self, keys):
+        """The browser lacks these blobs: send those the scene has."""
+        for key in keys:
+            if key in self.blobs:
+                self.channel.send("blob", key=key, buffers=[self.blobs[key].tobytes()])
+
+    def _on_preview(self, ok, id, error=None):
+        """The browser drew the scene ``id`` (``ok``), or could not (``error``, why)."""
+        if id == self._static or not ok:  # an older scene's answer does not undo this one's
+            self.ready = ok and id == self._static
