@@ -32,6 +32,29 @@ def test_the_light_panel_draws_the_lit_quad_of_its_three_sliders():
         view.close()
 
 
+def test_the_light_panel_ignores_malformed_browser_messages_and_still_follows_its_sliders():
+    """What a broken page might send the light panel's picture: each is ignored (no
+    ValueError or TypeError in the handler), the picture stays, and a good value draws."""
+    box, view = light_panel()
+    try:
+        before = view.image.copy()
+        for values in ({"x": "abc"}, {"x": None}, {"x": float("nan")}, {"x": [1.0]},
+                       {"x": 10 ** 400}, {"z": -1.0}, {"x": 99.0}, "x=1", [0.5]):
+            for kind in ("values", "rest"):
+                view.channel.receive({"type": kind, "values": values})
+        for content in ({"type": "shown", "frame": "one"}, {"type": "pong", "id": [1]},
+                        {"type": "values"}, {"type": 7}, None):
+            assert view.channel.receive(content) is False
+        assert np.array_equal(view.image, before) and view.error.value == ""
+        assert sum(view.channel.ignored.values()) == 18 + 5
+        view.channel.receive({"type": "values", "values": {"x": 1.5}})  # from code: drawn now
+        v = {**_values(view), "x": 1.5}
+        expected = p1.render("normal", light=(v["x"], v["y"], v["z"]), camera_pitch=30.0, size=320)
+        assert np.array_equal(view.image, expected)
+    finally:
+        view.close()
+
+
 @pytest.mark.parametrize("panel, render", [
     (parallax_panel, lambda v: p1.render("parallax", size=400, **v)),
     (modes_panel, lambda v: p1.render(size=400, **v)),

@@ -32,16 +32,24 @@ TO_BROWSER: dict = TABLE["to_browser"]  #: the kernel's messages, by type
 log = logging.getLogger(__name__)
 
 
+def _finite(value: int | float) -> bool:
+    """Whether a number is finite and a float can hold it (``10 ** 400`` cannot)."""
+    try:
+        return math.isfinite(value)
+    except OverflowError:
+        return False
+
+
 def _problem_of_field(name: str, spec: dict, value) -> str | None:
     """What is wrong with ``value`` as the field ``name`` of the table (None: nothing)."""
     kind = spec["kind"]
     if kind in ("integer", "number"):
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             return f"{name} must be a number, got {type(value).__name__}"
+        if not _finite(value):
+            return f"{name} must be finite, got {value!r}"
         if kind == "integer" and not (isinstance(value, int) or float(value).is_integer()):
             return f"{name} must be a whole number, got {value!r}"
-        if not math.isfinite(value):
-            return f"{name} must be finite, got {value!r}"
         if not spec.get("min", -math.inf) <= value <= spec.get("max", math.inf):
             return f"{name} must be within {spec.get('min')}..{spec.get('max')}, got {value!r}"
         return None
@@ -71,7 +79,7 @@ def _problem_of_field(name: str, spec: dict, value) -> str | None:
                 return f"{name} names a control that is not a short string"
             if isinstance(v, bool):
                 continue
-            if not isinstance(v, (int, float)) or not math.isfinite(v):
+            if not isinstance(v, (int, float)) or not _finite(v):
                 return f"{name}[{control!r}] must be a finite number or a boolean, got {v!r}"
         return None
     raise ValueError(f"messages.json: field {name} has an unknown kind {kind!r}")

@@ -1,9 +1,17 @@
-"""The picture widget of :mod:`tplib.display.image_view`: the Python side of ``picture.js`` (the ``<img>``
-replaced in place) and ``preview.js`` (the WebGL2 preview drawn over it, :mod:`tplib.display.preview`)."""
+"""The picture widget of :mod:`tplib.display.image_view`: the Python side of ``picture.js`` (the
+``<img>`` replaced in place) and ``preview.js`` (the WebGL2 preview drawn over it,
+:mod:`tplib.display.preview`), their messages in :mod:`tplib.display.messages`.
+
+anywidget is given files: ``_esm`` is ``static/widget.js``, the two ES modules and the message
+table written as one by ``tools/bundle_widget.py`` (anywidget loads ``_esm`` from a ``blob:``
+URL, where a module cannot import a sibling file; the tool says more), ``_css`` is
+``static/picture.css``."""
 from __future__ import annotations
 
 import functools
 from pathlib import Path
+
+STATIC = Path(__file__).parent / "static"
 
 
 @functools.cache
@@ -15,9 +23,8 @@ def _picture_class():
         """An ``<img>`` whose bytes are replaced in place (``format``: "png" or "jpeg"), which
         acknowledges each frame shown and, with ``orbit``, reports drags and wheel turns."""
 
-        # preview.js (the WebGL2 preview, tplib.display.preview) and picture.js, one module
-        _esm = "\n".join((Path(__file__).parent / "static" / name).read_text()
-                         for name in ("preview.js", "picture.js"))
+        _esm = STATIC / "widget.js"  # picture.js, preview.js, messages.json: one module
+        _css = STATIC / "picture.css"
         value = traitlets.Bytes(b"").tag(sync=True)
         format = traitlets.Unicode("png").tag(sync=True)
         frame = traitlets.Int(0).tag(sync=True)

@@ -28,8 +28,9 @@ would take our GLSL, but then all it adds is a scene graph and a camera whose ma
 have to equal :mod:`tplib.camera` anyway, for some 600 KB of JavaScript shipped in the wheel
 and sent to every page (about 220 lines do the work here: one program, one vertex buffer, the
 pass's textures, one draw call).  pythreejs adds a JupyterLab extension of its own to install
-and keep in step with JupyterLab and ipywidgets, for the same materials.  ``preview.js`` is
-loaded by the picture widget itself (anywidget, no build step).
+and keep in step with JupyterLab and ipywidgets, for the same materials.  ``preview.js`` is an
+ES module of the picture widget's own (``static/``; ``picture.js`` imports it, and
+``tools/bundle_widget.py`` writes both as the widget's one module, no JavaScript toolchain).
 """
 from __future__ import annotations
 

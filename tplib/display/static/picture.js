@@ -1,4 +1,6 @@
-// The browser side of tplib.display.image_view.Picture (an anywidget view, no build step).
+// The browser side of tplib.display.picture_widget.Picture (an anywidget view): an ES module
+// that imports preview.js and the message table; tools/bundle_widget.py writes the three as the
+// one module anywidget loads (static/widget.js: see there why one file).
 //
 // Shows the bytes of `value` (PNG or JPEG, `format`) in an <img class="tplib-view"> (a frame
 // that comes while one is decoded waits for it; only the latest waits), tells the
@@ -10,18 +12,26 @@
 //
 // `controls` ({name: model id}) links the picture to controls (ipywidgets sliders): when the
 // student moves one while its own last message still waits for the kernel's answer, the
-// picture sends {type: "values", values} at once (at most one message per VALUES_MS, the
-// latest values), where the slider would wait. Changes the kernel made are not sent back.
+// picture sends "values" at once (at most one message per VALUES_MS, the latest values),
+// where the slider would wait. Changes the kernel made are not sent back.
 //
 // `scene` (tplib.display.preview) is what the browser may draw itself: while a control it follows
 // moves (or the picture is dragged, for an orbit), a <canvas> over the <img> shows the scene
 // drawn by WebGL2 (preview.js) at the display's rate; the kernel sends only the exact picture
-// once the control rests, and it replaces the canvas when its `scene_values` are the values
-// drawn. Blobs (textures, vertex records) are asked for once ("need") and kept for the page.
-// The preview tells the kernel whether it drew ("preview", ok): if not, nothing changes.
+// once the control rests ("rest"), and it replaces the canvas when its `scene_values` are the
+// values drawn. Blobs (textures, vertex records) are asked for once ("need") and kept for the
+// page. The preview tells the kernel whether it drew ("preview", ok): if not, nothing changes.
 // A scene that differs from the one drawn only by its vertex records (the same `program`: a
 // slider that changes the surface moved, the kernel extracted it) swaps the records alone; one
 // with a `frame` number is drawn at once and acknowledged ("shown"), as a picture is.
+//
+// Every message is one of messages.json (tplib.display.messages reads the same table): sent
+// through send(), received through receiver(). The model API used is anywidget's (get, on,
+// off, send, "msg:custom", widget_manager.get_model), but for the two reads of ipywidgets'
+// own state in kernelIsSetting() and controlWaits(), which say why.
+
+import MESSAGES from "./messages.json" with { type: "json" };
+import { createPreview } from "./preview.js";
 
 const VALUES_MS = 8;
 const PREVIEW_ORBIT_MS = 100;  // orbit messages while the preview draws: the kernel needs the last
@@ -32,6 +42,51 @@ const REST_MS = 60;
 const HELD_REST_MS = 400;  // a kernel frame older than the hand's last move does not hide the preview
 const BLOBS = new Map();  // digest -> bytes, for every view of the page
 const BLOB_WAITERS = new Set();
+
+// Send the message `type` of the table's to_kernel with `fields` (a name the table lacks, or a
+// field it requires left out, is this file's mistake: thrown, not sent).
+function send(model, type, fields) {
+  const spec = MESSAGES.to_kernel[type];
+  if (!spec) throw new Error(`tplib: "${type}" is not a message of messages.json`);
+  for (const [name, field] of Object.entries(spec.fields)) {
+    if (!field.optional && !(name in fields)) throw new Error(`tplib: "${type}" needs ${name}`);
+  }
+  model.send({ ...fields, type });
+}
+
+// A "msg:custom" listener that hands each message of the table's to_browser to its handler
+// (handlers: {type: (msg, buffers) => ...}); another message is ignored.
+function receiver(handlers) {
+  for (const type of Object.keys(handlers)) {
+    if (!(type in MESSAGES.to_browser)) throw new Error(`tplib: "${type}" is not a kernel message`);
+  }
+  return (msg, buffers) => {
+    const type = msg && msg.type;
+    if (typeof type === "string" && Object.prototype.hasOwnProperty.call(handlers, type)) {
+      handlers[type](msg, buffers || []);
+    }
+  };
+}
+
+// Whether the change of `control` (another widget's model, from widget_manager.get_model) being
+// handled now is the kernel's own update, not the student's. anywidget's model API does not
+// say who made a change; ipywidgets sets `_state_lock` to the state it applies while it
+// applies the kernel's. Without it (another widget manager), every change counts as the
+// student's: at worst a value the kernel set is sent back once, and drawn once more.
+function kernelIsSetting(control) {
+  const lock = control._state_lock;
+  return Boolean(lock) && Object.prototype.hasOwnProperty.call(lock, "value");
+}
+
+// Whether a message of `control` still waits for the kernel's answer (ipywidgets' throttle:
+// the control then holds its next value back). Only then does the picture carry the value
+// itself: otherwise the control sends it now, and the picture's would be a second message for
+// the same value. anywidget's model API has no such count; ipywidgets keeps it in
+// `_pending_msgs`. Without it, the picture carries every change (the kernel draws a value
+// it already drew once only: tplib.display.image_view.ImageView.link).
+function controlWaits(control) {
+  return typeof control._pending_msgs !== "number" || control._pending_msgs > 0;
+}
 
 function sameValues(a, b) {
   return Object.keys(a).every((k) => {
@@ -48,21 +103,18 @@ function linkControls(model, skip = () => false) {
   let last = 0;
   function flush() {
     timer = null;
-    if (pending) model.send({ type: "values", values: pending });
+    if (pending) send(model, "values", { values: pending });
     pending = null;
     last = performance.now();
   }
   const ids = Object.entries(model.get("controls") || {});
   if (ids.length === 0) return () => {};
   Promise.all(ids.map(([name, id]) => model.widget_manager.get_model(id).then((control) => {
-    const onChange = (_m, value) => {
-      const lock = control._state_lock;  // set while the kernel's own update is applied
-      if (lock && Object.prototype.hasOwnProperty.call(lock, "value")) return;
+    const onChange = () => {
+      if (kernelIsSetting(control)) return;
       if (skip(name)) return;  // the preview draws it; the slider's own message tells the kernel
-      // ipywidgets sends this value itself, now, when none of the control's messages waits
-      // for the kernel (its throttle): carrying it too would be a second kernel message
-      if (control._pending_msgs === 0) return;
-      pending = { ...(pending || {}), [name]: value };
+      if (!controlWaits(control)) return;  // the control sends this value itself, now
+      pending = { ...(pending || {}), [name]: control.get("value") };
       // the first change goes at once (a key press), the next ones at most every VALUES_MS
       if (timer === null) timer = setTimeout(flush, Math.max(0, last + VALUES_MS - performance.now()));
     };
@@ -78,9 +130,7 @@ function linkControls(model, skip = () => false) {
 // The preview of one view: a canvas over the picture, drawn from `scene` by preview.js.
 function previewer(model, img, box) {
   const canvas = document.createElement("canvas");
-  canvas.className = "tplib-preview";
-  Object.assign(canvas.style, { position: "absolute", left: "0", top: "0", width: "100%",
-    height: "100%", display: "none", pointerEvents: "none" });
+  canvas.className = "tplib-preview";  // picture.css: over the <img>, hidden until drawn
   box.appendChild(canvas);
   let drawer = null, scene = null, values = {}, lastLocal = -Infinity, frame = null;
   let restTimer = null, moving = false, controlValues = {}, held = false;
@@ -102,7 +152,7 @@ function previewer(model, img, box) {
   function drawFrame(number) {  // a surface the kernel sent while a control moves
     lastLocal = performance.now();
     draw();
-    model.send({ type: "shown", frame: number });
+    send(model, "shown", { frame: number });
   }
   function rest() {  // tell the kernel: the exact picture of these values, now
     if (restTimer !== null) clearTimeout(restTimer);
@@ -110,7 +160,7 @@ function previewer(model, img, box) {
     if (!moving) return;
     moving = false;
     img.dataset.restAt = String(performance.now());  // what the browser benchmark reads
-    model.send({ type: "rest", values: controlValues });
+    send(model, "rest", { values: controlValues });
     controlValues = {};
   }
   // the hand moved a followed value (drawn here), or (redraw false) a control that makes a new
@@ -145,7 +195,7 @@ function previewer(model, img, box) {
     const missing = keys.filter((k) => !BLOBS.has(k));
     if (missing.length) {
       BLOB_WAITERS.add(setup);
-      model.send({ type: "need", keys: missing });
+      send(model, "need", { keys: missing });
       return;
     }
     BLOB_WAITERS.delete(setup);
@@ -156,7 +206,7 @@ function previewer(model, img, box) {
       // replace the old ones; drawn now when it comes while the control moves (a frame number)
       drawer.swap(next, BLOBS);
       scene = { ...next, base: scene.base };
-      model.send({ type: "preview", ok: true, id: next.id });
+      send(model, "preview", { ok: true, id: next.id });
       if (next.frame) drawFrame(next.frame);
       return;
     }
@@ -167,19 +217,18 @@ function previewer(model, img, box) {
       drawer = createPreview(canvas, { ...scene, values: scene.base }, BLOBS);
     } catch (error) {  // no WebGL2, or the shaders do not compile here: the kernel draws
       drawer = null;
-      model.send({ type: "preview", ok: false, id: next.id, error: String(error) });
+      send(model, "preview", { ok: false, id: next.id, error: String(error) });
       return;
     }
     state.ready = true;
-    model.send({ type: "preview", ok: true, id: next.id });
+    send(model, "preview", { ok: true, id: next.id });
     if (next.frame) drawFrame(next.frame);  // a view that had no surface yet
     const followed = next.controls || {};
     for (const [name, id] of Object.entries({ ...next.surfaces, ...followed })) {
       model.widget_manager.get_model(id).then((control) => {
-        const onChange = (_m, value) => {
-          const lock = control._state_lock;  // the kernel's own update: its picture follows
-          if (lock && Object.prototype.hasOwnProperty.call(lock, "value")) return;
-          moved(name, value, true, name in followed);
+        const onChange = () => {
+          if (kernelIsSetting(control)) return;  // the kernel's own update: its picture follows
+          moved(name, control.get("value"), true, name in followed);
         };
         control.on("change:value", onChange);
         unlisten.push(() => control.off("change:value", onChange));
@@ -224,13 +273,11 @@ function previewer(model, img, box) {
 
 function render({ model, el }) {
   const box = document.createElement("div");
-  box.style.position = "relative";
+  box.className = "tplib-picture";  // picture.css: the box the preview's canvas covers
   el.appendChild(box);
   const img = document.createElement("img");
   img.className = "tplib-view";
   img.draggable = false;
-  img.style.display = "block";
-  img.style.width = "100%";
   box.appendChild(img);
   const live = previewer(model, img, box);
   let url = null;
@@ -251,7 +298,7 @@ function render({ model, el }) {
     img.src = next;
     img.decode().catch(() => {}).then(() => {
       if (previous) URL.revokeObjectURL(previous);
-      model.send({ type: "shown", frame });
+      send(model, "shown", { frame });
       live.exact(img.dataset.format);
       decoding = false;
       if (waiting) { waiting = false; show(); }
@@ -260,14 +307,15 @@ function render({ model, el }) {
   model.on("change:value", show);
   show();
 
-  function onMessage(msg, buffers) {
-    if (msg && msg.type === "ping") model.send({ type: "pong", id: msg.id });
-    if (msg && msg.type === "blob" && buffers && buffers.length) {
+  const onMessage = receiver({
+    ping: (msg) => send(model, "pong", { id: msg.id }),
+    blob: (msg, buffers) => {
+      if (!buffers.length) return;
       const b = buffers[0];
       BLOBS.set(msg.key, new Uint8Array(b.buffer, b.byteOffset, b.byteLength).slice());
       [...BLOB_WAITERS].forEach((again) => again());
-    }
-  }
+    },
+  });
   model.on("msg:custom", onMessage);
 
   let last = null;
@@ -276,7 +324,7 @@ function render({ model, el }) {
   function flush() {
     timer = null;
     if (pending.dx || pending.dy || pending.wheel) {
-      model.send({ type: "orbit", ...pending });
+      send(model, "orbit", pending);
       pending = { dx: 0, dy: 0, wheel: 0 };
     }
   }

@@ -1,6 +1,7 @@
 // tplib's live preview (tplib/display/preview.py): a scene of the lab drawn by WebGL2 with the lab's own
-// GLSL (sent as ES 3.00 by the kernel), the same camera maths as tplib.camera. No library, no
-// build step: it is prepended to picture.js, and a browser test loads it alone.
+// GLSL (sent as ES 3.00 by the kernel), the same camera maths as tplib.camera. No library: an
+// ES module that picture.js imports (tools/bundle_widget.py writes both as static/widget.js),
+// and that a browser test loads alone (tests/display/test_preview.py).
 //
 // createPreview(canvas, scene, blobs) -> {draw(values), swap(next, blobs), read(), dispose()};
 // swap takes the vertex records and box of `next`, a scene of the same program (a new
@@ -55,7 +56,7 @@ function rotationZ(degrees) {
 
 const TURN = { y: [[1, 0, 0], [0, 1, 0], [0, 0, 1]], z: [[0, 1, 0], [0, 0, 1], [1, 0, 0]] };
 
-// tplib.camera.OrbitCamera.matrices and tplib.marching_cubes.render.light_direction
+// tplib.camera.OrbitCamera.matrices and tplib.marching_cubes.passes.render.light_direction
 export function orbitMatrices(box, values, camera, aspect) {
   const turn = TURN[camera.up];
   let lo = mul3(turn, box[0]), hi = mul3(turn, box[1]);
@@ -114,7 +115,7 @@ function texture(gl, spec, bytes) {
 }
 
 // The uniforms of each pass for the values shown (tplib.parallax.renderer._params and
-// tplib.marching_cubes.render.draw_gl).
+// tplib.marching_cubes.passes.render.draw_gl).
 const UNIFORMS = {
   quad(scene, v) {
     const [w, h] = scene.size;
