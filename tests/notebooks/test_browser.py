@@ -259,6 +259,12 @@ def test_the_preview_draws_while_dragging_and_the_exact_picture_follows(open_not
     nb.wait_for_picture(expected, img, tolerance=0)
     assert nb.picture_bytes(img) == to_png(expected)
     assert img.evaluate("img => img.dataset.preview === undefined")  # the exact picture shows
+    # picture.css, the widget's _css: the preview's canvas over the picture, hidden now
+    styles = img.evaluate("""img => { const s = (e) => getComputedStyle(e);
+        const c = img.parentElement.querySelector('canvas.tplib-preview');
+        return [s(img.parentElement).position, s(img).display, s(c).position,
+                s(c).pointerEvents, s(c).display]; }""")
+    assert styles == ["relative", "block", "absolute", "none", "none"], styles
     kinds = eval(nb.kernel_exec("print([t[0] for t in parallax_view.timings])"))
     assert "draft" not in kinds and "final" in kinds, kinds
 

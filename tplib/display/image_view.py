@@ -87,6 +87,10 @@ class ImageView:
         The last frames sent by the live loop: ``(kind, render_s, encode_s, wait_s, send_s,
         bytes, started)``, kind "draft", "surface" or "final", ``wait_s`` the time spent waiting
         for the browser to show the frame before, ``started`` its ``time.perf_counter()``.
+    channel : tplib.display.messages.Channel
+        The picture's messages: the browser's are checked against the table, then handed to
+        the view's handlers (``shown``, ``pong``, ``values``, ``rest``), its preview's
+        (``need``, ``preview``) and, for an orbit, ``orbit``.
     preview : tplib.display.preview_scene.Link
         The browser's preview of the picture: while it draws the scene of the last exact
         picture, a change of the controls it follows gets no draft from the kernel, only the
@@ -374,10 +378,10 @@ class ImageView:
             low, high = getattr(control, "min", None), getattr(control, "max", None)
             if hasattr(control, "base"):  # a log slider: its min and max are exponents
                 low, high = control.base ** low, control.base ** high
-            if control is None or (isinstance(low, (int, float)) and isinstance(high, (int, float))
-                                   and not low - 1e-9 * abs(low) <= value <= high + 1e-9 * abs(high)):
-                self.channel.ignore(kind, f"{name}={value!r} is no value of this view's "
-                                              "controls")
+            ranged = isinstance(low, (int, float)) and isinstance(high, (int, float))
+            if control is None or ranged and not (
+                    low - 1e-9 * abs(low) <= value <= high + 1e-9 * abs(high)):
+                self.channel.ignore(kind, f"{name}={value!r} is no value of this view's controls")
                 continue
             kept[name] = value
         return kept

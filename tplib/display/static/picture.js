@@ -72,7 +72,8 @@ function receiver(handlers) {
 // handled now is the kernel's own update, not the student's. anywidget's model API does not
 // say who made a change; ipywidgets sets `_state_lock` to the state it applies while it
 // applies the kernel's. Without it (another widget manager), every change counts as the
-// student's: at worst a value the kernel set is sent back once, and drawn once more.
+// student's: a value the kernel set may come back in a "values" or "rest" message, which the
+// kernel does not draw again when it is the one it drew last (ImageView._draw_linked).
 function kernelIsSetting(control) {
   const lock = control._state_lock;
   return Boolean(lock) && Object.prototype.hasOwnProperty.call(lock, "value");
@@ -82,8 +83,8 @@ function kernelIsSetting(control) {
 // the control then holds its next value back). Only then does the picture carry the value
 // itself: otherwise the control sends it now, and the picture's would be a second message for
 // the same value. anywidget's model API has no such count; ipywidgets keeps it in
-// `_pending_msgs`. Without it, the picture carries every change (the kernel draws a value
-// it already drew once only: tplib.display.image_view.ImageView.link).
+// `_pending_msgs`. Without it, the picture carries every change (the kernel skips the
+// control's own message for a value the picture already carried: ImageView.link).
 function controlWaits(control) {
   return typeof control._pending_msgs !== "number" || control._pending_msgs > 0;
 }
