@@ -44,3 +44,11 @@ def test_wheel_contains_every_shader(wheel):
     assert shaders, "no shader files found in the checkout"
     missing = [s for s in shaders if f"tplib/{s}" not in names]
     assert not missing, f"shader files missing from the wheel: {missing}"
+
+
+def test_wheel_ships_the_picture_widgets_browser_files(wheel):
+    """anywidget is given files (static/widget.js as _esm, picture.css as _css), and the
+    message table both sides read: each is in the wheel, as in the checkout."""
+    static = ROOT / "tplib" / "display" / "static"
+    for name in ("widget.js", "picture.css", "messages.json"):
+        assert wheel.read(f"tplib/display/static/{name}") == (static / name).read_bytes(), name
