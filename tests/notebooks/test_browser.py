@@ -267,6 +267,8 @@ def test_the_preview_draws_while_dragging_and_the_exact_picture_follows(open_not
     assert styles == ["relative", "block", "absolute", "none", "none"], styles
     kinds = eval(nb.kernel_exec("print([t[0] for t in parallax_view.timings])"))
     assert "draft" not in kinds and "final" in kinds, kinds
+    # every message the page sent is one of the table's, well-formed (none ignored)
+    assert nb.kernel_exec("print(dict(parallax_view.channel.ignored))").strip() == "{}"
 
 
 @pytest.mark.full
@@ -292,6 +294,7 @@ def test_a_weight_dragged_in_05_is_drawn_by_the_browser_then_exactly(open_notebo
     assert img.evaluate("img => img.dataset.preview === undefined")  # the exact picture shows
     kinds = eval(nb.kernel_exec("print([t[0] for t in builder.view.timings])"))
     assert "surface" in kinds and "draft" not in kinds and kinds[-1] == "final", kinds
+    assert nb.kernel_exec("print(dict(builder.view.channel.ignored))").strip() == "{}"
 
 
 def test_marching_cubes_density_slice(open_notebook):
@@ -353,5 +356,7 @@ def test_dragging_the_picture_orbits_and_the_sliders_follow(lab, browser):
 
         value = yaw.press("ArrowRight")
         nb.wait_for_picture(here.picture(values={**values, "yaw": value}), img, tolerance=0)
+        ignored = nb.kernel_exec("print(dict(orbit_view.view.channel.ignored))").strip()
+        assert ignored == "{}", f"messages of the page ignored as malformed: {ignored}"
     finally:
         nb.close()
