@@ -132,13 +132,15 @@ def test_offset_check_of_a_non_string_fails_without_raising():
     assert not result.passed and "str" in result.message
 
 
-# --- Q2's reference is the teacher's key; its PASS, not the page, shows the formula -----------
+# --- Q2's reference: the teacher's key's results, stored; no PASS shows the formula -----------
 
 def test_the_keys_q02_is_the_numpy_formula_on_random_triangles():
-    from tplib.student.checks.quad import _reference_function
+    from tplib.student import key as _key
     from tplib.parallax.quad import tangent_frame
 
-    key = _reference_function()
+    namespace = {"np": np}
+    exec(_key.answer("q02"), namespace)
+    key = namespace["tangent_bitangent"]
     rng = np.random.default_rng(7)
     for _ in range(20):
         p, t = rng.normal(size=(3, 3)), rng.uniform(0, 1, size=(3, 2))
@@ -151,12 +153,12 @@ def test_the_keys_q02_is_the_numpy_formula_on_random_triangles():
         assert np.allclose(d2[0] * got[0] + d2[1] * got[1], p[2] - p[0])
 
 
-def test_q02s_pass_shows_the_formula_and_reveal_keeps_it():
+def test_q02s_pass_holds_no_formula_and_reveal_shows_it_again():
     from tplib.student import answers
 
     result = check_tangent_frame(reference)
-    assert result.passed and "[[ΔV2, −ΔV1], [−ΔU2, ΔU1]]" in result.message
-    assert "[[ΔV2, −ΔV1], [−ΔU2, ΔU1]]" in answers.reveal("q02")
+    assert result.passed and "ΔV2, −ΔV1" not in result.message and "1 /" not in result.message
+    assert answers.reveal("q02") == result.message
 
 
 def test_no_fail_of_q02_gives_the_formula():
@@ -231,10 +233,10 @@ def test_a_loop_over_one_varying_is_slowed_down(clock):
 def test_the_keys_q03_is_what_quad_vert_does_on_the_gpu():
     """Each varying read back from the GPU, quad turned by 50° (object ≠ world), classified by
     what it equals, and the classification compared with the key (teacher/key/q03.json)."""
-    from tplib.parallax import matrices, read_varying, shader_frame
+    from tplib.parallax import QuadView, matrices, read_varying, shader_frame
     from tplib.parallax.renderer import DEFAULT_LIGHT
 
-    kw = dict(rotation=50.0, camera_pitch=30.0, size=40)
+    kw = dict(view=QuadView(rotation=50.0, camera_pitch=30.0), size=40)
     uv = read_varying("text_coords", **kw)[..., :2]
     drawn = np.isfinite(uv[..., 0])
     uv = uv[drawn]

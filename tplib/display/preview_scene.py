@@ -49,7 +49,7 @@ _SOURCES: dict = {}  # the ES sources of a pass, by its files, snippets, defines
 
 
 def _sources(vertex: str, fragment: str, snippets=None, defines=None) -> dict:
-    # as the pass compiles them: the exercise blocks filled with the teacher's key, or with
+    # as the pass compiles them: the exercise blocks filled with the lab without that step, or with
     # the student's passed lines (gl.load_source hands out the blanks); expanded once per
     # generation of the blocks (a passed answer), not on every exact picture
     from tplib.gl.shaders import _compiled_source, block_generation
@@ -100,7 +100,7 @@ def surface_scene(params: dict) -> tuple[dict, dict]:
     from tplib.marching_cubes.passes.gen_vertices import VERTEX
     from tplib.marching_cubes.textures import default_texture
 
-    data, style, blobs = params["vertices"], params["style"], {}
+    data, style, camera, blobs = params["vertices"], params["style"], params["camera"], {}
     texture = None
     if style.texturing in ("naive", "triplanar"):
         tile = default_texture() if style.texture is None else style.texture
@@ -117,9 +117,9 @@ def surface_scene(params: dict) -> tuple[dict, dict]:
                      "attributes": {"in_vert": [3, 0], "in_norm": [3, 12], "in_occ": [1, 24]}},
         "textures": {} if texture is None else {"surface_texture": texture},
         "box": [lo.tolist(), hi.tolist()],
-        "camera": {"fov": 40.0, "up": params["up"],
-                   "target": None if params["target"] is None else list(params["target"])},
-        "values": {"yaw": params["yaw"], "pitch": params["pitch"], "distance": params["distance"],
+        "camera": {"fov": camera.fov, "up": camera.up,
+                   "target": None if camera.target is None else list(camera.target)},
+        "values": {"yaw": camera.yaw, "pitch": camera.pitch, "distance": camera.distance,
                    "occlusion": style.occlusion, "wireframe": style.wireframe,
                    "texture_scale": style.texture_scale, "sharpness": style.sharpness,
                    "colour": list(style.colour), "background": list(style.background)},
