@@ -58,6 +58,14 @@ def test_wheel_contains_every_shader(wheel):
     assert not missing, f"shader files missing from the wheel: {missing}"
 
 
+def test_wheel_ships_the_picture_widgets_browser_files(wheel):
+    """anywidget is given files (static/widget.js as _esm, picture.css as _css), and the
+    message table both sides read: each is in the wheel, as in the checkout."""
+    static = ROOT / "tplib" / "display" / "static"
+    for name in ("widget.js", "picture.css", "messages.json"):
+        assert wheel.read(f"tplib/display/static/{name}") == (static / name).read_bytes(), name
+
+
 # ---- what students install holds no answer in any form -------------------------------------
 
 #: key lines that tplib's Python says on purpose, and why (every other one is a leak)
