@@ -1,7 +1,7 @@
 #version 430
 // One quad per slice of a 3D texture: 4 vertices (triangle strip), one instance per slice.
 // The slice index travels to the geometry shader, which writes gl_Layer.
-uniform int slice_offset;  // 0 for the instanced draw; the slice for the loop of draws (Q6)
+uniform int slice_offset;  // set by the host before each draw (Q6: to what, and why?)
 out int v_slice;
 
 void main() {

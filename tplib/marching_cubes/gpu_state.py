@@ -136,25 +136,57 @@ def read_triangle_table(filtered: bool = False, *, half_texel: bool = False) -> 
     if half_texel and not filtered:
         raise ValueError("half_texel is for the filtered lookup (filtered=True); texelFetch "
                          "takes integer texel indices")
-    return gl.call(_readback_gl, bool(filtered), bool(half_texel))
+    if filtered:
+        return filtered_read(tables.triangle_table(), half_texel=half_texel)
+    return gl.call(_readback_gl, None, False, False)
 
 
-def _readback_gl(ctx, filtered, half_texel):
+def filtered_read(table, *, half_texel: bool = False) -> np.ndarray:
+    """A table of numbers read through the GPU as a float texture with LINEAR filtering (Q8).
+
+    The table is uploaded as a 1-channel float texture (GL's default wrap, REPEAT) and read by
+    ``texture()`` at ``(column, row) / (columns, rows)``, one read per entry: what a lookup that
+    treats an integer table as an image does.
+
+    Parameters
+    ----------
+    table : array_like, shape (rows, columns)
+        Finite numbers, 2 to 256 columns and 2 to 4096 rows.
+    half_texel : bool
+        Add half a texel, so that each read lands on the entry's texel centre.
+
+    Returns
+    -------
+    ndarray, shape (rows, columns), float32
+        What each read returned.
+    """
+    table = np.asarray(table, dtype=np.float64)
+    if table.ndim != 2 or not (2 <= table.shape[1] <= 256 and 2 <= table.shape[0] <= 4096):
+        raise ValueError(f"table must be 2-D, 2 to 4096 rows of 2 to 256 columns; got shape "
+                         f"{table.shape}")
+    if not np.isfinite(table).all():
+        raise ValueError("table must hold finite numbers (found NaN or inf)")
+    return gl.call(_readback_gl, table.astype(np.float32), True, bool(half_texel))
+
+
+def _readback_gl(ctx, table, filtered, half_texel):
+    rows, columns = (256, 16) if table is None else table.shape
     prog = gl.program(ctx, vertex="marching_cubes/tools/table_readback.vert",
-                      defines={"FILTERED": int(filtered),
+                      defines={"FILTERED": int(filtered), "COLUMNS": columns, "ROWS": rows,
                                "HALF_TEXEL": "0.5" if half_texel else "0.0"},
                       varyings=("entry",))
     with gl.Scope() as scope:
         if filtered:
-            texture = scope.track(ctx.texture((16, 256), 1, tables.triangle_table()
-                                              .astype(np.float32).tobytes(), dtype="f4"))
+            texture = scope.track(ctx.texture((columns, rows), 1,
+                                              np.ascontiguousarray(table).tobytes(), dtype="f4"))
             texture.filter = (moderngl.LINEAR, moderngl.LINEAR)
         else:
             _, texture = table_textures_gl(ctx, scope)
         texture.use(0)
         prog["triangle_table"].value = 0
         vao = scope.track(ctx.vertex_array(prog, []))
-        buffer, count = gl.transform_feedback(ctx, vao, mode=moderngl.POINTS, vertices=16 * 256,
-                                              record_dtype=np.float32, capacity=16 * 256)
+        buffer, count = gl.transform_feedback(ctx, vao, mode=moderngl.POINTS,
+                                              vertices=columns * rows, record_dtype=np.float32,
+                                              capacity=columns * rows)
         scope.track(buffer)
-        return gl.read_records(buffer, count, np.float32).reshape(256, 16)
+        return gl.read_records(buffer, count, np.float32).reshape(rows, columns)

@@ -282,3 +282,40 @@ def cell_picture(step: CellStep, *, yaw: float = -60.0, pitch: float = 22.0, zoo
         "row, cut edges, midpoint vs linear vertices, gradient normals (03_marching_cubes_passes)")
 def _q05_one_cell():
     return one_cell_figure(step_cell(*DEFAULT_CELL))
+
+
+def cell_layout_figure() -> np.ndarray:
+    """One cell and its 8 corners, numbered as the case's bits number them (Q5).
+
+    The cell ``cell`` is its lowest corner; the axes x, y, z are the grid's i, j, k.  The
+    figure gives each corner's number and its place on the cube, not its offset written out:
+    reading the offsets off the cube is Q5's work.
+
+    Returns
+    -------
+    ndarray (h, w, 3) uint8
+    """
+    corners = np.array(tables.CORNERS, dtype=float)
+    fig = new_figure(figsize=(4.6, 4.2), dpi=80)
+    ax = fig.add_subplot(projection="3d")
+    for a, b in tables.EDGE_CORNERS:
+        ax.plot(*zip(corners[a], corners[b]), color="0.45", lw=1.2)
+    ax.scatter(*corners.T, s=60, c="tab:purple", depthshade=False)
+    for c, p in enumerate(corners):
+        ax.text(*(p + 0.06), str(c), fontsize=13, weight="bold")
+    for axis, name in enumerate(("x (i)", "y (j)", "z (k)")):
+        tip = np.zeros(3)
+        tip[axis] = 1.45
+        ax.quiver(0, 0, 0, *tip, color="tab:red", lw=1.5, arrow_length_ratio=0.12)
+        ax.text(*(tip * 1.06), name, color="tab:red", fontsize=10)
+    ax.text(-0.15, -0.15, -0.22, "cell", color="tab:purple", fontsize=10)
+    ax.set_axis_off()
+    ax.view_init(elev=20, azim=-62)
+    ax.set_title("one cell: its corners, numbered", fontsize=11)
+    return figure_pixels(fig)
+
+
+@figure("q05_cell_layout", "Q5: one cell's 8 corners, numbered as the case's bits, on the "
+        "grid's axes (03_marching_cubes_passes)")
+def _q05_cell_layout():
+    return cell_layout_figure()

@@ -4,6 +4,7 @@ integers and, wrongly, as a filtered float texture (Q8)."""
 from __future__ import annotations
 
 import ast
+import re
 import inspect
 import textwrap
 
@@ -129,6 +130,9 @@ def layered_draw_source() -> str:
     Found in the function's syntax tree (the ``if`` that tests ``instanced``), so a change of
     indentation or wording elsewhere in the function does not move it.
 
+    The values the branch gives ``slice_offset`` are Q6's to find: each ``offset.value = ...``
+    shows ``...`` in their place.
+
     Returns
     -------
     str
@@ -143,6 +147,8 @@ def layered_draw_source() -> str:
                 and node.test.id == "instanced"):
             segment = ast.get_source_segment(source, node, padded=True)
             line = first + node.lineno - 1
+            shown = re.sub(r"^(\s*offset\.value = ).*$", r"\1...  # Q6: which value?",
+                           textwrap.dedent(segment), flags=re.M)
             return (f"# tplib/gl/passes.py, line {line}, layered_pass: glDrawArraysInstanced, "
-                    f"or glDrawArrays in a loop\n" + textwrap.dedent(segment))
+                    f"or glDrawArrays in a loop\n" + shown)
     raise LookupError("layered_pass has no 'if instanced:' branch any more")

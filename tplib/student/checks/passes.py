@@ -3,14 +3,11 @@
 * Q5 :func:`check_case_index`   GLSL: the case of a cell, run inside ``list_triangles.geom``.
 * Q6 :func:`check_slice_layer`  GLSL: the slice each instanced quad writes, run inside
   ``common/slice.vert`` by ``build_density``, one instanced draw and the loop of draws.
-* Q7 :func:`check_texture_units`  which unit each sampler of a pass reads, against the live
-  program; the student finds them with :func:`~.gpu_state.bound_textures`, not in a file.
-* Q8 :func:`check_integer_table`  how many of the 4096 entries of the triangle table a
-  filtered float read gets wrong: a number the student measures, checked against the table
-  read back both ways.
+* Q7 (the host calls that bind the pass's textures) is :mod:`tplib.student.checks.binding`.
+* Q8 :func:`check_filtered_read`  what a LINEAR-filtered read returns for each entry of a table
+  (numpy), against the GPU's own read of tables of edge numbers.
 
-Q7 and Q8 can be tried by brute force, so their FAIL says how many are right, not which, and
-a tenth try within a minute is refused (:data:`tplib.student.tries.LIMIT`).
+No check reads the teacher's key: each compares with numpy or the GPU's own results.
 
 Each check runs the student's answer on test cases and returns a
 :class:`tplib.student.verdicts.CheckResult` (shown as PASS or FAIL plus a hint).  A check never raises
@@ -24,16 +21,13 @@ import numpy as np
 
 from tplib import gl
 from tplib.student import answers
-from tplib.student import tries
 from tplib.student.verdicts import CheckResult
 from tplib.i18n import N_, _
 from tplib.marching_cubes import tables
-from tplib.marching_cubes.passes.build_density import build_density, density_texture_gl, texture_to_volume
-from tplib.marching_cubes.passes.gen_vertices import gen_vertices
+from tplib.marching_cubes.passes.build_density import density_texture_gl, texture_to_volume
 from tplib.marching_cubes.grid import make_density, make_grid
-from tplib.marching_cubes.passes.list_triangles import RECORD, list_triangles, triangle_records_gl
-from tplib.marching_cubes.passes.render import render
-from tplib.marching_cubes.gpu_state import PASS_FILES, live_units, read_triangle_table
+from tplib.marching_cubes.passes.list_triangles import RECORD, triangle_records_gl
+from tplib.marching_cubes.gpu_state import read_triangle_table
 
 
 # ------------------------------------------------------------------ Q5: the case in GLSL
@@ -97,11 +91,10 @@ def check_case_index(code) -> CheckResult:
     """Check the student's GLSL for Q5: the case of a cell, inside ``list_triangles.geom``.
 
     The code replaces the ``case_index`` block of the geometry shader, where ``cell`` (ivec3,
-    the cell's lowest corner), ``density`` (the sampler3D of pass 1) and ``CORNER[8]`` (the
-    corner offsets, :mod:`tplib.marching_cubes.tables`) are defined; it must declare and set
-    ``int cube_case``.  The pass then runs on :func:`case_test_volume` (16³ cells with every
-    case, corners exactly at 0) and its records are compared with the records of the right
-    cases.
+    the cell's lowest corner) and ``density`` (the sampler3D of pass 1) are defined; it must
+    declare and set ``int cube_case``.  The pass then runs on :func:`case_test_volume` (16³
+    cells with every case, some corners exactly at 0) and its records are compared with the
+    records numpy makes from the same corners (:mod:`tplib.marching_cubes.tables`).
 
     Parameters
     ----------
@@ -111,9 +104,8 @@ def check_case_index(code) -> CheckResult:
     Returns
     -------
     CheckResult
-        PASS with the lab's lines, or FAIL naming the mistake (corners at 0 on the wrong side,
-        inverted bits, reversed bit order), the first wrong cell, or the compile error on your
-        line.
+        PASS, or FAIL saying what the bits of your cases hold (which corner, which side of
+        the surface), or the compile error on your line.
     """
     early = answers.unrunnable("q05", code)
     if early is not None:
@@ -127,47 +119,97 @@ def check_case_index(code) -> CheckResult:
         return answers.passed("q05", _("the records of all {n} cells (every one of the 256 "
                                        "cases, corners exactly at 0 among them) are the lab's.")
                               .format(n=CASE_CELLS ** 3))
-    # each typical mistake says what the student's code does wrong, not the line that fixes it
-    wrong = {
-        _("the cells with a corner exactly at density 0 got the wrong case: your code puts "
-          "those corners, which lie on the surface, outside the solid; the lab's table puts "
-          "them inside"): _cases(volume, np.greater),
-        _("the bits are inverted: your code sets the bits of the corners outside the solid"):
-            _cases(volume, np.less),
-        _("the bit order is reversed: your corner 0 lands on the highest bit of cube_case, "
-          "corner 7 on the lowest"): _cases(volume, bit=lambda c: 7 - c),
-    }
-    for hint, case in wrong.items():
-        records = _records(case)
-        if len(got) == len(records) and (got == records).all():
-            return CheckResult(False, _("your records are not the lab's ({got} triangles, the "
-                                        "lab's {right}).\nhint: {hint}.").format(
-                got=len(got), right=len(right), hint=hint))
-    return CheckResult(False, _("{got} triangles listed where the lab lists {right}; {where}\n"
-                                "hint: one bit per corner: corner c (CORNER[c]) sets bit c of "
-                                "cube_case when its density, read with texelFetch, is "
-                                "inside.").format(got=len(got), right=len(right),
-                                                  where=_first_wrong_cell(got, right, volume)))
+    return CheckResult(False, _("{got} triangles listed where the lab lists {right}.\n"
+                                "{diagnosis}").format(got=len(got), right=len(right),
+                                                      diagnosis=_case_diagnosis(got, volume)))
 
 
-def _first_wrong_cell(got, right, volume) -> str:
-    def by_cell(records):
-        out = {}
-        for rec in records:
-            out.setdefault(tuple(int(v) for v in rec["cell"]), []).append(tuple(rec["edges"]))
-        return out
+# what a bit of the student's case can hold: (rule on the corner's density, what it means)
+_RULES = {"inside": np.greater_equal, "strict": np.greater, "outside": np.less,
+          "outside_or_zero": np.less_equal}
 
-    g, r = by_cell(got), by_cell(right)
-    for cell in sorted(set(g) | set(r), key=lambda c: (c[2], c[1], c[0])):
-        if g.get(cell) != r.get(cell):
-            i, j, k = cell
-            corners = [float(volume[i + dx, j + dy, k + dz]) for dx, dy, dz in tables.CORNERS]
-            case = tables.cube_case(corners)
-            return _("first wrong cell {cell}, corners {corners}: case {case}, {right} "
-                     "triangles; yours gave {got}.").format(
-                cell=cell, corners=np.round(corners, 2).tolist(), case=case,
-                right=len(r.get(cell, [])), got=len(g.get(cell, [])))
-    return _("the records are in another order.")
+
+def _student_cases(got, n):
+    """The case each cell's records say (-1: no triangle, case 0 or 255, or not a case)."""
+    table, counts = tables.triangle_table(), tables.triangle_counts()
+    by_rows = {tuple(tuple(int(e) for e in table[c, 3 * t:3 * t + 3]) for t in range(counts[c])): c
+               for c in range(1, 255)}
+    cells = {}
+    for rec in got:
+        cells.setdefault(tuple(int(v) for v in rec["cell"]), []).append(
+            tuple(int(e) for e in rec["edges"]))
+    case = np.full((n, n, n), -1, np.int64)
+    for (i, j, k), rows in cells.items():
+        if 0 <= min(i, j, k) and max(i, j, k) < n:
+            case[i, j, k] = by_rows.get(tuple(rows), -1)
+    return case
+
+
+#: the corner a binary count along x, y, z would give each bit (c = i + 2 j + 4 k)
+_BINARY = tuple(tables.CORNERS.index(((c & 1), (c >> 1) & 1, (c >> 2) & 1)) for c in range(8))
+
+
+def _bits_held(got, volume) -> list | None:
+    """For each bit of the student's cases, ``(corner, rule)`` it follows over every cell
+    (its own corner first), ``None`` for a bit that follows no one corner; ``None`` when most
+    cells' records are not those of any case."""
+    n = volume.shape[0] - 1
+    case = _student_cases(got, n)
+    known = case >= 0
+    if known.sum() < 64:
+        return None
+    corners = [volume[dx:dx + n, dy:dy + n, dz:dz + n][known] for dx, dy, dz in tables.CORNERS]
+    held = []
+    for bit in range(8):
+        value = ((case[known] >> bit) & 1).astype(bool)
+        found = [(c, rule) for c in [bit, *(c for c in range(8) if c != bit)]
+                 for rule, test in _RULES.items() if np.array_equal(value, test(corners[c], 0.0))]
+        held.append(found[0] if found else None)
+    return held
+
+
+def _case_diagnosis(got, volume) -> str:
+    """What the bits of the student's cases hold, bit by bit, and the misconception that
+    explains it, in the lesson's words (never the lines that would fix it)."""
+    if len(got) == 0:
+        return _("hint: every cell of yours is case 0 or 255, all its corners on one side: do "
+                 "your 8 bits read 8 different corners?")
+    held = _bits_held(got, volume)
+    if held is None:
+        return _("hint: for most cells your records are not those of any case: does your "
+                 "code give each cell one case from 0 to 255, one bit per corner?")
+    said, reasons = [], []
+    for bit, found in enumerate(held):
+        if found is None:
+            said.append(_("bit {bit} follows no single corner").format(bit=bit))
+        elif found[0] != bit:
+            said.append(_("bit {bit} holds corner {corner}").format(bit=bit, corner=found[0]))
+    corners = [f[0] if f else None for f in held]
+    if corners == list(range(7, -1, -1)):
+        reasons.append(_("the bit order is reversed: which corner is the lowest bit?"))
+    elif corners == list(_BINARY):
+        reasons.append(_("your corners count in binary along x, y, z; the figure of one cell "
+                         "numbers them round each face"))
+    elif any(c is not None and c != b for b, c in enumerate(corners)):
+        reasons.append(_("your corner numbers are not the figure's: find each corner's place "
+                         "on the cube again"))
+    if None in corners:
+        reasons.append(_("each bit must say whether one corner, always the same one, is "
+                         "inside"))
+    rules = {f[1] for f in held if f}
+    if "strict" in rules or "outside_or_zero" in rules:
+        said.append(_("corners exactly at density 0 count as outside"))
+        reasons.append(_("a corner exactly at density 0 lies on the surface: tplib's "
+                         "convention, stated above the exercise, says on which side"))
+    if rules & {"outside", "outside_or_zero"}:
+        said.append(_("a bit is set when its corner is outside the solid"))
+        reasons.append(_("the bits are inverted: what does a set bit say about its corner?"))
+    if not said:
+        return _("hint: each bit holds its own corner, yet the records differ: look at cells "
+                 "whose corners are all inside or all outside.")
+    reasons = "; ".join(reasons)
+    return _("What your bits hold: {said}.\nhint: {reasons}").format(
+        said="; ".join(said), reasons=reasons if reasons.endswith("?") else reasons + ".")
 
 
 # --------------------------------------------------------------- Q6: the layer of a slice
@@ -195,16 +237,15 @@ def check_slice_layer(code) -> CheckResult:
     writes.
 
     The code replaces the ``slice_layer`` block of ``common/slice.vert``, where
-    ``gl_InstanceID`` and the uniform ``slice_offset`` (0 for the one instanced draw, the
-    slice for each draw of the loop) are defined; it must set ``v_slice``, which the geometry
-    shader writes to ``gl_Layer``.  Pass 1 then fills an 8³ volume with ``1 + x + 10 y + 100 z``
-    both ways, compared with numpy.
+    ``gl_InstanceID`` and the uniform ``slice_offset`` (set by the host before each draw) are
+    defined; it must set ``v_slice``, which the geometry shader writes to ``gl_Layer``.  Pass 1
+    then fills an 8³ volume with ``1 + x + 10 y + 100 z`` both ways, compared with numpy.
 
     Returns
     -------
     CheckResult
-        PASS with the lab's lines, or FAIL saying which layer got which slice (off by one,
-        all in layer 0, the loop of draws forgotten) or the compile error on your line.
+        PASS, or FAIL saying, for each way that went wrong, which slice each layer received
+        (what your line did with the host's values), or the compile error on your line.
     """
     early = answers.unrunnable("q06", code)
     if early is not None:
@@ -212,129 +253,49 @@ def check_slice_layer(code) -> CheckResult:
     volumes, error = answers.run_gl(_slice_volumes_gl, code)
     if error is not None:
         if "slice_offset" in error.message:
-            return CheckResult(False, _("right or not for the one instanced draw, your code "
-                                        "never reads slice_offset, so the loop of glDrawArrays "
-                                        "(one slice per draw, gl_InstanceID = 0 each time) "
-                                        "cannot choose its slice."))
+            return CheckResult(False, _("the one instanced draw ran, but your code never reads "
+                                        "slice_offset, and the loop of glDrawArrays cannot run "
+                                        "without it: in each of its draws gl_InstanceID is 0, "
+                                        "so what else can tell a draw which slice it is?"))
         return error
     n = SLICE_CELLS + 1
     z = np.arange(n) / SLICE_CELLS
+    wrong, hints = [], []
     for way, volume in zip((_("the one instanced draw"), _("the loop of draws")), volumes):
-        expected = 1.0 + 100.0 * z
         held = volume[0, 0, :] - 1.0  # at x = y = 0: 100 z of the slice the layer holds
-        if not np.allclose(held + 1.0, expected, atol=1e-3):
-            said = ", ".join(_("layer {k} ← {what}").format(
-                k=k, what=_("slice {m:.0f}").format(m=m) if abs(m - round(m)) < 1e-2
-                and 0 <= round(m) < n else _("nothing"))
-                for k, m in enumerate(held / (100.0 / SLICE_CELLS)))
-            hint = (_("every quad writes layer 0, whichever slice it is")
-                    if np.allclose(volume[0, 0, 1:], 0) else
-                    _("a layer was never written: quad number i must write slice i, from 0 to "
-                      "{last}").format(last=n - 1))
-            return CheckResult(False, _("{way}: {said}.\nhint: {hint}.").format(
-                way=way, said=said, hint=hint))
-    return answers.passed("q06", _("every layer k of the {n}³ texture holds slice k, for one "
-                                   "instanced draw and for the loop of draws.").format(n=n))
-
-
-# ------------------------------------------------- what a refused try of Q7 or Q8 asks instead
-_THINK = {
-    "q07": N_("each sampler holds the unit where the host bound the texture it means; "
-              "bound_textures() shows what is on each unit, the sampler declarations say which "
-              "texture each sampler means."),
-    "q08": N_("compare, entry by entry, the filtered read with the table read by texelFetch, "
-              "and count the entries that differ."),
-}
-
-
-# ------------------------------------------------------------ Q7: the units of the samplers
-def _run_pass(pass_name):
-    """Run ``pass_name`` (and those before it) once on a small sphere, so that its program is
-    live for Q7's check."""
-    kw = dict(bounds=((-1.2,) * 3, (1.2,) * 3), cells=8)
-    if pass_name == "build_density":
-        build_density("1.0 - length(ws)", **kw)
-    elif pass_name == "list_triangles":
-        list_triangles("1.0 - length(ws)", **kw)
-    else:
-        vertices = gen_vertices("1.0 - length(ws)", **kw)
-        if pass_name == "render":
-            render(vertices, size=(16, 16), texturing="triplanar")
-
-
-def check_texture_units(answer, pass_name: str = "list_triangles", *,
-                        clock=tries.clock) -> CheckResult:
-    """Check the student's answer to Q7: which texture unit each sampler of a pass reads.
-
-    Parameters
-    ----------
-    answer : dict
-        ``{sampler uniform name: unit}`` for every sampler of the pass, e.g. for
-        ``list_triangles`` its ``density``, ``case_triangles`` and ``triangle_table``.
-    pass_name : str
-        A key of :data:`tplib.lessons.part2.gpu_state.PASS_FILES`.
-    clock : callable, optional
-        Seconds, for the limit on tries (:data:`tplib.student.tries.LIMIT`; tests pass a fake one).
-
-    Returns
-    -------
-    CheckResult
-        PASS when the answer is what the live program reports (the pass is run once first);
-        FAIL naming a sampler missing or extra, else saying how many samplers are right (not
-        which); a tenth try within a minute is refused.
-    """
-    if pass_name not in PASS_FILES:
-        raise ValueError(f"pass_name must be one of {', '.join(PASS_FILES)}, got {pass_name!r}")
-    if answers.untouched(answer):
-        return answers.waiting("q07")
-    if not isinstance(answer, dict):
-        return CheckResult(False, _("answer with a dict {{sampler name: unit}}, got {kind}.")
-                           .format(kind=type(answer).__name__))
-    _run_pass(pass_name)
-    truth = live_units(pass_name)
-    missing = sorted(set(truth) - set(answer))
-    extra = sorted(set(answer) - set(truth))
-    if missing or extra:
-        return CheckResult(False, _("{pass_name}'s samplers are {names}{missing}{extra}. Read "
-                                    "the uniform declarations of the pass's listing.").format(
-            pass_name=pass_name, names=", ".join(sorted(truth)),
-            missing=_("; you left out {names}").format(names=", ".join(missing)) if missing else "",
-            extra=_("; it has no sampler {names}").format(names=", ".join(extra)) if extra else ""))
-    for name, unit in answer.items():
-        if not isinstance(unit, (int, np.integer)) or isinstance(unit, bool):
-            return CheckResult(False, _("{name}: a texture unit is an int (0, 1, ...), got "
-                                        "{unit!r}.").format(name=name, unit=unit))
-    refused = tries.LIMIT.refuse("q07", clock(), _THINK["q07"])
-    if refused is not None:
-        return refused
-    right = sum(answer[n] == u for n, u in truth.items())
-    if right < len(truth):
-        swapped = sorted(answer.values()) == sorted(truth.values())
-        return CheckResult(False, _("{right} of {total} samplers right{swapped}.\nhint: run "
-                                    "bound_textures() and match each unit's texture with the "
-                                    "sampler that means it (its type, and the size its "
-                                    "comment gives).").format(
-            right=right, total=len(truth),
-            swapped=_(": the units are the pass's, two units swapped") if swapped and
-            right == len(truth) - 2 else ""))
-    return answers.passed("q07", _("{pass_name}: {units} — what the live program reports.")
-                          .format(pass_name=pass_name, units=", ".join(
-                              _("{name} reads unit {unit}").format(name=n, unit=u)
-                              for n, u in sorted(truth.items(), key=lambda x: x[1]))))
+        if np.allclose(held, 100.0 * z, atol=1e-3):
+            continue
+        said = ", ".join(_("layer {k} ← {what}").format(
+            k=k, what=_("slice {m:.0f}").format(m=m) if abs(m - round(m)) < 1e-2
+            and 0 <= round(m) < n else _("nothing"))
+            for k, m in enumerate(held / (100.0 / SLICE_CELLS)))
+        wrong.append(_("{way}: {said}").format(way=way, said=said))
+        hints.append(_("in {way} every quad wrote layer 0: the value your line reads is the "
+                       "same for all its quads").format(way=way)
+                     if np.allclose(volume[0, 0, 1:], 0) else
+                     _("in {way} a layer was never written: the quads must reach every layer "
+                       "from 0 to {last}, each its own").format(way=way, last=n - 1))
+    if not wrong:
+        return answers.passed("q06", _("every layer k of the {n}³ texture holds slice k, for "
+                                       "one instanced draw and for the loop of draws.")
+                              .format(n=n))
+    if len(wrong) == 1:
+        wrong.append(_("the other way: every layer holds its slice"))
+    return CheckResult(False, _("{said}.\nhint: {hint}.").format(said=";\n".join(wrong),
+                                                                 hint="; ".join(hints)))
 
 
 # ---------------------------------------------- Q8: what a filtered read does to an integer table
-def _integer_table_measurement() -> dict:
-    """The triangle table read back through the GPU both ways (what Q8's check rests on).
+def integer_table_measurement() -> dict:
+    """The triangle table read back through the GPU both ways: the measurement after Q8.
 
     Returns
     -------
     dict
         ``exact``: texelFetch on the isampler2D equals :func:`tables.triangle_table`;
         ``wrong``: entries (of 4096) the filtered float read gets wrong; ``not_whole``: of
-        those, entries that are not whole numbers; ``minus_one_kept``: the filtered read
-        still holds -1 where the table has it and its neighbours do; ``wrong_at_centres``:
-        entries the filtered read gets wrong with the half texel added.
+        those, entries that are not whole numbers; ``wrong_at_centres``: entries the filtered
+        read gets wrong with the half texel added.
     """
     table = tables.triangle_table()
     exact = read_triangle_table()
@@ -343,59 +304,127 @@ def _integer_table_measurement() -> dict:
     wrong = ~np.isclose(blurred, table, atol=1e-4)
     return {"exact": bool(np.array_equal(exact, table)), "wrong": int(wrong.sum()),
             "not_whole": int((np.abs(blurred - np.round(blurred)) > 1e-4).sum()),
-            "minus_one_kept": bool(np.any(np.isclose(blurred, -1.0))),
             "wrong_at_centres": int((~np.isclose(centred, table, atol=1e-4)).sum())}
 
 
-def check_integer_table(count, *, clock=tries.clock) -> CheckResult:
-    """Check the student's answer to Q8: how many of the 4096 entries of the triangle table
-    the filtered float read (``read_triangle_table(filtered=True)``) gets wrong.
+def integer_table_text() -> str:
+    """:func:`integer_table_measurement` in a sentence (what notebook 03 prints after Q8)."""
+    m = integer_table_measurement()
+    return _("Read as a filtered float texture, {wrong} of the 4096 entries of the triangle "
+             "table come back wrong, {not_whole} of them not even whole numbers; texelFetch on "
+             "the isampler2D gives {exact}.").format(
+        wrong=m["wrong"], not_whole=m["not_whole"],
+        exact=_("the table exactly") if m["exact"] else _("something else (this GL is broken)"))
 
-    The truth is measured live (:func:`_integer_table_measurement`): the table read through
-    ``texelFetch`` on the ``isampler2D``, against the same numbers read with ``texture()`` and
-    LINEAR filtering.
+
+def filter_test_tables() -> list[np.ndarray]:
+    """The tables :func:`check_filtered_read` reads: edge numbers and −1, as the triangle
+    table holds, in three shapes (the triangle table's among them), never the triangle table
+    itself."""
+    rng = np.random.default_rng(8)
+    return [rng.integers(-1, 12, shape).astype(np.float64) for shape in ((256, 16), (9, 6),
+                                                                          (5, 11))]
+
+
+def _shifted(t, rows, cols, wrap=True):
+    """``t`` moved by ``rows`` and ``cols`` (each 0, 1 or -1): repeated past the edge, or
+    clamped to it."""
+    if wrap:
+        return np.roll(np.roll(t, rows, 0), cols, 1)
+    out = t
+    for axis, step in ((0, rows), (1, cols)):
+        if step:
+            index = np.clip(np.arange(t.shape[axis]) - step, 0, t.shape[axis] - 1)
+            out = np.take(out, index, axis=axis)
+    return out
+
+
+#: typical misreadings of what LINEAR filtering returns at (column, row) / (columns, rows):
+#: what each computes, and the misconception it shows (never the blend that is right)
+_FILTER_MISTAKES = (
+    (lambda t: t, N_("your read returns every entry unchanged, as if filtering were "
+                     "harmless: the GPU's read does not")),
+    (lambda t: (t + _shifted(t, 0, 1)) / 2, N_("you blend along a row only: the point falls "
+                                               "between two rows as well as two columns")),
+    (lambda t: (t + _shifted(t, 1, 0)) / 2, N_("you blend across rows only: the point falls "
+                                               "between two columns as well as two rows")),
+    (lambda t: (t + _shifted(t, -1, 0) + _shifted(t, 0, -1) + _shifted(t, -1, -1)) / 4,
+     N_("you blend the right number of texels, but not the right ones: where does (column, "
+        "row) / (columns, rows) lie, compared with the centre of texel (column, row)?")),
+    (lambda t: (t + _shifted(t, 1, 0, False) + _shifted(t, 0, 1, False)
+                + _shifted(t, 1, 1, False)) / 4,
+     N_("right inside the table, wrong along its first row and column: what does the texture "
+        "read past its edge? Look at its wrap mode")),
+    (lambda t: np.round((t + _shifted(t, 1, 0) + _shifted(t, 0, 1) + _shifted(t, 1, 1)) / 4),
+     N_("your blend is right, then rounded: texture() hands the shader the blend itself, a "
+        "float, and a rounded blend still names an edge that is not the entry's")),
+)
+
+
+def check_filtered_read(student) -> CheckResult:
+    """Check the student's answer to Q8: ``student(table)`` gives, for every entry of
+    ``table``, what ``texture()`` with LINEAR filtering returns when the table is a float
+    texture (GL's default wrap, REPEAT) read at ``(column, row) / (columns, rows)``.
+
+    The truth is the GPU's own read of the same tables
+    (:func:`tplib.marching_cubes.gpu_state.filtered_read`), on :func:`filter_test_tables`.
 
     Parameters
     ----------
-    count : int
-        The student's count.
-    clock : callable, optional
-        Seconds, for the limit on tries (:data:`tplib.student.tries.LIMIT`; tests pass a fake one).
+    student : callable
+        ``student(table) -> array`` of ``table``'s shape (rows, columns); ``table`` is a float
+        numpy array of edge numbers and −1.
 
     Returns
     -------
     CheckResult
-        PASS with the measured numbers; FAIL with a hint for the typical miscounts
-        ("filtering is harmless": 0; only the fractions counted; every entry); a tenth try
-        within a minute is refused.
+        PASS, with what it means for the triangle table; FAIL naming the misreading of the
+        filter, or where the student's read first differs from the GPU's; WAITING as shipped.
     """
-    if answers.untouched(count):
+    if answers.untouched(student):
         return answers.waiting("q08")
-    if isinstance(count, bool) or not isinstance(count, (int, np.integer)):
-        return CheckResult(False, _("answer with a whole number of entries (0 to 4096), got "
-                                    "{count!r}.").format(count=count))
-    refused = tries.LIMIT.refuse("q08", clock(), _THINK["q08"])
-    if refused is not None:
-        return refused
-    m = _integer_table_measurement()
-    if int(count) == m["wrong"]:
-        return answers.passed("q08", _(
-            "{wrong} of 4096 entries are wrong, {not_whole} of them not whole numbers; "
-            "texelFetch on the isampler2D gives the table exactly. Every entry is an edge "
-            "number (0-11) or -1: an average of two of them names another edge, so the table "
-            "must be read one texel at a time, as integers. With the half texel added, the "
-            "filtered read lands on texel centres: {wrong_at_centres} entries wrong.").format(**m))
-    if int(count) == 0:
-        hint = _("the measurement says otherwise: filtering is not harmless, and texelFetch is "
-                 "not only faster. Compare the two tables of the figure entry by entry.")
-    elif int(count) == m["not_whole"]:
-        hint = _("you counted the fractions only: a whole number can be wrong too (the "
-                 "average of 3 and 11 is 7, an edge of neither).")
-    elif int(count) >= 4096:
-        hint = _("not every entry is wrong: where the neighbours the filter blends are equal, "
-                 "their average is the entry itself.")
-    else:
-        hint = _("compare each entry of the filtered read with the table read by texelFetch, "
-                 "and count those that differ.")
-    return CheckResult(False, _("{count} is not the count measured.\nhint: {hint}").format(
-        count=int(count), hint=hint))
+    if not callable(student):
+        return CheckResult(False, _("your answer must be a function table -> array, got "
+                                    "{kind}.").format(kind=type(student).__name__))
+    from tplib.marching_cubes.gpu_state import filtered_read
+
+    for table in filter_test_tables():
+        try:
+            got = student(table.copy())
+        except NotImplementedError:  # the shipped stub
+            return answers.waiting("q08")
+        except Exception as exc:  # the student's bug, reported as a hint
+            return CheckResult(False, _("your function raised {kind}: {error}.").format(
+                kind=type(exc).__name__, error=exc))
+        try:
+            got = None if got is None else np.asarray(got, dtype=np.float64)
+        except (TypeError, ValueError):
+            got = None
+        if got is None or got.shape != table.shape:
+            return CheckResult(False, _("for a table of shape {shape} your function returned "
+                                        "{got}: return one value per entry, an array of the "
+                                        "table's shape.").format(
+                shape=table.shape, got="None" if got is None else _("shape {s}").format(
+                    s=got.shape)))
+        truth = filtered_read(table).astype(np.float64)
+        if np.allclose(got, truth, atol=1e-4):
+            continue
+        for mistake, what in _FILTER_MISTAKES:
+            if np.allclose(got, mistake(table), atol=1e-4):
+                what = _(what)
+                return CheckResult(False, _("your read is not the GPU's.\nhint: {what}")
+                                   .format(what=what if what.endswith("?") else what + "."))
+        differs = ~np.isclose(got, truth, atol=1e-4)
+        row, column = (int(v) for v in np.argwhere(differs)[0])
+        return CheckResult(False, _("on a table of shape {shape}, your read differs from the "
+                                    "GPU's at {n} of {total} entries; the first, row {row}, "
+                                    "column {column}: the GPU returns {gpu:.3g}, yours "
+                                    "{yours:.3g}.\nhint: run the hint cell below, one hint at a "
+                                    "time.").format(
+            shape=table.shape, n=int(differs.sum()), total=differs.size, row=row,
+            column=column, gpu=truth[row, column], yours=got[row, column]))
+    return answers.passed("q08", _(
+        "on three tables your read is the GPU's. Each result is a blend of entries: the average "
+        "of edge 3 and edge 11 is 7, an edge neither of them names, and a blend with −1 is no "
+        "edge at all. So an integer table is read as integers (isampler2D), one texel at a "
+        "time, unfiltered (texelFetch)."))
