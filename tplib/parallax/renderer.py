@@ -351,3 +351,55 @@ def _capture_frame(ctx, model):
                                               record_dtype=_FRAME_DTYPE, capacity=6)
         scope.track(buffer)
         return gl.read_records(buffer, count, _FRAME_DTYPE)
+
+
+#: Q3's varyings, as ``quad.vert`` writes them (one record per vertex)
+VARYINGS_DTYPE = np.dtype([("vf_text_coords", "f4", 2), ("vf_frag_pos", "f4", 3),
+                           ("vf_tangent_light_pos", "f4", 3), ("vf_tangent_view_pos", "f4", 3),
+                           ("vf_tangent_frag_pos", "f4", 3)])
+
+
+def vertex_varyings(mesh, model, light_pos, view_pos) -> np.ndarray:
+    """What ``quad.vert`` writes for each vertex of ``mesh``, captured by transform feedback.
+
+    Parameters
+    ----------
+    mesh : ndarray of :data:`VERTEX_DTYPE`
+        1 to 64 vertices (any positions, normals, texture coordinates and frames).
+    model : array_like (4, 4)
+        The model matrix, row-major (a point goes to ``model @ [x, y, z, 1]``).
+    light_pos, view_pos : array_like (3,)
+        World space.
+
+    Returns
+    -------
+    ndarray of :data:`VARYINGS_DTYPE`, one record per vertex
+    """
+    mesh = np.asarray(mesh)
+    if mesh.dtype != VERTEX_DTYPE or mesh.ndim != 1 or not 1 <= len(mesh) <= 64:
+        raise ValueError(f"mesh must be 1 to 64 records of the quad's VERTEX_DTYPE, got "
+                         f"{mesh.dtype} of shape {mesh.shape}")
+    model = np.asarray(model, dtype=np.float64)
+    if model.shape != (4, 4) or not np.isfinite(model).all():
+        raise ValueError(f"model must be a finite 4 × 4 matrix, got shape {model.shape}")
+    light, eye = (np.asarray(v, dtype=np.float64) for v in (light_pos, view_pos))
+    if light.shape != (3,) or eye.shape != (3,) or not np.isfinite([*light, *eye]).all():
+        raise ValueError("light_pos and view_pos must be 3 finite numbers each")
+    return gl.call(_capture_varyings, mesh, model, tuple(light), tuple(eye))
+
+
+def _capture_varyings(ctx, mesh, model, light, eye):
+    prog = gl.program(ctx, vertex=VERTEX, varyings=VARYINGS_DTYPE.names)
+    prog["model"].write(_mat(model))
+    prog["light_pos"].value = light
+    prog["view_pos"].value = eye
+    names = [name for name in VERTEX_DTYPE.names if prog.get(name, None) is not None]
+    layout = " ".join(f"{VERTEX_DTYPE[name].shape[0]}f" if name in names
+                      else f"{VERTEX_DTYPE[name].shape[0] * 4}x" for name in VERTEX_DTYPE.names)
+    with gl.Scope() as scope:
+        data = scope.track(ctx.buffer(np.ascontiguousarray(mesh).tobytes()))
+        vao = scope.track(ctx.vertex_array(prog, [(data, layout, *names)]))
+        buffer, count = gl.transform_feedback(ctx, vao, mode=moderngl.POINTS, vertices=len(mesh),
+                                              record_dtype=VARYINGS_DTYPE, capacity=len(mesh))
+        scope.track(buffer)
+        return gl.read_records(buffer, count, VARYINGS_DTYPE)

@@ -1,5 +1,5 @@
 """Checks of the students' answers for Part 1: Q1 the normal map decoded and lit (GLSL, in
-``quad.frag``), Q2 the tangent frame (numpy), Q3 the space of each varying, Q4 the parallax
+``quad.frag``), Q2 the tangent frame (numpy), Q3 the values each varying takes on a tilted quad, Q4 the parallax
 offset (GLSL).
 
 Each check runs the student's answer, compares it with the reference on test cases, and
@@ -19,9 +19,8 @@ from tplib import gl
 from tplib.student import blocks as _blocks
 from tplib.student import key as _key
 from tplib.student import answers
-from tplib.student import tries
 from tplib.student.verdicts import CheckResult
-from tplib.i18n import _
+from tplib.i18n import N_, _
 from tplib.validate import finite
 from tplib.parallax.quad import tangent_frame, triangles
 from tplib.parallax.renderer import _defaults, _draw, _params
@@ -382,87 +381,221 @@ def check_parallax_offset(code: str) -> CheckResult:
 #: the varyings of ``quad.vert`` Q3 asks about
 VARYINGS = ("vf_text_coords", "vf_frag_pos", "vf_tangent_light_pos", "vf_tangent_view_pos",
             "vf_tangent_frag_pos")
-#: the spaces a varying can be in ("texture": UV space), and the matrices that can have put
-#: it there
-SPACES = ("texture", "object", "world", "tangent", "camera", "clip")
-MATRICES = ("none", "model", "TBN", "view", "projection")
+#: how Q3's quad is tilted in its own (object) space, so that its tangent frame T, B, N is not
+#: the object's axes x, y, z: (axis, degrees)
+TILT = ((1.0, 1.0, 0.0), 40.0)
+#: its model matrix: turned by 50° about z after 20° about x, then moved
+MODEL_TURN, MODEL_MOVE = ((-20.0, 50.0)), (0.4, -0.3, 0.2)
+#: the light and the eye, world space
+LIGHT, EYE = (1.2, 0.8, 1.5), (-0.5, -1.0, 2.6)
+#: which vertex of the quad's six Q3 asks about
+VERTEX_INDEX = 2
 
 
-def _varying_truth() -> dict[str, tuple[str, str]]:
-    """What ``quad.vert`` does, from the teacher's key (tests/student/test_checks.py measures
-    it on the GPU)."""
-    return {v: tuple(pair) for v, pair in _key.answer("q03").items()}
+def _model() -> np.ndarray:
+    from tplib.camera import axis_rotation
+
+    about_x, about_z = (np.radians(a) for a in MODEL_TURN)
+    m = np.eye(4)
+    m[:3, :3] = axis_rotation((0, 0, 1), about_z) @ axis_rotation((1, 0, 0), about_x)
+    m[:3, 3] = MODEL_MOVE
+    return m
+
+
+def tilted_mesh() -> np.ndarray:
+    """The lab's quad tilted in object space by :data:`TILT`: its six vertices with positions,
+    normals and the frame of Q2's formula (:func:`tangent_frame`) recomputed, so that T, B, N
+    are not the object's x, y, z.
+
+    Returns
+    -------
+    ndarray of :data:`tplib.parallax.quad.VERTEX_DTYPE` (6,)
+    """
+    from tplib.camera import axis_rotation
+    from tplib.parallax.quad import VERTEX_DTYPE
+
+    axis, degrees = TILT
+    turn = axis_rotation(np.asarray(axis) / np.linalg.norm(axis), np.radians(degrees))
+    positions, uvs = triangles()
+    positions = positions @ turn.T
+    frame = tangent_frame(positions, uvs)
+    mesh = np.zeros(6, VERTEX_DTYPE)
+    mesh["position"] = positions.reshape(6, 3)
+    mesh["text_coords"] = uvs.reshape(6, 2)
+    for name, value in zip(("tangent", "bitangent", "normal"), frame):
+        mesh[name] = np.repeat(value, 3, axis=0)
+    return mesh
+
+
+def q3_vertex() -> dict:
+    """Q3's vertex, as ``quad.vert`` receives it: its attributes (object space), the model
+    matrix, and the light and eye positions (world space).
+
+    Returns
+    -------
+    dict
+        ``position``, ``normal``, ``tangent``, ``bitangent`` (3,), ``text_coords`` (2,): the
+        vertex's attributes; ``model`` (4, 4) row-major (a point goes to
+        ``model @ [x, y, z, 1]``); ``light_pos``, ``view_pos`` (3,).  Numpy arrays.
+    """
+    vertex = tilted_mesh()[VERTEX_INDEX]
+    out = {name: np.array(vertex[name], dtype=np.float64) for name in
+           ("position", "normal", "text_coords", "tangent", "bitangent")}
+    out.update(model=_model(), light_pos=np.array(LIGHT), view_pos=np.array(EYE))
+    return out
+
+
+def q3_vertex_text() -> str:
+    """:func:`q3_vertex` as the lines notebook 01 prints."""
+    v = q3_vertex()
+
+    def fmt(a):
+        return np.array2string(np.asarray(a), precision=4, suppress_small=True, separator=", ")
+
+    lines = [_("Q3's vertex, as quad.vert receives it (the quad tilted in its own space, so "
+               "that T, B, N are not x, y, z):")]
+    lines += [f"  {name:12s} = {fmt(v[name])}" for name in
+              ("position", "normal", "text_coords", "tangent", "bitangent")]
+    lines.append(_("uniforms (the light and the eye in world space):"))
+    lines.append("  model        = " + fmt(v["model"]).replace("\n", "\n" + " " * 17))
+    lines += [f"  {name:12s} = {fmt(v[name])}" for name in ("light_pos", "view_pos")]
+    return "\n".join(lines)
+
+
+def _gpu_varyings() -> dict[str, np.ndarray]:
+    """What ``quad.vert`` writes for Q3's vertex, captured from the GPU: the truth."""
+    from tplib.parallax.renderer import vertex_varyings
+
+    v = q3_vertex()
+    record = vertex_varyings(tilted_mesh()[VERTEX_INDEX:VERTEX_INDEX + 1], v["model"],
+                             v["light_pos"], v["view_pos"])[0]
+    return {name: np.array(record[name], dtype=np.float64) for name in VARYINGS}
+
+
+def _misreadings() -> dict[str, list[tuple[np.ndarray, str]]]:
+    """For each varying, what typical misreadings of its space give, and what each shows."""
+    v = q3_vertex()
+    m3, move = v["model"][:3, :3], v["model"][:3, 3]
+    p, light, eye = v["position"], v["light_pos"], v["view_pos"]
+    world = m3 @ p + move
+
+    def unit(a):
+        return a / np.linalg.norm(a)
+
+    t, b = unit(m3 @ v["tangent"]), unit(m3 @ v["bitangent"])
+    n = unit(np.linalg.inv(m3).T @ v["normal"])
+    tbn = np.stack([t, b, n])                      # rows T, B, N: world -> tangent
+    mesh_tbn = np.stack([unit(v["tangent"]), unit(v["bitangent"]), unit(v["normal"])])
+    raw_tbn = np.stack([m3 @ v["tangent"], m3 @ v["bitangent"], n])
+    inverse = np.linalg.inv(v["model"])
+    object_of = {"light": (inverse @ [*light, 1.0])[:3], "view": (inverse @ [*eye, 1.0])[:3],
+                 "frag": p}
+    world_of = {"light": light, "view": eye, "frag": world}
+    out = {
+        "vf_text_coords": [],
+        "vf_frag_pos": [
+            (p, N_("your vf_frag_pos is the position in object space, as the mesh gives it: "
+                   "it would not move when the model matrix turns the quad (the report's "
+                   "mistake). Look again at the rotation slider")),
+            (m3 @ p, N_("your vf_frag_pos turned with the quad but did not move with it: a "
+                        "position takes the whole model matrix, its last column too")),
+        ],
+    }
+    for kind in ("light", "view", "frag"):
+        name = f"vf_tangent_{kind}_pos"
+        out[name] = [
+            (world_of[kind], N_("your {name} is the world-space value: tangent space is a "
+                                "frame of its own, whose axes are T, B and N")),
+            (object_of[kind], N_("your {name} is in object space, along the mesh's x, y, z: "
+                                 "on this tilted quad the mesh's axes are not T, B, N")),
+            (mesh_tbn @ world_of[kind], N_("your {name} uses the frame T, B, N as the mesh "
+                                           "gives it, before the model matrix turned it: the "
+                                           "surface turned, and its frame with it")),
+            (tbn.T @ world_of[kind], N_("your {name} uses the frame the other way round: the "
+                                        "matrix whose columns are T, B, N takes tangent "
+                                        "components back to world space")),
+            (raw_tbn @ world_of[kind], N_("your {name} uses T and B of length 2, as the mesh "
+                                          "gives them: components along an axis come from a "
+                                          "unit vector (how does quad.vert build vf_T?)")),
+        ]
+    out["vf_tangent_frag_pos"].append(
+        (tbn @ p, N_("your vf_tangent_frag_pos starts from the position in object space: the "
+                     "TBN line of quad.vert takes a position that is already in another "
+                     "space")))
+    return out
+
+
+def _vector(value, size):
+    try:
+        array = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        return None
+    return array if array.shape == (size,) and np.isfinite(array).all() else None
 
 
 def _unanswered(answer) -> bool:
-    return answers.untouched(answer) or (isinstance(answer, dict) and all(
-        answers.untouched(v) or (isinstance(v, tuple) and all(map(answers.untouched, v)))
-        for v in answer.values()))
+    return answers.untouched(answer) or (isinstance(answer, dict) and bool(answer) and all(
+        answers.untouched(v) for v in answer.values()))
 
 
-def _malformed(answer) -> CheckResult | None:
-    """A FAIL saying what shape the answer must have, else None."""
-    if not isinstance(answer, dict):
-        return CheckResult(False, _("answer with a dict {{varying: (space, matrix)}}, got "
-                                    "{kind}.").format(kind=type(answer).__name__))
-    missing = [v for v in VARYINGS if v not in answer]
-    if missing:
-        return CheckResult(False, _("give (space, matrix) for {names} too.").format(
-            names=", ".join(missing)))
-    for varying in VARYINGS:
-        pair = answer[varying]
-        if not (isinstance(pair, (tuple, list)) and len(pair) == 2):
-            return CheckResult(False, _("{varying}: give a pair (space, matrix), got "
-                                        "{pair!r}.").format(varying=varying, pair=pair))
-        if pair[0] not in SPACES or pair[1] not in MATRICES:
-            return CheckResult(False, _(
-                "{varying}: the space is one of {spaces} and the matrix one of {matrices}; got "
-                "{pair!r}.").format(varying=varying, spaces=", ".join(SPACES),
-                                    matrices=", ".join(MATRICES), pair=pair))
-    return None
+def check_varying_spaces(answer) -> CheckResult:
+    """Check the student's answer to Q3: the values ``quad.vert`` writes into each varying for
+    Q3's vertex (:func:`q3_vertex`: a tilted quad, turned and moved by its model matrix, so
+    that object, world and tangent space all differ).
 
-
-def check_varying_spaces(answer, *, clock=tries.clock) -> CheckResult:
-    """Check the student's answer to Q3: which space each varying of ``quad.vert`` is in, and
-    which matrix put it there.
-
-    A FAIL says how many varyings are right, not which (naming them would turn a loop of
-    guesses into a lookup), and a tenth try within a minute is refused
-    (:data:`tplib.student.tries.LIMIT`).
+    The truth is the GPU's: the vertex shader run on that vertex, its varyings captured by
+    transform feedback.  Nothing to choose from a list: the numbers follow from knowing which
+    space each varying is in.
 
     Parameters
     ----------
     answer : dict
-        ``{varying: (space, matrix)}`` for each of :data:`VARYINGS`, the space one of
-        :data:`SPACES`, the matrix one of :data:`MATRICES` (``"none"``: the attribute is
-        passed on as it is).
-    clock : callable, optional
-        Seconds, for the limit on tries (tests pass a fake one).
+        ``{varying: numbers}`` for each of :data:`VARYINGS`: 2 numbers for
+        ``vf_text_coords``, 3 for the others (a tuple, a list or a numpy array).
 
     Returns
     -------
     CheckResult
-        PASS; FAIL with the number of varyings right (space and matrix both); FAIL saying what
-        shape the answer must have; WAITING as shipped.
+        PASS; FAIL naming, for the first wrong varying, the space its numbers are in instead
+        (object space, world space, the mesh's frame, ...), or saying it is none of them;
+        FAIL saying what shape the answer must have; WAITING as shipped.
     """
     if _unanswered(answer):
         return answers.waiting("q03")
-    malformed = _malformed(answer)
-    if malformed is not None:
-        return malformed
-    refused = tries.LIMIT.refuse("q03", clock())
-    if refused is not None:
-        return refused
-    truth = _varying_truth()
-    right = sum(tuple(answer[v]) == truth[v] for v in VARYINGS)
-    if right < len(VARYINGS):
-        return CheckResult(False, _(
-            "{right} of {total} varyings right (space and matrix both).\nhint: for each one, "
-            "read the line of quad.vert that sets it, and look at the table above: which "
-            "values change at a texel when the model matrix turns the quad?").format(
-            right=right, total=len(VARYINGS)))
+    if not isinstance(answer, dict):
+        return CheckResult(False, _("answer with a dict {{varying: its numbers}}, got "
+                                    "{kind}.").format(kind=type(answer).__name__))
+    missing = [v for v in VARYINGS if v not in answer or answers.untouched(answer[v])]
+    if missing:
+        return CheckResult(False, _("give the numbers of {names} too.").format(
+            names=", ".join(missing)))
+    values = {}
+    for name in VARYINGS:
+        size = 2 if name == "vf_text_coords" else 3
+        values[name] = _vector(answer[name], size)
+        if values[name] is None:
+            return CheckResult(False, _("{name}: give {size} finite numbers, got {value!r}.")
+                               .format(name=name, size=size, value=answer[name]))
+    truth = _gpu_varyings()
+    misreadings = _misreadings()
+    for name in VARYINGS:
+        if np.allclose(values[name], truth[name], atol=2e-3):
+            continue
+        for value, what in misreadings[name]:
+            if np.allclose(values[name], value, atol=2e-3):
+                return CheckResult(False, _("{name} is not what quad.vert writes.\nhint: "
+                                            "{what}.").format(name=name,
+                                                              what=_(what).format(name=name)))
+        if name == "vf_text_coords":
+            return CheckResult(False, _("vf_text_coords is not what quad.vert writes: does "
+                                        "any matrix touch the texture coordinates?"))
+        return CheckResult(False, _("{name} is not what quad.vert writes, and not one of the "
+                                    "usual misreadings either.\nhint: say first in which "
+                                    "space it is, then which of the vertex's numbers, and "
+                                    "which matrix, take it there.").format(name=name))
     return answers.passed("q03", _(
-        "texture coordinates stay as the mesh gives them (UV space, no matrix), the fragment "
-        "position goes to world space by the model matrix, the light, eye and fragment "
-        "positions into tangent space by TBN, where the normal map's normals are: the "
-        "lighting compares vectors in one space."))
+        "the texture coordinates stay as the mesh gives them (UV space, no matrix); the "
+        "fragment position goes to world space by the model matrix; the light, eye and "
+        "fragment positions go into tangent space by TBN, whose rows are the surface's T, B "
+        "and N after the model matrix, the space of the normal map's normals: the lighting "
+        "compares vectors in one space."))
