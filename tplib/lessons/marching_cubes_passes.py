@@ -6,20 +6,21 @@ side through :mod:`tplib.student.answers` and the engine through its package.
 """
 from tplib.display.image_view import ImageView
 from tplib.gl.shaders import read_shader
+from tplib.lessons.diagrams.one_cell import cell_layout_figure
 from tplib.lessons.part2.gpu_state import (bound_textures_text, layered_draw_source, show_table,
                                            texture_units, texture_units_text)
-from tplib.marching_cubes.gpu_state import read_triangle_table
 from tplib.lessons.part2.panels import density_slices_panel
 from tplib.lessons.part2.pass_figures import integer_vs_filtered
 from tplib.lessons.part2.pass_outputs import (cases_figure, lab_start_pictures, pillar_slices,
                                               records_count_text, show_vertex_mesh)
 from tplib.lessons.part2.pass_timings import host_calls, host_calls_text
-from tplib.student.checks.passes import (check_case_index, check_integer_table, check_slice_layer,
-                                         check_texture_units)
+from tplib.student.checks.binding import check_texture_calls
+from tplib.student.checks.passes import (check_case_index, check_filtered_read, check_slice_layer,
+                                         integer_table_text)
 
-__all__ = ['ImageView', 'bound_textures_text', 'cases_figure', 'check_case_index',
-           'check_integer_table', 'check_slice_layer', 'check_texture_units',
-           'density_slices_panel', 'host_calls', 'host_calls_text', 'integer_vs_filtered',
-           'lab_start_pictures', 'layered_draw_source', 'pillar_slices', 'read_shader',
-           'read_triangle_table', 'records_count_text', 'show_table', 'show_vertex_mesh',
+__all__ = ['ImageView', 'bound_textures_text', 'cases_figure', 'cell_layout_figure',
+           'check_case_index', 'check_filtered_read', 'check_slice_layer', 'check_texture_calls',
+           'density_slices_panel', 'host_calls', 'host_calls_text', 'integer_table_text',
+           'integer_vs_filtered', 'lab_start_pictures', 'layered_draw_source', 'pillar_slices',
+           'read_shader', 'records_count_text', 'show_table', 'show_vertex_mesh',
            'texture_units', 'texture_units_text']

@@ -11,9 +11,9 @@ from tplib.lessons.part1.tables import (cast_shadow_seen, glsl_function, shader_
                                         shading_report, varying_lines, when_turned)
 from tplib.lessons.part1.views import colour_normal_result, light_panel, rotation_panel
 from tplib.student.checks.quad import (check_normal_lighting, check_tangent_frame,
-                                       check_varying_spaces)
+                                       check_varying_spaces, q3_vertex, q3_vertex_text)
 
 __all__ = ['ImageView', 'cast_shadow_seen', 'check_normal_lighting', 'check_tangent_frame',
            'check_varying_spaces', 'colour_normal_result', 'glsl_function', 'light_panel',
-           'rotation_panel', 'shader_frame_report', 'shading_report', 'space_correction',
-           'tbn_image', 'varying_lines', 'when_turned']
+           'q3_vertex', 'q3_vertex_text', 'rotation_panel', 'shader_frame_report',
+           'shading_report', 'space_correction', 'tbn_image', 'varying_lines', 'when_turned']

@@ -25,13 +25,13 @@ PASS_FILES = {
 
 
 def _live_units() -> list[dict]:
-    """:func:`texture_units`' rows with every unit shown, Q7's included: private to Q7's check
-    and the tests (no public call hands out Q7's answer before its check passed)."""
+    """Every sampler uniform of the passes' live programs, with the unit it holds (rows of
+    :func:`units_gl`)."""
     return gl.call(units_gl)
 
 
 def live_units(pass_name: str) -> dict[str, int]:
-    """``{sampler: unit}`` of one pass's live program: what Q7's check compares with."""
+    """``{sampler: unit}`` of one pass's live program."""
     return {r["sampler"]: r["unit"] for r in _live_units() if r["pass"] == pass_name}
 
 

@@ -49,18 +49,22 @@ BLOCKS = {
 #: student asks); the last one points at the idea, never at the code.  Marked for the
 #: catalogue here (:func:`~tplib.i18n.N_`), looked up when shown (:func:`hint`)
 HINTS = {
-    "q01": (N_("The normal map stores a unit vector per texel as a colour: each channel in 0..1."),
-            N_("A colour c in 0..1 came from a component n in −1..1 by c = 0.5·n + 0.5."),
-            N_("light_dir and view_dir are in tangent space, like the normal map's normals; "
-               "phong(base, n, l, v, shininess) wants all three there and of length 1.")),
+    "q01": (N_("The normal map stores a unit vector per texel as a colour: texture() returns "
+               "each channel in 0..1, while a component of the vector lies in −1..1."),
+            N_("A flat texel, the vector (0, 0, 1), is stored as the bytes (128, 128, 255): "
+               "which linear map takes the colour texture() returns back to the vector?"),
+            N_("The vectors phong() compares must be in one space and of length 1: in which "
+               "space are the normal map's vectors, and which of the defined vectors share it?")),
     "q02": (N_("Write E1 = ΔU1·T + ΔV1·B and E2 = ΔU2·T + ΔV2·B as one matrix equation."),
             N_("The 2 × 2 matrix is [[ΔU1, ΔV1], [ΔU2, ΔV2]]: what is its inverse?"),
             N_("Its determinant is ΔU1·ΔV2 − ΔU2·ΔV1; check your T on the lab's first "
                "triangle, where it is (2, 0, 0).")),
-    "q03": (N_("Read quad.vert: which matrix multiplies each value before it is written?"),
-            N_("Turn the quad with the rotation slider: which varyings change for the same texel?"),
-            N_("The rows of TBN are T, B and N: TBN · v gives v's components along the surface's "
-               "own axes.")),
+    "q03": (N_("Read quad.vert's lines: for each varying, which of the vertex's numbers does "
+               "it start from, and which matrix multiplies it?"),
+            N_("A position in homogeneous coordinates is (x, y, z, 1): the model matrix turns it "
+               "and moves it. T and B are directions: they are only turned, then normalised."),
+            N_("The rows of TBN are T, B and N after the model matrix: TBN · v gives v's "
+               "components along the surface's own axes.")),
     "q04": (N_("Draw the eye's ray in the plane that holds the normal and viewDir: from the "
                "fragment it goes down into the surface, away from the eye."),
             N_("Follow it down to the depth the pixel assumes, height · height_scale: the right "
@@ -68,29 +72,31 @@ HINTS = {
                "it has travelled along the surface."),
             N_("viewDir has length 1: its component along the normal is cos θ, its part along "
                "the surface has length sin θ and points towards the eye.")),
-    "q05": (N_("A cell has 8 corners; the case has one bit per corner."),
-            N_("Corner c of the cell is at cell + CORNER[c]; texelFetch reads its density "
-               "exactly."),
+    "q05": (N_("A cell has 8 corners; the case has one bit per corner, bit c for corner c."),
+            N_("The figure of one cell gives each corner's place: its offset from cell is 0 or "
+               "1 along each axis. A sampler3D at integer texel coordinates is read without "
+               "filtering by the function pass 2 already uses for its tables."),
             N_("Corner 0 is the lowest bit. Some corners of the check's volume lie exactly on "
-               "the surface, at density 0: the lab's tables count a point of the surface as "
-               "solid.")),
+               "the surface, at density 0: tplib's convention, stated above the exercise, "
+               "says on which side they count (the case tables do not decide it).")),
     "q06": (N_("One instanced draw runs the 4 vertices of the quad once per slice: "
                "gl_InstanceID = 0, 1, 2, ..."),
             N_("The loop of glDrawArrays draws one instance each time, so gl_InstanceID is always "
-               "0 there."),
-            N_("The loop tells each draw its slice in the uniform slice_offset.")),
-    "q07": (N_("A sampler uniform holds a texture unit number, set with glUniform1i; the host "
-               "binds a texture on that unit (glActiveTexture + glBindTexture)."),
-            N_("bound_textures() tells what lies on each unit during the draw: a 3D texture, or "
-               "a 2D integer texture of some size."),
-            N_("The declarations say what each sampler means: its type, and the size of its "
-               "table in the comment beside it.")),
-    "q08": (N_("What is the average of edge 3 and edge 11? Is it an edge of the same triangle?"),
-            N_("exact and filtered are numpy arrays of shape (256, 16): compare them entry by "
-               "entry."),
-            N_("Wrong means not the table's number: a fraction is wrong, and so is a whole "
-               "number naming another edge; where the blended neighbours are equal, the entry "
-               "survives.")),
+               "0 there: something else must tell a draw its slice."),
+            N_("Find what the host puts in slice_offset: write a line that uses only "
+               "slice_offset, run the check, and read which slice each layer received, for "
+               "both ways.")),
+    "q07": (N_("glBindTexture has no unit among its arguments: on which unit does it bind?"),
+            N_("A sampler uniform holds a number, set with glUniform1i: the number of a unit, "
+               "which is not the same thing as the enum glActiveTexture takes."),
+            N_("Two samplers of different types may not read one unit, and two textures of one "
+               "target cannot both be bound on one unit.")),
+    "q08": (N_("Where does the point (column, row) / (columns, rows) fall: on the centre of "
+               "texel (column, row), or on a corner it shares with other texels?"),
+            N_("LINEAR filtering blends the texels nearest the point, each weighted by how near "
+               "the point is to its centre: at that point, how many texels, and what weights?"),
+            N_("Past the table's edge the texture repeats (GL_REPEAT): the neighbour before "
+               "column 0 is the last column, the row before row 0 the last row.")),
     "q09": (N_("The gradient of the density points toward where it grows."),
             N_("Inside the solid the density is positive: it grows inward."),
             N_("A difference on both sides of ws along each axis is exact to second order.")),
@@ -102,11 +108,12 @@ HINTS = {
             N_("The solid is where the sum is positive: a term with a minus sign takes matter "
                "away."),
             N_("The overlap counts the corners inside both solids over those inside either.")),
-    "q12": (N_("A face looking along x sees the texture well in the plane of y and z."),
-            N_("Each weight says how squarely the face looks along its axis; a face looking down "
-               "an axis counts as much as one looking up."),
-            N_("Three weights mix three colours: they must add up to 1, or the texture "
-               "brightens.")),
+    "q12": (N_("A face looking along one axis: in which plane does it see the texture "
+               "undistorted, and which two coordinates of p lie in that plane?"),
+            N_("Each weight says how squarely the face looks along its axis. Is a face looking "
+               "down an axis any different, for the texture, from one looking up?"),
+            N_("Run your blend in your head on a slope, n = (0.6, 0.8, 0): is it as bright as "
+               "on the floor? What do your weights add up to there, and on a wall facing −x?")),
 }
 
 
@@ -164,14 +171,17 @@ TO_WRITE = {
               "and sets colour with phong(...)"),
     "q02": N_("replace the raise line of tangent_bitangent in the cell above with Q2's formula, "
               "ending with return T, B"),
-    "q03": N_("fill in the space and the matrix of each varying in the dict of the cell above"),
+    "q03": N_("fill in, in the dict of the cell above, the numbers quad.vert writes into each "
+              "varying for Q3's vertex"),
     "q04": N_("write, in the string of the cell above, the GLSL that shifts text_coords by the "
               "parallax offset"),
     "q05": N_("write, in the string of the cell above, the GLSL that sets cube_case from the 8 "
               "corner densities"),
     "q06": N_("write, in the string of the cell above, the GLSL that sets v_slice for each quad"),
-    "q07": N_("fill in the texture unit of each sampler in the dict of the cell above"),
-    "q08": N_("set wrong in the cell above to the number of entries you counted"),
+    "q07": N_("write, in the list of the cell above, the host's calls, in order, one tuple "
+              "each"),
+    "q08": N_("replace the raise line of filtered_read in the cell above with what the "
+              "filtered read returns for every entry of table"),
     "q09": N_("write, in the string of the cell above, the GLSL body of gradient_normal that "
               "returns the unit normal from the density around ws"),
     "q10": N_("write, in the string of the cell above, the GLSL that sets t on the edge from da "

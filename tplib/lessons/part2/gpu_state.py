@@ -11,14 +11,9 @@ import textwrap
 import numpy as np
 
 from tplib import gl
-from tplib.student import answers
 from tplib.i18n import _
 from tplib.validate import is_integer
 from tplib.marching_cubes.gpu_state import PASS_FILES, bound_textures, units_gl
-
-
-QUIZ_PASS = "list_triangles"
-"""The pass whose units Q7 asks: :func:`texture_units` hides them until Q7's check passed."""
 
 
 def texture_units() -> list[dict]:
@@ -28,30 +23,25 @@ def texture_units() -> list[dict]:
     The unit is the uniform's value in the live program, set by the pass with
     ``texture.use(unit)`` (``glActiveTexture`` + ``glBindTexture``) and ``prog[name] = unit``
     (``glUniform1i``).  Call it after running the passes: a program not compiled yet is not
-    listed.  The units of :data:`QUIZ_PASS` are Q7's answer: they read ``None`` until Q7's
-    check has passed in this session.
+    listed.
 
     Returns
     -------
     list of dict
         One row per sampler, keys ``pass`` (one of :data:`PASS_FILES`), ``sampler`` (the
-        uniform's name), ``type`` (``sampler3D``, ``isampler2D``, ...) and ``unit`` (int, or
-        None while hidden), in pass order then sampler order.
+        uniform's name), ``type`` (``sampler3D``, ``isampler2D``, ...) and ``unit`` (int), in
+        pass order then sampler order.
     """
-    shown = answers.has_passed("q07")
-    rows = [dict(r, unit=r["unit"] if shown or r["pass"] != QUIZ_PASS else None)
-            for r in gl.call(units_gl)]
     order = list(PASS_FILES)
-    return sorted(rows, key=lambda r: (order.index(r["pass"]), r["sampler"]))
+    return sorted(gl.call(units_gl), key=lambda r: (order.index(r["pass"]), r["sampler"]))
 
 
 def texture_units_text(rows=None) -> str:
-    """:func:`texture_units` as lines of text, one per sampler: its pass, type, name and unit
-    (``?`` while hidden); what notebook 03 prints after Q7."""
+    """:func:`texture_units` as lines of text, one per sampler: its pass, type, name and unit;
+    what notebook 03 prints after Q7."""
     rows = texture_units() if rows is None else rows
     return "\n".join(f"{r['pass']:15s} {r['type']:11s} {r['sampler']:16s} "
-                     + _("unit {unit}").format(unit="?" if r["unit"] is None else r["unit"])
-                     for r in rows)
+                     + _("unit {unit}").format(unit=r["unit"]) for r in rows)
 
 
 def bound_textures_text(rows=None) -> str:

@@ -38,14 +38,17 @@ NORMAL_SIZE = 96
 
 # what typical wrong answers draw, to name the mistake (the right lines are in quad.frag)
 _NORMAL_MISTAKES = {
-    "the normal map stores n as colour, 0.5·n + 0.5 (0..1): decode it with rgb · 2 − 1 first":
+    N_("your normals all lean towards (1, 1, 1), as if every component were positive: the "
+       "colour texture() returns (0..1) is the stored vector (−1..1) encoded, not the vector "
+       "itself"):
         "vec3 n = normalize(texture(normal_tex, uv).rgb);\n"
         "colour = phong(base, n, light_dir, view_dir, 32.0);",
-    "the normal map's normals are in tangent space, and so are light_dir and view_dir: light "
-    "with those, not with light_pos and vf_frag_pos, which are in another space":
+    N_("your light comes from another space than your normal's: light_pos and vf_frag_pos "
+       "are not in the space the normal map's vectors are in (Q3 asks which)"):
         "vec3 n = normalize(texture(normal_tex, uv).rgb * 2.0 - 1.0);\n"
         "colour = phong(base, n, normalize(light_pos - vf_frag_pos), view_dir, 32.0);",
-    "a normal is a direction: the lighting takes it of length 1 (normalize it)":
+    N_("your normal is a little shorter than 1 (8-bit rounding and filtering shorten it), so "
+       "the bevels come out too dark: the lighting's dot products assume unit vectors"):
         "vec3 n = texture(normal_tex, uv).rgb * 2.0 - 1.0;\n"
         "colour = phong(base, n, light_dir, view_dir, 32.0);",
 }
@@ -96,17 +99,17 @@ def check_normal_lighting(code) -> CheckResult:
     if error is not None:
         return error
     if all(_same_picture(view[0], view[1]) for view in pictures):
-        return answers.passed("q01", "the turned quad, under two lights, is shaded as the lab "
-                                     "shades it: the bevels catch the light on the side facing "
-                                     "it (shading, not a cast shadow).")
+        return answers.passed("q01", _("the turned quad, under two lights, is shaded as the "
+                                       "lab shades it: the bevels catch the light on the side "
+                                       "facing it (shading, not a cast shadow)."))
     for k, hint in enumerate(_NORMAL_MISTAKES, start=2):
         if all(_same_picture(view[0], view[k]) for view in pictures):
-            return CheckResult(False, f"your picture is not the lab's.\nhint: {hint}.")
+            return CheckResult(False, _("your picture is not the lab's.\nhint: {hint}.")
+                               .format(hint=_(hint)))
     worst = max(float(np.abs(view[0] - view[1]).mean()) for view in pictures)
-    return CheckResult(False, f"your picture differs from the lab's by {worst * 255:.0f}/255 on "
-                              "average.\nhint: read the normal from normal_tex at uv, turn "
-                              "the colour (0..1) back into a vector (−1..1), and light base "
-                              "with phong in tangent space.")
+    return CheckResult(False, _("your picture differs from the lab's by {worst:.0f}/255 on "
+                                "average.\nhint: run the hint cell below, one hint at a "
+                                "time.").format(worst=worst * 255))
 
 
 OFFSET_TEMPLATE = "parallax/offset_exercise.frag"
