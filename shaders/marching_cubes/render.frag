@@ -1,7 +1,7 @@
 #version 430
 // Pass 4 (render), with the report's shading of Q12.  TEXTURING 0 none (plain colour),
-// 1 naive (the texture projected along z: x, y coordinates), 2 triplanar (the yz, xz and xy
-// projections blended by the normal), 3 the triplanar weights shown as RGB.
+// 1 naive (the texture projected along z: x, y coordinates), 2 triplanar (three projections
+// blended by the normal), 3 the triplanar weights shown as RGB.
 // Colour, as in the report: occ² · (texture · 0.8 + 0.6 · diffuse + 0.3 · specular);
 // wireframe draws the triangle edges over it.
 in vec3 ws;

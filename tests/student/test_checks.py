@@ -7,12 +7,13 @@ from tplib.student import key as _key
 from tplib.student import answers
 from tplib.lessons.part2 import accuracy
 from tplib.student.checks import passes as mc
+from tplib.student.checks import quad as px
 from tplib.student.checks import shapes as shape
 from tplib.marching_cubes.passes.render import BACKGROUND
 from tplib.lessons.part1 import measurements as pxm
 from tplib.parallax.renderer import read_varying, shader_frame
 from fake_clock import clock  # noqa: F401  (the fixture: no try counted around each test)
-from exercise_table import CASES, EXERCISES, GLSL, SHAPE, SPACES, UNITS
+from exercise_table import CALLS, CASES, EXERCISES, GLSL, Q3, SHAPE, SPACES
 
 pytestmark = [pytest.mark.gl, pytest.mark.usefixtures("clock")]
 
@@ -44,9 +45,13 @@ def test_a_typical_wrong_answer_fails_with_its_hint(question, wrong):
 # what a FAIL must never print, whatever the wrong answer: the answer's formula (compared
 # without spaces, with − read as -), so that no wrong attempt hands the student the answer
 SPELLED = {
-    "q05": [">=0", "1<<c", "(1<<"],
+    "q01": ["*2.0-1.0", "*2-1", "2c-1", "0.5·n+0.5", "normalize("],
+    "q03": ["model@", "TBN@", "tbn@", "inv("],
+    "q05": [">=0", "1<<c", "(1<<", "ivec3(1,1,0)", "CORNER["],
     "q06": ["gl_InstanceID+slice_offset", "slice_offset+gl_InstanceID"],
     "q09": ["sample_density(ws+", "sample_density(ws-", "-normalize("],
+    "q07": ["(\"glActiveTexture\",\"GL_TEXTURE", "glUniform1i(density,0)"],
+    "q08": ["roll(", "/4", "(t+", "average of four"],
     "q10": ["da/(da-db)", "db/(db-da)", "-da/(db-da)"],
 }
 
@@ -63,7 +68,11 @@ def test_a_wrong_answers_fail_does_not_spell_the_answer(question, wrong):
 
 # what the last hint must not spell: the step that is the answer (Q5's inside rule, Q8's count)
 LAST_HINT_SPELLS = {
-    "q05": [">=", "positive or exactly 0", "1 <<"],
+    "q01": ["* 2", "2.0", "- 1", "normalize(light_dir"],
+    "q05": [">=", "positive or exactly 0", "1 <<", "inside"],
+    "q06": ["gl_instanceid +", "+ slice_offset"],
+    "q07": ["gl_texture0 +", "gluniform1i(", "glactivetexture(\""],
+    "q12": ["abs", "|n", "sum", "/ ("],
     "q08": ["count the true", "sum(", "count_nonzero", "!="],
 }
 
@@ -92,8 +101,11 @@ def test_the_untouched_cell_waits(question):
     def stub(e1, e2, d1, d2):  # the shipped cell of Q2
         raise NotImplementedError("your code: return T, B")
 
-    placeholder = {"q02": stub, "q03": {v: (..., ...) for v in SPACES},
-                   "q07": {s: ... for s in UNITS}, "q08": ...}.get(question, answers.PLACEHOLDER)
+    def q08_stub(table):  # the shipped cell of Q8
+        raise NotImplementedError("what texture() returns for each entry")
+
+    placeholder = {"q02": stub, "q03": {v: ... for v in SPACES}, "q07": [],
+                   "q08": q08_stub}.get(question, answers.PLACEHOLDER)
     result = check(placeholder)
     assert result.waiting and not result.passed and question in result.message, result
 
@@ -122,86 +134,77 @@ def test_q03s_truth_is_what_the_gpu_computes():
     frame = shader_frame(rotation)
     tbn = np.stack([frame["tangent"][0], frame["bitangent"][0], frame["normal"][0]])
     assert np.allclose(tangent_frag[drawn], frag[drawn] @ tbn.T, atol=2e-3)  # TBN · world
-    # the key says what the GPU does: text_coords unchanged by the model matrix (the p_object
-    # made from them is turned into frag_pos above), frag_pos by model, the rest by TBN
+
+
+def test_q03s_tilted_vertex_tells_the_spaces_apart_and_the_gpu_agrees_with_numpy():
+    """On Q3's vertex the check's truth (the GPU's varyings) is the numpy reading of quad.vert,
+    and object, world and tangent space give three different sets of numbers."""
+    gpu = px._gpu_varyings()
+    for name, value in SPACES.items():
+        assert np.allclose(gpu[name], value, atol=1e-4), name
+    assert not np.allclose(SPACES["vf_frag_pos"], Q3["position"], atol=0.1)      # world ≠ object
+    assert not np.allclose(SPACES["vf_tangent_frag_pos"], Q3["position"], atol=0.1)  # tangent ≠ object
+    unit = [Q3[n] / np.linalg.norm(Q3[n]) for n in ("tangent", "bitangent", "normal")]
+    assert min(abs(u @ e) for u in unit for e in np.eye(3) if abs(u @ e) < 0.999) > 0.05
+    # the key, where the course reads it, is the GPU's numbers
     from tplib.student import key as _key
 
-    key = {v: tuple(pair) for v, pair in _key.answer("q03").items()}
-    assert key == {"vf_text_coords": ("texture", "none"), "vf_frag_pos": ("world", "model"),
-                   **{f"vf_tangent_{n}_pos": ("tangent", "TBN") for n in ("light", "view", "frag")}}
+    assert all(np.allclose(_key.answer("q03")[n], gpu[n], atol=1e-3) for n in gpu)
 
 
-def test_q08s_key_is_the_live_measurement():
-    from tplib.student import key as _key
+def test_q08s_measurement_and_the_numpy_read_are_the_gpus():
+    from tplib.marching_cubes import gpu_state as engine_gpu_state
+    from tplib.marching_cubes import tables
+    from exercise_table import filtered_read
 
-    m = mc._integer_table_measurement()
+    m = mc.integer_table_measurement()
     assert m["exact"] and m["wrong"] > m["not_whole"] > 0 and m["wrong_at_centres"] == 0
-    assert _key.answer("q08") == m["wrong"] == EXERCISES["q08"][1][0]
+    table = tables.triangle_table().astype(float)
+    blurred = engine_gpu_state.read_triangle_table(filtered=True)
+    assert np.allclose(filtered_read(table), blurred, atol=1e-5)
+    assert int((~np.isclose(filtered_read(table), table)).sum()) == m["wrong"]
+    assert str(m["wrong"]) in mc.integer_table_text()
 
 
-def test_q08_counting_the_fractions_only_gets_its_hint():
-    m = mc._integer_table_measurement()
-    result = mc.check_integer_table(m["not_whole"])
-    assert not result.passed and "fractions only" in result.message
-
-
-def test_q07s_key_is_the_live_program():
-    from tplib.student import key as _key
+def test_q08_the_triangle_tables_own_read_fails_on_the_checks_tables():
+    """A function that hands back the GPU's read of the triangle table (what the page
+    shows) is wrong on the check's other tables."""
     from tplib.marching_cubes import gpu_state as engine_gpu_state
 
-    mc._run_pass("list_triangles")
-    assert _key.answer("q07") == engine_gpu_state.live_units("list_triangles") == UNITS
+    blurred = engine_gpu_state.read_triangle_table(filtered=True)
+    assert not mc.check_filtered_read(lambda table: blurred).passed
 
 
-def test_q07s_probe_shows_what_the_host_bound_on_each_unit():
-    """textureSize on each unit, right after pass 2's draw: the tables (256 × 1, 16 × 256) and
-    the density (9³ corners of an 8³ grid) on the units the live program's samplers hold."""
+def test_q07_any_units_pass_and_the_probe_shows_what_tplibs_pass_bound():
+    """Q7 has no short list of answers: any units the calls choose pass; textureSize on each
+    unit, right after tplib's pass 2 draw, finds the tables (256 × 1, 16 × 256) and the density
+    (9³ corners of an 8³ grid) on the units its samplers hold."""
     from tplib.marching_cubes import gpu_state as engine_gpu_state
+    from tplib.student.checks import binding
 
+    for units in ((5, 9, 0), (1, 2, 3), (2, 0, 1)):
+        calls = []
+        for (sampler, (target, texture)), unit in zip(binding.SAMPLERS.items(), units):
+            calls += [("glActiveTexture", f"GL_TEXTURE0 + {unit}"),
+                      ("glBindTexture", target, texture), ("glUniform1i", sampler, unit)]
+        assert binding.check_texture_calls(calls).passed, units
     rows = {r["unit"]: r for r in engine_gpu_state.bound_textures()}
+    live = engine_gpu_state.live_units("list_triangles")
     sizes = {"case_triangles": (256, 1), "triangle_table": (16, 256), "density": (9, 9, 9)}
-    for sampler, unit in UNITS.items():
+    for sampler, unit in live.items():
         got = rows[unit]["texture_3d" if sampler == "density" else "texture_2d"]
         assert got == sizes[sampler], (sampler, unit, rows[unit])
-    assert rows[3]["texture_3d"] is None and rows[3]["texture_2d"] is None  # unused unit
 
 
-def test_q07s_fail_says_how_many_not_which():
-    wrong = {"density": 2, "case_triangles": 1, "triangle_table": 0}
-    message = mc.check_texture_units(wrong).message
-    assert "1 of 3 samplers right" in message
-    assert not any(name in message.split("hint")[0] for name in UNITS)
+def test_q07s_fail_says_what_each_sampler_reads_and_never_the_calls_to_write():
+    from tplib.student.checks import binding
 
-
-def test_units_stay_hidden_until_q07_passes(monkeypatch):
-    from tplib.student import answers
-    from tplib.lessons.part2 import gpu_state
-
-    monkeypatch.setattr(answers, "_passed", {})
-    mc._run_pass("list_triangles")
-    hidden = [r for r in gpu_state.texture_units() if r["pass"] == "list_triangles"]
-    assert hidden and all(r["unit"] is None for r in hidden)
-    assert mc.check_texture_units(UNITS).passed
-    shown = {r["sampler"]: r["unit"] for r in gpu_state.texture_units() if r["pass"] == "list_triangles"}
-    assert shown == UNITS
-
-
-@pytest.mark.parametrize("question", ["q07", "q08"])
-def test_a_tenth_try_within_a_minute_is_refused(question, clock):
-    check, wrong = {"q07": (mc.check_texture_units, {"density": 0, "case_triangles": 1,
-                                                     "triangle_table": 2}),
-                    "q08": (mc.check_integer_table, 0)}[question]
-    right = EXERCISES[question][1][0]
-    for _ in range(9):
-        clock.now += 1.0
-        result = check(wrong, clock=clock)
-        assert not result.passed and "tries in the last minute" not in result.message
-    clock.now += 1.0
-    refused = check(right, clock=clock)   # even the right answer: the tenth try waits
-    assert not refused.passed and "tries in the last minute" in refused.message
-    assert "think instead of trying" in refused.message
-    clock.now += 60.0                      # a minute after the first of the nine
-    assert check(right, clock=clock).passed
+    swapped = [("glUniform1i", "case_triangles", 2) if c == ("glUniform1i", "case_triangles", 1)
+               else ("glUniform1i", "triangle_table", 1) if c == ("glUniform1i", "triangle_table", 2)
+               else c for c in CALLS]
+    message = binding.check_texture_calls(swapped).message
+    assert "case_triangles reads unit 2, where it finds table" in message
+    assert "glActiveTexture\", \"GL_TEXTURE" not in message and "of 3" not in message
 
 
 def test_q11_passes_another_formula_for_the_same_solid_and_fails_a_near_miss():
@@ -245,44 +248,3 @@ def test_q11s_target_is_drawn_and_is_the_shape_the_check_wants():
     assert 0.1 < background.mean() < 0.9  # a shape, framed
     with pytest.raises(ValueError, match="target must be one of"):
         shape.target_picture("noise")
-
-
-def test_no_public_name_of_gpu_state_hands_out_q07s_units(monkeypatch):
-    """Before Q7 passed, every public function of gpu_state a student can reach through
-    ``mc.lab`` that takes no argument or a pass name keeps list_triangles' units hidden."""
-    import inspect
-
-    from tplib.lessons.part2 import gpu_state
-
-
-    monkeypatch.setattr(answers, "_passed", {})
-    mc._run_pass("list_triangles")
-    for name, fn in vars(gpu_state).items():
-        if name.startswith("_") or not inspect.isfunction(fn) or fn.__module__ != gpu_state.__name__:
-            continue
-        params = [p for p in inspect.signature(fn).parameters.values() if p.default is p.empty]
-        if params and params[0].name != "pass_name":
-            continue
-        out = fn("list_triangles") if params else fn()
-        rows = out if isinstance(out, list) else []
-        shown = {r.get("sampler"): r.get("unit") for r in rows
-                 if isinstance(r, dict) and r.get("pass") == "list_triangles"}
-        assert not (isinstance(out, dict) and out == UNITS) and shown != UNITS, \
-            f"gpu_state.{name} hands out Q7's answer: {out}"
-
-
-def test_no_public_call_of_the_checks_module_hands_out_q08s_count():
-    """Q8's count is measured by the check's own private function: no public function of the
-    module that takes no argument returns it before Q8 passed (integer_table_measurement()
-    did, through mc.lab.exercises)."""
-    import inspect
-
-    count = _key.answer("q08")
-    for name, fn in vars(mc).items():
-        if name.startswith("_") or not inspect.isfunction(fn) or fn.__module__ != mc.__name__:
-            continue
-        if any(p.default is p.empty for p in inspect.signature(fn).parameters.values()):
-            continue
-        out = fn()
-        values = list(out.values()) if isinstance(out, dict) else []
-        assert count not in values, f"exercises.{name}() hands out Q8's count: {out}"
