@@ -1,5 +1,5 @@
 """The messages a student reads go through the one catalogue (tplib.i18n): the tables written
-before they are shown (hints, what to write, the verdicts' words, the ideas of a refused try)
+before they are shown (hints, what to write, the verdicts' words, the checks' misreadings)
 are marked where they are defined, so that extraction finds them, and are looked up when
 shown, so that a catalogue loaded later still changes them."""
 from pathlib import Path
@@ -10,8 +10,8 @@ import tplib
 from tplib import i18n
 from tplib.student import answers
 from tplib.student import verdicts as checks
-from tplib.student import tries
 from tplib.student.checks import passes as mc
+from tplib.student.checks import quad as px
 
 extract = pytest.importorskip("babel.messages.extract")  # jupyterlab's dependency
 
@@ -29,7 +29,7 @@ def extracted(*modules):
 
 
 def test_extraction_sees_every_hint_and_every_what_to_write():
-    found = extracted("answers.py")
+    found = extracted("student/answers.py")
     for question, steps in answers.HINTS.items():
         for step in steps:
             assert step in found, (question, step)
@@ -39,10 +39,10 @@ def test_extraction_sees_every_hint_and_every_what_to_write():
     assert "{question}: {what}, then run the cell again." in found
 
 
-def test_extraction_sees_the_verdicts_words_and_the_refusals():
-    assert set(checks.LABELS.values()) <= extracted("checks.py")
-    assert set(mc._THINK.values()) <= extracted("marching_cubes/lab/exercises.py")
-    assert tries.THINK in extracted("tries.py")
+def test_extraction_sees_the_verdicts_words_and_the_checks_tables():
+    assert set(checks.LABELS.values()) <= extracted("student/verdicts.py")
+    assert {what for _, what in mc._FILTER_MISTAKES} <= extracted("student/checks/passes.py")
+    assert set(px._NORMAL_MISTAKES) <= extracted("student/checks/quad.py")
 
 
 class Marking:

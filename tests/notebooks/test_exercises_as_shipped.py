@@ -18,11 +18,10 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from fake_clock import clock  # noqa: F401  (the fixture: no try counted around each test)
 from tplib.student import key as _key
 from tplib.student import answers
 
-pytestmark = [pytest.mark.gl, pytest.mark.usefixtures("clock")]
+pytestmark = pytest.mark.gl
 
 NOTEBOOKS = Path(__file__).resolve().parents[2] / "notebooks"
 
@@ -31,23 +30,23 @@ def _lab(question):
     return _key.answer(question)
 
 
-def _units(pass_name):
-    from tplib.student import key as _key
+class Code:
+    """An answer that replaces the cell's statement binding ``variable`` (a list, a def)."""
 
-    assert pass_name == "list_triangles"  # Q7's pass: the key holds its units
-    return _key.answer("q07")
+    def __init__(self, variable, code):
+        self.variable, self.code = variable, code
 
-
-def _key_answer(question):
-    from tplib.student import key as _key
-
-    return _key.answer(question)
+    def __repr__(self):
+        return self.code
 
 
-def _swapped(units):
-    a, b = sorted(units)[:2]
-    return {**units, a: units[b], b: units[a]}
-
+CALLS = ('my_calls = [("glActiveTexture", "GL_TEXTURE4"), ("glBindTexture", "GL_TEXTURE_3D", '
+         '"volume"), ("glUniform1i", "density", 4), ("glActiveTexture", "GL_TEXTURE0 + 7"), '
+         '("glBindTexture", "GL_TEXTURE_2D", "counts"), ("glUniform1i", "case_triangles", 7), '
+         '("glActiveTexture", "GL_TEXTURE1"), ("glBindTexture", "GL_TEXTURE_2D", "table"), '
+         '("glUniform1i", "triangle_table", 1)]')
+READ = ("def filtered_read(table):\n    import numpy as np\n    up = np.roll(table, 1, axis=0)\n"
+        "    return (table + up + np.roll(table, 1, axis=1) + np.roll(up, 1, axis=1)) / 4")
 
 #: question -> (notebook, the right answer, two wrong answers), each answer a function of
 #: nothing (the GL work runs when the test does)
@@ -58,10 +57,12 @@ EXERCISES = {
     "q06": ("03_marching_cubes_passes.ipynb", lambda: _lab("q06"),
             [lambda: "v_slice = gl_InstanceID + slice_offset + 1;",
              lambda: "v_slice = 0 * (gl_InstanceID + slice_offset);"]),
-    "q07": ("03_marching_cubes_passes.ipynb", lambda: _units("list_triangles"),
-            [lambda: _swapped(_units("list_triangles")),
-             lambda: dict(list(_units("list_triangles").items())[:-1])]),
-    "q08": ("03_marching_cubes_passes.ipynb", lambda: _key_answer("q08"), [lambda: 0, lambda: 4096]),
+    "q07": ("03_marching_cubes_passes.ipynb", lambda: Code("my_calls", CALLS),
+            [lambda: Code("my_calls", CALLS.replace('"GL_TEXTURE4"', '"GL_TEXTURE0"')),
+             lambda: Code("my_calls", CALLS.replace('"density", 4', '"density", "GL_TEXTURE4"'))]),
+    "q08": ("03_marching_cubes_passes.ipynb", lambda: Code("filtered_read", READ),
+            [lambda: Code("filtered_read", "def filtered_read(table):\n    return table"),
+             lambda: Code("filtered_read", READ.replace("1, axis=1", "-1, axis=1"))]),
 }
 
 
@@ -75,6 +76,10 @@ def _tagged(cells, *tags):
 
 def _filled(source: str, answer) -> str:
     """The exercise cell's source with its placeholder replaced by ``answer``."""
+    if isinstance(answer, Code):
+        from tplib.course import cells
+
+        return cells.fill(source, answer.variable, answer.code)
     if isinstance(answer, str) and answers.PLACEHOLDER in source:
         return source.replace(answers.PLACEHOLDER, answer)
     lines = source.splitlines()
@@ -161,11 +166,16 @@ def _answer_marks(question):
     """Text that gives ``question``'s answer away when it shows before its exercise."""
     if question in answers.BLOCKS:
         return [line.strip() for line in _lab(question).splitlines() if len(line.strip()) > 3]
-    if question == "q07":  # the live units, as texture_units() lists them
-        return [re.compile(r"case_triangles\s+unit\s+\d"), "texture_units("]
-    if question == "q08":  # the count, as the check's PASS and the measurement say it
-        return [re.compile(rf"\b{_key_answer('q08')} of 4096")]
-    return []
+    marks = {  # the parts of each answer the page once handed out next to its exercise
+        "q05": ["CORNER[c]", "texelFetch(density,", "≥ 0 is solid", ">= 0 is solid"],
+        "q06": ["offset.value = z", "offset.value = 0", "0 for the instanced draw"],
+        # a call of the answer's kind, and what tplib's own pass bound (listed after it)
+        "q07": [re.compile(r"glUniform1i\W+(density|case_triangles|triangle_table)"),
+                re.compile(r"glActiveTexture\W+GL_TEXTURE\d"), "bound_textures_text("],
+        # the blend, and the count it leads to (measured after the exercise)
+        "q08": ["np.roll", "/ 4", "integer_table_text(", re.compile(r"\b3030\b")],
+    }
+    return marks.get(question, [])
 
 
 def _found(marks, text):
@@ -205,6 +215,7 @@ def test_no_cell_run_before_an_exercise_shows_its_answer(question, executed):
         found = _found(marks, _text(cell))
         assert not found, f"{notebook} cell {number} shows {question}'s answer: {found}"
     after = "\n".join(_text(c) for c in cells[len(before):])
-    if question == "q07":  # the units listed after the exercise, hidden until it passes
-        assert "texture_units(" in after and re.search(r"case_triangles\s+unit\s+\?", after), (
-            "texture_units() no longer listed after Q7, or its units shown before the pass")
+    if question == "q07":  # what tplib's own pass binds: shown after the exercise
+        assert re.search(r"case_triangles\s+unit\s+\d", after)
+    if question == "q08":  # the count stays, as the measurement after the exercise
+        assert re.search(r"\b\d+ of the 4096 entries", after)

@@ -12,10 +12,9 @@ from tplib.student.checks import shapes as shape
 from tplib.marching_cubes.passes.render import BACKGROUND
 from tplib.lessons.part1 import measurements as pxm
 from tplib.parallax.renderer import read_varying, shader_frame
-from fake_clock import clock  # noqa: F401  (the fixture: no try counted around each test)
 from exercise_table import CALLS, CASES, EXERCISES, GLSL, Q3, SHAPE, SPACES
 
-pytestmark = [pytest.mark.gl, pytest.mark.usefixtures("clock")]
+pytestmark = pytest.mark.gl
 
 
 def test_every_question_has_a_check():

@@ -166,71 +166,54 @@ def test_no_fail_of_q02_gives_the_formula():
         assert "ΔV2, −ΔV1" not in message and "dUV2[1] * E1" not in message, message
 
 
-# --- Q3: texture (UV) space; a FAIL says how many, not which; a tenth try in a minute waits ---
+# --- Q3: the numbers of a tilted quad's vertex; nothing to pick, nothing to climb ---------------
 
-from fake_clock import clock  # noqa: E402,F401  (the fixture: a fake clock, no try counted)
-from tplib.student import key as _key
-from tplib.student import tries  # noqa: E402
-from tplib.student.checks.quad import SPACES, VARYINGS, check_varying_spaces  # noqa: E402
+from exercise_table import EXERCISES as TABLE, SPACES as RIGHT  # noqa: E402
+from tplib.student.checks.quad import VARYINGS, check_varying_spaces  # noqa: E402
 
-RIGHT = {v: tuple(pair) for v, pair in _key.answer("q03").items()}
-
-
-def test_texture_coordinates_are_in_texture_space(clock):
-    assert "texture" in SPACES
-    assert RIGHT["vf_text_coords"] == ("texture", "none")
-    assert check_varying_spaces(RIGHT, clock=clock).passed
-    # the report's (and the old check's) object space for them is now caught
-    result = check_varying_spaces({**RIGHT, "vf_text_coords": ("object", "none")}, clock=clock)
-    assert not result.passed and "4 of 5" in result.message
+SPACE_NAMES = {"vf_text_coords": ("texture", "none"), "vf_frag_pos": ("world", "model"),
+               **{f"vf_tangent_{n}_pos": ("tangent", "TBN") for n in ("light", "view", "frag")}}
 
 
-@pytest.mark.parametrize("wrong", [
-    {"vf_frag_pos": ("object", "model")},             # the report's
-    {"vf_tangent_light_pos": ("object", "TBN")},      # the report's, for the tangent vectors
-    {"vf_frag_pos": ("world", "TBN")},                # the right space by the wrong matrix
-    {"vf_text_coords": ("object", "none")},
-    {"vf_frag_pos": ("object", "none"), "vf_tangent_frag_pos": ("world", "model")},
-])
-def test_a_q03_fail_says_how_many_are_right_not_which(wrong, clock):
-    result = check_varying_spaces({**RIGHT, **wrong}, clock=clock)
-    right = len(VARYINGS) - len(wrong)
-    assert not result.passed and not result.waiting
-    assert f"{right} of {len(VARYINGS)} varyings right" in result.message, result.message
-    for varying in VARYINGS:
-        assert varying not in result.message, result.message
+def test_q03_passes_the_numbers_in_any_spelling():
+    assert check_varying_spaces(RIGHT).passed
+    as_lists = {k: [float(x) for x in v] for k, v in RIGHT.items()}
+    assert check_varying_spaces(as_lists).passed
+    rounded = {k: tuple(round(float(x), 3) for x in v) for k, v in RIGHT.items()}
+    assert check_varying_spaces(rounded).passed
 
 
-def test_a_tenth_q03_try_within_a_minute_is_refused(clock):
-    wrong = {**RIGHT, "vf_frag_pos": ("object", "model")}
-    for k in range(tries.MOST):
-        clock.now += 5
-        assert "varyings right" in check_varying_spaces(wrong, clock=clock).message
-    clock.now += 5
-    refused = check_varying_spaces(RIGHT, clock=clock)  # even the right answer waits
-    assert not refused.passed and "think" in refused.message and "varyings right" not in refused.message
-    # malformed or untouched answers are not tries, and say what they said before
-    assert check_varying_spaces({**RIGHT, "vf_frag_pos": ("nowhere", "model")},
-                                clock=clock).message.startswith("vf_frag_pos:")
-    assert check_varying_spaces({v: (..., ...) for v in VARYINGS}, clock=clock).waiting
-    clock.now += 16  # the first try is now more than a minute old
-    assert check_varying_spaces(RIGHT, clock=clock).passed
+@pytest.mark.parametrize("wrong", sorted(TABLE["q03"][2]))
+def test_a_q03_fail_names_the_varying_and_its_space_never_a_count_or_the_numbers(wrong):
+    answer, words = TABLE["q03"][2][wrong]
+    result = check_varying_spaces(answer)
+    assert not result.passed and not result.waiting and words in result.message
+    assert " of 5" not in result.message and "right" not in result.message.split("hint")[0]
+    assert "object, world" not in result.message  # no list of choices
+    for value in RIGHT.values():
+        for x in value:
+            assert f"{x:.3f}" not in result.message and f"{x:.2f}" not in result.message
 
 
-def test_a_loop_over_one_varying_is_slowed_down(clock):
-    """The brute force of issue 18: changing one entry at a time, 30 pairs each; with the
-    limit a loop gets 9 answers a minute."""
-    judged = 0
-    for space in SPACES:
-        for matrix in ("none", "model", "TBN", "view", "projection"):
-            result = check_varying_spaces({**RIGHT, "vf_frag_pos": (space, matrix)}, clock=clock)
-            judged += "right" in result.message or result.passed
-    assert judged == tries.MOST
+def test_two_unrelated_wrong_guesses_get_the_same_fail():
+    """No 'how close' in a FAIL: a loop of guesses learns nothing it could climb."""
+    near = {**RIGHT, "vf_frag_pos": RIGHT["vf_frag_pos"] + 0.05}
+    far = {**RIGHT, "vf_frag_pos": RIGHT["vf_frag_pos"] + 3.0}
+    assert check_varying_spaces(near).message == check_varying_spaces(far).message
+
+
+def test_q03_answers_of_the_wrong_shape_say_what_to_give():
+    assert check_varying_spaces({**RIGHT, "vf_frag_pos": (1.0, 2.0)}).message.startswith(
+        "vf_frag_pos: give 3 finite numbers")
+    assert "vf_tangent_view_pos" in check_varying_spaces(
+        {k: v for k, v in RIGHT.items() if k != "vf_tangent_view_pos"}).message
+    assert check_varying_spaces({v: ... for v in VARYINGS}).waiting
+    assert not check_varying_spaces("world").passed
 
 
 def test_the_keys_q03_is_what_quad_vert_does_on_the_gpu():
     """Each varying read back from the GPU, quad turned by 50° (object ≠ world), classified by
-    what it equals, and the classification compared with the key (teacher/key/q03.json)."""
+    what it equals: the spaces Q3's numbers rest on."""
     from tplib.parallax import matrices, read_varying, shader_frame
     from tplib.parallax.renderer import DEFAULT_LIGHT
 
@@ -266,7 +249,7 @@ def test_the_keys_q03_is_what_quad_vert_does_on_the_gpu():
         expected = unit((np.asarray(point) - world) @ tbn.T)
         got = read_varying(shown, **kw)[drawn]
         measured[name] = ("tangent", "TBN") if np.allclose(got, expected, atol=5e-3) else None
-    assert measured == RIGHT
+    assert measured == SPACE_NAMES
 
 
 def test_q1_code_that_never_reads_the_normal_map_is_told_so_in_one_sentence():
