@@ -24,26 +24,22 @@ def test_integer_table_reads_back_exactly_and_filtered_float_does_not():
         engine_gpu_state.read_triangle_table(half_texel=True)
 
 
-def test_units_listed_from_the_live_programs(monkeypatch):
-    from tplib.student import answers
-
-    monkeypatch.setattr(answers, "_passed", {})  # Q7 not passed in this session
+def test_units_listed_from_the_live_programs():
     v = mc.gen_vertices("1.0 - length(ws)", bounds=((-1.2,) * 3, (1.2,) * 3), cells=8)
     mc.render(v, size=(32, 32), texturing="triplanar")
-    rows = gpu_state.texture_units()  # hides list_triangles' units until Q7 passed
+    rows = gpu_state.texture_units()
     found = {(r["pass"], r["sampler"]): (r["type"], r["unit"]) for r in rows}
-    # list_triangles' units are Q7's answer: hidden (None) until Q7 passed, live for its check
-    for sampler, kind in (("density", "sampler3D"), ("case_triangles", "isampler2D"),
-                          ("triangle_table", "isampler2D")):
-        assert found[("list_triangles", sampler)] == (kind, None)
+    # pass 2's units are its own choice (Q7 asks for the calls, any units): listed as they are
+    for sampler, kind, unit in (("density", "sampler3D", 2), ("case_triangles", "isampler2D", 0),
+                                ("triangle_table", "isampler2D", 1)):
+        assert found[("list_triangles", sampler)] == (kind, unit)
     assert engine_gpu_state.live_units("list_triangles") == {"density": 2, "case_triangles": 0,
-                                                      "triangle_table": 1}
+                                                             "triangle_table": 1}
     assert found[("gen_vertices", "density")] == ("sampler3D", 0)
     assert found[("render", "surface_texture")] == ("sampler2D", 0)
-    # what notebook 03 prints after Q7: the same rows, Q7's units as "?"
     lines = gpu_state.texture_units_text(rows).splitlines()
     assert len(lines) == len(rows)
-    assert any(l.split() == ["list_triangles", "isampler2D", "case_triangles", "unit", "?"]
+    assert any(l.split() == ["list_triangles", "isampler2D", "case_triangles", "unit", "0"]
                for l in lines), lines
     assert any(l.split() == ["render", "sampler2D", "surface_texture", "unit", "0"]
                for l in lines), lines
@@ -79,3 +75,5 @@ def test_layered_draw_source_is_the_instanced_branch_at_its_line():
     assert file_lines[line - 1].strip() == "if instanced:"
     assert body.startswith("if instanced:\n")
     assert "instances=nz" in body and "for z in range(nz):" in body
+    # the values the host gives slice_offset are Q6's to find: blanked, both of them
+    assert body.count("offset.value = ...") == 2 and "offset.value = z" not in body

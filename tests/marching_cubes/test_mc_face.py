@@ -90,16 +90,3 @@ def test_what_03_cut_is_linked_from_where_it_branches_off():
     assert "(03_marching_cubes_passes.ipynb)" in _markdown("11_marching_cubes_further.ipynb")
     assert "07_under_the_hood.ipynb#Q6-on-this-GL" in text03
     assert "\n### Q6 on this GL\n" in _markdown("07_under_the_hood.ipynb")
-
-
-def test_pass_2s_host_code_takes_its_units_from_the_key():
-    """Q7's answer is not in the file that binds the textures (issue 18): list_triangles.py
-    binds each sampler's texture on the unit the teacher's key gives, with no unit number."""
-    import re
-
-    source = (Path(mc.__file__).parent / "passes" / "list_triangles.py").read_text()
-    body = source[source.index("def triangle_records_gl"):source.index("def _active_groups_gl")]
-    assert '_key.answer("q07")' in body
-    unit_number = re.compile(r"\.use\(\s*\d\s*\)|\]\.value\s*=\s*\d\b")
-    assert unit_number.search('counts.use(0)') and unit_number.search('program["density"].value = 2')
-    assert not unit_number.search(body), "a unit number in pass 2"

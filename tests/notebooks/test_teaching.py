@@ -161,9 +161,8 @@ def _spaces_named_before_q03() -> list[str]:
     """Lines before Q3's exercise that name a varying's space: a line holding the varying
     and "<its space> space" (prose, code, printed shader text), or a comment of the printed
     ``quad.vert`` saying into which space a matrix goes (``world -> tangent``)."""
-    from tplib.student import key as _key
-
-    truth = _key.answer("q03")
+    truth = {"vf_text_coords": ("texture", "none"), "vf_frag_pos": ("world", "model"),
+             **{f"vf_tangent_{n}_pos": ("tangent", "TBN") for n in ("light", "view", "frag")}}
     found = []
     for number, index in EXERCISES.get("q03", []):
         for before, cell in enumerate(NOTEBOOKS[number].cells[:index + 1]):

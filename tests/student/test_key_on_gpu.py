@@ -11,8 +11,6 @@ from tplib.student import key as _key
 from tplib.student import answers
 from tplib import marching_cubes as mc
 from tplib.marching_cubes import tables
-from tplib.lessons.part2 import gpu_state
-from tplib.marching_cubes import gpu_state as engine_gpu_state
 from tplib.student.checks import shading as sh
 
 pytestmark = pytest.mark.gl
@@ -89,14 +87,6 @@ def test_q12_judges_a_copy_of_the_helpers_body_on_what_it_does():
     broken = body.replace("w = w / (w.x + w.y + w.z);", "")
     result = sh.check_triplanar_blend(broken + "\n" + HELPER_BLEND)
     assert not result.passed and "calls triplanar_weights" not in result.message
-
-
-def test_texture_units_hide_q7s_answer_until_its_check_passed():
-    answers._passed.pop("q07", None)
-    mc.list_triangles(SPHERE, bounds=BOUNDS, cells=6)
-    rows = [r for r in gpu_state.texture_units() if r["pass"] == "list_triangles"]
-    assert rows and all(r["unit"] is None for r in rows)
-    assert all(isinstance(r["unit"], int) for r in engine_gpu_state._live_units())
 
 
 def test_passed_lines_that_do_not_compile_elsewhere_leave_the_keys_lines_there():
