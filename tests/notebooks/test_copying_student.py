@@ -151,3 +151,109 @@ def test_06s_number_predictions_hold_near_the_measure_only():
                             (0.8 * measured, "MISSED"), *((x, "MISSED") for x in examples)]:
             exec(source.replace("...", repr(guess)), {"answers": answers})
             assert answers.held(pid, measured, look="").kind == kind, (pid, guess, measured)
+
+
+# ---- notebooks 01 and 03: the redesigned exercises (Q1, Q3, Q5-Q8) and 06's Q12 -------------
+# What the page shows without a kernel: markdown and code cells, the shader text a cell prints
+# (printed_text.py), the text the lesson functions print that need no GPU, and every hint.
+
+from printed_text import printed_shader_text  # noqa: E402
+from tplib.lessons import marching_cubes_passes as lesson03  # noqa: E402
+from tplib.lessons import normal_mapping as lesson01  # noqa: E402
+
+
+def _page(name):
+    cells = nbformat.read(NOTEBOOKS / f"{name}.ipynb", 4).cells
+    shown = []
+    for cell in cells:
+        shown.append(cell.source)
+        if cell.cell_type == "code":
+            shown.append(printed_shader_text(cell.source))
+    return "\n".join(shown)
+
+
+PRINTED = {  # what cells of each notebook print through the lesson, computed here without GL
+    "01_normal_mapping": lambda: [lesson01.varying_lines(), lesson01.q3_vertex_text()],
+    "03_marching_cubes_passes": lambda: [lesson03.layered_draw_source()],
+    "06_triplanar_texturing": lambda: [],
+}
+QUESTIONS = {"01_normal_mapping": ("q01", "q03"),
+             "03_marching_cubes_passes": ("q05", "q06", "q07", "q08"),
+             "06_triplanar_texturing": ("q12",)}
+
+
+def _q03_numbers():
+    from exercise_table import SPACES
+
+    return [f"{x:.3f}" for v in SPACES.values() for x in v if abs(x) > 0.05 and x not in (1.0,)]
+
+
+#: what would hand each exercise's answer (or a step of it that is the work) to a copying walker
+GIVEAWAYS = {
+    "q01": ["* 2.0 - 1.0", "*2.0-1.0", "rgb * 2", "2.0 * texture", "0.5·n + 0.5",
+            "phong(base, vec3(0.0, 0.0, 1.0)", "phong(base, n, light_dir"],
+    "q03": [],  # the numbers, below
+    "q05": ["CORNER[", "texelFetch(density,", ">= 0.0", "≥ 0 is solid", "ivec3(1, 1, 0)",
+            "ivec3(1,1,0)"],
+    "q06": ["offset.value = z", "offset.value = 0", "gl_InstanceID + slice_offset",
+            "0 for the instanced draw", "the slice for the loop"],
+    "q07": ['("glUniform1i", "density"', '("glBindTexture", "GL_TEXTURE_3D", "volume")',
+            "bound_textures_text()\n", "unit 2: 3D texture"],
+    "q08": ["np.roll", "/ 4", "average of four", "3030"],
+    "q12": ["yz, xz and xy", "abs(n)", "add up to 1", "sum to 1", "|n.x|"],
+}
+
+
+@pytest.mark.parametrize("name", sorted(QUESTIONS))
+def test_the_page_holds_no_answer_of_the_redesigned_exercises(name):
+    from tplib.student import answers as student
+
+    text = _page(name) + "\n".join(PRINTED[name]())
+    for question in QUESTIONS[name]:
+        shown = text + "\n".join(student.hint(question, k) for k in (1, 2, 3))
+        before_exercise = shown if question != "q07" else shown.split("### Exercise Q7")[0]
+        marks = GIVEAWAYS[question] + (_q03_numbers() if question == "q03" else [])
+        found = [m for m in marks if m in (before_exercise if m.startswith("bound") else shown)]
+        assert not found, f"{name}: {question}'s answer on the page: {found}"
+
+
+@pytest.mark.gl
+def test_a_walker_who_copies_the_page_passes_nothing():
+    """What a walker builds from the page alone, question by question, fails, and its FAIL
+    names a mistake without writing the fix."""
+    import numpy as np
+
+    from tplib.student.checks import binding, passes, quad
+
+    v = quad.q3_vertex()
+    copied = {
+        # Q1: the markdown's words read literally: the texel's colour as the normal
+        "q01": (quad.check_normal_lighting,
+                "colour = phong(base, normalize(texture(normal_tex, uv).rgb), light_dir, "
+                "view_dir, 32.0);"),
+        # Q3: the printed numbers taken as they are
+        "q03": (quad.check_varying_spaces,
+                {"vf_text_coords": v["text_coords"], "vf_frag_pos": v["position"],
+                 "vf_tangent_light_pos": v["light_pos"], "vf_tangent_view_pos": v["view_pos"],
+                 "vf_tangent_frag_pos": v["position"]}),
+        # Q5: one bit per corner, the corners never found: the cell's own corner eight times
+        "q05": (passes.check_case_index,
+                "int cube_case = 0;\nfor (int c = 0; c < 8; ++c)\n"
+                "    if (texelFetch(density, cell, 0).r > 0.0) cube_case |= 1 << c;"),
+        # Q6: the markdown's gl_InstanceID alone
+        "q06": (passes.check_slice_layer, "v_slice = gl_InstanceID;"),
+        # Q7: three binds and three uniforms, no unit chosen
+        "q07": (binding.check_texture_calls,
+                [("glBindTexture", "GL_TEXTURE_3D", "volume"),
+                 ("glBindTexture", "GL_TEXTURE_2D", "counts"),
+                 ("glBindTexture", "GL_TEXTURE_2D", "table"), ("glUniform1i", "density", 0),
+                 ("glUniform1i", "case_triangles", 1), ("glUniform1i", "triangle_table", 2)]),
+        # Q8: the entries as texelFetch gives them, as if filtering were harmless
+        "q08": (passes.check_filtered_read, lambda table: np.array(table)),
+    }
+    for question, (check, answer) in copied.items():
+        result = check(answer)
+        assert not result.passed and not result.waiting, (question, result)
+        said = str(result).replace(" ", "")
+        for mark in GIVEAWAYS[question]:
+            assert mark.replace(" ", "") not in said, (question, mark, result)

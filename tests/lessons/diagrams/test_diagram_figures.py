@@ -9,7 +9,8 @@ from tplib.lessons.figure_book import registry
 
 pytestmark = pytest.mark.gl
 
-NAMES = ["q02_triangle_object_and_uv", "q04_cross_section", "q05_one_cell", "q05_case_classes",
+NAMES = ["q02_triangle_object_and_uv", "q04_cross_section", "q05_one_cell", "q05_cell_layout",
+         "q05_case_classes",
          "q05_host_calls", "q12_occlusion", "q12_naive_vs_triplanar"]
 
 
