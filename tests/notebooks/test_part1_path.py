@@ -163,10 +163,11 @@ def test_the_formula_pattern_finds_the_old_page():
 
 # --- Q3: texture coordinates are in texture (UV) space ---------------------------------------
 
-def test_q3_offers_texture_space_and_01_calls_it_uv_space():
+def test_q3_asks_for_numbers_on_a_tilted_quad_and_01_calls_it_uv_space():
     cells = _cells("01")
-    prose = cells[_exercise(cells, "q03") - 1].source
-    assert '`"texture"` (UV space)' in prose, prose
+    prose = cells[_exercise(cells, "q03") - 2].source  # the vertex is printed between them
+    assert "tilted" in prose and "numbers" in prose, prose
+    assert "q3_vertex_text()" in cells[_exercise(cells, "q03") - 1].source
     for index, cell in enumerate(cells):
         assert not re.search(r"(?i)\btexture[ -]space", cell.source), (
             f"01 cell {index} says 'texture space': 01 calls it UV space")
@@ -248,12 +249,16 @@ SPACE_WORDS = {"world": ("world", "monde"), "tangent": ("tangent space", "repèr
                "texture": ("texture (uv)", "espace de texture", "uv space")}
 
 
+Q3_SPACES = {"vf_text_coords": "texture", "vf_frag_pos": "world",
+             **{f"vf_tangent_{n}_pos": "tangent" for n in ("light", "view", "frag")}}
+
+
 def test_q3s_spaces_are_stated_in_no_cell_of_01():
     """The « En réalité » box once said each varying's space under the exercise: Q3's answer
     one scroll away. The correction is printed by p1.space_correction, after the PASS."""
     for index, cell in enumerate(_cells("01")):
         text = cell.source.lower()
-        for varying, (space, _matrix) in _key.answer("q03").items():
+        for varying, space in Q3_SPACES.items():
             if varying.lower() in text or (varying.startswith("vf_tangent")
                                            and "vf_tangent_" in text):
                 said = [w for w in SPACE_WORDS[space] if w in text]
@@ -265,21 +270,21 @@ def test_the_q3_correction_follows_the_box_and_waits_for_the_pass():
     box = next(i for i, c in enumerate(cells) if "Le rapport dit" in c.source
                and "vf_frag_pos" in c.source)
     assert box > _exercise(cells, "q03")
-    assert "p1.space_correction(" in cells[box + 1].source
+    assert "lesson.space_correction(" in cells[box + 1].source
 
 
 @pytest.mark.gl
 def test_space_correction_is_q3s_answer_only_after_its_pass():
-    import tplib.parallax as p1
+    from exercise_table import SPACES
+    from tplib.lessons import normal_mapping as lesson
     from tplib.student import answers
 
     answers._passed.pop("q03", None)
     assert answers.passed("q03", "by hand").passed  # a hand-made PASS unlocks nothing
-    before = p1.space_correction()
+    before = lesson.space_correction()
     assert "world" not in before and "first" in before, before
-    spaces = {v: tuple(s) for v, s in _key.answer("q03").items()}
-    assert p1.check_varying_spaces(spaces).passed
-    after = p1.space_correction()
+    assert lesson.check_varying_spaces(SPACES).passed
+    after = lesson.space_correction()
     assert "vf_frag_pos: world space" in after and "e-0" in after, after
 
 

@@ -237,9 +237,8 @@ def check_gradient_glsl(code) -> CheckResult:
     angles, length, yours, lab = measured
     if np.median(angles) > 171.9:  # cos < −0.99
         return CheckResult(False, _("the normals point inward. The density is positive inside "
-                                    "(1 − length(p)): it grows toward the solid, so the "
-                                    "gradient points in. The outward normal is minus the "
-                                    "gradient."))
+                                    "(1 − length(p)): which way does its gradient point, "
+                                    "and which way must a surface's normal?"))
     worst = float(angles.max())
     if worst > NORMAL_TOLERANCE_DEG:
         # which component of the unit normal is furthest from the lab's: the axis to look at
