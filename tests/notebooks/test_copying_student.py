@@ -175,10 +175,12 @@ def _page(name):
 PRINTED = {  # what cells of each notebook print through the lesson, computed here without GL
     "01_normal_mapping": lambda: [lesson01.varying_lines(), lesson01.q3_vertex_text()],
     "03_marching_cubes_passes": lambda: [lesson03.layered_draw_source()],
+    "05_density_functions": lambda: [],
     "06_triplanar_texturing": lambda: [],
 }
 QUESTIONS = {"01_normal_mapping": ("q01", "q03"),
              "03_marching_cubes_passes": ("q05", "q06", "q07", "q08"),
+             "05_density_functions": ("q11",),
              "06_triplanar_texturing": ("q12",)}
 
 
@@ -200,6 +202,7 @@ GIVEAWAYS = {
     "q07": ['("glUniform1i", "density"', '("glBindTexture", "GL_TEXTURE_3D", "volume")',
             "bound_textures_text()\n", "unit 2: 3D texture"],
     "q08": ["np.roll", "/ 4", "average of four", "3030"],
+    "q11": ["vec2(-1.0, 1.0)", "(−1, 1)", "x = −1", "x = -1"],
     "q12": ["yz, xz and xy", "abs(n)", "add up to 1", "sum to 1", "|n.x|"],
 }
 

@@ -16,8 +16,11 @@ pytestmark = pytest.mark.gl
 TARGET = shapes.NOTEBOOK_TARGET
 
 
-def body(names):
-    return terms.compose({n: 1.0 for n in names})[0]
+def body(names, moved=True):
+    """The builder's terms composed; ``moved``: the horizontal pillar where the target has it
+    (x = −1, z = 1), where no box or weight of the builder can put it."""
+    text = terms.compose({n: 1.0 for n in names})[0]
+    return text.replace("vec2(1.0, -1.0)", "vec2(-1.0, 1.0)") if moved else text
 
 
 KEY_TERMS = ("horizontal_pillar", "hollow_centre", "falloff")  # what teacher/key/q11.glsl adds up
@@ -26,8 +29,18 @@ KEY_TERMS = ("horizontal_pillar", "hollow_centre", "falloff")  # what teacher/ke
 def test_the_notebook_target_is_no_picture_of_the_report():
     assert all(set(KEY_TERMS) != set(step) for step in terms.REPORT_STEPS.values())
     assert shapes.check_density_shape(_key.answer("q11"), TARGET).passed
-    # the key and the same terms composed by tplib are one solid (the key is what it says)
+    # the key and the same terms composed by tplib, the pillar moved, are one solid
     assert shapes.check_density_shape(body(KEY_TERMS), TARGET).passed
+
+
+def test_ticking_the_builders_boxes_and_copying_the_terms_does_not_pass():
+    """The builder's three terms as terms_view() gives them, at any weights the sliders offer
+    around 1, leave the pillar on the other side: the overlap says the solids differ."""
+    for weight in (0.5, 1.0, 1.5):
+        text = terms.compose({"horizontal_pillar": weight, "hollow_centre": 1.0,
+                              "falloff": 1.0})[0]
+        result = shapes.check_density_shape(text, TARGET)
+        assert not result.passed and "overlap" in result.message, weight
 
 
 def test_the_target_comes_from_the_key_and_nothing_public_hands_it_out(monkeypatch):

@@ -107,7 +107,8 @@ HINTS = {
     "q11": (N_("Build the target term by term: add one, look at the picture, compare."),
             N_("The solid is where the sum is positive: a term with a minus sign takes matter "
                "away."),
-            N_("The overlap counts the corners inside both solids over those inside either.")),
+            N_("When the builder comes close but not there, compare the two pictures from above: "
+               "which part sits elsewhere, and which numbers of its term say where it is?")),
     "q12": (N_("A face looking along one axis: in which plane does it see the texture "
                "undistorted, and which two coordinates of p lie in that plane?"),
             N_("Each weight says how squarely the face looks along its axis. Is a face looking "
