@@ -41,6 +41,8 @@ def test_ticking_the_builders_boxes_and_copying_the_terms_does_not_pass():
                               "falloff": 1.0})[0]
         result = shapes.check_density_shape(text, TARGET)
         assert not result.passed and "overlap" in result.message, weight
+        if weight == 1.0:  # the right size, elsewhere: the FAIL says so, not where
+            assert "sits elsewhere" in result.message and "-1" not in result.message
 
 
 def test_the_target_comes_from_the_key_and_nothing_public_hands_it_out(monkeypatch):

@@ -176,9 +176,14 @@ def check_density_shape(code, target: str = "falloff") -> CheckResult:
             return CheckResult(False, _("{message}\nhint: your shape has one term too many; "
                                         "which part of yours is not in the "
                                         "target?").format(message=message))
-    hint = (_("your solid is too big: a term that takes matter away is missing")
-            if extra > missing else
-            _("your solid is too small: a term that adds matter is missing"))
+    if min(extra, missing) > 0.8 * max(extra, missing):
+        hint = _("your solid is about the target's size, but much of it sits elsewhere: a "
+                 "part of yours is in another place than the target's (compare the pictures "
+                 "from above)")
+    elif extra > missing:
+        hint = _("your solid is too big: a term that takes matter away is missing")
+    else:
+        hint = _("your solid is too small: a term that adds matter is missing")
     return CheckResult(False, _("{message}\nhint: {hint}.").format(message=message, hint=hint))
 
 
