@@ -260,3 +260,19 @@ def test_a_walker_who_copies_the_page_passes_nothing():
         said = str(result).replace(" ", "")
         for mark in GIVEAWAYS[question]:
             assert mark.replace(" ", "") not in said, (question, mark, result)
+
+
+@pytest.mark.parametrize("name", ["01_normal_mapping", "03_marching_cubes_passes"])
+def test_help_on_what_01_and_03_call_gives_no_answer(name):
+    """help() on every lesson function the page calls: none hands out a redesigned answer."""
+    lesson = {"01_normal_mapping": lesson01, "03_marching_cubes_passes": lesson03}[name]
+    cells = nbformat.read(NOTEBOOKS / f"{name}.ipynb", 4).cells
+    called = sorted({m for c in cells if c.cell_type == "code"
+                     for m in re.findall(r"\blesson\.(\w+)", c.source)})
+    leaks = [m for q in QUESTIONS[name] for m in GIVEAWAYS[q]] + [
+        "model @", "tbn @", "cell + CORNER", "1 << c", "gl_InstanceID + slice_offset",
+        '("glUniform1i", "density"']
+    for function in called:
+        doc = pydoc.render_doc(getattr(lesson, function), renderer=pydoc.plaintext)
+        for leak in leaks:
+            assert leak not in doc, (function, leak)

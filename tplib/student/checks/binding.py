@@ -6,11 +6,11 @@ uniform), the way the GL specification has it, and :func:`check_texture_calls` c
 each sampler then reads with what the pass needs.  Any units pass, so the answer is not a
 choice among a few: the lesson is the model, and a FAIL says what each sampler read and why.
 
-The calls::
+The three forms of a call (each a tuple)::
 
-    ("glActiveTexture", "GL_TEXTURE3")            # or "GL_TEXTURE0 + 3"
-    ("glBindTexture", "GL_TEXTURE_3D", "volume")  # target, then one of TEXTURES
-    ("glUniform1i", "density", 3)                 # a sampler of SAMPLERS, then an int
+    ("glActiveTexture", "GL_TEXTUREn")        # or "GL_TEXTURE0 + n": the enum of unit n
+    ("glBindTexture", target, texture)        # "GL_TEXTURE_2D" or "GL_TEXTURE_3D", a TEXTURES name
+    ("glUniform1i", sampler, value)           # a SAMPLERS name, then an int
 """
 from __future__ import annotations
 

@@ -438,8 +438,8 @@ def q3_vertex() -> dict:
     -------
     dict
         ``position``, ``normal``, ``tangent``, ``bitangent`` (3,), ``text_coords`` (2,): the
-        vertex's attributes; ``model`` (4, 4) row-major (a point goes to
-        ``model @ [x, y, z, 1]``); ``light_pos``, ``view_pos`` (3,).  Numpy arrays.
+        vertex's attributes; ``model`` (4, 4) as maths writes it (row i, column j; its
+        translation in the last column); ``light_pos``, ``view_pos`` (3,).  Numpy arrays.
     """
     vertex = tilted_mesh()[VERTEX_INDEX]
     out = {name: np.array(vertex[name], dtype=np.float64) for name in
