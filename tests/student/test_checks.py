@@ -247,3 +247,12 @@ def test_q11s_target_is_drawn_and_is_the_shape_the_check_wants():
     assert 0.1 < background.mean() < 0.9  # a shape, framed
     with pytest.raises(ValueError, match="target must be one of"):
         shape.target_picture("noise")
+
+
+def test_q06s_experiment_shows_what_the_host_puts_in_slice_offset():
+    """Hint 3's experiment: a line that uses only slice_offset fails, and its FAIL says, for
+    both ways, which slice each layer received: the host's values found, not read."""
+    message = mc.check_slice_layer("v_slice = slice_offset;").message
+    assert "the one instanced draw: layer 0 ← slice 0, layer 1 ← nothing" in message
+    assert "the loop of draws: every layer holds its slice" in message
+    assert "gl_InstanceID +" not in message

@@ -260,10 +260,11 @@ def check_slice_layer(code) -> CheckResult:
         return error
     n = SLICE_CELLS + 1
     z = np.arange(n) / SLICE_CELLS
-    wrong, hints = [], []
+    wrong, hints, right = [], [], []
     for way, volume in zip((_("the one instanced draw"), _("the loop of draws")), volumes):
         held = volume[0, 0, :] - 1.0  # at x = y = 0: 100 z of the slice the layer holds
         if np.allclose(held, 100.0 * z, atol=1e-3):
+            right.append(way)
             continue
         said = ", ".join(_("layer {k} ← {what}").format(
             k=k, what=_("slice {m:.0f}").format(m=m) if abs(m - round(m)) < 1e-2
@@ -279,8 +280,7 @@ def check_slice_layer(code) -> CheckResult:
         return answers.passed("q06", _("every layer k of the {n}³ texture holds slice k, for "
                                        "one instanced draw and for the loop of draws.")
                               .format(n=n))
-    if len(wrong) == 1:
-        wrong.append(_("the other way: every layer holds its slice"))
+    wrong += [_("{way}: every layer holds its slice").format(way=way) for way in right]
     return CheckResult(False, _("{said}.\nhint: {hint}.").format(said=";\n".join(wrong),
                                                                  hint="; ".join(hints)))
 
