@@ -26,7 +26,7 @@ def test_integer_table_reads_back_exactly_and_filtered_float_does_not():
 
 def test_units_listed_from_the_live_programs():
     v = mc.gen_vertices("1.0 - length(ws)", bounds=((-1.2,) * 3, (1.2,) * 3), cells=8)
-    mc.render(v, size=(32, 32), texturing="triplanar")
+    mc.render(v, size=(32, 32), style=mc.Style(texturing="triplanar"))
     rows = gpu_state.texture_units()
     found = {(r["pass"], r["sampler"]): (r["type"], r["unit"]) for r in rows}
     # pass 2's units are its own choice (Q7 asks for the calls, any units): listed as they are

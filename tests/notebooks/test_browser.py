@@ -210,9 +210,9 @@ def test_parallax_height_scale(open_notebook):
     slider = nb.slider("height_scale")
     value = slider.press("ArrowRight" if slider.position < 1.0 else "ArrowLeft")
     h, w = slider.picture().shape[:2]
-    expected = px.render(mode=nb.dropdown("mode").value, height_scale=value,
-                         camera_pitch=nb.slider("camera pitch").value,
-                         camera_yaw=nb.slider("camera yaw").value,
+    camera = px.QuadView(camera_pitch=nb.slider("camera pitch").value,
+                         camera_yaw=nb.slider("camera yaw").value)
+    expected = px.render(view=camera, mode=nb.dropdown("mode").value, height_scale=value,
                          self_shadow=nb.checkbox("self_shadow").checked, size=(w, h))
     nb.wait_for_picture(expected, slider, tolerance=1)
 
@@ -253,9 +253,10 @@ def test_the_preview_draws_while_dragging_and_the_exact_picture_follows(open_not
     # HELD_REST_MS late, the browser says the hand rests)
     assert during.count("preview") >= 2 and "jpeg" not in during, during
     value = slider.value
-    expected = px.render("parallax", height_scale=value,  # 02 draws Q4's mode only
-                         camera_pitch=nb.slider("camera pitch").value,
-                         camera_yaw=nb.slider("camera yaw").value, size=400)
+    camera = px.QuadView(camera_pitch=nb.slider("camera pitch").value,
+                         camera_yaw=nb.slider("camera yaw").value)
+    expected = px.render("parallax", view=camera, height_scale=value,  # 02: Q4's mode only
+                         size=400)
     nb.wait_for_picture(expected, img, tolerance=0)
     assert nb.picture_bytes(img) == to_png(expected)
     assert img.evaluate("img => img.dataset.preview === undefined")  # the exact picture shows
@@ -310,7 +311,7 @@ def test_density_term_and_weight(open_notebook):
 # -- tplib.display.orbit: dragging on the lab's picture turns the camera, its sliders follow ----------
 
 BOX = "0.8 - max(abs(ws.x), max(abs(ws.y), abs(ws.z)))"  # a box: turning it shows
-ORBIT = dict(size=(256, 256), yaw=10, pitch=20, texturing="triplanar")
+ORBIT = dict(size=(256, 256), yaw=10, pitch=20)  # and the triplanar style
 
 
 def test_dragging_the_picture_orbits_and_the_sliders_follow(lab, browser):
@@ -318,17 +319,19 @@ def test_dragging_the_picture_orbits_and_the_sliders_follow(lab, browser):
     the release), the yaw and pitch sliders show where it went, the last picture is the
     full-quality render of those values (tolerance 0), and a key on a slider turns it back."""
     from tplib.display import orbit
-    from tplib.marching_cubes import extract
+    from tplib.marching_cubes import Style, extract
 
     lab.write_notebook("orbit_test.ipynb", [
-        "from tplib.display import orbit\nfrom tplib.marching_cubes import extract\n"
+        "from tplib.display import orbit\nfrom tplib.marching_cubes import Style, extract\n"
         f"mesh = extract({BOX!r}, bounds=((-1.2,) * 3, (1.2,) * 3), cells=24)\n"
-        f"orbit_view = orbit.orbit_render(mesh, **{ORBIT!r})\norbit_view"])
+        f"orbit_view = orbit.orbit_render(mesh, style=Style(texturing='triplanar'), **{ORBIT!r})\n"
+        "orbit_view"])
     nb = bh.Notebook(lab, browser, "orbit_test.ipynb")
     try:
         nb.run_all()
         mesh = extract(BOX, bounds=((-1.2,) * 3, (1.2,) * 3), cells=24)
-        here = orbit.orbit_render(mesh, **ORBIT)  # the same view, rendered by this process
+        here = orbit.orbit_render(mesh, style=Style(texturing="triplanar"),
+                                  **ORBIT)  # the same view, rendered by this process
         yaw, pitch = nb.slider("yaw"), nb.slider("pitch")
         img = yaw.picture_locator()
         nb.wait_for_picture(here.view.image, img, tolerance=0)

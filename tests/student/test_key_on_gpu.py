@@ -1,17 +1,20 @@
-"""The teacher's key on the GPU: with the blocks blank in the shaders, the passes draw
-with the key's lines, the checks compare with the key (never with an earlier passed answer),
-and Q12's guard judges what the code does."""
+"""The teacher's key on the GPU: with the blocks blank in the shaders, the passes draw with the
+key's lines where it is asked for (this test run: TPLIB_DRAW_WITH_KEY=1), the checks compare
+with the key's stored results (never with an earlier passed answer), no PASS holds the key's
+lines, and Q12's guard judges what the code does."""
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
+from key_lines import leaks
 from tplib.student import blocks as _blocks
 from tplib.student import key as _key
 from tplib.student import answers
 from tplib import marching_cubes as mc
 from tplib.marching_cubes import tables
 from tplib.student.checks import shading as sh
+from tplib.parallax import QuadView
 
 pytestmark = pytest.mark.gl
 
@@ -36,13 +39,14 @@ def _edge_fractions(vertices, records, cells):
 
 def test_the_linear_sphere_is_drawn_with_linear_interpolation_not_midpoints():
     records = mc.list_triangles(SPHERE, bounds=BOUNDS, cells=10)
-    vertices = mc.gen_vertices(SPHERE, records, bounds=BOUNDS, cells=10, normals="face")
+    vertices = mc.gen_vertices(SPHERE, records, bounds=BOUNDS, cells=10,
+                               options=mc.SurfaceOptions(normals="face"))
     t, linear = _edge_fractions(vertices, records, 10)
     assert not np.allclose(t, 0.5, atol=1e-3)  # not the midpoints of a blank block
     np.testing.assert_allclose(t, linear, atol=1e-4)
 
 
-def test_the_check_compares_with_the_key_not_with_an_earlier_passed_answer():
+def test_the_check_compares_with_the_stored_results_not_with_an_earlier_passed_answer():
     try:
         _blocks.use_passed("q10", "t = 0.5;")  # as if the midpoint had been recorded
         assert sh.check_edge_interpolation("t = da / (da - db);").passed
@@ -55,9 +59,9 @@ def test_a_passed_answer_draws_the_later_pictures_and_reveal_reruns_its_check():
     mine = "t = clamp(da / (da - db), 0.0, 1.0) * 1.0;"
     try:
         result = sh.check_edge_interpolation(mine)
-        assert result.passed and _key.answer("q10").strip() in result.message
+        assert result.passed and not leaks(result.message)
         assert _blocks.fill("edge_interpolation") == mine
-        assert _key.answer("q10").strip() in answers.reveal("q10")
+        assert answers.reveal("q10") == result.message
     finally:
         _blocks.forget("q10")
         answers._passed.pop("q10", None)
@@ -92,17 +96,18 @@ def test_q12_judges_a_copy_of_the_helpers_body_on_what_it_does():
 def test_passed_lines_that_do_not_compile_elsewhere_leave_the_keys_lines_there():
     """Q4's check runs the offset in offset_exercise.frag, where ``uv`` is the texture
     coordinates too: lines that read it pass, but quad.frag has no ``uv`` in parallax_mapping.
-    The picture then uses the key's lines there, with a warning, instead of failing."""
+    The picture then uses the lines that depend on no answer there (here the key's: this run
+    draws with it), with a warning, instead of failing."""
     from tplib.student.checks import quad as px
     from tplib.parallax import render
 
-    before = render("parallax", size=48, camera_pitch=40.0)
+    before = render("parallax", view=QuadView(camera_pitch=40.0), size=48)
     mine = "text_coords = uv - viewDir.xy / viewDir.z * (height * height_scale);"
     try:
         assert px.check_parallax_offset(mine).passed
         assert _blocks.fill("parallax_offset") == mine
         with pytest.warns(UserWarning, match="your passed lines do not compile"):
-            after = render("parallax", size=48, camera_pitch=40.0)
+            after = render("parallax", view=QuadView(camera_pitch=40.0), size=48)
     finally:
         _blocks.forget()
         answers._passed.pop("q04", None)
@@ -114,13 +119,13 @@ def test_the_program_cache_follows_the_lines_in_the_blocks():
     draws the key's picture again (the programs are keyed on the lines that filled them)."""
     from tplib.parallax import render
 
-    key = render("normal", size=48, camera_pitch=30.0)
+    key = render("normal", view=QuadView(camera_pitch=30.0), size=48)
     mine = ("vec3 n = normalize(texture(normal_tex, uv).rgb * 2.0 - 1.0);\n"
             "colour = phong(base, n, light_dir, view_dir, 32.0) * 0.5;")  # a visibly other one
     try:
         _blocks.use_passed("q01", mine)
-        other = render("normal", size=48, camera_pitch=30.0)
+        other = render("normal", view=QuadView(camera_pitch=30.0), size=48)
     finally:
         _blocks.forget("q01")
     assert np.abs(other.astype(int) - key.astype(int)).max() > 20
-    np.testing.assert_array_equal(render("normal", size=48, camera_pitch=30.0), key)
+    np.testing.assert_array_equal(render("normal", view=QuadView(camera_pitch=30.0), size=48), key)
