@@ -147,8 +147,6 @@ def test_q03s_tilted_vertex_tells_the_spaces_apart_and_the_gpu_agrees_with_numpy
     unit = [Q3[n] / np.linalg.norm(Q3[n]) for n in ("tangent", "bitangent", "normal")]
     assert min(abs(u @ e) for u in unit for e in np.eye(3) if abs(u @ e) < 0.999) > 0.05
     # the key, where the course reads it, is the GPU's numbers
-    from tplib.student import key as _key
-
     assert all(np.allclose(_key.answer("q03")[n], gpu[n], atol=1e-3) for n in gpu)
 
 
