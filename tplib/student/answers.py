@@ -52,16 +52,15 @@ BLOCKS = {
 #: student asks); the last one points at the idea, never at the code.  Marked for the
 #: catalogue here (:func:`~tplib.i18n.N_`), looked up when shown (:func:`hint`)
 HINTS = {
-    "q01": (N_("The normal map stores a unit vector per texel as a colour: texture() returns "
-               "each channel in 0..1, while a component of the vector lies in −1..1."),
-            N_("A flat texel, the vector (0, 0, 1), is stored as the bytes (128, 128, 255): "
-               "which linear map takes the colour texture() returns back to the vector?"),
-            N_("The vectors phong() compares must be in one space and of length 1: in which "
-               "space are the normal map's vectors, and which of the defined vectors share it?")),
+    "q01": (N_("The normal map stores a unit vector per texel as a colour: each channel in 0..1."),
+            N_("Each byte b of the normal map was written from a component n in −1..1 as "
+               "b = 127·n + 128 (tplib's textures.py); texture() reads it as b / 255, in 0..1."),
+            N_("light_dir and view_dir are in tangent space, like the normal map's normals; "
+               "phong(base, n, l, v, shininess) wants all three there and of length 1.")),
     "q02": (N_("Write E1 = ΔU1·T + ΔV1·B and E2 = ΔU2·T + ΔV2·B as one matrix equation."),
             N_("The 2 × 2 matrix is [[ΔU1, ΔV1], [ΔU2, ΔV2]]: what is its inverse?"),
-            N_("Its determinant is ΔU1·ΔV2 − ΔU2·ΔV1; check your T on the lab's first "
-               "triangle, where it is (2, 0, 0).")),
+            N_("Invert it with its determinant, then check your T on the lab's first triangle, "
+               "where it is (2, 0, 0).")),
     "q03": (N_("Read quad.vert's lines: for each varying, which of the vertex's numbers does "
                "it start from, and which matrix multiplies it?"),
             N_("A position in homogeneous coordinates is (x, y, z, 1): the model matrix turns it "
@@ -80,8 +79,8 @@ HINTS = {
                "1 along each axis. A sampler3D at integer texel coordinates is read without "
                "filtering by the function pass 2 already uses for its tables."),
             N_("Corner 0 is the lowest bit. Some corners of the check's volume lie exactly on "
-               "the surface, at density 0: tplib's convention, stated above the exercise, "
-               "says on which side they count (the case tables do not decide it).")),
+               "the surface, at density 0: the case tables do not say on which side they are; "
+               "tplib's convention, stated with the exercise, decides.")),
     "q06": (N_("One instanced draw runs the 4 vertices of the quad once per slice: "
                "gl_InstanceID = 0, 1, 2, ..."),
             N_("The loop of glDrawArrays draws one instance each time, so gl_InstanceID is always "
@@ -116,8 +115,8 @@ HINTS = {
                "undistorted, and which two coordinates of p lie in that plane?"),
             N_("Each weight says how squarely the face looks along its axis. Is a face looking "
                "down an axis any different, for the texture, from one looking up?"),
-            N_("Run your blend in your head on a slope, n = (0.6, 0.8, 0): is it as bright as "
-               "on the floor? What do your weights add up to there, and on a wall facing −x?")),
+            N_("Three weights mix three colours: on a slope between two faces, is your mix "
+               "brighter than the texture itself? What do your weights add up to there?")),
 }
 
 

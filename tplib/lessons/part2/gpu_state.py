@@ -13,7 +13,8 @@ import numpy as np
 from tplib import gl
 from tplib.i18n import _
 from tplib.validate import is_integer
-from tplib.marching_cubes.gpu_state import PASS_FILES, bound_textures, units_gl
+from tplib.marching_cubes import tables
+from tplib.marching_cubes.gpu_state import PASS_FILES, bound_textures, read_triangle_table, units_gl
 
 
 def texture_units() -> list[dict]:
@@ -142,3 +143,37 @@ def layered_draw_source() -> str:
             return (f"# tplib/gl/passes.py, line {line}, layered_pass: glDrawArraysInstanced, "
                     f"or glDrawArrays in a loop\n" + shown)
     raise LookupError("layered_pass has no 'if instanced:' branch any more")
+
+
+def integer_table_filters() -> dict:
+    """Pass 2's integer triangle table (``GL_R32I``, its ``isampler2D``) read with
+    ``texelFetch``, first with the pass's NEAREST filter, then with LINEAR set on the same
+    texture (Q8's box).
+
+    An integer texture cannot be filtered: with a LINEAR filter the GL calls it incomplete,
+    and every read of it, ``texelFetch`` included, returns 0.
+
+    Returns
+    -------
+    dict
+        ``"NEAREST"``, ``"LINEAR"``: for each, ``right`` (entries of 4096 equal to the table)
+        and ``values`` (the distinct values read, sorted).
+    """
+    table = tables.triangle_table()
+    out = {}
+    for name in ("NEAREST", "LINEAR"):
+        read = read_triangle_table(integer_filter=name.lower())
+        out[name] = {"right": int((read == table).sum()),
+                     "values": sorted(float(v) for v in np.unique(read))}
+    return out
+
+
+def integer_table_filters_text() -> str:
+    """:func:`integer_table_filters` in two lines."""
+    lines = []
+    for name, m in integer_table_filters().items():
+        values = m["values"]
+        shown = ", ".join(f"{v:g}" for v in values[:4]) + (", …" if len(values) > 4 else "")
+        lines.append(_("filter {name:7s}: texelFetch reads {right} of 4096 entries right; values "
+                       "read: {values}").format(name=name, right=m["right"], values=shown))
+    return "\n".join(lines)
