@@ -119,6 +119,24 @@ def is_prose(token: tokenize.TokenInfo) -> bool:
     return " " in body.strip("'\" \n") and bool(WORD.search(body)) and not GLSL.search(body)
 
 
+def prose_tokens(source: str) -> list[tokenize.TokenInfo]:
+    """The tokens of a code cell to translate: :func:`is_prose`, and the words a prediction
+    offers (each string of a ``choices=(...)`` tuple: the student writes one of them)."""
+    found, depth = [], None
+    tokens = _tokens(source)
+    for i, token in enumerate(tokens):
+        if depth is None and token.string == "choices" and i + 2 < len(tokens) \
+                and tokens[i + 1].string == "=" and tokens[i + 2].string == "(":
+            depth = 0
+        elif depth is not None and token.type == tokenize.OP and token.string in "()":
+            depth += 1 if token.string == "(" else -1
+            if depth == 0:
+                depth = None
+        if is_prose(token) or (depth and token.type == tokenize.STRING):
+            found.append(token)
+    return found
+
+
 def entries(nb) -> list[Entry]:
     """The English pieces of notebook ``nb`` to translate, in order (each key once)."""
     found, seen = [], set()
@@ -128,7 +146,7 @@ def entries(nb) -> list[Entry]:
                       if not ALREADY_FRENCH.search(p)]
         elif cell.cell_type == "code":
             pieces = [(t.string, "comment" if t.type == tokenize.COMMENT else "string")
-                      for t in _tokens(cell.source) if is_prose(t)]
+                      for t in prose_tokens(cell.source)]
         else:
             pieces = []
         for text, kind in pieces:
@@ -225,12 +243,9 @@ def _similarity(a: str, b: str) -> float:
 def french_code(source: str, lookup) -> str:
     """The code cell ``source`` with each prose token replaced by ``lookup(token)`` (its French,
     or None to keep it)."""
-    tokens = _tokens(source)
     lines = source.splitlines(True)
     # replace from the end, so that earlier positions stay valid
-    for token in reversed(tokens):
-        if not is_prose(token):
-            continue
+    for token in reversed(prose_tokens(source)):
         french = lookup(token.string)
         if french is None or french == token.string:
             continue
