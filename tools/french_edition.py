@@ -156,6 +156,30 @@ def entries(nb) -> list[Entry]:
     return found
 
 
+# ---- French typography
+
+NBSP = "\u00a0"
+#: what French typography never breaks nor lets touch: a space before : ; ? ! and inside « »
+_SPACED = re.compile(r" ([:;?!])(?=\s|$|[*_)»\"'])|« | »")
+#: in Markdown, what is not prose: fenced blocks, code, maths, link targets, HTML tags
+_NOT_PROSE = re.compile(r"```.*?```|`[^`]*`|\$\$.*?\$\$|\$[^$]*\$|\]\([^)]*\)|<[^>]*>", re.S)
+
+
+def typography(text: str, markdown: bool = True) -> str:
+    """``text`` with French typography: a non-breaking space before ``:`` ``;`` ``?`` ``!``
+    and inside « », where a plain space stood; code, maths and link targets untouched (in a
+    Python string, its f-string fields)."""
+    def fix(prose):
+        return _SPACED.sub(lambda m: (NBSP + m.group(1)) if m.group(1) else
+                           m.group().replace(" ", NBSP), prose)
+    skip = _NOT_PROSE if markdown else FIELD
+    out, last = [], 0
+    for m in skip.finditer(text):
+        out += [fix(text[last:m.start()]), m.group()]
+        last = m.end()
+    return "".join(out + [fix(text[last:])])
+
+
 # ---- the catalogues
 
 def catalogue_path(name: str) -> Path:
