@@ -16,11 +16,23 @@ import math
 from dataclasses import dataclass
 
 from .checks import Shown
-from .i18n import _
+from .i18n import N_, _
 from .validate import is_number
 
 # prediction id -> (the student's guess, the choices or None for a number, its tolerance)
 _guesses: dict[str, tuple[object, tuple | None, float | None]] = {}
+
+#: the words a prediction's measurement answers with (the lesson's functions return them), marked
+#: for the catalogue: :func:`held` compares the guess with the measurement in the reader's
+#: language, so a French notebook offers the French words as its choices
+CHOICES = (N_("top"), N_("bottom"), N_("left"), N_("right"), N_("yes"), N_("no"),
+           N_("changes"), N_("stays"), N_("tile faces"), N_("grout and bevels"),
+           N_("everything"), N_("nothing"), N_("grows"), N_("shrinks"), N_("every slice"),
+           N_("some slices"), N_("no slice"), N_("normals"), N_("vertices"), N_("both"),
+           N_("twice"), N_("four times"), N_("inside"), N_("outside"), N_("only adds"),
+           N_("carves holes"), N_("bevels"), N_("everywhere"), N_("grow"), N_("shrink"),
+           N_("stay"), N_("the smallest"), N_("a larger one"), N_("thicker"), N_("thinner"),
+           N_("the same"), N_("swells"))
 
 COLOURS = {"HELD": "#1b7f3b", "MISSED": "#8a5a00", "WAITING": "#555555", "NOTED": "#555555"}
 
@@ -105,7 +117,8 @@ def held(pid: str, measured, *, look: str) -> Verdict:
     pid : str
         The prediction's id, as given to :func:`predict`.
     measured : str or float
-        What the picture shows: one of the prediction's choices, or a number (computed from the
+        What the picture shows: one of the prediction's choices (an English word of
+        :data:`CHOICES`, read in the chosen language), or a number (computed from the
         picture or the pass that drew it, never typed into the notebook).
     look : str
         What to look at in the picture, shown whichever way the guess went.
@@ -122,7 +135,7 @@ def held(pid: str, measured, *, look: str) -> Verdict:
                                     "and run it, then run this cell again.").format(pid=pid))
     guess, choices, tolerance = _guesses[pid]
     if choices is not None:
-        measured_text = str(measured).strip().lower()
+        measured_text = _(str(measured).strip()).lower()  # in the language of the choices
         right = guess == measured_text
     else:
         measured = float(measured)
