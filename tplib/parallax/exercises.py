@@ -367,10 +367,10 @@ def check_parallax_offset(code: str) -> CheckResult:
         return CheckResult(False, _(
             "your offset is the same on the tile faces (depth 0) as in the grout (depth 1): how "
             "deep does the ray go before the pixel reads the texture?"))
-    return CheckResult(False, "your text_coords are not the lab's: the largest difference, "
-                              f"over the {GRID * GRID} cases, is {np.nanmax(np.abs(got - (uv - p))):.3g} "
-                              "(texture units).\nhint: run the hint cell below, one hint at a "
-                              "time.")
+    return CheckResult(False, _(
+        "your text_coords are not the lab's: the largest difference, over the {cases} cases, is "
+        "{largest:.3g} (texture units).\nhint: run the hint cell below, one hint at a time."
+    ).format(cases=GRID * GRID, largest=np.nanmax(np.abs(got - (uv - p)))))
 
 
 # --- Q3: the space of each varying ------------------------------------------------------------

@@ -4,6 +4,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..figures import figure, figure_pixels, new_figure
+from ..i18n import _
 from .quad import tangent_frame, triangles
 from .renderer import MODES, SHOW, default_surface, render
 
@@ -53,7 +54,7 @@ def draw_tbn_frames(ax, rotation: float = 0.0) -> None:
             v = turn @ (v / np.linalg.norm(v)) * 0.6
             ax.quiver(*c, *v, color=colours[name], arrow_length_ratio=0.2, linewidth=2)
             ax.text(*(c + v * 1.15), name, color=colours[name])
-        ax.text(*c - 0.15, f"triangle {k + 1}", fontsize=8, color="0.3")
+        ax.text(*c - 0.15, _("triangle {k}").format(k=k + 1), fontsize=8, color="0.3")
     ax.set(xlim=(-1.2, 1.2), ylim=(-1.2, 1.2), zlim=(0, 1.0), xlabel="x", ylabel="y", zlabel="z")
     ax.view_init(elev=35, azim=-60)
 
@@ -63,7 +64,7 @@ def tbn_image(rotation: float = 0.0) -> np.ndarray:
     fig = new_figure(figsize=(5, 4.5), layout=None)
     ax = fig.add_subplot(projection="3d")
     draw_tbn_frames(ax, rotation)
-    ax.set_title("T (red), B (green), N (blue) of each triangle")
+    ax.set_title(_("T (red), B (green), N (blue) of each triangle"))
     return figure_pixels(fig)
 
 

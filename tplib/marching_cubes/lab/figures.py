@@ -4,6 +4,7 @@ from __future__ import annotations
 import numpy as np
 
 from ...figures import figure, figure_pixels, new_figure
+from ...i18n import _
 from ..densities import shapes
 
 SPHERE_BOUNDS = ((-1.2, -1.2, -1.2), (1.2, 1.2, 1.2))
@@ -44,7 +45,7 @@ def density_slices_figure(volume, bounds, slices, *, title=""):
                   vmin=-limit, vmax=limit)
         ax.contour(np.linspace(x0, x1, volume.shape[0]), np.linspace(y0, y1, volume.shape[1]),
                    volume[:, :, k].T, levels=[0.0], colors="k", linewidths=1)
-        ax.set_title(f"slice k={k}, z={z0 + k * (z1 - z0) / nz:.2f}", fontsize=9)
+        ax.set_title(_("slice k={k}, z={z:.2f}").format(k=k, z=z0 + k * (z1 - z0) / nz), fontsize=9)
         ax.set_xlabel("x")
     axes[0][0].set_ylabel("y")
     if title:
@@ -65,7 +66,7 @@ def density_slices():
     bounds = shapes.COMPOSITE_BOUNDS
     volume = build_density(shapes.COMPOSITE, bounds=bounds, cells=(64, 64, 40))
     return density_slices_figure(np.clip(volume, -4, 4), bounds, [5, 20, 35],
-                                 title="build_density: the composite shape, density clipped to ±4")
+                                 title=_("build_density: the composite shape, density clipped to ±4"))
 
 
 @figure("q05_world", "The lab's world: 3 × 3 × 8 blocks of 32³ cells, drawn together")
@@ -86,7 +87,7 @@ def instanced_vs_loop():
     axes = fig.subplots(1, 3)
     for ax, img, title in zip(axes, (a[:, :, 16], b[:, :, 16], np.abs(a - b).max(axis=2)),
                               ("glDrawArraysInstanced (33 instances)", "33 × glDrawArrays",
-                               f"|difference|, max {np.abs(a - b).max():g}")):
+                               _("|difference|, max {m:g}").format(m=np.abs(a - b).max()))):
         ax.imshow(img.T, origin="lower", cmap="viridis")
         ax.set_title(title, fontsize=9)
         ax.axis("off")
@@ -100,12 +101,12 @@ def integer_vs_filtered():
     exact, blurred = read_triangle_table(), read_triangle_table(filtered=True)
     fig = new_figure(figsize=(7, 4.4), dpi=80)
     axes = fig.subplots(1, 2)
-    for ax, table, title in ((axes[0], exact, "isampler2D + texelFetch: exact"),
-                             (axes[1], blurred, "sampler2D, LINEAR, texture(): averaged")):
+    for ax, table, title in ((axes[0], exact, _("isampler2D + texelFetch: exact")),
+                             (axes[1], blurred, _("sampler2D, LINEAR, texture(): averaged"))):
         im = ax.imshow(table[:64], cmap="magma", vmin=-1, vmax=11, aspect="auto",
                        interpolation="nearest")
         ax.set_title(title, fontsize=9)
-        ax.set_xlabel("entry (3 per triangle)")
-    axes[0].set_ylabel("case (first 64)")
-    fig.colorbar(im, ax=axes, label="edge number (-1: end)")
+        ax.set_xlabel(_("entry (3 per triangle)"))
+    axes[0].set_ylabel(_("case (first 64)"))
+    fig.colorbar(im, ax=axes, label=_("edge number (-1: end)"))
     return figure_pixels(fig)
