@@ -114,9 +114,10 @@ def test_normaliser_keeps_cells_and_fixes_the_rest(tmp_path):
 class LabCommand:
     """The README's lab command, run in a copy of the repository's tracked files."""
 
-    def __init__(self, root: Path):
+    def __init__(self, root: Path, command: str | None = None):
+        """``command``: another README command of the same form (default: the first)."""
         self.root, self.token = root, secrets.token_hex(16)
-        lab = readme_commands()[0].split(" && ", 1)[1]
+        lab = (command or readme_commands()[0]).split(" && ", 1)[1]
         self.opened = root.parent / "opened-url.txt"
         recorder = root.parent / "record_url.py"
         recorder.write_text(f"import sys; open({str(self.opened)!r}, 'w').write(sys.argv[1])\n")
