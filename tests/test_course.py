@@ -92,15 +92,16 @@ def test_an_exercise_cell_is_read_from_its_parse_not_its_layout():
         cells.read_exercise("my_t = 1\nother.check_x(my_t)", "q10", bound, "nb, q10")
 
 
-def test_release_refuses_a_non_empty_folder_and_french_for_now(tmp_path, capsys):
+def test_release_refuses_a_non_empty_folder_and_a_language_it_has_no_notebooks_in(tmp_path,
+                                                                                  capsys):
     course = tmp_path / "course"
     course.mkdir()
     (course / "gradebook.db").write_text("the teacher's grades")
     assert main(["release", str(course)]) == 2
     assert "--force" in capsys.readouterr().err
     assert [p.name for p in course.iterdir()] == ["gradebook.db"]  # nothing half-written
-    assert main(["release", str(tmp_path / "fr"), "--lang", "fr"]) == 2
-    assert "not yet" in capsys.readouterr().err and not (tmp_path / "fr").exists()
+    assert main(["release", str(tmp_path / "de"), "--lang", "de"]) == 2
+    assert "en or fr" in capsys.readouterr().err and not (tmp_path / "de").exists()
     assert main(["release", str(course), "--force"]) == 0
     assert (course / "gradebook.db").read_text() == "the teacher's grades"
     assert sorted(p.name for p in course.iterdir()) == [

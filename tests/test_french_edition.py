@@ -28,8 +28,22 @@ def test_every_english_notebook_has_a_french_one():
 def test_every_english_paragraph_has_a_french_entry_neither_missing_nor_fuzzy():
     stale = [line for path in ENGLISH
              for line in fe.problems(path, fe.read_catalogue(fe.catalogue_path(path.name)))]
+    stale += fe.note_problems(fe.read_catalogue(fe.NOTES_CATALOGUE))  # the teacher's notes
     assert not stale, ("English prose without its French (python tools/french_edition.py "
                        "--update, translate, drop the fuzzy flags, build):\n" + "\n".join(stale))
+
+
+def test_every_french_entry_has_french_typography():
+    """A non-breaking space before : ; ? ! and inside « » (fe.typography), outside code."""
+    catalogues = [fe.catalogue_path(p.name) for p in ENGLISH] + [fe.NOTES_CATALOGUE,
+                                                                 fe.TPLIB_CATALOGUE]
+    plain = [f"{po.name}: {m.string[:70]!r}" for po in catalogues
+             for m in fe.read_catalogue(po) if m.id and m.string and m.string != m.id
+             and fe.typography(m.string, markdown=po.parent.name != "LC_MESSAGES"
+                               and not m.string.startswith(("'", '"', "f", "#")))
+             != m.string]
+    assert not plain, "a plain space where French typography wants a non-breaking one " \
+        "(fe.typography):\n" + "\n".join(plain)
 
 
 def test_notebooks_fr_is_what_the_tool_builds():

@@ -26,7 +26,11 @@ tplib's own messages (``tplib/locale/fr/LC_MESSAGES/tplib.po``) are extracted fr
 compiled to the ``.mo`` beside it by every build: the ``.mo`` is committed, because an editable
 install and a checkout read it from the tree.
 
-Both kinds of catalogue are read and written with Babel (``babel.messages``).
+The teacher's notes (``teacher/notes/qNN.md``, the answer document's prose) are built the same
+way into ``teacher/notes/fr/`` from ``teacher/notes/locale/fr.po`` (a paragraph, a heading or a
+wrong answer's comment per entry, the question as context; code blocks copied as they are).
+
+Every catalogue is read and written with Babel (``babel.messages``).
 """
 from __future__ import annotations
 
@@ -54,6 +58,8 @@ ENGLISH = REPO / "notebooks"
 FRENCH = ENGLISH / "fr"
 CATALOGUES = FRENCH / "locale"
 TPLIB_CATALOGUE = REPO / "tplib" / "locale" / "fr" / "LC_MESSAGES" / "tplib.po"
+NOTES = REPO / "teacher" / "notes"
+NOTES_CATALOGUE = NOTES / "locale" / "fr.po"
 
 LANGUAGE_CELL_ID = "langue"
 LANGUAGE_CELL = ('from tplib.i18n import set_language\n\n'
@@ -317,6 +323,64 @@ def problems(path: Path, catalogue: Catalog) -> list[str]:
     return found
 
 
+# ---- the teacher's notes (the answer document's French: python -m tplib key --lang fr)
+
+def note_pieces(markdown: str) -> list[tuple[str, str]]:
+    """A note cut into (piece, what follows it): its paragraphs, a heading line on its own."""
+    found = []
+    for block in paragraphs(markdown.rstrip("\n")):
+        segments, fenced = [], False  # [heading], then runs of text or of a fenced block
+        for line in block.split("\n"):
+            starts = line.lstrip().startswith("```")
+            kind = "fence" if fenced or starts else ("heading" if line.startswith("#") else "text")
+            if segments and segments[-1][0] == kind and kind != "heading" and not (
+                    starts and not fenced):
+                segments[-1][1].append(line)
+            else:
+                segments.append((kind, [line]))
+            if starts:
+                fenced = not fenced
+        for i, (_, lines) in enumerate(segments):
+            found.append(("\n".join(lines), "\n" if i < len(segments) - 1 else "\n\n"))
+    return found
+
+
+def _note_prose(piece: str) -> bool:
+    return not piece.startswith("```") and not ALREADY_FRENCH.search(piece) and \
+        bool(WORD.search(piece))
+
+
+def english_notes() -> list[Path]:
+    return sorted(NOTES.glob("q[0-9][0-9].md"))
+
+
+def note_entries(path: Path) -> list[Entry]:
+    return [Entry(path.stem, piece, "markdown")
+            for piece, _ in note_pieces(path.read_text(encoding="utf-8")) if _note_prose(piece)]
+
+
+def build_note(path: Path, catalogue: Catalog) -> str:
+    """The French of the note at ``path``: each prose piece looked up, code and French kept."""
+    parts = []
+    for piece, after in note_pieces(path.read_text(encoding="utf-8")):
+        french = translated(catalogue.get(piece, context=path.stem)) if _note_prose(piece) \
+            else None
+        parts += [french or piece, after]
+    return "".join(parts).rstrip("\n") + "\n"
+
+
+def note_problems(catalogue: Catalog) -> list[str]:
+    found = []
+    for path in english_notes():
+        for piece in note_entries(path):
+            message = catalogue.get(piece.text, context=piece.cell)
+            if translated(message) is None:
+                state = "fuzzy" if message is not None and message.string else "missing"
+                found.append(f"{NOTES_CATALOGUE.relative_to(REPO)}: {piece.cell} {state}: "
+                             f"{piece.text.splitlines()[0][:70]!r}")
+    return found
+
+
 # ---- tplib's messages
 
 def tplib_template() -> Catalog:
@@ -367,10 +431,16 @@ HEADER = ("# The French of notebooks/{name}: one entry per paragraph, comment or
           "# msgctxt: the cell's id; msgid: the English.  Written by tools/french_edition.py.")
 
 
+NOTES_HEADER = ("# The French of teacher/notes/qNN.md: one entry per paragraph or heading.\n"
+                "# msgctxt: the question; msgid: the English.  Written by tools/french_edition.py.")
+
+
 def built() -> dict[Path, str]:
-    """Every French notebook as the tool builds it, by its path."""
-    return {FRENCH / path.name: build_notebook(path, read_catalogue(catalogue_path(path.name)))
-            for path in english_notebooks()}
+    """Every French notebook and note as the tool builds it, by its path."""
+    notes = read_catalogue(NOTES_CATALOGUE)
+    return {**{FRENCH / path.name: build_notebook(path, read_catalogue(catalogue_path(path.name)))
+               for path in english_notebooks()},
+            **{NOTES / "fr" / path.name: build_note(path, notes) for path in english_notes()}}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -388,10 +458,14 @@ def main(argv: list[str] | None = None) -> int:
             merged = merge(read_catalogue(po), entries(nbformat.read(path, as_version=4)),
                            HEADER.format(name=path.name))
             write_catalogue(merged, po)
+        write_catalogue(merge(read_catalogue(NOTES_CATALOGUE),
+                              [e for path in english_notes() for e in note_entries(path)],
+                              NOTES_HEADER), NOTES_CATALOGUE)
         update_tplib_catalogue()
     stale = []
     for path in english_notebooks():
         stale += problems(path, read_catalogue(catalogue_path(path.name)))
+    stale += note_problems(read_catalogue(NOTES_CATALOGUE))
     stale += tplib_problems(read_catalogue(TPLIB_CATALOGUE))
     mo = TPLIB_CATALOGUE.with_suffix(".mo")
     outputs = {**built(), mo: compiled_mo()}

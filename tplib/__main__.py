@@ -41,7 +41,8 @@ def _add_teacher_commands(sub) -> None:
     release = sub.add_parser("release", help="make DIR an nbgrader course of the lab "
                                              "(teacher extra)")
     release.add_argument("dir", help="the course directory (new or empty)")
-    release.add_argument("--lang", default="en", help="the notebooks' language (en)")
+    release.add_argument("--lang", default="en",
+                         help="the notebooks' language: en, or fr (the French edition)")
     release.add_argument("--force", action="store_true",
                          help="rewrite the release's files in a non-empty DIR (the gradebook "
                               "and the students' folders stay)")
@@ -49,6 +50,7 @@ def _add_teacher_commands(sub) -> None:
                          help="the lab's notebooks folder (default: the checkout's notebooks/)")
     key = sub.add_parser("key", help="write the teacher's answer document (teacher extra)")
     key.add_argument("--out", required=True, help="output folder")
+    key.add_argument("--lang", default="en", help="the document's language: en, or fr")
 
 
 def _run_teacher_command(args) -> int:
@@ -61,7 +63,7 @@ def _run_teacher_command(args) -> int:
             print(f"{len(written)} notebooks written to {args.dir}/source/tp_shaders/; next, in "
                   f"{args.dir}: nbgrader generate_assignment tp_shaders (see its README.md)")
             return 0
-        paths = course.write_answer_document(args.out)
+        paths = course.write_answer_document(args.out, lang=args.lang)
     except ImportError as exc:  # nbformat, mistune: the teacher's extra
         print(f"error: {exc}; install the teacher's tools: pip install \"tplib[teacher]\"",
               file=sys.stderr)

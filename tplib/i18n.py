@@ -45,6 +45,22 @@ def set_language(language: str | None) -> None:
     _translation = gettext.translation(DOMAIN, LOCALE_DIR, languages=languages, fallback=True)
 
 
+def translator(language: str):
+    """The lookup of ``language``'s catalogue (``"fr"``, ``"en"``) as a function of a message,
+    leaving the chosen language as it is: what the teacher's commands write in a course's
+    language.
+
+    Raises
+    ------
+    ValueError
+        ``language`` is not a non-empty str.
+    """
+    if not isinstance(language, str) or not language.strip():
+        raise ValueError(f"language must be a language code such as 'fr' or 'en', got "
+                         f"{language!r}")
+    return gettext.translation(DOMAIN, LOCALE_DIR, languages=[language], fallback=True).gettext
+
+
 def _(message: str) -> str:
     """``message`` in the chosen language (itself when the catalogue lacks it)."""
     return _translation.gettext(message)

@@ -15,6 +15,7 @@ import copy
 
 import nbformat
 
+from ..i18n import N_
 from . import cells
 
 #: the points of each question: one each, twelve in all (a teacher changes them here, or in
@@ -34,20 +35,24 @@ def _meta(grade_id: str, *, solution=False, grade=False, locked=False, points=No
     return meta
 
 
-def test_source(exercise: cells.Exercise, points: float) -> str:
-    """The code of the locked autograder-test cell of ``exercise``."""
+def test_source(exercise: cells.Exercise, points: float, tr=lambda message: message) -> str:
+    """The code of the locked autograder-test cell of ``exercise``, its comments looked up with
+    ``tr`` (:func:`tplib.i18n.translator` of the course's language)."""
     q = exercise.question
     return "\n".join([
-        f"# Q{int(q[1:])}'s autograder test ({points:g} point{'s' if points != 1 else ''}): the check "
-        "is imported again from tplib,",
-        "# so a check redefined above does not count; the answer as shipped (WAITING) scores 0.",
+        (tr(N_("# Q{n}'s autograder test ({points:g} point): the check is imported again from "
+               "tplib,")) if points == 1 else
+         tr(N_("# Q{n}'s autograder test ({points:g} points): the check is imported again from "
+               "tplib,"))).format(n=int(q[1:]), points=points),
+        tr(N_("# so a check redefined above does not count; the answer as shipped (WAITING) "
+              "scores 0.")),
         "from tplib.course.grading import score as _score",
         *exercise.call_imports,
         f"_score({q!r}, {points!r}, lambda: {exercise.call})",
     ])
 
 
-def course_notebook(nb, name: str, graded: bool = True):
+def course_notebook(nb, name: str, graded: bool = True, tr=lambda message: message):
     """The nbgrader source version of a lab notebook.
 
     Parameters
@@ -59,6 +64,9 @@ def course_notebook(nb, name: str, graded: bool = True):
     graded : bool
         False for a going-further notebook: its exercises keep their check call and earn no
         points.
+    tr : callable, optional
+        The course language's lookup (:func:`tplib.i18n.translator`) for the test cells'
+        comments; default English.
 
     Returns
     -------
@@ -86,7 +94,7 @@ def course_notebook(nb, name: str, graded: bool = True):
             points = POINTS[question]
             cell.source = exercise.answer + "\n" + SOLUTION_REGION
             nbmeta["nbgrader"] = _meta(f"{question}_answer", solution=True)
-            test = nbformat.v4.new_code_cell(test_source(exercise, points))
+            test = nbformat.v4.new_code_cell(test_source(exercise, points, tr))
             test.id = f"{question}-check"
             test.metadata["nbgrader"] = _meta(f"{question}_check", grade=True, locked=True,
                                               points=points)

@@ -14,21 +14,24 @@ WRONG = "Wrong answers the check catches"
 _FENCE = re.compile(r"^```(\w+)\n(.*?)^```", re.S | re.M)
 
 
-def notes_dir() -> Path | None:
-    """The checkout's ``teacher/notes`` folder, or None (an installed wheel)."""
+def notes_dir(lang: str = "en") -> Path | None:
+    """The checkout's ``teacher/notes`` folder (``lang`` ``"fr"``: ``teacher/notes/fr``, built
+    from it by ``tools/french_edition.py``), or None (an installed wheel)."""
     folder = Path(__file__).resolve().parents[2] / "teacher" / "notes"
+    if lang != "en":
+        folder = folder / lang
     return folder if folder.is_dir() else None
 
 
-def note(question: str) -> str:
-    """The Markdown of ``question``'s note.
+def note(question: str, lang: str = "en") -> str:
+    """The Markdown of ``question``'s note, in ``lang``.
 
     Raises
     ------
     FileNotFoundError
         There is no ``teacher/notes/qNN.md`` (or no checkout).
     """
-    folder = notes_dir()
+    folder = notes_dir(lang)
     path = folder / f"{question}.md" if folder else None
     if path is None or not path.is_file():
         raise FileNotFoundError(

@@ -14,6 +14,7 @@ from pathlib import Path
 
 import nbformat
 
+from ..i18n import N_, translator
 from . import cells
 from .assignment import POINTS, course_notebook
 
@@ -34,7 +35,11 @@ c.ClearSolutions.code_stub = {"python": ""}
 c.Execute.timeout = 600
 '''
 
-README = '''\
+#: the course's languages: each has its notebooks (French: the checkout's notebooks/fr/, built
+#: from the English by tools/french_edition.py)
+LANGUAGES = ("en", "fr")
+
+README = N_('''\
 # TP Shaders: an nbgrader course
 
 Made by `python -m tplib release`. `source/tp_shaders/` holds the lab's notebooks with
@@ -55,7 +60,7 @@ Run these in this folder, in order:
     nbgrader export                           # grades.csv
 
 The teacher's answer document: `python -m tplib key --out KEY_DIR` (outside this folder).
-'''
+''')
 
 
 def lab_notebooks(folder: Path) -> list[Path]:
@@ -99,7 +104,9 @@ def release(dest, lang: str = "en", *, force: bool = False, notebooks=None,
     dest : path
         The course directory: new or empty, or (``force``) one made by an earlier release.
     lang : str
-        ``"en"``; French notebooks are a later issue.
+        The notebooks' language, one of :data:`LANGUAGES`: ``"fr"`` releases the French
+        edition (``notebooks/fr/``, or ``notebooks`` when given), with the course's README and
+        the test cells' comments in French.
     force : bool
         Rewrite what a release writes (``nbgrader_config.py``, ``README.md``,
         ``source/tp_shaders/``) in a non-empty ``dest``; the gradebook and the students'
@@ -118,13 +125,14 @@ def release(dest, lang: str = "en", *, force: bool = False, notebooks=None,
     Raises
     ------
     ValueError
-        ``lang`` is not ``"en"``, or a question has no exercise cell or more than one.
+        ``lang`` is not one of :data:`LANGUAGES`, or a question has no exercise cell or more
+        than one.
     FileExistsError
         ``dest`` is not empty and ``force`` is False.
     """
-    if lang != "en":
-        raise ValueError(f"--lang {lang}: not yet; the course is released in English only "
-                         "(French notebooks are a later issue): use --lang en")
+    if lang not in LANGUAGES:
+        raise ValueError(f"--lang {lang}: the course is released in {' or '.join(LANGUAGES)}")
+    tr = translator(lang)
     dest = Path(dest)
     if dest.exists() and not dest.is_dir():
         raise FileExistsError(f"{dest} is a file: choose a folder for the course")
@@ -133,6 +141,8 @@ def release(dest, lang: str = "en", *, force: bool = False, notebooks=None,
             f"{dest} is not empty: choose a new folder, or pass --force to rewrite its "
             f"{', '.join(WRITTEN)} (its gradebook and students' folders stay)")
     folder = Path(notebooks) if notebooks is not None else checkout_notebooks()
+    if notebooks is None and lang != "en":
+        folder = folder / lang
     sources = lab_notebooks(folder)
     if only is not None:
         only = tuple(only)
@@ -143,7 +153,7 @@ def release(dest, lang: str = "en", *, force: bool = False, notebooks=None,
     for path in sources:
         nb = nbformat.read(path, as_version=4)
         graded = int(path.name[:2]) < GOING_FURTHER
-        made[path.name] = course_notebook(nb, path.name, graded=graded)
+        made[path.name] = course_notebook(nb, path.name, graded=graded, tr=tr)
         for cell in nb.cells:
             if graded and cells.question(cell):
                 found.setdefault(cells.question(cell), []).append(path.name)
@@ -155,8 +165,9 @@ def release(dest, lang: str = "en", *, force: bool = False, notebooks=None,
         staged = Path(tmp)
         (staged / "nbgrader_config.py").write_text(CONFIG, encoding="utf-8")
         total = sum(POINTS[q] for q in found)
-        (staged / "README.md").write_text(README.format(
-            points=f"{total:g} points in all, {POINTS['q01']:g} each"), encoding="utf-8")
+        (staged / "README.md").write_text(tr(README).format(
+            points=tr(N_("{total:g} points in all, {each:g} each")).format(
+                total=total, each=POINTS["q01"])), encoding="utf-8")
         target = staged / "source" / ASSIGNMENT
         target.mkdir(parents=True)
         for name, nb in made.items():
