@@ -69,7 +69,7 @@ LANGUAGE_CELL = ('from tplib.i18n import set_language\n\n'
 #: a paragraph already in French: the report's boxes, shown in both editions
 ALREADY_FRENCH = re.compile(r"Le rapport dit|En réalité")
 #: a string literal that is code (GLSL), not prose: copied as it is
-GLSL = re.compile(r";|//\s*Q\d|\b(vec[234]|ivec3|float|int|void|uniform|return|length)\b|"
+GLSL = re.compile(r";\s*[\'\"]*$|//\s*Q\d|\b(vec[234]|ivec3|float|int|void|uniform|return|length)\b|"
                   r"\bws\b|^\s*[-+]?[\d.]+\s*[-+*/]")
 WORD = re.compile(r"[A-Za-z]{2,}")
 #: an f-string's replacement field (one level of nested braces)
