@@ -70,6 +70,9 @@ def _code(cell_source):
         if token.type == tokenize.STRING:
             shape.append((tokenize.STRING, ""))
             node = ast.parse(token.string, mode="eval").body
+            for constant in ast.walk(node):  # a string inside a field may differ too
+                if isinstance(constant, ast.Constant) and isinstance(constant.value, str):
+                    constant.value = ""
             fields.append([ast.dump(v) for v in ast.walk(node) if isinstance(v, ast.FormattedValue)])
         else:
             shape.append((token.type, token.string))

@@ -35,7 +35,7 @@ Every catalogue is read and written with Babel (``babel.messages``).
 from __future__ import annotations
 
 import argparse
-import ast
+import datetime
 import difflib
 import io
 import re
@@ -61,6 +61,8 @@ TPLIB_CATALOGUE = REPO / "tplib" / "locale" / "fr" / "LC_MESSAGES" / "tplib.po"
 NOTES = REPO / "teacher" / "notes"
 NOTES_CATALOGUE = NOTES / "locale" / "fr.po"
 
+FIXED_DATE = datetime.datetime(2026, 1, 1, tzinfo=datetime.timezone.utc)
+
 LANGUAGE_CELL_ID = "langue"
 LANGUAGE_CELL = ('from tplib.i18n import set_language\n\n'
                  'set_language("fr")  # les messages de tplib en français')
@@ -69,7 +71,7 @@ LANGUAGE_CELL = ('from tplib.i18n import set_language\n\n'
 #: a paragraph already in French: the report's boxes, shown in both editions
 ALREADY_FRENCH = re.compile(r"Le rapport dit|En réalité")
 #: a string literal that is code (GLSL), not prose: copied as it is
-GLSL = re.compile(r";\s*[\'\"]*$|//\s*Q\d|\b(vec[234]|ivec3|float|int|void|uniform|return|length)\b|"
+GLSL = re.compile(r"(?<!\s);\s*[\'\"]*$|//\s*Q\d|\b(vec[234]|ivec3|float|int|void|uniform|return|length)\b|"
                   r"\bws\b|^\s*[-+]?[\d.]+\s*[-+*/]")
 WORD = re.compile(r"[A-Za-z]{2,}")
 #: an f-string's replacement field (one level of nested braces)
@@ -420,8 +422,12 @@ def update_tplib_catalogue() -> None:
 
 def compiled_mo() -> bytes:
     """tplib's French .mo compiled from its .po (fuzzy entries left out, as msgfmt does)."""
+    catalogue = read_catalogue(TPLIB_CATALOGUE)
+    # the .po keeps no dates (they would change on every write): nor does the .mo, whose header
+    # Babel fills with them, so that the same .po always compiles to the same bytes
+    catalogue.creation_date = catalogue.revision_date = FIXED_DATE
     buffer = io.BytesIO()
-    write_mo(buffer, read_catalogue(TPLIB_CATALOGUE), use_fuzzy=False)
+    write_mo(buffer, catalogue, use_fuzzy=False)
     return buffer.getvalue()
 
 
