@@ -1,4 +1,4 @@
-"""Widget change → new picture, at 64³ (issue 5; goal ≤ 100 ms on llvmpipe).
+"""Widget change → new picture, at 64³ (goal ≤ 100 ms on llvmpipe).
 
 What a change of each kind of widget costs in ``05_density_functions`` / ``06_triplanar``:
 
@@ -17,8 +17,11 @@ from __future__ import annotations
 
 import time
 
-from tplib.marching_cubes.lab.pass_timings import median_ms
-from tplib.marching_cubes import noise, render, shading, terms
+from tplib.lessons.part2.pass_timings import median_ms
+from tplib.marching_cubes import render
+from tplib.marching_cubes.densities import noise
+from tplib.marching_cubes.densities import terms
+from tplib.marching_cubes import surface_cache as shading
 
 CELLS = 64
 BOUNDS = terms.SHAPE_BOUNDS

@@ -256,6 +256,13 @@ def merge(old: Catalog, pieces: list[Entry], header_comment: str) -> Catalog:
             continue
         candidates = [m for m in by_cell.get(piece.cell, [])
                       if (m.context, m.id) not in wanted and (m.context, m.id) not in used]
+        carried = _fields_carried(piece, candidates)
+        if carried is not None:  # an f-string whose code changed, not its words
+            old_message, french = carried
+            used.add((old_message.context, old_message.id))
+            new.add(piece.text, french, context=piece.cell, auto_comments=comment,
+                    flags=old_message.flags - {"python-format", "python-brace-format"})
+            continue
         best = max(candidates, key=lambda m: _similarity(m.id, piece.text), default=None)
         if best is not None and _similarity(best.id, piece.text) >= 0.4:
             used.add((best.context, best.id))
@@ -264,6 +271,24 @@ def merge(old: Catalog, pieces: list[Entry], header_comment: str) -> Catalog:
         else:
             new.add(piece.text, "", context=piece.cell, auto_comments=comment)
     return new
+
+
+def _fields_carried(piece: Entry, candidates: list[Message]):
+    """For an f-string whose words are an old entry's and only its fields (code) changed:
+    (that entry, its French with each old field replaced by the new one), else None."""
+    if piece.kind != "string" or not piece.text.lstrip("rRbBuU").lower().startswith("f"):
+        return None
+    for old in candidates:
+        if FIELD.sub("", old.id) != FIELD.sub("", piece.text):
+            continue
+        before, after = FIELD.findall(old.id), FIELD.findall(piece.text)
+        if len(before) != len(after):
+            continue
+        french = old.string
+        for a, b in zip(before, after):
+            french = french.replace(a, b)
+        return old, french
+    return None
 
 
 def _similarity(a: str, b: str) -> float:

@@ -15,8 +15,8 @@ import copy
 
 import nbformat
 
-from ..i18n import N_
-from . import cells
+from tplib.course import cells
+from tplib.i18n import N_
 
 #: the points of each question: one each, twelve in all (a teacher changes them here, or in
 #: the formgrader after generate_assignment)

@@ -14,9 +14,9 @@ from pathlib import Path
 
 import nbformat
 
-from ..i18n import N_, translator
-from . import cells
-from .assignment import POINTS, course_notebook
+from tplib.course import cells
+from tplib.course.assignment import POINTS, course_notebook
+from tplib.i18n import N_, translator
 
 ASSIGNMENT = "tp_shaders"
 #: notebooks numbered below this are the lab (graded); from it on, going further (no points)

@@ -9,9 +9,9 @@ from pathlib import Path
 
 import numpy as np
 
-from . import tables
-from .passes.gen_vertices import VERTEX
-from .grid import Grid
+from tplib.marching_cubes import tables
+from tplib.marching_cubes.passes.gen_vertices import VERTEX
+from tplib.marching_cubes.grid import Grid
 
 #: One triangle of a binary STL file (50 bytes, little-endian): its unit normal, its three
 #: corners, and a 2-byte attribute count (0).  The file: an 80-byte header, the number of
@@ -37,7 +37,7 @@ class WeldedMesh:
     """A welded triangle mesh in numpy: each point once, no zero-area triangle (:func:`weld`).
 
     What :func:`to_mesh` makes with ``welded=True``, without VTK (about 60 MiB of a kernel
-    that only counts the points or shows the mesh: :func:`tplib.view3d.show` draws it).
+    that only counts the points or shows the mesh: :func:`tplib.display.view3d.show` draws it).
 
     Attributes
     ----------

@@ -4,7 +4,7 @@ layered framebuffer, in one instanced draw or a loop of draws (Q6).
 
 :func:`build_density` takes and returns numpy (it validates, then runs on the GL thread through
 :func:`tplib.gl.call`); :func:`density_texture_gl` is the same pass on GL objects, run on the GL
-thread, for chaining without read-backs (:mod:`tplib.marching_cubes.surface`).
+thread, for chaining without read-backs (:mod:`tplib.marching_cubes.chain`).
 
 References
 ----------
@@ -16,9 +16,9 @@ from __future__ import annotations
 import moderngl
 import numpy as np
 
-from ... import gl
-from ..densities import noise as _noise
-from ..grid import (GLSL_NON_FINITE_FIX, Density, Grid, make_density, make_grid,
+from tplib import gl
+from tplib.marching_cubes.densities import noise as _noise
+from tplib.marching_cubes.grid import (GLSL_NON_FINITE_FIX, Density, Grid, make_density, make_grid,
                    non_finite_error)
 
 
@@ -43,7 +43,7 @@ def build_density(density, *, bounds, cells, instanced: bool = True, library: st
         Code calling the noise lookups (``Noise_MQ(ws, noiseVol0)``, ...) gets
         ``shaders/common/noise.glsl`` as well.
     seed : int
-        Which noise volumes are bound as ``noiseVol0..3`` (:mod:`tplib.marching_cubes.noise`).
+        Which noise volumes are bound as ``noiseVol0..3`` (:mod:`tplib.marching_cubes.densities.noise`).
     uniforms : dict, optional
         Uniform values of the density shader, e.g. ``terms.weight_uniforms(weights)``.
 
