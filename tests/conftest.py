@@ -57,6 +57,13 @@ NOTEBOOK_SKIP_REASON = ("a long notebook, run in CI (CI=true) and with TPLIB_FUL
                         "or name it: pytest notebooks/NAME.ipynb")
 
 
+FRENCH_SKIP_REASON = ("a French notebook, run in CI (CI=true) and with TPLIB_FULL_TESTS=1: its "
+                      "code is the English notebook's (tests/notebooks/test_french_edition.py), "
+                      "and tests/notebooks/test_french_outputs.py runs 00-02 and 04 in every "
+                      "run; or name it: pytest notebooks/fr/NAME.ipynb")
+"""The French edition under nbval: CI's, as the longest English notebooks are."""
+
+
 LONGEST_FIRST = ("test_course.py", "test_hub.py",  # CI's longest: nbgrader's whole lab, the hub
                  "test_browser.py", "test_first_contact.py", "11_marching_cubes_further.ipynb",
                  "test_exercises_as_shipped.py", "test_preview.py", "10_parallax_further.ipynb")
@@ -74,11 +81,15 @@ def pytest_collection_modifyitems(config, items):
     skip = pytest.mark.skip(reason=FULL_SKIP_REASON)
     named = {Path(arg.split("::")[0]).name for arg in config.args}
     notebook_skip = pytest.mark.skip(reason=NOTEBOOK_SKIP_REASON)
+    french_skip = pytest.mark.skip(reason=FRENCH_SKIP_REASON)
     for item in items:
         if item.get_closest_marker("full") is not None:
             item.add_marker(skip)
         elif item.path.name in FULL_NOTEBOOKS and item.path.name not in named:
             item.add_marker(notebook_skip)
+        elif (item.path.suffix == ".ipynb" and item.path.parent.name == "fr"
+              and not {item.path.name, "fr"} & named):
+            item.add_marker(french_skip)
 
 
 UNCACHED_KINDS = ("VertexArray", "Sampler")

@@ -17,6 +17,13 @@ from tplib.student import blocks as _blocks  # noqa: E402
 
 _blocks.register()
 
+# The GL layer's messages (where a student's code is, what is wrong in it) follow the one
+# catalogue: gl/ owns its words and imports nothing of tplib outside it, so they meet here.
+from tplib import i18n as _i18n  # noqa: E402
+from tplib.gl import words as _gl_words  # noqa: E402
+
+_gl_words.use(_i18n._)
+
 from tplib.display.kernel_memory import after_each_cell as _after_each_cell  # noqa: E402
 
 _after_each_cell()  # in a kernel: freed memory goes back to the system after each cell

@@ -70,3 +70,4 @@ def N_(message: str) -> str:
     """``message`` itself: marks a message for the catalogue where it is defined; look it up
     with :func:`_` where it is shown."""
     return message
+

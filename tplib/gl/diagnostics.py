@@ -10,6 +10,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from tplib.gl.words import _
+
 LINE_BLOCK = 100_000  # reported line = origin index * LINE_BLOCK + line in that origin
 # Mesa: "0:12(3): error: ..."   NVIDIA: "0(12) : error C0000: ..."   AMD/Intel: "ERROR: 0:12: ..."
 _LOG_LINE = re.compile(
@@ -53,8 +55,10 @@ class ShaderDiagnostic:
     owner: str | None = None  # the snippet's name when in_snippet ("density", "library", ...)
 
     def __str__(self) -> str:
-        where = f"{self.file}, line {self.line}" if self.line else self.file
-        text = f"{where} ({self.stage}): {self.message}"
+        where = (_("{label}, line {line}").format(label=self.file, line=self.line)
+                 if self.line else self.file)
+        text = _("{where} ({stage}): {message}").format(where=where, stage=self.stage,
+                                                        message=self.message)
         if self.source_line:
             text += f"\n    {self.line:>4} | {self.source_line}"
         return text
@@ -108,11 +112,13 @@ def _retarget(diagnostic: ShaderDiagnostic, source: Source) -> ShaderDiagnostic:
         if line is None:
             continue
         if "recursion" in diagnostic.message:
-            message = (f"`{name}` is recursive (it calls itself, directly or through another "
-                       "function), which GLSL does not allow; write it as a loop")
+            message = _("`{name}` is recursive (it calls itself, directly or through another "
+                        "function), which GLSL does not allow; write it as a loop").format(
+                name=name)
         elif diagnostic.line:
-            message = (f"`{name}` is defined by {diagnostic.file} (line {diagnostic.line}); give "
-                       f"yours another name ({diagnostic.message})")
+            message = _("`{name}` is defined by {file} (line {line}); give yours another name "
+                        "({message})").format(name=name, file=diagnostic.file,
+                                              line=diagnostic.line, message=diagnostic.message)
         else:
             message = diagnostic.message
         return ShaderDiagnostic(diagnostic.stage, origin.label, line,
@@ -166,7 +172,7 @@ def diagnose(log: str, sources: dict[str, Source]) -> list[ShaderDiagnostic]:
             # the compiler saw the end of the student's code only at the template's next line
             origin = snippet
             local = max((i for i, line in enumerate(snippet.lines, 1) if line.strip()), default=1)
-            message += " (found just after your last line: is a ';' missing?)"
+            message += _(" (found just after your last line: is a ';' missing?)")
         text = origin.lines[local - 1].strip() if 1 <= local <= len(origin.lines) else ""
         diagnostic = ShaderDiagnostic(stage.replace("_", " "), origin.label, local, text,
                                       message, origin.is_snippet, origin.owner)

@@ -18,6 +18,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
+from tplib.gl.words import _
+
 LOOP_LIMIT = 65_535
 """Loop iterations llvmpipe runs in one shader invocation before it stops them, silently."""
 
@@ -170,7 +172,7 @@ def loops_in(code: str) -> list[Loop]:
         end = _body_end(code, close + 1)
         body = code[close + 1:end + 1]
         if kind == "while":
-            endless = ("its condition is always true: it never ends"
+            endless = (_("its condition is always true: it never ends")
                        if _ALWAYS.match(header) else None)
             found.append((at, end, Loop(line, "while", None, endless)))
             continue
@@ -180,13 +182,13 @@ def loops_in(code: str) -> list[Loop]:
         init, condition, step = parts
         endless = None
         if _ALWAYS.match(condition):
-            endless = "it has no condition that ends it"
+            endless = _("it has no condition that ends it")
         else:
             test = _CONDITION.match(condition)
             name = test.group(1) if test else None
             if name and not _changes(name, step) and not _changes(name, body):
-                endless = (f"nothing changes '{name}', so its condition never becomes false "
-                           f"(is '{name}++' missing?)")
+                endless = _("nothing changes '{name}', so its condition never becomes false "
+                            "(is '{name}++' missing?)").format(name=name)
         found.append((at, end, Loop(line, "for", _for_count(init, condition, step), endless)))
     return _nest(found)
 

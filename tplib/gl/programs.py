@@ -23,6 +23,7 @@ from tplib.gl.context import on_gl_thread
 from tplib.gl.objects import release_on_failure
 from tplib.gl.diagnostics import ShaderError, diagnose, strip_comments
 from tplib.gl.shaders import Source, _compiled_source
+from tplib.gl.words import _
 
 CACHE_SIZE = 64
 _STAGES = ("vertex_shader", "geometry_shader", "fragment_shader")
@@ -264,9 +265,10 @@ def _without_passed_blocks(sources, names, snippets, defines, error):
              for stage in sources}
     if all(again[stage].text == sources[stage].text for stage in sources):
         raise error
-    warnings.warn(f"your passed lines do not compile in {', '.join(n for n in names.values() if n)} "
-                  f"({error}); this program uses the lab's lines there instead", UserWarning,
-                  stacklevel=4)
+    warnings.warn(_("your passed lines do not compile in {files} ({error}); this program uses "
+                    "the lab's lines there instead").format(
+                      files=", ".join(n for n in names.values() if n), error=error),
+                  UserWarning, stacklevel=4)
     return again
 
 
@@ -288,14 +290,17 @@ def _check_snippets(snippets, sources, names):
 
 
 def _shader_error(log: str, sources: dict[str, Source], names: dict[str, str]) -> ShaderError:
-    kind = "link" if "Linker" in log else "compile"
+    link = "Linker" in log
     diagnostics = diagnose(log, sources)
     files = ", ".join(f for f in names.values() if f)
     if diagnostics and diagnostics[0].in_snippet:
         d = diagnostics[0]
-        summary = f"GLSL {kind} error in {d.file}, line {d.line}: {d.message}"
+        summary = (_("GLSL link error in {file}, line {line}: {message}") if link else
+                   _("GLSL compile error in {file}, line {line}: {message}")).format(
+            file=d.file, line=d.line, message=d.message)
     else:
-        summary = f"GLSL {kind} error in {files}"
+        summary = (_("GLSL link error in {files}") if link else
+                   _("GLSL compile error in {files}")).format(files=files)
     return ShaderError(summary, diagnostics, log)
 
 

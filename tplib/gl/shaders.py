@@ -33,6 +33,7 @@ from pathlib import Path
 from tplib.gl.diagnostics import LINE_BLOCK, Origin, ShaderError, strip_comments
 from tplib.gl.student_code import (SNIPPET_LABEL, SNIPPET_LABELS, check_defines, check_snippet,
                            compilable, refused)
+from tplib.gl.words import _
 
 _INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"\s*$')
 _SNIPPET = re.compile(r"^\s*#\s*snippet\s+(\w+)\s*$")
@@ -365,7 +366,7 @@ def _compiled_source(name: str, snippets: dict[str, str] | None = None,
             text = "\n".join(text.split("\n")[text.file_lines:])
         lines = text.splitlines() or [""]
         shown = getattr(text, "shown", None) or lines  # an expression_body: the student's text
-        label = SNIPPET_LABELS.get(key, SNIPPET_LABEL)
+        label = _(SNIPPET_LABELS.get(key, SNIPPET_LABEL))  # in the reader's language
         if from_source:
             label, shown = f"the lines of block {key}", [""] * len(lines)
         origin = Origin(label, shown, is_snippet=True, owner=key)

@@ -15,10 +15,12 @@ import re
 from tplib.gl import loops as _loops
 from tplib.gl.context import known_limits
 from tplib.gl.diagnostics import LINE_BLOCK, Origin, ShaderDiagnostic, ShaderError, strip_comments
+from tplib.gl.words import N_, _
 
-SNIPPET_LABEL = "your code"
+SNIPPET_LABEL = N_("your code")
 # what the student reads for the snippets of the density pass: which of the two inputs it is
-SNIPPET_LABELS = {"density": "your density", "library": "your library"}
+# (looked up in the catalogue where a source is made: tplib.gl.shaders)
+SNIPPET_LABELS = {"density": N_("your density"), "library": N_("your library")}
 # the GL thread's stack (8 MiB by default) let Mesa's compiler crash near 120 kB; on the GL
 # thread's large stack (tplib.gl.context.GL_THREAD_STACK) this size compiles
 MAX_SNIPPET_CHARS = 200_000
@@ -58,9 +60,12 @@ def expression_body(code: str) -> str:
 def refused(origin: Origin, line: int, column: int | None, message: str) -> ShaderError:
     """A :class:`ShaderError` raised before compiling, on the student's line."""
     text = origin.lines[line - 1].strip() if 1 <= line <= len(origin.lines) else ""
-    where = f"{origin.label}, line {line}" + (f", column {column}" if column else "")
+    where = (_("{label}, line {line}, column {column}") if column else
+             _("{label}, line {line}")).format(label=origin.label, line=line, column=column)
     diagnostic = ShaderDiagnostic("source", origin.label, line, text, message, True, origin.owner)
-    return ShaderError(f"GLSL refused in {where}: {message}", [diagnostic], log="")
+    return ShaderError(_("GLSL refused in {where}: {message}").format(where=where,
+                                                                       message=message),
+                       [diagnostic], log="")
 
 
 def check_snippet(origin: Origin) -> None:
@@ -75,7 +80,7 @@ def check_snippet(origin: Origin) -> None:
     unclosed = code.find("/*")
     if unclosed >= 0:
         line = code.count("\n", 0, unclosed) + 1
-        raise refused(origin, line, None, "this '/*' comment is never closed: add '*/'")
+        raise refused(origin, line, None, _("this '/*' comment is never closed: add '*/'"))
     _check_balance(origin, code)
     check_macro_growth(origin, code)
     check_loops(origin, code)
@@ -83,13 +88,15 @@ def check_snippet(origin: Origin) -> None:
         directive = _DIRECTIVE.match(line)
         if directive:
             raise refused(origin, number, None,
-                           f"'#{directive.group(1)}' is not allowed in {origin.label}: tplib "
-                           "sets the GLSL version and numbers your lines itself; remove it")
+                          _("'#{directive}' is not allowed in {label}: tplib sets the GLSL "
+                            "version and numbers your lines itself; remove it").format(
+                              directive=directive.group(1), label=origin.label))
         for column, char in enumerate(line, start=1):
             if ord(char) > 127:
                 raise refused(origin, number, column,
-                               f"column {column}: the character {char!r} is not ASCII; GLSL "
-                               "code is ASCII only (write it in a // comment if you need it)")
+                              _("column {column}: the character {char!r} is not ASCII; GLSL "
+                                "code is ASCII only (write it in a // comment if you need it)"
+                                ).format(column=column, char=char))
 
 
 def check_loops(origin: Origin, code: str) -> None:
@@ -100,16 +107,18 @@ def check_loops(origin: Origin, code: str) -> None:
     for loop in _loops.walk(found):
         if loop.endless:
             raise refused(origin, loop.line, None,
-                          f"this '{loop.kind}' loop never ends: {loop.endless}")
+                          _("this '{kind}' loop never ends: {why}").format(
+                              kind=loop.kind, why=loop.endless))
     lim = known_limits()
     total = _loops.total_iterations(found)
     if lim is not None and lim.software and total is not None and total > _loops.LOOP_LIMIT:
         first = found[0]
         raise refused(origin, first.line, None,
-                      f"the loops of {origin.label} run {total} iterations in all, and "
-                      f"llvmpipe (this machine's OpenGL) stops a shader's loops after "
-                      f"{_loops.LOOP_LIMIT}, silently, which would give a wrong surface: run "
-                      "fewer iterations (a coarser step, or fewer terms)")
+                      _("the loops of {label} run {total} iterations in all, and llvmpipe "
+                        "(this machine's OpenGL) stops a shader's loops after {limit}, "
+                        "silently, which would give a wrong surface: run fewer iterations (a "
+                        "coarser step, or fewer terms)").format(
+                          label=origin.label, total=total, limit=_loops.LOOP_LIMIT))
 
 
 _DEFINITION = re.compile(r"^\s*#\s*define\s+(\w+)(\([^)]*\))?(.*)$")
@@ -137,13 +146,14 @@ def check_macro_growth(origin: Origin, code: str, limit: int | None = None) -> N
         else:
             total += size
         if size > limit or total > limit:
-            what = (f"'#define {definition.group(1)}' expands to" if definition
-                    else f"{origin.label} expands, up to this line, to")
+            what = (_("'#define {name}' expands to").format(name=definition.group(1))
+                    if definition else
+                    _("{label} expands, up to this line, to").format(label=origin.label))
             raise refused(origin, number, None,
-                          f"{what} about {max(size, total):,} characters once its macros are "
-                          f"replaced, more than the {limit:,} tplib compiles (each macro that "
-                          "uses another twice doubles the text): write a function or a loop "
-                          "instead")
+                          _("{what} about {size:,} characters once its macros are replaced, "
+                            "more than the {limit:,} tplib compiles (each macro that uses "
+                            "another twice doubles the text): write a function or a loop "
+                            "instead").format(what=what, size=max(size, total), limit=limit))
 
 
 def unknown_loops(code: str) -> list[int]:
@@ -167,7 +177,7 @@ def _check_balance(origin: Origin, code: str) -> None:
             if directive.group(1) != "endif":
                 conditionals.append(number)
             elif not conditionals:
-                raise refused(origin, number, None, "this '#endif' has no '#if' before it")
+                raise refused(origin, number, None, _("this '#endif' has no '#if' before it"))
             else:
                 conditionals.pop()
             continue
@@ -179,14 +189,16 @@ def _check_balance(origin: Origin, code: str) -> None:
             elif char in _PAIRS:
                 if not open_at or open_at[-1][0] != _PAIRS[char]:
                     raise refused(origin, number, None,
-                                   f"this '{char}' closes nothing opened in {origin.label}")
+                                  _("this '{char}' closes nothing opened in {label}").format(
+                                      char=char, label=origin.label))
                 open_at.pop()
     if open_at:
         char, number = open_at[-1]
         closer = {v: k for k, v in _PAIRS.items()}[char]
-        raise refused(origin, number, None, f"this '{char}' is never closed: add '{closer}'")
+        raise refused(origin, number, None, _("this '{char}' is never closed: add '{closer}'"
+                                              ).format(char=char, closer=closer))
     if conditionals:
-        raise refused(origin, conditionals[-1], None, "this '#if' has no '#endif'")
+        raise refused(origin, conditionals[-1], None, _("this '#if' has no '#endif'"))
 
 
 def compilable(lines: list[str]) -> list[str]:
@@ -216,7 +228,8 @@ def check_defines(origins: list[Origin]) -> None:
                          if re.search(rf"\b{name}\b", strip_comments(text))), None)
             if used:
                 raise refused(origin, number, None,
-                               f"'#define {name}' changes `{name}`, which {used[0].label} uses "
-                               f"(line {used[1]}); give your macro another name")
+                              _("'#define {name}' changes `{name}`, which {label} uses (line "
+                                "{line}); give your macro another name").format(
+                                  name=name, label=used[0].label, line=used[1]))
 
 
