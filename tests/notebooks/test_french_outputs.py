@@ -35,22 +35,30 @@ three first last right wrong answer guess picture cell cells run write shows sho
 #: English the French edition keeps on purpose (none yet among the function words)
 KEPT = frozenset()
 
-#: wrong answers, by the exercise's question tag: (what the cell holds, what replaces it)
+#: wrong answers, by the exercise's question tag: (what the cell holds, what replaces it, then
+#: more wrong answers, each run in a copy of the cell so that the check's other FAILs are read)
 WRONG = {
-    "exercise": ("my_angle = ...", "my_angle = 0"),                         # 00
-    "q01": ("// votre code ici", "colour = base;"),
+    "exercise": ("my_angle = ...", ["my_angle = 0"]),                       # 00
+    "q01": ("// votre code ici", [
+        "colour = base;",
+        "vec3 n = normalize(texture(normal_tex, uv).rgb);\n"
+        "colour = phong(base, n, light_dir, view_dir, 32.0);",
+        "vec3 n = normalize(texture(normal_tex, uv).rgb * 2.0 - 1.0);\n"
+        "colour = 0.5 * phong(base, n, light_dir, view_dir, 32.0);"]),
     "q02": ('raise NotImplementedError("résolvez les deux équations en T et B")',
-            "return E1, E2"),
-    "q03": ("(..., ...)", '("world", "model")'),
-    "q04": ("// votre code ici", "text_coords = text_coords + viewDir.xy;"),
-    "q09": ("// votre code ici", "return vec3(0.0, 0.0, 1.0);"),
-    "q10": ("// votre code ici", "t = 0.5;"),
-    "q05": ("// votre code ici", "int cube_case = 0;"),
-    "q06": ("// votre code ici", "v_slice = 0;"),
-    "q07": ("...", "0"),
-    "q08": ("wrong = ...", "wrong = 7"),
-    "q11": ("// votre code ici", "return 1.0 - length(ws);"),
-    "q12": ("// votre code ici", "return vec3(0.5);"),
+            ["return E1, E2", "return E2, E1"]),
+    "q03": ("(..., ...)", ['("world", "model")']),
+    "q04": ("// votre code ici", [
+        "text_coords = text_coords + viewDir.xy;",
+        "text_coords = text_coords - viewDir.xy / viewDir.z * (height * 0.1);"]),
+    "q09": ("// votre code ici", ["return vec3(0.0, 0.0, 1.0);"]),
+    "q10": ("// votre code ici", ["t = 0.5;"]),
+    "q05": ("// votre code ici", ["int cube_case = 0;"]),
+    "q06": ("// votre code ici", ["v_slice = 0;"]),
+    "q07": ("...", ["0"]),
+    "q08": ("wrong = ...", ["wrong = 7"]),
+    "q11": ("// votre code ici", ["return 1.0 - length(ws);"]),
+    "q12": ("// votre code ici", ["return vec3(0.5);"]),
 }
 
 #: run in the default run; the rest of the path in CI, as its English notebooks
@@ -86,7 +94,9 @@ for _t in _drawn_texts:
 
 def with_wrong_answers(nb):
     """``nb`` with a wrong guess in every prediction and a wrong answer in every exercise."""
+    cells = []
     for cell in nb.cells:
+        cells.append(cell)
         tags = set(cell.metadata.get("tags", []))
         if "prediction" in tags:
             choice = re.search(r"choices=\((\"[^\"]*\")", cell.source)
@@ -94,9 +104,12 @@ def with_wrong_answers(nb):
                                               + ", ", 1)
         if "exercise" in tags:
             question = next((t for t in tags if re.fullmatch(r"q\d\d", t)), "exercise")
-            old, new = WRONG[question]
+            old, answers = WRONG[question]
             assert old in cell.source, (question, cell.source)
-            cell.source = cell.source.replace(old, new)
+            shipped = cell.source
+            cell.source = shipped.replace(old, answers[0])
+            cells += [nbformat.v4.new_code_cell(shipped.replace(old, more)) for more in answers[1:]]
+    nb.cells = cells
     nb.cells.insert(0, nbformat.v4.new_code_cell(RECORDER))
     nb.cells.append(nbformat.v4.new_code_cell(REPORT))
     return nb

@@ -131,8 +131,8 @@ def check_highlight(angle) -> CheckResult:
         PASS, FAIL with the measured direction, or WAITING for the shipped ``...``.
     """
     if angle is None or angle is Ellipsis:
-        return waiting("set my_angle in the cell above to a light angle in degrees, then run "
-                       "the cell again.")
+        return waiting(_("set my_angle in the cell above to a light angle in degrees, then run "
+                         "the cell again."))
     if not is_number(angle) or not math.isfinite(angle):  # numpy scalars are numbers
         return CheckResult(False, _("my_angle must be a number of degrees, got {angle!r}.")
                            .format(angle=angle))

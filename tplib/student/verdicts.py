@@ -39,13 +39,14 @@ class Shown:
         raise NotImplementedError
 
     def __str__(self) -> str:
-        return f"{self._label()}: {self.message}"
+        return _("{label}: {message}").format(label=self._label(), message=self.message)
 
     __repr__ = __str__
 
     def _repr_html_(self) -> str:
-        return (f"<pre style='color:{self._colour()};white-space:pre-wrap'><b>"
-                f"{html.escape(self._label())}</b>: {html.escape(self.message)}</pre>")
+        said = _("{label}: {message}").format(label=f"<b>{html.escape(self._label())}</b>",
+                                               message=html.escape(self.message))
+        return f"<pre style='color:{self._colour()};white-space:pre-wrap'>{said}</pre>"
 
 
 @dataclass(frozen=True, repr=False)

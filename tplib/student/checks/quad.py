@@ -21,7 +21,7 @@ from tplib.student import key as _key
 from tplib.student import answers
 from tplib.student import tries
 from tplib.student.verdicts import CheckResult
-from tplib.i18n import _
+from tplib.i18n import N_, _
 from tplib.validate import finite
 from tplib.parallax.quad import tangent_frame, triangles
 from tplib.parallax.renderer import _defaults, _draw, _params
@@ -39,14 +39,15 @@ NORMAL_SIZE = 96
 
 # what typical wrong answers draw, to name the mistake (the right lines are in quad.frag)
 _NORMAL_MISTAKES = {
-    "the normal map stores n as colour, 0.5·n + 0.5 (0..1): decode it with rgb · 2 − 1 first":
+    N_("the normal map stores n as colour, 0.5·n + 0.5 (0..1): decode it with rgb · 2 − 1 "
+       "first"):
         "vec3 n = normalize(texture(normal_tex, uv).rgb);\n"
         "colour = phong(base, n, light_dir, view_dir, 32.0);",
-    "the normal map's normals are in tangent space, and so are light_dir and view_dir: light "
-    "with those, not with light_pos and vf_frag_pos, which are in another space":
+    N_("the normal map's normals are in tangent space, and so are light_dir and view_dir: "
+       "light with those, not with light_pos and vf_frag_pos, which are in another space"):
         "vec3 n = normalize(texture(normal_tex, uv).rgb * 2.0 - 1.0);\n"
         "colour = phong(base, n, normalize(light_pos - vf_frag_pos), view_dir, 32.0);",
-    "a normal is a direction: the lighting takes it of length 1 (normalize it)":
+    N_("a normal is a direction: the lighting takes it of length 1 (normalize it)"):
         "vec3 n = texture(normal_tex, uv).rgb * 2.0 - 1.0;\n"
         "colour = phong(base, n, light_dir, view_dir, 32.0);",
 }
@@ -97,17 +98,18 @@ def check_normal_lighting(code) -> CheckResult:
     if error is not None:
         return error
     if all(_same_picture(view[0], view[1]) for view in pictures):
-        return answers.passed("q01", "the turned quad, under two lights, is shaded as the lab "
-                                     "shades it: the bevels catch the light on the side facing "
-                                     "it (shading, not a cast shadow).")
+        return answers.passed("q01", _("the turned quad, under two lights, is shaded as the "
+                                       "lab shades it: the bevels catch the light on the side "
+                                       "facing it (shading, not a cast shadow)."))
     for k, hint in enumerate(_NORMAL_MISTAKES, start=2):
         if all(_same_picture(view[0], view[k]) for view in pictures):
-            return CheckResult(False, f"your picture is not the lab's.\nhint: {hint}.")
+            return CheckResult(False, _("your picture is not the lab's.\nhint: {hint}.").format(
+                hint=_(hint)))
     worst = max(float(np.abs(view[0] - view[1]).mean()) for view in pictures)
-    return CheckResult(False, f"your picture differs from the lab's by {worst * 255:.0f}/255 on "
-                              "average.\nhint: read the normal from normal_tex at uv, turn "
-                              "the colour (0..1) back into a vector (−1..1), and light base "
-                              "with phong in tangent space.")
+    return CheckResult(False, _(
+        "your picture differs from the lab's by {off:.0f}/255 on average.\nhint: read the "
+        "normal from normal_tex at uv, turn the colour (0..1) back into a vector (−1..1), and "
+        "light base with phong in tangent space.").format(off=worst * 255))
 
 
 OFFSET_TEMPLATE = "parallax/offset_exercise.frag"
@@ -347,11 +349,12 @@ def check_parallax_offset(code: str) -> CheckResult:
 
     if close(uv - p):
         if not np.allclose(got_other, uv - p * (other_scale / scale), atol=1e-5):
-            return CheckResult(False, f"right for height_scale = {scale} but not for "
-                                      f"{other_scale}: use the uniform height_scale, not a number.")
-        return answers.passed("q04", "text_coords − viewDir.xy / viewDir.z · height · "
-                                     f"height_scale, on {GRID * GRID} view directions and "
-                                     "heights, for two values of height_scale.")
+            return CheckResult(False, _(
+                "right for height_scale = {scale} but not for {other}: use the uniform "
+                "height_scale, not a number.").format(scale=scale, other=other_scale))
+        return answers.passed("q04", _(
+            "text_coords − viewDir.xy / viewDir.z · height · height_scale, on {n} view "
+            "directions and heights, for two values of height_scale.").format(n=GRID * GRID))
     # each FAIL says what the offset does wrong, in the lesson's terms, never the fix
     if close(uv + p):
         return CheckResult(False, _(
