@@ -71,8 +71,9 @@ LANGUAGE_CELL = ('from tplib.i18n import set_language\n\n'
 #: a paragraph already in French: the report's boxes, shown in both editions
 ALREADY_FRENCH = re.compile(r"Le rapport dit|En réalité")
 #: a string literal that is code (GLSL), not prose: copied as it is
-GLSL = re.compile(r"(?<!\s);\s*[\'\"]*$|//\s*Q\d|\b(vec[234]|ivec3|float|int|void|uniform|return|length)\b|"
-                  r"\bws\b|^\s*[-+]?[\d.]+\s*[-+*/]")
+GLSL = re.compile(r"(?<!\s);\s*[\'\"]*$|//\s*Q\d|\b(vec[234]|ivec3|void|uniform)\b|"
+                  r"\b(float|int)\s+\w+\s*(=|\(|[\'\"]|$)|\breturn\b[^.]*;|length\s*\(|\bws\b|"
+                  r"^\s*[-+]?[\d.]+\s*[-+*/]")
 WORD = re.compile(r"[A-Za-z]{2,}")
 #: an f-string's replacement field (one level of nested braces)
 FIELD = re.compile(r"\{[^{}]*(?:\{[^{}]*\}[^{}]*)*\}")
@@ -124,6 +125,8 @@ def is_prose(token: tokenize.TokenInfo) -> bool:
     body = token.string[len(prefix):]
     if "f" in prefix.lower():  # an f-string: its words, not its fields
         body = FIELD.sub("", body)
+    if "print(" in body:  # a program in a string: what it prints is read (its code is kept)
+        return True
     return " " in body.strip("'\" \n") and bool(WORD.search(body)) and not GLSL.search(body)
 
 

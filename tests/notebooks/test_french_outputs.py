@@ -61,11 +61,13 @@ WRONG = {
     "q12": ("// votre code ici", ["return vec3(0.5);"]),
 }
 
-#: run in the default run; the rest of the path in CI, as its English notebooks
+#: run in the default run; the rest of the path and the going-further notebooks in CI
 NOTEBOOKS = ["00_start_here", "01_normal_mapping", "02_parallax_mapping",
              "04_normals_and_interpolation"] + [
     pytest.param(name, marks=pytest.mark.full) for name in
-    ("03_marching_cubes_passes", "05_density_functions", "06_triplanar_texturing")]
+    ("03_marching_cubes_passes", "05_density_functions", "06_triplanar_texturing",
+     "10_parallax_further", "11_marching_cubes_further", "12_density_further",
+     "13_texturing_further", "07_under_the_hood")]
 
 RECORDER = '''
 import matplotlib.text as _mt
@@ -172,4 +174,5 @@ def test_a_french_notebook_run_with_wrong_answers_shows_no_english(name, tmp_pat
     shown = [(line, sorted(english(line))) for line in lines if english(line)]
     assert not shown, f"{name}: English in the French edition's outputs:\n" + "\n".join(
         f"  {line.strip()[:160]}   ({', '.join(words)})" for line, words in shown)
-    assert any("ÉCHEC" in line for line in lines)  # the wrong answers were judged, in French
+    if any("exercise" in c.metadata.get("tags", []) for c in nb.cells):
+        assert any("ÉCHEC" in line for line in lines)  # the wrong answers were judged, in French

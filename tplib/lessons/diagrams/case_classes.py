@@ -19,6 +19,7 @@ from itertools import permutations, product
 import numpy as np
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
+from tplib.i18n import _
 from tplib.lessons.figure_book import figure, figure_pixels, new_figure
 from tplib.marching_cubes import tables
 
@@ -183,38 +184,42 @@ def case_classes_figure() -> np.ndarray:
         ax = fig.add_subplot(grid[n // 5, n % 5], projection="3d")
         counts = sorted(set(k.triangle_counts))
         _draw_case(ax, k.representative,
-                   f"class {n}: case {k.representative}\n{len(k.members)} cases, "
-                   f"{'/'.join(map(str, counts))} triangle(s)")
+                   _("class {n}: case {case}\n{members} cases, {counts} triangle(s)").format(
+                       n=n, case=k.representative, members=len(k.members),
+                       counts="/".join(map(str, counts))))
     axl = fig.add_subplot(grid[0:3, 5])
     axl.axis("off")
     total = sum(len(k.members) for k in classes)
-    axl.text(0, 1, "red dot: corner inside\n(solid)\n\ngreen: the table's\n"
-             "triangles, vertices at\nedge midpoints\n\n"
-             f"{len(classes)} classes under the\n24 rotations + swapping\ninside/outside;\n"
-             f"members sum to {total}\n\nwithout the swap:\n{len(case_classes(False))} classes",
-             va="top", fontsize=9)
+    axl.text(0, 1, _("red dot: corner inside\n(solid)\n\ngreen: the table's\ntriangles, "
+                     "vertices at\nedge midpoints\n\n{classes} classes under the\n24 "
+                     "rotations + swapping\ninside/outside;\nmembers sum to {total}\n\n"
+                     "without the swap:\n{unswapped} classes").format(
+                         classes=len(classes), total=total,
+                         unswapped=len(case_classes(False))), va="top", fontsize=9)
     faces = ambiguous_faces()
     ways = {way: sum(len(v[way]) for v in faces.values()) for way in ("separate", "join")}
     unequal = sum(len(tables.TRIANGLES[c]) != len(tables.TRIANGLES[255 - c]) for c in range(256))
     face = (2, 0)  # the bottom face: corners 0 and 2 inside in case 5, 1 and 3 in case 250
     ax = fig.add_subplot(grid[3, 0], projection="3d")
-    _draw_case(ax, 5, "case 5 (table): the face\nseparates inside 0, 2", face)
+    _draw_case(ax, 5, _("case 5 (table): the face\nseparates inside 0, 2"), face)
     ax = fig.add_subplot(grid[3, 1], projection="3d")
-    _draw_case(ax, 250, "case 250 = 255 - 5 (table):\nseparates inside 1, 3", face)
+    _draw_case(ax, 250, _("case 250 = 255 - 5 (table):\nseparates inside 1, 3"), face)
     ax = fig.add_subplot(grid[3, 2], projection="3d")
-    _draw_case(ax, 5, "case 250 as case 5's mirror\n(not used): joins 1, 3", face, 250)
+    _draw_case(ax, 5, _("case 250 as case 5's mirror\n(not used): joins 1, 3"), face, 250)
     axt = fig.add_subplot(grid[3, 3:])
     axt.axis("off")
-    axt.text(0, 0.95,
-             "Orange: an ambiguous face (two inside corners on a diagonal).\n"
-             "Black: the segments the triangles draw on it.\n"
-             f"Over all 256 cases the lab's tables cut {ways['separate']} ambiguous faces\n"
-             f"by separating the inside corners and {ways['join']} by joining them:\n"
-             "always the same way, so two cells sharing a face agree: no hole.\n"
-             "Had case 250 reused case 5's triangles (right), its face would join\n"
-             "1 and 3 while the cell below (case 160) separates them: a hole.\n"
-             f"The price: {unequal} cases have a different triangle count from\n"
-             "their complement, so a class can mix counts (2/4).", va="top", fontsize=9)
+    axt.text(0, 0.95, _(
+        "Orange: an ambiguous face (two inside corners on a diagonal).\n"
+        "Black: the segments the triangles draw on it.\n"
+        "Over all 256 cases the lab's tables cut {separate} ambiguous faces\n"
+        "by separating the inside corners and {join} by joining them:\n"
+        "always the same way, so two cells sharing a face agree: no hole.\n"
+        "Had case 250 reused case 5's triangles (right), its face would join\n"
+        "1 and 3 while the cell below (case 160) separates them: a hole.\n"
+        "The price: {unequal} cases have a different triangle count from\n"
+        "their complement, so a class can mix counts (2/4).").format(
+            separate=ways["separate"], join=ways["join"], unequal=unequal),
+        va="top", fontsize=9)
     return figure_pixels(fig)
 
 

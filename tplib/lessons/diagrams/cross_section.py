@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from tplib.i18n import _
 from tplib.lessons.figure_book import figure, figure_pixels, new_figure
 from tplib.parallax.renderer import default_surface, read_varying, render, shifted_text_coords
 from tplib.validate import picture_size
@@ -155,9 +156,9 @@ def cross_section_figure(c: CrossSection, picture: np.ndarray | None = None) -> 
         px = fig.add_subplot(grid[0])
         px.imshow(picture)
         px.plot(*c.pixel, marker="+", ms=18, mew=2, color="yellow")
-        px.set_title("parallax occlusion mapping:\nthe pixel (+) of the cross-section", fontsize=10)
-        px.set_xlabel("pixel x")
-        px.set_ylabel("pixel y")
+        px.set_title(_("parallax occlusion mapping:\nthe pixel (+) of the cross-section"), fontsize=10)
+        px.set_xlabel(_("pixel x"))
+        px.set_ylabel(_("pixel y"))
         ax = fig.add_subplot(grid[1])
     else:
         ax = fig.subplots()
@@ -165,33 +166,36 @@ def cross_section_figure(c: CrossSection, picture: np.ndarray | None = None) -> 
     lam = np.linspace(-0.1 * reach, 1.15 * reach, 800)
     direction = -c.view[:2] / np.linalg.norm(c.view[:2])
     profile = sample_depth(c.depth_map, c.uv + lam[:, None] * direction)
-    ax.fill_between(lam, profile, 1.05, color="0.75", label="relief (height map: depth)")
+    ax.fill_between(lam, profile, 1.05, color="0.75", label=_("relief (height map: depth)"))
     ax.plot(lam, profile, color="0.3", lw=1)
     hit = c.true_depth if np.isfinite(c.true_depth) else 1.0
-    ax.plot([0, reach * hit], [0, hit], color="k", lw=1.8, label="view ray of the pixel")
+    ax.plot([0, reach * hit], [0, hit], color="k", lw=1.8, label=_("view ray of the pixel"))
     ax.plot([reach * hit, reach], [hit, 1], color="k", lw=1, ls="--",
-            label="the ray's line beyond the hit (what plain parallax assumes)")
+            label=_("the ray's line beyond the hit (what plain parallax assumes)"))
     for i in range(1, int(np.ceil(c.layers)) + 1):
         d = i / c.layers
         if d <= 1:
             ax.axhline(d, color="tab:purple", lw=0.6, alpha=0.7)
-    ax.plot([], [], color="tab:purple", lw=0.6, label=f"steep's layers ({c.layers:.1f})")
+    ax.plot([], [], color="tab:purple", lw=0.6,
+            label=_("steep's layers ({layers:.1f})").format(layers=c.layers))
     if np.isfinite(c.true_depth):
-        ax.plot(c.along(c.true_uv), c.true_depth, "k*", ms=16, label="true intersection")
+        ax.plot(c.along(c.true_uv), c.true_depth, "k*", ms=16, label=_("true intersection"))
     for m, uv in c.landings.items():
         if np.isnan(uv).any():
             continue
         at = float(c.along(uv))
         err = np.linalg.norm(uv - c.true_uv) * c.depth_map.shape[1]
         ax.plot(at, sample_depth(c.depth_map, uv), "o", ms=9, mfc="none", mew=2.2,
-                color=COLOURS[m], label=f"{m}: reads here ({err:.1f} texels off)")
+                color=COLOURS[m],
+                label=_("{mode}: reads here ({err:.1f} texels off)").format(mode=m, err=err))
         ax.axvline(at, color=COLOURS[m], lw=0.8, ls=":")
     ax.set_xlim(lam[0], lam[-1])
     ax.set_ylim(1.05, -0.05)
-    ax.set_xlabel("distance along the ray's direction in texture space (uv units)")
-    ax.set_ylabel("depth (0 = the quad's plane, 1 = deepest)")
-    ax.set_title(f"cross-section under pixel {c.pixel}: height_scale {c.height_scale:g}, "
-                 f"view z {c.view[2]:.2f}", fontsize=10)
+    ax.set_xlabel(_("distance along the ray's direction in texture space (uv units)"))
+    ax.set_ylabel(_("depth (0 = the quad's plane, 1 = deepest)"))
+    ax.set_title(_("cross-section under pixel {pixel}: height_scale {scale:g}, view z "
+                   "{z:.2f}").format(pixel=c.pixel, scale=c.height_scale, z=c.view[2]),
+                 fontsize=10)
     ax.legend(loc="center left", bbox_to_anchor=(1.0, 0.5), fontsize=8)
     return figure_pixels(fig)
 
@@ -224,14 +228,14 @@ def cross_section_panel(controls: dict | None = None):
 
     from tplib.display.image_view import interact
 
-    pixel = {"x": w.IntSlider(value=PIXEL[0], min=0, max=SIZE - 1, description="pixel x"),
-             "y": w.IntSlider(value=PIXEL[1], min=0, max=SIZE - 1, description="pixel y")}
+    pixel = {"x": w.IntSlider(value=PIXEL[0], min=0, max=SIZE - 1, description=_("pixel x")),
+             "y": w.IntSlider(value=PIXEL[1], min=0, max=SIZE - 1, description=_("pixel y"))}
     if controls is None:
         shared = {
             "height_scale": w.FloatSlider(value=0.1, min=0.0, max=0.3, step=0.01,
                                           description="height_scale"),
             "camera_pitch": w.FloatSlider(value=55.0, min=5.0, max=80.0, step=1.0,
-                                          description="camera pitch"),
+                                          description=_("camera pitch")),
             "layers": w.IntSlider(value=16, min=4, max=64, description="layers"),
         }
     else:

@@ -16,6 +16,7 @@ import numpy as np
 from matplotlib.patches import FancyArrowPatch, FancyBboxPatch
 
 from tplib import gl
+from tplib.i18n import N_, _
 from tplib.lessons.figure_book import figure, figure_pixels, new_figure
 from tplib.marching_cubes import RECORD, VERTEX, build_density, gen_vertices, list_triangles, tables
 from tplib.marching_cubes.grid import make_grid
@@ -38,50 +39,50 @@ class HostCall:
 
 
 HOST_CALLS = (
-    HostCall("build_density", "framebuffer with a layered 3D texture",
+    HostCall("build_density", N_("framebuffer with a layered 3D texture"),
              "compute_density_pass_init: glGenFramebuffers, glTexImage3D(GL_R32F), "
              "glFramebufferTexture(GL_COLOR_ATTACHMENT0, tex, 0)",
              "ctx.texture3d(corners, 1, dtype='f4'); ctx.framebuffer([stand-in 2D]) + "
              "glNamedFramebufferTexture (moderngl refuses a 3D attachment)",
              "tplib.gl.passes:layered_pass"),
-    HostCall("build_density", "instanced draw, one quad per slice, gl_Layer",
-             "glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, nz + 1); the geometry shader sets "
-             "gl_Layer = gl_InstanceID (Q6: or a loop of glDrawArrays)",
+    HostCall("build_density", N_("instanced draw, one quad per slice, gl_Layer"),
+             N_("glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, nz + 1); the geometry shader "
+                "sets gl_Layer = gl_InstanceID (Q6: or a loop of glDrawArrays)"),
              "vao.render(TRIANGLE_STRIP, vertices=4, instances=nz + 1)",
              "tplib.gl.passes:layered_pass"),
-    HostCall("list_triangles", "tables as integer textures",
+    HostCall("list_triangles", N_("tables as integer textures"),
              "glActiveTexture + glBindTexture of GL_R32I textures, isampler2D, texelFetch",
              "ctx.texture((16, 256), 1, dtype='i4'), filter NEAREST; texture.use(location=i)",
              "tplib.marching_cubes.passes.list_triangles:table_textures_gl"),
-    HostCall("list_triangles", "transform feedback with its varyings",
+    HostCall("list_triangles", N_("transform feedback with its varyings"),
              "glTransformFeedbackVaryings(prog, 2, {\"outtripos\", \"outtriedge\"}, "
              "GL_INTERLEAVED_ATTRIBS); glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, buf); "
              "glBeginTransformFeedback(GL_POINTS)",
              "ctx.program(..., varyings=('outtripos', 'outtriedge')); vao.transform(buffer, "
              "mode=POINTS)",
              "tplib.gl.passes:transform_feedback"),
-    HostCall("list_triangles", "rasterizer discard",
+    HostCall("list_triangles", N_("rasterizer discard"),
              "glEnable(GL_RASTERIZER_DISCARD) ... glDisable",
-             "done inside vao.transform (moderngl enables it around the draw)",
+             N_("done inside vao.transform (moderngl enables it around the draw)"),
              "tplib.gl.passes:transform_feedback"),
-    HostCall("list_triangles", "the primitives query",
+    HostCall("list_triangles", N_("the primitives query"),
              "glBeginQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN, q) ... "
              "glGetQueryObjectuiv(q, GL_QUERY_RESULT)",
-             "ctx.query(primitives=True): GL_PRIMITIVES_GENERATED, which also counts what did "
-             "not fit in the buffer",
+             N_("ctx.query(primitives=True): GL_PRIMITIVES_GENERATED, which also counts what "
+                "did not fit in the buffer"),
              "tplib.gl.passes:transform_feedback"),
-    HostCall("list_triangles", "buffer growth on overflow",
-             "(the report does not say; a fixed-size buffer loses the records past its end)",
-             "generated > capacity: release, ctx.buffer(reserve=generated × record size), "
-             "run again",
+    HostCall("list_triangles", N_("buffer growth on overflow"),
+             N_("(the report does not say; a fixed-size buffer loses the records past its end)"),
+             N_("generated > capacity: release, ctx.buffer(reserve=generated × record size), "
+                "run again"),
              "tplib.gl.passes:transform_feedback"),
-    HostCall("gen_vertices", "records in, triangles out by transform feedback",
+    HostCall("gen_vertices", N_("records in, triangles out by transform feedback"),
              "glVertexAttribIPointer(in_tripos, in_triedge) on the records buffer; "
              "glTransformFeedbackVaryings({\"outvert\", \"outnorm\"}); glDrawArrays(GL_POINTS)",
              "ctx.vertex_array(prog, [(records, '3i 3i', 'in_tripos', 'in_triedge')]); "
              "vao.transform(vertices, mode=POINTS)",
              "tplib.marching_cubes.passes.gen_vertices:vertices_gl"),
-    HostCall("render", "draw the triangles",
+    HostCall("render", N_("draw the triangles"),
              "glBindBuffer(GL_ARRAY_BUFFER, vertices); glDrawArrays(GL_TRIANGLES, 0, n)",
              "ctx.vertex_array(prog, [(vbo, '3f 3f 1f', ...)]); vao.render(TRIANGLES)",
              "tplib.marching_cubes.passes.render:draw_gl"),
@@ -121,9 +122,9 @@ def _table_header(ax, y):
     """The three column headers of the table under the passes, each within its column (the
     lab's, 3.4 to 9.2, takes two lines); returns the text artists."""
     return [ax.text(0.4, y, "step", fontsize=9, weight="bold"),
-            ax.text(3.4, y, "the lab's C++: the OpenGL calls such a pass makes\n"
-                    "(the report names compute_density_pass_init)", fontsize=9, weight="bold"),
-            ax.text(9.2, y, "tplib (moderngl)", fontsize=9, weight="bold")]
+            ax.text(3.4, y, _("the lab's C++: the OpenGL calls such a pass makes\n"
+                    "(the report names compute_density_pass_init)"), fontsize=9, weight="bold"),
+            ax.text(9.2, y, _("tplib (moderngl)"), fontsize=9, weight="bold")]
 
 
 def host_calls_figure(sizes: PassSizes) -> np.ndarray:
@@ -172,14 +173,15 @@ def host_calls_figure(sizes: PassSizes) -> np.ndarray:
     arrow((3.4, 7.9), (4.1, 6.95), "reads (texelFetch)")
     arrow((5.6, 7.55), (5.6, 7.2))
     arrow((5.6, 6.4), (6.6, 6.05), "writes (TF)")
-    arrow((7.6, 6.05), (8.6, 6.4), "reads")
+    arrow((7.6, 6.05), (8.6, 6.4), _("reads"))
     arrow((3.4, 7.75), (7.8, 7.0))
-    ax.text(6.4, 7.45, "reads (gradient, rays)", fontsize=8)
-    arrow((9.3, 6.4), (10.3, 6.05), "writes (TF)")
-    arrow((11.6, 6.05), (12.2, 6.4), "draws")
-    arrow((13.0, 7.2), (13.0, 7.55), "writes")
-    ax.text(0.4, 8.45, f"The host side of the passes on the student's grid: {sizes.cells[0]}×"
-            f"{sizes.cells[1]}×{sizes.cells[2]} cells, {sizes.records} triangles",
+    ax.text(6.4, 7.45, _("reads (gradient, rays)"), fontsize=8)
+    arrow((9.3, 6.4), (10.3, 6.05), _("writes (TF)"))
+    arrow((11.6, 6.05), (12.2, 6.4), _("draws"))
+    arrow((13.0, 7.2), (13.0, 7.55), _("writes"))
+    ax.text(0.4, 8.45, _("The host side of the passes on the student's grid: {x}×{y}×{z} cells, "
+                         "{n} triangles").format(x=sizes.cells[0], y=sizes.cells[1],
+                                                 z=sizes.cells[2], n=sizes.records),
             fontsize=12, weight="bold", va="top")
     rows = {}
     for call in HOST_CALLS:
@@ -189,11 +191,11 @@ def host_calls_figure(sizes: PassSizes) -> np.ndarray:
     for name in passes:
         for call in rows.get(name, []):
             y -= 0.48
-            ax.text(0.4, y, "\n".join(textwrap.wrap(f"{name}: {call.step}", 40)), fontsize=7.5,
+            ax.text(0.4, y, "\n".join(textwrap.wrap(f"{name}: {_(call.step)}", 40)), fontsize=7.5,
                     va="top", color="#1f4e8c")
-            ax.text(3.4, y, "\n".join(textwrap.wrap(call.lab, 88)), fontsize=7, va="top",
+            ax.text(3.4, y, "\n".join(textwrap.wrap(_(call.lab), 88)), fontsize=7, va="top",
                     family="monospace")
-            ax.text(9.2, y, "\n".join(textwrap.wrap(call.tplib, 70)), fontsize=7, va="top",
+            ax.text(9.2, y, "\n".join(textwrap.wrap(_(call.tplib), 70)), fontsize=7, va="top",
                     family="monospace")
     return figure_pixels(fig)
 
@@ -202,11 +204,11 @@ def host_calls_table() -> str:
     """:data:`HOST_CALLS` as an HTML table for the notebook (``IPython.display.HTML``)."""
     import html
 
-    head = "".join(f"<th>{h}</th>" for h in ("pass", "step", "the lab's C++ (OpenGL)",
-                                              "tplib (moderngl)", "in tplib"))
+    head = "".join(f"<th>{h}</th>" for h in (_("pass"), _("step"), _("the lab's C++ (OpenGL)"),
+                                              _("tplib (moderngl)"), _("in tplib")))
     body = "".join(
         "<tr>" + "".join(f"<td>{html.escape(v)}</td>" for v in
-                         (c.pass_name, c.step, c.lab, c.tplib, c.where)) + "</tr>"
+                         (c.pass_name, _(c.step), _(c.lab), _(c.tplib), c.where)) + "</tr>"
         for c in HOST_CALLS)
     return f"<table><tr>{head}</tr>{body}</table>"
 

@@ -220,33 +220,33 @@ def occlusion_figure(*, length_cells: float = LENGTH_CELLS) -> np.ndarray:
     for ax, n in zip(axes.ravel()[:4], (4, 16, 32, REFERENCE_RAYS)):
         ax.imshow(grey_picture(runs[n]))
         err = np.abs(runs[n]["occlusion"] - ref).mean()
-        ax.set_title(f"{n} rays" + (" (the reference)" if n == REFERENCE_RAYS else
-                                    f": mean error {err:.3f}"), fontsize=10)
+        ax.set_title((_("{n} rays (the reference)") if n == REFERENCE_RAYS else
+                      _("{n} rays: mean error {err:.3f}")).format(n=n, err=err), fontsize=10)
         ax.axis("off")
-    fig.suptitle("gen_vertices' occlusion term alone (white 1 = every ray escapes, black 0 = "
-                 "all blocked), the Q12 rock", fontsize=11)
+    fig.suptitle(_("gen_vertices' occlusion term alone (white 1 = every ray escapes, black 0 = "
+                 "all blocked), the Q12 rock"), fontsize=11)
     v = chosen_vertex(runs[32])
     rays = vertex_rays(v, runs[32], 32, length_cells=length_cells)
     ax = axes[1, 1]
     ax.imshow(rays_picture(runs[32], rays))
-    ax.set_title(f"vertex {v}: 32 rays, red blocked, green open\n"
-                 f"open {rays.open_fraction:.3f}, gen_vertices says {rays.gpu_occlusion:.3f}",
-                 fontsize=10)
+    ax.set_title(_("vertex {v}: 32 rays, red blocked, green open\nopen {open:.3f}, "
+                   "gen_vertices says {gpu:.3f}").format(v=v, open=rays.open_fraction,
+                                                        gpu=rays.gpu_occlusion), fontsize=10)
     ax.axis("off")
     ax = axes[1, 2]
     means = [np.abs(runs[n]["occlusion"] - ref).mean() for n in RAY_COUNTS]
     p95 = [np.percentile(np.abs(runs[n]["occlusion"] - ref), 95) for n in RAY_COUNTS]
-    ax.loglog(RAY_COUNTS, means, "o-", label="mean |occ(n) − occ(64)|")
-    ax.loglog(RAY_COUNTS, p95, "s--", label="95th percentile")
+    ax.loglog(RAY_COUNTS, means, "o-", label=_("mean |occ(n) − occ(64)|"))
+    ax.loglog(RAY_COUNTS, p95, "s--", label=_("95th percentile"))
     ax.loglog(RAY_COUNTS, means[0] * (np.array(RAY_COUNTS) / 4.0) ** -0.5, ":", color="0.5",
               label="∝ 1/√n")
     from matplotlib.ticker import NullFormatter
 
     ax.set_xticks(RAY_COUNTS, [str(n) for n in RAY_COUNTS])
     ax.xaxis.set_minor_formatter(NullFormatter())
-    ax.set_xlabel("rays per vertex n")
-    ax.set_ylabel("occlusion error against 64 rays")
-    ax.set_title(f"convergence over {len(ref)} vertices", fontsize=10)
+    ax.set_xlabel(_("rays per vertex n"))
+    ax.set_ylabel(_("occlusion error against 64 rays"))
+    ax.set_title(_("convergence over {n} vertices").format(n=len(ref)), fontsize=10)
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3, which="both")
     return figure_pixels(fig)
@@ -273,11 +273,11 @@ def occlusion_panel():
         vertices, vr = state(rays, length_cells, vertex)
         return np.hstack([grey_picture(vertices), rays_picture(vertices, vr)])
 
-    controls = {"rays": w.IntSlider(value=16, min=1, max=64, description="rays"),
+    controls = {"rays": w.IntSlider(value=16, min=1, max=64, description=_("rays")),
                 "length_cells": w.FloatSlider(value=LENGTH_CELLS, min=1.0, max=24.0, step=1.0,
-                                              description="ray length (cells)"),
-                "vertex": w.IntSlider(value=-1, min=-1, max=n_vertices - 1, description="vertex")}
-    box, _ = interact(draw, controls)
+                                              description=_("ray length (cells)")),
+                "vertex": w.IntSlider(value=-1, min=-1, max=n_vertices - 1, description=_("vertex"))}
+    box, _view = interact(draw, controls)
     return box
 
 

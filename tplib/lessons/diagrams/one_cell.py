@@ -16,6 +16,7 @@ from matplotlib.patches import Rectangle
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from tplib import gl
+from tplib.i18n import _
 from tplib.lessons.figure_book import figure, figure_pixels, new_figure
 from tplib.marching_cubes import build_density, gen_vertices, list_triangles, tables
 from tplib.marching_cubes.grid import make_grid
@@ -134,9 +135,9 @@ def _cube_axes(ax, step: CellStep, *, normals=True):
             m = (p[a] + p[b]) / 2
             ax.text(*m, f" e{e}", color="tab:orange", fontsize=7)
     inside = step.bits == 1
-    ax.scatter(*p[inside].T, s=55, c="tab:red", depthshade=False, label="corner inside (bit 1)")
+    ax.scatter(*p[inside].T, s=55, c="tab:red", depthshade=False, label=_("corner inside (bit 1)"))
     ax.scatter(*p[~inside].T, s=55, facecolors="white", edgecolors="tab:blue",
-               depthshade=False, label="corner outside (bit 0)")
+               depthshade=False, label=_("corner outside (bit 0)"))
     for c in range(8):
         ax.text(*p[c], f"  {c}", fontsize=8)
     if len(step.linear):
@@ -144,13 +145,13 @@ def _cube_axes(ax, step: CellStep, *, normals=True):
         ax.add_collection3d(Poly3DCollection(tri, facecolor=(0.4, 0.75, 0.45, 0.55),
                                              edgecolor="darkgreen", lw=0.8))
         ax.scatter(*step.midpoint["position"].T, marker="x", s=40, c="k", depthshade=False,
-                   label="midpoint vertex")
+                   label=_("midpoint vertex"))
         ax.scatter(*step.linear["position"].T, s=22, c="darkgreen", depthshade=False,
-                   label="linear vertex")
+                   label=_("linear vertex"))
         if normals:
             size = 0.2 * min(np.ptp(p, axis=0))
             ax.quiver(*step.linear["position"].T, *(size * step.linear["normal"]).T,
-                      color="purple", lw=1, label="gradient normal")
+                      color="purple", lw=1, label=_("gradient normal"))
     ax.set_xlabel("x")
     ax.set_ylabel("y")
     ax.set_zlabel("z")
@@ -163,25 +164,27 @@ def _cube_axes(ax, step: CellStep, *, normals=True):
 
 
 def _text(step: CellStep) -> str:
-    lines = ["corner  (i, j, k)     density   bit"]
+    lines = [_("corner  (i, j, k)     density   bit")]
     for c in range(8):
         i, j, k = step.corners[c]
         lines.append(f"  {c}     ({i}, {j}, {k})   {step.densities[c]:+8.4f}    {step.bits[c]}")
     bits = "".join(str(b) for b in step.bits[::-1])
-    lines += ["", f"case = bits 7..0 = {bits}b = {step.case}", "table row:",
+    lines += ["", _("case = bits 7..0 = {bits}b = {case}").format(bits=bits, case=step.case),
+              _("table row:"),
               f"  TRIANGLES[{step.case}] = {[list(t) for t in step.table_row] or 'none'}",
-              f"cut edges: {', '.join(map(str, step.cut_edges)) or 'none'}",
-              f"list_triangles' records of this cell: {len(step.records)}"]
+              _("cut edges: {edges}").format(edges=", ".join(map(str, step.cut_edges))
+                                             or _("none")),
+              _("list_triangles' records of this cell: {n}").format(n=len(step.records))]
     for r in step.records:
         lines.append(f"  outtripos {tuple(r['cell'].tolist())}  "
                      f"outtriedge {tuple(r['edges'].tolist())}")
     if len(step.linear):
-        lines += ["", "gen_vertices on each cut edge a-b:",
-                  "edge  a-b   t(linear)  linear vertex (x, y, z)"]
+        lines += ["", _("gen_vertices on each cut edge a-b:"),
+                  _("edge  a-b   t(linear)  linear vertex (x, y, z)")]
         for e, (m, v, t) in step.edge_points().items():
             a, b = tables.EDGE_CORNERS[e]
             lines.append(f" {e:>2}   {a}-{b}    {t:.3f}    ({v[0]:+.3f}, {v[1]:+.3f}, {v[2]:+.3f})")
-        lines.append("(midpoint: t = 0.5 on every edge)")
+        lines.append(_("(midpoint: t = 0.5 on every edge)"))
     return "\n".join(lines)
 
 
@@ -204,20 +207,22 @@ def one_cell_figure(step: CellStep) -> np.ndarray:
     ax.contour(np.arange(sl.shape[0]), np.arange(sl.shape[1]), sl.T, levels=[0.0], colors="k")
     i, j = step.cell[:2]
     ax.add_patch(Rectangle((i, j), 1, 1, fill=False, ec="lime", lw=2.5,
-                           label=f"cell ({i}, {j}, {k})"))
-    ax.set_xlabel("corner index i (x)")
-    ax.set_ylabel("corner index j (y)")
-    ax.set_title(f"build_density, slice k = {k}\n(the cell's lower face)", fontsize=10)
+                           label=_("cell ({i}, {j}, {k})").format(i=i, j=j, k=k)))
+    ax.set_xlabel(_("corner index i (x)"))
+    ax.set_ylabel(_("corner index j (y)"))
+    ax.set_title(_("build_density, slice k = {k}\n(the cell's lower face)").format(k=k),
+                 fontsize=10)
     ax.legend(loc="upper right", fontsize=8)
-    fig.colorbar(im, ax=ax, label="density (red: solid)", shrink=0.8)
+    fig.colorbar(im, ax=ax, label=_("density (red: solid)"), shrink=0.8)
     ax3 = fig.add_subplot(grid[1], projection="3d")
     _cube_axes(ax3, step)
-    ax3.set_title(f"case {step.case}: {len(step.table_row)} triangle(s)", fontsize=10)
+    ax3.set_title(_("case {case}: {n} triangle(s)").format(case=step.case,
+                                                          n=len(step.table_row)), fontsize=10)
     ax3.legend(loc="upper left", fontsize=7, bbox_to_anchor=(-0.1, 1.0))
     axt = fig.add_subplot(grid[2])
     axt.axis("off")
     axt.text(0, 1, _text(step), family="monospace", fontsize=8.5, va="top")
-    axt.set_title("the numbers, read back from the passes", fontsize=10)
+    axt.set_title(_("the numbers, read back from the passes"), fontsize=10)
     return figure_pixels(fig)
 
 
@@ -236,7 +241,7 @@ def one_cell_panel(*, density=SPHERE, bounds=SPHERE_BOUNDS, cells=CELLS, cell=DE
     controls = {name: w.IntSlider(value=v, min=0, max=m - 1, description=name,
                                   continuous_update=True)
                 for name, v, m in zip("ijk", cell, n)}
-    box, _ = interact(lambda i, j, k: one_cell_figure(step_cell(i, j, k, density=density,
+    box, _view = interact(lambda i, j, k: one_cell_figure(step_cell(i, j, k, density=density,
                                                                  bounds=bounds, cells=cells)),
                       controls)
     return box

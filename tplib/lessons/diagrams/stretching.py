@@ -15,6 +15,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from tplib.i18n import _
 from tplib.lessons.figure_book import figure, figure_pixels, new_figure
 from tplib.marching_cubes import render
 from tplib.marching_cubes.densities import terms
@@ -142,19 +143,20 @@ def stretching_figure(texture: np.ndarray | None = None) -> np.ndarray:
                 x, y = numbers[texturing]
                 title += f"\ntexels per pixel: {x:.2f} along x, {y:.2f} along y"
             ax.set_title(title, fontsize=10)
-            ax.set_xlabel("screen x (pixels)")
-            ax.set_ylabel("screen y (pixels)")
+            ax.set_xlabel(_("screen x (pixels)"))
+            ax.set_ylabel(_("screen y (pixels)"))
     ax = fig.add_subplot(grid[0, 2])
     ax.imshow(texture)
-    ax.set_title("the grid texture (one tile)", fontsize=10)
-    ax.set_xlabel("u (texels)")
-    ax.set_ylabel("v (texels, row 0 at the top)")
+    ax.set_title(_("the grid texture (one tile)"), fontsize=10)
+    ax.set_xlabel(_("u (texels)"))
+    ax.set_ylabel(_("v (texels, row 0 at the top)"))
     ax = fig.add_subplot(grid[1, 2])
     labels = ["naive x", "naive y", "triplanar x", "triplanar y"]
     values = [*numbers["naive"], *numbers["triplanar"]]
     ax.bar(labels, values, color=["tab:red", "salmon", "tab:green", "lightgreen"])
-    ax.set_ylabel("texels per pixel (median on the wall)")
-    ax.set_title(f"stretching on {numbers['wall_pixels']} wall pixels", fontsize=10)
+    ax.set_ylabel(_("texels per pixel (median on the wall)"))
+    ax.set_title(_("stretching on {n} wall pixels").format(n=numbers["wall_pixels"]),
+                 fontsize=10)
     ax.tick_params(axis="x", labelrotation=30, labelsize=8)
     return figure_pixels(fig)
 
@@ -173,10 +175,11 @@ def stretching_panel():
                       **(CLOSE_VIEW if view == "close-up" else FULL_VIEW))
 
     controls = {"texturing": w.ToggleButtons(options=["naive", "triplanar"],
-                                             description="texturing"),
+                                             description=_("texturing")),
                 "texture": w.ToggleButtons(options=["grid", "rock"], description="texture"),
-                "view": w.ToggleButtons(options=["close-up", "whole rock"], description="view")}
-    box, _ = interact(draw, controls)
+                "view": w.ToggleButtons(options=["close-up", "whole rock"],
+                                        description=_("view"))}
+    box, _view = interact(draw, controls)
     return box
 
 

@@ -10,6 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from tplib.i18n import _
 from tplib.lessons.figure_book import figure, figure_pixels, new_figure
 from tplib.parallax.quad import tangent_frame, triangles
 from tplib.validate import finite
@@ -89,9 +90,9 @@ def triangle_uv_figure(f: TriangleFrame) -> np.ndarray:
     centre = p.mean(axis=0)
     for vec, colour, name in ((f.tangent, "tab:red", "T"), (f.bitangent, "tab:green", "B")):
         _arrow(ax, centre, vec[:2], colour, f"{name} = ({vec[0]:+.2f}, {vec[1]:+.2f}, {vec[2]:+.2f})")
-    ax.set_xlabel("x (object space)")
-    ax.set_ylabel("y (object space; z = 0, N = +z)")
-    ax.set_title("object space: E1, E2 and the T, B they give", fontsize=10)
+    ax.set_xlabel(_("x (object space)"))
+    ax.set_ylabel(_("y (object space; z = 0, N = +z)"))
+    ax.set_title(_("object space: E1, E2 and the T, B they give"), fontsize=10)
     ends = np.vstack([p, centre + f.tangent[:2], centre + f.bitangent[:2]])
     ax.set_xlim(ends[:, 0].min() - 0.3, ends[:, 0].max() + 0.3)
     ax.set_ylim(ends[:, 1].min() - 0.3, ends[:, 1].max() + 0.3)
@@ -108,7 +109,7 @@ def triangle_uv_figure(f: TriangleFrame) -> np.ndarray:
         bx.plot([], [], color=colour, lw=2, ls=style, label=label)
     bx.set_xlabel("u")
     bx.set_ylabel("v")
-    bx.set_title(f"UV space: ΔU1·ΔV2 − ΔU2·ΔV1 = {det:+.3f}", fontsize=10)
+    bx.set_title(_("UV space: ΔU1·ΔV2 − ΔU2·ΔV1 = {det:+.3f}").format(det=det), fontsize=10)
     bx.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2, fontsize=8)
     lo, hi = np.minimum(t.min(axis=0), 0) - 0.15, np.maximum(t.max(axis=0), 1) + 0.15
     bx.set_xlim(lo[0], hi[0])
@@ -127,7 +128,7 @@ def triangle_uv_panel(*, vertex: int = 2):
     start = triangles()[1][0][vertex]
     controls = {"u": w.FloatSlider(value=start[0], min=-0.5, max=1.5, step=0.05, description="u"),
                 "v": w.FloatSlider(value=start[1], min=-0.5, max=1.5, step=0.05, description="v")}
-    box, _ = interact(lambda u, v: triangle_uv_figure(triangle_frame((u, v), vertex=vertex)),
+    box, _view = interact(lambda u, v: triangle_uv_figure(triangle_frame((u, v), vertex=vertex)),
                       controls)
     return box
 

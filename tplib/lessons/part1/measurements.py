@@ -56,10 +56,10 @@ def normal_map_effect(size: int = 256, light=(0.3, 0.8, 0.5)) -> NormalMapEffect
 
 def normal_map_effect_table(sizes=(256, 512, 1024), light=(0.3, 0.8, 0.5)) -> str:
     """:func:`normal_map_effect` at several picture sizes, as a table to print."""
-    lines = ["picture   texels of the map   pixels showing   pixels changed   changed pixels   "
-             "bevel pixels",
-             "size      across one pixel    a bevel          by the map       showing a bevel  "
-             "changed"]
+    lines = _("picture   texels of the map   pixels showing   pixels changed   changed pixels   "
+              "bevel pixels\n"
+              "size      across one pixel    a bevel          by the map       showing a bevel  "
+              "changed").split("\n")
     for size in sizes:
         e = normal_map_effect(size, light)
         lines.append(f"{e.size:4d}²    {e.texels_per_pixel:10.2f}          {e.showing_bevel:5.0%}"
