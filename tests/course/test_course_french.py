@@ -77,3 +77,25 @@ def test_the_french_answer_document_gives_each_answer_why_and_the_wrong_ones(tmp
         for wrong in notes.wrong_answers(q):  # the same code as the English notes'
             assert wrong.code in section, (q, wrong.name)
     assert "ombre propre" in text and "−∇d" in text
+
+
+@pytest.mark.full
+def test_nbgrader_grades_a_french_notebook_in_french(tmp_path):
+    """The French 02 through nbgrader: the key's answer earns its point, a wrong one none, and
+    the feedback speaks French (the notebook's language cell chose it before the test cell)."""
+    from course_helpers import first_wrong_answers, gradebook_scores, key_code, lab_exercises, submit
+    from test_course import nbgrader
+
+    ex = lab_exercises()["q04"]
+    course = tmp_path / "course"
+    release(course, lang="fr", only=["02"])
+    nbgrader(course, "generate_assignment", ASSIGNMENT)
+    submit(course, "reference", {"q04": key_code(ex)})
+    submit(course, "wrong", first_wrong_answers({"q04": ex}))
+    nbgrader(course, "autograde", ASSIGNMENT)
+    assert gradebook_scores(course, "reference") == {"q04_check": 1.0}
+    assert gradebook_scores(course, "wrong") == {"q04_check": 0.0}
+    nbgrader(course, "generate_feedback", ASSIGNMENT)
+    page = (course / "feedback" / "wrong" / ASSIGNMENT / "02_parallax_mapping.html").read_text(
+        encoding="utf-8")
+    assert "Q4\u00a0: 0 point sur 1" in page and "(ÉCHEC)" in page

@@ -44,3 +44,11 @@ def test_wheel_contains_every_shader(wheel):
     assert shaders, "no shader files found in the checkout"
     missing = [s for s in shaders if f"tplib/{s}" not in names]
     assert not missing, f"shader files missing from the wheel: {missing}"
+
+
+def test_wheel_ships_the_french_catalogue_compiled(wheel):
+    """The French .mo (committed beside its .po, compiled by tools/french_edition.py) is in the
+    wheel, byte for byte: an installed tplib speaks French without Babel."""
+    mo = "tplib/locale/fr/LC_MESSAGES/tplib.mo"
+    assert mo in wheel.namelist()
+    assert wheel.read(mo) == (ROOT / mo).read_bytes()

@@ -14,7 +14,9 @@ import warnings
 from dataclasses import dataclass
 
 from tplib.student.verdicts import COLOURS, CheckResult
-from tplib.i18n import _
+from tplib.i18n import N_, _
+
+N_("WAITING")  # a Score's verdict word, with PASS and FAIL (the verdicts' own)
 
 
 @dataclass(frozen=True)
@@ -31,12 +33,13 @@ class Score:
         return f"{self.earned:g}"
 
     def _repr_html_(self) -> str:
+        # the verdict's word in the course's language: PASS, FAIL, WAITING (N_ below)
         colour = COLOURS.get(self.verdict, COLOURS["FAIL"])
         label = (_("{question}: {earned:g} of {points:g} point") if self.points == 1 else
                  _("{question}: {earned:g} of {points:g} points")).format(
             question=f"Q{int(self.question[1:])}", earned=self.earned, points=self.points)
         return (f"<pre style='color:{colour};white-space:pre-wrap'><b>{html.escape(label)}"
-                f"</b> ({html.escape(self.verdict)})\n{html.escape(self.message)}</pre>")
+                f"</b> ({html.escape(_(self.verdict))})\n{html.escape(self.message)}</pre>")
 
 
 def score(question: str, points: float, run) -> Score:
