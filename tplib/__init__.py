@@ -11,18 +11,17 @@ _os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 
 __version__ = "0.1.0"
 
-# The exercise blocks of the shaders are blank: the teacher's key (or the student's own lines,
-# once they passed) fills them, registered before any pass can run.
+# The exercise blocks of the shaders are blank: the lab without that step (or the student's own
+# lines, once they passed) fills them, registered before any pass can run.
 from tplib.student import blocks as _blocks  # noqa: E402
 
 _blocks.register()
 
-# The GL layer's messages (where a student's code is, what is wrong in it) follow the one
-# catalogue: gl/ owns its words and imports nothing of tplib outside it, so they meet here.
+# The GL layer's messages go through the one catalogue (it imports nothing of tplib itself).
 from tplib import i18n as _i18n  # noqa: E402
-from tplib.gl import words as _gl_words  # noqa: E402
+from tplib.gl import messages as _gl_messages  # noqa: E402
 
-_gl_words.use(_i18n._)
+_gl_messages.set_catalogue(_i18n._)
 
 from tplib.display.kernel_memory import after_each_cell as _after_each_cell  # noqa: E402
 

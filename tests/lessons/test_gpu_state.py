@@ -29,7 +29,7 @@ def test_units_listed_from_the_live_programs(monkeypatch):
 
     monkeypatch.setattr(answers, "_passed", {})  # Q7 not passed in this session
     v = mc.gen_vertices("1.0 - length(ws)", bounds=((-1.2,) * 3, (1.2,) * 3), cells=8)
-    mc.render(v, size=(32, 32), texturing="triplanar")
+    mc.render(v, size=(32, 32), style=mc.Style(texturing="triplanar"))
     rows = gpu_state.texture_units()  # hides list_triangles' units until Q7 passed
     found = {(r["pass"], r["sampler"]): (r["type"], r["unit"]) for r in rows}
     # list_triangles' units are Q7's answer: hidden (None) until Q7 passed, live for its check
@@ -79,3 +79,14 @@ def test_layered_draw_source_is_the_instanced_branch_at_its_line():
     assert file_lines[line - 1].strip() == "if instanced:"
     assert body.startswith("if instanced:\n")
     assert "instances=nz" in body and "for z in range(nz):" in body
+
+
+def test_an_integer_table_under_a_linear_filter_reads_0_even_through_texelfetch():
+    """03's Q8 box: an integer texture cannot be filtered. With NEAREST (the pass's) texelFetch
+    reads the table exactly; with LINEAR set on the same texture the GL calls it incomplete and
+    every read gives 0 (the table's own zeros are the only entries left right)."""
+    m = gpu_state.integer_table_filters()
+    assert m["NEAREST"]["right"] == 4096
+    assert m["LINEAR"]["values"] == [0.0]
+    assert m["LINEAR"]["right"] == int((tables.triangle_table() == 0).sum())
+    assert "4096 of 4096" in gpu_state.integer_table_filters_text()

@@ -3,6 +3,8 @@ print (tplib.lessons.start_here, tplib.lessons.part1.tables and .further), each 
 the pictures must show."""
 import re
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -10,7 +12,7 @@ import tplib.parallax as p1
 from tplib.lessons import start_here as start
 from tplib.lessons.part1 import measurements as pxm
 from tplib.parallax.quad import tangent_frame, triangles
-from tplib.lessons.part1.tables import cast_shadow_seen, flat_colour_count, glsl_function, offset_growth, offset_table, parts_that_move, symmetry_report, tangent_near_a_line, turned_varyings, varying_lines, varying_pictures, when_turned, where_the_relief_shows
+from tplib.lessons.part1.tables import VIEW_02, cast_shadow_seen, deep_texels_shift, flat_colour_count, glsl_function, offset_growth, offset_table, parts_that_move, symmetry_report, tangent_near_a_line, turned_varyings, varying_lines, varying_pictures, when_turned, where_the_relief_shows
 from tplib.lessons.part1.further import discarded_table, least_accurate_mode, mode_error_picture, mode_errors, most_accurate_mode, steep_against_pom
 
 pytestmark = pytest.mark.gl
@@ -69,6 +71,16 @@ def test_parallax_moves_the_deep_texels_only_and_more_at_a_grazing_view():
     assert offset_growth(pitches=(70.0, 30.0)) == "shrinks"
 
 
+@pytest.mark.parametrize("view", [{}, {"camera_yaw": -60.0}, {"camera_pitch": -40.0}])
+def test_parallax_moves_the_grout_towards_the_eye_on_the_screen(view):
+    """What the deep texels show moves towards the camera's side of the quad (the eye's
+    position, from the camera, against the move measured in the two pictures), whichever
+    side the camera looks from; up the screen in 02's view, down it from below."""
+    m = deep_texels_shift(0.08, {**VIEW_02, "view": replace(VIEW_02["view"], **view)})
+    assert m["pixels"] > 3 and m["cosine"] > 0.95, m
+    assert m["up"] == (0.0 if view.get("camera_pitch", 0) < 0 else 1.0), m
+
+
 def test_the_offset_table_is_tan_theta_times_height_scale():
     rows = offset_table(scales=(0.1,), angles=(0, 60)).splitlines()
     assert rows[1].split()[1:] == ["0.0", f"{np.tan(np.radians(60)) * 0.1 * 512:.1f}"]
@@ -95,8 +107,8 @@ def test_the_varying_lines_and_the_symmetry_report():
 def test_pom_lands_closest_plain_parallax_farthest_and_steep_shrinks_slowly():
     assert most_accurate_mode(size=96) == "pom"
     assert least_accurate_mode(size=96) == "parallax"
-    view = dict(camera_pitch=70.0, camera_yaw=20.0, camera_distance=2.2, height_scale=0.08,
-                size=128)
+    view = dict(view=p1.QuadView(camera_pitch=70.0, camera_yaw=20.0, camera_distance=2.2),
+                height_scale=0.08, size=128)
     assert np.nanmax(mode_errors("pom", **view, layers=256)) == 0
     table = steep_against_pom(view, layers=(8, 64))
     assert 1 < table.shrink < 8 and "layers" in str(table)
@@ -114,7 +126,8 @@ def test_the_rotation_sliders_picture_is_the_four_passes_under_their_names():
     assert picture.shape == (titles.shape[0] + TURNED_SIZE, titles.shape[1], 3)
     assert (titles < 128).any()  # the names are drawn
     for k, name in enumerate(TURNED):
-        im = p1.render(show=name, rotation=35.0, camera_pitch=30.0, size=TURNED_SIZE)
+        im = p1.render(view=p1.QuadView(rotation=35.0, camera_pitch=30.0), show=name,
+                       size=TURNED_SIZE)
         x = k * (TURNED_SIZE + TURNED_GAP)
         panel = picture[titles.shape[0]:, x:x + TURNED_SIZE]
         drawn = im[..., 3] > 0

@@ -28,7 +28,8 @@ def test_pillar_slices_reads_the_corners_on_the_pillars_axes(slices, expected):
 @pytest.mark.gl
 def test_cut_cell_percent_is_numpys_share_of_cut_cases():
     bounds = ((-1.2,) * 3, (1.2,) * 3)
-    passes = mc.extract_passes(mc.SPHERE, bounds=bounds, cells=16, method="transform_feedback")
+    passes = mc.extract_passes(mc.SPHERE, bounds=bounds, cells=16,
+                               options=mc.SurfaceOptions(method="transform_feedback"))
     x, y, z = mc.Grid(*bounds, (16,) * 3).points().transpose(3, 0, 1, 2)
     cases = tables.cell_cases(1.0 - np.sqrt(x * x + y * y + z * z))
     share = 100.0 * np.mean((cases != 0) & (cases != 255))
@@ -91,7 +92,7 @@ def test_p11_cut_cells_can_be_reasoned_from_what_the_page_gives():
     radius = float(re.search(r"radius\s+is about (\d+) cells", text).group(1))
     tolerance = float(re.search(r"tolerance=([0-9.]+)", cell).group(1))
     passes = mc.extract_passes(mc.SPHERE, bounds=mc.SPHERE_BOUNDS, cells=32,
-                               method="transform_feedback")
+                               options=mc.SurfaceOptions(method="transform_feedback"))
     measured = pass_outputs.cut_cell_percent(passes)
     for guess, status in ((100 * 4 * np.pi * radius ** 2 / 32 ** 3, "HELD"), (1, "MISSED"),
                           (50, "MISSED")):
@@ -135,3 +136,18 @@ def test_the_slices_panel_draws_the_slice_its_slider_names():
     while picture.value != expected(3) and time.monotonic() < deadline:
         time.sleep(0.05)
     assert picture.value == expected(3) and expected(3) != expected(1)
+
+
+@pytest.mark.gl
+def test_each_layer_of_pass_1_holds_its_slice_and_a_shifted_volume_shows():
+    """03's framebuffer box: layer k of the 3D texture is slice k of the numpy density; a
+    volume whose layers are one slice off differs by far more."""
+    cells = (12, 12, 8)
+    volume = mc.build_density(mc.COMPOSITE, bounds=mc.COMPOSITE_BOUNDS, cells=cells)
+    m = pass_outputs.layer_errors(volume, mc.COMPOSITE_BOUNDS)
+    assert m["shape"] == (13, 13, 9)
+    assert m["own"] < 1e-4 * m["largest"] and m["next"] > 100 * m["own"]
+    shifted = np.concatenate([volume[..., 1:], volume[..., -1:]], axis=-1)
+    assert pass_outputs.layer_errors(shifted, mc.COMPOSITE_BOUNDS)["own"] > 0.1
+    text = pass_outputs.layer_errors_text(volume, mc.COMPOSITE_BOUNDS)
+    assert "13 × 13 texels per layer, 9 layers" in text

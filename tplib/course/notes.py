@@ -15,9 +15,16 @@ _FENCE = re.compile(r"^```(\w+)\n(.*?)^```", re.S | re.M)
 
 
 def notes_dir(lang: str = "en") -> Path | None:
-    """The checkout's ``teacher/notes`` folder (``lang`` ``"fr"``: ``teacher/notes/fr``, built
-    from it by ``tools/french_edition.py``), or None (an installed wheel)."""
+    """The checkout's ``teacher/notes`` folder, else the installed ``tplib-teacher``'s, else
+    None (what students install); ``lang`` ``"fr"``: its ``fr/`` folder, the notes in French
+    (built from the English by ``tools/french_edition.py``)."""
     folder = Path(__file__).resolve().parents[2] / "teacher" / "notes"
+    if not folder.is_dir():
+        try:
+            import tplib_teacher
+        except ImportError:
+            return None
+        folder = tplib_teacher.notes_folder()
     if lang != "en":
         folder = folder / lang
     return folder if folder.is_dir() else None

@@ -7,7 +7,8 @@ for it: a VTK render window costs a kernel 80 to 150 MiB that it keeps (a class 
 node: ``benchmarks/bench_class.py``).
 
 A pyvista mesh is taken as it is (its surface's triangles); pyvista and VTK stay for the tests
-that compare with VTK's contour filter and for 07's demonstration of VTK's EGL window.
+that compare with VTK's contour filter, for 07's demonstration of VTK's EGL window, and for
+03's pyvista view drawn by the browser, made in a child process (:mod:`.pyvista_view`).
 """
 from __future__ import annotations
 
@@ -52,11 +53,12 @@ def show(mesh, *, window_size=(640, 420), title: str | None = None, color=None,
     tplib.display.orbit.OrbitView
     """
     from tplib.display.orbit import orbit_render
+    from tplib.marching_cubes.passes.render import Style
 
     vertices = surface_vertices(mesh, smooth=smooth_shading)
-    options = {} if color is None else {"colour": _lit_colour(color)}
+    colour = {} if color is None else {"colour": _lit_colour(color)}
     view = orbit_render(vertices, size=tuple(window_size), yaw=yaw, pitch=pitch,
-                        wireframe=bool(show_edges), **options)
+                        style=Style(wireframe=bool(show_edges), **colour))
     if title:
         import html
 

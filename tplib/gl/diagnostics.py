@@ -10,7 +10,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from tplib.gl.words import _
+from tplib.gl.messages import _
 
 LINE_BLOCK = 100_000  # reported line = origin index * LINE_BLOCK + line in that origin
 # Mesa: "0:12(3): error: ..."   NVIDIA: "0(12) : error C0000: ..."   AMD/Intel: "ERROR: 0:12: ..."
@@ -89,6 +89,17 @@ class ShaderError(Exception):
         super().__init__(f"{summary}\n{body}")
 
 
+def refused(origin: Origin, line: int, column: int | None, message: str) -> ShaderError:
+    """A :class:`ShaderError` raised before compiling, on the student's line (and column)."""
+    text = origin.lines[line - 1].strip() if 1 <= line <= len(origin.lines) else ""
+    where = (_("{label}, line {line}, column {column}") if column else
+             _("{label}, line {line}")).format(label=origin.label, line=line, column=column)
+    diagnostic = ShaderDiagnostic("source", origin.label, line, text, message, True, origin.owner)
+    return ShaderError(_("GLSL refused in {where}: {message}").format(where=where,
+                                                                       message=message),
+                       [diagnostic], log="")
+
+
 # "function `main' redefined", "`float f(float)' has static recursion", "'x' : redefinition"
 _QUOTED_NAME = re.compile(r"[`'\"](?:\w+\s+)?(\w+)\s*(?:\([^)]*\))?['\"]")
 
@@ -105,7 +116,7 @@ def _retarget(diagnostic: ShaderDiagnostic, source: Source) -> ShaderDiagnostic:
     for origin in source.origins:
         if not origin.is_snippet:
             continue
-        code = strip_comments("\n".join(origin.lines)).splitlines()
+        code = strip_comments("\n".join(origin.lines)).split("\n")
         found = [i for i, text in enumerate(code, 1) if definition.search(text)]
         bodies = [i for i in found if not prototype.search(code[i - 1])]  # not 'float g(float);'
         line = (bodies or found or [None])[0]

@@ -17,11 +17,12 @@ Directives understood by tplib (not GLSL)
 ``#begin snippet NAME`` ... ``#end snippet``
                                      an exercise's hook: the caller's code for ``NAME``
                                      replaces the block; without it, the block source's lines
-                                     (:func:`set_block_source`: tplib's teacher's key, or the
-                                     student's own lines once they passed); without a block
+                                     (:func:`set_block_source`: tplib's lab without that
+                                     step, or the student's own lines once they passed); without a block
                                      source, the block's own lines (a comment: the blank)
 
-A snippet is checked before it reaches the compiler (:mod:`tplib.gl.student_code`), and the
+A snippet is checked before it reaches the compiler (:mod:`tplib.gl.student_code`; it may not
+``#include``: the stage files include what they need), and the
 driver's log is mapped back to origins by :mod:`tplib.gl.diagnostics`.
 """
 from __future__ import annotations
@@ -31,9 +32,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from tplib.gl.diagnostics import LINE_BLOCK, Origin, ShaderError, strip_comments
-from tplib.gl.student_code import (SNIPPET_LABEL, SNIPPET_LABELS, check_defines, check_snippet,
-                           compilable, refused)
-from tplib.gl.words import _
+from tplib.gl.student_code import SNIPPET_LABEL, SNIPPET_LABELS, check_defines, check_snippet
+from tplib.gl.messages import _
+from tplib.gl.student_text import compilable, student_lines
 
 _INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"\s*$')
 _SNIPPET = re.compile(r"^\s*#\s*snippet\s+(\w+)\s*$")
@@ -64,7 +65,7 @@ def set_block_source(fn) -> None:
     NAME`` block when the caller gives no code for ``NAME`` (``None``: the block's own lines).
 
     ``passed`` is False when the loader wants lines that depend on nothing a student did (the
-    program did not compile with the others): tplib gives its teacher's key then, and with
+    program did not compile with the others): tplib gives the lab without that step then, and with
     ``passed=True`` the student's own lines once their answer passed.  tplib registers its
     source when it is imported; the GL layer itself knows no answer.
     """
@@ -228,8 +229,8 @@ def load_source(name: str, snippets: dict[str, str] | None = None,
     """Expand one stage file: resolve ``#include`` and ``#snippet``, add ``#define`` lines.
 
     An exercise block (``#begin snippet NAME``) the caller gives no code for keeps its own
-    lines, the blank: what :func:`tplib.gl.program` compiles there instead (the teacher's key,
-    or a student's passed answer) is never handed out.
+    lines, the blank: what :func:`tplib.gl.program` compiles there instead (the lab without
+    that step, or a student's passed answer) is never handed out.
 
     Parameters
     ----------
@@ -318,7 +319,7 @@ def _compiled_source(name: str, snippets: dict[str, str] | None = None,
                     used.add(key)
                 else:
                     filled_blocks.append((key, filled))
-                s_index = expand_snippet(key, stack + (path,), filled,
+                s_index = expand_snippet(key, filled,
                                          from_source=key not in snippets)
                 out.append(f"#line {index * LINE_BLOCK + end + 1}")
                 # a missing ';' is reported at the next statement, past any '#endif'
@@ -342,7 +343,7 @@ def _compiled_source(name: str, snippets: dict[str, str] | None = None,
                 if key not in snippets:
                     raise ValueError(f"{label}, line {number}: no code given for snippet {key!r}")
                 used.add(key)
-                s_index = expand_snippet(key, stack + (path,), snippets[key])
+                s_index = expand_snippet(key, snippets[key])
                 out.append(f"#line {index * LINE_BLOCK + number + 1}")
                 # the compiler meets the end of the student's code at the next line of code
                 code_after = strip_comments("\n".join(lines[number:])).splitlines()
@@ -352,8 +353,7 @@ def _compiled_source(name: str, snippets: dict[str, str] | None = None,
             else:
                 out.append(line)
 
-    def expand_snippet(key: str, stack: tuple[Path, ...], text: str,
-                       from_source: bool = False) -> int:
+    def expand_snippet(key: str, text: str, from_source: bool = False) -> int:
         """Write ``text``, the code of snippet ``key`` (numbered 1, 2, ... as the student wrote
         it); its index.  Lines ``from_source`` (the block source's) are compiled but never
         quoted in an error: their origin keeps blank lines."""
@@ -364,7 +364,7 @@ def _compiled_source(name: str, snippets: dict[str, str] | None = None,
             out.append(f"#line {emit_origin(Origin(_label(prelude), p_lines)) * LINE_BLOCK + 1}")
             out.extend(p_lines)
             text = "\n".join(text.split("\n")[text.file_lines:])
-        lines = text.splitlines() or [""]
+        lines = student_lines(text)
         shown = getattr(text, "shown", None) or lines  # an expression_body: the student's text
         label = _(SNIPPET_LABELS.get(key, SNIPPET_LABEL))  # in the reader's language
         if from_source:
@@ -373,19 +373,7 @@ def _compiled_source(name: str, snippets: dict[str, str] | None = None,
         index = emit_origin(origin)
         check_snippet(origin)
         out.append(f"#line {index * LINE_BLOCK + 1}")
-        for number, line in enumerate(compilable(lines), start=1):
-            inc = _INCLUDE.match(line)
-            if not inc:
-                out.append(line)
-                continue
-            try:
-                target = _resolve(inc.group(1))
-            except (FileNotFoundError, ValueError) as exc:
-                raise refused(origin, number, None, str(exc)) from None
-            if target not in included:
-                included.add(target)
-                expand(target, stack)
-            out.append(f"#line {index * LINE_BLOCK + number + 1}")
+        out.extend(compilable(lines))  # no '#include' in it: check_snippet refused those
         return index
 
     top = _resolve(name)

@@ -6,11 +6,10 @@ student's side through :mod:`tplib.student.answers` and the engine through its p
 """
 from tplib.lessons.part2.accuracy import (distance_falls, sphere_error_table,
                                           what_rounds_the_outline)
-from tplib.lessons.part2.panels import sphere_panel
 from tplib.lessons.part2.views import (gradient_direction_text, interpolation_weights_text,
                                        smoothing_steps)
 from tplib.student.checks.shading import check_edge_interpolation, check_gradient_glsl
 
 __all__ = ['check_edge_interpolation', 'check_gradient_glsl', 'distance_falls',
            'gradient_direction_text', 'interpolation_weights_text', 'smoothing_steps',
-           'sphere_error_table', 'sphere_panel', 'what_rounds_the_outline']
+           'sphere_error_table', 'what_rounds_the_outline']

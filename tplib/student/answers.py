@@ -1,18 +1,21 @@
 """The exercises' answers: where each GLSL exercise's blank is, a listing of its shader file,
-and the lab's answer revealed once the student's check really passed.
+what a PASS said, shown again once the student's check really passed, and a teacher's hand-out.
 
 The GLSL exercises (Q1, Q4, Q5, Q6, Q9, Q10, Q12) are ``#begin snippet NAME`` ... ``#end
 snippet`` blocks of the lab's own shader files, which hold only the blank (a comment saying
-whose code goes there).  The reference answers live in the teacher's key (``teacher/key/``,
-packed into the wheel: :mod:`tplib.student.key`); the passes compile the key's lines into the blocks,
-or the student's own once they passed (:mod:`tplib.student.blocks`), and a check runs the student's
-code in the block (:mod:`tplib.gl.shaders`) and compares it with the key's.
+whose code goes there).  The reference answers live in the teacher's key only (``teacher/key/``
+of the course's checkout, and the grader's ``tplib-teacher``: :mod:`tplib.student.key`); nothing
+a student installs holds one.  The passes draw the lab without a step until the student's own
+lines for it passed (:mod:`tplib.student.blocks`), and a check runs the student's code in the
+block (:mod:`tplib.gl.shaders`) and compares what it does with the key's stored results
+(:mod:`tplib.student.references`).
 
-No public call hands out an answer without a pass: :func:`listing` shows the file with its
-blank; a check's PASS (:func:`passed`, called by the check itself) carries the lab's lines;
-:func:`reveal` shows them again, for every question Q1-Q12, after running the question's check
-once more on the answer that passed, so calling :func:`passed` by hand unlocks nothing.
-This stops a browsing student, not one who takes tplib apart (the key ships in the wheel).
+:func:`listing` shows a shader file with its blank; a check's PASS (:func:`passed`, called by
+the check itself) says what was measured, never the answer; :func:`reveal` shows that again,
+after running the question's check once more on the answer that passed, so calling
+:func:`passed` by hand unlocks nothing.  A teacher can hand a stuck student one question's
+lines (``python -m tplib key --question qNN --student NAME``): :func:`use_handout` loads them,
+they draw the pictures, and that question earns 0.
 
 Every check turns the untouched placeholder of its exercise cell into :func:`waiting` (no
 answer yet), not into a FAIL.
@@ -23,16 +26,16 @@ import importlib
 import json
 import re
 import sys
-
 from tplib import gl
 from tplib.student import blocks as _blocks
-from tplib.student import key as _key
+from tplib.student import references
 from tplib.student.verdicts import CheckResult
 from tplib.student.verdicts import waiting as checks_waiting
 from tplib.gl.shaders import read_shader
 from tplib.i18n import N_, _
 from tplib.validate import is_integer
 from tplib.student.predictions import held, predict  # noqa: F401  (notebooks: answers.predict / answers.held)
+from tplib.student.handouts import use_handout  # noqa: F401  (notebooks: answers.use_handout)
 
 #: question -> (shader file, block name) of the GLSL exercises
 BLOCKS = {
@@ -50,17 +53,18 @@ BLOCKS = {
 #: catalogue here (:func:`~tplib.i18n.N_`), looked up when shown (:func:`hint`)
 HINTS = {
     "q01": (N_("The normal map stores a unit vector per texel as a colour: each channel in 0..1."),
-            N_("A colour c in 0..1 came from a component n in −1..1 by c = 0.5·n + 0.5."),
+            N_("Each byte b of the normal map was written from a component n in −1..1 as "
+               "b = 127·n + 128 (tplib's textures.py); texture() reads it as b / 255, in 0..1."),
             N_("light_dir and view_dir are in tangent space, like the normal map's normals; "
                "phong(base, n, l, v, shininess) wants all three there and of length 1.")),
     "q02": (N_("Write E1 = ΔU1·T + ΔV1·B and E2 = ΔU2·T + ΔV2·B as one matrix equation."),
             N_("The 2 × 2 matrix is [[ΔU1, ΔV1], [ΔU2, ΔV2]]: what is its inverse?"),
-            N_("Its determinant is ΔU1·ΔV2 − ΔU2·ΔV1; check your T on the lab's first "
-               "triangle, where it is (2, 0, 0).")),
+            N_("Invert it with its determinant, then check your T on the lab's first triangle, "
+               "where it is (2, 0, 0).")),
     "q03": (N_("Read quad.vert: which matrix multiplies each value before it is written?"),
             N_("Turn the quad with the rotation slider: which varyings change for the same texel?"),
-            N_("The rows of TBN are T, B and N: TBN · v gives v's components along the surface's "
-               "own axes.")),
+            N_("The rows of TBN are T, B and N: the components of TBN · v are v's components "
+               "along which three axes?")),
     "q04": (N_("Draw the eye's ray in the plane that holds the normal and viewDir: from the "
                "fragment it goes down into the surface, away from the eye."),
             N_("Follow it down to the depth the pixel assumes, height · height_scale: the right "
@@ -72,8 +76,8 @@ HINTS = {
             N_("Corner c of the cell is at cell + CORNER[c]; texelFetch reads its density "
                "exactly."),
             N_("Corner 0 is the lowest bit. Some corners of the check's volume lie exactly on "
-               "the surface, at density 0: the lab's tables count a point of the surface as "
-               "solid.")),
+               "the surface, at density 0: the case tables do not say on which side they are; "
+               "tplib's convention, stated with the exercise, decides.")),
     "q06": (N_("One instanced draw runs the 4 vertices of the quad once per slice: "
                "gl_InstanceID = 0, 1, 2, ..."),
             N_("The loop of glDrawArrays draws one instance each time, so gl_InstanceID is always "
@@ -105,8 +109,8 @@ HINTS = {
     "q12": (N_("A face looking along x sees the texture well in the plane of y and z."),
             N_("Each weight says how squarely the face looks along its axis; a face looking down "
                "an axis counts as much as one looking up."),
-            N_("Three weights mix three colours: they must add up to 1, or the texture "
-               "brightens.")),
+            N_("Three weights mix three colours: on a slope between two faces, is your mix "
+               "brighter than the texture itself? What do your weights add up to there?")),
 }
 
 
@@ -266,32 +270,8 @@ def listing(question: str, first: str | None = None, last: str | None = None) ->
 
 
 def _key_line_count(block: str) -> int:
-    """How many lines of code the key's answer for ``block`` has (0 for an unknown block)."""
-    try:
-        text = _blocks.key_lines(block)
-    except ValueError:
-        return 0
-    return sum(1 for line in _COMMENT.sub("", text).splitlines() if line.strip())
-
-
-def _key_text(question: str) -> str:
-    """The teacher's key's answer to ``question``, as :func:`reveal` shows it."""
-    try:
-        value = _key.answer(question)
-    except ValueError:
-        return ""
-    if question in BLOCKS:
-        name, block = BLOCKS[question]
-        parts = [_("--- the lab's lines for shaders/{name}, block {block}:").format(
-            name=name, block=block) + "\n" + value.rstrip()]
-        prefix = question + "."
-        for file, text in sorted(_key.files().items()):
-            if file.startswith(prefix) and file.count(".") == 2:  # qNN.BLOCK.glsl
-                parts.append(_("--- and its block {block}:").format(block=file.split(".")[1])
-                             + "\n" + text.rstrip())
-        return "\n".join(parts)
-    text = value if isinstance(value, str) else json.dumps(value, indent=1, ensure_ascii=False)
-    return _("--- the lab's answer:") + "\n" + text.rstrip()
+    """How many lines of code the lab's answer for ``block`` has (0 for an unknown block)."""
+    return references.line_count(block)
 
 
 def _calling_check():
@@ -308,15 +288,15 @@ def _calling_check():
 
 
 def passed(question: str, message: str, answer: str | None = None) -> CheckResult:
-    """A check's PASS for ``question``, carrying the lab's answer (the teacher's key).
+    """A check's PASS for ``question``: what was measured, never the answer.
 
     Called by the question's check, once it has measured the student's answer right: the
     check and its arguments (the student's answer) are remembered for :func:`reveal`, and a
-    GLSL answer is drawn from now on in the lesson's pictures (:mod:`tplib.student.blocks`).  Called
-    from anywhere else it is a PASS that carries no answer and unlocks nothing.
+    GLSL answer is drawn from now on in the lesson's pictures, in this session and the next
+    (:mod:`tplib.student.blocks`).  Called from anywhere else it is a PASS that unlocks nothing.
 
-    ``answer`` is what the PASS shows before the key's answer (e.g. Q2's formula as a matrix),
-    or alone where the key has no text for ``question``.
+    ``answer`` is what the PASS adds after ``message`` (e.g. the report's mistake, without the
+    answer).
     """
     _question(question, QUESTIONS)
     check = _calling_check()
@@ -327,23 +307,21 @@ def passed(question: str, message: str, answer: str | None = None) -> CheckResul
         code = next((v for v in check[2].values() if isinstance(v, str)), None)
         if code is not None:
             _blocks.use_passed(question, code)
-    shown = "\n\n".join(text for text in (answer, _key_text(question)) if text)
-    _shown[question] = shown or message
-    if shown:
-        message = f"{message}\n\n{shown}"
+    if answer:
+        message = f"{message}\n\n{answer}"
+    _shown[question] = message
     return CheckResult(True, message)
 
 
 def reveal(question: str) -> str:
-    """The lab's answer to ``question`` (for a GLSL exercise the key's lines), once its check
-    passed in this session; before that, a line saying so.
+    """What the PASS of ``question`` said, once its check passed in this session; before
+    that, a line saying so.
 
     The check that passed runs again on the same answer first: only a real PASS reveals.
     """
     _question(question, QUESTIONS)
     if question not in _passed or question in _REVEALING:
-        return _("pass the check of {q} first: its PASS shows the lab's answer.").format(
-            q=question)
+        return _("pass the check of {q} first.").format(q=question)
     module, name, arguments = _passed[question]
     _REVEALING.add(question)
     try:
@@ -352,8 +330,7 @@ def reveal(question: str) -> str:
         _REVEALING.discard(question)
     if not (isinstance(result, CheckResult) and result.passed):
         _passed.pop(question, None)
-        return _("pass the check of {q} first: its PASS shows the lab's answer.").format(
-            q=question)
+        return _("pass the check of {q} first.").format(q=question)
     return _shown[question]
 
 

@@ -10,7 +10,9 @@ from tplib.i18n import _
 from tplib.display.image_view import side_by_side
 from tplib.marching_cubes import surface_cache as shading
 from tplib.marching_cubes.densities import terms
-from tplib.marching_cubes.passes.render import render
+from tplib.camera import OrbitCamera
+from tplib.marching_cubes.options import SurfaceOptions
+from tplib.marching_cubes.passes.render import Style, render
 from tplib.lessons.part2 import accuracy
 from tplib.lessons.part2 import density_study
 from tplib.student.checks.shapes import target_picture
@@ -34,8 +36,8 @@ def smoothing_steps(cells: int = 12, size=(220, 220)):
     """
     captions = [_("midpoint + face (notebook 03)"), _("midpoint + gradient: Q9"),
                 _("linear + gradient: Q10"), _("linear + face (not in the report)")]
-    pictures = [shading.picture(accuracy.SPHERE, bounds=accuracy.SPHERE_BOUNDS, cells=cells,
-                                interpolation=i, normals=n, size=size)
+    pictures = [shading.picture(accuracy.SPHERE, bounds=accuracy.MEASURED_SPHERE_BOUNDS, cells=cells,
+                                options=SurfaceOptions(interpolation=i, normals=n), size=size)
                 for i, n in accuracy.COMBINATIONS]
     return _html(pictures, captions, ["→", "→", "|"])
 
@@ -80,19 +82,25 @@ def builder_panel(builder, *controls):
     return w.HBox([w.VBox(list(controls)), builder.view.widget])
 
 
-def noise_in_colour_or_density_view():
+def unsigned_or_signed_noise_view():
     """Notebook 05's box on the report's noise line
-    (:func:`.density_study.noise_in_colour_or_density`): the three pictures, then their
-    triangles and the share of the picture where the outline moved."""
+    (:func:`.density_study.unsigned_or_signed_noise`): the three pictures, then for each the
+    solid's volume and, for the noises, what the solid and the outline gained and lost."""
     from IPython.display import HTML
 
-    m = density_study.noise_in_colour_or_density()
-    row = side_by_side(m["pictures"], [_("no noise"), _("noise in the colour"),
-                                       _("noise in the density f")])
-    colour, density = m["outline_changed"]
-    text = _("triangles: {triangles};   outline moved: colour {colour:.1%}, density "
-             "{density:.1%}").format(triangles=m["triangles"], colour=colour, density=density)
-    return HTML(f"{row}<pre>{text}</pre>")
+    m = density_study.unsigned_or_signed_noise()
+    row = side_by_side(m["pictures"], [_("no noise"), _("the report's unsigned noise"),
+                                       _("one signed octave")])
+    lines = [_("no noise: {triangles} triangles, solid {solid:.1%} of the box's corners").format(
+        triangles=m["triangles"][0], solid=m["solid"][0])]
+    for k, name in enumerate((_("unsigned noise"), _("signed octave"))):
+        lines.append(_("{name}: {triangles} triangles, solid {solid:.1%} of the corners "
+                       "({gained:.1%} gained, {lost:.1%} lost); outline: {outline_gained:.1%} of "
+                       "the picture gained, {outline_lost:.1%} lost").format(
+            name=name, triangles=m["triangles"][k + 1], solid=m["solid"][k + 1],
+            gained=m["gained"][k], lost=m["lost"][k], outline_gained=m["outline_gained"][k],
+            outline_lost=m["outline_lost"][k]))
+    return HTML(f"{row}<pre>{chr(10).join(lines)}</pre>")
 
 
 def target_views(target: str = "q11", size=(300, 300)):
@@ -113,8 +121,9 @@ def report_steps_view():
 
 
 # ------------------------------------------------------------------------------ notebook 06
-#: the camera and texture scale of notebook 06's rock
-ROCK_VIEW = dict(up="z", yaw=35, pitch=20, size=(320, 320), texture_scale=1.5)
+#: the camera of notebook 06's rock, and its size and texture scale
+ROCK_CAMERA = OrbitCamera(yaw=35, pitch=20, up="z")
+ROCK_SIZE, ROCK_TEXTURE_SCALE = (320, 320), 1.5
 
 
 def rock_surface(cells: int = 64, occlusion_rays: int = 16):
@@ -123,13 +132,15 @@ def rock_surface(cells: int = 64, occlusion_rays: int = 16):
     from tplib.lessons.part2.shape_figures import composite_body
 
     return shading.surface(composite_body("noise"), bounds=terms.SHAPE_BOUNDS, cells=cells,
-                           occlusion_rays=occlusion_rays)
+                           options=SurfaceOptions(occlusion_rays=occlusion_rays))
 
 
 def naive_and_triplanar(rock, texture):
     """The rock drawn with the texture projected along z (naive), with the lab's triplanar
     blend, and with the three weights as colours."""
-    pictures = [render(rock, texturing=t, texture=texture, **ROCK_VIEW)
+    pictures = [render(rock, size=ROCK_SIZE, camera=ROCK_CAMERA,
+                       style=Style(texturing=t, texture=texture,
+                                   texture_scale=ROCK_TEXTURE_SCALE))
                 for t in ("naive", "triplanar", "weights")]
     return _html(pictures, [_("naive: texture(x, y)"), _("triplanar"),
                             _("the weights: R of x, G of y, B of z")])
