@@ -44,7 +44,8 @@ def _add_teacher_commands(sub) -> None:
     release = sub.add_parser("release", help="make DIR an nbgrader course of the lab "
                                              "(teacher extra)")
     release.add_argument("dir", help="the course directory (new or empty)")
-    release.add_argument("--lang", default="en", help="the notebooks' language (en)")
+    release.add_argument("--lang", default="en",
+                         help="the notebooks' language: en, or fr (the French edition)")
     release.add_argument("--force", action="store_true",
                          help="rewrite the release's files in a non-empty DIR (the gradebook "
                               "and the students' folders stay)")
@@ -57,6 +58,7 @@ def _add_teacher_commands(sub) -> None:
     key.add_argument("--question", default=None,
                      help="hand out this question's lines (q01 ... q12) to --student")
     key.add_argument("--student", default=None, help="the student's id, for --question")
+    key.add_argument("--lang", default="en", help="the answer document's language: en, or fr")
     key.add_argument("--course", default=".",
                      help="the course folder whose handouts.json records a hand-out "
                           "(default: .); that question earns 0")
@@ -106,7 +108,7 @@ def _run_teacher_command(args) -> int:
             print(f"{len(written)} notebooks written to {args.dir}/source/tp_shaders/; next, in "
                   f"{args.dir}: nbgrader generate_assignment tp_shaders (see its README.md)")
             return 0
-        paths = course.write_answer_document(args.out)
+        paths = course.write_answer_document(args.out, lang=args.lang)
     except ImportError as exc:  # nbformat, mistune: the teacher's extra
         print(f"error: {exc}; install the teacher's tools: pip install \"tplib[teacher]\"",
               file=sys.stderr)

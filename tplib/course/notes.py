@@ -14,29 +14,31 @@ WRONG = "Wrong answers the check catches"
 _FENCE = re.compile(r"^```(\w+)\n(.*?)^```", re.S | re.M)
 
 
-def notes_dir() -> Path | None:
+def notes_dir(lang: str = "en") -> Path | None:
     """The checkout's ``teacher/notes`` folder, else the installed ``tplib-teacher``'s, else
-    None (what students install)."""
+    None (what students install); ``lang`` ``"fr"``: its ``fr/`` folder, the notes in French
+    (built from the English by ``tools/french_edition.py``)."""
     folder = Path(__file__).resolve().parents[2] / "teacher" / "notes"
-    if folder.is_dir():
-        return folder
-    try:
-        import tplib_teacher
-    except ImportError:
-        return None
-    folder = tplib_teacher.notes_folder()
+    if not folder.is_dir():
+        try:
+            import tplib_teacher
+        except ImportError:
+            return None
+        folder = tplib_teacher.notes_folder()
+    if lang != "en":
+        folder = folder / lang
     return folder if folder.is_dir() else None
 
 
-def note(question: str) -> str:
-    """The Markdown of ``question``'s note.
+def note(question: str, lang: str = "en") -> str:
+    """The Markdown of ``question``'s note, in ``lang``.
 
     Raises
     ------
     FileNotFoundError
         There is no ``teacher/notes/qNN.md`` (or no checkout).
     """
-    folder = notes_dir()
+    folder = notes_dir(lang)
     path = folder / f"{question}.md" if folder else None
     if path is None or not path.is_file():
         raise FileNotFoundError(
