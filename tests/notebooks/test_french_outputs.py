@@ -47,7 +47,26 @@ WRONG = {
         "colour = 0.5 * phong(base, n, light_dir, view_dir, 32.0);"]),
     "q02": ('raise NotImplementedError("résolvez les deux équations en T et B")',
             ["return E1, E2", "return E2, E1"]),
-    "q03": ("(..., ...)", ['("world", "model")']),
+    "q03": ("lesson.check_varying_spaces(my_varyings)", [
+        f"my_varyings = {{{body}}}\nlesson.check_varying_spaces(my_varyings)" for body in (
+            # the position in object space (the report's mistake)
+            '"vf_text_coords": q3["text_coords"], "vf_frag_pos": q3["position"], '
+            '"vf_tangent_light_pos": q3["light_pos"], "vf_tangent_view_pos": q3["view_pos"], '
+            '"vf_tangent_frag_pos": q3["position"]',
+            # the texture coordinates changed, then three numbers where two belong
+            '"vf_text_coords": [0.0, 0.0], "vf_frag_pos": q3["position"], '
+            '"vf_tangent_light_pos": q3["light_pos"], "vf_tangent_view_pos": q3["view_pos"], '
+            '"vf_tangent_frag_pos": q3["position"]',
+            '"vf_text_coords": q3["position"], "vf_frag_pos": q3["position"], '
+            '"vf_tangent_light_pos": q3["light_pos"], "vf_tangent_view_pos": q3["view_pos"], '
+            '"vf_tangent_frag_pos": q3["position"]',
+            # the right world position, then the light left in world space
+            '"vf_text_coords": q3["text_coords"], '
+            '"vf_frag_pos": (q3["model"] @ [*q3["position"], 1.0])[:3], '
+            '"vf_tangent_light_pos": q3["light_pos"], "vf_tangent_view_pos": q3["view_pos"], '
+            '"vf_tangent_frag_pos": q3["position"]',
+            # one varying left out
+            '"vf_text_coords": q3["text_coords"]')]),
     "q04": ("// votre code ici", [
         "text_coords = text_coords + viewDir.xy;",
         "text_coords = text_coords - viewDir.xy / viewDir.z * (height * 0.1);"]),
@@ -55,8 +74,23 @@ WRONG = {
     "q10": ("// votre code ici", ["t = 0.5;"]),
     "q05": ("// votre code ici", ["int cube_case = 0;"]),
     "q06": ("// votre code ici", ["v_slice = 0;"]),
-    "q07": ("...", ["0"]),
-    "q08": ("wrong = ...", ["wrong = 7"]),
+    "q07": ("lesson.check_texture_calls(my_calls)", [
+        f"my_calls = [{body}]\nlesson.check_texture_calls(my_calls)" for body in (
+            # no glActiveTexture: everything on unit 3, the samplers left at 0
+            '("glBindTexture", "GL_TEXTURE_3D", "volume"), '
+            '("glBindTexture", "GL_TEXTURE_2D", "counts"), '
+            '("glBindTexture", "GL_TEXTURE_2D", "table")',
+            # the enum given to a sampler, a bad unit, a bad enum
+            '("glActiveTexture", "GL_TEXTURE0"), ("glBindTexture", "GL_TEXTURE_3D", "volume"), '
+            '("glUniform1i", "density", "GL_TEXTURE0")',
+            '("glUniform1i", "density", 99)',
+            '("glActiveTexture", 1)',
+            # a 2D texture bound as 3D, a call of no known form
+            '("glBindTexture", "GL_TEXTURE_3D", "counts")',
+            '("glBind", "volume")')]),
+    "q08": ('raise NotImplementedError("ce que renvoie texture() pour chaque entrée")', [
+        "return table", "return table + 1", "return 0",
+        "return (table + __import__('numpy').roll(table, 1, axis=1)) / 2"]),
     "q11": ("// votre code ici", ["return 1.0 - length(ws);"]),
     "q12": ("// votre code ici", ["return vec3(0.5);"]),
 }
