@@ -318,7 +318,7 @@ def cell_layout_figure() -> np.ndarray:
     ax.text(-0.15, -0.15, -0.22, "cell", color="tab:purple", fontsize=10)
     ax.set_axis_off()
     ax.view_init(elev=20, azim=-62)
-    ax.set_title("one cell: its corners, numbered", fontsize=11)
+    ax.set_title(_("one cell: its corners, numbered"), fontsize=11)
     return figure_pixels(fig)
 
 
