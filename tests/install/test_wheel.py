@@ -176,3 +176,11 @@ def test_the_teachers_distribution_carries_the_key_to_the_grader(wheel, tmp_path
                    [_site(tmp_path, wheel), grader], tmp_path)
     assert proc.returncode == 0, proc.stderr
     assert json.loads(proc.stdout) == _key.read_folder(ROOT / "teacher" / "key")
+
+
+def test_wheel_ships_the_french_catalogue_compiled(wheel):
+    """The French .mo (committed beside its .po, compiled by tools/french_edition.py) is in the
+    wheel, byte for byte: an installed tplib speaks French without Babel."""
+    mo = "tplib/locale/fr/LC_MESSAGES/tplib.mo"
+    assert mo in wheel.namelist()
+    assert wheel.read(mo) == (ROOT / mo).read_bytes()

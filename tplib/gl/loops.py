@@ -19,6 +19,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
+from tplib.gl.messages import _
+
 LOOP_LIMIT = 65_535
 """Loop iterations llvmpipe runs in one shader invocation before it stops them, silently."""
 
@@ -190,10 +192,10 @@ def loops_in(code: str) -> list[Loop]:
             endless = None
             test = _CONDITION.match(header)
             if _ALWAYS.match(header):
-                endless = "its condition is always true: it never ends"
+                endless = _("its condition is always true: it never ends")
             elif test and not _changes(test.group(1), body):
-                endless = (f"nothing in it changes '{test.group(1)}', so its condition never "
-                           "becomes false")
+                endless = _("nothing in it changes '{name}', so its condition never becomes "
+                            "false").format(name=test.group(1))
             if _leaves(body):
                 endless = None
             found.append((at, end, Loop(line, "while", None, endless)))
@@ -204,13 +206,13 @@ def loops_in(code: str) -> list[Loop]:
         init, condition, step = parts
         endless = None
         if _ALWAYS.match(condition):
-            endless = "it has no condition that ends it"
+            endless = _("it has no condition that ends it")
         else:
             test = _CONDITION.match(condition)
             name = test.group(1) if test else None
             if name and not _changes(name, step) and not _changes(name, body):
-                endless = (f"nothing changes '{name}', so its condition never becomes false "
-                           f"(is '{name}++' missing?)")
+                endless = _("nothing changes '{name}', so its condition never becomes false "
+                            "(is '{name}++' missing?)").format(name=name)
         if _leaves(body):
             endless = None
         found.append((at, end, Loop(line, "for", _for_count(init, condition, step), endless)))

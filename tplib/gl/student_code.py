@@ -20,11 +20,13 @@ from tplib.gl.context import known_limits
 from tplib.gl.diagnostics import LINE_BLOCK, Origin, refused, strip_comments
 from tplib.gl.directives import check_directives
 from tplib.gl.resources import check_bindings, check_locals
+from tplib.gl.messages import N_, _
 from tplib.gl.student_text import check_characters, student_lines
 
-SNIPPET_LABEL = "your code"
+SNIPPET_LABEL = N_("your code")
 # what the student reads for the snippets of the density pass: which of the two inputs it is
-SNIPPET_LABELS = {"density": "your density", "library": "your library"}
+# (looked up in the catalogue where a source is made: tplib.gl.shaders)
+SNIPPET_LABELS = {"density": N_("your density"), "library": N_("your library")}
 # the GL thread's stack (8 MiB by default) let Mesa's compiler crash near 120 kB; on the GL
 # thread's large stack (tplib.gl.context.GL_THREAD_STACK) this size compiles
 MAX_SNIPPET_CHARS = 200_000
@@ -73,7 +75,7 @@ def check_snippet(origin: Origin) -> None:
     unclosed = code.find("/*")
     if unclosed >= 0:
         line = code.count("\n", 0, unclosed) + 1
-        raise refused(origin, line, None, "this '/*' comment is never closed: add '*/'")
+        raise refused(origin, line, None, _("this '/*' comment is never closed: add '*/'"))
     check_directives(origin, code)
     _check_balance(origin, code)
     check_macro_growth(origin, code)
@@ -90,16 +92,18 @@ def check_loops(origin: Origin, code: str) -> None:
     for loop in _loops.walk(found):
         if loop.endless:
             raise refused(origin, loop.line, None,
-                          f"this '{loop.kind}' loop never ends: {loop.endless}")
+                          _("this '{kind}' loop never ends: {why}").format(
+                              kind=loop.kind, why=loop.endless))
     lim = known_limits()
     total = _loops.total_iterations(found)
     if lim is not None and lim.software and total is not None and total > _loops.LOOP_LIMIT:
         first = found[0]
         raise refused(origin, first.line, None,
-                      f"the loops of {origin.label} run {total} iterations in all, and "
-                      f"llvmpipe (this machine's OpenGL) stops a shader's loops after "
-                      f"{_loops.LOOP_LIMIT}, silently, which would give a wrong surface: run "
-                      "fewer iterations (a coarser step, or fewer terms)")
+                      _("the loops of {label} run {total} iterations in all, and llvmpipe "
+                        "(this machine's OpenGL) stops a shader's loops after {limit}, "
+                        "silently, which would give a wrong surface: run fewer iterations (a "
+                        "coarser step, or fewer terms)").format(
+                          label=origin.label, total=total, limit=_loops.LOOP_LIMIT))
 
 
 _DEFINITION = re.compile(r"^\s*#\s*define\s+(\w+)(\([^)]*\))?(.*)$")
@@ -127,13 +131,14 @@ def check_macro_growth(origin: Origin, code: str, limit: int | None = None) -> N
         else:
             total += size
         if size > limit or total > limit:
-            what = (f"'#define {definition.group(1)}' expands to" if definition
-                    else f"{origin.label} expands, up to this line, to")
+            what = (_("'#define {name}' expands to").format(name=definition.group(1))
+                    if definition else
+                    _("{label} expands, up to this line, to").format(label=origin.label))
             raise refused(origin, number, None,
-                          f"{what} about {max(size, total):,} characters once its macros are "
-                          f"replaced, more than the {limit:,} tplib compiles (each macro that "
-                          "uses another twice doubles the text): write a function or a loop "
-                          "instead")
+                          _("{what} about {size:,} characters once its macros are replaced, "
+                            "more than the {limit:,} tplib compiles (each macro that uses "
+                            "another twice doubles the text): write a function or a loop "
+                            "instead").format(what=what, size=max(size, total), limit=limit))
 
 
 def unknown_loops(code: str) -> list[int]:
@@ -158,12 +163,14 @@ def _check_balance(origin: Origin, code: str) -> None:
             elif char in _PAIRS:
                 if not open_at or open_at[-1][0] != _PAIRS[char]:
                     raise refused(origin, number, None,
-                                   f"this '{char}' closes nothing opened in {origin.label}")
+                                  _("this '{char}' closes nothing opened in {label}").format(
+                                      char=char, label=origin.label))
                 open_at.pop()
     if open_at:
         char, number = open_at[-1]
         closer = {v: k for k, v in _PAIRS.items()}[char]
-        raise refused(origin, number, None, f"this '{char}' is never closed: add '{closer}'")
+        raise refused(origin, number, None, _("this '{char}' is never closed: add '{closer}'"
+                                              ).format(char=char, closer=closer))
 
 
 def check_defines(origins: list[Origin]) -> None:
@@ -182,7 +189,8 @@ def check_defines(origins: list[Origin]) -> None:
                          if re.search(rf"\b{name}\b", strip_comments(text))), None)
             if used:
                 raise refused(origin, number, None,
-                               f"'#{word} {name}' changes `{name}`, which {used[0].label} uses "
-                               f"(line {used[1]}); give your macro another name")
+                              _("'#{word} {name}' changes `{name}`, which {label} uses (line "
+                                "{line}); give your macro another name").format(
+                                  word=word, name=name, label=used[0].label, line=used[1]))
 
 

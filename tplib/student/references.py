@@ -52,11 +52,3 @@ def line_count(block: str) -> int:
 def renderer() -> str:
     """The GL renderer the stored results were drawn on."""
     return _facts().get("renderer", "")
-
-
-def truth(question: str):
-    """What the checks of Q3, Q5, Q6, Q7 and Q8 still compare with: the teacher's key's
-    answer, where the key is on the machine (the one place these checks read it)."""
-    from tplib.student import key as _key
-
-    return _key.answer(question)
