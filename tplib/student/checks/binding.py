@@ -146,7 +146,7 @@ def _clashes(read) -> list[str]:
         by_unit.setdefault(unit, []).append(sampler)
     return [_("{names} read unit {unit}, but a sampler3D and an isampler2D may not share a "
               "unit: the draw is refused (GL_INVALID_OPERATION)").format(
-        names=" and ".join(names), unit=unit)
+        names=_(" and ").join(names), unit=unit)
         for unit, names in by_unit.items()
         if len({SAMPLERS[n][0] for n in names}) > 1]
 
