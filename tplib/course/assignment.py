@@ -4,18 +4,21 @@ worth points, every other cell of the lesson read-only.
 * An exercise cell of question NN (tags ``exercise`` + ``qNN``) becomes two cells: the
   autograded answer cell (``grade_id`` ``qNN_answer``, the student's code as shipped, tags
   kept) and a locked autograder-test cell (``grade_id`` ``qNN_check``, :data:`POINTS`) that
-  imports the check again from tplib and scores it (:func:`tplib.course.grading.score`).
+  shows the check's verdict in the notebook (:func:`tplib.course.grading.score`) and names,
+  for the grader, the check and the answer's form: ``nbgrader autograde`` gives the points
+  from the answer cell's text (:mod:`tplib.course.grader`), never from the kernel.
 * Other cells the student writes in (an exercise with no question, a prediction, a hint whose
   step they change) stay editable and ungraded.
 * Every other cell is read-only: nbgrader restores it before grading.
 """
 from __future__ import annotations
 
+import ast
 import copy
 
 import nbformat
 
-from tplib.course import cells
+from tplib.course import cells, submission
 
 #: the points of each question: one each, twelve in all (a teacher changes them here, or in
 #: the formgrader after generate_assignment)
@@ -34,16 +37,63 @@ def _meta(grade_id: str, *, solution=False, grade=False, locked=False, points=No
     return meta
 
 
+def answer_form(exercise: cells.Exercise) -> str:
+    """``"python"`` (the cell defines a function), ``"glsl"`` (a string) or ``"data"`` (any
+    other literal): how the grader reads ``exercise``'s answer (:mod:`tplib.course.submission`)."""
+    tree = ast.parse(cells.python(exercise.answer))
+    for node in tree.body:
+        if isinstance(node, ast.FunctionDef) and node.name == exercise.variable:
+            return "python"
+        if isinstance(node, ast.Assign) and any(isinstance(t, ast.Name) and
+                                                t.id == exercise.variable for t in node.targets):
+            value = node.value
+            return "glsl" if isinstance(value, ast.Constant) and isinstance(value.value, str) \
+                else "data"
+    raise ValueError(f"{exercise.question}: the exercise cell does not set "
+                     f"{exercise.variable}, the answer its check is called on")
+
+
+#: where the checks live: a test cell imports its check from there, not from a lesson module
+#: that re-exports it (the grader's process loads the check alone)
+CHECKS_PACKAGE = "tplib.student.checks"
+
+
+def check_call(exercise: cells.Exercise) -> tuple[tuple[str, ...], str]:
+    """``(import lines, call)`` of ``exercise``'s check, the check imported from its own
+    module under :data:`CHECKS_PACKAGE` (``from tplib.student.checks.quad import
+    check_normal_lighting as _q01_check``) when the notebook's name for it is a re-export."""
+    import importlib
+
+    call = ast.parse(exercise.call, mode="eval").body
+    namespace: dict = {}
+    exec("\n".join(exercise.call_imports), namespace)  # noqa: S102 - the lab's own imports
+    function = eval(ast.unparse(call.func), namespace)  # noqa: S307
+    module, name = getattr(function, "__module__", ""), getattr(function, "__name__", "")
+    if not (module.startswith(CHECKS_PACKAGE + ".")
+            and getattr(importlib.import_module(module), name, None) is function):
+        return exercise.call_imports, exercise.call
+    alias = f"_{exercise.question}_check"
+    call.func = ast.Name(alias, ast.Load())
+    text = ast.unparse(call)
+    used = {n.id for n in ast.walk(call) if isinstance(n, ast.Name)}
+    kept = tuple(line for line in exercise.call_imports if line.rsplit(" as ", 1)[-1] in used)
+    return (f"from {module} import {name} as {alias}", *kept), text
+
+
 def test_source(exercise: cells.Exercise, points: float) -> str:
-    """The code of the locked autograder-test cell of ``exercise``."""
+    """The code of the locked autograder-test cell of ``exercise``: it shows the check's
+    verdict in the student's notebook; the points are the grader's
+    (:mod:`tplib.course.grader`), which reads this cell's call."""
     q = exercise.question
+    imports, call = check_call(exercise)
     return "\n".join([
-        f"# Q{int(q[1:])}'s autograder test ({points:g} point{'s' if points != 1 else ''}): the check "
-        "is imported again from tplib,",
-        "# so a check redefined above does not count; the answer as shipped (WAITING) scores 0.",
-        "from tplib.course.grading import score as _score",
-        *exercise.call_imports,
-        f"_score({q!r}, {points!r}, lambda: {exercise.call})",
+        f"# Q{int(q[1:])}'s autograder test ({points:g} point{'s' if points != 1 else ''}): the "
+        "points come from the course's grader,",
+        "# which reads your answer cell's text and runs this check apart from this notebook.",
+        f"from tplib.course.grading import score as {submission.GRADE_CALL}",
+        *imports,
+        f"{submission.GRADE_CALL}({q!r}, {points!r}, {answer_form(exercise)!r}, "
+        f"lambda: {call})",
     ])
 
 

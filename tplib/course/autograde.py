@@ -1,0 +1,82 @@
+"""The course's steps inside ``nbgrader autograde`` (named in the ``nbgrader_config.py`` that
+``python -m tplib release`` writes).
+
+* :class:`SurvivingExecute` runs the notebook as nbgrader's Execute does, but a kernel that dies
+  (``os._exit`` in a cell, a crash) or a cell that stays stuck past the time limit (one that
+  ignores the interrupt: nbclient then times out waiting for its output) stops the run there instead of failing the notebook: the cells after
+  it are left without outputs, and the cell where it stopped says why.
+* :class:`CleanGrades` then grades every question from its answer cell's text
+  (:func:`tplib.course.grader.grade_notebook`) and writes each test cell's output: the points
+  (what nbgrader's SaveAutoGrades, next, stores in the gradebook), the verdict and its reason
+  (what the feedback and the formgrader show), and the grade as JSON under :data:`MIME`
+  (what ``python -m tplib class-report`` reads).
+"""
+from __future__ import annotations
+
+import nbformat
+from nbclient.exceptions import CellTimeoutError, DeadKernelError
+from nbgrader.preprocessors import Execute, NbGraderPreprocessor
+from traitlets import Float
+
+from tplib.course import grader
+from tplib.course.grading import points_label, verdict_html
+from tplib.i18n import _
+
+#: the output's mime type that carries a question's grade as JSON (:meth:`Grade.to_json`)
+MIME = "application/vnd.tplib.grade+json"
+
+
+class SurvivingExecute(Execute):
+    """nbgrader's Execute, which keeps what ran when the kernel dies or stays stuck."""
+
+    def preprocess(self, nb, resources=None, km=None):
+        self._stopped = None
+        return super().preprocess(nb, resources, km)
+
+    async def async_execute_cell(self, cell, cell_index, execution_count=None,
+                                 store_history=True):
+        if self._stopped is not None:
+            return cell
+        try:
+            cell = await super().async_execute_cell(cell, cell_index, execution_count,
+                                                    store_history)
+        except DeadKernelError:
+            self._stop(cell, _("The kernel died running this cell; the cells after it did not "
+                               "run. Each question is still graded from its answer cell."))
+            return cell
+        except CellTimeoutError:
+            self._stop(cell, _("This cell ran past the time limit ({seconds} s) and the kernel "
+                               "did not stop; the cells after it did not run. Each question is "
+                               "still graded from its answer cell.").format(seconds=self.timeout))
+            return cell
+        return cell
+
+    def _stop(self, cell, message: str) -> None:
+        self._stopped = message
+        self.shutdown_kernel = "immediate"  # a stuck kernel would not answer a shutdown
+        self.log.warning("tplib: %s", message)
+        cell.setdefault("outputs", []).append(nbformat.v4.new_output(
+            "error", ename="NotebookStopped", evalue=message, traceback=[message]))
+
+
+class CleanGrades(NbGraderPreprocessor):
+    """Each test cell's output replaced by the grade computed from the answer cell's text."""
+
+    timeout = Float(grader.TIMEOUT, help="seconds the grading of one question may take"
+                    ).tag(config=True)
+
+    def preprocess(self, nb, resources):
+        grades = grader.grade_notebook(nb, timeout=self.timeout)
+        for cell in nb.cells:
+            grade_id = cell.get("metadata", {}).get("nbgrader", {}).get("grade_id", "")
+            question = grade_id[:-len("_check")] if grade_id.endswith("_check") else None
+            if question not in grades:
+                continue
+            grade = grades[question]
+            label = points_label(question, grade.earned, grade.points)
+            cell.outputs = [nbformat.v4.new_output("execute_result", execution_count=None, data={
+                "text/plain": f"{grade.earned:g}",
+                "text/html": verdict_html(label, grade.verdict, grade.message),
+                MIME: grade.to_json()})]
+            self.log.info("tplib: %s %s (%s)", question, grade.verdict, label)
+        return nb, resources
