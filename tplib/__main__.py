@@ -47,6 +47,10 @@ def _add_teacher_commands(sub) -> None:
                               "and the students' folders stay)")
     release.add_argument("--notebooks", default=None,
                          help="the lab's notebooks folder (default: the checkout's notebooks/)")
+    release.add_argument("--cell-timeout", type=float, default=None,
+                         help="seconds a cell may run in nbgrader autograde (default 600)")
+    release.add_argument("--question-timeout", type=float, default=None,
+                         help="seconds the grading of one question may take (default 120)")
     key = sub.add_parser("key", help="write the teacher's answer document (teacher extra)")
     key.add_argument("--out", required=True, help="output folder")
 
@@ -56,8 +60,11 @@ def _run_teacher_command(args) -> int:
         from tplib import course
 
         if args.command == "release":
+            limits = {name: value for name, value in (
+                ("cell_timeout", args.cell_timeout), ("question_timeout", args.question_timeout))
+                if value is not None}
             written = course.release(args.dir, lang=args.lang, force=args.force,
-                                     notebooks=args.notebooks)
+                                     notebooks=args.notebooks, **limits)
             print(f"{len(written)} notebooks written to {args.dir}/source/tp_shaders/; next, in "
                   f"{args.dir}: nbgrader generate_assignment tp_shaders (see its README.md)")
             return 0

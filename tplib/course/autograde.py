@@ -15,10 +15,13 @@ from __future__ import annotations
 
 import nbformat
 from nbclient.exceptions import CellTimeoutError, DeadKernelError
-from nbgrader.preprocessors import Execute, NbGraderPreprocessor
-from traitlets import Float
+from nbconvert.preprocessors import ClearMetadataPreprocessor
+from nbgrader.preprocessors import (AssignLatePenalties, CheckCellMetadata, Execute,
+                                    IgnorePattern, LimitOutput, NbGraderPreprocessor,
+                                    SaveAutoGrades)
+from traitlets import Float, Integer
 
-from tplib.course import grader
+from tplib.course import grader, submission
 from tplib.course.grading import points_label, verdict_html
 from tplib.i18n import _
 
@@ -60,13 +63,29 @@ class SurvivingExecute(Execute):
 
 
 class CleanGrades(NbGraderPreprocessor):
-    """Each test cell's output replaced by the grade computed from the answer cell's text."""
+    """Each test cell's output replaced by the grade computed from the answer cell's text; the
+    checks and the answers' forms are read from the gradebook's copy of the teacher's test
+    cells."""
 
     timeout = Float(grader.TIMEOUT, help="seconds the grading of one question may take"
                     ).tag(config=True)
 
+    jobs = Integer(2, help="questions graded at once").tag(config=True)
+
     def preprocess(self, nb, resources):
-        grades = grader.grade_notebook(nb, timeout=self.timeout)
+        from nbgrader.api import Gradebook
+
+        info = resources["nbgrader"]
+        with Gradebook(info["db_url"]) as gradebook:  # the teacher's test cells, as released
+            notebook = gradebook.find_notebook(info["notebook"], info["assignment"])
+            specs = {}
+            for cell in notebook.source_cells:
+                if not cell.name.endswith("_check"):
+                    continue
+                spec = submission.question_spec(cell.source or "")
+                if spec is not None and cell.name == f"{spec.question}_check":
+                    specs[spec.question] = spec
+        grades = grader.grade_notebook(nb, specs, timeout=self.timeout, jobs=self.jobs)
         for cell in nb.cells:
             grade_id = cell.get("metadata", {}).get("nbgrader", {}).get("grade_id", "")
             question = grade_id[:-len("_check")] if grade_id.endswith("_check") else None
@@ -80,3 +99,10 @@ class CleanGrades(NbGraderPreprocessor):
                 MIME: grade.to_json()})]
             self.log.info("tplib: %s %s (%s)", question, grade.verdict, label)
         return nb, resources
+
+
+#: nbgrader's autograde steps (nbgrader 0.9's Autograde.autograde_preprocessors) with
+#: :class:`SurvivingExecute` for its Execute and :class:`CleanGrades` right after it: the
+#: course's ``c.Autograde.autograde_preprocessors``
+PREPROCESSORS = [SurvivingExecute, CleanGrades, IgnorePattern, ClearMetadataPreprocessor,
+                 LimitOutput, SaveAutoGrades, AssignLatePenalties, CheckCellMetadata]

@@ -134,23 +134,42 @@ def grade_question(spec: submission.QuestionSpec, answer_source: str | None,
                  reply.get("misconception"))
 
 
-def notebook_questions(nb) -> list[tuple[submission.QuestionSpec, str | None]]:
-    """``[(spec, answer cell source or None)]`` for every test cell of ``nb``, in order."""
-    answers, found = {}, []
+def _grade_id(cell) -> str:
+    return cell.get("metadata", {}).get("nbgrader", {}).get("grade_id", "")
+
+
+def question_specs(nb) -> dict[str, submission.QuestionSpec]:
+    """``{question: spec}`` of every test cell of ``nb``: the teacher's notebook (the course's
+    ``source/``), never a submission, whose test cells the student could have rewritten."""
+    found = {}
     for cell in nb.cells:
-        grade_id = cell.get("metadata", {}).get("nbgrader", {}).get("grade_id", "")
-        if grade_id.endswith("_answer"):
-            answers.setdefault(grade_id[:-len("_answer")], cell.source)
-    for cell in nb.cells:
-        grade_id = cell.get("metadata", {}).get("nbgrader", {}).get("grade_id", "")
-        if cell.cell_type == "code" and grade_id.endswith("_check"):
+        if cell.cell_type == "code" and _grade_id(cell).endswith("_check"):
             spec = submission.question_spec(cell.source)
             if spec is not None:
-                found.append((spec, answers.get(spec.question)))
+                found[spec.question] = spec
     return found
 
 
-def grade_notebook(nb, timeout: float = TIMEOUT) -> dict[str, Grade]:
-    """``{question: Grade}`` of every test cell of the notebook ``nb`` (an nbformat node)."""
-    return {spec.question: grade_question(spec, source, timeout)
-            for spec, source in notebook_questions(nb)}
+def answer_sources(nb) -> dict[str, str]:
+    """``{question: source}`` of the answer cells (``qNN_answer``) of a submitted notebook; the
+    first where a student duplicated one."""
+    found: dict[str, str] = {}
+    for cell in nb.cells:
+        grade_id = _grade_id(cell)
+        if cell.cell_type == "code" and grade_id.endswith("_answer"):
+            found.setdefault(grade_id[:-len("_answer")], cell.source)
+    return found
+
+
+def grade_notebook(nb, specs: dict[str, submission.QuestionSpec],
+                   timeout: float = TIMEOUT, jobs: int = 2) -> dict[str, Grade]:
+    """``{question: Grade}`` of the submitted notebook ``nb`` (an nbformat node) for every
+    question of ``specs`` (:func:`question_specs` of the teacher's notebook), ``jobs``
+    questions at a time."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    sources = answer_sources(nb)
+    with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
+        futures = {q: pool.submit(grade_question, spec, sources.get(q), timeout)
+                   for q, spec in specs.items()}
+        return {q: future.result() for q, future in futures.items()}

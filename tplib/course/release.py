@@ -7,6 +7,9 @@ where they run (the hub's image).  No answer is written: the teacher's key stays
 """
 from __future__ import annotations
 
+import hashlib
+import json
+import os
 import re
 import shutil
 import tempfile
@@ -14,24 +17,33 @@ from pathlib import Path
 
 import nbformat
 
-from tplib.course import cells
+from tplib.course import cells, grader
 from tplib.course.assignment import POINTS, course_notebook
 
 ASSIGNMENT = "tp_shaders"
 #: notebooks numbered below this are the lab (graded); from it on, going further (no points)
 GOING_FURTHER = 10
 WRITTEN = ("nbgrader_config.py", "README.md", f"source/{ASSIGNMENT}")
+#: seconds a cell may run in autograde (the lab's cells render with OpenGL on the CPU)
+CELL_TIMEOUT = 600.0
 
 CONFIG = '''\
 """nbgrader's configuration of the TP Shaders course (written by python -m tplib release)."""
+from tplib.course.autograde import PREPROCESSORS
+
 c = get_config()  # noqa: F821 (nbgrader provides it)
 
 c.CourseDirectory.course_id = "tp_shaders"
 # an answer cell keeps the student's code as shipped: its solution region (### BEGIN/END
 # SOLUTION, empty) is replaced by an empty stub, not by "raise NotImplementedError()"
-c.ClearSolutions.code_stub = {"python": ""}
-# the lab's cells render with OpenGL on the CPU when the hub has no GPU: give each cell time
-c.Execute.timeout = 600
+c.ClearSolutions.code_stub = {{"python": ""}}
+# autograde runs the notebook (a dead kernel or a stuck cell stops it there, not the whole
+# notebook), then grades each question from its answer cell's text, outside the kernel
+c.Autograde.autograde_preprocessors = PREPROCESSORS
+# seconds a cell may run (the lab's cells render with OpenGL on the CPU when there is no GPU)
+c.Execute.timeout = {cell_timeout:g}
+# seconds the grading of one question may take
+c.CleanGrades.timeout = {question_timeout:g}
 '''
 
 README = '''\
@@ -59,8 +71,19 @@ The teacher's answer document: `python -m tplib key --out KEY_DIR` (outside this
 
 
 def lab_notebooks(folder: Path) -> list[Path]:
-    """The numbered notebooks ``NN_name.ipynb`` of ``folder``, in order."""
-    return sorted(p for p in folder.glob("*.ipynb") if re.match(r"\d\d_", p.name))
+    """The numbered notebooks ``NN_name.ipynb`` of ``folder``, in order.
+
+    Raises
+    ------
+    ValueError
+        One of them is a folder, not a file.
+    """
+    found = sorted(p for p in folder.glob("*.ipynb") if re.match(r"\d\d_", p.name))
+    folders = [p.name for p in found if not p.is_file()]
+    if folders:
+        raise ValueError(f"{', '.join(folders)} in {folder}: a folder, not a notebook; rename "
+                         "it or move it out")
+    return found
 
 
 def checkout_notebooks() -> Path:
@@ -90,8 +113,122 @@ def _check_questions(found: dict[str, list[str]]) -> None:
             f"{', '.join(f'{q} in {names}' for q, names in twice.items()) or 'none'}")
 
 
+class ReleaseError(ValueError):
+    """The release did not happen: the message says why; the course is as it was."""
+
+
+#: the list of what a release wrote (relative path: sha256), kept in the course folder so
+#: that the next release rewrites those files only
+MANIFEST = ".tplib-release.json"
+
+
+def _digest(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def _read_notebook(path: Path, graded: bool):
+    """The lab notebook ``path`` and its course version, or a ReleaseError naming it."""
+    try:
+        nb = nbformat.read(path, as_version=4)
+    except (ValueError, nbformat.reader.NotJSONError) as exc:  # not JSON, or not a notebook
+        raise ReleaseError(f"{path.name} is not a notebook ({str(exc).splitlines()[0][:120]}): "
+                           "fix or remove it") from None
+    except OSError as exc:
+        raise ReleaseError(f"{path.name} cannot be read: {exc.strerror}") from None
+    for cell in nb.cells:
+        question = cells.question(cell)
+        if question and graded and question not in POINTS:
+            raise ReleaseError(f"{path.name}: an exercise cell is tagged {question}, which is "
+                               f"no question of the lab ({', '.join(POINTS)})")
+    return nb, course_notebook(nb, path.name, graded=graded)
+
+
+def _refuse_links(dest: Path) -> None:
+    for part in (*WRITTEN, "source", MANIFEST):
+        path = dest / part
+        if path.is_symlink():
+            raise ReleaseError(f"{path} is a symbolic link (to {os.readlink(path)}): a release "
+                               "writes only into the course's own folders; replace the link "
+                               "by a folder, or release into another course folder")
+
+
+def _not_written(dest: Path) -> list[str]:
+    """What is in the release's places (:data:`WRITTEN`) that the last release did not write,
+    or that was changed since."""
+    try:
+        wrote = json.loads((dest / MANIFEST).read_text(encoding="utf-8"))["files"]
+    except (OSError, ValueError, KeyError, TypeError):
+        wrote = {}
+    foreign = []
+    for part in WRITTEN:
+        path = dest / part
+        files = ([p for p in sorted(path.rglob("*")) if not p.is_dir()] if path.is_dir()
+                 else [path] if path.exists() else [])
+        for file in files:
+            rel = file.relative_to(dest).as_posix()
+            if rel not in wrote or file.is_symlink() or _digest(file) != wrote[rel]:
+                foreign.append(rel)
+    return foreign
+
+
+def _stage(dest: Path, made: dict, config: str, readme: str, staged: dict) -> None:
+    """Write everything beside its place (same folder: same filesystem, so that the swap is a
+    rename), filling ``staged``: ``{part of WRITTEN: its staged copy}``."""
+    for part in WRITTEN:
+        parent = (dest / part).parent
+        parent.mkdir(parents=True, exist_ok=True)
+        tmp = Path(tempfile.mkdtemp(dir=parent, prefix=".release-new-"))
+        staged[part] = tmp / Path(part).name
+    staged_config, staged_readme = staged["nbgrader_config.py"], staged["README.md"]
+    staged_config.write_text(config, encoding="utf-8")
+    staged_readme.write_text(readme, encoding="utf-8")
+    target = staged[f"source/{ASSIGNMENT}"]
+    target.mkdir()
+    for name, nb in made.items():
+        nbformat.validate(nb)
+        nbformat.write(nb, target / name)
+
+
+def _swap(dest: Path, staged: dict[str, Path]) -> list[Path]:
+    """Move each staged part into its place, the old one aside (beside its staged copy); on any
+    error, put every old part back and raise.  Returns the old parts, now aside (the caller
+    deletes them)."""
+    done: list[list] = []  # [place, aside or None, new, moved in]
+    try:
+        for part, new in staged.items():
+            place = dest / part
+            step = [place, None, new, False]
+            done.append(step)
+            if place.exists() or place.is_symlink():
+                step[1] = new.parent / (".old-" + place.name)
+                place.rename(step[1])
+            new.rename(place)
+            step[3] = True
+    except OSError:
+        for place, aside, new, moved in reversed(done):
+            if moved:
+                place.rename(new)
+            if aside is not None:
+                aside.rename(place)
+        raise
+    return [aside for _, aside, _, _ in done if aside is not None]
+
+
+def _write_manifest(dest: Path) -> None:
+    files = {}
+    for part in WRITTEN:
+        path = dest / part
+        for file in ([p for p in sorted(path.rglob("*")) if p.is_file()] if path.is_dir()
+                     else [path]):
+            files[file.relative_to(dest).as_posix()] = _digest(file)
+    tmp = dest / (MANIFEST + ".new")
+    tmp.write_text(json.dumps({"files": files}, indent=1, sort_keys=True), encoding="utf-8")
+    os.replace(tmp, dest / MANIFEST)
+
+
 def release(dest, lang: str = "en", *, force: bool = False, notebooks=None,
-            only=None) -> list[Path]:
+            only=None, cell_timeout: float = CELL_TIMEOUT,
+            question_timeout: float = grader.TIMEOUT) -> list[Path]:
     """Write the nbgrader course directory ``dest``.
 
     Parameters
@@ -101,14 +238,19 @@ def release(dest, lang: str = "en", *, force: bool = False, notebooks=None,
     lang : str
         ``"en"``; French notebooks are a later issue.
     force : bool
-        Rewrite what a release writes (``nbgrader_config.py``, ``README.md``,
-        ``source/tp_shaders/``) in a non-empty ``dest``; the gradebook and the students'
-        folders stay.
+        Rewrite what the last release wrote (``nbgrader_config.py``, ``README.md``,
+        ``source/tp_shaders/``, as its list :data:`MANIFEST` has them) in a non-empty
+        ``dest``; the gradebook and the students' folders stay.  Everything is written beside
+        its place first, then swapped in: on any error the course is as it was.
     notebooks : path, optional
         The lab's notebooks folder (default: the checkout's ``notebooks/``).
     only : iterable of str, optional
         Release only the notebooks whose names start with these prefixes (``["02"]``), without
         checking that every question is there (a short course, or a test).
+    cell_timeout : float
+        Seconds a cell may run in ``nbgrader autograde`` (``c.Execute.timeout``).
+    question_timeout : float
+        Seconds the grading of one question may take (``c.CleanGrades.timeout``).
 
     Returns
     -------
@@ -117,14 +259,20 @@ def release(dest, lang: str = "en", *, force: bool = False, notebooks=None,
 
     Raises
     ------
-    ValueError
-        ``lang`` is not ``"en"``, or a question has no exercise cell or more than one.
+    ReleaseError
+        (a ValueError) ``lang`` is not ``"en"``; a notebook is not one (named); a question has
+        no exercise cell, more than one, or is not one of Q1-Q12; ``dest`` holds, in the
+        release's places, files the last release did not write, or links; writing failed
+        (the course is as it was).
     FileExistsError
         ``dest`` is not empty and ``force`` is False.
     """
     if lang != "en":
-        raise ValueError(f"--lang {lang}: not yet; the course is released in English only "
-                         "(French notebooks are a later issue): use --lang en")
+        raise ReleaseError(f"--lang {lang}: not yet; the course is released in English only "
+                           "(French notebooks are a later issue): use --lang en")
+    for name, value in (("cell_timeout", cell_timeout), ("question_timeout", question_timeout)):
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not value > 0:
+            raise ReleaseError(f"{name} must be a number of seconds > 0, got {value!r}")
     dest = Path(dest)
     if dest.exists() and not dest.is_dir():
         raise FileExistsError(f"{dest} is a file: choose a folder for the course")
@@ -138,36 +286,42 @@ def release(dest, lang: str = "en", *, force: bool = False, notebooks=None,
         only = tuple(only)
         sources = [p for p in sources if p.name.startswith(only)]
     if not sources:
-        raise ValueError(f"no notebook NN_name.ipynb to release in {folder}")
+        raise ReleaseError(f"no notebook NN_name.ipynb to release in {folder}")
     made, found = {}, {}
     for path in sources:
-        nb = nbformat.read(path, as_version=4)
         graded = int(path.name[:2]) < GOING_FURTHER
-        made[path.name] = course_notebook(nb, path.name, graded=graded)
+        nb, made[path.name] = _read_notebook(path, graded)
         for cell in nb.cells:
             if graded and cells.question(cell):
                 found.setdefault(cells.question(cell), []).append(path.name)
     if only is None:
         _check_questions(found)
-    dest.mkdir(parents=True, exist_ok=True)
-    # everything is written beside dest first, then moved in: an error leaves dest as it was
-    with tempfile.TemporaryDirectory(dir=dest, prefix=".release-") as tmp:
-        staged = Path(tmp)
-        (staged / "nbgrader_config.py").write_text(CONFIG, encoding="utf-8")
-        total = sum(POINTS[q] for q in found)
-        (staged / "README.md").write_text(README.format(
-            points=f"{total:g} points in all, {POINTS['q01']:g} each"), encoding="utf-8")
-        target = staged / "source" / ASSIGNMENT
-        target.mkdir(parents=True)
-        for name, nb in made.items():
-            nbformat.validate(nb)
-            nbformat.write(nb, target / name)
-        for part in WRITTEN:
-            old = dest / part
-            if old.is_dir():
-                shutil.rmtree(old)
-            elif old.exists():
-                old.unlink()
-            old.parent.mkdir(parents=True, exist_ok=True)
-            (staged / part).rename(old)
+    if dest.is_dir():
+        _refuse_links(dest)
+        foreign = _not_written(dest)
+        if foreign:
+            raise ReleaseError(
+                f"{dest}: {', '.join(foreign[:6])}{' ...' if len(foreign) > 6 else ''} "
+                f"{'was' if len(foreign) == 1 else 'were'} not written by the last release, "
+                "or changed since: a release rewrites only its own files. Move "
+                f"{'it' if len(foreign) == 1 else 'them'} out of the way (or into another "
+                "folder) and release again; nothing was changed")
+    total = sum(POINTS[q] for q in found)
+    config = CONFIG.format(cell_timeout=cell_timeout, question_timeout=question_timeout)
+    readme = README.format(points=f"{total:g} points in all, {POINTS['q01']:g} each")
+    staged: dict[str, Path] = {}
+    try:
+        dest.mkdir(parents=True, exist_ok=True)
+        _stage(dest, made, config, readme, staged)
+        aside = _swap(dest, staged)
+    except OSError as exc:
+        raise ReleaseError(f"the release could not write into {dest} "
+                           f"({exc.strerror or exc}: {exc.filename or ''}); the course is as "
+                           "it was") from None
+    finally:
+        for new in staged.values():
+            shutil.rmtree(new.parent, ignore_errors=True)  # the staging folders: ours
+    _write_manifest(dest)
+    for old in aside:  # the last release's files, checked against its manifest above
+        shutil.rmtree(old.parent, ignore_errors=True)
     return [dest / "source" / ASSIGNMENT / name for name in made]
