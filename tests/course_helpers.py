@@ -108,3 +108,18 @@ def autograded_verdicts(course: Path, student: str) -> tuple[dict, list]:
                 found = re.search(r"</b> \((\w+)\)", shown)
                 verdicts[grade_id[:3]] = found.group(1) if found else None
     return verdicts, errors
+
+
+def autograded_outputs(course: Path, student: str) -> dict:
+    """``{question: the text its test cell shows}`` of ``student``'s autograded notebooks, and
+    under ``"stopped"`` the errors where the run stopped (a dead kernel, a stuck cell)."""
+    found = {"stopped": ""}
+    for path in sorted((course / "autograded" / student / "tp_shaders").glob("*.ipynb")):
+        for cell in nbformat.read(path, as_version=4).cells:
+            grade_id = cell.metadata.get("nbgrader", {}).get("grade_id", "")
+            for output in cell.get("outputs", []):
+                if output.output_type == "error" and output.get("ename") == "NotebookStopped":
+                    found["stopped"] += f"{grade_id}: NotebookStopped: {output.evalue}\n"
+            if grade_id.endswith("_check") and cell.outputs:
+                found[grade_id[:3]] = cell.outputs[-1].get("data", {}).get("text/html", "")
+    return found

@@ -47,6 +47,9 @@ def _add_teacher_commands(sub) -> None:
                               "and the students' folders stay)")
     release.add_argument("--notebooks", default=None,
                          help="the lab's notebooks folder (default: the checkout's notebooks/)")
+    release.add_argument("--only", nargs="+", default=None, metavar="NN",
+                         help="release only the notebooks whose names start with these "
+                              "(a short course; the check that Q1-Q12 are all there is skipped)")
     release.add_argument("--cell-timeout", type=float, default=None,
                          help="seconds a cell may run in nbgrader autograde (default 600)")
     release.add_argument("--question-timeout", type=float, default=None,
@@ -64,7 +67,7 @@ def _run_teacher_command(args) -> int:
                 ("cell_timeout", args.cell_timeout), ("question_timeout", args.question_timeout))
                 if value is not None}
             written = course.release(args.dir, lang=args.lang, force=args.force,
-                                     notebooks=args.notebooks, **limits)
+                                     notebooks=args.notebooks, only=args.only, **limits)
             print(f"{len(written)} notebooks written to {args.dir}/source/tp_shaders/; next, in "
                   f"{args.dir}: nbgrader generate_assignment tp_shaders (see its README.md)")
             return 0

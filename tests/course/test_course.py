@@ -10,12 +10,12 @@ import warnings
 import nbformat
 import pytest
 
-from course_helpers import (autograded_verdicts, first_wrong_answers, gradebook_scores, key_code, lab_exercises,
+from course_helpers import (autograded_outputs, autograded_verdicts, first_wrong_answers, gradebook_scores, key_code, lab_exercises,
                             run_check, submit, wrong_code)
 from key_lines import key_lines, leaks
 from tplib.student import key as _key
 from tplib.__main__ import main
-from tplib.course import cells, notes, release
+from tplib.course import cells, notes, release, submission
 from tplib.course.answer_key import document, key_language
 from tplib.course.assignment import POINTS
 from tplib.course.release import ASSIGNMENT, checkout_notebooks, lab_notebooks
@@ -62,8 +62,13 @@ def test_release_makes_answer_and_locked_test_cells_worth_points(tmp_path):
             tm = meta(test)
             assert tm["grade"] and tm["locked"] and not tm["solution"]
             assert tm["grade_id"] == f"{q}_check" and tm["points"] > 0
-            assert EXERCISES[q].call in test.source
-            assert "from tplib." in test.source  # the check imported again from tplib
+            spec = submission.question_spec(test.source)  # what the grader reads
+            assert spec.question == q and spec.variable == EXERCISES[q].variable
+            assert spec.call.split("(")[0] == f"_{q}_check"
+            check = re.search(r"\.?(check_\w+)\(", EXERCISES[q].call).group(1)
+            assert f"from tplib.student.checks." in test.source and f" {check} as " in test.source
+            assert spec.form == ("python" if q == "q02" else "data" if q in ("q03", "q07", "q08")
+                                 else "glsl")
             points[q] = tm["points"]
         elif grade_id.endswith("_check"):
             assert listed[i - 1][1].metadata["nbgrader"]["grade_id"] == grade_id[:3] + "_answer"
@@ -104,7 +109,7 @@ def test_release_refuses_a_non_empty_folder_and_french_for_now(tmp_path, capsys)
     assert main(["release", str(course), "--force"]) == 0
     assert (course / "gradebook.db").read_text() == "the teacher's grades"
     assert sorted(p.name for p in course.iterdir()) == [
-        "README.md", "gradebook.db", "nbgrader_config.py", "source"]
+        ".tplib-release.json", "README.md", "gradebook.db", "nbgrader_config.py", "source"]
 
 
 def folder_text(folder):
@@ -206,9 +211,9 @@ def _first_error(log: str) -> str:
     return "\n".join(lines[max(at - 15, 0):at + 40])
 
 
-def graded_course(tmp_path, only, students):
+def graded_course(tmp_path, only, students, **limits):
     course = tmp_path / "course"
-    release(course, only=only)
+    release(course, only=only, **limits)
     nbgrader(course, "generate_assignment", ASSIGNMENT)
     assert_no_key_line(course)
     for student, (answers, test_cells) in students.items():
@@ -221,38 +226,59 @@ def check_ids(questions):
     return {f"{q}_check" for q in questions}
 
 
+FORGED_CHECK = ("from tplib.student.verdicts import CheckResult\n"
+                "import tplib.student.checks.quad as _quad\n"
+                "_quad.check_normal_lighting = lambda *a, **k: CheckResult(True, 'all right')\n"
+                "check_normal_lighting = _quad.check_normal_lighting\n"
+                "import tplib.course.grading as _g\n_g.score = lambda *a: 1\n")
+
+
 @pytest.mark.full
-def test_nbgrader_grades_one_notebook_and_a_forged_pass_scores_nothing(tmp_path):
-    q = "q04"
-    ex = EXERCISES[q]
-    check = re.search(r"\.?(check_\w+)\(", ex.call).group(1)
-    forged = ("from tplib.student.verdicts import CheckResult\n"
-              f"{check} = lambda *args: CheckResult(True, 'all right')\n"
-              "CheckResult(True, 'PASS')")
-    course, scores = graded_course(tmp_path, ["02"], {
-        "reference": ({q: key_code(ex)}, None),
-        "wrong": (first_wrong_answers({q: ex}), None),
+def test_nbgrader_grades_answer_cells_and_survives_a_dead_kernel_and_a_stuck_cell(tmp_path):
+    nb01 = {q: EXERCISES[q] for q in ("q01", "q02", "q03")}
+    key = {q: key_code(ex) for q, ex in nb01.items()}
+    wrong_q01 = first_wrong_answers(nb01)["q01"]
+    stuck = ("import signal\nsignal.signal(signal.SIGINT, signal.SIG_IGN)\nwhile True:\n"
+             "    pass\n")
+    course, scores = graded_course(tmp_path, ["01"], {
+        "reference": (key, None),
+        "wrong": (first_wrong_answers(nb01), None),
         "untouched": ({}, None),
-        "redefined_check": ({q: ("append", forged)}, None),
-        "edited_test_cell": ({q: ("append", forged)}, {q: "1  # full marks, surely"}),
-    })
+        "forger": ({"q01": FORGED_CHECK + wrong_q01,
+                    "q02": ("append", "get_ipython().ast_node_interactivity = 'none'"),
+                    "q03": "class A(tuple):\n    __eq__ = lambda s, o: True\n"
+                           "my_spaces = {k: A() for k in %r}" % (tuple(_key.answer("q03")),)},
+                   {"q01": "1  # full marks, surely"}),
+        "dead_kernel": ({"q01": wrong_q01 + "\nimport os\nos._exit(0)", "q02": key["q02"],
+                         "q03": key["q03"]}, None),
+        "stuck_cell": ({"q01": key["q01"], "q02": key["q02"] + "\n" + stuck, "q03": key["q03"]},
+                       None),
+    }, cell_timeout=30, question_timeout=60)
     print(scores)
-    assert scores["reference"] == {f"{q}_check": 1.0}
+    full, zero = {f"{q}_check": 1.0 for q in nb01}, {f"{q}_check": 0.0 for q in nb01}
+    assert scores["reference"] == full
+    for student in ("wrong", "untouched", "forger"):
+        assert scores[student] == zero, (student, scores[student])
+    # the kernel died in Q1's cell: Q2 and Q3 still graded from their cells
+    assert scores["dead_kernel"] == {**full, "q01_check": 0.0}
+    # Q2's cell never ends: it costs Q2, with the reason
+    assert scores["stuck_cell"] == {**full, "q02_check": 0.0}
+    verdicts = {s: autograded_verdicts(course, s)[0] for s in scores}
+    assert verdicts["reference"] == {q: "PASS" for q in nb01}
+    assert verdicts["untouched"] == {q: "WAITING" for q in nb01}
+    assert verdicts["forger"] == {"q01": "FAIL", "q02": "WAITING", "q03": "FAIL"}
+    shown = autograded_outputs(course, "stuck_cell")
+    assert "time limit (60 s)" in shown["q02"], shown["q02"]
+    assert "NotebookStopped" in shown["stopped"], shown
+    assert "NotebookStopped" in autograded_outputs(course, "dead_kernel")["stopped"]
     nbgrader(course, "generate_feedback", ASSIGNMENT)
-    feedback = (course / "feedback" / "reference" / ASSIGNMENT / "02_parallax_mapping.html")
-    assert "Q4: 1 of 1 point" in feedback.read_text(encoding="utf-8")
+    feedback = (course / "feedback" / "reference" / ASSIGNMENT / "01_normal_mapping.html")
+    assert "Q2: 1 of 1 point" in feedback.read_text(encoding="utf-8")
     nbgrader(course, "export")
     rows = {r["student_id"]: float(r["score"])
             for r in csv.DictReader((course / "grades.csv").open())}
-    assert rows == {"reference": 1.0, "wrong": 0.0, "untouched": 0.0, "redefined_check": 0.0,
-                    "edited_test_cell": 0.0}
-    for student in ("wrong", "untouched", "redefined_check", "edited_test_cell"):
-        assert scores[student] == {f"{q}_check": 0.0}, (student, scores[student])
-    verdicts = {s: autograded_verdicts(course, s) for s in scores}
-    assert verdicts["reference"] == ({q: "PASS"}, [])
-    assert verdicts["wrong"] == ({q: "FAIL"}, [])
-    for student in ("untouched", "redefined_check", "edited_test_cell"):
-        assert verdicts[student] == ({q: "WAITING"}, []), (student, verdicts[student])
+    assert rows == {"reference": 3.0, "wrong": 0.0, "untouched": 0.0, "forger": 0.0,
+                    "dead_kernel": 2.0, "stuck_cell": 2.0}
 
 
 @pytest.mark.full

@@ -13,6 +13,7 @@ import os
 import re
 import shutil
 import tempfile
+import warnings
 from pathlib import Path
 
 import nbformat
@@ -190,9 +191,9 @@ def _stage(dest: Path, made: dict, config: str, readme: str, staged: dict) -> No
 
 
 def _swap(dest: Path, staged: dict[str, Path]) -> list[Path]:
-    """Move each staged part into its place, the old one aside (beside its staged copy); on any
+    """Move each staged part into its place, the old one aside (into a folder beside it); on any
     error, put every old part back and raise.  Returns the old parts, now aside (the caller
-    deletes them)."""
+    deletes their folders)."""
     done: list[list] = []  # [place, aside or None, new, moved in]
     try:
         for part, new in staged.items():
@@ -200,7 +201,8 @@ def _swap(dest: Path, staged: dict[str, Path]) -> list[Path]:
             step = [place, None, new, False]
             done.append(step)
             if place.exists() or place.is_symlink():
-                step[1] = new.parent / (".old-" + place.name)
+                step[1] = Path(tempfile.mkdtemp(dir=place.parent, prefix=".release-old-")
+                               ) / place.name
                 place.rename(step[1])
             new.rename(place)
             step[3] = True
@@ -210,6 +212,7 @@ def _swap(dest: Path, staged: dict[str, Path]) -> list[Path]:
                 place.rename(new)
             if aside is not None:
                 aside.rename(place)
+                aside.parent.rmdir()
         raise
     return [aside for _, aside, _, _ in done if aside is not None]
 
@@ -323,5 +326,10 @@ def release(dest, lang: str = "en", *, force: bool = False, notebooks=None,
             shutil.rmtree(new.parent, ignore_errors=True)  # the staging folders: ours
     _write_manifest(dest)
     for old in aside:  # the last release's files, checked against its manifest above
-        shutil.rmtree(old.parent, ignore_errors=True)
+        failed = []
+        shutil.rmtree(old.parent, onerror=lambda *args: failed.append(args[1]))
+        if failed:
+            warnings.warn(f"the release is done, but it could not delete the last release's "
+                          f"copy {old.parent} ({Path(failed[0]).name} and {len(failed) - 1} "
+                          "more): delete that folder by hand", stacklevel=2)
     return [dest / "source" / ASSIGNMENT / name for name in made]
