@@ -183,6 +183,8 @@ def test_each_wrong_answer_of_the_notes_fails_its_check(question, index):
     wrong = notes.wrong_answers(question)[index]
     result = run_check(EXERCISES[question], wrong_code(EXERCISES[question], wrong))
     assert not result.passed and result.verdict == "FAIL", (question, wrong.name, result)
+    # the misconception the note names is the one the check recognises in what it does
+    assert result.misconception == wrong.misconception, (question, wrong.name, result)
 
 
 # ---- real nbgrader: release, generate_assignment, submissions, autograde, the gradebook

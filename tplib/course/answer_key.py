@@ -13,7 +13,7 @@ from textwrap import dedent
 
 from tplib.student import key as _key
 from tplib.course.assignment import POINTS
-from tplib.course.notes import WRONG, note, notes_dir, sections
+from tplib.course.notes import WRONG, note, notes_dir, sections, strip_ids
 
 LANGUAGE = {".glsl": "glsl", ".py": "python", ".json": "json"}
 
@@ -55,7 +55,7 @@ def document(questions=None) -> str:
              "all (`tplib/course/assignment.py`, POINTS).\n"]
     for q in questions:
         title = f"# Q{int(q[1:])}"
-        found = sections(note(q)) if have_notes else {}
+        found = sections(strip_ids(note(q))) if have_notes else {}
         parts.append("#" + (found.get("") or title).lstrip() + "\n")
         parts.append(f"### The answer ({POINTS[q]:g} point{'s' if POINTS[q] != 1 else ''})\n\n"
                      + _answer_block(q) + "\n")

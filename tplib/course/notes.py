@@ -46,15 +46,26 @@ def sections(text: str) -> dict[str, str]:
     return found
 
 
+#: a wrong answer's heading: ``### name {#misconception_id}`` (the id is optional)
+_HEADING = re.compile(r"^(.*?)\s*(?:\{#(\w+)\})?\s*$")
+
+
 @dataclass(frozen=True)
 class WrongAnswer:
-    """One typical wrong answer of a note: its name, language (``glsl`` or ``python``), code
-    and what the note says of it."""
+    """One typical wrong answer of a note: its name, language (``glsl`` or ``python``), code,
+    what the note says of it, and the misconception id its check's FAIL carries (None: the
+    note gives none)."""
 
     name: str
     language: str
     code: str
     comment: str
+    misconception: str | None = None
+
+
+def strip_ids(text: str) -> str:
+    """``text`` without the ``{#id}`` of its wrong answers' headings (the answer document)."""
+    return re.sub(r"^(### .*?)\s*\{#\w+\}[ \t]*$", r"\1", text, flags=re.M)
 
 
 def wrong_answers(question: str) -> list[WrongAnswer]:
@@ -68,13 +79,14 @@ def wrong_answers(question: str) -> list[WrongAnswer]:
     body = sections(note(question)).get(WRONG, "")
     found = []
     for block in re.split(r"^### ", body, flags=re.M)[1:]:
-        name, _, rest = block.partition("\n")
+        heading, _, rest = block.partition("\n")
+        name, misconception = _HEADING.match(heading).groups()
         fence = _FENCE.search(rest)
         if fence is None:
             raise ValueError(f"teacher/notes/{question}.md: the wrong answer {name!r} has no "
                              "fenced code block (```glsl or ```python)")
         found.append(WrongAnswer(name.strip(), fence.group(1), fence.group(2).rstrip("\n"),
-                                 rest[fence.end():].strip()))
+                                 rest[fence.end():].strip(), misconception))
     if not found:
         raise ValueError(f"teacher/notes/{question}.md has no '### name' under '## {WRONG}'")
     return found

@@ -61,15 +61,22 @@ class CheckResult(Shown):
     waiting : bool
         True when the answer is the shipped placeholder (nothing written yet): neither pass
         nor fail.  Made by :func:`waiting`.
+    misconception : str or None
+        On a FAIL, the id of the mistake the check recognised in what the answer does (the
+        ids of the teacher's notes, ``teacher/notes/qNN.md``); None when it names none.  The
+        class report counts the class's wrong answers by it.
     """
 
     passed: bool
     message: str
     waiting: bool = False
+    misconception: str | None = None
 
     def __post_init__(self):
         if self.passed and self.waiting:
             raise ValueError("a check result is passed or waiting, not both")
+        if self.misconception is not None and (self.passed or self.waiting):
+            raise ValueError("only a FAIL names a misconception")
 
     def __bool__(self) -> bool:
         return self.passed

@@ -137,12 +137,13 @@ def check_case_index(code) -> CheckResult:
         _("the bit order is reversed: your corner 0 lands on the highest bit of cube_case, "
           "corner 7 on the lowest"): _cases(volume, bit=lambda c: 7 - c),
     }
-    for hint, case in wrong.items():
+    for (hint, case), misconception in zip(wrong.items(), (
+            "corner_at_zero_outside", "bits_inverted", "bit_order_reversed")):
         records = _records(case)
         if len(got) == len(records) and (got == records).all():
             return CheckResult(False, _("your records are not the lab's ({got} triangles, the "
                                         "lab's {right}).\nhint: {hint}.").format(
-                got=len(got), right=len(right), hint=hint))
+                got=len(got), right=len(right), hint=hint), misconception=misconception)
     return CheckResult(False, _("{got} triangles listed where the lab lists {right}; {where}\n"
                                 "hint: one bit per corner: corner c (CORNER[c]) sets bit c of "
                                 "cube_case when its density, read with texelFetch, is "
@@ -215,7 +216,8 @@ def check_slice_layer(code) -> CheckResult:
             return CheckResult(False, _("right or not for the one instanced draw, your code "
                                         "never reads slice_offset, so the loop of glDrawArrays "
                                         "(one slice per draw, gl_InstanceID = 0 each time) "
-                                        "cannot choose its slice."))
+                                        "cannot choose its slice."),
+                               misconception="slice_offset_unread")
         return error
     n = SLICE_CELLS + 1
     z = np.arange(n) / SLICE_CELLS
@@ -227,12 +229,17 @@ def check_slice_layer(code) -> CheckResult:
                 k=k, what=_("slice {m:.0f}").format(m=m) if abs(m - round(m)) < 1e-2
                 and 0 <= round(m) < n else _("nothing"))
                 for k, m in enumerate(held / (100.0 / SLICE_CELLS)))
+            written = volume[0, 0, :] != 0  # a quad one slice on misses layer 0
+            own = np.isclose(held, 100.0 * z, atol=1e-3)
+            misconception = ("all_in_layer_0" if np.allclose(volume[0, 0, 1:], 0) else
+                             "off_by_one_slice" if not written[0] and own[1:-1].all()
+                             else None)
             hint = (_("every quad writes layer 0, whichever slice it is")
                     if np.allclose(volume[0, 0, 1:], 0) else
                     _("a layer was never written: quad number i must write slice i, from 0 to "
                       "{last}").format(last=n - 1))
             return CheckResult(False, _("{way}: {said}.\nhint: {hint}.").format(
-                way=way, said=said, hint=hint))
+                way=way, said=said, hint=hint), misconception=misconception)
     return answers.passed("q06", _("every layer k of the {n}³ texture holds slice k, for one "
                                    "instanced draw and for the loop of draws.").format(n=n))
 
@@ -299,7 +306,8 @@ def check_texture_units(answer, pass_name: str = "list_triangles", *,
                                     "the uniform declarations of the pass's listing.").format(
             pass_name=pass_name, names=", ".join(sorted(truth)),
             missing=_("; you left out {names}").format(names=", ".join(missing)) if missing else "",
-            extra=_("; it has no sampler {names}").format(names=", ".join(extra)) if extra else ""))
+            extra=_("; it has no sampler {names}").format(names=", ".join(extra)) if extra else ""),
+            misconception="sampler_left_out" if missing else None)
     for name, unit in answer.items():
         if not isinstance(unit, (int, np.integer)) or isinstance(unit, bool):
             return CheckResult(False, _("{name}: a texture unit is an int (0, 1, ...), got "
@@ -310,13 +318,16 @@ def check_texture_units(answer, pass_name: str = "list_triangles", *,
     right = sum(answer[n] == u for n, u in truth.items())
     if right < len(truth):
         swapped = sorted(answer.values()) == sorted(truth.values())
+        misconception = ("two_units_swapped" if swapped and right == len(truth) - 2 else
+                         "units_in_declaration_order"
+                         if [answer[n] for n in truth] == list(range(len(truth))) else None)
         return CheckResult(False, _("{right} of {total} samplers right{swapped}.\nhint: run "
                                     "bound_textures() and match each unit's texture with the "
                                     "sampler that means it (its type, and the size its "
                                     "comment gives).").format(
             right=right, total=len(truth),
             swapped=_(": the units are the pass's, two units swapped") if swapped and
-            right == len(truth) - 2 else ""))
+            right == len(truth) - 2 else ""), misconception=misconception)
     return answers.passed("q07", _("{pass_name}: {units} — what the live program reports.")
                           .format(pass_name=pass_name, units=", ".join(
                               _("{name} reads unit {unit}").format(name=n, unit=u)

@@ -52,6 +52,10 @@ _NORMAL_MISTAKES = {
 }
 
 
+#: the misconception each of :data:`_NORMAL_MISTAKES` is, in order (teacher/notes/q01.md)
+_NORMAL_MISCONCEPTIONS = ("no_decode", "light_in_world_space", "normal_not_normalised")
+
+
 def _normal_pictures_gl(ctx, codes):
     out = []
     for view in NORMAL_VIEWS:
@@ -102,7 +106,8 @@ def check_normal_lighting(code) -> CheckResult:
                                      "it (shading, not a cast shadow).")
     for k, hint in enumerate(_NORMAL_MISTAKES, start=2):
         if all(_same_picture(view[0], view[k]) for view in pictures):
-            return CheckResult(False, f"your picture is not the lab's.\nhint: {hint}.")
+            return CheckResult(False, f"your picture is not the lab's.\nhint: {hint}.",
+                               misconception=_NORMAL_MISCONCEPTIONS[k - 2])
     worst = max(float(np.abs(view[0] - view[1]).mean()) for view in pictures)
     return CheckResult(False, f"your picture differs from the lab's by {worst * 255:.0f}/255 on "
                               "average.\nhint: read the normal from normal_tex at uv, turn "
@@ -176,7 +181,8 @@ def _student_frames(student, positions, uvs):
                     "and B from the equations, with E1, E2, dUV1 and dUV2."))
             if answer is None:
                 return None, None, CheckResult(False, _("your function returned None: end it "
-                                                        "with return T, B."))
+                                                        "with return T, B."),
+                                               misconception="returned_none")
             tan, bit = (np.asarray(v, dtype=np.float64) for v in answer)
         except NotImplementedError:  # the shipped stub
             return None, None, answers.waiting("q02")
@@ -230,23 +236,25 @@ def check_tangent_frame(student) -> CheckResult:
                               answer=_("The formula: {formula}").format(formula=FORMULA))
     if (close(tan, ref_b) or close(tan, -ref_b)) and (close(bit, ref_t) or close(bit, -ref_t)):
         return CheckResult(False, _("your T is the bitangent and your B the tangent: ΔU and ΔV "
-                                    "are swapped (ΔU goes with T, ΔV with B)."))
+                                    "are swapped (ΔU goes with T, ΔV with B)."),
+                           misconception="uv_swapped")
     if close(tan, -ref_t) and close(bit, -ref_b):
         return CheckResult(False, _("right direction, wrong sign: the determinant is "
-                                    "ΔU1·ΔV2 − ΔU2·ΔV1 (in this order)."))
+                                    "ΔU1·ΔV2 − ΔU2·ΔV1 (in this order)."),
+                           misconception="determinant_sign")
     unit_t = ref_t / np.linalg.norm(ref_t, axis=1, keepdims=True)
     unit_b = ref_b / np.linalg.norm(ref_b, axis=1, keepdims=True)
     if close(tan, unit_t) and close(bit, unit_b):
         return CheckResult(False, _(
             "right directions, but you normalised T and B: return them as the equations give "
             "them (on the lab's first triangle T = (2, 0, 0)); the vertex shader normalises "
-            "them after the model matrix."))
+            "them after the model matrix."), misconception="normalised")
     det = np.array([(t[1] - t[0])[0] * (t[2] - t[0])[1] - (t[2] - t[0])[0] * (t[1] - t[0])[1]
                     for t in uvs])
     if close(tan, ref_t * det[:, None]) and close(bit, ref_b * det[:, None]):
         return CheckResult(False, _("you forgot to divide by the determinant of the 2 × 2 "
                                     "system (on the lab's quad it is 1, so test other "
-                                    "triangles too)."))
+                                    "triangles too)."), misconception="no_determinant")
     wrong = "T and B" if not (close(tan, ref_t) or close(bit, ref_b)) else (
         "T" if not close(tan, ref_t) else "B")
     return CheckResult(False, _(
@@ -357,7 +365,8 @@ def check_parallax_offset(code: str) -> CheckResult:
         return CheckResult(False, _(
             "your offset moves the point the pixel reads the wrong way. The eye's ray goes down "
             "into the surface, away from the eye: which way along the surface does it travel, "
-            "compared with viewDir.xy, which points towards the eye?"))
+            "compared with viewDir.xy, which points towards the eye?"),
+            misconception="offset_added")
     if close(uv):
         return CheckResult(False, _(
             "text_coords did not change: your lines must move text_coords by the offset."))
@@ -366,11 +375,12 @@ def check_parallax_offset(code: str) -> CheckResult:
             "your offset points the right way but does not grow enough at a grazing view. Draw "
             "the ray in the plane of the normal and viewDir: going down to the depth "
             "height * height_scale, how far does it travel sideways when it is nearly parallel "
-            "to the surface?"))
+            "to the surface?"), misconception="no_division_by_z")
     if close(uv - view[..., :2] / view[..., 2:] * scale):
         return CheckResult(False, _(
             "your offset is the same on the tile faces (depth 0) as in the grout (depth 1): how "
-            "deep does the ray go before the pixel reads the texture?"))
+            "deep does the ray go before the pixel reads the texture?"),
+            misconception="height_missing")
     return CheckResult(False, "your text_coords are not the lab's: the largest difference, "
                               f"over the {GRID * GRID} cases, is {np.nanmax(np.abs(got - (uv - p))):.3g} "
                               "(texture units).\nhint: run the hint cell below, one hint at a "
@@ -422,6 +432,20 @@ def _malformed(answer) -> CheckResult | None:
     return None
 
 
+def _varying_mistake(answer, truth) -> str | None:
+    """The misconception of a wrong Q3 answer (teacher/notes/q03.md), from what it says of the
+    varyings the key puts in world and tangent space; None when it is none of them."""
+    frag = tuple(answer["vf_frag_pos"])
+    if frag != truth["vf_frag_pos"] and frag[0] == "object":
+        return "frag_pos_in_object_space"
+    if any(tuple(answer[v])[0] == "object" for v in VARYINGS
+           if truth[v][0] == "tangent"):
+        return "tangent_vectors_in_object_space"
+    if frag[0] == truth["vf_frag_pos"][0] and frag[1] != truth["vf_frag_pos"][1]:
+        return "frag_pos_by_another_matrix"
+    return None
+
+
 def check_varying_spaces(answer, *, clock=tries.clock) -> CheckResult:
     """Check the student's answer to Q3: which space each varying of ``quad.vert`` is in, and
     which matrix put it there.
@@ -456,7 +480,7 @@ def check_varying_spaces(answer, *, clock=tries.clock) -> CheckResult:
     truth = _varying_truth()
     right = sum(tuple(answer[v]) == truth[v] for v in VARYINGS)
     if right < len(VARYINGS):
-        return CheckResult(False, _(
+        return CheckResult(misconception=_varying_mistake(answer, truth), passed=False, message=_(
             "{right} of {total} varyings right (space and matrix both).\nhint: for each one, "
             "read the line of quad.vert that sets it, and look at the table above: which "
             "values change at a texel when the model matrix turns the quad?").format(

@@ -172,6 +172,9 @@ def check_edge_interpolation(code) -> CheckResult:
             answer=_q10_report())
     t, da, db = _edge_t(yours, records, volume)
     right = da / (da - db)
+    misconception = ("midpoint" if np.allclose(t, 0.5, atol=1e-4) else
+                     "one_minus_t" if np.allclose(t, 1.0 - right, atol=1e-4) else
+                     "t_off_the_edge" if np.any(t < -1e-4) or np.any(t > 1 + 1e-4) else None)
     if np.allclose(t, 0.5, atol=1e-4):
         hint = _("t is 0.5 on every edge: the midpoint, the jagged sphere of Q10. Use the two "
                  "densities")
@@ -186,7 +189,8 @@ def check_edge_interpolation(code) -> CheckResult:
         hint = _("t is off by up to {off:.3g}. Along the edge the density is da + t·(db − da): "
                  "where is it 0?").format(off=np.abs(t - right).max())
     return CheckResult(False, _("vertices up to {worst:.3g} cells from the lab's.\nhint: "
-                                "{hint}.").format(worst=worst, hint=hint))
+                                "{hint}.").format(worst=worst, hint=hint),
+                       misconception=misconception)
 
 
 def _q9_report() -> str:
@@ -239,7 +243,7 @@ def check_gradient_glsl(code) -> CheckResult:
         return CheckResult(False, _("the normals point inward. The density is positive inside "
                                     "(1 − length(p)): it grows toward the solid, so the "
                                     "gradient points in. The outward normal is minus the "
-                                    "gradient."))
+                                    "gradient."), misconception="points_inward")
     worst = float(angles.max())
     if worst > NORMAL_TOLERANCE_DEG:
         # which component of the unit normal is furthest from the lab's: the axis to look at
@@ -254,7 +258,8 @@ def check_gradient_glsl(code) -> CheckResult:
     if not np.allclose(length, 1.0, atol=1e-3):
         return CheckResult(False, _("the right directions, but lengths from {lo:.3g} to "
                                     "{hi:.3g}: the lighting takes a unit normal, normalise "
-                                    "it.").format(lo=length.min(), hi=length.max()))
+                                    "it.").format(lo=length.min(), hi=length.max()),
+                           misconception="not_normalised")
     # the same code on a second surface: normals that do not come from the density differ
     other = _run_on_ellipsoid("q09", "gradient_normal", code, normals="gradient", density=_LUMPY)
     measured = other if isinstance(other, CheckResult) else _normal_angles(other)
@@ -265,7 +270,7 @@ def check_gradient_glsl(code) -> CheckResult:
             "right on the ellipsoid, but up to {worst:.1f}° from the lab's on another surface "
             "the check also draws: your normals do not follow the density. Your code must "
             "work for every density, through sample_density.").format(
-                worst=float(measured[0].max())))
+                worst=float(measured[0].max())), misconception="not_from_the_density")
     return answers.passed("q09", _("{n} normals of the ellipsoid within {worst:.1e}° of the "
                                    "lab's, unit length, outward, and right on a second "
                                    "surface too.").format(n=len(lab), worst=worst),
