@@ -36,23 +36,19 @@ class SurvivingExecute(Execute):
         self._stopped = None
         return super().preprocess(nb, resources, km)
 
-    async def async_execute_cell(self, cell, cell_index, execution_count=None,
-                                 store_history=True):
-        if self._stopped is not None:
-            return cell
+    def preprocess_cell(self, cell, resources, index):
+        if self._stopped is not None or cell.cell_type != "code":
+            return cell, resources
         try:
-            cell = await super().async_execute_cell(cell, cell_index, execution_count,
-                                                    store_history)
+            return super().preprocess_cell(cell, resources, index)
         except DeadKernelError:
             self._stop(cell, _("The kernel died running this cell; the cells after it did not "
                                "run. Each question is still graded from its answer cell."))
-            return cell
         except CellTimeoutError:
             self._stop(cell, _("This cell ran past the time limit ({seconds} s) and the kernel "
                                "did not stop; the cells after it did not run. Each question is "
                                "still graded from its answer cell.").format(seconds=self.timeout))
-            return cell
-        return cell
+        return cell, resources
 
     def _stop(self, cell, message: str) -> None:
         self._stopped = message

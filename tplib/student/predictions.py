@@ -24,13 +24,26 @@ _guesses: dict[str, tuple[object, tuple | None, float | None]] = {}
 
 COLOURS = {"HELD": "#1b7f3b", "MISSED": "#8a5a00", "WAITING": "#555555", "NOTED": "#555555"}
 
+#: the output's mime type that carries what a picture measured (:func:`held`), read by the
+#: teacher's class report beside the guesses
+MEASURED_MIME = "application/vnd.tplib.prediction+json"
+
 
 @dataclass(frozen=True, repr=False)
 class Verdict(Shown):
-    """What the page says of a prediction: ``kind`` is WAITING, NOTED, HELD or MISSED."""
+    """What the page says of a prediction: ``kind`` is WAITING, NOTED, HELD or MISSED; after
+    the picture (:func:`held`), ``pid`` and what it ``measured``."""
 
     kind: str
     message: str
+    pid: str | None = None
+    measured: object = None
+
+    def _repr_mimebundle_(self, include=None, exclude=None):
+        if self.pid is None:
+            return None
+        measured = self.measured if isinstance(self.measured, str) else float(self.measured)
+        return {MEASURED_MIME: {"pid": self.pid, "measured": measured}}
 
     def __bool__(self) -> bool:
         return self.kind == "HELD"
@@ -119,7 +132,9 @@ def held(pid: str, measured, *, look: str) -> Verdict:
     _check_id(pid)
     if pid not in _guesses:
         return Verdict("WAITING", _("no guess yet: fill in the prediction cell of {pid} above "
-                                    "and run it, then run this cell again.").format(pid=pid))
+                                    "and run it, then run this cell again.").format(pid=pid),
+                       pid, str(measured).strip().lower() if isinstance(measured, str)
+                       else float(measured))
     guess, choices, tolerance = _guesses[pid]
     if choices is not None:
         measured_text = str(measured).strip().lower()
@@ -130,9 +145,10 @@ def held(pid: str, measured, *, look: str) -> Verdict:
         right = abs(guess - measured) <= tolerance * max(abs(measured), 1e-12)
     if right:
         return Verdict("HELD", _("the picture gives {measured}, as you guessed. {look}").format(
-            measured=measured_text, look=look))
+            measured=measured_text, look=look), pid, measured_text if choices else measured)
     return Verdict("MISSED", _("you guessed {guess}, the picture gives {measured}. {look}").format(
-        guess=guess if choices else _number_text(guess), measured=measured_text, look=look))
+        guess=guess if choices else _number_text(guess), measured=measured_text, look=look),
+        pid, measured_text if choices else measured)
 
 
 def _number_text(x: float) -> str:
