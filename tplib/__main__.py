@@ -1,5 +1,6 @@
 """Command line: ``python -m tplib doctor``, ``python -m tplib figures --out DIR``, and the
-teacher's ``python -m tplib release DIR`` and ``python -m tplib key --out DIR``."""
+teacher's ``python -m tplib release DIR``, ``python -m tplib key --out DIR`` and
+``python -m tplib class-report COURSE [--json FILE]``."""
 from __future__ import annotations
 
 import argparse
@@ -15,7 +16,7 @@ def main(argv: list[str] | None = None) -> int:
     figures.add_argument("--only", default=None, help="only figures whose name contains this")
     _add_teacher_commands(sub)
     args = parser.parse_args(argv)
-    if args.command in ("release", "key"):
+    if args.command in ("release", "key", "class-report"):
         return _run_teacher_command(args)
     if args.command == "doctor":
         from tplib.doctor import doctor
@@ -56,6 +57,12 @@ def _add_teacher_commands(sub) -> None:
                          help="seconds the grading of one question may take (default 120)")
     key = sub.add_parser("key", help="write the teacher's answer document (teacher extra)")
     key.add_argument("--out", required=True, help="output folder")
+    report = sub.add_parser("class-report", help="after nbgrader autograde: what the class got "
+                                                 "wrong, COURSE/class_report.html (teacher extra)")
+    report.add_argument("course", help="the course directory")
+    report.add_argument("--json", default=None, help="also write the numbers to this file")
+    report.add_argument("--lang", default=None, help="the page's language (default: the "
+                                                     "environment's)")
 
 
 def _run_teacher_command(args) -> int:
@@ -70,6 +77,14 @@ def _run_teacher_command(args) -> int:
                                      notebooks=args.notebooks, only=args.only, **limits)
             print(f"{len(written)} notebooks written to {args.dir}/source/tp_shaders/; next, in "
                   f"{args.dir}: nbgrader generate_assignment tp_shaders (see its README.md)")
+            return 0
+        if args.command == "class-report":
+            from tplib.course.class_report import write_report
+            from tplib.i18n import set_language
+
+            set_language(args.lang)
+            written = write_report(args.course, args.json)
+            print(f"the class report: {', '.join(str(p) for p in written)}")
             return 0
         paths = course.write_answer_document(args.out)
     except ImportError as exc:  # nbformat, mistune: the teacher's extra

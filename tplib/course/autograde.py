@@ -8,7 +8,8 @@
 * :class:`CleanGrades` then grades every question from its answer cell's text
   (:func:`tplib.course.grader.grade_notebook`) and writes each test cell's output: the points
   (what nbgrader's SaveAutoGrades, next, stores in the gradebook), the verdict and its reason
-  (what the feedback and the formgrader show), and the grade as JSON under :data:`MIME`
+  (what the feedback and the formgrader show), and the grade as JSON
+  (:data:`tplib.course.grader.GRADE_MIME`)
   (what ``python -m tplib class-report`` reads).
 """
 from __future__ import annotations
@@ -22,11 +23,8 @@ from nbgrader.preprocessors import (AssignLatePenalties, CheckCellMetadata, Exec
 from traitlets import Float, Integer
 
 from tplib.course import grader, submission
-from tplib.course.grading import points_label, verdict_html
 from tplib.i18n import _
 
-#: the output's mime type that carries a question's grade as JSON (:meth:`Grade.to_json`)
-MIME = "application/vnd.tplib.grade+json"
 
 
 class SurvivingExecute(Execute):
@@ -88,12 +86,9 @@ class CleanGrades(NbGraderPreprocessor):
             if question not in grades:
                 continue
             grade = grades[question]
-            label = points_label(question, grade.earned, grade.points)
-            cell.outputs = [nbformat.v4.new_output("execute_result", execution_count=None, data={
-                "text/plain": f"{grade.earned:g}",
-                "text/html": verdict_html(label, grade.verdict, grade.message),
-                MIME: grade.to_json()})]
-            self.log.info("tplib: %s %s (%s)", question, grade.verdict, label)
+            cell.outputs = [grade.output()]
+            self.log.info("tplib: %s %s (%g of %g)", question, grade.verdict, grade.earned,
+                          grade.points)
         return nb, resources
 
 

@@ -29,6 +29,10 @@ from tplib.i18n import _
 #: seconds a question's grading process may run (the teacher sets it at release time)
 TIMEOUT = 120.0
 
+#: the mime type of a test cell's output that carries its question's grade as JSON
+#: (:meth:`Grade.to_json`; what ``python -m tplib class-report`` reads)
+GRADE_MIME = "application/vnd.tplib.grade+json"
+
 
 @dataclass(frozen=True)
 class Grade:
@@ -55,6 +59,19 @@ class Grade:
 
     def to_json(self) -> dict:
         return asdict(self)
+
+    def output(self):
+        """The test cell's output that shows this grade: the points as text (what nbgrader
+        reads), the verdict and its reason as HTML, the grade as JSON (:data:`GRADE_MIME`)."""
+        import nbformat
+
+        from tplib.course.grading import points_label, verdict_html
+
+        label = points_label(self.question, self.earned, self.points)
+        return nbformat.v4.new_output("execute_result", execution_count=None, data={
+            "text/plain": f"{self.earned:g}",
+            "text/html": verdict_html(label, self.verdict, self.message),
+            GRADE_MIME: self.to_json()})
 
 
 def _boot() -> str:
