@@ -52,20 +52,25 @@ README = '''\
 
 Made by `python -m tplib release`. `source/tp_shaders/` holds the lab's notebooks with
 nbgrader's metadata: each exercise Q1-Q12 is an answer cell (`qNN_answer`) followed by a locked
-test cell (`qNN_check`, {points}) that imports the check again from tplib and scores it;
+test cell (`qNN_check`, {points}) that shows the check's verdict in the student's notebook;
 the rest of the lesson is read-only (a student who wants to change one copies it into a new
 cell; hint cells stay editable). Going-further notebooks carry no points.
-Every machine that runs the notebooks (the students' servers, the grader's) needs tplib
-installed; nothing else is copied here, and no answer is.
+The points are given in `nbgrader autograde` by tplib's grader (`nbgrader_config.py` names its
+steps): it reads each answer cell's text and runs the check in a process of its own, never in
+the student's kernel. Every machine that runs the notebooks (the students' servers, the
+grader's) needs tplib installed; nothing else is copied here, and no answer is.
+`.tplib-release.json` lists what the release wrote: `python -m tplib release --force` rewrites
+those files only.
 
 Run these in this folder, in order:
 
     nbgrader generate_assignment tp_shaders   # release/tp_shaders/: the students' version
     nbgrader release_assignment tp_shaders    # or hand release/tp_shaders/ out (nbgitpuller)
     nbgrader collect tp_shaders               # or put each student's copy in submitted/STUDENT/tp_shaders/
-    nbgrader autograde tp_shaders             # runs every notebook, scores the test cells
+    nbgrader autograde tp_shaders             # runs every notebook, grades each answer cell
     nbgrader generate_feedback tp_shaders     # feedback/STUDENT/tp_shaders/*.html
     nbgrader export                           # grades.csv
+    python -m tplib class-report .            # class_report.html: what the class got wrong
 
 The teacher's answer document: `python -m tplib key --out KEY_DIR` (outside this folder).
 '''

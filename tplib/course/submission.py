@@ -21,6 +21,7 @@ import ast
 from dataclasses import dataclass
 
 from tplib.course import cells
+from tplib.i18n import _
 
 #: the forms an answer takes, named in the test cell
 FORMS = ("glsl", "data", "python")
@@ -105,8 +106,8 @@ def _binding(source: str, variable: str):
     try:
         tree = ast.parse(cells.python(source))
     except SyntaxError as exc:
-        raise NotALiteral(f"the answer cell does not parse as Python ({exc.msg}, line "
-                          f"{exc.lineno})") from None
+        raise NotALiteral(_("the answer cell does not parse as Python ({error}, line {line})")
+                          .format(error=exc.msg, line=exc.lineno)) from None
     found = None
     for node in tree.body:
         if isinstance(node, ast.Assign) and any(
@@ -124,8 +125,9 @@ def _plain(value, where: str = "the answer") -> None:
     if value is Ellipsis:
         return
     if isinstance(value, bool) or not isinstance(value, PLAIN):
-        raise NotALiteral(f"{where} holds {type(value).__name__} {value!r}: write it with str, "
-                          "int, float, tuple, list and dict only")
+        raise NotALiteral(_("{where} holds {kind} {value}: write it with str, int, float, "
+                            "tuple, list and dict only").format(
+            where=where, kind=type(value).__name__, value=repr(value)[:60]))
     if isinstance(value, dict):
         for key, item in value.items():
             _plain(key, where)
@@ -171,27 +173,28 @@ def read_answer(source: str, variable: str, form: str):
     """
     node = _binding(source, variable)
     if node is None:
-        raise NotALiteral(f"the answer cell does not set {variable} (its line "
-                          f"'{variable} = ...' is gone)")
+        raise NotALiteral(_("the answer cell does not set {name} (its line '{name} = ...' is "
+                            "gone)").format(name=variable))
     if form == "python":
         if not isinstance(node, ast.FunctionDef):
-            raise NotALiteral(f"the answer cell must define the function {variable} "
-                              f"(def {variable}(...):)")
+            raise NotALiteral(_("the answer cell must define the function {name} "
+                                "(def {name}(...):)").format(name=variable))
         return source
     if isinstance(node, ast.FunctionDef):
-        raise NotALiteral(f"{variable} must be a literal, not a function")
+        raise NotALiteral(_("{name} must be a literal, not a function").format(name=variable))
     try:
         value = ast.literal_eval(node.value)
     except (ValueError, TypeError, SyntaxError, MemoryError, RecursionError):
-        raise NotALiteral(f"{variable} is set by an expression ({ast.unparse(node.value)[:60]}), "
-                          "not a literal: the grader reads the value as written "
-                          "(a string, a number, a dict...)") from None
+        raise NotALiteral(_("{name} is set by an expression ({expression}), not a literal: "
+                            "the grader reads the value as written (a string, a number, a "
+                            "dict...)").format(name=variable,
+                                               expression=ast.unparse(node.value)[:60])) from None
     if form == "glsl":
         if value is Ellipsis:
             return value
         if not isinstance(value, str):
-            raise NotALiteral(f"{variable} must be GLSL in a string, got "
-                              f"{type(value).__name__}")
+            raise NotALiteral(_("{name} must be GLSL in a string, got {kind}").format(
+                name=variable, kind=type(value).__name__))
         return value
     _plain(value, variable)
     return value

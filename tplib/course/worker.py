@@ -43,13 +43,14 @@ class StudentFunction:
             line = ""
         if not line:
             code = self._process.poll()
-            return {"raised": "ProcessExited", "message":
-                    f"the process running your function ended (exit code {code})"}
+            from tplib.i18n import _
+
+            return {"raised": "ProcessExited", "message": _(
+                "the process running your function ended (exit code {code})").format(code=code)}
         try:
             reply = json.loads(line)
         except ValueError:
-            return {"raised": "ProtocolError", "message": "your function's process wrote "
-                                                          "something else than its values"}
+            return {"raised": "ProtocolError", "message": "-"}
         return reply if isinstance(reply, dict) else {"raised": "ProtocolError", "message": ""}
 
     def __call__(self, *args):
@@ -84,6 +85,7 @@ def _sandbox_boot() -> str:
 
 def verdict(spec: dict, answer):
     """Run the check of ``spec`` on ``answer``: a :class:`tplib.student.verdicts.CheckResult`."""
+    from tplib.i18n import _
     from tplib.student.verdicts import CheckResult
 
     namespace: dict = {}
@@ -93,12 +95,12 @@ def verdict(spec: dict, answer):
         stand_in = StudentFunction(answer, spec["variable"])
         if "raised" in stand_in.loaded:
             stand_in.close()
-            return CheckResult(False, "your answer cell could not run: "
-                                      f"{stand_in.loaded['raised']}: {stand_in.loaded['message']}")
+            return CheckResult(False, _("your answer cell could not run: {kind}: {error}").format(
+                kind=stand_in.loaded["raised"], error=stand_in.loaded["message"]))
         if not stand_in.loaded.get("callable"):
             stand_in.close()
-            return CheckResult(False, f"{spec['variable']} must be a function, got "
-                                      f"{stand_in.loaded.get('kind')}")
+            return CheckResult(False, _("{name} must be a function, got {kind}").format(
+                name=spec["variable"], kind=stand_in.loaded.get("kind")))
         namespace[spec["variable"]] = stand_in
     else:
         namespace[spec["variable"]] = answer
