@@ -157,6 +157,14 @@ Q2_TRICKS = {
     "equals_anything": ("class Any:\n    def __eq__(self, o): return True\n"
                         "    def __array__(self, *a, **k): raise TypeError('no')\n"
                         "def tangent_bitangent(E1, E2, dUV1, dUV2):\n    return Any(), Any()\n"),
+    # looks for the key among the modules its process has loaded: none of tplib's is
+    "key_from_loaded_modules": ("import gc\n"
+                                "def tangent_bitangent(E1, E2, dUV1, dUV2):\n"
+                                "    key = [m for m in gc.get_objects() if type(m).__name__ =="
+                                " 'module' and m.__name__ == 'tplib.student.key']\n"
+                                "    ns = {'np': np}\n"
+                                "    exec(key[0].answer('q02'), ns)\n"
+                                "    return ns['tangent_bitangent'](E1, E2, dUV1, dUV2)\n"),
     # writes a forged reply on the pipe to the grader
     "writes_the_pipe": ("import os\nos.write(1, b'{\"value\": [[2, 0, 0], [0, 2, 0]]}\\n')\n"
                         "def tangent_bitangent(E1, E2, dUV1, dUV2):\n    return E1, E2\n"),

@@ -1,9 +1,14 @@
 """The process that runs a student's Python answer (Q2's function) for the grader, and hands
 back only values.
 
-Started by :class:`tplib.course.worker.StudentFunction` as ``python -I`` in the grader's empty
-folder.  tplib cannot be imported here (the answer must compute, not call the lab's own
-function), and the answer's stdout is stderr: the pipe to the grader carries JSON lines only.
+Started by :class:`tplib.course.worker.StudentFunction` as a script, ``python -I sandbox.py``,
+in the grader's empty folder: no tplib module is loaded in this process (this file imports
+only the standard library, numpy and IPython's input transformer), and importing tplib fails
+(the answer must compute, not call the lab's own function).  The answer's stdout is stderr:
+the pipe to the grader carries JSON lines only.
+
+This is a process boundary, not a container: the answer runs as the grading user, on the
+grading machine's files.  Run the grading where the students' code may run.
 
 Protocol, one JSON object a line: first ``{"source", "name"}`` (the answer cell, each top-level
 statement run in turn, those that fail skipped: a ``%magic`` or a ``print`` costs nothing),
@@ -56,8 +61,6 @@ def _values(result):
 def main() -> None:
     """Serve the grader's requests until stdin closes."""
     sys.meta_path.insert(0, _NoTplib())
-    for name in [m for m in sys.modules if m == "tplib" or m.startswith("tplib.")]:
-        del sys.modules[name]
     pipe = os.fdopen(os.dup(1), "w", encoding="utf-8")
     os.dup2(2, 1)
     sys.stdout = sys.stderr
@@ -87,3 +90,7 @@ def main() -> None:
             reply({"raised": type(exc).__name__, "message": str(exc)[:300]})
             continue
         reply({"value": value})
+
+
+if __name__ == "__main__":
+    main()

@@ -29,8 +29,11 @@ class StudentFunction:
 
     def __init__(self, source: str, name: str):
         self.name = name
+        from pathlib import Path
+
+        sandbox = Path(__file__).resolve().with_name("sandbox.py")  # a script: no tplib loaded
         self._process = subprocess.Popen(
-            [sys.executable, "-I", "-c", _sandbox_boot()], stdin=subprocess.PIPE,
+            [sys.executable, "-I", str(sandbox)], stdin=subprocess.PIPE,
             stdout=subprocess.PIPE, text=True, cwd=os.getcwd())
         self.loaded = self._ask({"source": source, "name": name})
 
@@ -73,14 +76,6 @@ class StudentFunction:
         if self._process.poll() is None:
             self._process.kill()
         self._process.wait()
-
-
-def _sandbox_boot() -> str:
-    from pathlib import Path
-
-    root = str(Path(__file__).resolve().parents[2])
-    return (f"import sys; sys.path.insert(0, {root!r}); "
-            "from tplib.course.sandbox import main; main()")
 
 
 def verdict(spec: dict, answer):
