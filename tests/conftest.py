@@ -58,6 +58,7 @@ NOTEBOOK_SKIP_REASON = ("a long notebook, run in CI (CI=true) and with TPLIB_FUL
 
 
 LONGEST_FIRST = ("test_course.py", "test_hub.py",  # CI's longest: nbgrader's whole lab, the hub
+                 "test_grader.py", "test_class_report.py",  # a process per graded question
                  "test_browser.py", "test_first_contact.py", "11_marching_cubes_further.ipynb",
                  "test_exercises_as_shipped.py", "test_preview.py", "10_parallax_further.ipynb")
 """Test files handed to the two test processes first (the longest of CI's run, then of the
