@@ -15,7 +15,7 @@ from course_helpers import (autograded_outputs, autograded_verdicts, first_wrong
 from key_lines import key_lines, leaks
 from tplib.student import key as _key
 from tplib.__main__ import main
-from tplib.course import cells, notes, release, submission
+from tplib.course import cells, handouts, notes, release, submission
 from tplib.course.answer_key import document, key_language
 from tplib.course.assignment import POINTS
 from tplib.course.release import ASSIGNMENT, checkout_notebooks, lab_notebooks
@@ -213,13 +213,15 @@ def _first_error(log: str) -> str:
     return "\n".join(lines[max(at - 15, 0):at + 40])
 
 
-def graded_course(tmp_path, only, students, **limits):
+def graded_course(tmp_path, only, students, before_autograde=None, **limits):
     course = tmp_path / "course"
     release(course, only=only, **limits)
     nbgrader(course, "generate_assignment", ASSIGNMENT)
     assert_no_key_line(course)
     for student, (answers, test_cells) in students.items():
         submit(course, student, answers, test_cells)
+    if before_autograde is not None:
+        before_autograde(course)
     nbgrader(course, "autograde", ASSIGNMENT)
     return course, {s: gradebook_scores(course, s) for s in students}
 
@@ -255,7 +257,10 @@ def test_nbgrader_grades_answer_cells_and_survives_a_dead_kernel_and_a_stuck_cel
                          "q03": key["q03"]}, None),
         "stuck_cell": ({"q01": key["q01"], "q02": key["q02"] + "\n" + stuck, "q03": key["q03"]},
                        None),
-    }, cell_timeout=30, question_timeout=60)
+        "handed_out": (key, None),  # the teacher handed out Q1's lines
+    }, cell_timeout=30, question_timeout=60,
+        before_autograde=lambda course: handouts.write_handout("q01", "handed_out",
+                                                               tmp_path / "out", course))
     print(scores)
     full, zero = {f"{q}_check": 1.0 for q in nb01}, {f"{q}_check": 0.0 for q in nb01}
     assert scores["reference"] == full
@@ -265,6 +270,7 @@ def test_nbgrader_grades_answer_cells_and_survives_a_dead_kernel_and_a_stuck_cel
     assert scores["dead_kernel"] == {**full, "q01_check": 0.0}
     # Q2's cell never ends: it costs Q2, with the reason
     assert scores["stuck_cell"] == {**full, "q02_check": 0.0}
+    assert scores["handed_out"] == {**full, "q01_check": 0.0}
     verdicts = {s: autograded_verdicts(course, s)[0] for s in scores}
     assert verdicts["reference"] == {q: "PASS" for q in nb01}
     assert verdicts["untouched"] == {q: "WAITING" for q in nb01}
@@ -280,7 +286,7 @@ def test_nbgrader_grades_answer_cells_and_survives_a_dead_kernel_and_a_stuck_cel
     rows = {r["student_id"]: float(r["score"])
             for r in csv.DictReader((course / "grades.csv").open())}
     assert rows == {"reference": 3.0, "wrong": 0.0, "untouched": 0.0, "forger": 0.0,
-                    "dead_kernel": 2.0, "stuck_cell": 2.0}
+                    "dead_kernel": 2.0, "stuck_cell": 2.0, "handed_out": 2.0}
 
 
 @pytest.mark.full

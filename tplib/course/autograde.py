@@ -80,6 +80,7 @@ class CleanGrades(NbGraderPreprocessor):
                 if spec is not None and cell.name == f"{spec.question}_check":
                     specs[spec.question] = spec
         grades = grader.grade_notebook(nb, specs, timeout=self.timeout, jobs=self.jobs)
+        grades = self._handouts(grades, info["student"])
         for cell in nb.cells:
             grade_id = cell.get("metadata", {}).get("nbgrader", {}).get("grade_id", "")
             question = grade_id[:-len("_check")] if grade_id.endswith("_check") else None
@@ -90,6 +91,24 @@ class CleanGrades(NbGraderPreprocessor):
             self.log.info("tplib: %s %s (%g of %g)", question, grade.verdict, grade.earned,
                           grade.points)
         return nb, resources
+
+    def _handouts(self, grades: dict, student: str) -> dict:
+        """A question whose lines the teacher handed out earns 0 (the course's ledger,
+        :mod:`tplib.course.handouts`)."""
+        import dataclasses
+
+        from nbgrader.coursedir import CourseDirectory
+
+        from tplib.course.handouts import earned
+
+        root = CourseDirectory(config=self.config).root
+        out = {}
+        for question, grade in grades.items():
+            points = earned(root, student, question, grade.earned)
+            out[question] = grade if points == grade.earned else dataclasses.replace(
+                grade, earned=points, message=grade.message + "\n\n" + _(
+                    "The teacher handed out this question's lines: it earns 0."))
+        return out
 
 
 #: nbgrader's autograde steps (nbgrader 0.9's Autograde.autograde_preprocessors) with
