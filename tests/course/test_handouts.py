@@ -67,6 +67,9 @@ def test_the_command_writes_the_handout_and_refuses_half_a_request(tmp_path):
 
 def test_the_student_loads_a_handout_and_its_lines_draw(tmp_path, monkeypatch):
     monkeypatch.setenv("TPLIB_DRAW_WITH_KEY", "0")  # a student's machine
+    # nothing passed yet: no lines kept from an earlier check in this process or on disk
+    monkeypatch.setenv("TPLIB_PASSED_DIR", str(tmp_path / "passed"))
+    monkeypatch.setattr(_blocks, "_passed", {})
     path = handouts.write_handout("q10", "alice", tmp_path, tmp_path)
     assert _blocks.fill("edge_interpolation") is None  # before: the midpoint
     said = answers.use_handout(path)

@@ -88,7 +88,10 @@ def run_worker(request: dict, timeout: float) -> tuple[dict | None, str]:
     """Run :mod:`tplib.course.worker` on ``request``: ``(its JSON reply, "")`` or ``(None,
     why it gave none)``.  The process and any it started are killed at ``timeout``."""
     with tempfile.TemporaryDirectory(prefix="tplib-grade-") as empty:
-        process = subprocess.Popen([sys.executable, "-I", "-c", _boot()], cwd=empty,
+        # a check's PASS keeps the passed lines for later sessions: here, in this folder only,
+        # so that no student's lines reach another's grading
+        env = {**os.environ, "TPLIB_PASSED_DIR": os.path.join(empty, "passed")}
+        process = subprocess.Popen([sys.executable, "-I", "-c", _boot()], cwd=empty, env=env,
                                    stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                                    stderr=subprocess.PIPE, text=True, start_new_session=True)
         try:
