@@ -9,6 +9,7 @@ import numpy as np
 
 from tplib.lessons.figure_book import figure_pixels, new_figure
 from tplib.i18n import _
+from tplib.student.needs import needs
 from tplib.parallax.renderer import MODES, default_surface, QuadView, render, shifted_text_coords
 
 #: the parallax modes compared
@@ -44,12 +45,14 @@ def _mean_errors(view) -> dict[str, float]:
     return {m: float(np.nanmean(mode_errors(m, **view))) for m in PARALLAX_MODES}
 
 
+@needs("q04")  # before it, parallax moves nothing: it looks as accurate as POM
 def most_accurate_mode(view=None, size: int = 128) -> str:
     """The mode whose mean :func:`mode_errors` is the smallest, at the grazing view."""
     errors = _mean_errors({**GRAZING, **(view or {}), "size": size})
     return min(errors, key=errors.get)
 
 
+@needs("q04")
 def least_accurate_mode(view=None, size: int = 128) -> str:
     """The mode whose mean :func:`mode_errors` is the largest, at the grazing view."""
     errors = _mean_errors({**GRAZING, **(view or {}), "size": size})
@@ -121,6 +124,7 @@ class SteepAgainstPom:
         return "\n".join(lines)
 
 
+@needs("q04")  # before it, neither steep nor POM moves a texel: nothing to compare
 def steep_against_pom(view, layers=(8, 16, 32, 64)) -> SteepAgainstPom:
     """Steep parallax and POM drawn with each number of ``layers`` and compared."""
     means, over = [], []

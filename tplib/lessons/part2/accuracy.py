@@ -13,6 +13,10 @@ from tplib.marching_cubes.passes.gen_vertices import gen_vertices
 from tplib.marching_cubes.grid import make_grid
 from tplib.marching_cubes.options import SurfaceOptions
 from tplib.marching_cubes.passes.list_triangles import list_triangles
+from tplib.student.needs import needs
+
+SURFACE = ("q05", "q06")
+"""The questions without whose steps the lab's passes make no surface (no case, no slice)."""
 
 
 def sphere_errors(vertices, radius: float = 1.0, centre=(0.0, 0.0, 0.0)) -> dict:
@@ -134,6 +138,7 @@ def sphere_mode_errors(cells: int = 12) -> dict:
             for i, n in COMBINATIONS}
 
 
+@needs(*SURFACE, "q10")  # before Q10, linear vertices are the midpoints
 def what_rounds_the_outline(cells: int = 12) -> str:
     """Which change of pass 3 brings the vertices of the sphere onto it (a round outline):
     ``"normals"`` (Q9), ``"vertices"`` (Q10), ``"both"`` or ``"neither"``, measured as the
@@ -158,6 +163,7 @@ def distance_ratio(interpolation: str = "linear", cells: int = 16) -> float:
     return coarse / fine
 
 
+@needs(*SURFACE, "q10")
 def distance_falls(interpolation: str = "linear", cells: int = 16) -> str:
     """:func:`distance_ratio` said as notebook 04's prediction asks it: ``"twice"`` (an error
     proportional to the cell size) or ``"four times"`` (to its square), whichever the measured
@@ -165,6 +171,7 @@ def distance_falls(interpolation: str = "linear", cells: int = 16) -> str:
     return "four times" if distance_ratio(interpolation, cells) > 8 ** 0.5 else "twice"
 
 
+@needs(*SURFACE, "q09", "q10")  # it compares the four settings of Q9 and Q10
 def sphere_error_table(resolutions=(8, 16, 32, 64)) -> str:
     """The table of notebook 04: for each resolution and each of :data:`COMBINATIONS`, the
     mean and largest normal angle (degrees) and vertex distance to the sphere."""
@@ -197,6 +204,7 @@ def signed_weights(normals) -> np.ndarray:
     return n / total + 0.0  # + 0.0: no −0 printed for a zero weight
 
 
+@needs(*SURFACE, made_before=lambda vertices, *a, **k: len(vertices["normal"]) == 0)
 def naive_stretch_share(vertices, factor: float = 2.0) -> float:
     """The share of the vertices where the naive projection along z, ``texture(x, y)``,
     stretches the texture more than ``factor`` times along the slope (``1 / |n.z| >
@@ -206,6 +214,46 @@ def naive_stretch_share(vertices, factor: float = 2.0) -> float:
     return float(np.mean(nz < 1.0 / factor))
 
 
+#: notebook 06's zones of the rock, by the distance r = length(ws.xy) from its axis: the
+#: tunnel of the hollow centre, the ring of the pillars, the outside
+OCCLUSION_ZONES = ((0.0, 1.0), (1.0, 2.0), (2.0, np.inf))
+
+
+def occlusion_by_zone(vertices, zones=OCCLUSION_ZONES) -> list[dict]:
+    """``gen_vertices``' occlusion ``occ`` (the share of a vertex's rays that escape) in each
+    zone of the rock: for each, ``zone`` (r from, to), ``vertices`` (how many), ``occ`` (its
+    median) and ``occ2`` (the median of occ², what the colour is multiplied by)."""
+    p = np.asarray(vertices["position"], np.float64)
+    occ = np.asarray(vertices["occlusion"], np.float64)
+    r = np.hypot(p[:, 0], p[:, 1])
+    out = []
+    for lo, hi in zones:
+        inside = (r >= lo) & (r < hi)
+        if not inside.any():
+            raise ValueError(f"no vertex at r from {lo} to {hi}: pick zones the surface crosses")
+        out.append({"zone": (lo, hi), "vertices": int(inside.sum()),
+                    "occ": float(np.median(occ[inside])), "occ2": float(np.median(occ[inside] ** 2))})
+    return out
+
+
+@needs(*SURFACE, made_before=lambda vertices, *a, **k: len(vertices["position"]) == 0)
+def occlusion_by_zone_text(vertices) -> str:
+    """:func:`occlusion_by_zone` as a table."""
+    lines = [_("zone (r = length(ws.xy))     vertices   median occ   median occ²")]
+    for z in occlusion_by_zone(vertices):
+        lo, hi = z["zone"]
+        where = _("r ≥ {lo:g}").format(lo=lo) if np.isinf(hi) else _("{lo:g} ≤ r < {hi:g}").format(
+            lo=lo, hi=hi)
+        lines.append(f"{where:28s} {z['vertices']:8d}   {z['occ']:10.2f}   {z['occ2']:11.2f}")
+    return "\n".join(lines)
+
+
+def _no_surface(without, *args, **kwargs) -> bool:
+    without = np.asarray(without)
+    return not np.any(without != without[0, 0])
+
+
+@needs(*SURFACE, made_before=_no_surface)  # the rock's pictures, drawn by the lab's passes
 def brightness_ratio(without, with_) -> float:
     """The mean brightness of the surface's pixels in picture ``with_`` over that in
     ``without`` (the same view; the background is the colour of the corner pixel)."""
