@@ -13,7 +13,7 @@ from textwrap import dedent
 
 from tplib.student import key as _key
 from tplib.course.assignment import POINTS
-from tplib.course.notes import WRONG, note, notes_dir, sections
+from tplib.course.notes import WRONG, note, notes_dir, sections, strip_ids
 from tplib.i18n import N_, translator
 
 LANGUAGE = {".glsl": "glsl", ".py": "python", ".json": "json"}
@@ -77,7 +77,7 @@ def document(questions=None, lang: str = "en") -> str:
                    "(`tplib/course/assignment.py`, POINTS).")).format(total=total) + "\n"]
     for q in questions:
         title = f"# Q{int(q[1:])}"
-        found = sections(note(q, lang)) if have_notes else {}
+        found = sections(strip_ids(note(q, lang))) if have_notes else {}
         parts.append("#" + (found.get("") or title).lstrip() + "\n")
         answer = (tr(N_("### The answer ({points:g} point)")) if POINTS[q] == 1 else
                   tr(N_("### The answer ({points:g} points)"))).format(points=POINTS[q])

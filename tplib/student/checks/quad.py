@@ -59,6 +59,10 @@ _NORMAL_MISTAKES = {
 }
 
 
+#: the misconception each of :data:`_NORMAL_MISTAKES` is, in order (teacher/notes/q01.md)
+_NORMAL_MISCONCEPTIONS = ("no_decode", "light_in_world_space", "normal_not_normalised")
+
+
 def _normal_pictures_gl(ctx, codes):
     out = []
     for view in NORMAL_VIEWS:
@@ -119,7 +123,7 @@ def check_normal_lighting(code) -> CheckResult:
     for k, hint in enumerate(_NORMAL_MISTAKES, start=2):
         if all(_same_picture(view[0], view[k]) for view in pictures):
             return CheckResult(False, _("your picture is not the lab's.\nhint: {hint}.").format(
-                hint=_(hint)))
+                hint=_(hint)), misconception=_NORMAL_MISCONCEPTIONS[k - 2])
     worst = max(float(np.abs(view[0] - view[1]).mean()) for view in pictures)
     return CheckResult(False, _(
         "your picture differs from the lab's by {worst:.0f}/255 on average.\nhint: the normal "
@@ -189,7 +193,8 @@ def _student_frames(student, positions, uvs):
                     "and B from the equations, with E1, E2, dUV1 and dUV2."))
             if answer is None:
                 return None, None, CheckResult(False, _("your function returned None: end it "
-                                                        "with return T, B."))
+                                                        "with return T, B."),
+                                               misconception="returned_none")
             tan, bit = (np.asarray(v, dtype=np.float64) for v in answer)
         except NotImplementedError:  # the shipped stub
             return None, None, answers.waiting("q02")
@@ -242,24 +247,25 @@ def check_tangent_frame(student) -> CheckResult:
                                        "the lab's quad and on 8 random triangles."))
     if (close(tan, ref_b) or close(tan, -ref_b)) and (close(bit, ref_t) or close(bit, -ref_t)):
         return CheckResult(False, _("your T is the bitangent and your B the tangent: ΔU and ΔV "
-                                    "are swapped (ΔU goes with T, ΔV with B)."))
+                                    "are swapped (ΔU goes with T, ΔV with B)."),
+                           misconception="uv_swapped")
     if close(tan, -ref_t) and close(bit, -ref_b):
         return CheckResult(False, _("right direction, wrong sign: your T and B point backwards. "
                                     "Look at the order of the two products in your "
-                                    "determinant."))
+                                    "determinant."), misconception="determinant_sign")
     unit_t = ref_t / np.linalg.norm(ref_t, axis=1, keepdims=True)
     unit_b = ref_b / np.linalg.norm(ref_b, axis=1, keepdims=True)
     if close(tan, unit_t) and close(bit, unit_b):
         return CheckResult(False, _(
             "right directions, but you normalised T and B: return them as the equations give "
             "them (on the lab's first triangle T = (2, 0, 0)); the vertex shader normalises "
-            "them after the model matrix."))
+            "them after the model matrix."), misconception="normalised")
     det = np.array([(t[1] - t[0])[0] * (t[2] - t[0])[1] - (t[2] - t[0])[0] * (t[1] - t[0])[1]
                     for t in uvs])
     if close(tan, ref_t * det[:, None]) and close(bit, ref_b * det[:, None]):
         return CheckResult(False, _("you forgot to divide by the determinant of the 2 × 2 "
                                     "system (on the lab's quad it is 1, so test other "
-                                    "triangles too)."))
+                                    "triangles too)."), misconception="no_determinant")
     wrong = "T and B" if not (close(tan, ref_t) or close(bit, ref_b)) else (
         "T" if not close(tan, ref_t) else "B")
     return CheckResult(False, _(
@@ -384,7 +390,8 @@ def check_parallax_offset(code: str) -> CheckResult:
         return CheckResult(False, _(
             "your offset moves the point the pixel reads the wrong way. The eye's ray goes down "
             "into the surface, away from the eye: which way along the surface does it travel, "
-            "compared with viewDir.xy, which points towards the eye?"))
+            "compared with viewDir.xy, which points towards the eye?"),
+            misconception="offset_added")
     if close(uv):
         return CheckResult(False, _(
             "text_coords did not change: your lines must move text_coords by the offset."))
@@ -393,11 +400,12 @@ def check_parallax_offset(code: str) -> CheckResult:
             "your offset points the right way but does not grow enough at a grazing view. Draw "
             "the ray in the plane of the normal and viewDir: going down to the depth "
             "height * height_scale, how far does it travel sideways when it is nearly parallel "
-            "to the surface?"))
+            "to the surface?"), misconception="no_division_by_z")
     if close(uv - p / h):
         return CheckResult(False, _(
             "your offset is the same on the tile faces (depth 0) as in the grout (depth 1): how "
-            "deep does the ray go before the pixel reads the texture?"))
+            "deep does the ray go before the pixel reads the texture?"),
+            misconception="height_missing")
     return CheckResult(False, _("your text_coords are not the lab's: the largest difference, "
                                 "over the {n} cases, is {worst:.3g} (texture units).\nhint: run "
                                 "the hint cell below, one hint at a time.").format(
