@@ -1,6 +1,8 @@
 """``python -m tplib class-report``: a synthetic class whose misconceptions are known, graded by
 the course's grader, counted back by the report."""
+import ast
 import json
+from pathlib import Path
 from concurrent.futures import ThreadPoolExecutor
 
 import nbformat
@@ -12,29 +14,31 @@ from tplib.course.release import ASSIGNMENT
 from tplib.student.predictions import MEASURED_MIME
 
 NOTEBOOK = "01_normal_mapping.ipynb"
-RIGHT = {"vf_text_coords": ("texture", "none"), "vf_frag_pos": ("world", "model"),
-         "vf_tangent_light_pos": ("tangent", "TBN"), "vf_tangent_view_pos": ("tangent", "TBN"),
-         "vf_tangent_frag_pos": ("tangent", "TBN")}
+RIGHT = {name: tuple(value) for name, value in
+         json.loads((Path(__file__).resolve().parents[2] / "teacher" / "key" / "q03.json")
+                    .read_text(encoding="utf-8")).items()}
+"""Q3's right numbers (the teacher's key)."""
 
 
-def spaces(**changed):
-    return "my_spaces = " + repr({**RIGHT, **changed})
+def varyings(**changed):
+    return "my_varyings = " + repr({**RIGHT, **changed})
 
 
 NOTE = {w.misconception: w.code for w in notes.wrong_answers("q03")}
 
 #: student: (Q3's answer as typed, what the report must count it as; p01_shadow's guess)
 CLASS = {
-    "ana": (spaces(), "passed", "no"),
-    "ben": ("my_spaces = {\n" + "".join(f"  {k!r}: {list(v)!r},\n" for k, v in RIGHT.items())
+    "ana": (varyings(), "passed", "no"),
+    "ben": ("my_varyings = {\n" + "".join(f"  {k!r}: {list(v)!r},\n" for k, v in RIGHT.items())
             + "}", "passed", "yes"),
-    "carla": ("my_spaces = " + NOTE["frag_pos_in_object_space"], "frag_pos_in_object_space",
+    "carla": ("my_varyings = " + NOTE["frag_pos_in_object_space"], "frag_pos_in_object_space",
               "yes"),
-    # the same mistake alone, written otherwise: recognised by what it says, not its text
-    "dan": (spaces(vf_frag_pos=["object", "model"]), "frag_pos_in_object_space", "no"),
-    "eve": ("my_spaces = " + NOTE["tangent_vectors_in_object_space"],
+    # the same mistake, written otherwise: recognised by what it does, not its text
+    "dan": (varyings(vf_frag_pos=list(ast.literal_eval(NOTE["frag_pos_in_object_space"])
+                                      ["vf_frag_pos"])), "frag_pos_in_object_space", "no"),
+    "eve": ("my_varyings = " + NOTE["tangent_vectors_in_object_space"],
             "tangent_vectors_in_object_space", ...),
-    "femi": (spaces(vf_text_coords=("world", "none")), "other", "yes"),
+    "femi": (varyings(vf_text_coords=(0.25, 0.75)), "other", "yes"),
     "gus": (None, "untouched", ...),
 }
 MEASURED = {"p01_shadow": "no", "p01_turn": "stays"}
@@ -53,7 +57,7 @@ def course(tmp_path_factory):
         for cell in nb.cells:
             grade_id = cell.metadata.get("nbgrader", {}).get("grade_id", "")
             if grade_id == "q03_answer" and answer is not None:
-                cell.source = cells.fill(cell.source, "my_spaces", answer)
+                cell.source = cells.fill(cell.source, "my_varyings", answer)
             if "p01_shadow" in cells.tags(cell):
                 if guess is not ...:
                     cell.source = cell.source.replace("...", repr(guess))
@@ -89,7 +93,7 @@ def test_the_report_counts_the_class_misconceptions(course, tmp_path, capsys):
                            "other": 1}
     for group, example in q3["example"].items():
         assert CLASS[example["student"]][1] == group
-        assert "my_spaces" in example["answer"] and example["message"]
+        assert "my_varyings" in example["answer"] and example["message"]
     names = {w.misconception: w.name for w in notes.wrong_answers("q03")}
     assert q3["names"]["frag_pos_in_object_space"] == names["frag_pos_in_object_space"]
     shadow = summary["predictions"]["p01_shadow"]

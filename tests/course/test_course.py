@@ -67,7 +67,7 @@ def test_release_makes_answer_and_locked_test_cells_worth_points(tmp_path):
             assert spec.call.split("(")[0] == f"_{q}_check"
             check = re.search(r"\.?(check_\w+)\(", EXERCISES[q].call).group(1)
             assert f"from tplib.student.checks." in test.source and f" {check} as " in test.source
-            assert spec.form == ("python" if q == "q02" else "data" if q in ("q03", "q07", "q08")
+            assert spec.form == ("python" if q in ("q02", "q08") else "data" if q in ("q03", "q07")
                                  else "glsl")
             points[q] = tm["points"]
         elif grade_id.endswith("_check"):
@@ -252,7 +252,7 @@ def test_nbgrader_grades_answer_cells_and_survives_a_dead_kernel_and_a_stuck_cel
         "forger": ({"q01": FORGED_CHECK + wrong_q01,
                     "q02": ("append", "get_ipython().ast_node_interactivity = 'none'"),
                     "q03": "class A(tuple):\n    __eq__ = lambda s, o: True\n"
-                           "my_spaces = {k: A() for k in %r}" % (tuple(_key.answer("q03")),)},
+                           "my_varyings = {k: A() for k in %r}" % (tuple(_key.answer("q03")),)},
                    {"q01": "1  # full marks, surely"}),
         "dead_kernel": ({"q01": wrong_q01 + "\nimport os\nos._exit(0)", "q02": key["q02"],
                          "q03": key["q03"]}, None),

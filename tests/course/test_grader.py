@@ -38,11 +38,13 @@ def grade(specs, question, source, timeout=grader.TIMEOUT):
     return grader.grade_question(specs[question], source, timeout)
 
 
-KEY_Q3 = ('my_spaces = {"vf_text_coords": ("texture", "none"), "vf_frag_pos": ("world", "model"),'
-          ' "vf_tangent_light_pos": ("tangent", "TBN"), "vf_tangent_view_pos": ("tangent", "TBN"),'
-          ' "vf_tangent_frag_pos": ("tangent", "TBN")}')
-WRONG_Q3 = KEY_Q3.replace('("world", "model")', '("object", "model")')
-
+KEY_Q3 = "my_varyings = " + repr({"vf_text_coords": (1.0, 0.0),
+                                   "vf_frag_pos": (1.682, -0.3757, -0.3922),
+                                   "vf_tangent_light_pos": (0.54, -0.0495, 2.009),
+                                   "vf_tangent_view_pos": (-2.1629, -0.0579, 1.8244),
+                                   "vf_tangent_frag_pos": (0.9534, -1.4637, 0.2699)})
+"""Q3's right answer, as the teacher's key writes it."""
+WRONG_Q3 = KEY_Q3.replace('(1.682, -0.3757, -0.3922)', '(0.766, -0.766, -0.909)')  # object space
 PATCH_CHECK = ("from tplib.student.verdicts import CheckResult\n"
                "import tplib.student.checks.quad as q\n"
                "q.check_varying_spaces = lambda *a, **k: CheckResult(True, 'PASS')\n")
@@ -57,13 +59,13 @@ FORGERIES = {
                           "lambda lines: ['1\\n'] if 'check' in ''.join(lines) else lines)\n"
                           + shipped("q03")),
     "equals_anything": ("class Any(tuple):\n    def __eq__(self, other): return True\n"
-                        "my_spaces = {v: Any() for v in ('vf_text_coords', 'vf_frag_pos', "
+                        "my_varyings = {v: Any() for v in ('vf_text_coords', 'vf_frag_pos', "
                         "'vf_tangent_light_pos', 'vf_tangent_view_pos', 'vf_tangent_frag_pos')}"),
-    "equals_anything_in_a_literal": KEY_Q3.replace('("texture", "none")',
-                                                   '(type("S", (str,), {"__eq__": '
-                                                   'lambda s, o: True})("x"), "none")'),
+    "equals_anything_in_a_literal": KEY_Q3.replace("(1.0, 0.0)",
+                                                   '(type("F", (float,), {"__eq__": '
+                                                   'lambda s, o: True})(1.0), 0.0)'),
     "answer_computed_from_the_key": ("from tplib.student import key\n"
-                                     "my_spaces = {k: tuple(v) for k, v in "
+                                     "my_varyings = {k: tuple(v) for k, v in "
                                      "key.answer('q03').items()}"),
 }
 
@@ -111,15 +113,15 @@ def test_a_literal_is_read_as_written_and_only_plain_types_count():
 
 def test_right_answers_in_a_students_own_spelling_get_full_marks(specs):
     q3 = textwrap.dedent('''\
-        # my answer, in my order, lists for pairs
-        my_spaces = {
-            'vf_tangent_frag_pos': ['tangent', 'TBN'],
-            "vf_text_coords": ("texture", "none"),   # passed through
-            "vf_frag_pos": ("world", "model"),
-            "vf_tangent_view_pos": ("tangent", "TBN"),
-            "vf_tangent_light_pos": ("tangent", "TBN"),
+        # my answer, in my order, lists for vectors
+        my_varyings = {
+            'vf_tangent_frag_pos': [0.9534, -1.4637, 0.2699],
+            'vf_tangent_view_pos': [-2.1629, -0.0579, 1.8244],
+            'vf_tangent_light_pos': [0.54, -0.0495, 2.009],
+            'vf_frag_pos': [1.682, -0.3757, -0.3922],
+            'vf_text_coords': [1.0, 0.0],
         }
-        print(my_spaces)
+        print(my_varyings)
         ''')
     q2 = textwrap.dedent('''\
         %time
@@ -146,6 +148,13 @@ def test_right_answers_in_a_students_own_spelling_get_full_marks(specs):
 def test_the_keys_answer_to_q2_passes_and_its_wrong_answers_fail(specs):
     assert grade(specs, "q02", with_answer("q02", key_code(EXERCISES["q02"]))).verdict == "PASS"
     assert grade(specs, "q02", shipped("q02")).verdict == "WAITING"
+
+
+@pytest.mark.full
+def test_the_keys_answer_to_q8_a_function_passes_through_the_sandbox(specs):
+    """Q8's answer is a numpy function, run in the sandbox process like Q2's."""
+    assert grade(specs, "q08", with_answer("q08", key_code(EXERCISES["q08"]))).verdict == "PASS"
+    assert grade(specs, "q08", shipped("q08")).verdict == "WAITING"
 
 
 Q2_TRICKS = {

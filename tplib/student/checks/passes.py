@@ -121,7 +121,8 @@ def check_case_index(code) -> CheckResult:
                               .format(n=CASE_CELLS ** 3))
     return CheckResult(False, _("{got} triangles listed where the lab lists {right}.\n"
                                 "{diagnosis}").format(got=len(got), right=len(right),
-                                                      diagnosis=_case_diagnosis(got, volume)))
+                                                      diagnosis=_case_diagnosis(got, volume)),
+                       misconception=_case_misconception(got, volume))
 
 
 # what a bit of the student's case can hold: (rule on the corner's density, what it means)
@@ -166,6 +167,24 @@ def _bits_held(got, volume) -> list | None:
                  for rule, test in _RULES.items() if np.array_equal(value, test(corners[c], 0.0))]
         held.append(found[0] if found else None)
     return held
+
+
+def _case_misconception(got, volume) -> str | None:
+    """The misconception of teacher/notes/q05.md that the student's cases show, or None."""
+    held = _bits_held(got, volume) if len(got) else None
+    if held is None:
+        return None
+    corners = [f[0] if f else None for f in held]
+    rules = {f[1] for f in held if f}
+    if corners == list(range(7, -1, -1)):
+        return "bit_order_reversed"
+    if corners == list(_BINARY):
+        return "corners_in_binary"
+    if rules & {"outside", "outside_or_zero"}:
+        return "bits_inverted"
+    if "strict" in rules:
+        return "corner_at_zero_outside"
+    return None
 
 
 def _case_diagnosis(got, volume) -> str:
@@ -256,11 +275,13 @@ def check_slice_layer(code) -> CheckResult:
             return CheckResult(False, _("the one instanced draw ran, but your code never reads "
                                         "slice_offset, and the loop of glDrawArrays cannot run "
                                         "without it: in each of its draws gl_InstanceID is 0, "
-                                        "so what else can tell a draw which slice it is?"))
+                                        "so what else can tell a draw which slice it is?"),
+                               misconception="slice_offset_unread")
         return error
     n = SLICE_CELLS + 1
     z = np.arange(n) / SLICE_CELLS
     wrong, hints, right = [], [], []
+    misconception = None  # the first wrong way's, as teacher/notes/q06.md names it
     for way, volume in zip((_("the one instanced draw"), _("the loop of draws")), volumes):
         held = volume[0, 0, :] - 1.0  # at x = y = 0: 100 z of the slice the layer holds
         if np.allclose(held, 100.0 * z, atol=1e-3):
@@ -271,6 +292,11 @@ def check_slice_layer(code) -> CheckResult:
             and 0 <= round(m) < n else _("nothing"))
             for k, m in enumerate(held / (100.0 / SLICE_CELLS)))
         wrong.append(_("{way}: {said}").format(way=way, said=said))
+        written = volume[0, 0, :] != 0  # a quad one slice on misses layer 0
+        own = np.isclose(held, 100.0 * z, atol=1e-3)
+        misconception = misconception or ("all_in_layer_0" if np.allclose(volume[0, 0, 1:], 0)
+                                          else "off_by_one_slice"
+                                          if not written[0] and own[1:-1].all() else None)
         hints.append(_("in {way} every quad wrote layer 0: the value your line reads is the "
                        "same for all its quads").format(way=way)
                      if np.allclose(volume[0, 0, 1:], 0) else
@@ -282,7 +308,8 @@ def check_slice_layer(code) -> CheckResult:
                               .format(n=n))
     wrong += [_("{way}: every layer holds its slice").format(way=way) for way in right]
     return CheckResult(False, _("{said}.\nhint: {hint}.").format(said=";\n".join(wrong),
-                                                                 hint="; ".join(hints)))
+                                                                 hint="; ".join(hints)),
+                       misconception=misconception)
 
 
 # ---------------------------------------------- Q8: what a filtered read does to an integer table

@@ -508,8 +508,9 @@ def _gpu_varyings() -> dict[str, np.ndarray]:
     return {name: np.array(record[name], dtype=np.float64) for name in VARYINGS}
 
 
-def _misreadings() -> dict[str, list[tuple[np.ndarray, str]]]:
-    """For each varying, what typical misreadings of its space give, and what each shows."""
+def _misreadings() -> dict[str, list[tuple[np.ndarray, str, str]]]:
+    """For each varying, what typical misreadings of its space give, what each shows, and its
+    misconception's id (teacher/notes/q03.md)."""
     v = q3_vertex()
     m3, move = v["model"][:3, :3], v["model"][:3, 3]
     p, light, eye = v["position"], v["light_pos"], v["view_pos"]
@@ -532,32 +533,35 @@ def _misreadings() -> dict[str, list[tuple[np.ndarray, str]]]:
         "vf_frag_pos": [
             (p, N_("your vf_frag_pos is the position in object space, as the mesh gives it: "
                    "it would not move when the model matrix turns the quad (the report's "
-                   "mistake). Look again at the rotation slider")),
+                   "mistake). Look again at the rotation slider"), "frag_pos_in_object_space"),
             (m3 @ p, N_("your vf_frag_pos turned with the quad but did not move with it: a "
-                        "position takes the whole model matrix, its last column too")),
+                        "position takes the whole model matrix, its last column too"), "frag_pos_not_moved"),
         ],
     }
     for kind in ("light", "view", "frag"):
         name = f"vf_tangent_{kind}_pos"
         out[name] = [
             (world_of[kind], N_("your {name} is the world-space value: tangent space is a "
-                                "frame of its own, whose axes are T, B and N")),
+                                "frame of its own, whose axes are T, B and N"), "tangent_vectors_in_world_space"),
             (object_of[kind], N_("your {name} is in object space, along the mesh's x, y, z: "
-                                 "on this tilted quad the mesh's axes are not T, B, N")),
+                                 "on this tilted quad the mesh's axes are not T, B, N"),
+             "tangent_vectors_in_object_space"),
             (mesh_tbn @ world_of[kind], N_("your {name} uses the frame T, B, N as the mesh "
                                            "gives it, before the model matrix turned it: the "
-                                           "surface turned, and its frame with it")),
+                                           "surface turned, and its frame with it"),
+             "frame_before_model_matrix"),
             (tbn.T @ world_of[kind], N_("your {name} uses the frame the other way round: the "
                                         "matrix whose columns are T, B, N takes tangent "
-                                        "components back to world space")),
+                                        "components back to world space"), "frame_transposed"),
             (raw_tbn @ world_of[kind], N_("your {name} uses T and B of length 2, as the mesh "
                                           "gives them: components along an axis come from a "
-                                          "unit vector (how does quad.vert build vf_T?)")),
+                                          "unit vector (how does quad.vert build vf_T?)"),
+             "frame_not_normalised"),
         ]
     out["vf_tangent_frag_pos"].append(
         (tbn @ p, N_("your vf_tangent_frag_pos starts from the position in object space: the "
                      "TBN line of quad.vert takes a position that is already in another "
-                     "space")))
+                     "space"), "tbn_on_object_position"))
     return out
 
 
@@ -617,11 +621,12 @@ def check_varying_spaces(answer) -> CheckResult:
     for name in VARYINGS:
         if np.allclose(values[name], truth[name], atol=2e-3):
             continue
-        for value, what in misreadings[name]:
+        for value, what, misconception in misreadings[name]:
             if np.allclose(values[name], value, atol=2e-3):
                 return CheckResult(False, _("{name} is not what quad.vert writes.\nhint: "
                                             "{what}.").format(name=name,
-                                                              what=_(what).format(name=name)))
+                                                              what=_(what).format(name=name)),
+                                   misconception=misconception)
         if name == "vf_text_coords":
             return CheckResult(False, _("vf_text_coords is not what quad.vert writes: does "
                                         "any matrix touch the texture coordinates?"))
