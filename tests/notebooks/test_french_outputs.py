@@ -47,7 +47,7 @@ WRONG = {
         "colour = 0.5 * phong(base, n, light_dir, view_dir, 32.0);"]),
     "q02": ('raise NotImplementedError("résolvez les deux équations en T et B")',
             ["return E1, E2", "return E2, E1"]),
-    "q03": ("(..., ...)", ['("world", "model")']),
+    "q03": ('"vf_frag_pos":          ...,', ['"vf_frag_pos": (0.766, -0.766, -0.909),']),
     "q04": ("// votre code ici", [
         "text_coords = text_coords + viewDir.xy;",
         "text_coords = text_coords - viewDir.xy / viewDir.z * (height * 0.1);"]),
@@ -55,8 +55,11 @@ WRONG = {
     "q10": ("// votre code ici", ["t = 0.5;"]),
     "q05": ("// votre code ici", ["int cube_case = 0;"]),
     "q06": ("// votre code ici", ["v_slice = 0;"]),
-    "q07": ("...", ["0"]),
-    "q08": ("wrong = ...", ["wrong = 7"]),
+    "q07": ("]\nlesson.check_texture_calls", ['    ("glActiveTexture", "GL_TEXTURE0"),\n'
+                                               ']\nlesson.check_texture_calls']),
+    # the function returns the table unfiltered; what followed becomes an unused function
+    "q08": ("def filtered_read(table):", ["def filtered_read(table):\n    return table\n\n\n"
+                                         "def _unused(table):"]),
     "q11": ("// votre code ici", ["return 1.0 - length(ws);"]),
     "q12": ("// votre code ici", ["return vec3(0.5);"]),
 }
