@@ -20,6 +20,7 @@ import re
 from dataclasses import dataclass, field
 
 from tplib.gl.messages import _
+from tplib.gl.resources import split_top_level
 
 LOOP_LIMIT = 65_535
 """Loop iterations llvmpipe runs in one shader invocation before it stops them, silently."""
@@ -79,19 +80,8 @@ def _body_end(code: str, start: int) -> int:
 
 
 def _split_header(header: str) -> list[str]:
-    parts, depth, current = [], 0, []
-    for char in header:
-        if char == "(":
-            depth += 1
-        elif char == ")":
-            depth -= 1
-        if char == ";" and depth == 0:
-            parts.append("".join(current))
-            current = []
-        else:
-            current.append(char)
-    parts.append("".join(current))
-    return parts
+    """A ``for`` header's three parts: split at each ``;`` outside brackets."""
+    return split_top_level(header, ";")
 
 
 # calls that never change their arguments (GLSL's constructors and common built-ins)

@@ -87,7 +87,7 @@ def _evaluate(text: str, names: dict[str, int]) -> int | None:
     return value(tree)
 
 
-def _split_top(text: str, separator: str = ",") -> list[str]:
+def split_top_level(text: str, separator: str = ",") -> list[str]:
     """``text`` split at each ``separator`` outside brackets."""
     parts, depth, current = [], 0, []
     for char in text:
@@ -153,7 +153,7 @@ def local_components(code: str):
         rest = text[typed.end():]
         if not rest.strip() or re.match(r"\s*\(", rest):  # a constructor call, not a declaration
             continue
-        for declarator in _split_top(rest):
+        for declarator in split_top_level(rest):
             parts = _DECLARATOR.match(declarator)
             if not parts or re.match(r"\s*\(", declarator[parts.end(2):] if parts else ""):
                 continue
@@ -165,7 +165,7 @@ def local_components(code: str):
                 else:  # unsized: as many as the initialiser gives
                     inner = re.search(r"\((.*)\)\s*$|\{(.*)\}\s*$", init or "", re.DOTALL)
                     items = inner and next(g for g in inner.groups() if g is not None)
-                    sizes.append(len(_split_top(items)) if items and items.strip() else None)
+                    sizes.append(len(split_top_level(items)) if items and items.strip() else None)
             if None in sizes or any(s < 0 for s in sizes):
                 continue
             numbers = types[kind]
