@@ -1,7 +1,8 @@
 """Command line: ``python -m tplib doctor``, ``python -m tplib figures --out DIR``, and the
 teacher's ``python -m tplib release DIR``, ``python -m tplib key --out DIR`` (the answer
-document) and ``python -m tplib key --question qNN --student NAME`` (a hand-out); ``key`` runs
-only where the teacher's key is (the checkout's teacher/, or ``pip install ./teacher``)."""
+document), ``python -m tplib key --question qNN --student NAME`` (a hand-out; ``key`` runs
+only where the teacher's key is: the checkout's teacher/, or ``pip install ./teacher``) and
+``python -m tplib class-report COURSE [--json FILE]``."""
 from __future__ import annotations
 
 import argparse
@@ -18,7 +19,7 @@ def main(argv: list[str] | None = None) -> int:
     figures.add_argument("--only", default=None, help="only figures whose name contains this")
     _add_teacher_commands(sub)
     args = parser.parse_args(argv)
-    if args.command in ("release", "key"):
+    if args.command in ("release", "key", "class-report"):
         return _run_teacher_command(args)
     if args.command == "doctor":
         from tplib.doctor import doctor
@@ -51,6 +52,13 @@ def _add_teacher_commands(sub) -> None:
                               "and the students' folders stay)")
     release.add_argument("--notebooks", default=None,
                          help="the lab's notebooks folder (default: the checkout's notebooks/)")
+    release.add_argument("--only", nargs="+", default=None, metavar="NN",
+                         help="release only the notebooks whose names start with these "
+                              "(a short course; the check that Q1-Q12 are all there is skipped)")
+    release.add_argument("--cell-timeout", type=float, default=None,
+                         help="seconds a cell may run in nbgrader autograde (default 600)")
+    release.add_argument("--question-timeout", type=float, default=None,
+                         help="seconds the grading of one question may take (default 120)")
     key = sub.add_parser("key", help="write the teacher's answer document, or one question's "
                                      "hand-out (needs the key: the checkout's teacher/)")
     key.add_argument("--out", default=None, help="output folder (the answer document: "
@@ -62,6 +70,12 @@ def _add_teacher_commands(sub) -> None:
     key.add_argument("--course", default=".",
                      help="the course folder whose handouts.json records a hand-out "
                           "(default: .); that question earns 0")
+    report = sub.add_parser("class-report", help="after nbgrader autograde: what the class got "
+                                                 "wrong, COURSE/class_report.html (teacher extra)")
+    report.add_argument("course", help="the course directory")
+    report.add_argument("--json", default=None, help="also write the numbers to this file")
+    report.add_argument("--lang", default=None, help="the page's language (default: the "
+                                                     "environment's)")
 
 
 def _run_key_command(args) -> int:
@@ -103,10 +117,21 @@ def _run_teacher_command(args) -> int:
         from tplib import course
 
         if args.command == "release":
+            limits = {name: value for name, value in (
+                ("cell_timeout", args.cell_timeout), ("question_timeout", args.question_timeout))
+                if value is not None}
             written = course.release(args.dir, lang=args.lang, force=args.force,
-                                     notebooks=args.notebooks)
+                                     notebooks=args.notebooks, only=args.only, **limits)
             print(f"{len(written)} notebooks written to {args.dir}/source/tp_shaders/; next, in "
                   f"{args.dir}: nbgrader generate_assignment tp_shaders (see its README.md)")
+            return 0
+        if args.command == "class-report":
+            from tplib.course.class_report import write_report
+            from tplib.i18n import set_language
+
+            set_language(args.lang)
+            written = write_report(args.course, args.json)
+            print(f"the class report: {', '.join(str(p) for p in written)}")
             return 0
         paths = course.write_answer_document(args.out, lang=args.lang)
     except ImportError as exc:  # nbformat, mistune: the teacher's extra

@@ -59,6 +59,10 @@ _NORMAL_MISTAKES = {
 }
 
 
+#: the misconception each of :data:`_NORMAL_MISTAKES` is, in order (teacher/notes/q01.md)
+_NORMAL_MISCONCEPTIONS = ("no_decode", "light_in_world_space", "normal_not_normalised")
+
+
 def _normal_pictures_gl(ctx, codes):
     out = []
     for view in NORMAL_VIEWS:
@@ -119,7 +123,7 @@ def check_normal_lighting(code) -> CheckResult:
     for k, hint in enumerate(_NORMAL_MISTAKES, start=2):
         if all(_same_picture(view[0], view[k]) for view in pictures):
             return CheckResult(False, _("your picture is not the lab's.\nhint: {hint}.").format(
-                hint=_(hint)))
+                hint=_(hint)), misconception=_NORMAL_MISCONCEPTIONS[k - 2])
     worst = max(float(np.abs(view[0] - view[1]).mean()) for view in pictures)
     return CheckResult(False, _(
         "your picture differs from the lab's by {worst:.0f}/255 on average.\nhint: the normal "
@@ -189,7 +193,8 @@ def _student_frames(student, positions, uvs):
                     "and B from the equations, with E1, E2, dUV1 and dUV2."))
             if answer is None:
                 return None, None, CheckResult(False, _("your function returned None: end it "
-                                                        "with return T, B."))
+                                                        "with return T, B."),
+                                               misconception="returned_none")
             tan, bit = (np.asarray(v, dtype=np.float64) for v in answer)
         except NotImplementedError:  # the shipped stub
             return None, None, answers.waiting("q02")
@@ -242,24 +247,25 @@ def check_tangent_frame(student) -> CheckResult:
                                        "the lab's quad and on 8 random triangles."))
     if (close(tan, ref_b) or close(tan, -ref_b)) and (close(bit, ref_t) or close(bit, -ref_t)):
         return CheckResult(False, _("your T is the bitangent and your B the tangent: ΔU and ΔV "
-                                    "are swapped (ΔU goes with T, ΔV with B)."))
+                                    "are swapped (ΔU goes with T, ΔV with B)."),
+                           misconception="uv_swapped")
     if close(tan, -ref_t) and close(bit, -ref_b):
         return CheckResult(False, _("right direction, wrong sign: your T and B point backwards. "
                                     "Look at the order of the two products in your "
-                                    "determinant."))
+                                    "determinant."), misconception="determinant_sign")
     unit_t = ref_t / np.linalg.norm(ref_t, axis=1, keepdims=True)
     unit_b = ref_b / np.linalg.norm(ref_b, axis=1, keepdims=True)
     if close(tan, unit_t) and close(bit, unit_b):
         return CheckResult(False, _(
             "right directions, but you normalised T and B: return them as the equations give "
             "them (on the lab's first triangle T = (2, 0, 0)); the vertex shader normalises "
-            "them after the model matrix."))
+            "them after the model matrix."), misconception="normalised")
     det = np.array([(t[1] - t[0])[0] * (t[2] - t[0])[1] - (t[2] - t[0])[0] * (t[1] - t[0])[1]
                     for t in uvs])
     if close(tan, ref_t * det[:, None]) and close(bit, ref_b * det[:, None]):
         return CheckResult(False, _("you forgot to divide by the determinant of the 2 × 2 "
                                     "system (on the lab's quad it is 1, so test other "
-                                    "triangles too)."))
+                                    "triangles too)."), misconception="no_determinant")
     wrong = "T and B" if not (close(tan, ref_t) or close(bit, ref_b)) else (
         "T" if not close(tan, ref_t) else "B")
     return CheckResult(False, _(
@@ -384,7 +390,8 @@ def check_parallax_offset(code: str) -> CheckResult:
         return CheckResult(False, _(
             "your offset moves the point the pixel reads the wrong way. The eye's ray goes down "
             "into the surface, away from the eye: which way along the surface does it travel, "
-            "compared with viewDir.xy, which points towards the eye?"))
+            "compared with viewDir.xy, which points towards the eye?"),
+            misconception="offset_added")
     if close(uv):
         return CheckResult(False, _(
             "text_coords did not change: your lines must move text_coords by the offset."))
@@ -393,11 +400,12 @@ def check_parallax_offset(code: str) -> CheckResult:
             "your offset points the right way but does not grow enough at a grazing view. Draw "
             "the ray in the plane of the normal and viewDir: going down to the depth "
             "height * height_scale, how far does it travel sideways when it is nearly parallel "
-            "to the surface?"))
+            "to the surface?"), misconception="no_division_by_z")
     if close(uv - p / h):
         return CheckResult(False, _(
             "your offset is the same on the tile faces (depth 0) as in the grout (depth 1): how "
-            "deep does the ray go before the pixel reads the texture?"))
+            "deep does the ray go before the pixel reads the texture?"),
+            misconception="height_missing")
     return CheckResult(False, _("your text_coords are not the lab's: the largest difference, "
                                 "over the {n} cases, is {worst:.3g} (texture units).\nhint: run "
                                 "the hint cell below, one hint at a time.").format(
@@ -500,8 +508,9 @@ def _gpu_varyings() -> dict[str, np.ndarray]:
     return {name: np.array(record[name], dtype=np.float64) for name in VARYINGS}
 
 
-def _misreadings() -> dict[str, list[tuple[np.ndarray, str]]]:
-    """For each varying, what typical misreadings of its space give, and what each shows."""
+def _misreadings() -> dict[str, list[tuple[np.ndarray, str, str]]]:
+    """For each varying, what typical misreadings of its space give, what each shows, and its
+    misconception's id (teacher/notes/q03.md)."""
     v = q3_vertex()
     m3, move = v["model"][:3, :3], v["model"][:3, 3]
     p, light, eye = v["position"], v["light_pos"], v["view_pos"]
@@ -524,32 +533,35 @@ def _misreadings() -> dict[str, list[tuple[np.ndarray, str]]]:
         "vf_frag_pos": [
             (p, N_("your vf_frag_pos is the position in object space, as the mesh gives it: "
                    "it would not move when the model matrix turns the quad (the report's "
-                   "mistake). Look again at the rotation slider")),
+                   "mistake). Look again at the rotation slider"), "frag_pos_in_object_space"),
             (m3 @ p, N_("your vf_frag_pos turned with the quad but did not move with it: a "
-                        "position takes the whole model matrix, its last column too")),
+                        "position takes the whole model matrix, its last column too"), "frag_pos_not_moved"),
         ],
     }
     for kind in ("light", "view", "frag"):
         name = f"vf_tangent_{kind}_pos"
         out[name] = [
             (world_of[kind], N_("your {name} is the world-space value: tangent space is a "
-                                "frame of its own, whose axes are T, B and N")),
+                                "frame of its own, whose axes are T, B and N"), "tangent_vectors_in_world_space"),
             (object_of[kind], N_("your {name} is in object space, along the mesh's x, y, z: "
-                                 "on this tilted quad the mesh's axes are not T, B, N")),
+                                 "on this tilted quad the mesh's axes are not T, B, N"),
+             "tangent_vectors_in_object_space"),
             (mesh_tbn @ world_of[kind], N_("your {name} uses the frame T, B, N as the mesh "
                                            "gives it, before the model matrix turned it: the "
-                                           "surface turned, and its frame with it")),
+                                           "surface turned, and its frame with it"),
+             "frame_before_model_matrix"),
             (tbn.T @ world_of[kind], N_("your {name} uses the frame the other way round: the "
                                         "matrix whose columns are T, B, N takes tangent "
-                                        "components back to world space")),
+                                        "components back to world space"), "frame_transposed"),
             (raw_tbn @ world_of[kind], N_("your {name} uses T and B of length 2, as the mesh "
                                           "gives them: components along an axis come from a "
-                                          "unit vector (how does quad.vert build vf_T?)")),
+                                          "unit vector (how does quad.vert build vf_T?)"),
+             "frame_not_normalised"),
         ]
     out["vf_tangent_frag_pos"].append(
         (tbn @ p, N_("your vf_tangent_frag_pos starts from the position in object space: the "
                      "TBN line of quad.vert takes a position that is already in another "
-                     "space")))
+                     "space"), "tbn_on_object_position"))
     return out
 
 
@@ -609,11 +621,12 @@ def check_varying_spaces(answer) -> CheckResult:
     for name in VARYINGS:
         if np.allclose(values[name], truth[name], atol=2e-3):
             continue
-        for value, what in misreadings[name]:
+        for value, what, misconception in misreadings[name]:
             if np.allclose(values[name], value, atol=2e-3):
                 return CheckResult(False, _("{name} is not what quad.vert writes.\nhint: "
                                             "{what}.").format(name=name,
-                                                              what=_(what).format(name=name)))
+                                                              what=_(what).format(name=name)),
+                                   misconception=misconception)
         if name == "vf_text_coords":
             return CheckResult(False, _("vf_text_coords is not what quad.vert writes: does "
                                         "any matrix touch the texture coordinates?"))
