@@ -81,6 +81,9 @@ class CleanGrades(NbGraderPreprocessor):
                     specs[spec.question] = spec
         grades = grader.grade_notebook(nb, specs, timeout=self.timeout, jobs=self.jobs)
         grades = self._handouts(grades, info["student"])
+        from tplib import i18n
+
+        i18n.set_language(grader.notebook_language(nb))  # the feedback in the notebook's words
         for cell in nb.cells:
             grade_id = cell.get("metadata", {}).get("nbgrader", {}).get("grade_id", "")
             question = grade_id[:-len("_check")] if grade_id.endswith("_check") else None

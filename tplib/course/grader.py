@@ -84,13 +84,17 @@ def _fail(spec, message: str) -> Grade:
     return Grade(spec.question, 0.0, spec.points, "FAIL", message)
 
 
-def run_worker(request: dict, timeout: float) -> tuple[dict | None, str]:
+def run_worker(request: dict, timeout: float,
+               language: str | None = None) -> tuple[dict | None, str]:
     """Run :mod:`tplib.course.worker` on ``request``: ``(its JSON reply, "")`` or ``(None,
-    why it gave none)``.  The process and any it started are killed at ``timeout``."""
+    why it gave none)``.  The process and any it started are killed at ``timeout``; its
+    messages are in ``language`` (the notebook's, :func:`notebook_language`) when given."""
     with tempfile.TemporaryDirectory(prefix="tplib-grade-") as empty:
         # a check's PASS keeps the passed lines for later sessions: here, in this folder only,
         # so that no student's lines reach another's grading
         env = {**os.environ, "TPLIB_PASSED_DIR": os.path.join(empty, "passed")}
+        if language:
+            env["LANGUAGE"] = language  # tplib.i18n follows Python's conventions
         process = subprocess.Popen([sys.executable, "-I", "-c", _boot()], cwd=empty, env=env,
                                    stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                                    stderr=subprocess.PIPE, text=True, start_new_session=True)
@@ -116,7 +120,7 @@ def run_worker(request: dict, timeout: float) -> tuple[dict | None, str]:
 
 
 def grade_question(spec: submission.QuestionSpec, answer_source: str | None,
-                   timeout: float = TIMEOUT) -> Grade:
+                   timeout: float = TIMEOUT, language: str | None = None) -> Grade:
     """Grade one question from its answer cell's source.
 
     Parameters
@@ -127,6 +131,8 @@ def grade_question(spec: submission.QuestionSpec, answer_source: str | None,
         The answer cell's source; None: the notebook has no such cell.
     timeout : float
         Seconds the grading process may run (> 0).
+    language : str, optional
+        The language of the check's messages (the notebook's).
 
     Raises
     ------
@@ -145,7 +151,7 @@ def grade_question(spec: submission.QuestionSpec, answer_source: str | None,
     request = {"spec": {"call": spec.call, "imports": list(spec.imports),
                         "variable": spec.variable, "form": spec.form},
                "answer": answer if spec.form == "python" else submission.literal_source(answer)}
-    reply, why = run_worker(request, timeout)
+    reply, why = run_worker(request, timeout, language)
     if reply is None:
         return _fail(spec, _("{question}: {why}.").format(question=spec.question, why=why))
     passed = reply.get("verdict") == "PASS"
@@ -189,7 +195,21 @@ def grade_notebook(nb, specs: dict[str, submission.QuestionSpec],
     from concurrent.futures import ThreadPoolExecutor
 
     sources = answer_sources(nb)
+    language = notebook_language(nb)
     with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
-        futures = {q: pool.submit(grade_question, spec, sources.get(q), timeout)
+        futures = {q: pool.submit(grade_question, spec, sources.get(q), timeout, language)
                    for q, spec in specs.items()}
         return {q: future.result() for q, future in futures.items()}
+
+
+def notebook_language(nb) -> str | None:
+    """The language a notebook reads its messages in: the code of its ``set_language("fr")``
+    cell (the French edition's first cell), or None (the environment's)."""
+    import re
+
+    for cell in nb.cells:
+        if cell.get("cell_type") == "code":
+            found = re.search(r"set_language\(\s*['\"]([A-Za-z_]+)['\"]\s*\)", cell.source)
+            if found:
+                return found.group(1)
+    return None

@@ -30,10 +30,11 @@ def points_label(question: str, earned: float, points: float) -> str:
 
 
 def verdict_html(label: str, verdict: str, message: str) -> str:
-    """A verdict as a coloured block: the label in bold, the verdict, the message."""
+    """A verdict as a coloured block: the label in bold, the verdict's word (PASS, FAIL,
+    WAITING, in the chosen language), the message."""
     colour = COLOURS.get(verdict, COLOURS["FAIL"])
     return (f"<pre style='color:{colour};white-space:pre-wrap'><b>{html.escape(label)}"
-            f"</b> ({html.escape(verdict)})\n{html.escape(message)}</pre>")
+            f"</b> ({html.escape(_(verdict))})\n{html.escape(message)}</pre>")
 
 
 @dataclass(frozen=True)
